@@ -1,0 +1,13 @@
+#pragma once
+/// \file Subcommands of the `regrasp` executable. Each add_*_command registers one subcommand on
+/// `app`; when it is selected, its callback runs and stores the process exit code in `exit_code`
+/// (0 success, 1 ran but did not solve / validate, 2 bad input). Bad input is thrown as InputError
+/// and turned into exit code 2 with the message on stderr by main().
+#include <CLI/CLI.hpp>
+
+namespace regrasp::cli {
+
+void add_info_command(CLI::App& app, int& exit_code);
+void add_render_command(CLI::App& app, int& exit_code);
+
+}  // namespace regrasp::cli

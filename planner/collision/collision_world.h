@@ -1,0 +1,68 @@
+#pragma once
+/// \file Collision queries against the static scene in Bullet (double precision, margin 0).
+///
+/// All bodies are vertical prisms resting on the floor, so every query is planar: distances are
+/// horizontal distances between footprints. The agent is its URDF's collision disc, the object its
+/// shape; both translate only. Bounds are not obstacles: callers check Scene::agent_center_bounds().
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "core/scene.h"
+
+namespace regrasp {
+
+/// Result of a signed-distance query between a moving body and one obstacle (or the object).
+struct Contact final {
+  /// Signed distance (m): > 0 separated, < 0 penetrating. Capped at the query's cutoff when nothing
+  /// is nearer (then `obstacle` = -1 and `normal` = 0).
+  double distance = std::numeric_limits<double>::infinity();
+  /// Unit normal: the gradient of `distance` with respect to the queried body's position (points from
+  /// the obstacle towards the body).
+  Vec2 normal{0.0, 0.0};
+  /// Witness point on the obstacle's surface (m, world frame).
+  Vec2 point{0.0, 0.0};
+  /// Index into Scene::obstacles, or -1.
+  int obstacle = -1;
+};
+
+/// The static scene as a Bullet collision world, with the agent disc and the object as query shapes.
+/// Immutable after construction. All const member functions are safe to call concurrently from
+/// several threads (no shared mutable Bullet state).
+class CollisionWorld final {
+ public:
+  explicit CollisionWorld(const Scene& scene);
+  ~CollisionWorld();
+  CollisionWorld(CollisionWorld&&) noexcept;
+  CollisionWorld& operator=(CollisionWorld&&) noexcept;
+  CollisionWorld(const CollisionWorld&) = delete;
+  CollisionWorld& operator=(const CollisionWorld&) = delete;
+
+  /// Nearest obstacle to the agent disc centred at p_WA, searched within `cutoff` (m).
+  [[nodiscard]] Contact agent_nearest(const Vec2& p_WA,
+                                      double cutoff = std::numeric_limits<double>::infinity()) const;
+  /// Every obstacle closer than `cutoff` (m) to the agent disc at p_WA, in obstacle order.
+  [[nodiscard]] std::vector<Contact> agent_contacts(const Vec2& p_WA, double cutoff) const;
+  /// True iff the agent disc at p_WA keeps at least `clearance` (m) from every obstacle.
+  [[nodiscard]] bool agent_free(const Vec2& p_WA, double clearance = 0.0) const;
+
+  /// The same three queries for the object with its centre at p_WO (carried or resting: the object
+  /// only translates, so both are the same query).
+  [[nodiscard]] Contact object_nearest(const Vec2& p_WO,
+                                       double cutoff = std::numeric_limits<double>::infinity()) const;
+  [[nodiscard]] std::vector<Contact> object_contacts(const Vec2& p_WO, double cutoff) const;
+  [[nodiscard]] bool object_free(const Vec2& p_WO, double clearance = 0.0) const;
+
+  /// Signed distance between the agent disc at p_WA and the object at p_WO; `normal` is the gradient
+  /// with respect to p_WA, `point` the witness on the object, `obstacle` = -1.
+  [[nodiscard]] Contact agent_object(const Vec2& p_WA, const Vec2& p_WO) const;
+
+  [[nodiscard]] const Scene& scene() const;
+  [[nodiscard]] double agent_radius() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace regrasp

@@ -1,0 +1,13 @@
+add_library(regrasp_core
+  geometry.cpp
+  scene.cpp
+  urdf.cpp
+  mesh.cpp
+  plan.cpp
+)
+add_library(regrasp::core ALIAS regrasp_core)
+target_include_directories(regrasp_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/planner>)
+target_link_libraries(regrasp_core
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE yaml-cpp ${urdfdom_LIBRARIES} assimp::assimp regrasp::warnings)
+target_include_directories(regrasp_core PRIVATE ${urdfdom_INCLUDE_DIRS})

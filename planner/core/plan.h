@@ -1,0 +1,61 @@
+#pragma once
+/// \file A manipulation plan and its JSON file (DESIGN.md section 3, PLAN.json).
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "core/geometry.h"
+
+namespace regrasp {
+
+/// Agent centre at time t (s), position (m).
+struct Waypoint final {
+  double t = 0.0;
+  double x = 0.0;
+  double y = 0.0;
+};
+
+enum class PhaseKind { kTransit, kTransfer };
+
+/// One phase of a plan. In a transit phase the agent moves alone and the object rests. In a transfer
+/// phase the object follows the agent rigidly: object centre = agent centre - grasp.
+struct Phase final {
+  PhaseKind kind = PhaseKind::kTransit;
+  std::optional<Vec2> grasp;   ///< p_OA: agent centre in the object frame (m); set iff transfer
+  std::vector<Waypoint> path;  ///< at least one waypoint, times strictly increasing across the plan
+};
+
+/// A plan: consecutive phases; the first starts at the agent start, each phase starts where the
+/// previous one ended.
+struct Plan final {
+  std::vector<Phase> phases;
+  [[nodiscard]] int regrasps() const;  ///< number of transfer phases minus one (0 if none)
+  [[nodiscard]] double duration() const;
+};
+
+/// Everything in PLAN.json. Fields as in DESIGN.md section 3; extra fields are optional extensions.
+struct PlanFile final {
+  std::string scene;                ///< scene path as given on the command line
+  std::string method;
+  std::uint64_t seed = 0;
+  bool solved = false;
+  std::optional<bool> validated;    ///< null when not replayed
+  std::string status;               ///< solved | timeout | infeasible | error
+  double time_s = 0.0;              ///< total wall time
+  double map_time_s = 0.0;
+  double refine_time_s = 0.0;
+  int nlp_solves = 0;
+  int regrasps = 0;
+  Plan plan;
+};
+
+[[nodiscard]] nlohmann::json to_json(const PlanFile& file);
+/// Parses PLAN.json. Throws InputError naming `source` and the field on malformed or truncated input.
+[[nodiscard]] PlanFile plan_from_json(const nlohmann::json& j, const std::string& source);
+void write_plan_file(const PlanFile& file, const std::filesystem::path& path);
+[[nodiscard]] PlanFile read_plan_file(const std::filesystem::path& path);
+
+}  // namespace regrasp

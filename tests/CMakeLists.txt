@@ -1,0 +1,17 @@
+# One Catch2 executable per library, mirroring the source folders.
+# REGRASP_SOURCE_DIR lets tests find scenes/ and robots/.
+function(regrasp_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${PROJECT_SOURCE_DIR}/tests/main.cpp ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE Catch2::Catch2 regrasp::warnings ${T_LIBS})
+  target_compile_definitions(${name} PRIVATE REGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES TIMEOUT 600)
+endfunction()
+
+add_subdirectory(planner/core)
+add_subdirectory(planner/collision)
+add_subdirectory(planner/map)
+add_subdirectory(planner/nlp)
+add_subdirectory(planner/planners)
+add_subdirectory(sim)
+add_subdirectory(experiments)
