@@ -39,6 +39,7 @@ struct Plan final {
 /// Everything in PLAN.json. Fields as in DESIGN.md section 3; extra fields are optional extensions.
 struct PlanFile final {
   std::string scene;                ///< scene path as given on the command line
+  std::string scene_name;           ///< Scene::name, so a replay can refuse a plan for another scene
   std::string method;
   std::uint64_t seed = 0;
   bool solved = false;
