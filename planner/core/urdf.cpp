@@ -1,0 +1,239 @@
+// Loading the disc agent from its URDF (urdfdom). urdfdom reports problems through console_bridge and
+// returns null; we capture its messages and turn every problem into one precise InputError.
+#include <console_bridge/console.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <mutex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/format.h"
+#include "core/scene.h"
+
+namespace regrasp {
+namespace {
+
+/// Collects urdfdom's error and warning messages instead of printing them.
+class CaptureHandler final : public console_bridge::OutputHandler {
+ public:
+  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
+    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN && messages.size() < 3) messages.push_back(text);
+  }
+  std::vector<std::string> messages;
+};
+
+/// Parses URDF text, returning null on failure with urdfdom's own messages in `messages`.
+urdf::ModelInterfaceSharedPtr parse_quietly(const std::string& xml, std::vector<std::string>& messages) {
+  static std::mutex mutex;  // console_bridge's output handler is process-global
+  const std::lock_guard<std::mutex> lock(mutex);
+  CaptureHandler handler;
+  console_bridge::useOutputHandler(&handler);
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(xml);
+  } catch (const std::exception& e) {
+    handler.messages.push_back(e.what());
+    model.reset();
+  }
+  console_bridge::restorePreviousOutputHandler();
+  messages = handler.messages;
+  return model;
+}
+
+using detail::fmt;
+
+std::string fmt(const urdf::Vector3& v) { return fmt(v.x) + " " + fmt(v.y) + " " + fmt(v.z); }
+
+/// Rotation from the root link frame to the frame of `joint` (composing the joint origins upwards).
+urdf::Rotation root_to_joint_rotation(const urdf::ModelInterface& model, const urdf::Joint& joint) {
+  urdf::Rotation r = joint.parent_to_joint_origin_transform.rotation;
+  std::string link = joint.parent_link_name;
+  for (int guard = 0; guard < 1000; ++guard) {
+    const auto l = model.getLink(link);
+    if (!l || !l->parent_joint) break;
+    r = l->parent_joint->parent_to_joint_origin_transform.rotation * r;
+    link = l->parent_joint->parent_link_name;
+  }
+  return r;
+}
+
+/// True iff `link` lies below `joint` in the kinematic tree (so the joint moves it).
+bool moved_by(const urdf::ModelInterface& model, const std::string& link, const urdf::Joint& joint) {
+  std::string name = link;
+  for (int guard = 0; guard < 1000; ++guard) {
+    const auto l = model.getLink(name);
+    if (!l || !l->parent_joint) return false;
+    if (l->parent_joint->name == joint.name) return true;
+    name = l->parent_joint->parent_link_name;
+  }
+  return false;
+}
+
+bool near(const urdf::Vector3& a, double x, double y, double z) {
+  return std::abs(a.x - x) < 1e-6 && std::abs(a.y - y) < 1e-6 && std::abs(a.z - z) < 1e-6;
+}
+
+const char* joint_type_name(int type) {
+  switch (type) {
+    case urdf::Joint::REVOLUTE: return "revolute";
+    case urdf::Joint::CONTINUOUS: return "continuous";
+    case urdf::Joint::PRISMATIC: return "prismatic";
+    case urdf::Joint::FLOATING: return "floating";
+    case urdf::Joint::PLANAR: return "planar";
+    case urdf::Joint::FIXED: return "fixed";
+    default: return "unknown";
+  }
+}
+
+const char* geometry_name(int type) {
+  switch (type) {
+    case urdf::Geometry::SPHERE: return "sphere";
+    case urdf::Geometry::BOX: return "box";
+    case urdf::Geometry::CYLINDER: return "cylinder";
+    case urdf::Geometry::MESH: return "mesh";
+    default: return "unknown";
+  }
+}
+
+}  // namespace
+
+AgentModel load_agent_urdf(const std::filesystem::path& urdf_path) {
+  const std::string f = urdf_path.string();
+  auto fail = [&](const std::string& what, const std::string& fix) -> void {
+    throw InputError(f + ": " + what + "; " + fix);
+  };
+  std::error_code ec;
+  if (!std::filesystem::exists(urdf_path, ec))
+    fail("URDF file not found", "check the path (relative paths are relative to the scene file)");
+  if (std::filesystem::is_directory(urdf_path, ec)) fail("is a directory, not a URDF file", "name the .urdf file");
+  std::ifstream in(urdf_path, std::ios::binary);
+  if (!in) fail("cannot read the URDF file", "check its permissions");
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  const std::string xml = buffer.str();
+  if (xml.find_first_not_of(" \t\r\n") == std::string::npos)
+    fail("URDF file is empty", "write a <robot> with two prismatic joints (x, y) and a cylinder collision link");
+
+  std::vector<std::string> messages;
+  const auto model = parse_quietly(xml, messages);
+  if (!model) {
+    std::string why;
+    for (const auto& m : messages) why += (why.empty() ? "" : " / ") + m;
+    if (why.empty()) why = "no reason given";
+    fail("not a valid URDF (urdfdom: " + why + ")",
+         "fix the XML so that it is a <robot> with links and joints (see robots/disc_agent.urdf)");
+  }
+
+  AgentModel agent;
+  agent.urdf = urdf_path;
+  agent.name = model->getName();
+
+  // Joints: exactly two prismatic ones along world x and y; fixed joints are allowed, nothing else.
+  const urdf::Joint* jx = nullptr;
+  const urdf::Joint* jy = nullptr;
+  int prismatic = 0;
+  for (const auto& [name, joint] : model->joints_) {
+    if (joint->type == urdf::Joint::FIXED) continue;
+    if (joint->type != urdf::Joint::PRISMATIC)
+      fail("joint '" + name + "' is " + joint_type_name(joint->type),
+           "the agent may only have two prismatic joints (x, y) and fixed joints");
+    ++prismatic;
+    const urdf::Vector3 axis = root_to_joint_rotation(*model, *joint) * joint->axis;
+    const double n = std::sqrt(axis.x * axis.x + axis.y * axis.y + axis.z * axis.z);
+    const urdf::Vector3 a(axis.x / n, axis.y / n, axis.z / n);
+    const bool along_x = near(a, 1, 0, 0);
+    if (!along_x && !near(a, 0, 1, 0))
+      fail("prismatic joint '" + name + "' moves along (" + fmt(a) + ") in the world",
+           "use <axis xyz=\"1 0 0\"/> for one joint and <axis xyz=\"0 1 0\"/> for the other");
+    const urdf::Joint*& slot = along_x ? jx : jy;
+    if (slot)
+      fail("joints '" + slot->name + "' and '" + name + "' both move along " + (along_x ? "x" : "y"),
+           "one prismatic joint must move along x (1 0 0) and the other along y (0 1 0)");
+    slot = joint.get();
+    const auto& o = joint->parent_to_joint_origin_transform.position;
+    if (std::abs(o.x) > 1e-9 || std::abs(o.y) > 1e-9)
+      fail("joint '" + name + "' has an origin offset (" + fmt(o) + ") in x or y",
+           "set the joint origin's x and y to 0 so that the joint values are the agent centre");
+  }
+  if (prismatic != 2)
+    fail("found " + std::to_string(prismatic) + " prismatic joint(s), need exactly 2",
+         "give the agent two prismatic joints, one with axis 1 0 0 and one with axis 0 1 0");
+
+  auto read_limits = [&](const urdf::Joint& j, double& lo, double& hi) {
+    if (!j.limits) fail("joint '" + j.name + "' has no <limit>", "add <limit lower upper effort velocity>");
+    lo = j.limits->lower;
+    hi = j.limits->upper;
+    if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi))
+      fail("joint '" + j.name + "' limits [" + fmt(lo) + ", " + fmt(hi) + "] are empty or not finite",
+           "set <limit lower=... upper=...> with lower < upper (m)");
+    if (!(j.limits->velocity > 0) || !std::isfinite(j.limits->velocity))
+      fail("joint '" + j.name + "' velocity limit " + fmt(j.limits->velocity) + " is not positive",
+           "set <limit velocity=...> > 0 (m/s)");
+    if (!(j.limits->effort > 0) || !std::isfinite(j.limits->effort))
+      fail("joint '" + j.name + "' effort limit " + fmt(j.limits->effort) + " is not positive",
+           "set <limit effort=...> > 0 (N)");
+  };
+  read_limits(*jx, agent.joint_limits.lo.x(), agent.joint_limits.hi.x());
+  read_limits(*jy, agent.joint_limits.lo.y(), agent.joint_limits.hi.y());
+  agent.max_velocity = std::min(jx->limits->velocity, jy->limits->velocity);
+  agent.max_effort = std::min(jx->limits->effort, jy->limits->effort);
+
+  // Collision geometry: exactly one, a cylinder, on a link moved by both joints, centred on them.
+  std::vector<std::pair<std::string, urdf::CollisionSharedPtr>> collisions;
+  for (const auto& [name, link] : model->links_) {
+    std::set<const urdf::Collision*> seen;
+    for (const auto& c : link->collision_array)
+      if (c && seen.insert(c.get()).second) collisions.emplace_back(name, c);
+    if (link->collision && seen.insert(link->collision.get()).second) collisions.emplace_back(name, link->collision);
+  }
+  if (collisions.empty())
+    fail("no link has a <collision> geometry",
+         "add <collision><geometry><cylinder radius=... length=.../></geometry></collision> to the agent link");
+  if (collisions.size() > 1)
+    fail("found " + std::to_string(collisions.size()) + " <collision> elements",
+         "the agent is one disc: keep a single cylinder <collision> on the agent link");
+  const auto& [link_name, collision] = collisions.front();
+  if (!collision->geometry || collision->geometry->type != urdf::Geometry::CYLINDER)
+    fail("link '" + link_name + "' has a " +
+             std::string(collision->geometry ? geometry_name(collision->geometry->type) : "missing") +
+             " collision geometry",
+         "use <cylinder radius=... length=.../> (the agent is a disc)");
+  const auto& cyl = static_cast<const urdf::Cylinder&>(*collision->geometry);
+  if (!(cyl.radius > 0) || !std::isfinite(cyl.radius) || !(cyl.length > 0) || !std::isfinite(cyl.length))
+    fail("link '" + link_name + "' cylinder radius " + fmt(cyl.radius) + " / length " + fmt(cyl.length) +
+             " is not positive",
+         "set radius > 0 and length > 0 (m)");
+  const auto& co = collision->origin.position;
+  if (std::abs(co.x) > 1e-9 || std::abs(co.y) > 1e-9)
+    fail("link '" + link_name + "' collision origin is offset (" + fmt(co) + ") in x or y",
+         "set the collision origin's x and y to 0 (the disc is centred on the joints)");
+  {
+    double qx, qy, qz, qw;
+    collision->origin.rotation.getQuaternion(qx, qy, qz, qw);
+    if (std::abs(qx) > 1e-9 || std::abs(qy) > 1e-9)
+      fail("link '" + link_name + "' collision cylinder is tilted", "keep the cylinder axis vertical (rpy 0 0 *)");
+  }
+  if (!moved_by(*model, link_name, *jx) || !moved_by(*model, link_name, *jy))
+    fail("link '" + link_name + "' with the cylinder is not moved by both joints '" + jx->name + "' and '" +
+             jy->name + "'",
+         "make the cylinder link a descendant of both prismatic joints");
+  agent.radius = cyl.radius;
+  agent.height = cyl.length;
+
+  // Mass of every link moved by a prismatic joint.
+  double mass = 0.0;
+  for (const auto& [name, link] : model->links_)
+    if ((moved_by(*model, name, *jx) || moved_by(*model, name, *jy)) && link->inertial)
+      mass += link->inertial->mass;
+  if (!(mass > 0) || !std::isfinite(mass))
+    fail("the moving links have total mass " + fmt(mass), "add <inertial><mass value=.../></inertial> (kg) to them");
+  agent.mass = mass;
+  return agent;
+}
+
+}  // namespace regrasp

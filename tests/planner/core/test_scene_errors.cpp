@@ -1,0 +1,291 @@
+// Bad scene files: each problem gives one InputError naming the file, the key path (or line) and a fix.
+#include <catch2/catch.hpp>
+
+#include <regex>
+
+#include "core/scene.h"
+#include "test_files.h"
+
+using namespace regrasp;
+using Catch::Matchers::Contains;
+
+namespace {
+
+/// A valid scene (agent radius 0.15 m); tests replace one piece of it.
+std::string base_scene() {
+  return "name: t\n"                                              // line 1
+         "bounds: [-1.0, -1.0, 1.0, 1.0]\n"                       // line 2
+         "robot: " + test::source("robots/disc_agent.urdf").string() + "\n"
+         "agent_start: [-0.6, -0.6]\n"                            // line 4
+         "object:\n"
+         "  shape: {box: [0.4, 0.1, 0.1]}\n"                      // line 6
+         "  start: [0.0, -0.5]\n"                                 // line 7
+         "goal: {center: [0.5, 0.6], size: [0.2, 0.2]}\n"         // line 8
+         "obstacles:\n"
+         "  - {shape: {box: [1.2, 0.1, 0.3]}, pose: [-0.4, 0.0]}\n"       // line 10
+         "  - {shape: {cylinder: [0.05, 0.3]}, pose: [0.5, -0.3]}\n";     // line 11
+}
+
+/// The base scene with `from` replaced by `to` (which must occur).
+std::string with(const std::string& from, const std::string& to, std::string text = base_scene()) {
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+
+/// Loads `text` as scene.yaml in a temp dir and returns the error message (fails if it loads).
+std::string error_of(const std::string& text, const test::TempDir& dir) {
+  const auto file = dir.write("scene.yaml", text);
+  try {
+    (void)load_scene(file);
+  } catch (const InputError& e) {
+    const std::string msg = e.what();
+    CHECK_THAT(msg, Contains(file.string()));         // names the file
+    CHECK(msg.find('\n') == std::string::npos);       // one line
+    CHECK(msg.find("; ") != std::string::npos);       // and a fix after the problem
+    return msg;
+  }
+  FAIL("scene loaded, expected an InputError");
+  return {};
+}
+
+std::string error_of(const std::string& text) {
+  test::TempDir dir;
+  return error_of(text, dir);
+}
+
+}  // namespace
+
+TEST_CASE("the base scene of these tests is valid", "[scene][errors]") {
+  test::TempDir dir;
+  CHECK_NOTHROW(load_scene(dir.write("scene.yaml", base_scene())));
+}
+
+TEST_CASE("malformed YAML names the line", "[scene][errors]") {
+  const auto msg = error_of(with("[-1.0, -1.0, 1.0, 1.0]", "[-1.0, -1.0, 1.0, 1.0"));
+  CHECK_THAT(msg, Contains("malformed YAML"));
+  CHECK(std::regex_search(msg, std::regex("scene\\.yaml:[0-9]+:[0-9]+: ")));
+  CHECK_THAT(msg, Contains("fix the syntax"));
+}
+
+TEST_CASE("empty scene file", "[scene][errors]") {
+  const auto msg = error_of("# nothing here\n");
+  CHECK_THAT(msg, Contains("empty"));
+  CHECK_THAT(msg, Contains("bounds"));
+}
+
+TEST_CASE("scene file not found", "[scene][errors]") {
+  try {
+    (void)load_scene("/nonexistent/dir/nope.yaml");
+    FAIL("loaded");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Contains("/nonexistent/dir/nope.yaml") && Contains("not found"));
+  }
+}
+
+TEST_CASE("unknown keys are errors with a suggestion", "[scene][errors]") {
+  SECTION("top level typo") {
+    const auto msg = error_of(with("obstacles:", "obstacle:"));
+    CHECK_THAT(msg, Contains("scene.yaml:9: obstacle: unknown key 'obstacle'"));
+    CHECK_THAT(msg, Contains("did you mean 'obstacles'"));
+  }
+  SECTION("nested in object") {
+    const auto msg = error_of(with("  start: [0.0, -0.5]\n", "  start: [0.0, -0.5]\n  colour: red\n"));
+    CHECK_THAT(msg, Contains("object.colour: unknown key 'colour'"));
+    CHECK_THAT(msg, Contains("allowed keys here: shape, start, mass"));
+  }
+  SECTION("nested in an obstacle") {
+    const auto msg = error_of(with("pose: [0.5, -0.3]", "pose: [0.5, -0.3], yaw: 1"));
+    CHECK_THAT(msg, Contains("obstacles[1].yaw: unknown key 'yaw'"));
+  }
+  SECTION("duplicate key") {
+    const auto msg = error_of(base_scene() + "name: again\n");
+    CHECK_THAT(msg, Contains("name: key appears twice"));
+  }
+}
+
+TEST_CASE("missing required keys", "[scene][errors]") {
+  SECTION("top level") {
+    const auto msg = error_of(with("agent_start: [-0.6, -0.6]\n", ""));
+    CHECK_THAT(msg, Contains("agent_start: missing required key 'agent_start'"));
+    CHECK_THAT(msg, Contains("add it"));
+  }
+  SECTION("goal size") {
+    const auto msg = error_of(with(", size: [0.2, 0.2]}", "}"));
+    CHECK_THAT(msg, Contains("goal.size: missing required key 'size'"));
+  }
+  SECTION("obstacle pose") {
+    const auto msg = error_of(with(", pose: [-0.4, 0.0]}", "}"));
+    CHECK_THAT(msg, Contains("scene.yaml:10: obstacles[0].pose: missing required key 'pose'"));
+  }
+}
+
+TEST_CASE("wrong types and lengths", "[scene][errors]") {
+  SECTION("bounds is a string") {
+    const auto msg = error_of(with("[-1.0, -1.0, 1.0, 1.0]", "big"));
+    CHECK_THAT(msg, Contains("scene.yaml:2: bounds: found 'big', expected a list of 4 numbers"));
+    CHECK_THAT(msg, Contains("[xmin, ymin, xmax, ymax]"));
+  }
+  SECTION("pose of the wrong length") {
+    const auto msg = error_of(with("pose: [0.5, -0.3]", "pose: [0.5]"));
+    CHECK_THAT(msg, Contains("obstacles[1].pose: found a list of 1, expected a list of 2 or 3 numbers"));
+  }
+  SECTION("a word where a number belongs") {
+    const auto msg = error_of(with("box: [0.4, 0.1, 0.1]", "box: [0.4, thin, 0.1]"));
+    CHECK_THAT(msg, Contains("object.shape.box[1]: found 'thin', expected a number"));
+  }
+  SECTION("object is a list") {
+    const auto msg = error_of(with("object:\n  shape: {box: [0.4, 0.1, 0.1]}\n  start: [0.0, -0.5]\n",
+                                   "object: [1, 2]\n"));
+    CHECK_THAT(msg, Contains("object: found a list of 2, expected a map"));
+  }
+  SECTION("obstacles is a map") {
+    const auto msg2 = error_of(base_scene().substr(0, base_scene().find("obstacles:")) + "obstacles: {a: 1}\n");
+    CHECK_THAT(msg2, Contains("obstacles: found a map with keys {a}, expected a list"));
+  }
+  SECTION("empty bounds rectangle") {
+    const auto msg = error_of(with("[-1.0, -1.0, 1.0, 1.0]", "[1.0, -1.0, -1.0, 1.0]"));
+    CHECK_THAT(msg, Contains("bounds: found xmin 1, ymin -1, xmax -1, ymax 1: empty rectangle"));
+  }
+}
+
+TEST_CASE("non-positive sizes", "[scene][errors]") {
+  SECTION("negative cylinder radius") {
+    const auto msg = error_of(with("cylinder: [0.05, 0.3]", "cylinder: [-0.05, 0.3]"));
+    CHECK_THAT(msg, Contains("obstacles[1].shape.cylinder[0]: found '-0.05', a size must be positive"));
+    CHECK_THAT(msg, Contains("[radius, height], both > 0"));
+  }
+  SECTION("zero box height") {
+    const auto msg = error_of(with("box: [0.4, 0.1, 0.1]", "box: [0.4, 0.1, 0]"));
+    CHECK_THAT(msg, Contains("object.shape.box[2]: found '0', a size must be positive"));
+  }
+  SECTION("zero goal size") {
+    const auto msg = error_of(with("size: [0.2, 0.2]", "size: [0.0, 0.2]"));
+    CHECK_THAT(msg, Contains("goal.size[0]"));
+  }
+  SECTION("non-positive object mass") {
+    const auto msg = error_of(with("  start: [0.0, -0.5]\n", "  start: [0.0, -0.5]\n  mass: -1\n"));
+    CHECK_THAT(msg, Contains("object.mass: found '-1'"));
+  }
+}
+
+TEST_CASE("NaN and infinite numbers", "[scene][errors]") {
+  SECTION("NaN size") {
+    const auto msg = error_of(with("box: [1.2, 0.1, 0.3]", "box: [.nan, 0.1, 0.3]"));
+    CHECK_THAT(msg, Contains("obstacles[0].shape.box[0]: found '.nan', expected a finite number"));
+  }
+  SECTION("infinite position") {
+    const auto msg = error_of(with("agent_start: [-0.6, -0.6]", "agent_start: [-0.6, -.inf]"));
+    CHECK_THAT(msg, Contains("agent_start[1]: found '-.inf', expected a finite number"));
+  }
+}
+
+TEST_CASE("unknown shape kind", "[scene][errors]") {
+  const auto msg = error_of(with("{cylinder: [0.05, 0.3]}", "{cylindre: [0.05, 0.3]}"));
+  CHECK_THAT(msg, Contains("obstacles[1].shape.cylindre: unknown shape kind 'cylindre'"));
+  CHECK_THAT(msg, Contains("did you mean 'cylinder'"));
+  const auto msg2 = error_of(with("{cylinder: [0.05, 0.3]}", "{box: [1, 1, 1], cylinder: [0.05, 0.3]}"));
+  CHECK_THAT(msg2, Contains("obstacles[1].shape: found a map with keys {box, cylinder}, expected exactly one"));
+}
+
+TEST_CASE("missing mesh file", "[scene][errors][mesh]") {
+  const auto msg = error_of(with("{cylinder: [0.05, 0.3]}", "{mesh: {file: meshes/nope.stl, scale: 0.001}}"));
+  CHECK_THAT(msg, Contains("obstacles[1].shape.mesh.file: mesh file 'meshes/nope.stl' not found"));
+  CHECK_THAT(msg, Contains("relative to the scene file"));
+}
+
+TEST_CASE("mesh with no faces", "[scene][errors][mesh]") {
+  test::TempDir dir;
+  SECTION("STL without facets") {
+    const auto mesh = dir.write("empty.stl", "solid empty\nendsolid empty\n");
+    const auto msg = error_of(with("{cylinder: [0.05, 0.3]}", "{mesh: {file: empty.stl}}"), dir);
+    CHECK_THAT(msg, Contains("obstacles[1].shape.mesh.file: " + mesh.string() + ":"));
+    CHECK_THAT(msg, Contains("triangle"));
+  }
+  SECTION("OBJ with vertices only") {
+    const auto mesh = dir.write("points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n");
+    const auto msg = error_of(with("{cylinder: [0.05, 0.3]}", "{mesh: {file: points.obj}}"), dir);
+    CHECK_THAT(msg, Contains(mesh.string() + ":"));
+    CHECK_THAT(msg, Contains("triangle"));
+  }
+  SECTION("bad mesh scale") {
+    dir.write("rock.stl", "solid r\nendsolid r\n");
+    const auto msg = error_of(with("{cylinder: [0.05, 0.3]}", "{mesh: {file: rock.stl, scale: 0}}"), dir);
+    CHECK_THAT(msg, Contains("obstacles[1].shape.mesh.scale: found '0'"));
+    CHECK_THAT(msg, Contains("0.001 for mm"));
+  }
+}
+
+TEST_CASE("missing or malformed URDF", "[scene][errors][urdf]") {
+  test::TempDir dir;
+  const std::string robot = "robot: " + test::source("robots/disc_agent.urdf").string();
+  SECTION("missing") {
+    const auto msg = error_of(with(robot, "robot: robots/missing.urdf"), dir);
+    CHECK_THAT(msg, Contains("scene.yaml:3: robot: " + (dir.path() / "robots/missing.urdf").string()));
+    CHECK_THAT(msg, Contains("URDF file not found"));
+  }
+  SECTION("malformed XML") {
+    const auto urdf = dir.write("bad.urdf", "<robot name=\"x\"><link name=\"a\">\n");
+    const auto msg = error_of(with(robot, "robot: bad.urdf"), dir);
+    CHECK_THAT(msg, Contains("robot: " + urdf.string() + ": not a valid URDF"));
+  }
+  SECTION("robot is not a string") {
+    const auto msg = error_of(with(robot, "robot: [a, b]"), dir);
+    CHECK_THAT(msg, Contains("robot: found a list of 2, expected a string"));
+  }
+}
+
+TEST_CASE("object or agent starting in collision", "[scene][errors]") {
+  SECTION("object in a wall") {
+    const auto msg = error_of(with("start: [0.0, -0.5]", "start: [-0.4, 0.05]"));
+    CHECK_THAT(msg, Contains("scene.yaml:7: object.start: the object at (-0.4, 0.05) starts in collision with "
+                             "obstacles[0] (box 1.20 x 0.10 x 0.30 m at (-0.4, 0))"));
+    CHECK_THAT(msg, Contains("move object.start or that obstacle"));
+  }
+  SECTION("agent on a post") {
+    const auto msg = error_of(with("agent_start: [-0.6, -0.6]", "agent_start: [0.6, -0.4]"));
+    CHECK_THAT(msg, Contains("agent_start: the agent disc (radius 0.15 m) at (0.6, -0.4) starts in collision with "
+                             "obstacles[1]"));
+  }
+  SECTION("agent on the object") {
+    const auto msg = error_of(with("agent_start: [-0.6, -0.6]", "agent_start: [0.3, -0.6]"));
+    CHECK_THAT(msg, Contains("agent_start: the agent disc (radius 0.15 m) at (0.3, -0.6) overlaps the object"));
+  }
+  SECTION("touching is allowed") {
+    test::TempDir dir;
+    // Object box x from -0.2 to 0.2; agent radius 0.15 at x = 0.35 touches it.
+    CHECK_NOTHROW(load_scene(dir.write("scene.yaml", with("agent_start: [-0.6, -0.6]", "agent_start: [0.35, -0.5]"))));
+  }
+}
+
+TEST_CASE("starts and goal outside the bounds", "[scene][errors]") {
+  SECTION("agent disc sticks out") {
+    const auto msg = error_of(with("agent_start: [-0.6, -0.6]", "agent_start: [-0.9, -0.6]"));
+    CHECK_THAT(msg, Contains("agent_start: the agent centre (-0.9, -0.6) is outside [-0.85, 0.85] x [-0.85, 0.85]"));
+    CHECK_THAT(msg, Contains("move agent_start inside"));
+  }
+  SECTION("object sticks out") {
+    const auto msg = error_of(with("start: [0.0, -0.5]", "start: [0.85, -0.5]"));
+    CHECK_THAT(msg, Contains("object.start: the object centre (0.85, -0.5) is outside [-0.8, 0.8] x [-0.95, 0.95]"));
+  }
+  SECTION("goal sticks out") {
+    const auto msg = error_of(with("center: [0.5, 0.6]", "center: [0.95, 0.6]"));
+    CHECK_THAT(msg, Contains("scene.yaml:8: goal: the goal rectangle [0.85, 1.05] x [0.5, 0.7] reaches outside bounds"));
+  }
+  SECTION("agent outside the URDF joint limits") {
+    test::TempDir dir;
+    std::ifstream in(test::source("robots/disc_agent.urdf"));
+    std::string urdf((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    urdf = std::regex_replace(urdf, std::regex("lower=\"-3.0\""), "lower=\"-0.5\"");
+    dir.write("narrow.urdf", urdf);
+    const std::string robot = "robot: " + test::source("robots/disc_agent.urdf").string();
+    const auto msg = error_of(with(robot, "robot: narrow.urdf"), dir);
+    CHECK_THAT(msg, Contains("agent_start: the agent centre (-0.6, -0.6) is outside [-0.5, 0.85] x [-0.5, 0.85]"));
+    CHECK_THAT(msg, Contains("joint limits"));
+  }
+}
+
+TEST_CASE("names must match [a-z0-9_-]+", "[scene][errors]") {
+  const auto msg = error_of(with("name: t", "name: Tunnel 2"));
+  CHECK_THAT(msg, Contains("scene.yaml:1: name: found 'Tunnel 2', which has characters outside [a-z0-9_-]"));
+}
