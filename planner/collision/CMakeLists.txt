@@ -1,1 +1,8 @@
-# (no targets yet)
+add_library(regrasp_collision
+  collision_world.cpp
+  esdf.cpp
+)
+add_library(regrasp::collision ALIAS regrasp_collision)
+target_link_libraries(regrasp_collision
+  PUBLIC regrasp::core PkgConfig::BULLET Threads::Threads
+  PRIVATE regrasp::warnings)

@@ -1,0 +1,227 @@
+/// \file Esdf: conservative rasterization + exact Euclidean distance transform (Felzenszwalb &
+/// Huttenlocher 2012, separable 1-D lower envelopes of parabolas).
+///
+/// Rasterization. Let O be the union of the obstacle footprints, v the voxel, h = v / 2 and Q_c the
+/// closed square cell with centre c. Each cell is classified, per convex piece, with the exact
+/// footprint signed distance s_piece(c) (and an exact square test in the thin band where needed):
+///   meets(c)     : Q_c intersects O              (feature set F_out of the outside transform)
+///   contained(c) : Q_c lies inside one piece     (cells not contained form F_in)
+/// Cell values D(c):
+///   free cell (not meets)              D = EDT(c, F_out)       distance to the nearest F_out centre
+///   interior cell (contained)          D = -EDT(c, F_in)
+///   boundary cell (meets, !contained)  D = min over pieces of s_piece(c)   (exact analytic value)
+///
+/// Error bound (proof). Let s be the true signed distance of O.
+/// (1) Free cell c: s(c) = |c - y| for some y in O. y lies in some closed cell Q_q, which then meets
+///     O, so q is in F_out and |y - q| <= h sqrt2: EDT <= |c - q| <= s(c) + h sqrt2. Conversely the
+///     nearest F_out centre q has a point z of O in Q_q: s(c) <= |c - z| <= EDT + h sqrt2.
+///     Hence |D - s| <= h sqrt2 = v / sqrt2.
+/// (2) Interior cell: the same argument with the closure of the complement of O (every point of the
+///     complement lies in a non-contained cell; a non-contained cell meets the complement unless its
+///     square is covered by several overlapping pieces of one mesh but by none alone, which can only
+///     shrink |D|). Hence |D - s| <= v / sqrt2.
+/// (3) Boundary cell: D is the smallest piece signed distance, exact unless c lies inside two
+///     overlapping pieces; Q_c meets both O and its complement so |s(c)| <= h sqrt2 and
+///     s(c) <= D <= 0 or D = s(c) > 0 there: |D - s| <= v / sqrt2.
+/// (4) Bilinear interpolation at p with weights w_k of the four surrounding centres c_k: s is
+///     1-Lipschitz, so |sum w_k s(c_k) - s(p)| <= sum w_k |c_k - p| <= sqrt(sum w_k |c_k - p|^2)
+///     = v sqrt(tx (1 - tx) + ty (1 - ty)) <= v / sqrt2 (also in the clamped half-cell rim).
+/// Together: |distance(p) - s(p)| <= v sqrt2 for every p in the grid. At cell centres the error is at
+/// most v / sqrt2, and at most v / 2 outside axis-aligned obstacles (the nearest F_out centre is then
+/// at most h nearer than the nearest obstacle point).
+/// The transforms run on a work grid that also covers every obstacle (padded by two voxels), so parts
+/// of obstacles outside the public grid are accounted for; the public grid is cropped from it.
+#include "collision/esdf.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace regrasp {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// 1-D squared distance transform of f (length n, stride `stride` in `data`), in units of cells.
+/// Felzenszwalb & Huttenlocher: lower envelope of parabolas rooted at (q, f(q)).
+void dt1d(double* data, int n, int stride, std::vector<double>& f, std::vector<int>& v,
+          std::vector<double>& z) {
+  for (int q = 0; q < n; ++q) f[q] = data[static_cast<size_t>(q) * stride];
+  int k = -1;
+  for (int q = 0; q < n; ++q) {
+    if (f[q] == kInf) continue;
+    while (k >= 0) {
+      const double s = ((f[q] + double(q) * q) - (f[v[k]] + double(v[k]) * v[k])) / (2.0 * (q - v[k]));
+      if (s <= z[k]) { --k; continue; }
+      break;
+    }
+    ++k;
+    v[k] = q;
+    z[k] = k == 0 ? -kInf
+                  : ((f[q] + double(q) * q) - (f[v[k - 1]] + double(v[k - 1]) * v[k - 1])) /
+                        (2.0 * (q - v[k - 1]));
+    z[k + 1] = kInf;
+  }
+  if (k < 0) {  // no finite input: all infinite
+    for (int q = 0; q < n; ++q) data[static_cast<size_t>(q) * stride] = kInf;
+    return;
+  }
+  int j = 0;
+  for (int q = 0; q < n; ++q) {
+    while (z[j + 1] < q) ++j;
+    const double d = q - v[j];
+    data[static_cast<size_t>(q) * stride] = d * d + f[v[j]];
+  }
+}
+
+/// Exact 2-D Euclidean distance (in cells) from every cell to the nearest feature cell.
+std::vector<double> edt(const std::vector<char>& feature, int nx, int ny) {
+  std::vector<double> g(feature.size());
+  for (size_t i = 0; i < feature.size(); ++i) g[i] = feature[i] ? 0.0 : kInf;
+  const int n = std::max(nx, ny);
+  std::vector<double> f(n), z(n + 1);
+  std::vector<int> v(n);
+  for (int i = 0; i < nx; ++i) dt1d(g.data() + i, ny, nx, f, v, z);                       // columns
+  for (int j = 0; j < ny; ++j) dt1d(g.data() + static_cast<size_t>(j) * nx, nx, 1, f, v, z);  // rows
+  for (auto& x : g) x = std::sqrt(x);
+  return g;
+}
+
+Footprint square(const Vec2& c, double h) {
+  Footprint f;
+  f.polygons.push_back({c + Vec2(-h, -h), c + Vec2(h, -h), c + Vec2(h, h), c + Vec2(-h, h)});
+  return f;
+}
+
+Rect bounding_rect(const Footprint& f) {
+  Rect r{{kInf, kInf}, {-kInf, -kInf}};
+  for (const auto& poly : f.polygons)
+    for (const auto& p : poly) { r.lo = r.lo.cwiseMin(p); r.hi = r.hi.cwiseMax(p); }
+  for (const auto& [c, rad] : f.discs) {
+    r.lo = r.lo.cwiseMin(c - Vec2(rad, rad));
+    r.hi = r.hi.cwiseMax(c + Vec2(rad, rad));
+  }
+  return r;
+}
+
+}  // namespace
+
+Esdf::Esdf(const Scene& scene, double voxel) : voxel_(voxel) {
+  if (!(voxel > 0.0) || !std::isfinite(voxel))
+    throw InputError("esdf: voxel: must be a finite number > 0 (m), got " + std::to_string(voxel));
+  const double v = voxel, h = 0.5 * voxel, hs2 = h * std::sqrt(2.0);
+  origin_ = scene.bounds.lo - Vec2(2.0 * v, 2.0 * v);
+  nx_ = static_cast<int>(std::ceil(scene.bounds.size().x() / v - 1e-9)) + 4;
+  ny_ = static_cast<int>(std::ceil(scene.bounds.size().y() / v - 1e-9)) + 4;
+  if (static_cast<double>(nx_) * ny_ > 1e8)
+    throw InputError("esdf: voxel: " + std::to_string(voxel) + " m gives more than 1e8 cells; use a larger voxel");
+
+  // Convex pieces as one-piece footprints, and the work grid covering the public grid and them.
+  std::vector<Footprint> pieces;
+  for (const auto& o : scene.obstacles) {
+    const Footprint f = footprint(o.shape, o.pose);
+    for (const auto& poly : f.polygons) pieces.push_back(Footprint{{poly}, {}});
+    for (const auto& d : f.discs) pieces.push_back(Footprint{{}, {d}});
+  }
+  int i_lo = 0, j_lo = 0, i_hi = nx_, j_hi = ny_;  // work grid in public cell indices [lo, hi)
+  std::vector<Rect> boxes;
+  for (const auto& p : pieces) {
+    const Rect b = bounding_rect(p);
+    boxes.push_back(b);
+    i_lo = std::min(i_lo, static_cast<int>(std::floor((b.lo.x() - origin_.x()) / v)) - 2);
+    j_lo = std::min(j_lo, static_cast<int>(std::floor((b.lo.y() - origin_.y()) / v)) - 2);
+    i_hi = std::max(i_hi, static_cast<int>(std::ceil((b.hi.x() - origin_.x()) / v)) + 2);
+    j_hi = std::max(j_hi, static_cast<int>(std::ceil((b.hi.y() - origin_.y()) / v)) + 2);
+  }
+  const int wx = i_hi - i_lo, wy = j_hi - j_lo;
+  if (static_cast<double>(wx) * wy > 4e8)
+    throw InputError("esdf: obstacles extend too far outside the bounds for voxel " + std::to_string(voxel));
+  const Vec2 w_origin = origin_ + Vec2(i_lo * v, j_lo * v);
+  const size_t wn = static_cast<size_t>(wx) * wy;
+  std::vector<char> meets(wn, 0), contained(wn, 0);
+  std::vector<double> sd_min(wn, kInf);
+
+  for (size_t k = 0; k < pieces.size(); ++k) {
+    const Footprint& p = pieces[k];
+    const int a0 = std::max(0, static_cast<int>(std::floor((boxes[k].lo.x() - h - w_origin.x()) / v)));
+    const int b0 = std::max(0, static_cast<int>(std::floor((boxes[k].lo.y() - h - w_origin.y()) / v)));
+    const int a1 = std::min(wx - 1, static_cast<int>(std::ceil((boxes[k].hi.x() + h - w_origin.x()) / v)));
+    const int b1 = std::min(wy - 1, static_cast<int>(std::ceil((boxes[k].hi.y() + h - w_origin.y()) / v)));
+    for (int j = b0; j <= b1; ++j) {
+      for (int i = a0; i <= a1; ++i) {
+        const Vec2 c = w_origin + Vec2((i + 0.5) * v, (j + 0.5) * v);
+        const double s = signed_distance(p, c);
+        const size_t idx = static_cast<size_t>(j) * wx + i;
+        sd_min[idx] = std::min(sd_min[idx], s);
+        if (s > hs2) continue;
+        // The square meets the convex piece: surely if the inscribed disc does, else test exactly.
+        if (s <= h || overlaps(p, square(c, h), -1e-12)) meets[idx] = 1;
+        if (s < -h && !contained[idx]) {
+          bool in = s < -hs2;  // the circumscribed disc lies inside
+          if (!in) {           // convex piece: the square is inside iff its corners are
+            in = true;
+            const Footprint q = square(c, h);
+            for (const Vec2& corner : q.polygons[0]) in = in && signed_distance(p, corner) <= 0.0;
+          }
+          if (in) contained[idx] = 1;
+        }
+      }
+    }
+  }
+
+  std::vector<char> f_in(wn);
+  for (size_t i = 0; i < wn; ++i) f_in[i] = !contained[i];
+  const std::vector<double> d_out = edt(meets, wx, wy);
+  const std::vector<double> d_in = edt(f_in, wx, wy);
+
+  values_.assign(static_cast<size_t>(nx_) * ny_, 0.0);
+  for (int j = 0; j < ny_; ++j) {
+    for (int i = 0; i < nx_; ++i) {
+      const size_t w = static_cast<size_t>(j - j_lo) * wx + (i - i_lo);
+      double D;
+      if (contained[w]) D = -v * d_in[w];
+      else if (!meets[w]) D = v * d_out[w];
+      else D = sd_min[w];
+      values_[static_cast<size_t>(j) * nx_ + i] = D;
+    }
+  }
+}
+
+namespace {
+struct Cell {
+  int i0, j0;
+  double tx, ty;
+};
+Cell locate(const Vec2& p, const Vec2& origin, double voxel, int nx, int ny) {
+  const double u = (p.x() - origin.x()) / voxel - 0.5, w = (p.y() - origin.y()) / voxel - 0.5;
+  const int i0 = std::clamp(static_cast<int>(std::floor(u)), 0, nx - 2);
+  const int j0 = std::clamp(static_cast<int>(std::floor(w)), 0, ny - 2);
+  return {i0, j0, std::clamp(u - i0, 0.0, 1.0), std::clamp(w - j0, 0.0, 1.0)};
+}
+}  // namespace
+
+double Esdf::distance(const Vec2& p) const {
+  const Cell c = locate(p, origin_, voxel_, nx_, ny_);
+  const double d00 = at(c.i0, c.j0), d10 = at(c.i0 + 1, c.j0);
+  const double d01 = at(c.i0, c.j0 + 1), d11 = at(c.i0 + 1, c.j0 + 1);
+  if (!std::isfinite(d00 + d10 + d01 + d11)) {  // no obstacle at all (or nothing free): the nearest
+    const int i = c.i0 + (c.tx > 0.5), j = c.j0 + (c.ty > 0.5);
+    return at(i, j);
+  }
+  return (1 - c.ty) * ((1 - c.tx) * d00 + c.tx * d10) + c.ty * ((1 - c.tx) * d01 + c.tx * d11);
+}
+
+Vec2 Esdf::gradient(const Vec2& p) const {
+  const Cell c = locate(p, origin_, voxel_, nx_, ny_);
+  const double d00 = at(c.i0, c.j0), d10 = at(c.i0 + 1, c.j0);
+  const double d01 = at(c.i0, c.j0 + 1), d11 = at(c.i0 + 1, c.j0 + 1);
+  if (!std::isfinite(d00 + d10 + d01 + d11)) return Vec2::Zero();
+  // Derivative of the bilinear interpolant within the cell (= its central finite difference).
+  const double gx = ((1 - c.ty) * (d10 - d00) + c.ty * (d11 - d01)) / voxel_;
+  const double gy = ((1 - c.tx) * (d01 - d00) + c.tx * (d11 - d10)) / voxel_;
+  return {gx, gy};
+}
+
+double Esdf::error_bound() const { return voxel_ * std::sqrt(2.0); }
+
+}  // namespace regrasp
