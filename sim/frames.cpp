@@ -1,0 +1,32 @@
+// Replay frames drawn with the project's cairo canvas.
+#include "frames.h"
+
+#include <cstdio>
+#include <string>
+
+#include "viz/canvas.h"
+
+namespace regrasp::sim {
+
+void write_frame(const Scene& scene, double agent_radius, const FrameState& s, const std::filesystem::path& file,
+                 int width_px) {
+  viz::Canvas cv(viz::scene_view(scene), width_px, file);
+  viz::draw_scene(cv, scene, false, false);
+  const viz::Color object_colour = s.grasped ? viz::Color{0.10, 0.55, 0.25} : viz::Color{0.15, 0.35, 0.85};
+  cv.fill_footprint(footprint(scene.object.shape, s.object), object_colour);
+  cv.fill_disc(s.p_WA, agent_radius, {1.0, 0.82, 0.10, 0.9});
+  cv.stroke_disc(s.p_WA, agent_radius, {0.45, 0.35, 0.0}, 0.006);
+  // The planned centre as a small cross.
+  const double a = 0.25 * agent_radius;
+  cv.line(s.target - Vec2(a, 0), s.target + Vec2(a, 0), {0.8, 0.1, 0.1}, 0.006);
+  cv.line(s.target - Vec2(0, a), s.target + Vec2(0, a), {0.8, 0.1, 0.1}, 0.006);
+  if (s.grasped) cv.line(s.p_WA, s.object.position(), {0.1, 0.4, 0.15}, 0.008);
+  char label[128];
+  std::snprintf(label, sizeof label, "t = %.2f s (plan %.2f s)  phase %d%s", s.sim_time_s, s.plan_time_s, s.phase,
+                s.grasped ? "  grasped" : "");
+  const Rect view = viz::scene_view(scene);
+  cv.text({view.lo.x() + 0.02 * view.size().x(), view.lo.y() + 0.02 * view.size().y()}, label, {0, 0, 0}, 14);
+  cv.save();
+}
+
+}  // namespace regrasp::sim

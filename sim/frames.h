@@ -1,0 +1,25 @@
+#pragma once
+/// \file PNG frames of a replay: the scene, the object and the agent where the physics has them.
+#include <filesystem>
+
+#include "core/geometry.h"
+#include "core/scene.h"
+
+namespace regrasp::sim {
+
+/// What one frame shows.
+struct FrameState final {
+  double sim_time_s = 0.0;
+  double plan_time_s = 0.0;
+  int phase = 0;
+  Vec2 p_WA{0, 0};      ///< simulated agent centre (m)
+  Vec2 target{0, 0};    ///< planned agent centre (m)
+  Pose2 object;         ///< simulated object pose
+  bool grasped = false;
+};
+
+/// Draws `state` over the scene into the PNG `file`, `width_px` wide. Throws InputError on write failure.
+void write_frame(const Scene& scene, double agent_radius, const FrameState& state, const std::filesystem::path& file,
+                 int width_px);
+
+}  // namespace regrasp::sim

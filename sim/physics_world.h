@@ -1,0 +1,78 @@
+#pragma once
+/// \file The Bullet dynamics world of one replay (double precision, btMultiBodyDynamicsWorld): floor,
+/// static obstacles, the movable object as a dynamic rigid body and the agent as a multibody built from
+/// its URDF chain, its two prismatic joints driven by velocity-and-position motors. Built fresh per
+/// replay so that a replay is deterministic to the bit.
+#include <cstdint>
+#include <memory>
+
+#include "core/geometry.h"
+#include "core/scene.h"
+#include "urdf_agent.h"
+
+namespace regrasp::sim {
+
+/// Physical parameters. Bullet multiplies the friction coefficients of the two bodies in contact.
+struct PhysicsParams final {
+  double gravity_mps2 = 9.81;
+  double floor_friction = 1.0;     ///< floor x object = 0.5 with the default object friction
+  double object_friction = 0.5;    ///< object x obstacle = 0.25, object x agent = 0.25
+  double obstacle_friction = 0.5;
+  double agent_friction = 0.5;
+  double object_linear_damping = 0.05;   ///< Bullet damping fractions per second, in [0, 1]
+  double object_angular_damping = 0.05;
+  double collision_margin_m = 0.001;  ///< inside boxes and cylinders; hulls are inflated by it
+  /// Joint motor: per step the motor asks for velocity v_target + position_gain * error / dt, limited
+  /// by the URDF effort (impulse effort * dt). position_gain in (0, 1].
+  double position_gain = 0.3;
+  int solver_iterations = 50;
+};
+
+/// Contacts of the last step, from Bullet's contact manifolds (points with distance <= 1 mm). The depth
+/// of a contact is its penetration (-distance) plus, when the body is driven by the plan (the agent, or
+/// the object while grasped), how far the planned agent position lies beyond the contact along its
+/// normal: the penetration the plan demands where the physics stops the body (e.g. a plan through a wall).
+struct ContactSummary final {
+  double static_penetration_m = 0.0;  ///< deepest contact of agent or object with a static obstacle (m)
+  int static_obstacle = -1;           ///< index of that obstacle in Scene::obstacles, -1 if none
+  bool static_by_agent = false;       ///< true if that deepest contact is the agent's (else the object's)
+  double agent_object_penetration_m = 0.0;  ///< agent into the object while not grasped (m)
+  bool agent_touches_obstacle = false;      ///< any agent-obstacle contact point
+};
+
+class PhysicsWorld final {
+ public:
+  /// Builds the world: object at Scene::object.start, agent at Scene::agent_start. `dt` is the fixed
+  /// step (s). Throws InputError for shapes Bullet cannot represent (e.g. a mesh part with < 4 points).
+  PhysicsWorld(const Scene& scene, const AgentChain& chain, const PhysicsParams& params, double dt);
+  ~PhysicsWorld();
+  PhysicsWorld(const PhysicsWorld&) = delete;
+  PhysicsWorld& operator=(const PhysicsWorld&) = delete;
+
+  /// Motor targets for the agent centre: position p_WA (m) and velocity (m/s).
+  void set_agent_target(const Vec2& p_WA, const Vec2& v_WA);
+  /// Advances by one fixed step dt.
+  void step();
+
+  [[nodiscard]] Vec2 agent_position() const;  ///< p_WA (m), the cylinder centre
+  [[nodiscard]] Vec2 agent_velocity() const;  ///< m/s
+  [[nodiscard]] Pose2 object_pose() const;    ///< centre p_WO (m) and yaw (rad)
+  [[nodiscard]] Vec3 object_velocity() const;  ///< linear velocity (m/s)
+  [[nodiscard]] double object_angular_speed() const;  ///< rad/s
+
+  /// Fixes the object to the agent link at their current relative pose (a btMultiBodyFixedConstraint).
+  void attach();
+  void detach();
+  [[nodiscard]] bool attached() const;
+
+  /// Scans the contact manifolds of the last step; `target_WA` is the planned agent centre (m).
+  [[nodiscard]] ContactSummary contacts(const Vec2& target_WA) const;
+  /// 64-bit hash of the bit patterns of every body's position, orientation and velocities.
+  [[nodiscard]] std::uint64_t state_hash() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace regrasp::sim

@@ -1,0 +1,291 @@
+// The replay loop: drive the agent along the plan, grasp and release at phase boundaries, and measure
+// every check after every step. Execution semantics are documented in replay.h.
+#include "replay.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdarg>
+#include <cstdio>
+#include <limits>
+#include <optional>
+#include <system_error>
+
+#include "core/error.h"
+#include "frames.h"
+#include "urdf_agent.h"
+
+namespace regrasp::sim {
+namespace {
+
+std::string fmt(const char* f, ...) __attribute__((format(printf, 1, 2)));
+std::string fmt(const char* f, ...) {
+  char buf[512];
+  va_list args;
+  va_start(args, f);
+  std::vsnprintf(buf, sizeof buf, f, args);
+  va_end(args);
+  return buf;
+}
+
+void check_plan(const Plan& plan) {
+  if (plan.phases.empty()) throw InputError("plan: phases: empty; a plan needs at least one phase to replay");
+  double last_t = -std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < plan.phases.size(); ++k) {
+    const Phase& ph = plan.phases[k];
+    const std::string where = "plan: phases[" + std::to_string(k) + "]";
+    if (ph.path.empty()) throw InputError(where + ".path: empty; every phase needs at least one waypoint");
+    if (ph.kind == PhaseKind::kTransfer && !ph.grasp)
+      throw InputError(where + ".grasp: missing; a transfer phase needs its grasp [ux, uy]");
+    for (std::size_t i = 0; i < ph.path.size(); ++i) {
+      const Waypoint& w = ph.path[i];
+      const std::string wp = where + ".path[" + std::to_string(i) + "]";
+      if (!std::isfinite(w.t) || !std::isfinite(w.x) || !std::isfinite(w.y))
+        throw InputError(wp + ": not finite; waypoints are [t, x, y] numbers");
+      const bool first_of_phase = k > 0 && i == 0;  // may repeat the previous phase's last time
+      if (w.t < last_t || (w.t == last_t && !first_of_phase))
+        throw InputError(wp + ".t: " + std::to_string(w.t) + " s is not after the previous waypoint (" +
+                         std::to_string(last_t) + " s); times must increase along the plan");
+      last_t = w.t;
+    }
+  }
+}
+
+void check_options(const ReplayOptions& o) {
+  auto positive = [](double v, const char* name) {
+    if (!(v > 0) || !std::isfinite(v))
+      throw InputError(std::string("replay options: ") + name + " must be a positive number");
+  };
+  positive(o.time_step_s, "time_step_s");
+  positive(o.penetration_tolerance_m, "penetration_tolerance_m");
+  positive(o.drift_tolerance_m, "drift_tolerance_m");
+  positive(o.tracking_tolerance_m, "tracking_tolerance_m");
+  positive(o.touch_tolerance_m, "touch_tolerance_m");
+  positive(o.grasp_offset_tolerance_m, "grasp_offset_tolerance_m");
+  positive(o.rest_speed_mps, "rest_speed_mps");
+  positive(o.settle_error_m, "settle_error_m");
+  if (!o.frames_dir.empty()) positive(o.frame_interval_s, "frame_interval_s");
+  if (!(o.physics.position_gain > 0 && o.physics.position_gain <= 1))
+    throw InputError("replay options: physics.position_gain must be in (0, 1]");
+}
+
+/// Linear interpolation of `path` at time t (clamped), and its slope (0 outside).
+Vec2 interpolate(const std::vector<Waypoint>& path, double t, Vec2& velocity) {
+  velocity = Vec2::Zero();
+  if (t <= path.front().t) return {path.front().x, path.front().y};
+  if (t >= path.back().t) return {path.back().x, path.back().y};
+  const auto it = std::upper_bound(path.begin(), path.end(), t, [](double v, const Waypoint& w) { return v < w.t; });
+  const Waypoint& b = *it;
+  const Waypoint& a = *(it - 1);
+  const double span = b.t - a.t;
+  if (span <= 0) return {b.x, b.y};
+  velocity = Vec2(b.x - a.x, b.y - a.y) / span;
+  const double s = (t - a.t) / span;
+  return {a.x + s * (b.x - a.x), a.y + s * (b.y - a.y)};
+}
+
+/// One replay: the world, the verdict being filled and the running state.
+class Replayer {
+ public:
+  Replayer(const Scene& scene, const Plan& plan, const ReplayOptions& opt)
+      : scene_(scene), plan_(plan), opt_(opt), chain_(read_agent_chain(scene.agent.urdf)),
+        world_(scene, chain_, opt.physics, opt.time_step_s), rest_(scene.object.start) {
+    if (std::abs(chain_.radius - scene.agent.radius) > 1e-9)
+      throw InputError(scene.agent.urdf.string() + ": cylinder radius " + std::to_string(chain_.radius) +
+                       " m differs from the scene's agent radius " + std::to_string(scene.agent.radius) +
+                       " m; load the scene from its file so both come from the same URDF");
+    if (!opt.frames_dir.empty()) {
+      std::error_code ec;
+      std::filesystem::create_directories(opt.frames_dir, ec);
+      if (ec) throw InputError(opt.frames_dir.string() + ": cannot create the frames folder: " + ec.message());
+    }
+  }
+
+  Verdict run() {
+    const std::size_t n = plan_.phases.size();
+    double t = plan_.phases.front().path.front().t;
+    for (std::size_t k = 0; k < n; ++k) {
+      const int phase = static_cast<int>(k);
+      const Phase& ph = plan_.phases[k];
+      // Boundary at the phase's first waypoint: settle there, release, grasp.
+      hold({ph.path.front().x, ph.path.front().y}, t, phase, opt_.boundary_settle_s, true);
+      if (k > 0 && plan_.phases[k - 1].kind == PhaseKind::kTransfer) release();
+      if (ph.kind == PhaseKind::kTransfer) grasp(*ph.grasp, t, phase);
+      // The phase's path, and the gap up to the next phase's first waypoint (the agent should stay put).
+      std::vector<Waypoint> seg = ph.path;
+      if (k + 1 < n && plan_.phases[k + 1].path.front().t > seg.back().t)
+        seg.push_back(plan_.phases[k + 1].path.front());
+      const double t_end = seg.back().t;
+      while (t < t_end) {
+        t = std::min(t + opt_.time_step_s, t_end);
+        Vec2 v;
+        const Vec2 target = interpolate(seg, t, v);
+        step(target, v, t, phase);
+      }
+    }
+    const int last = static_cast<int>(n) - 1;
+    const Waypoint& end = plan_.phases.back().path.back();
+    const Vec2 final_target{end.x, end.y};
+    hold(final_target, t, last, opt_.boundary_settle_s, true);
+    if (plan_.phases.back().kind == PhaseKind::kTransfer) release();
+    hold(final_target, t, last, opt_.settle_s, false);
+    finish(t, last);
+    return v_;
+  }
+
+ private:
+  void record(const char* check, std::string reason, double t, int phase) {
+    for (const Failure& f : v_.failures)
+      if (f.check == check) return;
+    v_.failures.push_back({check, std::move(reason), t, phase});
+  }
+
+  /// Holds the agent at `target` for up to `duration` s (plan clock paused), stopping early once the
+  /// agent has settled if `until_settled`.
+  void hold(const Vec2& target, double t, int phase, double duration, bool until_settled) {
+    const int max_steps = static_cast<int>(std::ceil(duration / opt_.time_step_s - 1e-9));
+    for (int i = 0; i < max_steps; ++i) {
+      if (until_settled && world_.agent_velocity().norm() <= opt_.rest_speed_mps &&
+          (world_.agent_position() - target).norm() <= opt_.settle_error_m)
+        return;
+      step(target, Vec2::Zero(), t, phase);
+    }
+  }
+
+  void grasp(const Vec2& planned_p_OA, double t, int phase) {
+    const Vec2 p_WA = world_.agent_position();
+    const Pose2 X_WO = world_.object_pose();
+    const double distance = signed_distance(footprint(scene_.object.shape, X_WO), p_WA) - chain_.radius;
+    const Vec2 d = p_WA - X_WO.position();
+    const double c = std::cos(X_WO.yaw), s = std::sin(X_WO.yaw);
+    const Vec2 p_OA{c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
+    const double offset_error = (p_OA - planned_p_OA).norm();
+    v_.max_grasp_distance_m = grasps_ == 0 ? distance : std::max(v_.max_grasp_distance_m, distance);
+    v_.max_grasp_offset_error_m = std::max(v_.max_grasp_offset_error_m, offset_error);
+    ++grasps_;
+    if (distance > opt_.touch_tolerance_m) {
+      v_.grasps_touched = false;
+      record("touch",
+             fmt("phase %d: the agent at (%.4f, %.4f) does not touch the object at (%.4f, %.4f): distance %.4f m > "
+                 "%.4f m; the object is not grasped",
+                 phase, p_WA.x(), p_WA.y(), X_WO.x, X_WO.y, distance, opt_.touch_tolerance_m),
+             t, phase);
+      return;
+    }
+    if (offset_error > opt_.grasp_offset_tolerance_m)
+      record("grasp_offset",
+             fmt("phase %d: actual grasp (%.4f, %.4f) is %.4f m from the planned grasp (%.4f, %.4f) > %.4f m", phase,
+                 p_OA.x(), p_OA.y(), offset_error, planned_p_OA.x(), planned_p_OA.y(),
+                 opt_.grasp_offset_tolerance_m),
+             t, phase);
+    world_.attach();
+  }
+
+  void release() {
+    if (!world_.attached()) return;
+    world_.detach();
+    rest_ = world_.object_pose().position();
+  }
+
+  void step(const Vec2& target, const Vec2& velocity, double t, int phase) {
+    world_.set_agent_target(target, velocity);
+    world_.step();
+    ++v_.steps;
+    v_.simulated_time_s += opt_.time_step_s;
+    const Vec2 p_WA = world_.agent_position();
+    const ContactSummary c = world_.contacts(target);
+
+    const double err = (p_WA - target).norm();
+    v_.max_tracking_error_m = std::max(v_.max_tracking_error_m, err);
+    if (err > opt_.tracking_tolerance_m)
+      record("tracking",
+             fmt("agent at (%.4f, %.4f) is %.4f m from its planned position (%.4f, %.4f) > %.4f m%s", p_WA.x(),
+                 p_WA.y(), err, target.x(), target.y(), opt_.tracking_tolerance_m,
+                 c.agent_touches_obstacle ? " (blocked by an obstacle)" : ""),
+             t, phase);
+
+    v_.max_penetration_m = std::max({v_.max_penetration_m, c.static_penetration_m, c.agent_object_penetration_m});
+    if (c.static_penetration_m > opt_.penetration_tolerance_m)
+      record("penetration",
+             fmt("%s penetrates obstacles[%d] by %.4f m > %.4f m (physical depth plus the planned position "
+                 "beyond the contact)",
+                 c.static_by_agent ? "agent" : "object",
+                 c.static_obstacle, c.static_penetration_m, opt_.penetration_tolerance_m),
+             t, phase);
+    if (c.agent_object_penetration_m > opt_.penetration_tolerance_m)
+      record("pushing",
+             fmt("agent pushes into the free object by %.4f m > %.4f m", c.agent_object_penetration_m,
+                 opt_.penetration_tolerance_m),
+             t, phase);
+
+    if (!world_.attached()) {
+      const Vec2 p_WO = world_.object_pose().position();
+      const double drift = (p_WO - rest_).norm();
+      v_.max_object_drift_m = std::max(v_.max_object_drift_m, drift);
+      if (drift > opt_.drift_tolerance_m)
+        record("drift",
+               fmt("object moved %.4f m from its rest position (%.4f, %.4f) while not grasped > %.4f m", drift,
+                   rest_.x(), rest_.y(), opt_.drift_tolerance_m),
+               t, phase);
+    }
+
+    if (!opt_.frames_dir.empty() && v_.simulated_time_s + 1e-9 >= next_frame_s_) {
+      next_frame_s_ += opt_.frame_interval_s;
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%05d.png", v_.frames_written);
+      write_frame(scene_, chain_.radius,
+                  {v_.simulated_time_s, t, phase, p_WA, target, world_.object_pose(), world_.attached()},
+                  opt_.frames_dir / name, opt_.frame_width_px);
+      ++v_.frames_written;
+    }
+  }
+
+  void finish(double t, int phase) {
+    v_.final_object_pose = world_.object_pose();
+    v_.final_agent_position = world_.agent_position();
+    const double radius = circumradius(scene_.object.shape);
+    v_.final_object_speed_mps = world_.object_velocity().norm() + world_.object_angular_speed() * radius;
+    v_.object_at_rest = v_.final_object_speed_mps <= opt_.rest_speed_mps;
+    const Vec2 p = v_.final_object_pose.position();
+    const bool in_goal = scene_.goal.contains(p);
+    v_.goal_reached = in_goal && v_.object_at_rest;
+    if (!in_goal)
+      record("goal",
+             fmt("final object centre (%.4f, %.4f) is not in the goal [%.3f, %.3f] x [%.3f, %.3f]", p.x(), p.y(),
+                 scene_.goal.lo.x(), scene_.goal.hi.x(), scene_.goal.lo.y(), scene_.goal.hi.y()),
+             t, phase);
+    if (!v_.object_at_rest)
+      record("rest",
+             fmt("object still moving at %.4f m/s %.1f s after the plan > %.4f m/s", v_.final_object_speed_mps,
+                 opt_.settle_s, opt_.rest_speed_mps),
+             t, phase);
+    std::stable_sort(v_.failures.begin(), v_.failures.end(),
+                     [](const Failure& a, const Failure& b) { return a.time_s < b.time_s; });
+    v_.validated = v_.failures.empty();
+    if (!v_.failures.empty()) {
+      v_.failure_reason = v_.failures.front().reason;
+      v_.failure_time_s = v_.failures.front().time_s;
+      v_.failure_phase = v_.failures.front().phase;
+    }
+    v_.state_hash = world_.state_hash();
+  }
+
+  const Scene& scene_;
+  const Plan& plan_;
+  const ReplayOptions& opt_;
+  AgentChain chain_;
+  PhysicsWorld world_;
+  Vec2 rest_;
+  int grasps_ = 0;
+  double next_frame_s_ = 0.0;
+  Verdict v_;
+};
+
+}  // namespace
+
+Verdict replay(const Scene& scene, const Plan& plan, const ReplayOptions& options) {
+  check_options(options);
+  check_plan(plan);
+  return Replayer(scene, plan, options).run();
+}
+
+}  // namespace regrasp::sim

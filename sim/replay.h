@@ -1,0 +1,99 @@
+#pragma once
+/// \file Physics replay of a plan (issue 6): the plan's agent path is tracked by the URDF agent's joint
+/// motors in a fresh Bullet world; transfers hold the object with a fixed constraint; the Verdict says
+/// whether the plan works under physics, with the figures behind it.
+///
+/// Execution semantics (documented contract):
+/// - The planned agent centre at plan time t is the linear interpolation of the waypoints [t, x, y]; its
+///   slope is the motors' velocity target. Phase k spans from its first waypoint to the first waypoint
+///   of phase k+1 (the gap between them is interpolated too; the agent should not move in it).
+/// - At each phase boundary the plan clock pauses while the agent settles on the boundary point (speed
+///   <= rest_speed_mps and error <= settle_error_m, at most boundary_settle_s): like a real controller,
+///   it opens or closes the gripper only once it has arrived. Then a transfer ends with the constraint
+///   removed (release), and the next transfer starts with a touch check and the constraint (grasp).
+/// - While grasped the agent carries the object: the object's contacts with the floor and with the agent
+///   are switched off (they would fight the constraint); it still collides with the obstacles.
+/// - After the last phase the world runs settle_s more before the final checks.
+/// - Times in the Verdict are plan times (s); the pauses do not advance them.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json_fwd.hpp>
+
+#include "core/geometry.h"
+#include "core/plan.h"
+#include "core/scene.h"
+#include "physics_world.h"
+
+namespace regrasp::sim {
+
+struct ReplayOptions final {
+  double time_step_s = 1.0 / 240.0;      ///< fixed physics step (s), > 0
+  double penetration_tolerance_m = 0.005;  ///< max depth of agent or object in a static obstacle (m)
+  double drift_tolerance_m = 0.005;      ///< max displacement of the object while not grasped (m)
+  /// Max distance between the agent's actual and planned centre (m). 2 cm: the motors are effort
+  /// limited (URDF), so a plan that accelerates harder than effort/mass lags; 2 cm is well below any
+  /// agent radius, so a blocked agent (e.g. against a wall) exceeds it at once.
+  double tracking_tolerance_m = 0.02;
+  double touch_tolerance_m = 0.005;      ///< grasp needs agent-object signed distance <= this (m)
+  double grasp_offset_tolerance_m = 0.01;  ///< actual p_OA within this of the planned grasp (m)
+  double rest_speed_mps = 0.01;          ///< object (and agent) count as at rest below this speed
+  double settle_error_m = 0.002;         ///< boundary settling: agent within this of the boundary point
+  double boundary_settle_s = 0.5;        ///< max pause at a phase boundary (s)
+  double settle_s = 0.5;                 ///< world time after the last phase before the final checks (s)
+  PhysicsParams physics;
+  /// PNG frames: written into frames_dir every frame_interval_s of simulated time (pauses included)
+  /// when frames_dir is non-empty; the folder is created. Names frame_00000.png, ...
+  std::filesystem::path frames_dir;
+  double frame_interval_s = 0.04;
+  int frame_width_px = 640;
+};
+
+/// The first failure of one kind of check.
+struct Failure final {
+  std::string check;   ///< penetration | pushing | drift | tracking | touch | grasp_offset | goal | rest
+  std::string reason;  ///< one line with the numbers
+  double time_s = 0.0; ///< plan time (s)
+  int phase = 0;       ///< index into Plan::phases
+};
+
+struct Verdict final {
+  bool validated = false;      ///< goal_reached and every figure within its tolerance and every grasp touched
+  bool goal_reached = false;   ///< final object centre in Scene::goal and object at rest
+  bool object_at_rest = false; ///< final object speed <= rest_speed_mps
+  bool grasps_touched = true;  ///< every transfer began with the agent touching the object
+  /// Agent or object into a static obstacle, or agent into the free object (m): contact depth plus the
+  /// planned position beyond the contact (see ContactSummary), so a wall that stops a plan counts.
+  double max_penetration_m = 0.0;
+  double max_object_drift_m = 0.0;  ///< from the rest position (start or last release) while not grasped
+  double max_tracking_error_m = 0.0;
+  double max_grasp_distance_m = 0.0;  ///< largest agent-object signed distance at a grasp (m)
+  double max_grasp_offset_error_m = 0.0;  ///< largest |actual p_OA - planned grasp| at a grasp (m)
+  std::vector<Failure> failures;  ///< first failure of each check, in time order; empty iff validated
+  std::string failure_reason;     ///< failures.front().reason, or empty
+  double failure_time_s = -1.0;   ///< failures.front().time_s, or -1
+  int failure_phase = -1;         ///< failures.front().phase, or -1
+  Pose2 final_object_pose;        ///< centre (m) and yaw (rad)
+  Vec2 final_agent_position{0, 0};
+  double final_object_speed_mps = 0.0;
+  double simulated_time_s = 0.0;  ///< world time including pauses and the final settling
+  int steps = 0;
+  int frames_written = 0;
+  std::uint64_t state_hash = 0;   ///< final positions and velocities, bit for bit (determinism)
+};
+
+/// Replays `plan` in `scene` under physics. Throws InputError if the plan is ill-formed (no phase,
+/// empty path, times not increasing, transfer without grasp) or the scene's agent URDF cannot be built,
+/// or the frames cannot be written. Deterministic: the same inputs give the same state_hash.
+[[nodiscard]] Verdict replay(const Scene& scene, const Plan& plan, const ReplayOptions& options = {});
+
+/// JSON of the verdict: validated, goal_reached, max_penetration_m, max_object_drift_m,
+/// max_tracking_error_m, failure_reason, failure_time_s, failure_phase (null when validated), failures,
+/// final_object_pose, state_hash (hex string), ...
+[[nodiscard]] nlohmann::json to_json(const Verdict& v);
+/// Human-readable multi-line summary starting with `validated: true|false`.
+[[nodiscard]] std::string describe(const Verdict& v);
+
+}  // namespace regrasp::sim

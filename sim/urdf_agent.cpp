@@ -1,0 +1,126 @@
+// Reading the agent chain from its URDF with urdfdom (which returns null instead of throwing).
+#include "urdf_agent.h"
+
+#include <urdf_parser/urdf_parser.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "core/error.h"
+
+namespace regrasp::sim {
+namespace {
+
+Vec3 to_vec(const urdf::Vector3& v) { return {v.x, v.y, v.z}; }
+
+bool is_identity(const urdf::Rotation& r) {
+  double roll = 0, pitch = 0, yaw = 0;
+  r.getRPY(roll, pitch, yaw);
+  return std::abs(roll) < 1e-9 && std::abs(pitch) < 1e-9 && std::abs(yaw) < 1e-9;
+}
+
+}  // namespace
+
+Vec3 AgentChain::link_origin_at_zero(int i) const {
+  Vec3 p{0, 0, 0};
+  for (int k = 0; k <= i; ++k) p += links[static_cast<std::size_t>(k)].p_PJ;
+  return p;
+}
+
+Vec3 AgentChain::collider_at_zero() const { return link_origin_at_zero(collider_link) + p_LK; }
+
+AgentChain read_agent_chain(const std::filesystem::path& urdf) {
+  const std::string file = urdf.string();
+  auto fail = [&](const std::string& what) { throw InputError(file + ": " + what); };
+  std::ifstream in(urdf);
+  if (!in) fail("cannot open the robot URDF (does the file exist?)");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  urdf::ModelInterfaceSharedPtr model;
+  try {
+    model = urdf::parseURDF(ss.str());
+  } catch (const std::exception& e) {
+    fail(std::string("not a valid URDF: ") + e.what());
+  }
+  if (!model || !model->getRoot()) fail("not a valid URDF (urdfdom could not parse it); check the XML");
+
+  AgentChain chain;
+  chain.name = model->getName();
+  urdf::LinkConstSharedPtr link = model->getRoot();
+  while (!link->child_joints.empty()) {
+    if (link->child_joints.size() != 1)
+      fail("link '" + link->name + "': has " + std::to_string(link->child_joints.size()) +
+           " child joints; the agent must be a serial chain (one child per link)");
+    const urdf::Joint& joint = *link->child_joints.front();
+    const std::string where = "joint '" + joint.name + "'";
+    if (joint.type != urdf::Joint::PRISMATIC && joint.type != urdf::Joint::FIXED)
+      fail(where + ": only prismatic and fixed joints are supported (the agent translates in the plane)");
+    if (!is_identity(joint.parent_to_joint_origin_transform.rotation))
+      fail(where + ": origin rpy must be 0 0 0 (rotated joint frames are not supported)");
+    const auto child = model->getLink(joint.child_link_name);
+    if (!child) fail(where + ": child link '" + joint.child_link_name + "' not found");
+
+    ChainLink cl;
+    cl.name = child->name;
+    cl.joint = joint.name;
+    cl.prismatic = joint.type == urdf::Joint::PRISMATIC;
+    cl.p_PJ = to_vec(joint.parent_to_joint_origin_transform.position);
+    if (cl.prismatic) {
+      cl.axis = to_vec(joint.axis);
+      if (cl.axis.norm() < 1e-12) fail(where + ": axis must be non-zero");
+      cl.axis.normalize();
+      if (!joint.limits) fail(where + ": needs <limit lower upper effort velocity>");
+      cl.lower = joint.limits->lower;
+      cl.upper = joint.limits->upper;
+      cl.effort = joint.limits->effort;
+      cl.velocity = joint.limits->velocity;
+      if (!(cl.lower < cl.upper)) fail(where + ": limit lower must be < upper");
+      if (!(cl.effort > 0)) fail(where + ": limit effort must be > 0 (N); the replay drives the joint with it");
+      if (!(cl.velocity > 0)) fail(where + ": limit velocity must be > 0 (m/s)");
+      const int index = static_cast<int>(chain.links.size());
+      if (std::abs(cl.axis.x() - 1) < 1e-9 && chain.x_link < 0 && chain.y_link < 0) {
+        chain.x_link = index;
+      } else if (std::abs(cl.axis.y() - 1) < 1e-9 && chain.x_link >= 0 && chain.y_link < 0) {
+        chain.y_link = index;
+      } else {
+        fail(where + ": axis " + std::to_string(cl.axis.x()) + " " + std::to_string(cl.axis.y()) + " " +
+             std::to_string(cl.axis.z()) + " unexpected; the agent needs a prismatic joint along 1 0 0, " +
+             "then one along 0 1 0, and no other prismatic joint");
+      }
+    }
+    const std::string lwhere = "link '" + child->name + "'";
+    if (!child->inertial || !(child->inertial->mass > 0))
+      fail(lwhere + ": needs an <inertial> with mass > 0 (kg) for the physics replay");
+    if (!is_identity(child->inertial->origin.rotation))
+      fail(lwhere + ": inertial origin rpy must be 0 0 0");
+    cl.mass = child->inertial->mass;
+    cl.inertia = {child->inertial->ixx, child->inertial->iyy, child->inertial->izz};
+    if (!(cl.inertia.minCoeff() > 0)) fail(lwhere + ": inertia ixx, iyy, izz must be > 0 (kg m^2)");
+    cl.p_LC = to_vec(child->inertial->origin.position);
+
+    if (child->collision) {
+      if (chain.collider_link >= 0)
+        fail(lwhere + ": a second link with a collision element; exactly one link is the agent disc");
+      if (child->collision_array.size() > 1) fail(lwhere + ": exactly one <collision> element expected");
+      const auto cyl = std::dynamic_pointer_cast<urdf::Cylinder>(child->collision->geometry);
+      if (!cyl) fail(lwhere + ": the collision geometry must be a <cylinder> (the agent is a disc)");
+      if (!(cyl->radius > 0) || !(cyl->length > 0)) fail(lwhere + ": cylinder radius and length must be > 0");
+      if (!is_identity(child->collision->origin.rotation))
+        fail(lwhere + ": collision origin rpy must be 0 0 0 (the cylinder axis is z)");
+      chain.collider_link = static_cast<int>(chain.links.size());
+      chain.p_LK = to_vec(child->collision->origin.position);
+      chain.radius = cyl->radius;
+      chain.length = cyl->length;
+    }
+    chain.links.push_back(cl);
+    link = child;
+  }
+  if (chain.x_link < 0 || chain.y_link < 0)
+    fail("the agent needs two prismatic joints, along 1 0 0 then along 0 1 0");
+  if (chain.collider_link < chain.y_link)
+    fail("no cylinder collision on or below the link moved by the y joint; the agent disc must move in x and y");
+  return chain;
+}
+
+}  // namespace regrasp::sim

@@ -1,0 +1,50 @@
+#pragma once
+/// \file The agent's kinematic chain read from its URDF (urdfdom), in the form the Bullet multibody needs.
+/// Supported: a serial chain from the root link through prismatic and fixed joints, exactly two prismatic
+/// joints (world x, then world y), no rotated joint, inertial or collision frames (the agent only
+/// translates), and one link with a cylinder collision element (axis z): the agent disc.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "core/geometry.h"
+
+namespace regrasp::sim {
+
+/// One link below the root, connected to the previous link (or the root) by `joint`.
+struct ChainLink final {
+  std::string name;
+  std::string joint;       ///< name of the joint to the parent
+  bool prismatic = false;  ///< prismatic (axis along x or y of the world) or fixed
+  Vec3 axis{0, 0, 0};      ///< unit joint axis (world = parent frame; no rotations), prismatic only
+  double lower = 0.0;      ///< joint limits (m), prismatic only
+  double upper = 0.0;
+  double effort = 0.0;     ///< N
+  double velocity = 0.0;   ///< m/s
+  Vec3 p_PJ{0, 0, 0};      ///< joint origin in the parent link frame (m)
+  double mass = 0.0;       ///< kg, > 0
+  Vec3 inertia{0, 0, 0};   ///< principal moments about the centre of mass (kg m^2), > 0
+  Vec3 p_LC{0, 0, 0};      ///< centre of mass in the link frame (m)
+};
+
+/// The chain; links[0] hangs from the (fixed) root link, which coincides with the world frame.
+struct AgentChain final {
+  std::string name;               ///< robot name
+  std::vector<ChainLink> links;
+  int x_link = -1;                ///< index of the prismatic joint along world x
+  int y_link = -1;                ///< index of the prismatic joint along world y (after x_link)
+  int collider_link = -1;         ///< index of the link carrying the cylinder
+  Vec3 p_LK{0, 0, 0};             ///< cylinder centre in that link frame (m)
+  double radius = 0.0;            ///< cylinder radius (m)
+  double length = 0.0;            ///< cylinder length along z (m)
+
+  /// World position of link i's frame with every joint at zero (m).
+  [[nodiscard]] Vec3 link_origin_at_zero(int i) const;
+  /// World position of the cylinder centre with every joint at zero (m).
+  [[nodiscard]] Vec3 collider_at_zero() const;
+};
+
+/// Reads the chain from a URDF file. Throws InputError naming the file, the link or joint and the fix.
+[[nodiscard]] AgentChain read_agent_chain(const std::filesystem::path& urdf);
+
+}  // namespace regrasp::sim

@@ -1,0 +1,250 @@
+// Physics replay: hand-written plans in a hand-built scene (no YAML), checked against the verdict.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "sim/replay.h"
+#include "sim/urdf_agent.h"
+
+using namespace regrasp;
+
+namespace {
+
+const std::filesystem::path kUrdf = std::filesystem::path(REGRASP_SOURCE_DIR) / "robots/disc_agent.urdf";
+constexpr double kHalf = 0.1;     // object: 0.2 x 0.2 x 0.1 box
+constexpr double kRadius = 0.15;  // disc_agent.urdf
+constexpr double kGap = 0.001;    // planned grasps leave 1 mm between agent and object
+
+/// 4 x 4 m arena; object box at (0, dy), goal around (1, dy), agent at (-1, dy); a short wall across
+/// y = 1 at x = -0.6 (0.1 x 0.6 m), which the plan at dy = 0 never reaches and the plan at dy = 1 crosses.
+Scene make_scene(double dy = 0.0) {
+  Scene s;
+  s.name = "sim_test";
+  s.bounds = {{-2, -2}, {2, 2}};
+  s.agent.urdf = kUrdf;
+  s.agent.name = "disc_agent";
+  s.agent.radius = kRadius;
+  s.agent.height = 0.2;
+  s.agent.mass = 1.5;
+  s.agent.joint_limits = {{-3, -3}, {3, 3}};
+  s.agent.max_velocity = 2.0;
+  s.agent.max_effort = 100.0;
+  s.agent_start = {-1.0, dy};
+  s.object.shape = BoxShape{{2 * kHalf, 2 * kHalf, 0.1}};
+  s.object.start = {0.0, dy};
+  s.object.mass = 0.5;
+  s.goal = {{0.9, dy - 0.1}, {1.1, dy + 0.1}};
+  s.obstacles.push_back({BoxShape{{0.1, 0.6, 0.4}}, {-0.6, 1.0, 0.0}});
+  return s;
+}
+
+/// Appends waypoints every 0.05 s from `a` to `b` over `duration` s with a cosine (zero end velocity)
+/// profile, starting at time t0 (the first waypoint at t0).
+void add_motion(Phase& phase, double t0, Vec2 a, Vec2 b, double duration) {
+  const int n = std::max(2, static_cast<int>(std::round(duration / 0.05)));
+  for (int i = 0; i <= n; ++i) {
+    const double tau = static_cast<double>(i) / n;
+    const double s = 0.5 * (1.0 - std::cos(std::numbers::pi * tau));
+    const Vec2 p = a + s * (b - a);
+    phase.path.push_back({t0 + tau * duration, p.x(), p.y()});
+  }
+}
+
+Phase transit(double t0, Vec2 a, Vec2 b, double duration) {
+  Phase p;
+  p.kind = PhaseKind::kTransit;
+  add_motion(p, t0, a, b, duration);
+  return p;
+}
+
+Phase transfer(double t0, Vec2 a, Vec2 b, double duration, Vec2 grasp) {
+  Phase p;
+  p.kind = PhaseKind::kTransfer;
+  p.grasp = grasp;
+  add_motion(p, t0, a, b, duration);
+  return p;
+}
+
+/// Transit to touch the object from the left, grasp it, carry it `carry` m to the right, release,
+/// transit back 0.35 m. With carry = 1 the object ends at the goal centre.
+Plan make_plan(double dy = 0.0, double carry = 1.0, double approach_gap = kGap) {
+  const Vec2 grasp{-(kHalf + kRadius + kGap), 0.0};
+  const Vec2 start{-1.0, dy};
+  const Vec2 touch{-(kHalf + kRadius + approach_gap), dy};
+  const Vec2 drop = touch + Vec2(carry, 0.0);
+  Plan plan;
+  plan.phases.push_back(transit(0.0, start, touch, 2.5));
+  plan.phases.push_back(transfer(2.55, touch, drop, 3.0, grasp));
+  plan.phases.push_back(transit(5.6, drop, drop - Vec2(0.35, 0.0), 1.5));
+  return plan;
+}
+
+const sim::Failure* find_failure(const sim::Verdict& v, const std::string& check) {
+  for (const auto& f : v.failures)
+    if (f.check == check) return &f;
+  return nullptr;
+}
+
+}  // namespace
+
+TEST_CASE("the agent chain is read from the URDF", "[sim]") {
+  const sim::AgentChain c = sim::read_agent_chain(kUrdf);
+  CHECK(c.name == "disc_agent");
+  REQUIRE(c.links.size() == 2);
+  CHECK(c.x_link == 0);
+  CHECK(c.y_link == 1);
+  CHECK(c.collider_link == 1);
+  CHECK(c.radius == Approx(0.15));
+  CHECK(c.length == Approx(0.2));
+  CHECK(c.links[0].effort == Approx(100.0));
+  CHECK(c.links[1].velocity == Approx(2.0));
+  CHECK(c.links[1].mass == Approx(1.0));
+  CHECK(c.collider_at_zero().z() == Approx(0.1));  // cylinder bottom on the floor
+}
+
+TEST_CASE("a URDF that is not a 2-DoF prismatic disc is refused with the joint named", "[sim]") {
+  const auto file = std::filesystem::temp_directory_path() / "regrasp_sim_bad_agent.urdf";
+  {
+    std::ofstream out(file);
+    out << R"(<robot name="bad"><link name="world"/>
+      <link name="a"><inertial><mass value="1"/><inertia ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1"/></inertial>
+      <collision><geometry><cylinder radius="0.1" length="0.2"/></geometry></collision></link>
+      <joint name="spin" type="revolute"><parent link="world"/><child link="a"/><axis xyz="0 0 1"/>
+      <limit lower="-1" upper="1" effort="1" velocity="1"/></joint></robot>)";
+  }
+  REQUIRE_THROWS_AS(sim::read_agent_chain(file), InputError);
+  REQUIRE_THROWS_WITH(sim::read_agent_chain(file), Catch::Contains("joint 'spin'") && Catch::Contains("prismatic"));
+  REQUIRE_THROWS_WITH(sim::read_agent_chain("/nonexistent/agent.urdf"), Catch::Contains("cannot open"));
+  std::filesystem::remove(file);
+}
+
+TEST_CASE("a hand-written valid plan validates", "[sim]") {
+  const sim::Verdict v = sim::replay(make_scene(), make_plan());
+  INFO(sim::describe(v));
+  CHECK(v.validated);
+  CHECK(v.goal_reached);
+  CHECK(v.object_at_rest);
+  CHECK(v.grasps_touched);
+  CHECK(v.failures.empty());
+  CHECK(v.failure_phase == -1);
+  CHECK(v.max_penetration_m <= 0.005);
+  CHECK(v.max_object_drift_m <= 0.005);
+  CHECK(v.max_tracking_error_m <= 0.02);
+  CHECK(v.max_grasp_distance_m <= 0.005);
+  // The object was carried 1 m: it ends near the goal centre, upright.
+  CHECK(v.final_object_pose.x == Approx(1.0).margin(0.02));
+  CHECK(v.final_object_pose.y == Approx(0.0).margin(0.01));
+  CHECK(std::abs(v.final_object_pose.yaw) < 0.02);
+  CHECK(v.simulated_time_s >= 7.1);
+  const nlohmann::json j = sim::to_json(v);
+  CHECK(j.at("validated") == true);
+  CHECK(j.at("failure_phase").is_null());
+  CHECK(j.at("max_tracking_error_m").get<double>() == Approx(v.max_tracking_error_m));
+}
+
+TEST_CASE("the same plan moved through a wall fails with penetration at the crossing phase", "[sim]") {
+  const sim::Verdict v = sim::replay(make_scene(1.0), make_plan(1.0));
+  INFO(sim::describe(v));
+  CHECK_FALSE(v.validated);
+  REQUIRE_FALSE(v.failures.empty());
+  CHECK(v.failure_phase == 0);  // the first transit crosses the wall at x = -0.6
+  CHECK(v.failure_time_s > 0.0);
+  CHECK(v.failure_time_s < 2.5);
+  CHECK(v.max_penetration_m > 0.0);
+  const sim::Failure* pen = find_failure(v, "penetration");
+  REQUIRE(pen != nullptr);
+  CHECK(pen->phase == 0);
+  CHECK_THAT(pen->reason, Catch::Contains("agent penetrates obstacles[0]"));
+}
+
+TEST_CASE("releasing the object early fails on the goal", "[sim]") {
+  const sim::Verdict v = sim::replay(make_scene(), make_plan(0.0, 0.5));
+  INFO(sim::describe(v));
+  CHECK_FALSE(v.validated);
+  CHECK_FALSE(v.goal_reached);
+  CHECK(v.object_at_rest);
+  CHECK(v.grasps_touched);
+  REQUIRE(v.failures.size() == 1);
+  CHECK(v.failures[0].check == "goal");
+  CHECK(v.failure_phase == 2);
+  CHECK(v.final_object_pose.x == Approx(0.5).margin(0.02));
+}
+
+TEST_CASE("grasping where the agent does not touch the object fails", "[sim]") {
+  const sim::Verdict v = sim::replay(make_scene(), make_plan(0.0, 1.0, 0.05));  // 5 cm short of the object
+  INFO(sim::describe(v));
+  CHECK_FALSE(v.validated);
+  CHECK_FALSE(v.grasps_touched);
+  CHECK_FALSE(v.goal_reached);
+  CHECK(v.max_grasp_distance_m == Approx(0.05).margin(0.003));
+  REQUIRE(v.failures.front().check == "touch");
+  CHECK(v.failure_phase == 1);
+  CHECK(v.failure_time_s == Approx(2.55));
+  // Never grasped, the object is pushed by the "transfer" instead.
+  const sim::Failure* drift = find_failure(v, "drift");
+  REQUIRE(drift != nullptr);
+  CHECK(drift->phase == 1);
+}
+
+TEST_CASE("a transit that pushes the object fails on drift", "[sim]") {
+  Plan plan;
+  // The agent drives 3 cm into the object's start position and back out.
+  const Vec2 deep{-(kHalf + kRadius) + 0.03, 0.0};
+  plan.phases.push_back(transit(0.0, {-1.0, 0.0}, deep, 2.5));
+  plan.phases.push_back(transit(2.55, deep, {-1.0, 0.0}, 2.0));
+  const sim::Verdict v = sim::replay(make_scene(), plan);
+  INFO(sim::describe(v));
+  CHECK_FALSE(v.validated);
+  CHECK(v.max_object_drift_m > 0.02);
+  const sim::Failure* drift = find_failure(v, "drift");
+  REQUIRE(drift != nullptr);
+  CHECK(drift->phase == 0);
+  CHECK(drift->time_s < 2.5);
+}
+
+TEST_CASE("replays are deterministic to the bit", "[sim]") {
+  const Scene scene = make_scene();
+  const Plan plan = make_plan();
+  const sim::Verdict a = sim::replay(scene, plan);
+  const sim::Verdict b = sim::replay(scene, plan);
+  CHECK(a.state_hash == b.state_hash);
+  CHECK(a.final_object_pose.x == b.final_object_pose.x);
+  CHECK(a.steps == b.steps);
+  // A different plan gives a different final state.
+  const sim::Verdict c = sim::replay(scene, make_plan(0.0, 0.99));
+  CHECK(c.state_hash != a.state_hash);
+}
+
+TEST_CASE("ill-formed plans are refused with the field named", "[sim]") {
+  const Scene scene = make_scene();
+  REQUIRE_THROWS_WITH(sim::replay(scene, Plan{}), Catch::Contains("plan: phases: empty"));
+  Plan no_grasp = make_plan();
+  no_grasp.phases[1].grasp.reset();
+  REQUIRE_THROWS_WITH(sim::replay(scene, no_grasp), Catch::Contains("phases[1].grasp"));
+  Plan backwards = make_plan();
+  backwards.phases[2].path[3].t = 0.1;
+  REQUIRE_THROWS_WITH(sim::replay(scene, backwards), Catch::Contains("phases[2].path[3].t"));
+  Scene other = scene;
+  other.agent.radius = 0.2;
+  REQUIRE_THROWS_WITH(sim::replay(other, make_plan()), Catch::Contains("differs from the scene's agent radius"));
+}
+
+TEST_CASE("frames are written as PNG files", "[sim]") {
+  const auto dir = std::filesystem::temp_directory_path() / "regrasp_sim_frames_test";
+  std::filesystem::remove_all(dir);
+  sim::ReplayOptions opt;
+  opt.frames_dir = dir;
+  opt.frame_interval_s = 1.0;
+  opt.frame_width_px = 200;
+  const sim::Verdict v = sim::replay(make_scene(), make_plan(), opt);
+  CHECK(v.frames_written == static_cast<int>(std::ceil(v.simulated_time_s / 1.0 - 1e-9)));
+  CHECK(std::filesystem::file_size(dir / "frame_00000.png") > 100);
+  CHECK(std::filesystem::exists(dir / ("frame_0000" + std::to_string(v.frames_written - 1) + ".png")));
+  std::filesystem::remove_all(dir);
+}
