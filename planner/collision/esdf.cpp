@@ -46,7 +46,12 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 /// Felzenszwalb & Huttenlocher: lower envelope of parabolas rooted at (q, f(q)).
 void dt1d(double* data, int n, int stride, std::vector<double>& f, std::vector<int>& v,
           std::vector<double>& z) {
-  for (int q = 0; q < n; ++q) f[q] = data[static_cast<size_t>(q) * stride];
+  bool trivial = true;  // all zero (every cell a feature): the transform is the identity
+  for (int q = 0; q < n; ++q) {
+    f[q] = data[static_cast<size_t>(q) * stride];
+    trivial = trivial && f[q] == 0.0;
+  }
+  if (trivial) return;
   int k = -1;
   for (int q = 0; q < n; ++q) {
     if (f[q] == kInf) continue;
@@ -74,17 +79,25 @@ void dt1d(double* data, int n, int stride, std::vector<double>& f, std::vector<i
   }
 }
 
-/// Exact 2-D Euclidean distance (in cells) from every cell to the nearest feature cell.
-std::vector<double> edt(const std::vector<char>& feature, int nx, int ny) {
-  std::vector<double> g(feature.size());
-  for (size_t i = 0; i < feature.size(); ++i) g[i] = feature[i] ? 0.0 : kInf;
+/// Exact 2-D squared Euclidean distance (in cells) from every cell to the nearest cell whose flag
+/// `(flags[i] & mask) != 0` equals `want`, written to g (resized to nx * ny).
+void edt2(const std::vector<unsigned char>& flags, unsigned char mask, bool want, int nx, int ny,
+          std::vector<double>& g) {
+  g.resize(flags.size());
+  for (size_t i = 0; i < flags.size(); ++i) g[i] = ((flags[i] & mask) != 0) == want ? 0.0 : kInf;
   const int n = std::max(nx, ny);
-  std::vector<double> f(n), z(n + 1);
-  std::vector<int> v(n);
-  for (int i = 0; i < nx; ++i) dt1d(g.data() + i, ny, nx, f, v, z);                       // columns
+  thread_local std::vector<double> f, z, col;
+  thread_local std::vector<int> v;
+  f.resize(n);
+  z.resize(n + 1);
+  v.resize(n);
+  col.resize(ny);
+  for (int i = 0; i < nx; ++i) {  // columns, through a contiguous copy
+    for (int j = 0; j < ny; ++j) col[j] = g[static_cast<size_t>(j) * nx + i];
+    dt1d(col.data(), ny, 1, f, v, z);
+    for (int j = 0; j < ny; ++j) g[static_cast<size_t>(j) * nx + i] = col[j];
+  }
   for (int j = 0; j < ny; ++j) dt1d(g.data() + static_cast<size_t>(j) * nx, nx, 1, f, v, z);  // rows
-  for (auto& x : g) x = std::sqrt(x);
-  return g;
 }
 
 Footprint square(const Vec2& c, double h) {
@@ -138,11 +151,27 @@ Esdf::Esdf(const Scene& scene, double voxel) : voxel_(voxel) {
     throw InputError("esdf: obstacles extend too far outside the bounds for voxel " + std::to_string(voxel));
   const Vec2 w_origin = origin_ + Vec2(i_lo * v, j_lo * v);
   const size_t wn = static_cast<size_t>(wx) * wy;
-  std::vector<char> meets(wn, 0), contained(wn, 0);
-  std::vector<double> sd_min(wn, kInf);
-
+  // Scratch buffers are reused per thread: fresh multi-megabyte allocations cost more in page faults
+  // than the whole transform.
+  constexpr unsigned char kMeets = 1, kContained = 2;
+  thread_local std::vector<unsigned char> flags;
+  thread_local std::vector<double> sd_min, d_out, d_in;
+  flags.assign(wn, 0);
+  sd_min.assign(wn, kInf);
   for (size_t k = 0; k < pieces.size(); ++k) {
     const Footprint& p = pieces[k];
+    // Edge lines of a convex polygon (outward unit normal n, offset o): L(c) = max (n.c - o) is the
+    // exact signed distance inside and a lower bound outside, so only the thin band 0 < L <= h sqrt2
+    // needs the full distance.
+    std::vector<std::pair<Vec2, double>> lines;
+    if (!p.polygons.empty() && p.polygons[0].size() >= 3) {
+      const auto& poly = p.polygons[0];
+      for (size_t e = 0; e < poly.size(); ++e) {
+        const Vec2 d = poly[(e + 1) % poly.size()] - poly[e];
+        const Vec2 n = Vec2(d.y(), -d.x()).normalized();
+        lines.emplace_back(n, n.dot(poly[e]));
+      }
+    }
     const int a0 = std::max(0, static_cast<int>(std::floor((boxes[k].lo.x() - h - w_origin.x()) / v)));
     const int b0 = std::max(0, static_cast<int>(std::floor((boxes[k].lo.y() - h - w_origin.y()) / v)));
     const int a1 = std::min(wx - 1, static_cast<int>(std::ceil((boxes[k].hi.x() + h - w_origin.x()) / v)));
@@ -150,37 +179,45 @@ Esdf::Esdf(const Scene& scene, double voxel) : voxel_(voxel) {
     for (int j = b0; j <= b1; ++j) {
       for (int i = a0; i <= a1; ++i) {
         const Vec2 c = w_origin + Vec2((i + 0.5) * v, (j + 0.5) * v);
-        const double s = signed_distance(p, c);
+        double s;
+        if (!p.discs.empty()) {
+          s = (c - p.discs[0].first).norm() - p.discs[0].second;
+        } else if (!lines.empty()) {
+          s = -kInf;
+          for (const auto& [n, o] : lines) s = std::max(s, n.dot(c) - o);
+          if (s > hs2) continue;
+          if (s > 0.0) s = signed_distance(p, c);
+        } else {
+          s = signed_distance(p, c);
+        }
         const size_t idx = static_cast<size_t>(j) * wx + i;
         sd_min[idx] = std::min(sd_min[idx], s);
         if (s > hs2) continue;
         // The square meets the convex piece: surely if the inscribed disc does, else test exactly.
-        if (s <= h || overlaps(p, square(c, h), -1e-12)) meets[idx] = 1;
-        if (s < -h && !contained[idx]) {
+        if (s <= h || overlaps(p, square(c, h), -1e-12)) flags[idx] |= kMeets;
+        if (s < -h && !(flags[idx] & kContained)) {
           bool in = s < -hs2;  // the circumscribed disc lies inside
           if (!in) {           // convex piece: the square is inside iff its corners are
             in = true;
             const Footprint q = square(c, h);
             for (const Vec2& corner : q.polygons[0]) in = in && signed_distance(p, corner) <= 0.0;
           }
-          if (in) contained[idx] = 1;
+          if (in) flags[idx] |= kContained;
         }
       }
     }
   }
 
-  std::vector<char> f_in(wn);
-  for (size_t i = 0; i < wn; ++i) f_in[i] = !contained[i];
-  const std::vector<double> d_out = edt(meets, wx, wy);
-  const std::vector<double> d_in = edt(f_in, wx, wy);
+  edt2(flags, kMeets, true, wx, wy, d_out);       // to the nearest cell meeting O
+  edt2(flags, kContained, false, wx, wy, d_in);   // to the nearest cell not inside O
 
   values_.assign(static_cast<size_t>(nx_) * ny_, 0.0);
   for (int j = 0; j < ny_; ++j) {
     for (int i = 0; i < nx_; ++i) {
       const size_t w = static_cast<size_t>(j - j_lo) * wx + (i - i_lo);
       double D;
-      if (contained[w]) D = -v * d_in[w];
-      else if (!meets[w]) D = v * d_out[w];
+      if (flags[w] & kContained) D = -v * std::sqrt(d_in[w]);
+      else if (!(flags[w] & kMeets)) D = v * std::sqrt(d_out[w]);
       else D = sd_min[w];
       values_[static_cast<size_t>(j) * nx_ + i] = D;
     }
