@@ -162,6 +162,15 @@ void draw_scene(Canvas& cv, const Scene& scene, bool draw_object, bool draw_agen
   cv.fill_rect(scene_view(scene), {0.93, 0.93, 0.93});
   cv.fill_rect(scene.bounds, {1, 1, 1});
   cv.stroke_rect(scene.bounds, {0.2, 0.2, 0.2}, 0.01);
+  // Scene name (top margin) and a scale bar with its length (bottom margin, right).
+  const double m = scene.bounds.lo.y() - scene_view(scene).lo.y(), ppm = cv.pixels_per_metre();
+  const double font = std::clamp(0.5 * m * ppm, 8.0, 18.0);
+  cv.text({scene.bounds.lo.x(), scene.bounds.hi.y() + 0.3 * m}, scene.name, {0.1, 0.1, 0.1}, font);
+  const double w = scene.bounds.size().x(), bar = w >= 2.5 ? 1.0 : (w >= 1.2 ? 0.5 : 0.1);
+  const Vec2 b0{scene.bounds.hi.x() - bar, scene.bounds.lo.y() - 0.55 * m};
+  cv.line(b0, b0 + Vec2(bar, 0), {0.1, 0.1, 0.1}, 0.12 * m);
+  const std::string label = bar >= 1.0 ? "1 m" : (bar >= 0.5 ? "50 cm" : "10 cm");
+  cv.text(b0 + Vec2(-(0.6 * font * label.size() + 0.4 * font) / ppm, -0.3 * font / ppm), label, {0.1, 0.1, 0.1}, font);
   for (const auto& o : scene.obstacles) cv.fill_footprint(footprint(o.shape, o.pose), wall);
   cv.fill_rect(scene.goal, {0.90, 0.10, 0.10, 0.35});
   cv.stroke_rect(scene.goal, {0.85, 0.05, 0.05}, 0.008);

@@ -172,7 +172,7 @@ class Reader {
       const std::string rel = text(m["file"], p + ".file", "a mesh path relative to the scene file");
       const double scale =
           m["scale"] ? positive(m["scale"], p + ".scale", "metres per file unit, > 0 (e.g. 0.001 for mm)") : 1.0;
-      const std::filesystem::path resolved = dir / rel;
+      const std::filesystem::path resolved = (dir / rel).lexically_normal();
       std::error_code ec;
       if (!std::filesystem::exists(resolved, ec))
         fail(m["file"], p + ".file",
@@ -261,7 +261,7 @@ Scene load_scene(const std::filesystem::path& file) {
 
   const std::string robot = rd.text(root["robot"], "robot", "the URDF path relative to the scene file");
   try {
-    scene.agent = load_agent_urdf(dir / robot);
+    scene.agent = load_agent_urdf((dir / robot).lexically_normal());
   } catch (const InputError& e) {
     rd.fail_nested(root["robot"], "robot", e);
   }

@@ -1,1 +1,4 @@
-# (no tests yet)
+# Command-line tests: run the built `regrasp` binary and check exit codes, stderr and outputs.
+regrasp_add_test(test_cli SOURCES test_cli.cpp LIBS)
+target_compile_definitions(test_cli PRIVATE REGRASP_BIN="$<TARGET_FILE:regrasp>")
+add_dependencies(test_cli regrasp)

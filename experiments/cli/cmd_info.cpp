@@ -1,0 +1,99 @@
+// `regrasp info SCENE` and `regrasp render SCENE -o FILE.(png|svg)`.
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "cli/commands.h"
+#include "core/scene.h"
+#include "viz/canvas.h"
+
+namespace regrasp::cli {
+namespace {
+
+/// printf-style formatting of one or two numbers.
+std::string fmt(const char* format, double a, double b = 0.0) {
+  char buf[128];
+  std::snprintf(buf, sizeof buf, format, a, b);
+  return buf;
+}
+std::string point(const Vec2& p) { return fmt("(%.3f, %.3f)", p.x(), p.y()); }
+std::string rect(const Rect& r) {
+  return fmt("x [%.3f, %.3f]", r.lo.x(), r.hi.x()) + fmt(" y [%.3f, %.3f]", r.lo.y(), r.hi.y()) +
+         fmt("  (%.3f x %.3f m)", r.size().x(), r.size().y());
+}
+const char* kind(const Shape& s) {
+  return std::holds_alternative<BoxShape>(s) ? "box" : std::holds_alternative<CylinderShape>(s) ? "cylinder" : "mesh";
+}
+
+/// The summary printed by `regrasp info`.
+void print_summary(const Scene& s, std::ostream& out) {
+  const AgentModel& a = s.agent;
+  out << "scene          " << s.name << "  (" << s.file.string() << ")\n"
+      << "bounds         " << rect(s.bounds) << "\n"
+      << "agent          disc r " << fmt("%.3f m, height %.3f m", a.radius, a.height)
+      << fmt(", mass %.2f kg, v_max %.2f m/s", a.mass, a.max_velocity) << fmt(", effort %.0f N", a.max_effort)
+      << "\n"
+      << "  URDF         " << a.urdf.string() << "  (robot '" << a.name << "')\n"
+      << "  joint limits " << rect(a.joint_limits) << "\n"
+      << "  start        " << point(s.agent_start) << "\n"
+      << "  centre stays " << rect(s.agent_center_bounds()) << "\n"
+      << "object         " << describe(s.object.shape) << fmt(", mass %.2f kg", s.object.mass) << "\n"
+      << "  start        " << point(s.object.start) << "\n"
+      << "  centre stays " << rect(s.object_center_bounds()) << "\n"
+      << "goal           centre " << point(s.goal.center()) << fmt(", size %.3f x %.3f m", s.goal.size().x(),
+                                                                     s.goal.size().y())
+      << "\n";
+  std::map<std::string, int> counts{{"box", 0}, {"cylinder", 0}, {"mesh", 0}};
+  for (const auto& o : s.obstacles) ++counts[kind(o.shape)];
+  out << "obstacles      " << s.obstacles.size() << " (" << counts["box"] << " box, " << counts["cylinder"]
+      << " cylinder, " << counts["mesh"] << " mesh)\n";
+  for (const auto& o : s.obstacles)
+    if (std::holds_alternative<MeshShape>(o.shape))
+      out << "  " << describe(o.shape) << " at " << point(o.pose.position()) << fmt(", yaw %.3f rad", o.pose.yaw)
+          << "\n";
+}
+
+}  // namespace
+
+void add_info_command(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand(
+      "info",
+      "Load and validate a scene, then print a summary: name, bounds, the agent (radius, joint limits and\n"
+      "URDF), the object (shape, start), the goal, the obstacles by shape, and the rectangles the agent\n"
+      "and object centres must stay in. Exit 0 if the scene is valid, 2 (with the reason) if not.");
+  auto scene = std::make_shared<std::string>();
+  cmd->add_option("SCENE", *scene, "scene file (YAML, DESIGN.md section 2)")->required();
+  cmd->callback([scene, &exit_code] {
+    print_summary(load_scene(*scene), std::cout);
+    exit_code = 0;
+  });
+}
+
+void add_render_command(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand(
+      "render",
+      "Draw a scene to scale: bounds (black outline), walls and obstacles (brown), the object at its start\n"
+      "(blue), the agent disc at its start (yellow), the goal rectangle (red), with the scene name and a\n"
+      "scale bar. Example: regrasp render scenes/tunnel.yaml -o tunnel.png");
+  auto scene = std::make_shared<std::string>();
+  auto out = std::make_shared<std::string>();
+  auto width = std::make_shared<int>(800);
+  cmd->add_option("SCENE", *scene, "scene file (YAML, DESIGN.md section 2)")->required();
+  cmd->add_option("-o,--output", *out, "picture to write; the extension picks the format: .png or .svg")
+      ->required();
+  cmd->add_option("--width", *width, "picture width in pixels (the height follows the scene's aspect)")
+      ->check(CLI::Range(64, 8192))
+      ->capture_default_str();
+  cmd->callback([scene, out, width, &exit_code] {
+    const Scene s = load_scene(*scene);
+    viz::Canvas canvas(viz::scene_view(s), *width, *out);
+    viz::draw_scene(canvas, s);
+    canvas.save();
+    std::cout << "wrote " << *out << "\n";
+    exit_code = 0;
+  });
+}
+
+}  // namespace regrasp::cli
