@@ -9,5 +9,9 @@ namespace regrasp::cli {
 
 void add_info_command(CLI::App& app, int& exit_code);
 void add_render_command(CLI::App& app, int& exit_code);
+void add_map_command(CLI::App& app, int& exit_code);
+void add_plan_command(CLI::App& app, int& exit_code);
+void add_replay_command(CLI::App& app, int& exit_code);
+void add_mazes_command(CLI::App& app, int& exit_code);
 
 }  // namespace regrasp::cli

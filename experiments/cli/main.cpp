@@ -17,6 +17,10 @@ int main(int argc, char** argv) {
   int exit_code = 0;
   regrasp::cli::add_info_command(app, exit_code);
   regrasp::cli::add_render_command(app, exit_code);
+  regrasp::cli::add_map_command(app, exit_code);
+  regrasp::cli::add_plan_command(app, exit_code);
+  regrasp::cli::add_replay_command(app, exit_code);
+  regrasp::cli::add_mazes_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

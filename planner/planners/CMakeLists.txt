@@ -1,1 +1,10 @@
-# (no targets yet)
+add_library(regrasp_planners
+  planner.cpp
+  planner_util.cpp
+  search_tree.cpp
+  rmp.cpp
+  rnd.cpp
+)
+add_library(regrasp::planners ALIAS regrasp_planners)
+target_include_directories(regrasp_planners PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/planner>)
+target_link_libraries(regrasp_planners PUBLIC regrasp::map regrasp::nlp PRIVATE regrasp::warnings)

@@ -1,0 +1,128 @@
+// `regrasp plan`: plan with one of the five methods, replay in physics, write PLAN.json and a picture.
+#include <chrono>
+#include <iomanip>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "collision/collision_world.h"
+#include "collision/esdf.h"
+#include "core/plan.h"
+#include "core/scene.h"
+#include "planners/planner.h"
+#include "sim/replay.h"
+#include "viz/plan_picture.h"
+
+namespace regrasp::cli {
+
+namespace {
+
+struct PlanArgs {
+  std::string scene;
+  std::string method = "rmp";
+  std::uint64_t seed = 1;
+  double time_limit = 60.0;
+  std::string out;
+  std::string picture;
+  bool no_replay = false;
+  int grasps = 24;
+  int depth = 1;
+  bool quiet = false;
+};
+
+int run_plan(const PlanArgs& a) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!(a.time_limit > 0.0)) throw InputError("--time-limit: must be a positive number of seconds");
+  const Scene scene = load_scene(a.scene);
+  // Leave room for the replay inside the limit: the whole command returns within it (plus ~1 s).
+  const double planning_budget = a.time_limit > 4.0 ? a.time_limit - 1.0 : 0.75 * a.time_limit;
+  Termination termination;
+  termination.deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                  std::chrono::duration<double>(planning_budget));
+  PlannerOptions options;
+  options.seed = a.seed;
+  options.grasps.count = a.grasps;
+  options.lgp.max_depth = a.depth;
+  const CollisionWorld world(scene);
+  const Esdf esdf(scene, options.esdf_voxel_m);
+  const Problem problem{&scene, &world, &esdf};
+  auto planner = make_planner(a.method, options);
+  const PlanResult result = planner->solve(problem, termination);
+
+  PlanFile file;
+  file.scene = a.scene;
+  file.scene_name = scene.name;
+  file.method = planner->name();
+  file.seed = a.seed;
+  file.solved = result.solved();
+  file.status = to_string(result.status);
+  file.map_time_s = result.stats.map_s;
+  file.refine_time_s = result.stats.refine_s;
+  file.nlp_solves = result.stats.nlp_solves;
+  file.regrasps = result.stats.regrasps;
+  file.plan = result.plan;
+
+  std::optional<sim::Verdict> verdict;
+  if (result.solved() && !a.no_replay) {
+    verdict = sim::replay(scene, result.plan);
+    file.validated = verdict->validated;
+  }
+  file.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (!a.out.empty()) write_plan_file(file, a.out);
+  if (!a.picture.empty() && result.solved()) viz::write_plan_picture(scene, result.plan, a.picture);
+
+  if (!a.quiet) {
+    std::cout << std::fixed << std::setprecision(3);
+    std::cout << "scene: " << scene.name << " (" << a.scene << ")\n"
+              << "method: " << file.method << "  seed: " << a.seed << "\n"
+              << "status: " << file.status << " - " << result.message << "\n"
+              << "solved: " << (file.solved ? "true" : "false") << "\n"
+              << "regrasps: " << file.regrasps << "  phases: " << result.plan.phases.size()
+              << "  nlp_solves: " << file.nlp_solves << "  nodes_expanded: " << result.stats.nodes_expanded
+              << "\n";
+    if (result.stats.min_regrasps >= 0) std::cout << "map min_regrasps: " << result.stats.min_regrasps << "\n";
+    std::cout << "time_s: " << file.time_s << "  (map " << file.map_time_s << ", refine " << file.refine_time_s
+              << ")\n";
+    if (verdict) {
+      std::cout << "validated: " << (verdict->validated ? "true" : "false")
+                << "  (penetration " << verdict->max_penetration_m << " m, drift " << verdict->max_object_drift_m
+                << " m, tracking " << verdict->max_tracking_error_m << " m)\n";
+      if (!verdict->validated) std::cout << "replay failure: " << verdict->failure_reason << "\n";
+    } else {
+      std::cout << "validated: null (" << (a.no_replay ? "--no-replay" : "nothing to replay") << ")\n";
+    }
+    if (!a.out.empty()) std::cout << "plan: " << a.out << "\n";
+    if (!a.picture.empty() && result.solved()) std::cout << "picture: " << a.picture << "\n";
+  }
+  if (!result.solved()) return 1;
+  if (verdict && !verdict->validated) return 1;
+  return 0;
+}
+
+}  // namespace
+
+void add_plan_command(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<PlanArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "plan",
+      "Plan the scene's task, then replay the plan in Bullet physics (unless --no-replay).\n"
+      "Exit 0 only if solved and validated; 1 if not solved or the replay fails; 2 on bad input.");
+  cmd->add_option("SCENE", args->scene, "scene file (YAML)")->required();
+  cmd->add_option("--method", args->method,
+                  "rmp: regrasp map + weight updates (Alg. 3); rmpfix: fixed map; rmpfree: no grasp\n"
+                  "pose constraint; rnd: random placements; rndh: RND with the visibility heuristic")
+      ->check(CLI::IsMember({"rmp", "rmpfix", "rmpfree", "rnd", "rndh"}))
+      ->capture_default_str();
+  cmd->add_option("--seed", args->seed, "random seed (same seed, same plan)")->capture_default_str();
+  cmd->add_option("--time-limit", args->time_limit, "wall-clock limit of the whole command (s)")
+      ->capture_default_str();
+  cmd->add_option("-o,--out", args->out, "write PLAN.json here");
+  cmd->add_option("--picture", args->picture, "write a picture of the plan (.png or .svg)");
+  cmd->add_flag("--no-replay", args->no_replay, "skip the physics replay (validated: null)");
+  cmd->add_option("--grasps", args->grasps, "K, grasp anchors of the regrasp map")->capture_default_str();
+  cmd->add_option("--max-depth", args->depth, "pick/place pairs tried by solve_lgp towards the goal")
+      ->capture_default_str();
+  cmd->add_flag("-q,--quiet", args->quiet, "print nothing");
+  cmd->callback([args, &exit_code] { exit_code = run_plan(*args); });
+}
+
+}  // namespace regrasp::cli

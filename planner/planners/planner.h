@@ -1,0 +1,80 @@
+#pragma once
+/// \file One interface for every planner (OMPL style): solve(problem, termination) returns a status
+/// value, never throws for an unsolved problem. Planners: RMP (the paper's Algorithm 3), RMPfix,
+/// RMPfree, and the baselines RND and RNDh.
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/plan.h"
+#include "map/grasps.h"
+#include "map/regrasp_map.h"
+#include "nlp/lgp.h"
+
+namespace regrasp {
+
+enum class PlanStatus { kSolved, kTimeout, kInfeasible, kError };
+[[nodiscard]] std::string to_string(PlanStatus status);
+
+/// When a planner must stop: a wall-clock deadline and an optional budget of NLP solves.
+struct Termination final {
+  Deadline deadline = Deadline::max();
+  int max_nlp_solves = 1 << 30;
+  /// A termination `seconds` (> 0) from now.
+  [[nodiscard]] static Termination after(double seconds);
+  [[nodiscard]] bool reached(int nlp_solves) const {
+    return nlp_solves >= max_nlp_solves || std::chrono::steady_clock::now() >= deadline;
+  }
+};
+
+/// Counters and wall times (s) of one solve.
+struct PlanStats final {
+  double total_s = 0.0;
+  double map_s = 0.0;        ///< regrasp map construction, grasp generation included (RMP family)
+  double refine_s = 0.0;     ///< everything after the map
+  int nlp_solves = 0;
+  int regrasps = 0;          ///< of the returned plan
+  int nodes_expanded = 0;    ///< configurations selected from the queue
+  int configurations = 0;    ///< configurations reached (queue size at the end, start included)
+  int min_regrasps = -1;     ///< the map's fewest regrasps (RMP family), -1 otherwise
+};
+
+struct PlanResult final {
+  PlanStatus status = PlanStatus::kError;
+  Plan plan;             ///< phases from the start; empty if not solved (or already at the goal)
+  PlanStats stats;
+  std::string message;   ///< one line: why it stopped
+  [[nodiscard]] bool solved() const { return status == PlanStatus::kSolved; }
+};
+
+/// Options shared by all planners. Field comments give units; defaults are the tuned values.
+struct PlannerOptions final {
+  std::uint64_t seed = 1;
+  LgpOptions lgp;                ///< solve_lgp towards the goal (depth, NLP options)
+  NlpOptions nlp;                ///< use_grasp subproblems
+  GraspOptions grasps;           ///< RMP family: anchors
+  MapOptions map;                ///< RMP family: Algorithm 1 and 2
+  double esdf_voxel_m = 0.02;    ///< ESDF for the NLP initialisation (m)
+  /// RND / RNDh: placements sampled per expansion (RNDh ranks them and tries the best); 0 disables
+  /// intermediate placements altogether (the LGP alone from the start).
+  int rnd_samples = 1;
+  int rndh_candidates = 40;      ///< RNDh: samples drawn, filtered and ranked per expansion
+};
+
+/// A planner. solve() may be called several times; each call is independent and deterministic for
+/// a given seed (up to the deadline). Not thread-safe (Ipopt).
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  [[nodiscard]] virtual std::string name() const = 0;
+  [[nodiscard]] virtual PlanResult solve(const Problem& problem, const Termination& termination) = 0;
+};
+
+/// The planner for a method name: rmp, rmpfix, rmpfree, rnd, rndh. Throws InputError otherwise.
+[[nodiscard]] std::unique_ptr<Planner> make_planner(const std::string& method, const PlannerOptions& options);
+/// The accepted method names.
+[[nodiscard]] const std::vector<std::string>& planner_methods();
+
+}  // namespace regrasp

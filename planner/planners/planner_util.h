@@ -1,0 +1,38 @@
+#pragma once
+/// \file Pieces shared by the planners (internal).
+#include <chrono>
+#include <cstdint>
+#include <string>
+
+#include "core/geometry.h"
+#include "nlp/lgp.h"
+#include "planners/planner.h"
+#include "planners/search_tree.h"
+
+namespace regrasp::detail {
+
+using Clock = std::chrono::steady_clock;
+
+[[nodiscard]] inline double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// The goal region handed to the optimizer: the goal shrunk by 1 cm (at most to a quarter of its
+/// size) so that the physics replay's small tracking errors still leave the object inside.
+[[nodiscard]] Rect goal_target(const Scene& scene);
+
+/// A square placement region of side `side` (m) around p, clipped to the object's centre bounds.
+[[nodiscard]] Rect place_region(const Scene& scene, const Vec2& p, double side);
+
+/// Runs solve_lgp from tree node `node` (once per node). On success fills `result` (solved, plan,
+/// regrasps) and returns true.
+bool try_lgp(const Problem& problem, SearchTree& tree, int node, const LgpOptions& options,
+             const Termination& termination, PlanResult& result);
+
+/// Fills the result for an already satisfied goal (empty plan) if the object starts in the goal.
+bool goal_already_satisfied(const Problem& problem, PlanResult& result);
+
+/// Status and message for a search that stopped without a solution.
+void finish_unsolved(const Termination& termination, bool exhausted, PlanResult& result);
+
+}  // namespace regrasp::detail

@@ -1,0 +1,38 @@
+#pragma once
+/// \file The concrete planners (internal; use make_planner()).
+#include "planners/planner.h"
+
+namespace regrasp::detail {
+
+/// Algorithm 3. kRmp: grasp pose constraint at each pick, weights updated after every attempt and
+/// Dijkstra rerun (replanning). kFix: the map's initial distances only (no update, no replanning):
+/// candidates within one regrasp are tried in their initial order. kFree: like kRmp without the
+/// grasp pose constraint (the placement area only).
+class RmpPlanner final : public Planner {
+ public:
+  enum class Variant { kRmp, kFix, kFree };
+  RmpPlanner(Variant variant, const PlannerOptions& options);
+  [[nodiscard]] std::string name() const override;
+  [[nodiscard]] PlanResult solve(const Problem& problem, const Termination& termination) override;
+
+ private:
+  Variant variant_;
+  PlannerOptions options_;
+};
+
+/// Forward search over intermediate placements. RND: placements sampled uniformly among the object's
+/// collision-free positions (not biased to the goal). RNDh: candidates filtered by reachability (the
+/// object can be moved there from its current position and the agent can touch it there) and ranked by
+/// line-of-sight visibility towards the agent or the goal (Levit et al., ICRA 2024).
+class RandomPlacementPlanner final : public Planner {
+ public:
+  RandomPlacementPlanner(bool heuristic, const PlannerOptions& options);
+  [[nodiscard]] std::string name() const override { return heuristic_ ? "rndh" : "rnd"; }
+  [[nodiscard]] PlanResult solve(const Problem& problem, const Termination& termination) override;
+
+ private:
+  bool heuristic_;
+  PlannerOptions options_;
+};
+
+}  // namespace regrasp::detail

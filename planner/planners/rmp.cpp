@@ -1,0 +1,159 @@
+// RMP, RMPfix and RMPfree: Algorithm 3 of the paper, the refinement of regrasp plans.
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <utility>
+
+#include "map/graph_search.h"
+#include "map/regrasp_plans.h"
+#include "planners/planner_util.h"
+#include "planners/planners_impl.h"
+
+namespace regrasp::detail {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+/// Map nodes of the area holding the object of `config`, by goal distance (finite only).
+std::vector<int> states_of(const RegraspMap& map, const MapState& state, const Config& config) {
+  std::vector<int> out;
+  const int area = map.area_at(config.p_WO);
+  if (area < 0) return out;
+  for (int k = 0; k < map.grasps(); ++k) {
+    const int n = map.node_of(area, k);
+    if (n >= 0 && std::isfinite(state.distance[static_cast<size_t>(n)])) out.push_back(n);
+  }
+  std::stable_sort(out.begin(), out.end(), [&](int a, int b) { return state.distance[a] < state.distance[b]; });
+  return out;
+}
+
+}  // namespace
+
+RmpPlanner::RmpPlanner(Variant variant, const PlannerOptions& options)
+    : variant_(variant), options_(options) {}
+
+std::string RmpPlanner::name() const {
+  switch (variant_) {
+    case Variant::kFix: return "rmpfix";
+    case Variant::kFree: return "rmpfree";
+    default: return "rmp";
+  }
+}
+
+PlanResult RmpPlanner::solve(const Problem& problem, const Termination& termination) {
+  const auto t0 = Clock::now();
+  PlanResult result;
+  const Scene& scene = *problem.scene;
+  if (goal_already_satisfied(problem, result)) {
+    result.stats.total_s = seconds_since(t0);
+    return result;
+  }
+
+  // Algorithm 1: anchors, then maps from coarse to fine until a start-to-goal path exists.
+  GraspOptions grasp_options = options_.grasps;
+  grasp_options.seed = options_.seed;
+  RegraspPlans plans = find_regrasp_plans(*problem.world, grasp_options, options_.map);
+  result.stats.map_s = seconds_since(t0);
+  result.stats.min_regrasps = plans.min_regrasps;
+  const RegraspMap& map = plans.map;
+  MapState& state = plans.state;
+  const auto t_refine = Clock::now();
+
+  NlpOptions nlp = options_.nlp;
+  nlp.seed = options_.seed;
+  LgpOptions lgp = options_.lgp;
+  lgp.nlp.seed = options_.seed;
+
+  SearchTree tree({scene.agent_start, scene.object.start});
+  std::set<std::pair<int, int>> tried;  // (tree node, map node) attempted by use_grasp
+  bool exhausted = false;
+
+  while (!termination.reached(result.stats.nlp_solves)) {
+    // select_node: the configuration whose map states are closest to the goal.
+    int x = -1;
+    double best = kInf;
+    for (int i = 0; i < tree.size(); ++i) {
+      if (tree[i].exhausted) continue;
+      const auto s = states_of(map, state, tree[i].config);
+      const double d = s.empty() ? kInf : state.distance[static_cast<size_t>(s.front())];
+      // Unexpanded configurations may still reach the goal by solve_lgp alone: keep them eligible.
+      const double score = std::isfinite(d) ? d : (tree[i].lgp_tried ? kInf : 1e6);
+      if (score < best || (score == best && x >= 0 && tree[i].expansions < tree[x].expansions)) {
+        best = score;
+        x = i;
+      }
+    }
+    if (x < 0) {
+      exhausted = true;
+      break;
+    }
+    ++result.stats.nodes_expanded;
+    ++tree[x].expansions;
+
+    // solve_lgp towards the goal.
+    if (try_lgp(problem, tree, x, lgp, termination, result)) break;
+    if (termination.reached(result.stats.nlp_solves)) break;
+
+    // get_state and next: the state within one regrasp with the lowest path cost.
+    const auto states = states_of(map, state, tree[x].config);
+    int target = -1;
+    for (int from : states) {
+      const int n = variant_ == Variant::kFix ? -1 : next_node(map, state, from);
+      if (n >= 0 && !tried.count({x, n})) {
+        target = n;
+        break;
+      }
+      for (int c : one_regrasp_candidates(map, state, from)) {
+        if (!tried.count({x, c})) {
+          target = c;
+          break;
+        }
+      }
+      if (target >= 0) break;
+    }
+    if (target < 0) {
+      tree[x].exhausted = true;
+      continue;
+    }
+    tried.insert({x, target});
+
+    // use_grasp: pick with the target's grasp, place in the target's area where the next grasp on the
+    // shortest path is feasible as well.
+    const MapNode& tn = map.nodes[static_cast<size_t>(target)];
+    int next_grasp = tn.grasp;
+    const auto path = path_to_goal(map, state, target);
+    if (path.size() >= 2 && map.nodes[static_cast<size_t>(path[1])].area == tn.area)
+      next_grasp = map.nodes[static_cast<size_t>(path[1])].grasp;
+    const bool goal_area = map.areas[static_cast<size_t>(tn.area)].goal;
+    const Rect goal = goal_target(scene);
+    const Vec2 p = map.placement(tn.area, tn.grasp, next_grasp, goal_area ? &goal : nullptr);
+    Rect region = place_region(scene, p, map.grid.voxel);
+    if (goal_area && goal.contains(p)) {
+      region.lo = region.lo.cwiseMax(goal.lo);
+      region.hi = region.hi.cwiseMin(goal.hi);
+    }
+    std::optional<Vec2> anchor;
+    if (variant_ != Variant::kFree) anchor = map.anchors[static_cast<size_t>(tn.grasp)];
+    const Segment seg = use_grasp(problem, tree[x].config, anchor, PlaceTarget{region}, nlp,
+                                  termination.deadline);
+    result.stats.nlp_solves += seg.nlp_solves;
+    if (variant_ != Variant::kFix) update(map, state, target, seg.success);
+    if (!seg.success) continue;
+    const int child = tree.add(x, seg);
+    if (scene.goal.contains(tree[child].config.p_WO)) {
+      result.status = PlanStatus::kSolved;
+      result.plan = tree.plan_to(child, {});
+      result.stats.regrasps = result.plan.regrasps();
+      result.message = "solved";
+      break;
+    }
+  }
+  if (!result.solved()) finish_unsolved(termination, exhausted, result);
+  result.stats.configurations = tree.size();
+  result.stats.refine_s = seconds_since(t_refine);
+  result.stats.total_s = seconds_since(t0);
+  return result;
+}
+
+}  // namespace regrasp::detail

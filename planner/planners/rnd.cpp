@@ -1,0 +1,190 @@
+// RND and RNDh: forward search over randomly sampled intermediate placements.
+#include <algorithm>
+#include <cmath>
+#include <queue>
+#include <random>
+
+#include "planners/planner_util.h"
+#include "planners/planners_impl.h"
+
+namespace regrasp::detail {
+namespace {
+
+/// Connected components of the object's free positions on a grid (4-connected): which placements
+/// the object could in principle be moved to from where it is (ignoring the agent).
+class ObjectReachability final {
+ public:
+  ObjectReachability(const CollisionWorld& world, double voxel) : voxel_(voxel) {
+    const Rect b = world.scene().object_center_bounds();
+    origin_ = b.lo;
+    nx_ = std::max(1, static_cast<int>(std::floor(b.size().x() / voxel)) + 1);
+    ny_ = std::max(1, static_cast<int>(std::floor(b.size().y() / voxel)) + 1);
+    label_.assign(static_cast<size_t>(nx_) * ny_, -2);
+    for (int j = 0; j < ny_; ++j)
+      for (int i = 0; i < nx_; ++i)
+        if (world.object_free(origin_ + voxel * Vec2(i, j))) label_[j * nx_ + i] = -1;
+    int next = 0;
+    for (size_t c = 0; c < label_.size(); ++c) {
+      if (label_[c] != -1) continue;
+      std::queue<int> q;
+      q.push(static_cast<int>(c));
+      label_[c] = next;
+      while (!q.empty()) {
+        const int u = q.front();
+        q.pop();
+        const int i = u % nx_, j = u / nx_;
+        const int nb[4][2] = {{i + 1, j}, {i - 1, j}, {i, j + 1}, {i, j - 1}};
+        for (const auto& n : nb) {
+          if (n[0] < 0 || n[1] < 0 || n[0] >= nx_ || n[1] >= ny_) continue;
+          const int v = n[1] * nx_ + n[0];
+          if (label_[v] == -1) {
+            label_[v] = next;
+            q.push(v);
+          }
+        }
+      }
+      ++next;
+    }
+  }
+  /// Component of the grid point nearest p (-2 if blocked).
+  [[nodiscard]] int component(const Vec2& p) const {
+    const int i = std::clamp(static_cast<int>(std::lround((p.x() - origin_.x()) / voxel_)), 0, nx_ - 1);
+    const int j = std::clamp(static_cast<int>(std::lround((p.y() - origin_.y()) / voxel_)), 0, ny_ - 1);
+    return label_[j * nx_ + i];
+  }
+
+ private:
+  double voxel_;
+  Vec2 origin_;
+  int nx_ = 0, ny_ = 0;
+  std::vector<int> label_;
+};
+
+/// True iff the agent can touch the object resting at q from some free position (16 directions).
+bool touchable(const CollisionWorld& world, const Vec2& q) {
+  const Rect agent_bounds = world.scene().agent_center_bounds();
+  const double reach = circumradius(world.scene().object.shape) + world.agent_radius() + 0.05;
+  for (int k = 0; k < 16; ++k) {
+    const Vec2 dir(std::cos(k * M_PI / 8), std::sin(k * M_PI / 8));
+    double lo = 0.0, hi = reach;  // agent_object(q + lo dir) < 0 <= agent_object(q + hi dir)
+    for (int it = 0; it < 30; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      (world.agent_object(q + mid * dir, q).distance < 0.001 ? lo : hi) = mid;
+    }
+    const Vec2 p = q + hi * dir;
+    if (agent_bounds.contains(p) && world.agent_free(p, 0.005)) return true;
+  }
+  return false;
+}
+
+/// True iff the straight segment a-b is free for the object (object = true) or the agent.
+bool line_of_sight(const CollisionWorld& world, const Vec2& a, const Vec2& b, bool object) {
+  const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.02)));
+  for (int s = 0; s <= steps; ++s) {
+    const Vec2 p = a + (b - a) * (static_cast<double>(s) / steps);
+    if (!(object ? world.object_free(p) : world.agent_free(p))) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+RandomPlacementPlanner::RandomPlacementPlanner(bool heuristic, const PlannerOptions& options)
+    : heuristic_(heuristic), options_(options) {}
+
+PlanResult RandomPlacementPlanner::solve(const Problem& problem, const Termination& termination) {
+  const auto t0 = Clock::now();
+  PlanResult result;
+  const Scene& scene = *problem.scene;
+  const CollisionWorld& world = *problem.world;
+  if (goal_already_satisfied(problem, result)) {
+    result.stats.total_s = seconds_since(t0);
+    return result;
+  }
+  std::mt19937_64 rng(options_.seed);
+  NlpOptions nlp = options_.nlp;
+  nlp.seed = options_.seed;
+  LgpOptions lgp = options_.lgp;
+  lgp.nlp.seed = options_.seed;
+  const Rect bounds = scene.object_center_bounds();
+  const Rect goal = goal_target(scene);
+  std::uniform_real_distribution<double> ux(bounds.lo.x(), bounds.hi.x()), uy(bounds.lo.y(), bounds.hi.y());
+  const auto sample_free = [&]() -> std::optional<Vec2> {
+    for (int i = 0; i < 200; ++i) {
+      const Vec2 q(ux(rng), uy(rng));
+      if (world.object_free(q, 0.01)) return q;
+    }
+    return std::nullopt;
+  };
+  std::optional<ObjectReachability> reach;
+  if (heuristic_) reach.emplace(world, 0.05);
+
+  SearchTree tree({scene.agent_start, scene.object.start});
+  bool exhausted = false;
+  while (!termination.reached(result.stats.nlp_solves)) {
+    // Expand a configuration chosen uniformly at random; each tries the LGP to the goal once.
+    std::vector<int> open;
+    for (int i = 0; i < tree.size(); ++i)
+      if (!tree[i].exhausted) open.push_back(i);
+    if (open.empty()) {
+      exhausted = true;
+      break;
+    }
+    const int x = open[std::uniform_int_distribution<size_t>(0, open.size() - 1)(rng)];
+    ++result.stats.nodes_expanded;
+    ++tree[x].expansions;
+    if (try_lgp(problem, tree, x, lgp, termination, result)) break;
+    if (options_.rnd_samples <= 0) {
+      tree[x].exhausted = true;
+      continue;
+    }
+    const Config& from = tree[x].config;
+    for (int s = 0; s < options_.rnd_samples && !termination.reached(result.stats.nlp_solves); ++s) {
+      std::optional<Vec2> q;
+      if (!heuristic_) {
+        q = sample_free();
+      } else {
+        // Draw candidates, keep the reachable ones, rank by visibility towards the goal or the agent.
+        struct Candidate { Vec2 q; int score; double goal_distance; };
+        std::vector<Candidate> kept;
+        const int component = reach->component(from.p_WO);
+        for (int c = 0; c < options_.rndh_candidates; ++c) {
+          const auto cq = sample_free();
+          if (!cq || reach->component(*cq) != component || !touchable(world, *cq)) continue;
+          const bool sees_goal = line_of_sight(world, *cq, goal.center(), true);
+          const bool sees_agent = line_of_sight(world, from.p_WA, *cq, false);
+          if (!sees_goal && !sees_agent) continue;
+          kept.push_back({*cq, 2 * sees_goal + sees_agent, (*cq - goal.center()).norm()});
+        }
+        std::sort(kept.begin(), kept.end(), [](const Candidate& a, const Candidate& b) {
+          return a.score != b.score ? a.score > b.score : a.goal_distance < b.goal_distance;
+        });
+        if (!kept.empty()) {
+          const size_t top = std::min<size_t>(3, kept.size());
+          q = kept[std::uniform_int_distribution<size_t>(0, top - 1)(rng)].q;
+        }
+      }
+      if (!q) continue;
+      const Segment seg = use_grasp(problem, from, std::nullopt, PlaceTarget{place_region(scene, *q, 0.04)},
+                                    nlp, termination.deadline);
+      result.stats.nlp_solves += seg.nlp_solves;
+      if (!seg.success) continue;
+      const int child = tree.add(x, seg);
+      if (scene.goal.contains(tree[child].config.p_WO)) {
+        result.status = PlanStatus::kSolved;
+        result.plan = tree.plan_to(child, {});
+        result.stats.regrasps = result.plan.regrasps();
+        result.message = "solved";
+        break;
+      }
+    }
+    if (result.solved()) break;
+  }
+  if (!result.solved()) finish_unsolved(termination, exhausted, result);
+  result.stats.configurations = tree.size();
+  result.stats.refine_s = seconds_since(t0);
+  result.stats.total_s = result.stats.refine_s;
+  return result;
+}
+
+}  // namespace regrasp::detail

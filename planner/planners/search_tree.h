@@ -1,0 +1,38 @@
+#pragma once
+/// \file The tree of reached configurations shared by every planner: each node is a configuration
+/// reached from its parent by a solved segment; a plan is the chain of segments from the root.
+#include <vector>
+
+#include "core/plan.h"
+#include "nlp/lgp.h"
+
+namespace regrasp {
+
+struct TreeNode final {
+  Config config;
+  int parent = -1;               ///< -1 for the root
+  std::vector<Phase> phases;     ///< the segment from the parent (times from 0)
+  bool lgp_tried = false;        ///< solve_lgp to the goal was run from here
+  bool exhausted = false;        ///< nothing left to try from here
+  int expansions = 0;
+};
+
+class SearchTree final {
+ public:
+  explicit SearchTree(const Config& root) { nodes_.push_back({root}); }
+  [[nodiscard]] int add(int parent, const Segment& segment) {
+    nodes_.push_back({segment.end, parent, segment.phases});
+    return static_cast<int>(nodes_.size()) - 1;
+  }
+  [[nodiscard]] TreeNode& operator[](int i) { return nodes_[static_cast<size_t>(i)]; }
+  [[nodiscard]] const TreeNode& operator[](int i) const { return nodes_[static_cast<size_t>(i)]; }
+  [[nodiscard]] int size() const { return static_cast<int>(nodes_.size()); }
+  /// The plan from the root to `node`, followed by `last` (may be empty): segments joined in time,
+  /// each shifted to start `hold_s` after the previous one ended.
+  [[nodiscard]] Plan plan_to(int node, const std::vector<Phase>& last, double hold_s = 0.05) const;
+
+ private:
+  std::vector<TreeNode> nodes_;
+};
+
+}  // namespace regrasp
