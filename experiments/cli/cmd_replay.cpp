@@ -1,0 +1,104 @@
+// `regrasp replay PLAN.json [--scene SCENE] [--json FILE] [--frames DIR] [--fps N]`: physics replay.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "core/error.h"
+#include "core/plan.h"
+#include "core/scene.h"
+#include "sim/replay.h"
+
+namespace regrasp::cli {
+namespace {
+
+struct ReplayArgs {
+  std::string plan;
+  std::string scene;
+  std::string json;
+  std::string frames;
+  double fps = 25.0;
+};
+
+/// The scene the plan names: as given (relative to the current folder), else relative to the plan's folder.
+std::filesystem::path scene_of(const PlanFile& pf, const std::string& plan_path) {
+  if (pf.scene.empty())
+    throw InputError(plan_path + ": scene: empty; pass the scene with --scene SCENE");
+  const std::filesystem::path given = pf.scene;
+  if (std::filesystem::exists(given)) return given;
+  const std::filesystem::path beside = std::filesystem::path(plan_path).parent_path() / given;
+  if (given.is_relative() && std::filesystem::exists(beside)) return beside;
+  throw InputError(plan_path + ": scene: '" + pf.scene +
+                   "' not found (neither from the current folder nor beside the plan); pass --scene SCENE");
+}
+
+std::string point(double x, double y) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "(%.4f, %.4f)", x, y);
+  return buf;
+}
+
+void run_replay(const ReplayArgs& a, int& exit_code) {
+  const PlanFile pf = read_plan_file(a.plan);
+  const std::filesystem::path scene_path = a.scene.empty() ? scene_of(pf, a.plan) : std::filesystem::path(a.scene);
+  const Scene scene = load_scene(scene_path);
+  if (!pf.scene_name.empty() && pf.scene_name != scene.name)
+    throw InputError(a.plan + ": scene_name: the plan is for scene '" + pf.scene_name + "' but " +
+                     scene_path.string() + " is scene '" + scene.name +
+                     "'; replay it with the scene it was planned for (--scene)");
+  if (pf.plan.phases.empty() || pf.plan.phases.front().path.empty())
+    throw InputError(a.plan + ": phases: empty (status '" + pf.status + "'); there is no plan to replay");
+  const Waypoint& w0 = pf.plan.phases.front().path.front();
+  if ((Vec2(w0.x, w0.y) - scene.agent_start).norm() > 1e-3)
+    throw InputError(a.plan + ": phases[0].path[0]: the plan starts the agent at " + point(w0.x, w0.y) + " but " +
+                     scene_path.string() + " starts it at " + point(scene.agent_start.x(), scene.agent_start.y()) +
+                     "; the plan is for another scene or start (--scene)");
+
+  sim::ReplayOptions opt;
+  if (!a.frames.empty()) {
+    opt.frames_dir = a.frames;
+    opt.frame_interval_s = 1.0 / a.fps;
+  }
+  const sim::Verdict v = sim::replay(scene, pf.plan, opt);
+
+  std::cout << "plan: " << a.plan << "  (" << pf.plan.phases.size() << " phases, " << pf.plan.duration()
+            << " s)\nscene: " << scene.name << "  (" << scene_path.string() << ")\n"
+            << sim::describe(v);
+  if (!a.frames.empty()) std::cout << "frames: " << v.frames_written << " PNG files in " << a.frames << "\n";
+  if (!a.json.empty()) {
+    nlohmann::json j = sim::to_json(v);
+    j["plan"] = a.plan;
+    j["scene"] = scene_path.string();
+    j["scene_name"] = scene.name;
+    std::ofstream out(a.json);
+    if (!out) throw InputError(a.json + ": cannot write the verdict JSON (is the folder writable?)");
+    out << j.dump(2) << "\n";
+    if (!out) throw InputError(a.json + ": writing the verdict JSON failed");
+  }
+  exit_code = v.validated ? 0 : 1;
+}
+
+}  // namespace
+
+void add_replay_command(CLI::App& app, int& exit_code) {
+  auto args = std::make_shared<ReplayArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "replay",
+      "Replay PLAN.json in Bullet physics: the URDF agent's joint motors track the planned path, each\n"
+      "transfer holds the object with a fixed constraint. Prints the verdict (validated: true|false).\n"
+      "Exit 0 if validated, 1 if not, 2 on bad input (malformed plan, plan for another scene).");
+  cmd->add_option("PLAN", args->plan, "plan file written by `regrasp plan -o`")->required();
+  cmd->add_option("--scene", args->scene, "scene file (default: the plan's `scene` field)");
+  cmd->add_option("--json", args->json, "write the verdict as JSON to this file");
+  cmd->add_option("--frames", args->frames, "write PNG frames of the replay into this folder");
+  cmd->add_option("--fps", args->fps, "frames per simulated second with --frames (default 25)")
+      ->check(CLI::Range(0.1, 240.0));
+  cmd->callback([args, &exit_code] { run_replay(*args, exit_code); });
+}
+
+}  // namespace regrasp::cli
