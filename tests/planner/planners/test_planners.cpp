@@ -1,0 +1,144 @@
+// Contract tests run against every planner (OMPL's PlannerTest idea), plus the scene proofs.
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <filesystem>
+
+#include "collision/collision_world.h"
+#include "collision/esdf.h"
+#include "core/scene.h"
+#include "planners/planner.h"
+
+using namespace regrasp;
+
+namespace {
+
+std::filesystem::path scene_path(const std::string& name) {
+  return std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes" / (name + ".yaml");
+}
+
+struct Fixture {
+  explicit Fixture(const Scene& s) : scene(s), world(scene), esdf(scene, 0.02) {}
+  Scene scene;
+  CollisionWorld world;
+  Esdf esdf;
+  [[nodiscard]] Problem problem() const { return {&scene, &world, &esdf}; }
+};
+
+double elapsed(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// Checks that consecutive phases join and that transfers carry a grasp.
+void check_plan_shape(const Scene& scene, const Plan& plan) {
+  REQUIRE(!plan.phases.empty());
+  const auto& first = plan.phases.front().path.front();
+  CHECK((Vec2(first.x, first.y) - scene.agent_start).norm() < 1e-6);
+  double t = -1.0;
+  for (const auto& ph : plan.phases) {
+    CHECK(ph.grasp.has_value() == (ph.kind == PhaseKind::kTransfer));
+    for (const auto& w : ph.path) {
+      CHECK(w.t >= t);
+      t = w.t;
+    }
+  }
+  // The object ends in the goal: the last transfer's end minus its grasp.
+  for (auto it = plan.phases.rbegin(); it != plan.phases.rend(); ++it) {
+    if (it->kind != PhaseKind::kTransfer) continue;
+    const Vec2 obj = Vec2(it->path.back().x, it->path.back().y) - *it->grasp;
+    CHECK(scene.goal.contains(obj));
+    break;
+  }
+}
+
+}  // namespace
+
+TEST_CASE("every planner solves Cage-Small and returns a well-formed plan", "[planners]") {
+  Fixture f(load_scene(scene_path("cage_small")));
+  for (const auto& method : planner_methods()) {
+    DYNAMIC_SECTION(method) {
+      PlannerOptions options;
+      options.seed = 1;
+      auto planner = make_planner(method, options);
+      CHECK(planner->name() == method);
+      const auto t0 = std::chrono::steady_clock::now();
+      const PlanResult r = planner->solve(f.problem(), Termination::after(40.0));
+      CHECK(elapsed(t0) < 41.0);
+      INFO(r.message);
+      REQUIRE(r.status == PlanStatus::kSolved);
+      check_plan_shape(f.scene, r.plan);
+      CHECK(r.stats.regrasps == r.plan.regrasps());
+      CHECK(r.stats.nlp_solves > 0);
+      CHECK(r.stats.total_s >= r.stats.refine_s);
+    }
+  }
+}
+
+TEST_CASE("a goal already satisfied gives an empty plan, solved", "[planners]") {
+  Scene s = load_scene(scene_path("cage_small"));
+  s.goal = {s.object.start - Vec2(0.1, 0.1), s.object.start + Vec2(0.1, 0.1)};
+  Fixture f(s);
+  for (const auto& method : planner_methods()) {
+    const PlanResult r = make_planner(method, {})->solve(f.problem(), Termination::after(5.0));
+    CHECK(r.status == PlanStatus::kSolved);
+    CHECK(r.plan.phases.empty());
+  }
+}
+
+TEST_CASE("a walled-off goal is a status, within the time limit", "[planners]") {
+  Scene s = load_scene(scene_path("cage_small"));
+  // Wall the goal in with four boxes (the goal stays free).
+  const Vec2 c = s.goal.center();
+  const double h = 0.45;
+  s.obstacles.push_back({BoxShape{{2 * h + 0.1, 0.1, 0.3}}, {c.x(), c.y() + h, 0}});
+  s.obstacles.push_back({BoxShape{{2 * h + 0.1, 0.1, 0.3}}, {c.x(), c.y() - h, 0}});
+  s.obstacles.push_back({BoxShape{{0.1, 2 * h + 0.1, 0.3}}, {c.x() + h, c.y(), 0}});
+  s.obstacles.push_back({BoxShape{{0.1, 2 * h + 0.1, 0.3}}, {c.x() - h, c.y(), 0}});
+  Fixture f(s);
+  for (const auto& method : {std::string("rmp"), std::string("rnd")}) {
+    const double limit = 6.0;
+    const auto t0 = std::chrono::steady_clock::now();
+    const PlanResult r = make_planner(method, {})->solve(f.problem(), Termination::after(limit));
+    INFO(method << ": " << r.message);
+    CHECK(elapsed(t0) < limit + 1.0);
+    CHECK((r.status == PlanStatus::kInfeasible || r.status == PlanStatus::kTimeout));
+    CHECK(r.plan.phases.empty());
+  }
+}
+
+TEST_CASE("a zero-regrasp planner fails on Tunnel and Cage: they need regrasps", "[planners]") {
+  for (const std::string name : {"tunnel", "cage"}) {
+    DYNAMIC_SECTION(name) {
+      Fixture f(load_scene(scene_path(name)));
+      PlannerOptions options;
+      options.rnd_samples = 0;  // the LGP alone from the start, no intermediate placements
+      options.lgp.max_depth = 1;
+      const PlanResult r = make_planner("rnd", options)->solve(f.problem(), Termination::after(20.0));
+      INFO(r.message);
+      CHECK(r.status != PlanStatus::kSolved);
+    }
+  }
+}
+
+TEST_CASE("same seed, same plan", "[planners]") {
+  Fixture f(load_scene(scene_path("cage_small")));
+  PlannerOptions options;
+  options.seed = 7;
+  const PlanResult a = make_planner("rmp", options)->solve(f.problem(), Termination::after(30.0));
+  const PlanResult b = make_planner("rmp", options)->solve(f.problem(), Termination::after(30.0));
+  REQUIRE(a.solved());
+  REQUIRE(b.solved());
+  REQUIRE(a.plan.phases.size() == b.plan.phases.size());
+  for (size_t i = 0; i < a.plan.phases.size(); ++i) {
+    REQUIRE(a.plan.phases[i].path.size() == b.plan.phases[i].path.size());
+    for (size_t k = 0; k < a.plan.phases[i].path.size(); ++k) {
+      CHECK(a.plan.phases[i].path[k].x == b.plan.phases[i].path[k].x);
+      CHECK(a.plan.phases[i].path[k].y == b.plan.phases[i].path[k].y);
+      CHECK(a.plan.phases[i].path[k].t == b.plan.phases[i].path[k].t);
+    }
+  }
+}
+
+TEST_CASE("unknown method names are bad input", "[planners]") {
+  CHECK_THROWS_WITH(make_planner("astar", {}), Catch::Contains("unknown method 'astar'"));
+}
