@@ -1,1 +1,12 @@
-# (no targets yet)
+# regrasp::nlp  trajectory NLPs (Ipopt TNLP), grid-path initialisation, LGP skeleton search (MBTS).
+add_library(regrasp_nlp
+  trajectory_nlp.cpp
+  grid_path.cpp
+  phases.cpp
+  lgp.cpp
+)
+add_library(regrasp::nlp ALIAS regrasp_nlp)
+target_include_directories(regrasp_nlp PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/planner>)
+target_link_libraries(regrasp_nlp
+  PUBLIC regrasp::collision PkgConfig::IPOPT
+  PRIVATE regrasp::warnings)

@@ -1,0 +1,253 @@
+/// \file use_grasp (the refiner's 2-phase NLP) and solve_lgp (multi-bound tree search over skeletons).
+#include "nlp/lgp.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <variant>
+
+#include "core/error.h"
+#include "nlp/phases.h"
+#include "nlp/trajectory_nlp.h"
+
+namespace regrasp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+void validate(const Problem& problem, const NlpOptions& o) {
+  if (problem.scene == nullptr || problem.world == nullptr)
+    throw InputError("nlp: Problem: scene and world are null; pass the loaded scene and its CollisionWorld");
+  auto bad = [](const char* key, const char* want) {
+    throw InputError(std::string("nlp: NlpOptions.") + key + ": " + want);
+  };
+  if (o.steps_per_phase < 2) bad("steps_per_phase", "must be >= 2");
+  if (o.max_steps_per_phase < o.steps_per_phase) bad("max_steps_per_phase", "must be >= steps_per_phase");
+  if (o.max_iterations < 1) bad("max_iterations", "must be >= 1");
+  if (!(o.max_cpu_time_s > 0.0)) bad("max_cpu_time_s", "must be > 0");
+  if (!(o.margin_m >= 0.0)) bad("margin_m", "must be >= 0");
+  if (!(o.touch_max_m > 0.0)) bad("touch_max_m", "must be > 0");
+  if (!(o.object_clearance_m >= 0.0)) bad("object_clearance_m", "must be >= 0");
+  if (!(o.anchor_tol_m > 0.0)) bad("anchor_tol_m", "must be > 0");
+  if (!(o.penetration_tol_m > 0.0)) bad("penetration_tol_m", "must be > 0");
+  if (!(o.max_speed_mps > 0.0)) bad("max_speed_mps", "must be > 0");
+  if (!(o.min_step_time_s > 0.0)) bad("min_step_time_s", "must be > 0");
+  if (!(o.grid_m > 0.0)) bad("grid_m", "must be > 0");
+  if (o.restarts < 1) bad("restarts", "must be >= 1");
+}
+
+double angle_of(const Vec2& v) { return std::atan2(v.y(), v.x()); }
+
+/// True iff the carried object can meet an obstacle corner to corner (polygon against polygon): then
+/// the trajectory NLP also constrains the object half way between steps (see max_step()).
+bool sharp_corners(const Scene& scene) {
+  if (std::holds_alternative<CylinderShape>(scene.object.shape)) return false;
+  return std::any_of(scene.obstacles.begin(), scene.obstacles.end(),
+                     [](const Obstacle& o) { return !std::holds_alternative<CylinderShape>(o.shape); });
+}
+
+Segment success_segment(const Problem& problem, const nlp::SkeletonSpec& spec,
+                        const nlp::TrajectoryValues& v, const NlpOptions& options,
+                        const Rect& goal, std::string& failure) {
+  Segment seg;
+  seg.phases = nlp::to_phases(spec, v, options);
+  failure = nlp::check_phases(problem, seg.phases, spec.p_WO0, goal, options);
+  seg.success = failure.empty();
+  seg.end = {v.agent.back(), v.places.back()};
+  return seg;
+}
+
+}  // namespace
+
+double max_step(const Problem& problem, const NlpOptions& o) {
+  // A straight segment between two waypoints that keep clearance m from a convex corner of radius
+  // rho (of the Minkowski sum of the moving body and an obstacle) passes within
+  // sqrt((rho + m)^2 - L^2 / 4) of the corner's centre, so it penetrates at most tol if
+  //   L <= 2 sqrt((rho + m)^2 - (rho - tol)^2).
+  // No tunnelling: a step shorter than the thinnest obstacle plus the thinnest moving body cannot
+  // jump across it. The agent disc gives rho = r against every obstacle; the resting object is kept
+  // object_clearance away (tolerating 0.5 mm); the carried object's corner radius is its own radius
+  // (cylinder) or the smallest post radius (box among posts). Sharp corners (box against box) would
+  // need L <= 2 sqrt 2 (m + tol) (a right-angle corner is cut L / (2 sqrt 2) - m deep), about 4 cm:
+  // instead of paying that everywhere, the rule ignores them and every solution is checked along the
+  // densified path; a violation re-solves with 0.6 times the step (use_grasp).
+  const Scene& sc = *problem.scene;
+  const double m = o.margin_m, tol = o.penetration_tol_m, r = sc.agent.radius;
+  auto disc_rule = [](double rho, double clear, double pen) {
+    const double inner = std::max(rho - pen, 0.0);
+    return 2.0 * std::sqrt(std::max((rho + clear) * (rho + clear) - inner * inner, 0.0));
+  };
+  double L = std::min(disc_rule(r, m, tol), disc_rule(r, o.object_clearance_m, 5e-4));
+  const bool object_disc = std::holds_alternative<CylinderShape>(sc.object.shape);
+  double rho = object_disc ? std::get<CylinderShape>(sc.object.shape).radius
+                           : std::numeric_limits<double>::infinity();
+  double thin = std::numeric_limits<double>::infinity();
+  for (const auto& ob : sc.obstacles) {
+    thin = std::min(thin, 2.0 * inradius(ob.shape));
+    if (object_disc) continue;
+    if (const auto* c = std::get_if<CylinderShape>(&ob.shape)) rho = std::min(rho, c->radius);
+    else rho = 0.0;
+  }
+  if (std::isfinite(rho) && rho > 0.0) L = std::min(L, disc_rule(rho, m, tol));
+  if (std::isfinite(thin)) L = std::min(L, 0.9 * (thin + 2.0 * std::min(r, inradius(sc.object.shape))));
+  return L;
+}
+
+Segment use_grasp(const Problem& problem, const Config& from, std::optional<Vec2> anchor_p_OA,
+                  const PlaceTarget& place, const NlpOptions& options, Deadline deadline) {
+  validate(problem, options);
+  Segment out;
+  out.failure = "no attempt made (deadline)";
+  std::mt19937_64 rng(options.seed);
+  std::uniform_real_distribution<double> unit_angle(-M_PI, M_PI);
+  const double offset = 0.5 * options.touch_max_m;
+  double step_scale = 1.0;
+  for (int attempt = 0; attempt < options.restarts && Clock::now() < deadline; ++attempt) {
+    // Grasp: along the anchor, else towards the agent first and random directions on restarts,
+    // preferring a pick pose that is free.
+    Vec2 grasp;
+    if (anchor_p_OA) {
+      grasp = nlp::touch_grasp(problem, angle_of(*anchor_p_OA), offset);
+      if ((grasp - *anchor_p_OA).norm() > options.anchor_tol_m) grasp = *anchor_p_OA;
+    } else {
+      double angle = attempt == 0 ? angle_of(from.p_WA - from.p_WO) : unit_angle(rng);
+      for (int i = 0; i < 16; ++i, angle = unit_angle(rng)) {
+        grasp = nlp::touch_grasp(problem, angle, offset);
+        if (nlp::agent_ok(problem, from.p_WO + grasp, options.margin_m)) break;
+      }
+    }
+    const auto q = nlp::find_placement(problem, place.region, grasp, options.margin_m, attempt == 0, rng);
+    if (!q) {
+      out.failure = "no free placement in the target region for the grasp";
+      continue;
+    }
+    nlp::SkeletonSpec spec;
+    spec.p_WA0 = from.p_WA;
+    spec.p_WO0 = from.p_WO;
+    spec.anchors = {anchor_p_OA};
+    spec.place_regions = {place.region};
+    spec.max_step = step_scale * max_step(problem, options);
+    spec.object_midpoints = sharp_corners(*problem.scene);
+    nlp::TrajectoryValues guess;
+    nlp::initial_guess(problem, spec, {grasp}, {*q}, options, guess);
+    const auto res = nlp::solve_trajectory(problem, spec, guess, options, deadline);
+    ++out.nlp_solves;
+    if (!res.feasible) {
+      out.failure = "trajectory NLP: " + res.status;
+      continue;
+    }
+    std::string failure;
+    Segment seg = success_segment(problem, spec, res.values, options, place.region, failure);
+    seg.nlp_solves = out.nlp_solves;
+    if (seg.success) return seg;
+    out.failure = "densified check: " + failure;
+    step_scale *= 0.6;  // corner cutting between waypoints: retry with shorter steps
+  }
+  return out;
+}
+
+Segment solve_lgp(const Problem& problem, const Config& from, const Rect& goal,
+                  const LgpOptions& options, Deadline deadline) {
+  validate(problem, options.nlp);
+  if (options.max_depth < 1) throw InputError("nlp: LgpOptions.max_depth: must be >= 1");
+  if (options.pose_samples < 1) throw InputError("nlp: LgpOptions.pose_samples: must be >= 1");
+  if (options.keyframe_restarts < 1) throw InputError("nlp: LgpOptions.keyframe_restarts: must be >= 1");
+  const NlpOptions& nopt = options.nlp;
+  Segment out;
+  out.failure = "pose bound infeasible for every skeleton";
+  std::mt19937_64 rng(nopt.seed);
+  const double m = nopt.margin_m;
+  const Rect anywhere = problem.scene->object_center_bounds();
+
+  // Candidate grasps: touching grasps in evenly spaced directions (seeded phase). They serve the
+  // pose bound and the initialisation of the keyframe bound.
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  const double phase = 2.0 * M_PI * unit(rng);
+  std::vector<Vec2> grasps;
+  for (int i = 0; i < options.pose_samples; ++i)
+    grasps.push_back(nlp::touch_grasp(problem, phase + 2.0 * M_PI * i / options.pose_samples,
+                                      0.5 * nopt.touch_max_m));
+  std::vector<int> start_ok;  // grasps whose pick at the start is free
+  for (int i = 0; i < options.pose_samples; ++i)
+    if (nlp::agent_ok(problem, from.p_WO + grasps[static_cast<size_t>(i)], m)) start_ok.push_back(i);
+  // Pose bound: a final configuration (grasp, placement in the goal) that is free.
+  struct Final { int grasp; Vec2 place; };
+  std::vector<Final> finals;
+  for (int i = 0; i < options.pose_samples && Clock::now() < deadline; ++i)
+    if (auto q = nlp::find_placement(problem, goal, grasps[static_cast<size_t>(i)], m, true, rng))
+      finals.push_back({i, *q});
+
+  for (int depth = 1; depth <= options.max_depth && Clock::now() < deadline; ++depth) {
+    // Pose bound of the skeleton with `depth` pick/place pairs: with one pair the same grasp must
+    // also be free at the start.
+    std::vector<Final> cands;
+    for (const auto& f : finals)
+      if (depth > 1 || std::find(start_ok.begin(), start_ok.end(), f.grasp) != start_ok.end())
+        cands.push_back(f);
+    if (cands.empty() || start_ok.empty()) continue;  // pruned by the pose bound
+
+    for (int attempt = 0; attempt < options.keyframe_restarts && Clock::now() < deadline; ++attempt) {
+      // Keyframe bound: one configuration per mode switch, solved jointly.
+      const Final& fin = attempt == 0 ? cands.front()
+                                      : cands[std::uniform_int_distribution<size_t>(0, cands.size() - 1)(rng)];
+      std::vector<Vec2> g0(static_cast<size_t>(depth)), p0(static_cast<size_t>(depth));
+      std::vector<Rect> regions(static_cast<size_t>(depth), anywhere);
+      regions.back() = goal;
+      for (int k = 0; k < depth; ++k) {
+        const bool last = k + 1 == depth;
+        int gi = last ? fin.grasp : -1;
+        if (k == 0 && !last) gi = start_ok[std::uniform_int_distribution<size_t>(0, start_ok.size() - 1)(rng)];
+        if (gi < 0) gi = std::uniform_int_distribution<int>(0, options.pose_samples - 1)(rng);
+        g0[static_cast<size_t>(k)] = grasps[static_cast<size_t>(gi)];
+        if (last) {
+          p0[static_cast<size_t>(k)] = fin.place;
+        } else {
+          auto q = nlp::find_placement(problem, anywhere, g0[static_cast<size_t>(k)], m, false, rng);
+          p0[static_cast<size_t>(k)] = q ? *q : anywhere.center();
+        }
+      }
+      nlp::SkeletonSpec kspec;
+      kspec.p_WA0 = from.p_WA;
+      kspec.p_WO0 = from.p_WO;
+      kspec.anchors.assign(static_cast<size_t>(depth), std::nullopt);
+      kspec.place_regions = regions;
+      kspec.keyframes = true;
+      nlp::TrajectoryValues kguess;
+      nlp::initial_guess(problem, kspec, g0, p0, nopt, kguess);
+      const auto key = nlp::solve_trajectory(problem, kspec, kguess, nopt, deadline);
+      ++out.nlp_solves;
+      if (!key.feasible) {
+        out.failure = "keyframe bound (" + std::to_string(depth) + " pairs): " + key.status;
+        continue;
+      }
+      // Path bound: the full trajectory NLP initialised from the keyframes (re-solved once with
+      // shorter steps if the densified check finds a corner cut).
+      nlp::SkeletonSpec spec = kspec;
+      spec.keyframes = false;
+      spec.object_midpoints = sharp_corners(*problem.scene);
+      for (double step_scale : {1.0, 0.6}) {
+        if (Clock::now() >= deadline) break;
+        spec.max_step = step_scale * max_step(problem, nopt);
+        nlp::TrajectoryValues guess;
+        nlp::initial_guess(problem, spec, key.values.grasps, key.values.places, nopt, guess);
+        const auto res = nlp::solve_trajectory(problem, spec, guess, nopt, deadline);
+        ++out.nlp_solves;
+        if (!res.feasible) {
+          out.failure = "path bound (" + std::to_string(depth) + " pairs): " + res.status;
+          break;
+        }
+        std::string failure;
+        Segment seg = success_segment(problem, spec, res.values, nopt, goal, failure);
+        seg.nlp_solves = out.nlp_solves;
+        if (seg.success) return seg;
+        out.failure = "densified check (" + std::to_string(depth) + " pairs): " + failure;
+      }
+    }
+  }
+  if (Clock::now() >= deadline && out.failure.find("deadline") == std::string::npos)
+    out.failure += " (deadline reached)";
+  return out;
+}
+
+}  // namespace regrasp

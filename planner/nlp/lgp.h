@@ -1,0 +1,107 @@
+#pragma once
+/// \file The optimization-based TAMP layer (paper section III-A, Eq. 1; section IV-C): trajectory NLPs
+/// over pick/place skeletons solved with Ipopt, and a multi-bound tree search over skeletons.
+///
+/// Every function here runs Ipopt, which is not thread-safe: call them from one thread at a time.
+/// Results are deterministic for a given seed (and deadline that is not reached).
+#include <chrono>
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "collision/collision_world.h"
+#include "collision/esdf.h"
+#include "core/plan.h"
+#include "core/scene.h"
+
+namespace regrasp {
+
+/// The static problem: non-owning views; all three must outlive every call and describe one scene.
+struct Problem final {
+  const Scene* scene = nullptr;
+  const CollisionWorld* world = nullptr;
+  const Esdf* esdf = nullptr;  ///< initialisation aid only (grid paths); constraints use `world`
+};
+
+/// A symbolic-free configuration: agent centre and resting object centre (m, world frame).
+struct Config final {
+  Vec2 p_WA{0.0, 0.0};
+  Vec2 p_WO{0.0, 0.0};
+};
+
+/// Where a place may put the object: its centre must end inside `region` (m, world frame).
+struct PlaceTarget final {
+  Rect region;
+};
+
+/// Options of one trajectory NLP (and of the solves inside solve_lgp).
+struct NlpOptions final {
+  /// Minimum number of time steps per phase (>= 2). A phase gets more when its initial path is long,
+  /// so that no step exceeds the step-length rule (see max_step()).
+  int steps_per_phase = 20;
+  /// Upper bound on the steps of one phase (>= steps_per_phase).
+  int max_steps_per_phase = 60;
+  int max_iterations = 150;         ///< Ipopt max_iter per solve
+  double max_cpu_time_s = 2.0;      ///< Ipopt max_cpu_time per solve (s)
+  double margin_m = 0.01;           ///< required clearance from static obstacles (m), >= 0
+  double touch_max_m = 0.002;       ///< the pick touch: agent-object distance in [0, touch_max_m] (m)
+  double object_clearance_m = 0.005;///< transit waypoints keep this from the resting object (m)
+  double anchor_tol_m = 0.02;       ///< grasp pose constraint |p_OA - anchor| <= anchor_tol_m (m)
+  double penetration_tol_m = 0.004; ///< tolerated penetration between waypoints (densified check), m
+  double max_speed_mps = 0.5;       ///< peak agent speed of the returned time parameterization (m/s)
+  double min_step_time_s = 0.05;    ///< smallest time between two waypoints (s)
+  double grid_m = 0.05;             ///< cell size of the initialisation grid paths (m)
+  /// Lagrangian Hessian given to Ipopt: Gauss-Newton (exact for the quadratic terms, J^T J for the
+  /// obstacle terms; curvature of the signed distances dropped) or Ipopt's limited-memory BFGS.
+  enum class Hessian { kGaussNewton, kLimitedMemory };
+  Hessian hessian = Hessian::kGaussNewton;
+  int restarts = 3;                 ///< attempts with different seeded initialisations (>= 1)
+  std::uint64_t seed = 1;
+};
+
+/// Options of solve_lgp.
+struct LgpOptions final {
+  NlpOptions nlp;
+  int max_depth = 2;           ///< skeletons of 1 .. max_depth pick/place pairs
+  int pose_samples = 48;       ///< grasp directions sampled by the pose bound
+  int keyframe_restarts = 4;   ///< keyframe NLP attempts per skeleton
+};
+
+/// Every solve stops by this time point (checked in Ipopt's intermediate callback and between solves).
+using Deadline = std::chrono::steady_clock::time_point;
+
+/// A solved (or failed) piece of a plan.
+struct Segment final {
+  bool success = false;
+  /// Consecutive transit / transfer phases; the first waypoint is the `from` agent position at t = 0,
+  /// times strictly increasing. Transfer phases carry the grasp p_OA; object = agent - grasp.
+  std::vector<Phase> phases;
+  Config end;               ///< configuration at the end (object resting at its last placement)
+  int nlp_solves = 0;       ///< Ipopt solves run (including failed ones and bounds)
+  std::string failure;      ///< why it failed (empty on success)
+};
+
+/// The 2-phase pick/place NLP of the refiner (use_grasp of Alg. 3): transit from `from` to a pick that
+/// touches the object with zero velocity (grasp pose constraint |p_OA - anchor| <= tol when `anchor`
+/// is set: RMP; free grasp otherwise: RMPfree), then transfer with the object rigidly attached, ending
+/// with the object centre inside `place.region` and zero velocity. Grasp, path and placement are
+/// optimized jointly. Never throws for an infeasible problem (returns success = false); throws
+/// InputError for an invalid Problem or options.
+[[nodiscard]] Segment use_grasp(const Problem& problem, const Config& from,
+                                std::optional<Vec2> anchor_p_OA, const PlaceTarget& place,
+                                const NlpOptions& options, Deadline deadline);
+
+/// Multi-bound tree search (MBTS, Toussaint & Lopes 2017) over skeletons of 1 .. max_depth pick/place
+/// pairs ending with the object centre in `goal`: a pose bound (the final configuration is feasible),
+/// a keyframe bound (one configuration per mode switch, jointly), then the full path NLP. Returns the
+/// first full path found, shallowest skeleton first.
+[[nodiscard]] Segment solve_lgp(const Problem& problem, const Config& from, const Rect& goal,
+                                const LgpOptions& options, Deadline deadline);
+
+/// The step-length rule: the largest agent displacement between two waypoints (m) such that nothing
+/// tunnels through the thinnest obstacle and a straight segment between two waypoints that keep
+/// `margin_m` cannot cut a corner deeper than `penetration_tol_m` (see lgp.cpp for the derivation).
+[[nodiscard]] double max_step(const Problem& problem, const NlpOptions& options);
+
+}  // namespace regrasp

@@ -1,0 +1,214 @@
+/// \file Grasps, placements, initial guesses, timing and the densified check (see phases.h).
+#include "nlp/phases.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "nlp/grid_path.h"
+
+namespace regrasp::nlp {
+
+Vec2 touch_grasp(const Problem& problem, double angle, double offset) {
+  const Footprint object = footprint(problem.scene->object.shape, Pose2{});
+  const double r = problem.scene->agent.radius;
+  const Vec2 u(std::cos(angle), std::sin(angle));
+  // Distance agent - object along the ray is increasing for a star-shaped footprint: bisect.
+  double lo = 0.0, hi = circumradius(problem.scene->object.shape) + r + offset + 1e-3;
+  for (int i = 0; i < 40; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (signed_distance(object, mid * u) - r < offset ? lo : hi) = mid;
+  }
+  return hi * u;
+}
+
+bool agent_ok(const Problem& problem, const Vec2& p_WA, double clearance) {
+  return problem.scene->agent_center_bounds().contains(p_WA) && problem.world->agent_free(p_WA, clearance);
+}
+
+bool object_ok(const Problem& problem, const Vec2& p_WO, double clearance) {
+  return problem.scene->object_center_bounds().contains(p_WO) &&
+         problem.world->object_free(p_WO, clearance);
+}
+
+std::optional<Vec2> find_placement(const Problem& problem, const Rect& region, const Vec2& p_OA,
+                                   double clearance, bool centre_first, std::mt19937_64& rng) {
+  const Rect o = problem.scene->object_center_bounds();
+  const Rect a = problem.scene->agent_center_bounds();
+  Rect box{region.lo.cwiseMax(o.lo).cwiseMax(a.lo - p_OA), region.hi.cwiseMin(o.hi).cwiseMin(a.hi - p_OA)};
+  if (box.empty()) return std::nullopt;
+  auto ok = [&](const Vec2& q) {
+    return object_ok(problem, q, clearance) && agent_ok(problem, q + p_OA, clearance);
+  };
+  std::vector<Vec2> candidates;
+  if (centre_first) {
+    candidates.push_back(box.center());
+    const int n = 4;  // a (2n+1)^2 grid ordered by distance to the centre
+    std::vector<Vec2> grid;
+    for (int j = -n; j <= n; ++j)
+      for (int i = -n; i <= n; ++i)
+        grid.push_back(box.center() + Vec2(i * box.size().x(), j * box.size().y()) / (2.0 * n));
+    std::stable_sort(grid.begin(), grid.end(), [&](const Vec2& p, const Vec2& q) {
+      return (p - box.center()).squaredNorm() < (q - box.center()).squaredNorm();
+    });
+    candidates.insert(candidates.end(), grid.begin() + 1, grid.end());
+  }
+  std::uniform_real_distribution<double> ux(box.lo.x(), box.hi.x()), uy(box.lo.y(), box.hi.y());
+  for (int i = 0; i < 64; ++i) candidates.emplace_back(ux(rng), uy(rng));
+  for (const auto& q : candidates)
+    if (ok(q)) return q;
+  return std::nullopt;
+}
+
+namespace {
+
+/// A grid path, trying the clearance first and then none; a straight line if neither exists.
+std::vector<Vec2> phase_path(const Rect& box, double cell, const Vec2& from, const Vec2& to,
+                             const std::function<FreeFn(double)>& make_free, double clearance, bool& ok) {
+  for (double c : {clearance, 0.25 * clearance}) {
+    auto path = grid_path(box, cell, from, to, make_free(c));
+    if (!path.empty()) return path;
+  }
+  ok = false;
+  return {from, to};
+}
+
+int steps_for(double length, const SkeletonSpec& spec, const NlpOptions& options) {
+  const int moves = static_cast<int>(std::ceil(length / (0.7 * spec.max_step)));
+  return std::clamp(moves + 1, options.steps_per_phase, options.max_steps_per_phase);
+}
+
+}  // namespace
+
+bool initial_guess(const Problem& problem, SkeletonSpec& spec, const std::vector<Vec2>& grasps,
+                   const std::vector<Vec2>& places, const NlpOptions& options, TrajectoryValues& guess) {
+  bool ok = true;
+  const double clearance = options.margin_m + 0.01;
+  const double cell = options.grid_m;
+  guess = TrajectoryValues{};
+  guess.grasps = grasps;
+  guess.places = places;
+  spec.steps.clear();
+  Vec2 agent = spec.p_WA0, rest = spec.p_WO0;
+  auto append = [&](const std::vector<Vec2>& path, const Vec2& offset, int steps) {
+    // steps - 1 moves along the path, then the zero-velocity hold at the end.
+    const auto pts = resample(path, steps - 1);
+    for (int i = 1; i < steps; ++i) guess.agent.push_back(pts[static_cast<size_t>(i)] + offset);
+    guess.agent.push_back(path.back() + offset);
+  };
+  for (size_t k = 0; k < grasps.size(); ++k) {
+    const Vec2 pick = rest + grasps[k];
+    if (spec.keyframes) {
+      spec.steps.push_back(1);
+      guess.agent.push_back(pick);
+    } else {
+      const auto transit = phase_path(problem.scene->agent_center_bounds(), cell, agent, pick,
+                                      [&](double c) { return agent_free_fn(problem, rest, c); }, clearance, ok);
+      const int steps = steps_for(path_length(transit), spec, options);
+      spec.steps.push_back(steps);
+      append(transit, Vec2::Zero(), steps);
+    }
+    if (spec.keyframes) {
+      spec.steps.push_back(1);
+      guess.agent.push_back(places[k] + grasps[k]);
+    } else {
+      const auto transfer = phase_path(problem.scene->object_center_bounds(), cell, rest, places[k],
+                                       [&](double c) { return carried_free_fn(problem, grasps[k], c); },
+                                       clearance, ok);
+      const int steps = steps_for(path_length(transfer), spec, options);
+      spec.steps.push_back(steps);
+      append(transfer, grasps[k], steps);
+    }
+    agent = places[k] + grasps[k];
+    rest = places[k];
+  }
+  return ok;
+}
+
+std::vector<Phase> to_phases(const SkeletonSpec& spec, const TrajectoryValues& values,
+                             const NlpOptions& options) {
+  std::vector<Phase> phases;
+  std::vector<Vec2> x{spec.p_WA0};  // x_0 .. x_N
+  x.insert(x.end(), values.agent.begin(), values.agent.end());
+  double t = 0.0;
+  bool first = true;
+  int s0 = 1;  // first step of the phase
+  for (size_t j = 0; j < spec.steps.size(); ++j) {
+    const int s1 = s0 + spec.steps[j] - 1;  // last step
+    double longest = 0.0;
+    for (int s = s0; s <= s1; ++s) longest = std::max(longest, (x[static_cast<size_t>(s)] - x[static_cast<size_t>(s - 1)]).norm());
+    const double tau = std::max(options.min_step_time_s, longest / options.max_speed_mps);
+    Phase phase;
+    phase.kind = j % 2 == 0 ? PhaseKind::kTransit : PhaseKind::kTransfer;
+    if (j % 2 == 1) phase.grasp = values.grasps[j / 2];
+    // Waypoints x_{s0-1} .. x_{s1-1} (x_{s1} repeats x_{s1-1}: the zero-velocity hold); the first
+    // phase starts at t = 0, later ones one step after the previous phase's last waypoint.
+    const bool last_phase = j + 1 == spec.steps.size();
+    for (int s = s0 - 1; s <= (last_phase ? s1 : s1 - 1); ++s) {
+      if (!first) t += tau;
+      first = false;
+      const Vec2& p = x[static_cast<size_t>(s)];
+      phase.path.push_back({t, p.x(), p.y()});
+    }
+    phases.push_back(std::move(phase));
+    s0 = s1 + 1;
+  }
+  return phases;
+}
+
+std::string check_phases(const Problem& problem, const std::vector<Phase>& phases, const Vec2& p_WO0,
+                         const Rect& goal, const NlpOptions& options) {
+  const CollisionWorld& world = *problem.world;
+  const double tol = options.penetration_tol_m;
+  char buf[200];
+  Vec2 rest = p_WO0;
+  std::optional<Waypoint> prev;
+  for (size_t j = 0; j < phases.size(); ++j) {
+    const Phase& ph = phases[j];
+    const bool transfer = ph.kind == PhaseKind::kTransfer;
+    if (transfer) {
+      const Vec2 g = *ph.grasp;
+      const Vec2 a0(ph.path.front().x, ph.path.front().y);
+      const double d = world.agent_object(a0, rest).distance;
+      if ((a0 - g - rest).norm() > 1e-3 || d > options.touch_max_m + 1e-3 || d < -1e-3) {
+        std::snprintf(buf, sizeof buf, "phase %zu: the pick does not touch the resting object (distance %.4f m)", j, d);
+        return buf;
+      }
+    }
+    for (const Waypoint& w : ph.path) {
+      const Vec2 b(w.x, w.y);
+      const Vec2 a = prev ? Vec2(prev->x, prev->y) : b;
+      const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.002)));
+      for (int i = prev ? 1 : 0; i <= n; ++i) {
+        const Vec2 p = a + (b - a) * (static_cast<double>(i) / n);
+        const double da = world.agent_nearest(p, 0.05).distance;
+        if (da < -tol) {
+          std::snprintf(buf, sizeof buf, "phase %zu: agent penetrates an obstacle by %.4f m at (%.3f, %.3f)", j, -da, p.x(), p.y());
+          return buf;
+        }
+        if (transfer) {
+          const double dobj = world.object_nearest(p - *ph.grasp, 0.05).distance;
+          if (dobj < -tol) {
+            std::snprintf(buf, sizeof buf, "phase %zu: carried object penetrates an obstacle by %.4f m", j, -dobj);
+            return buf;
+          }
+        } else {
+          const double dao = world.agent_object(p, rest).distance;
+          if (dao < -5e-4) {
+            std::snprintf(buf, sizeof buf, "phase %zu: transit pushes the resting object (distance %.4f m)", j, dao);
+            return buf;
+          }
+        }
+      }
+      prev = w;
+    }
+    if (transfer) rest = Vec2(ph.path.back().x, ph.path.back().y) - *ph.grasp;
+  }
+  if (!goal.contains(rest)) {
+    std::snprintf(buf, sizeof buf, "the object ends at (%.3f, %.3f), outside the goal", rest.x(), rest.y());
+    return buf;
+  }
+  return {};
+}
+
+}  // namespace regrasp::nlp

@@ -1,0 +1,50 @@
+#pragma once
+/// \file Building blocks shared by use_grasp and solve_lgp: touching grasps, free placements, initial
+/// guesses from grid paths, the time parameterization, and the independent densified check.
+/// Internal to regrasp::nlp.
+#include <optional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "nlp/trajectory_nlp.h"
+
+namespace regrasp::nlp {
+
+/// The grasp p_OA whose agent disc touches the object (distance `offset`, m) in direction `angle`
+/// (rad) from the object centre. Translation invariant (the object never rotates).
+[[nodiscard]] Vec2 touch_grasp(const Problem& problem, double angle, double offset);
+
+/// True iff the agent at p_WA keeps `clearance` (m) from obstacles and lies in its bounds.
+[[nodiscard]] bool agent_ok(const Problem& problem, const Vec2& p_WA, double clearance);
+/// True iff the object at p_WO keeps `clearance` from obstacles and lies in its bounds.
+[[nodiscard]] bool object_ok(const Problem& problem, const Vec2& p_WO, double clearance);
+
+/// A placement q in `region` (intersected with the object bounds) with the object and the agent at
+/// q + p_OA free (`clearance`). `centre_first`: try the region centre and a grid around it before
+/// random samples. Empty if none of the samples is free.
+[[nodiscard]] std::optional<Vec2> find_placement(const Problem& problem, const Rect& region,
+                                                 const Vec2& p_OA, double clearance,
+                                                 bool centre_first, std::mt19937_64& rng);
+
+/// Steps per phase and the initial trajectory: grid paths (transit: agent avoiding obstacles and the
+/// resting object; transfer: the carried object and agent) between the given grasps and placements,
+/// resampled evenly so that a step is at most 0.7 max_step. Fills spec.steps. Returns false if a grid
+/// path does not exist (a straight line is used instead, the NLP may still repair it).
+bool initial_guess(const Problem& problem, SkeletonSpec& spec, const std::vector<Vec2>& grasps,
+                   const std::vector<Vec2>& places, const NlpOptions& options, TrajectoryValues& guess);
+
+/// The plan phases of a solved skeleton, with times: per phase a constant step time chosen so that no
+/// step is faster than max_speed (the squared-acceleration cost makes the profile start and stop
+/// smoothly; every pick and place has a zero-velocity hold).
+[[nodiscard]] std::vector<Phase> to_phases(const SkeletonSpec& spec, const TrajectoryValues& values,
+                                           const NlpOptions& options);
+
+/// Independent check of phases along the densified path (straight segments between waypoints, 2 mm
+/// steps): agent and carried object penetration <= penetration_tol, the agent never closer than
+/// -0.5 mm to the resting object in transit, grasps touch (distance <= touch_max + 1 mm), the object
+/// ends in `goal`. Returns an empty string if all hold, else what failed first.
+[[nodiscard]] std::string check_phases(const Problem& problem, const std::vector<Phase>& phases,
+                                       const Vec2& p_WO0, const Rect& goal, const NlpOptions& options);
+
+}  // namespace regrasp::nlp

@@ -1,0 +1,159 @@
+// use_grasp and solve_lgp: solutions checked independently along the densified path.
+#include <catch2/catch.hpp>
+
+#include <chrono>
+#include <cmath>
+
+#include "core/error.h"
+#include "nlp/phases.h"
+#include "scenes.h"
+
+namespace regrasp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// Independent check of a segment with CollisionWorld queries along the path densified to 1 mm:
+/// penetration <= 5 mm, no transit pushing, the pick touches, times increase, speed moderate, the
+/// object ends in `goal`.
+void check_segment(const Problem& pb, const Segment& seg, const Config& from, const Rect& goal) {
+  REQUIRE(seg.success);
+  REQUIRE(!seg.phases.empty());
+  const CollisionWorld& w = *pb.world;
+  Vec2 rest = from.p_WO;
+  const auto& first = seg.phases.front().path.front();
+  CHECK(first.t == 0.0);
+  CHECK((Vec2(first.x, first.y) - from.p_WA).norm() < 1e-9);
+  double max_pen = 0.0, min_ao = 1e9, max_speed = 0.0, prev_t = -1.0;
+  Vec2 prev = from.p_WA;
+  for (const Phase& ph : seg.phases) {
+    const bool transfer = ph.kind == PhaseKind::kTransfer;
+    REQUIRE(transfer == ph.grasp.has_value());
+    if (transfer) {  // the pick touches the resting object, the object starts where it rests
+      const Vec2 a(ph.path.front().x, ph.path.front().y);
+      const double d = w.agent_object(a, rest).distance;
+      CHECK(d >= -1e-3);
+      CHECK(d <= 5e-3);
+      CHECK((a - *ph.grasp - rest).norm() < 1e-3);
+    }
+    for (const Waypoint& wp : ph.path) {
+      CHECK(wp.t > prev_t);
+      const Vec2 b(wp.x, wp.y);
+      if (prev_t >= 0.0) max_speed = std::max(max_speed, (b - prev).norm() / (wp.t - prev_t));
+      const int n = std::max(1, static_cast<int>(std::ceil((b - prev).norm() / 0.001)));
+      for (int i = 0; i <= n; ++i) {
+        const Vec2 p = prev + (b - prev) * (static_cast<double>(i) / n);
+        max_pen = std::max(max_pen, -w.agent_nearest(p, 0.05).distance);
+        if (transfer) max_pen = std::max(max_pen, -w.object_nearest(p - *ph.grasp, 0.05).distance);
+        else min_ao = std::min(min_ao, w.agent_object(p, rest).distance);
+        CHECK(pb.scene->agent_center_bounds().shrunk(-1e-6).contains(p));
+      }
+      prev = b;
+      prev_t = wp.t;
+    }
+    if (transfer) rest = prev - *ph.grasp;
+  }
+  CHECK(max_pen <= 0.005);
+  CHECK(min_ao >= -0.0005);  // transit never pushes the resting object
+  CHECK(max_speed <= 0.5 + 1e-9);
+  CHECK(goal.contains(rest));
+  CHECK((seg.end.p_WO - rest).norm() < 1e-6);
+  CHECK((seg.end.p_WA - prev).norm() < 1e-6);
+}
+
+}  // namespace
+
+TEST_CASE("use_grasp: the anchored pick lands on the anchor within tolerance", "[nlp][use_grasp]") {
+  const auto l = test::finish(test::open_scene());
+  const Problem pb = l.problem();
+  const Config from{l.scene.agent_start, l.scene.object.start};
+  NlpOptions opt;
+  for (double angle : {-M_PI / 2, 0.0, 2.5}) {
+    const Vec2 anchor = nlp::touch_grasp(pb, angle, 0.001);
+    const PlaceTarget place{{{-1.2, 0.8}, {-0.8, 1.2}}};
+    const Segment seg = use_grasp(pb, from, anchor, place, opt, Clock::now() + std::chrono::seconds(20));
+    INFO("angle " << angle << ": " << seg.failure);
+    check_segment(pb, seg, from, place.region);
+    REQUIRE(seg.phases.size() == 2);
+    CHECK((*seg.phases[1].grasp - anchor).norm() <= opt.anchor_tol_m + 1e-4);
+    CHECK(seg.nlp_solves >= 1);
+  }
+}
+
+TEST_CASE("use_grasp: free grasp (RMPfree) reaches a region behind the wall", "[nlp][use_grasp]") {
+  const auto l = test::finish(test::open_scene());
+  const Problem pb = l.problem();
+  const Config from{l.scene.agent_start, l.scene.object.start};
+  const Segment seg = use_grasp(pb, from, std::nullopt, PlaceTarget{l.scene.goal}, NlpOptions{},
+                                Clock::now() + std::chrono::seconds(20));
+  INFO(seg.failure);
+  check_segment(pb, seg, from, l.scene.goal);
+}
+
+TEST_CASE("use_grasp: deterministic for a seed", "[nlp][use_grasp]") {
+  const auto l = test::finish(test::open_scene());
+  const Problem pb = l.problem();
+  const Config from{l.scene.agent_start, l.scene.object.start};
+  auto run = [&] {
+    return use_grasp(pb, from, std::nullopt, PlaceTarget{l.scene.goal}, NlpOptions{},
+                     Clock::now() + std::chrono::seconds(20));
+  };
+  const Segment a = run(), b = run();
+  REQUIRE(a.success == b.success);
+  REQUIRE(a.phases.size() == b.phases.size());
+  for (size_t j = 0; j < a.phases.size(); ++j) {
+    REQUIRE(a.phases[j].path.size() == b.phases[j].path.size());
+    for (size_t i = 0; i < a.phases[j].path.size(); ++i) {
+      CHECK(a.phases[j].path[i].x == b.phases[j].path[i].x);
+      CHECK(a.phases[j].path[i].y == b.phases[j].path[i].y);
+      CHECK(a.phases[j].path[i].t == b.phases[j].path[i].t);
+    }
+  }
+}
+
+TEST_CASE("solve_lgp solves the open scene in one pick/place pair", "[nlp][lgp]") {
+  const auto l = test::finish(test::open_scene());
+  const Problem pb = l.problem();
+  const Config from{l.scene.agent_start, l.scene.object.start};
+  const Segment seg = solve_lgp(pb, from, l.scene.goal, LgpOptions{}, Clock::now() + std::chrono::seconds(30));
+  INFO(seg.failure);
+  check_segment(pb, seg, from, l.scene.goal);
+  CHECK(seg.phases.size() == 2);
+}
+
+TEST_CASE("solve_lgp solves Cage-Small from the start", "[nlp][lgp][cage_small]") {
+  const auto l = test::load_named("cage_small.yaml");
+  const Problem pb = l.problem();
+  const Config from{l.scene.agent_start, l.scene.object.start};
+  const Segment seg = solve_lgp(pb, from, l.scene.goal, LgpOptions{}, Clock::now() + std::chrono::seconds(60));
+  INFO(seg.failure);
+  check_segment(pb, seg, from, l.scene.goal);
+}
+
+TEST_CASE("solve_lgp: a walled-off goal fails within its time limit, without exception", "[nlp][lgp]") {
+  const auto l = test::finish(test::walled_goal_scene());
+  const Problem pb = l.problem();
+  const Config from{l.scene.agent_start, l.scene.object.start};
+  const auto limit = std::chrono::seconds(5);
+  const auto t0 = Clock::now();
+  Segment seg;
+  REQUIRE_NOTHROW(seg = solve_lgp(pb, from, l.scene.goal, LgpOptions{}, t0 + limit));
+  const auto took = Clock::now() - t0;
+  CHECK_FALSE(seg.success);
+  CHECK(!seg.failure.empty());
+  CHECK(took < limit + std::chrono::seconds(1));  // returns by its own deadline (+ one Ipopt iteration)
+}
+
+TEST_CASE("nlp: invalid options are InputErrors naming the field", "[nlp]") {
+  const auto l = test::finish(test::open_scene());
+  const Problem pb = l.problem();
+  NlpOptions opt;
+  opt.steps_per_phase = 1;
+  const Config from{l.scene.agent_start, l.scene.object.start};
+  REQUIRE_THROWS_WITH(use_grasp(pb, from, std::nullopt, PlaceTarget{l.scene.goal}, opt, Clock::now()),
+                      Catch::Contains("steps_per_phase"));
+  REQUIRE_THROWS_AS(use_grasp(Problem{}, from, std::nullopt, PlaceTarget{l.scene.goal}, NlpOptions{}, Clock::now()),
+                    InputError);
+}
+
+}  // namespace regrasp
