@@ -1,0 +1,120 @@
+// `regrasp replay`: exit codes, the printed verdict, the JSON and the precise messages for bad input.
+#include <catch2/catch.hpp>
+
+#include <sys/wait.h>
+
+#include <cstdlib>
+#include <fstream>
+#include <iterator>
+
+#include <nlohmann/json.hpp>
+
+#include "../planner/core/test_files.h"
+#include "core/plan.h"
+#include "sim_fixtures.h"
+
+using namespace regrasp;
+using namespace regrasp::test;
+using Catch::Matchers::Contains;
+
+namespace {
+
+struct Run {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string read_text(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+/// Runs `regrasp replay ARGS` in `dir`, capturing the exit code, stdout and stderr.
+Run replay_cmd(const TempDir& dir, const std::string& args) {
+  const auto out = dir.path() / "stdout.txt", err = dir.path() / "stderr.txt";
+  const std::string cmd = "cd '" + dir.path().string() + "' && '" + REGRASP_BIN + "' replay " + args + " > '" +
+                          out.string() + "' 2> '" + err.string() + "'";
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_text(out), read_text(err)};
+}
+
+/// Writes scene.yaml and plan.json (the plan naming scene.yaml) into `dir`.
+void write_case(const TempDir& dir, const Plan& plan, const std::string& scene_name = "sim_test") {
+  dir.write("scene.yaml", scene_yaml());
+  PlanFile f;
+  f.scene = "scene.yaml";
+  f.scene_name = scene_name;
+  f.method = "hand";
+  f.solved = true;
+  f.status = "solved";
+  f.plan = plan;
+  f.regrasps = plan.regrasps();
+  write_plan_file(f, dir.path() / "plan.json");
+}
+
+}  // namespace
+
+TEST_CASE("replay of a valid plan prints validated: true, writes the JSON and exits 0", "[sim][cli]") {
+  TempDir dir;
+  write_case(dir, make_plan());
+  const Run r = replay_cmd(dir, "plan.json --json verdict.json --frames frames --fps 2");
+  INFO(r.out << r.err);
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Contains("validated: true"));
+  const auto j = nlohmann::json::parse(read_text(dir.path() / "verdict.json"));
+  for (const char* key : {"validated", "goal_reached", "max_penetration_m", "max_object_drift_m",
+                          "max_tracking_error_m", "failure_reason", "failure_time_s", "failure_phase"})
+    CHECK(j.contains(key));
+  CHECK(j.at("validated") == true);
+  CHECK(j.at("max_object_drift_m").get<double>() <= 0.005);
+  CHECK(std::filesystem::exists(dir.path() / "frames" / "frame_00000.png"));
+  CHECK(j.at("frames_written").get<int>() >= 14);  // 2 per second over > 7 s
+}
+
+TEST_CASE("replay of a plan that releases early exits 1 with the failure in the JSON", "[sim][cli]") {
+  TempDir dir;
+  write_case(dir, make_plan(0.0, 0.5));
+  const Run r = replay_cmd(dir, "plan.json --scene scene.yaml --json verdict.json");
+  CHECK(r.code == 1);
+  CHECK_THAT(r.out, Contains("validated: false"));
+  const auto j = nlohmann::json::parse(read_text(dir.path() / "verdict.json"));
+  CHECK(j.at("validated") == false);
+  CHECK(j.at("goal_reached") == false);
+  CHECK(j.at("failure_phase") == 2);
+  CHECK_THAT(j.at("failure_reason").get<std::string>(), Contains("not in the goal"));
+}
+
+TEST_CASE("replay refuses bad input with exit 2 and a precise message", "[sim][cli]") {
+  TempDir dir;
+  write_case(dir, make_plan());
+  SECTION("truncated plan") {
+    const std::string text = read_text(dir.path() / "plan.json");
+    dir.write("cut.json", text.substr(0, text.size() / 2));
+    const Run r = replay_cmd(dir, "cut.json");
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Contains("cut.json") && Contains("not valid JSON"));
+  }
+  SECTION("plan for another scene (scene_name)") {
+    write_case(dir, make_plan(), "tunnel");
+    const Run r = replay_cmd(dir, "plan.json");
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Contains("scene_name") && Contains("'tunnel'") && Contains("'sim_test'"));
+  }
+  SECTION("plan starting away from the agent start") {
+    write_case(dir, make_plan(0.5));
+    const Run r = replay_cmd(dir, "plan.json");
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Contains("phases[0].path[0]") && Contains("(-1.0000, 0.5000)"));
+  }
+  SECTION("missing scene file") {
+    std::filesystem::remove(dir.path() / "scene.yaml");
+    const Run r = replay_cmd(dir, "plan.json");
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Contains("scene.yaml") && Contains("--scene"));
+  }
+  SECTION("missing plan file") {
+    const Run r = replay_cmd(dir, "nothing.json");
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Contains("nothing.json"));
+  }
+}
