@@ -1,0 +1,187 @@
+// `regrasp map SCENE ...`: grasp anchors, the regrasp map (Algorithms 1-2), JSON and pictures.
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "collision/collision_world.h"
+#include "collision/esdf.h"
+#include "core/error.h"
+#include "core/scene.h"
+#include "map/graph_search.h"
+#include "map/regrasp_plans.h"
+#include "viz/map_pictures.h"
+
+namespace regrasp::cli {
+namespace {
+
+struct MapArgs {
+  std::string scene;
+  GraspOptions grasps;
+  MapOptions map;
+  std::uint64_t seed = 1;
+  int repeat = 1;
+  std::string json, picture, esdf_picture, graph_picture, grasps_picture;
+  bool no_esdf = false;
+};
+
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n == 0 ? 0.0 : (n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]));
+}
+
+nlohmann::json vec(const Vec2& p) { return nlohmann::json::array({p.x(), p.y()}); }
+
+nlohmann::json to_json(const MapArgs& args, const Scene& scene, const RegraspPlans& r,
+                       const std::vector<MapTimings>& runs) {
+  auto med = [&](double MapTimings::*field) {
+    std::vector<double> v;
+    for (const auto& t : runs) v.push_back(t.*field);
+    return median(v);
+  };
+  const RegraspMap& m = r.map;
+  nlohmann::json j;
+  j["scene"] = args.scene;
+  j["grasps"] = m.grasps();
+  j["voxel"] = m.grid.voxel;
+  j["cells"] = m.grid.cells();
+  j["free_cells"] = m.stats.free_cells;
+  j["areas"] = m.areas.size();
+  j["nodes"] = m.nodes.size();
+  j["edges"] = m.edges.size();
+  j["min_regrasps"] = r.min_regrasps;
+  j["time_s"] = med(&MapTimings::total_s);
+  j["grasps_s"] = med(&MapTimings::grasps_s);
+  j["esdf_s"] = med(&MapTimings::esdf_s);
+  j["scores_s"] = med(&MapTimings::scores_s);
+  j["segment_s"] = med(&MapTimings::segment_s);
+  j["graph_s"] = med(&MapTimings::graph_s);
+  j["search_s"] = med(&MapTimings::search_s);
+  j["final_level_s"] = med(&MapTimings::final_level_s);
+  j["repeat"] = runs.size();
+  j["threads"] = args.map.threads;
+  j["seed"] = args.seed;
+  j["alpha"] = args.map.alpha;
+  j["samples"] = args.map.feasibility.samples;
+  j["epsilon"] = args.map.feasibility.epsilon;
+  j["esdf_voxel"] = args.map.use_esdf ? nlohmann::json(args.map.esdf_voxel) : nlohmann::json(nullptr);
+  j["found"] = r.found();
+  j["path_regrasps"] = r.found() ? count_regrasps(m, r.path) : -1;
+  j["path_cost"] = r.found() ? r.state.distance[r.path.front()] : -1.0;
+  nlohmann::json anchors = nlohmann::json::array();
+  for (const Vec2& u : m.anchors) anchors.push_back(vec(u));
+  j["anchors"] = anchors;
+  nlohmann::json path = nlohmann::json::array();
+  for (int n : r.path) path.push_back({{"area", m.nodes[n].area}, {"grasp", m.nodes[n].grasp}});
+  j["path"] = path;
+  nlohmann::json legs = nlohmann::json::array();
+  for (const RegraspLeg& leg : regrasp_legs(m, r.path, scene.goal))
+    legs.push_back({{"grasp", leg.grasp}, {"u", vec(m.anchors[leg.grasp])}, {"areas", leg.areas},
+                    {"place", vec(leg.place)}});
+  j["regrasp_sequence"] = legs;
+  nlohmann::json levels = nlohmann::json::array();
+  for (const MapLevel& l : r.levels)
+    levels.push_back({{"voxel", l.voxel}, {"cells", l.cells}, {"free_cells", l.free_cells}, {"areas", l.areas},
+                      {"nodes", l.nodes}, {"edges", l.edges}, {"path", l.path}, {"scores_s", l.stats.scores_s},
+                      {"segment_s", l.stats.segment_s}, {"graph_s", l.stats.graph_s},
+                      {"esdf_decided", l.stats.checks.esdf_decided}, {"bullet_calls", l.stats.checks.bullet_calls}});
+  j["levels"] = levels;
+  j["failed_grasp_solves"] = r.grasps.failed_solves;
+  return j;
+}
+
+int run_map(const MapArgs& in) {
+  MapArgs args = in;
+  args.grasps.seed = args.seed;
+  args.map.feasibility.seed = args.seed;
+  args.map.use_esdf = !args.no_esdf;
+  if (args.repeat < 1) throw InputError("map: --repeat " + std::to_string(args.repeat) + " must be >= 1");
+  if (args.map.threads < 0) throw InputError("map: --threads must be >= 0 (0: all cores)");
+  const Scene scene = load_scene(args.scene);
+  const CollisionWorld world(scene);
+  std::optional<RegraspPlans> result;
+  std::vector<MapTimings> runs;
+  for (int i = 0; i < args.repeat; ++i) {
+    result = find_regrasp_plans(world, args.grasps, args.map);
+    runs.push_back(result->timings);
+  }
+  const RegraspPlans& r = *result;
+  const nlohmann::json j = to_json(args, scene, r, runs);
+
+  std::printf("%s: K %d, voxel %.4f m (%zu level%s), %d cells, %d free, %zu areas, %zu nodes, %zu edges\n",
+              scene.name.c_str(), r.map.grasps(), r.map.grid.voxel, r.levels.size(), r.levels.size() == 1 ? "" : "s",
+              r.map.grid.cells(), r.map.stats.free_cells, r.map.areas.size(), r.map.nodes.size(), r.map.edges.size());
+  std::printf("min_regrasps %d; best path: %s\n", r.min_regrasps,
+              r.found() ? (std::to_string(j["path_regrasps"].get<int>()) + " regrasp(s), " +
+                           std::to_string(r.path.size()) + " nodes").c_str()
+                        : "none");
+  std::printf("time %.4f s%s: grasps %.4f, esdf %.4f, scores %.4f, segment %.4f, graph %.4f, search %.4f "
+              "(final level %.4f)\n",
+              j["time_s"].get<double>(), args.repeat > 1 ? (" (median of " + std::to_string(args.repeat) + ")").c_str() : "",
+              j["grasps_s"].get<double>(), j["esdf_s"].get<double>(), j["scores_s"].get<double>(),
+              j["segment_s"].get<double>(), j["graph_s"].get<double>(), j["search_s"].get<double>(),
+              j["final_level_s"].get<double>());
+  if (!args.json.empty()) {
+    std::ofstream out(args.json);
+    if (!out) throw InputError(args.json + ": cannot write the JSON file (is the folder writable?)");
+    out << j.dump(2) << "\n";
+  }
+  if (!args.picture.empty()) viz::write_segmentation_picture(scene, r.map, args.picture);
+  if (!args.graph_picture.empty()) viz::write_graph_picture(scene, r.map, r.path, args.graph_picture);
+  if (!args.grasps_picture.empty()) viz::write_grasps_picture(scene, r.grasps, args.grasps_picture);
+  if (!args.esdf_picture.empty()) {
+    const Esdf esdf(scene, args.map.esdf_voxel);
+    viz::write_esdf_picture(scene, esdf, args.esdf_picture);
+  }
+  return r.min_regrasps >= 0 ? 0 : 1;
+}
+
+}  // namespace
+
+void add_map_command(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand(
+      "map",
+      "Build the regrasp map of a scene (paper Alg. 1-2): K grasp anchors from Ipopt grasp NLPs and k-means,\n"
+      "feasibility scores phi (Eq. 2) on a grid of object positions, areas of equal grasp signatures, the\n"
+      "graph of (area, grasp) states with Eq. 4 weights, and Dijkstra to the goal. The voxel starts at\n"
+      "--voxel and is halved until a start-to-goal path exists or it falls below --min-voxel.\n"
+      "Prints a summary; --json writes grasps, voxel, cells, free_cells, areas, nodes, edges, min_regrasps,\n"
+      "time_s and the per-stage times, the path and the regrasp sequence. Exit 0 if a path exists, 1 if not.\n"
+      "Example: regrasp map scenes/tunnel.yaml --json m.json -o m.png --graph-picture g.png");
+  auto a = std::make_shared<MapArgs>();
+  cmd->add_option("SCENE", a->scene, "scene file (YAML, DESIGN.md section 2)")->required();
+  cmd->add_option("--grasps", a->grasps.count, "K, number of grasp anchors (1..64)")->capture_default_str();
+  cmd->add_option("--grasp-samples", a->grasps.samples, "grasp NLPs solved before clustering (>= K)")
+      ->capture_default_str();
+  cmd->add_option("--voxel", a->map.voxel, "first (coarsest) voxel v0 of Alg. 1 (m)")->capture_default_str();
+  cmd->add_option("--min-voxel", a->map.min_voxel, "gamma: smallest voxel tried (m); >= --voxel: one level")
+      ->capture_default_str();
+  cmd->add_option("--alpha", a->map.alpha, "feasibility threshold: grasp valid iff phi >= alpha, in (0, 1]")
+      ->capture_default_str();
+  cmd->add_option("--samples", a->map.feasibility.samples, "B, perturbed grasps per score (1..255)")
+      ->capture_default_str();
+  cmd->add_option("--epsilon", a->map.feasibility.epsilon, "perturbation radius of the grasps (m)")
+      ->capture_default_str();
+  cmd->add_option("--esdf-voxel", a->map.esdf_voxel, "voxel of the ESDF pre-filter (m)")->capture_default_str();
+  cmd->add_flag("--no-esdf", a->no_esdf, "ask Bullet for every check (no ESDF pre-filter)");
+  cmd->add_option("--seed", a->seed, "seed of the grasp starts, k-means++ and the perturbations")
+      ->capture_default_str();
+  cmd->add_option("--threads", a->map.threads, "score threads, 0 = all cores")->capture_default_str();
+  cmd->add_option("--repeat", a->repeat, "build N times and report median times")->capture_default_str();
+  cmd->add_option("--json", a->json, "write the map summary as JSON");
+  cmd->add_option("-o,--picture", a->picture, "segmentation picture (.png or .svg)");
+  cmd->add_option("--esdf-picture", a->esdf_picture, "ESDF heat map picture (.png or .svg)");
+  cmd->add_option("--graph-picture", a->graph_picture, "regrasp sequence over the scene (.png or .svg)");
+  cmd->add_option("--grasps-picture", a->grasps_picture, "grasp NLP solutions and anchors (.png or .svg)");
+  cmd->callback([a, &exit_code] { exit_code = run_map(*a); });
+}
+
+}  // namespace regrasp::cli

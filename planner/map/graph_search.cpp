@@ -1,0 +1,195 @@
+/// \file Dijkstra, 0-1 BFS and the refinement queries on a regrasp map (see graph_search.h).
+#include "map/graph_search.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <functional>
+#include <queue>
+#include <string>
+
+#include "core/error.h"
+
+namespace regrasp {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+double weight_of(const RegraspMap& map, const MapState& state, int e) {
+  const MapEdge& edge = map.edges[e];
+  return -std::log(std::min(state.phi[edge.a], state.phi[edge.b]) - map.weight_epsilon);
+}
+
+void check_node(const RegraspMap& map, int node, const char* what) {
+  if (node < 0 || node >= static_cast<int>(map.nodes.size()))
+    throw InputError(std::string("map: ") + what + ": node " + std::to_string(node) + " is not in [0, " +
+                     std::to_string(map.nodes.size()) + ")");
+}
+
+void reweigh_node(const RegraspMap& map, MapState& state, int node) {
+  for (int i = map.adjacency_offsets[node]; i < map.adjacency_offsets[node + 1]; ++i)
+    state.weight[map.adjacency[i]] = weight_of(map, state, map.adjacency[i]);
+}
+
+}  // namespace
+
+MapState make_state(const RegraspMap& map) {
+  MapState s;
+  s.phi.resize(map.nodes.size());
+  for (size_t n = 0; n < map.nodes.size(); ++n) s.phi[n] = map.area_phi(map.nodes[n].area, map.nodes[n].grasp);
+  compute_weights(map, s);
+  find_paths(map, s);
+  return s;
+}
+
+void compute_weights(const RegraspMap& map, MapState& state) {
+  state.weight.resize(map.edges.size());
+  for (size_t e = 0; e < map.edges.size(); ++e) state.weight[e] = weight_of(map, state, static_cast<int>(e));
+}
+
+void find_paths(const RegraspMap& map, MapState& state) {
+  const int N = static_cast<int>(map.nodes.size());
+  state.distance.assign(N, kInf);
+  state.next.assign(N, -1);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  for (int g : map.goal_nodes) {
+    state.distance[g] = 0.0;
+    heap.emplace(0.0, g);
+  }
+  while (!heap.empty()) {
+    const auto [d, n] = heap.top();
+    heap.pop();
+    if (d > state.distance[n]) continue;
+    for (int i = map.adjacency_offsets[n]; i < map.adjacency_offsets[n + 1]; ++i) {
+      const int e = map.adjacency[i];
+      const int m = map.edges[e].a == n ? map.edges[e].b : map.edges[e].a;
+      const double dm = d + state.weight[e];
+      if (dm < state.distance[m]) {
+        state.distance[m] = dm;
+        state.next[m] = n;
+        heap.emplace(dm, m);
+      }
+    }
+  }
+}
+
+void set_phi(const RegraspMap& map, MapState& state, int node, double phi, const UpdateRule& rule) {
+  check_node(map, node, "set_phi");
+  if (!(rule.min_phi > map.weight_epsilon))
+    throw InputError("map: update rule min_phi must exceed the weight epsilon");
+  state.phi[node] = std::clamp(phi, rule.min_phi, 1.0);
+  reweigh_node(map, state, node);
+  find_paths(map, state);
+}
+
+void update(const RegraspMap& map, MapState& state, int node, bool succeeded, const UpdateRule& rule) {
+  check_node(map, node, "update");
+  const double p = state.phi[node];
+  set_phi(map, state, node, succeeded ? p + rule.success_gain * (1.0 - p) : p * rule.failure_factor, rule);
+}
+
+int best_start_node(const RegraspMap& map, const MapState& state) {
+  int best = -1;
+  for (int n : map.start_nodes)
+    if (state.distance[n] < kInf && (best < 0 || state.distance[n] < state.distance[best])) best = n;
+  return best;
+}
+
+std::vector<int> path_to_goal(const RegraspMap& map, const MapState& state, int node) {
+  check_node(map, node, "path_to_goal");
+  std::vector<int> path;
+  if (!(state.distance[node] < kInf)) return path;
+  for (int n = node; n >= 0; n = state.next[n]) path.push_back(n);
+  return path;
+}
+
+int count_regrasps(const RegraspMap& map, const std::vector<int>& path) {
+  int r = 0;
+  for (size_t i = 1; i < path.size(); ++i) r += map.nodes[path[i]].area == map.nodes[path[i - 1]].area ? 1 : 0;
+  return r;
+}
+
+int min_regrasps(const RegraspMap& map) {
+  const int N = static_cast<int>(map.nodes.size());
+  std::vector<int> dist(N, std::numeric_limits<int>::max());
+  std::deque<int> queue;
+  for (int s : map.start_nodes) {
+    dist[s] = 0;
+    queue.push_back(s);
+  }
+  while (!queue.empty()) {
+    const int n = queue.front();
+    queue.pop_front();
+    for (int i = map.adjacency_offsets[n]; i < map.adjacency_offsets[n + 1]; ++i) {
+      const MapEdge& e = map.edges[map.adjacency[i]];
+      const int m = e.a == n ? e.b : e.a;
+      const int dm = dist[n] + (e.regrasp ? 1 : 0);
+      if (dm < dist[m]) {
+        dist[m] = dm;
+        if (e.regrasp) queue.push_back(m); else queue.push_front(m);
+      }
+    }
+  }
+  int best = -1;
+  for (int g : map.goal_nodes)
+    if (dist[g] != std::numeric_limits<int>::max() && (best < 0 || dist[g] < best)) best = dist[g];
+  return best;
+}
+
+std::vector<RegraspLeg> regrasp_legs(const RegraspMap& map, const std::vector<int>& path, const Rect& goal) {
+  std::vector<RegraspLeg> legs;
+  for (size_t i = 0; i < path.size(); ++i) {
+    const MapNode& n = map.nodes[path[i]];
+    if (legs.empty() || (i > 0 && map.nodes[path[i - 1]].area == n.area)) {
+      legs.emplace_back();
+      legs.back().grasp = n.grasp;
+    }
+    legs.back().areas.push_back(n.area);
+    legs.back().nodes.push_back(path[i]);
+  }
+  for (size_t l = 0; l < legs.size(); ++l) {
+    const int area = legs[l].areas.back();
+    legs[l].place = l + 1 < legs.size() ? map.placement(area, legs[l].grasp, legs[l + 1].grasp)
+                                        : map.placement(area, legs[l].grasp, legs[l].grasp, &goal);
+  }
+  return legs;
+}
+
+int next_node(const RegraspMap& map, const MapState& state, int node) {
+  const std::vector<int> path = path_to_goal(map, state, node);
+  if (path.empty()) return -1;
+  auto regrasp = [&](size_t i) { return map.nodes[path[i]].area == map.nodes[path[i + 1]].area; };
+  size_t i = 0;
+  if (path.size() > 1 && regrasp(0)) i = 1;
+  while (i + 1 < path.size() && !regrasp(i)) ++i;
+  return path[i];
+}
+
+std::vector<int> one_regrasp_candidates(const RegraspMap& map, const MapState& state, int node) {
+  check_node(map, node, "one_regrasp_candidates");
+  std::vector<char> seen(map.nodes.size(), 0);
+  std::vector<int> out, stack;
+  for (int k = 0; k < map.grasps(); ++k) {
+    const int s = map.node_of(map.nodes[node].area, k);
+    if (s < 0) continue;
+    stack.assign(1, s);
+    seen[s] = 1;
+    while (!stack.empty()) {  // transport component of grasp k
+      const int n = stack.back();
+      stack.pop_back();
+      if (state.distance[n] < kInf) out.push_back(n);
+      for (int i = map.adjacency_offsets[n]; i < map.adjacency_offsets[n + 1]; ++i) {
+        const MapEdge& e = map.edges[map.adjacency[i]];
+        const int m = e.a == n ? e.b : e.a;
+        if (!e.regrasp && !seen[m]) { seen[m] = 1; stack.push_back(m); }
+      }
+    }
+  }
+  std::sort(out.begin(), out.end(), [&](int a, int b) {
+    return state.distance[a] < state.distance[b] || (state.distance[a] == state.distance[b] && a < b);
+  });
+  return out;
+}
+
+}  // namespace regrasp

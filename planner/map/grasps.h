@@ -1,0 +1,51 @@
+#pragma once
+/// \file Grasp anchors (paper section IV-A): the agent positions p_OA relative to the object centre at
+/// which the agent disc touches the object, found by solving many small grasp NLPs with Ipopt from
+/// random starts and clustering the solutions with seeded k-means++ into K representatives.
+#include <cstdint>
+#include <vector>
+
+#include "collision/collision_world.h"
+#include "core/geometry.h"
+
+namespace regrasp {
+
+/// Options of generate_grasps().
+struct GraspOptions final {
+  int count = 24;            ///< K, number of anchors, in [1, 64] (signatures are 64-bit masks)
+  int samples = 300;         ///< grasp NLPs solved (random starts), >= count
+  std::uint64_t seed = 1;    ///< seeds the starts and k-means++; same seed, same anchors
+  /// Starts are uniform in the object's footprint bounding box grown by the agent radius plus this
+  /// margin (m, >= 0). With margin = agent radius the starts project nearly uniformly onto the
+  /// touching curve for boxes (the ends get their fair share of solutions).
+  double start_margin = -1.0;  ///< < 0 means "the agent radius"
+  double tolerance = 1e-9;        ///< Ipopt `tol` (and `constr_viol_tol`)
+  double touch_tolerance = 1e-7;  ///< a solution is accepted iff |d(p)| <= this (m)
+  int kmeans_iterations = 100; ///< Lloyd iterations at most
+};
+
+/// The anchors and everything needed to draw the paper's Fig. 2.
+struct GraspSet final {
+  /// K anchors p_OA (m, object frame), sorted by angle atan2(y, x) in [0, 2 pi) so that colours are
+  /// stable; each touches the object (|signed distance| < 1e-6 m).
+  std::vector<Vec2> anchors;
+  std::vector<Vec2> solutions;  ///< every accepted NLP solution p_OA (m)
+  std::vector<int> cluster;     ///< per solution: index of its anchor in `anchors`
+  int failed_solves = 0;        ///< NLPs that did not converge or did not touch (discarded)
+  long long iterations = 0;     ///< Ipopt iterations over all solves
+  [[nodiscard]] int size() const { return static_cast<int>(anchors.size()); }
+};
+
+/// Solves options.samples grasp NLPs  min_p ||p - p0||^2  s.t.  d(p) = 0, where d is the signed
+/// distance between the agent disc at p and the object at the origin (CollisionWorld::agent_object),
+/// then clusters the solutions (k-means++ seeded by options.seed) and returns, for each cluster, the
+/// solution nearest its centre. Deterministic for a seed. Runs Ipopt on the calling thread only.
+/// Throws InputError on bad options or if fewer than K solutions converge.
+[[nodiscard]] GraspSet generate_grasps(const CollisionWorld& world, const GraspOptions& options = {});
+
+/// Seeded k-means with k-means++ initialisation on 2-D points. Returns per point its cluster in
+/// [0, k) and writes the centres. Deterministic for a seed. Requires 1 <= k <= points.size().
+std::vector<int> kmeans(const std::vector<Vec2>& points, int k, std::uint64_t seed, int iterations,
+                        std::vector<Vec2>& centres);
+
+}  // namespace regrasp

@@ -1,0 +1,299 @@
+/// \file Algorithm 2: scores, segmentation and graph of the regrasp map (see regrasp_map.h).
+#include "map/regrasp_map.h"
+
+#include <algorithm>
+#include <atomic>
+#include <bit>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <thread>
+
+#include "core/error.h"
+
+namespace regrasp {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+/// Runs work(row, worker) for every row 0..rows-1 on `threads` workers (rows handed out in order).
+template <class Work>
+void parallel_rows(int rows, int threads, const Work& work) {
+  std::atomic<int> next_row{0};
+  auto run = [&](int w) {
+    for (int j = next_row++; j < rows; j = next_row++) work(j, w);
+  };
+  if (threads <= 1) {
+    run(0);
+    return;
+  }
+  std::vector<std::thread> pool;
+  for (int w = 0; w < threads; ++w) pool.emplace_back(run, w);
+  for (auto& t : pool) t.join();
+}
+
+/// Fills counts and the object-free flags of all cells, rows handed out to `threads` workers.
+/// Every cell is computed independently, so the result does not depend on the thread count.
+void compute_scores(const FeasibilityChecker& checker, const MapGrid& grid, int threads,
+                    std::vector<std::uint8_t>& counts, std::vector<char>& free, CheckStats& stats) {
+  const int K = checker.grasps();
+  counts.assign(static_cast<size_t>(grid.cells()) * K, 0);
+  free.assign(grid.cells(), 0);
+  std::vector<CheckStats> worker_stats(threads);
+  parallel_rows(grid.ny, threads, [&](int j, int w) {
+    for (int i = 0; i < grid.nx; ++i) {
+      const int cell = j * grid.nx + i;
+      const Vec2 p = grid.center(cell);
+      if (!checker.object_free(p, &worker_stats[w])) continue;
+      free[cell] = 1;
+      checker.scores(p, &counts[static_cast<size_t>(cell) * K], &worker_stats[w]);
+    }
+  });
+  for (const auto& s : worker_stats) stats.add(s);
+}
+
+/// links[c] bit 0: the object can move from cell c to its right neighbour, bit 1: to the one above.
+/// Only between cells that both have a grasp (the only links the graph uses).
+void compute_links(const FeasibilityChecker& checker, const MapGrid& grid, int threads,
+                   const std::vector<std::uint64_t>& sig, std::vector<std::uint8_t>& links,
+                   CheckStats& stats) {
+  links.assign(grid.cells(), 0);
+  std::vector<CheckStats> worker_stats(threads);
+  parallel_rows(grid.ny, threads, [&](int j, int w) {
+    for (int i = 0; i < grid.nx; ++i) {
+      const int c = j * grid.nx + i;
+      if (!sig[c]) continue;
+      const Vec2 p = grid.center(c);
+      if (i + 1 < grid.nx && sig[c + 1] && checker.object_path_free(p, grid.center(c + 1), &worker_stats[w]))
+        links[c] |= 1;
+      if (j + 1 < grid.ny && sig[c + grid.nx] &&
+          checker.object_path_free(p, grid.center(c + grid.nx), &worker_stats[w]))
+        links[c] |= 2;
+    }
+  });
+  for (const auto& s : worker_stats) stats.add(s);
+}
+
+}  // namespace
+
+int MapGrid::cell_at(const Vec2& p) const {
+  const double fx = (p.x() - origin.x()) / voxel, fy = (p.y() - origin.y()) / voxel;
+  if (!(fx >= 0.0 && fy >= 0.0)) return -1;
+  const int i = static_cast<int>(fx), j = static_cast<int>(fy);
+  if (i >= nx || j >= ny) return -1;
+  return j * nx + i;
+}
+
+Rect MapGrid::cell_rect(int cell) const {
+  const Vec2 lo = origin + voxel * Vec2(cell % nx, cell / nx);
+  return {lo, lo + Vec2(voxel, voxel)};
+}
+
+MapGrid make_grid(const Scene& scene, double voxel) {
+  if (!(voxel > 0.0) || !std::isfinite(voxel))
+    throw InputError("map: voxel = " + std::to_string(voxel) + " must be a positive length (m); pass --voxel 0.1");
+  const Rect b = scene.object_center_bounds();
+  if (b.empty()) throw InputError(scene.file.string() + ": bounds: the object does not fit inside; enlarge bounds");
+  MapGrid g;
+  g.voxel = voxel;
+  const Vec2 size = b.size();
+  g.nx = std::max(1, static_cast<int>(std::floor(size.x() / voxel + 1e-9)));
+  g.ny = std::max(1, static_cast<int>(std::floor(size.y() / voxel + 1e-9)));
+  if (static_cast<double>(g.nx) * g.ny > 2e7)
+    throw InputError("map: voxel " + std::to_string(voxel) + " m gives more than 2e7 cells; use a larger voxel");
+  g.origin = b.center() - 0.5 * voxel * Vec2(g.nx, g.ny);
+  return g;
+}
+
+int RegraspMap::area_at(const Vec2& p_WO) const {
+  const int cell = grid.cell_at(p_WO);
+  return cell < 0 ? kCellBlocked : cell_area[cell];
+}
+
+int RegraspMap::node_of(int area, int k) const {
+  const std::uint64_t sig = areas[area].signature;
+  if (k < 0 || k >= grasps() || !((sig >> k) & 1u)) return -1;
+  const std::uint64_t below = k == 0 ? 0 : (sig & ((~0ull) >> (64 - k)));
+  return areas[area].first_node + std::popcount(below);
+}
+
+std::vector<int> RegraspMap::neighbours(int node) const {
+  std::vector<int> out;
+  for (int i = adjacency_offsets[node]; i < adjacency_offsets[node + 1]; ++i) {
+    const MapEdge& e = edges[adjacency[i]];
+    out.push_back(e.a == node ? e.b : e.a);
+  }
+  return out;
+}
+
+Vec2 RegraspMap::placement(int area, int ka, int kb, const Rect* in_goal) const {
+  const MapArea& a = areas[area];
+  bool any_in_goal = false;
+  if (in_goal)
+    for (int c : a.cells) any_in_goal = any_in_goal || in_goal->contains(grid.center(c));
+  int best = a.cells.front();
+  double best_phi = -1.0, best_d = std::numeric_limits<double>::infinity();
+  for (int c : a.cells) {
+    const Vec2 p = grid.center(c);
+    if (any_in_goal && !in_goal->contains(p)) continue;
+    const double ph = std::min(phi(c, ka), phi(c, kb));
+    const double d = (p - a.centroid).squaredNorm();
+    if (ph > best_phi || (ph == best_phi && d < best_d)) { best = c; best_phi = ph; best_d = d; }
+  }
+  return grid.center(best);
+}
+
+RegraspMap build_regrasp_map(const CollisionWorld& world, const Esdf* esdf,
+                             const std::vector<Vec2>& anchors, double voxel, const MapOptions& options) {
+  const Scene& scene = world.scene();
+  const int K = static_cast<int>(anchors.size());
+  if (K < 1 || K > 64) throw InputError("map: " + std::to_string(K) + " grasps; need 1..64");
+  if (!(options.alpha > 0.0 && options.alpha <= 1.0))
+    throw InputError("map: alpha = " + std::to_string(options.alpha) + " must be in (0, 1]; pass --alpha 0.5");
+  if (!(options.weight_epsilon > 0.0 && options.weight_epsilon < options.alpha))
+    throw InputError("map: weight epsilon must be in (0, alpha)");
+
+  RegraspMap map;
+  map.grid = make_grid(scene, voxel);
+  map.anchors = anchors;
+  map.samples = options.feasibility.samples;
+  map.alpha = options.alpha;
+  map.weight_epsilon = options.weight_epsilon;
+  const MapGrid& g = map.grid;
+
+  // 1. Scores phi(q, u_k) for every cell.
+  auto t0 = std::chrono::steady_clock::now();
+  const FeasibilityChecker checker(world, anchors, options.feasibility, esdf);
+  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  threads = std::clamp(threads, 1, std::max(1, g.ny));
+  std::vector<char> free;
+  compute_scores(checker, g, threads, map.counts, free, map.stats.checks);
+  map.stats.scores_s = seconds_since(t0);
+
+  // 2. Signatures and segmentation: 4-connected components of equal non-empty signatures.
+  t0 = std::chrono::steady_clock::now();
+  const int min_count = static_cast<int>(std::ceil(options.alpha * map.samples - 1e-9));
+  std::vector<std::uint64_t> sig(g.cells(), 0);
+  map.cell_area.assign(g.cells(), kCellBlocked);
+  for (int c = 0; c < g.cells(); ++c) {
+    if (!free[c]) continue;
+    ++map.stats.free_cells;
+    for (int k = 0; k < K; ++k)
+      if (map.counts[static_cast<size_t>(c) * K + k] >= min_count) sig[c] |= 1ull << k;
+    map.cell_area[c] = sig[c] ? -3 : kCellNoGrasp;  // -3: not yet labelled
+  }
+  compute_links(checker, g, threads, sig, map.links, map.stats.checks);
+  const std::vector<std::uint8_t>& links = map.links;
+  std::vector<int> stack;
+  for (int c0 = 0; c0 < g.cells(); ++c0) {
+    if (map.cell_area[c0] != -3) continue;
+    const int id = static_cast<int>(map.areas.size());
+    MapArea area;
+    area.signature = sig[c0];
+    map.cell_area[c0] = id;
+    stack.assign(1, c0);
+    while (!stack.empty()) {
+      const int c = stack.back();
+      stack.pop_back();
+      area.cells.push_back(c);
+      const int i = c % g.nx, j = c / g.nx;
+      const int nb[4] = {i > 0 && (links[c - 1] & 1) ? c - 1 : -1, (links[c] & 1) ? c + 1 : -1,
+                         j > 0 && (links[c - g.nx] & 2) ? c - g.nx : -1, (links[c] & 2) ? c + g.nx : -1};
+      for (int n : nb) {
+        if (n >= 0 && map.cell_area[n] == -3 && sig[n] == area.signature) {
+          map.cell_area[n] = id;
+          stack.push_back(n);
+        }
+      }
+    }
+    std::sort(area.cells.begin(), area.cells.end());
+    area.phi.assign(K, 0.0);
+    for (int c : area.cells) {
+      area.centroid += g.center(c);
+      area.goal = area.goal || scene.goal.contains(g.center(c));
+      for (int k = 0; k < K; ++k)
+        if ((area.signature >> k) & 1u) area.phi[k] += map.phi(c, k);
+    }
+    const double n = static_cast<double>(area.cells.size());
+    area.centroid /= n;
+    for (double& p : area.phi) p /= n;
+    map.areas.push_back(std::move(area));
+  }
+  map.stats.segment_s = seconds_since(t0);
+
+  // 3. Graph: nodes (area, grasp); regrasp edges inside an area, transport edges between adjacent
+  // areas for their common grasps.
+  t0 = std::chrono::steady_clock::now();
+  for (int a = 0; a < static_cast<int>(map.areas.size()); ++a) {
+    map.areas[a].first_node = static_cast<int>(map.nodes.size());
+    for (int k = 0; k < K; ++k)
+      if ((map.areas[a].signature >> k) & 1u) map.nodes.push_back({a, k});
+  }
+  std::vector<std::pair<int, int>> adjacent;
+  for (int c = 0; c < g.cells(); ++c) {
+    const int a = map.cell_area[c];
+    if (a < 0) continue;
+    if ((links[c] & 1) && map.cell_area[c + 1] != a)
+      adjacent.emplace_back(std::min(a, map.cell_area[c + 1]), std::max(a, map.cell_area[c + 1]));
+    if ((links[c] & 2) && map.cell_area[c + g.nx] != a)
+      adjacent.emplace_back(std::min(a, map.cell_area[c + g.nx]), std::max(a, map.cell_area[c + g.nx]));
+  }
+  std::sort(adjacent.begin(), adjacent.end());
+  adjacent.erase(std::unique(adjacent.begin(), adjacent.end()), adjacent.end());
+  for (int a = 0; a < static_cast<int>(map.areas.size()); ++a) {  // regrasp edges
+    const int first = map.areas[a].first_node;
+    const int count = std::popcount(map.areas[a].signature);
+    for (int x = 0; x < count; ++x)
+      for (int y = x + 1; y < count; ++y) map.edges.push_back({first + x, first + y, true});
+  }
+  for (const auto& [a, b] : adjacent) {  // transport edges
+    map.areas[a].neighbours.push_back(b);
+    map.areas[b].neighbours.push_back(a);
+    const std::uint64_t common = map.areas[a].signature & map.areas[b].signature;
+    for (int k = 0; k < K; ++k)
+      if ((common >> k) & 1u) map.edges.push_back({map.node_of(a, k), map.node_of(b, k), false});
+  }
+  for (auto& area : map.areas) std::sort(area.neighbours.begin(), area.neighbours.end());
+  const int N = static_cast<int>(map.nodes.size());
+  map.adjacency_offsets.assign(N + 1, 0);
+  for (const auto& e : map.edges) { ++map.adjacency_offsets[e.a + 1]; ++map.adjacency_offsets[e.b + 1]; }
+  for (int n = 0; n < N; ++n) map.adjacency_offsets[n + 1] += map.adjacency_offsets[n];
+  map.adjacency.resize(map.adjacency_offsets[N]);
+  std::vector<int> fill(map.adjacency_offsets.begin(), map.adjacency_offsets.end() - 1);
+  for (int e = 0; e < static_cast<int>(map.edges.size()); ++e) {
+    map.adjacency[fill[map.edges[e].a]++] = e;
+    map.adjacency[fill[map.edges[e].b]++] = e;
+  }
+
+  // Start and goal nodes.
+  const int start_cell = g.cell_at(scene.object.start);
+  if (start_cell >= 0) {
+    map.start_area = map.cell_area[start_cell];
+    if (map.start_area < 0) {  // nearest of the 8 neighbours that lies in an area
+      double best = std::numeric_limits<double>::infinity();
+      const int i0 = start_cell % g.nx, j0 = start_cell / g.nx;
+      for (int dj = -1; dj <= 1; ++dj) {
+        for (int di = -1; di <= 1; ++di) {
+          const int i = i0 + di, j = j0 + dj;
+          if (i < 0 || j < 0 || i >= g.nx || j >= g.ny) continue;
+          const int c = j * g.nx + i;
+          const double d = (g.center(c) - scene.object.start).squaredNorm();
+          if (map.cell_area[c] >= 0 && d < best) { best = d; map.start_area = map.cell_area[c]; }
+        }
+      }
+      if (map.start_area < 0) map.start_area = -1;
+    }
+  }
+  if (map.start_area >= 0)
+    for (int k = 0; k < K; ++k)
+      if (const int n = map.node_of(map.start_area, k); n >= 0) map.start_nodes.push_back(n);
+  for (int n = 0; n < N; ++n)
+    if (map.areas[map.nodes[n].area].goal) map.goal_nodes.push_back(n);
+  map.stats.graph_s = seconds_since(t0);
+  return map;
+}
+
+}  // namespace regrasp

@@ -1,0 +1,143 @@
+#pragma once
+/// \file The regrasp map (paper section IV-B, Algorithm 2): a grid of object positions, the
+/// feasibility score phi(q, u_k) of every anchor in every cell, the signatures e(q) (bit k set iff
+/// phi >= alpha), the areas (4-connected cells with identical non-empty signatures, connected only
+/// where the object can slide between the two cell centres, so that coarse voxels never jump
+/// through an obstacle thinner than a voxel) and the graph of
+/// (area, grasp) nodes with regrasp edges (same area, different grasps) and transport edges (same
+/// grasp, adjacent areas). Immutable once built; the mutable weights and goal distances of a query
+/// live in MapState (graph_search.h), Pinocchio style: algo(map, state, ...).
+#include <cstdint>
+#include <vector>
+
+#include "collision/collision_world.h"
+#include "collision/esdf.h"
+#include "core/geometry.h"
+#include "map/feasibility.h"
+
+namespace regrasp {
+
+/// Regular grid of object centres over Scene::object_center_bounds(): nx * ny square cells of side
+/// `voxel`, centred on the bounds (every cell centre lies inside them). Cell id = j * nx + i.
+struct MapGrid final {
+  Vec2 origin{0.0, 0.0};  ///< lower-left corner of cell (0, 0) (m)
+  double voxel = 0.0;     ///< cell side (m)
+  int nx = 0;
+  int ny = 0;
+  [[nodiscard]] int cells() const { return nx * ny; }
+  [[nodiscard]] Vec2 center(int cell) const {
+    return origin + voxel * Vec2(cell % nx + 0.5, cell / nx + 0.5);
+  }
+  /// Cell containing p, or -1 if p is outside the grid.
+  [[nodiscard]] int cell_at(const Vec2& p) const;
+  [[nodiscard]] Rect cell_rect(int cell) const;
+};
+
+/// Options of one map (Algorithm 2) and of the multi-resolution search (Algorithm 1).
+struct MapOptions final {
+  FeasibilityOptions feasibility;  ///< B, epsilon
+  /// Feasibility threshold: a grasp is valid in a cell iff phi >= alpha. 0.5: a grasp is kept if at
+  /// least half of its perturbations are free, i.e. the anchor has room to be refined in some
+  /// direction; 1.0 would drop every grasp touching a wall tangentially.
+  double alpha = 0.5;
+  double voxel = 0.2;        ///< v0, first (coarsest) voxel of Algorithm 1 (m)
+  double min_voxel = 0.0125; ///< gamma: Algorithm 1 stops below it (m); >= voxel means one level
+  double weight_epsilon = 1e-3;  ///< the eps of Eq. 4, w = -log(min(phi, phi') - eps), in (0, alpha)
+  double esdf_voxel = 0.01;  ///< ESDF voxel (m) of the pre-filter
+  bool use_esdf = true;      ///< false: every check goes to Bullet (for tests)
+  int threads = 0;           ///< score threads; 0 = std::thread::hardware_concurrency()
+};
+
+/// Cell classes in RegraspMap::cell_area besides area ids >= 0.
+inline constexpr int kCellBlocked = -1;  ///< the object collides or leaves its bounds
+inline constexpr int kCellNoGrasp = -2;  ///< the object fits but no grasp has phi >= alpha
+
+/// A connected set of cells with one signature.
+struct MapArea final {
+  std::uint64_t signature = 0;  ///< bit k set iff grasp k is valid in every cell of the area
+  std::vector<int> cells;       ///< cell ids, ascending
+  /// Mean of phi(q, u_k) over the cells, per grasp (0 outside the signature). The mean (rather than
+  /// the min, which is >= alpha by construction) tells a narrow, barely feasible strip from a broad
+  /// area where the grasp is robust, and it stays >= alpha for every grasp in the signature.
+  std::vector<double> phi;
+  Vec2 centroid{0.0, 0.0};      ///< mean cell centre (m)
+  bool goal = false;            ///< some cell centre lies in Scene::goal
+  int first_node = 0;           ///< id of node (area, lowest grasp of the signature)
+  std::vector<int> neighbours;  ///< adjacent areas (sharing a cell side), ascending
+};
+
+/// A grasp state (area, grasp).
+struct MapNode final {
+  int area = 0;
+  int grasp = 0;
+};
+
+/// An undirected edge between two nodes; regrasp: same area; otherwise transport: same grasp.
+struct MapEdge final {
+  int a = 0;
+  int b = 0;
+  bool regrasp = false;
+};
+
+/// Counters and times (s) of building one map.
+struct MapBuildStats final {
+  double scores_s = 0.0;
+  double segment_s = 0.0;
+  double graph_s = 0.0;
+  int free_cells = 0;  ///< cells where the object is free
+  CheckStats checks;
+};
+
+/// The regrasp map at one voxel size. Immutable value type.
+struct RegraspMap final {
+  MapGrid grid;
+  std::vector<Vec2> anchors;         ///< the K grasps p_OA (m)
+  int samples = 1;                   ///< B: phi = count / B
+  double alpha = 0.5;
+  double weight_epsilon = 1e-3;
+  std::vector<std::uint8_t> counts;  ///< per cell * K + k: free perturbed samples (0 if blocked)
+  std::vector<int> cell_area;        ///< per cell: area id, kCellBlocked or kCellNoGrasp
+  /// Per cell, between cells that both have a grasp: bit 0 set iff the object can translate to the
+  /// right neighbour (cell + 1), bit 1 iff to the one above (cell + nx), without collision
+  /// (FeasibilityChecker::object_path_free). Areas and transport edges use only these links.
+  std::vector<std::uint8_t> links;
+  std::vector<MapArea> areas;
+  std::vector<MapNode> nodes;        ///< ordered by area, then grasp
+  std::vector<MapEdge> edges;
+  std::vector<int> adjacency_offsets;  ///< CSR: edges of node n are adjacency[offsets[n]..offsets[n+1])
+  std::vector<int> adjacency;          ///< edge ids
+  int start_area = -1;               ///< area of the object start (-1 if none)
+  std::vector<int> start_nodes;      ///< (start_area, u) for u in its signature
+  std::vector<int> goal_nodes;       ///< nodes of goal areas
+  MapBuildStats stats;
+
+  [[nodiscard]] int grasps() const { return static_cast<int>(anchors.size()); }
+  /// phi(q, u_k) of a cell, in [0, 1].
+  [[nodiscard]] double phi(int cell, int k) const {
+    return counts[static_cast<size_t>(cell) * anchors.size() + k] / static_cast<double>(samples);
+  }
+  /// Area of the cell containing p_WO, or kCellBlocked / kCellNoGrasp (also outside the grid).
+  [[nodiscard]] int area_at(const Vec2& p_WO) const;
+  /// Aggregated phi(a, u_k) (MapArea::phi).
+  [[nodiscard]] double area_phi(int area, int k) const { return areas[area].phi[k]; }
+  /// Node (area, k), or -1 if k is not in the area's signature.
+  [[nodiscard]] int node_of(int area, int k) const;
+  /// Node ids adjacent to `node` (over regrasp and transport edges).
+  [[nodiscard]] std::vector<int> neighbours(int node) const;
+  /// A good place for the object in `area` to use grasps ka and kb (ka == kb: one grasp): the cell
+  /// centre maximising min(phi(cell, ka), phi(cell, kb)), ties to the one nearest the centroid; inside
+  /// Scene::goal if the area is a goal area and `in_goal` is set (if such a cell exists).
+  [[nodiscard]] Vec2 placement(int area, int ka, int kb, const Rect* in_goal = nullptr) const;
+};
+
+/// Algorithm 2 at one voxel: scores (in options.threads threads, identical results for any count),
+/// segmentation and graph. `esdf` may be null (Bullet only). Start area = area of the cell containing
+/// the object start; if that cell has no grasp, the nearest of its 8 neighbours that is in an area.
+[[nodiscard]] RegraspMap build_regrasp_map(const CollisionWorld& world, const Esdf* esdf,
+                                           const std::vector<Vec2>& anchors, double voxel,
+                                           const MapOptions& options);
+
+/// The grid build_regrasp_map() uses for a scene and voxel. Throws InputError if voxel <= 0.
+[[nodiscard]] MapGrid make_grid(const Scene& scene, double voxel);
+
+}  // namespace regrasp

@@ -1,0 +1,58 @@
+#pragma once
+/// \file Algorithm 1 (Find Regrasp Plans): grasp anchors once, then regrasp maps at voxel v0, v0/2,
+/// ... until a start-to-goal path exists or the voxel falls below gamma.
+#include <vector>
+
+#include "collision/collision_world.h"
+#include "collision/esdf.h"
+#include "map/graph_search.h"
+#include "map/grasps.h"
+#include "map/regrasp_map.h"
+
+namespace regrasp {
+
+/// One resolution level tried by Algorithm 1.
+struct MapLevel final {
+  double voxel = 0.0;   ///< m
+  int cells = 0;
+  int free_cells = 0;
+  int areas = 0;
+  int nodes = 0;
+  int edges = 0;
+  bool path = false;    ///< a start node reaches a goal node
+  MapBuildStats stats;
+};
+
+/// Wall times (s). scores/segment/graph are summed over all levels; `final_*` is the last level.
+struct MapTimings final {
+  double grasps_s = 0.0;
+  double esdf_s = 0.0;
+  double scores_s = 0.0;
+  double segment_s = 0.0;
+  double graph_s = 0.0;
+  double search_s = 0.0;     ///< find_paths + min_regrasps
+  double final_level_s = 0.0;  ///< scores + segment + graph + search of the final level only
+  double total_s = 0.0;      ///< everything, grasps included
+};
+
+/// Result of Algorithm 1: the final map, its query state and the best regrasp sequence.
+struct RegraspPlans final {
+  GraspSet grasps;
+  RegraspMap map;                 ///< the last (finest) level built
+  MapState state;                 ///< make_state(map)
+  int min_regrasps = -1;          ///< min_regrasps(map)
+  std::vector<int> path;          ///< best start-to-goal node path (empty if none)
+  std::vector<MapLevel> levels;
+  MapTimings timings;
+  [[nodiscard]] bool found() const { return !path.empty(); }
+};
+
+/// Algorithm 1 with precomputed anchors and ESDF (esdf may be null: Bullet only). Throws InputError
+/// on bad options (voxel <= 0, alpha outside (0, 1], ...).
+[[nodiscard]] RegraspPlans find_regrasp_plans(const CollisionWorld& world, const Esdf* esdf,
+                                              const GraspSet& grasps, const MapOptions& options);
+/// Algorithm 1 from scratch: generates the anchors and (if options.use_esdf) the ESDF, timing both.
+[[nodiscard]] RegraspPlans find_regrasp_plans(const CollisionWorld& world, const GraspOptions& grasp_options,
+                                              const MapOptions& options);
+
+}  // namespace regrasp

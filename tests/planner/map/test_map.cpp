@@ -1,0 +1,269 @@
+// Regrasp map on scenes built in code: segmentation and graph invariants, thread determinism,
+// the ESDF pre-filter, Dijkstra against Bellman-Ford, min_regrasps, update and next_node.
+#include <catch2/catch.hpp>
+
+#include <bit>
+#include <cmath>
+#include <limits>
+
+#include "collision/collision_world.h"
+#include "collision/esdf.h"
+#include "map/graph_search.h"
+#include "map/grasps.h"
+#include "map/regrasp_map.h"
+#include "map/regrasp_plans.h"
+#include "map_fixtures.h"
+
+using namespace regrasp;
+
+namespace {
+
+/// A 3 x 2 m room with a wall in the middle that leaves a gap at the top, and a post.
+Scene room() {
+  return test::map_scene({test::wall(0.0, -0.25, 0.1, 1.5), test::wall(0.8, 0.4, 0.3, 0.3),
+                          {CylinderShape{0.08, 0.3}, Pose2{-0.7, -0.3, 0.0}}},
+                         BoxShape{{0.5, 0.1, 0.1}}, {-1.0, 0.5}, {{1.0, -0.8}, {1.4, -0.4}},
+                         {{-1.5, -1.0}, {1.5, 1.0}});
+}
+
+struct Fixture {
+  Scene scene = room();
+  CollisionWorld world{scene};
+  GraspSet grasps = [this] {
+    GraspOptions g;
+    g.count = 12;
+    g.samples = 150;
+    return generate_grasps(world, g);
+  }();
+  Esdf esdf{scene, 0.01};
+};
+
+Fixture& fixture() {
+  static Fixture f;
+  return f;
+}
+
+MapOptions options(int threads = 1) {
+  MapOptions o;
+  o.threads = threads;
+  return o;
+}
+
+}  // namespace
+
+TEST_CASE("segmentation and graph satisfy their definitions", "[map]") {
+  Fixture& f = fixture();
+  const RegraspMap map = build_regrasp_map(f.world, &f.esdf, f.grasps.anchors, 0.05, options());
+  const MapGrid& g = map.grid;
+  const int K = map.grasps();
+  REQUIRE(K == 12);
+  REQUIRE(map.cell_area.size() == static_cast<size_t>(g.cells()));
+  const int need = static_cast<int>(std::ceil(map.alpha * map.samples - 1e-9));
+  auto sig = [&](int c) {
+    std::uint64_t s = 0;
+    for (int k = 0; k < K; ++k) s |= static_cast<std::uint64_t>(map.counts[c * K + k] >= need) << k;
+    return s;
+  };
+  int free_cells = 0;
+  for (int c = 0; c < g.cells(); ++c) {
+    const Vec2 p = g.center(c);
+    const bool obj_free = f.scene.object_center_bounds().contains(p) && f.world.object_free(p);
+    CHECK(obj_free == (map.cell_area[c] != kCellBlocked));
+    free_cells += obj_free;
+    if (!obj_free) continue;
+    const int a = map.cell_area[c];
+    if (sig(c) == 0) { CHECK(a == kCellNoGrasp); continue; }
+    REQUIRE(a >= 0);
+    CHECK(map.areas[a].signature == sig(c));
+    const int i = c % g.nx, j = c / g.nx;
+    // Links: exactly where the object slides freely between the centres (checked at 2 mm steps).
+    auto slides = [&](int d) {
+      for (int s = 0; s <= 25; ++s)
+        if (!f.world.object_free(p + (g.center(d) - p) * (s / 25.0))) return false;
+      return true;
+    };
+    if (i + 1 < g.nx && map.cell_area[c + 1] >= 0) {
+      CHECK(bool(map.links[c] & 1) == slides(c + 1));
+      if (sig(c + 1) == sig(c) && (map.links[c] & 1)) CHECK(map.cell_area[c + 1] == a);
+    }
+    if (j + 1 < g.ny && map.cell_area[c + g.nx] >= 0) {
+      CHECK(bool(map.links[c] & 2) == slides(c + g.nx));
+      if (sig(c + g.nx) == sig(c) && (map.links[c] & 2)) CHECK(map.cell_area[c + g.nx] == a);
+    }
+  }
+  CHECK(free_cells == map.stats.free_cells);
+  size_t cells_in_areas = 0, nodes = 0, regrasp_edges = 0;
+  for (size_t a = 0; a < map.areas.size(); ++a) {
+    for (int c : map.areas[a].cells) CHECK(map.cell_area[c] == static_cast<int>(a));
+    cells_in_areas += map.areas[a].cells.size();
+    const int s = std::popcount(map.areas[a].signature);
+    nodes += s;
+    regrasp_edges += s * (s - 1) / 2;
+    for (int k = 0; k < K; ++k) {
+      if ((map.areas[a].signature >> k) & 1u) {
+        CHECK(map.area_phi(a, k) >= map.alpha);
+        CHECK(map.area_phi(a, k) <= 1.0);
+        CHECK(map.nodes[map.node_of(a, k)].area == static_cast<int>(a));
+        CHECK(map.nodes[map.node_of(a, k)].grasp == k);
+      } else {
+        CHECK(map.node_of(a, k) == -1);
+      }
+    }
+  }
+  CHECK(nodes == map.nodes.size());
+  size_t counted = 0;
+  for (int c = 0; c < g.cells(); ++c) counted += map.cell_area[c] >= 0;
+  CHECK(counted == cells_in_areas);
+  size_t regrasps = 0;
+  for (const MapEdge& e : map.edges) {
+    const MapNode &a = map.nodes[e.a], &b = map.nodes[e.b];
+    if (e.regrasp) {
+      ++regrasps;
+      CHECK(a.area == b.area);
+      CHECK(a.grasp != b.grasp);
+    } else {
+      CHECK(a.grasp == b.grasp);
+      CHECK(a.area != b.area);
+      const auto& nb = map.areas[a.area].neighbours;
+      CHECK(std::binary_search(nb.begin(), nb.end(), b.area));
+    }
+  }
+  CHECK(regrasps == regrasp_edges);
+  // Transport edges: one per common grasp of every linked pair of different areas.
+  size_t transport = 0;
+  for (size_t a = 0; a < map.areas.size(); ++a)
+    for (int b : map.areas[a].neighbours)
+      if (b > static_cast<int>(a)) transport += std::popcount(map.areas[a].signature & map.areas[b].signature);
+  CHECK(transport + regrasps == map.edges.size());
+  CHECK(map.areas.size() > 3);
+  CHECK(map.start_area >= 0);
+  CHECK(!map.goal_nodes.empty());
+}
+
+TEST_CASE("scores do not depend on the thread count", "[map]") {
+  Fixture& f = fixture();
+  const RegraspMap one = build_regrasp_map(f.world, &f.esdf, f.grasps.anchors, 0.04, options(1));
+  for (int t : {2, 3, 7}) {
+    const RegraspMap many = build_regrasp_map(f.world, &f.esdf, f.grasps.anchors, 0.04, options(t));
+    CHECK(many.counts == one.counts);
+    CHECK(many.cell_area == one.cell_area);
+    REQUIRE(many.edges.size() == one.edges.size());
+    for (size_t e = 0; e < one.edges.size(); ++e) {
+      CHECK(many.edges[e].a == one.edges[e].a);
+      CHECK(many.edges[e].b == one.edges[e].b);
+    }
+  }
+}
+
+TEST_CASE("the ESDF pre-filter gives the Bullet-only scores", "[map]") {
+  Fixture& f = fixture();
+  MapOptions o = options(2);
+  const RegraspMap fast = build_regrasp_map(f.world, &f.esdf, f.grasps.anchors, 0.03, o);
+  const RegraspMap slow = build_regrasp_map(f.world, nullptr, f.grasps.anchors, 0.03, o);
+  CHECK(fast.counts == slow.counts);
+  CHECK(fast.cell_area == slow.cell_area);
+  CHECK(fast.stats.checks.bullet_calls < slow.stats.checks.bullet_calls / 5);
+  CHECK(slow.stats.checks.esdf_decided == 0);
+}
+
+TEST_CASE("Dijkstra distances equal Bellman-Ford, paths reach the goal", "[map][search]") {
+  Fixture& f = fixture();
+  const RegraspMap map = build_regrasp_map(f.world, &f.esdf, f.grasps.anchors, 0.05, options());
+  MapState state = make_state(map);
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> d(map.nodes.size(), inf);
+  for (int g : map.goal_nodes) d[g] = 0.0;
+  for (size_t it = 0; it < map.nodes.size(); ++it) {
+    bool changed = false;
+    for (size_t e = 0; e < map.edges.size(); ++e) {
+      const MapEdge& edge = map.edges[e];
+      const double w = state.weight[e];
+      CHECK(w > 0.0);
+      if (d[edge.a] + w < d[edge.b] - 1e-12) { d[edge.b] = d[edge.a] + w; changed = true; }
+      if (d[edge.b] + w < d[edge.a] - 1e-12) { d[edge.a] = d[edge.b] + w; changed = true; }
+    }
+    if (!changed) break;
+  }
+  for (size_t n = 0; n < map.nodes.size(); ++n) {
+    if (d[n] == inf) CHECK(state.distance[n] == inf);
+    else CHECK(state.distance[n] == Approx(d[n]).margin(1e-9));
+  }
+  const int start = best_start_node(map, state);
+  REQUIRE(start >= 0);
+  const std::vector<int> path = path_to_goal(map, state, start);
+  REQUIRE(!path.empty());
+  CHECK(path.front() == start);
+  CHECK(map.areas[map.nodes[path.back()].area].goal);
+  CHECK(count_regrasps(map, path) >= min_regrasps(map));
+  // The room has a wide gap: no regrasp is needed.
+  CHECK(min_regrasps(map) == 0);
+  // next_node: the returned node is on the path, and what follows it is a regrasp or nothing.
+  const int nx = next_node(map, state, start);
+  const auto it = std::find(path.begin(), path.end(), nx);
+  REQUIRE(it != path.end());
+  if (it + 1 != path.end()) CHECK(map.nodes[*it].area == map.nodes[*(it + 1)].area);
+  const std::vector<int> cand = one_regrasp_candidates(map, state, start);
+  CHECK(std::find(cand.begin(), cand.end(), nx) != cand.end());
+  for (size_t i = 1; i < cand.size(); ++i) CHECK(state.distance[cand[i - 1]] <= state.distance[cand[i]]);
+}
+
+TEST_CASE("update lowers or raises phi and recomputes the distances", "[map][search]") {
+  Fixture& f = fixture();
+  const RegraspMap map = build_regrasp_map(f.world, &f.esdf, f.grasps.anchors, 0.05, options());
+  MapState state = make_state(map);
+  const int start = best_start_node(map, state);
+  REQUIRE(start >= 0);
+  const std::vector<int> path = path_to_goal(map, state, start);
+  REQUIRE(path.size() >= 3);
+  const int node = path[path.size() / 2];
+  const double before = state.distance[start], phi0 = state.phi[node];
+  update(map, state, node, false);
+  CHECK(state.phi[node] == Approx(0.5 * phi0));
+  for (int i = map.adjacency_offsets[node]; i < map.adjacency_offsets[node + 1]; ++i) {
+    const MapEdge& e = map.edges[map.adjacency[i]];
+    CHECK(state.weight[map.adjacency[i]] ==
+          Approx(-std::log(std::min(state.phi[e.a], state.phi[e.b]) - map.weight_epsilon)));
+  }
+  CHECK(state.distance[start] >= before);
+  for (int k = 0; k < 30; ++k) update(map, state, node, false);
+  CHECK(state.phi[node] == Approx(UpdateRule{}.min_phi));
+  update(map, state, node, true);
+  CHECK(state.phi[node] == Approx(UpdateRule{}.min_phi + 0.5 * (1.0 - UpdateRule{}.min_phi)));
+  set_phi(map, state, node, phi0);
+  CHECK(state.distance[start] == Approx(before));
+}
+
+TEST_CASE("Algorithm 1 halves the voxel until a path exists", "[map]") {
+  // A slot 0.24 m wide in a wall: the cylinder (0.2 m across) and the agent fit, but at 0.4 m voxels
+  // the cell centres nearest the slot (y = +-0.2) are not in it, so the coarse map has no path.
+  Fixture& f = fixture();
+  Scene s = test::map_scene({test::wall(0.0, 0.56, 0.1, 0.88), test::wall(0.0, -0.56, 0.1, 0.88)},
+                            CylinderShape{0.1, 0.2}, {-0.7, 0.0}, {{0.5, -0.2}, {0.9, 0.2}},
+                            {{-1.0, -1.0}, {1.0, 1.0}}, 0.1);
+  const CollisionWorld world(s);
+  GraspOptions g;
+  g.count = 8;
+  g.samples = 60;
+  MapOptions o = options(2);
+  o.voxel = 0.4;
+  o.min_voxel = 0.02;
+  const RegraspPlans plans = find_regrasp_plans(world, g, o);
+  REQUIRE(plans.levels.size() >= 2);
+  CHECK(!plans.levels.front().path);
+  CHECK(plans.levels.back().path);
+  CHECK(plans.found());
+  CHECK(plans.map.grid.voxel == Approx(0.4 / std::pow(2.0, plans.levels.size() - 1)));
+  CHECK(plans.min_regrasps >= 0);
+  (void)f;
+}
+
+TEST_CASE("bad map options are rejected with a message", "[map]") {
+  Fixture& f = fixture();
+  MapOptions o = options();
+  CHECK_THROWS_WITH(build_regrasp_map(f.world, &f.esdf, f.grasps.anchors, 0.0, o), Catch::Contains("voxel"));
+  o.alpha = 1.5;
+  CHECK_THROWS_WITH(build_regrasp_map(f.world, &f.esdf, f.grasps.anchors, 0.1, o), Catch::Contains("alpha"));
+  o.alpha = 0.5;
+  o.feasibility.samples = 300;
+  CHECK_THROWS_WITH(build_regrasp_map(f.world, &f.esdf, f.grasps.anchors, 0.1, o), Catch::Contains("[1, 255]"));
+}
