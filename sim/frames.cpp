@@ -29,4 +29,26 @@ void write_frame(const Scene& scene, double agent_radius, const FrameState& s, c
   cv.save();
 }
 
+void write_strobe(const Scene& scene, double agent_radius, const std::vector<FrameState>& states,
+                  const std::filesystem::path& file, int width_px) {
+  viz::Canvas cv(viz::scene_view(scene), width_px, file);
+  viz::draw_scene(cv, scene, false, false);
+  const std::size_t n = states.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    const FrameState& s = states[i];
+    const double a = n > 1 ? 0.15 + 0.6 * static_cast<double>(i) / static_cast<double>(n - 1) : 0.75;
+    const viz::Color object_colour = s.grasped ? viz::Color{0.10, 0.55, 0.25, a} : viz::Color{0.15, 0.35, 0.85, a};
+    cv.fill_footprint(footprint(scene.object.shape, s.object), object_colour);
+    cv.stroke_disc(s.p_WA, agent_radius, {0.75, 0.55, 0.0, a}, 0.006);
+  }
+  std::vector<Vec2> path;
+  for (const FrameState& s : states) path.push_back(s.p_WA);
+  if (path.size() > 1) cv.polyline(path, {0.45, 0.35, 0.0}, 0.008);
+  if (!states.empty()) {
+    cv.fill_disc(states.back().p_WA, agent_radius, {1.0, 0.82, 0.10, 0.9});
+    cv.stroke_disc(states.back().p_WA, agent_radius, {0.45, 0.35, 0.0}, 0.006);
+  }
+  cv.save();
+}
+
 }  // namespace regrasp::sim

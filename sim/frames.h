@@ -1,6 +1,7 @@
 #pragma once
 /// \file PNG frames of a replay: the scene, the object and the agent where the physics has them.
 #include <filesystem>
+#include <vector>
 
 #include "core/geometry.h"
 #include "core/scene.h"
@@ -21,5 +22,10 @@ struct FrameState final {
 /// Draws `state` over the scene into the PNG `file`, `width_px` wide. Throws InputError on write failure.
 void write_frame(const Scene& scene, double agent_radius, const FrameState& state, const std::filesystem::path& file,
                  int width_px);
+
+/// One picture of a whole replay: the object and agent at every state of `states` (in time order)
+/// overlaid, later states more opaque, the agent's simulated path as a line. PNG or SVG by extension.
+void write_strobe(const Scene& scene, double agent_radius, const std::vector<FrameState>& states,
+                  const std::filesystem::path& file, int width_px);
 
 }  // namespace regrasp::sim

@@ -64,6 +64,8 @@ void check_options(const ReplayOptions& o) {
   positive(o.rest_speed_mps, "rest_speed_mps");
   positive(o.settle_error_m, "settle_error_m");
   if (!o.frames_dir.empty()) positive(o.frame_interval_s, "frame_interval_s");
+  if (!o.strobe_file.empty()) positive(o.strobe_interval_s, "strobe_interval_s");
+  if (!o.frames_dir.empty() || !o.strobe_file.empty()) positive(o.frame_width_px, "frame_width_px");
   if (!(o.physics.position_gain > 0 && o.physics.position_gain <= 1))
     throw InputError("replay options: physics.position_gain must be in (0, 1]");
 }
@@ -228,14 +230,21 @@ class Replayer {
                t, phase);
     }
 
-    if (!opt_.frames_dir.empty() && v_.simulated_time_s + 1e-9 >= next_frame_s_) {
-      next_frame_s_ += opt_.frame_interval_s;
-      char name[32];
-      std::snprintf(name, sizeof name, "frame_%05d.png", v_.frames_written);
-      write_frame(scene_, chain_.radius,
-                  {v_.simulated_time_s, t, phase, p_WA, target, world_.object_pose(), world_.attached()},
-                  opt_.frames_dir / name, opt_.frame_width_px);
-      ++v_.frames_written;
+    const bool frame = !opt_.frames_dir.empty() && v_.simulated_time_s + 1e-9 >= next_frame_s_;
+    const bool strobe = !opt_.strobe_file.empty() && v_.simulated_time_s + 1e-9 >= next_strobe_s_;
+    if (frame || strobe) {
+      const FrameState state{v_.simulated_time_s, t, phase, p_WA, target, world_.object_pose(), world_.attached()};
+      if (strobe) {
+        next_strobe_s_ += opt_.strobe_interval_s;
+        strobe_.push_back(state);
+      }
+      if (frame) {
+        next_frame_s_ += opt_.frame_interval_s;
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%05d.png", v_.frames_written);
+        write_frame(scene_, chain_.radius, state, opt_.frames_dir / name, opt_.frame_width_px);
+        ++v_.frames_written;
+      }
     }
   }
 
@@ -267,6 +276,11 @@ class Replayer {
       v_.failure_phase = v_.failures.front().phase;
     }
     v_.state_hash = world_.state_hash();
+    if (!opt_.strobe_file.empty()) {
+      strobe_.push_back({v_.simulated_time_s, t, phase, v_.final_agent_position, v_.final_agent_position,
+                         v_.final_object_pose, world_.attached()});
+      write_strobe(scene_, chain_.radius, strobe_, opt_.strobe_file, opt_.frame_width_px);
+    }
   }
 
   const Scene& scene_;
@@ -277,6 +291,8 @@ class Replayer {
   Vec2 rest_;
   int grasps_ = 0;
   double next_frame_s_ = 0.0;
+  double next_strobe_s_ = 0.0;
+  std::vector<FrameState> strobe_;
   Verdict v_;
 };
 

@@ -49,6 +49,10 @@ struct ReplayOptions final {
   std::filesystem::path frames_dir;
   double frame_interval_s = 0.04;
   int frame_width_px = 640;
+  /// One overlaid picture of the whole replay (see write_strobe) when non-empty: a state every
+  /// strobe_interval_s of simulated time. .png or .svg.
+  std::filesystem::path strobe_file;
+  double strobe_interval_s = 0.5;
 };
 
 /// The first failure of one kind of check.

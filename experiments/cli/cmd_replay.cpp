@@ -22,6 +22,7 @@ struct ReplayArgs {
   std::string scene;
   std::string json;
   std::string frames;
+  std::string strobe;
   double fps = 25.0;
 };
 
@@ -64,12 +65,14 @@ void run_replay(const ReplayArgs& a, int& exit_code) {
     opt.frames_dir = a.frames;
     opt.frame_interval_s = 1.0 / a.fps;
   }
+  opt.strobe_file = a.strobe;
   const sim::Verdict v = sim::replay(scene, pf.plan, opt);
 
   std::cout << "plan: " << a.plan << "  (" << pf.plan.phases.size() << " phases, " << pf.plan.duration()
             << " s)\nscene: " << scene.name << "  (" << scene_path.string() << ")\n"
             << sim::describe(v);
   if (!a.frames.empty()) std::cout << "frames: " << v.frames_written << " PNG files in " << a.frames << "\n";
+  if (!a.strobe.empty()) std::cout << "strobe: " << a.strobe << "\n";
   if (!a.json.empty()) {
     nlohmann::json j = sim::to_json(v);
     j["plan"] = a.plan;
@@ -98,6 +101,8 @@ void add_replay_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--frames", args->frames, "write PNG frames of the replay into this folder");
   cmd->add_option("--fps", args->fps, "frames per simulated second with --frames (default 25)")
       ->check(CLI::Range(0.1, 240.0));
+  cmd->add_option("--strobe", args->strobe,
+                  "write one picture (.png or .svg) of the whole replay: object and agent every 0.5 s overlaid");
   cmd->callback([args, &exit_code] { run_replay(*args, exit_code); });
 }
 

@@ -167,14 +167,16 @@ TEST_CASE("ill-formed plans are refused with the field named", "[sim]") {
   REQUIRE_THROWS_WITH(sim::replay(other, make_plan()), Catch::Contains("differs from the scene's agent radius"));
 }
 
-TEST_CASE("frames are written as PNG files", "[sim]") {
+TEST_CASE("frames are written as PNG files, the strobe picture as SVG", "[sim]") {
   const auto dir = std::filesystem::temp_directory_path() / "regrasp_sim_frames_test";
   std::filesystem::remove_all(dir);
   sim::ReplayOptions opt;
   opt.frames_dir = dir;
   opt.frame_interval_s = 1.0;
   opt.frame_width_px = 200;
+  opt.strobe_file = dir / "strobe.svg";
   const sim::Verdict v = sim::replay(make_scene(), make_plan(), opt);
+  CHECK(std::filesystem::file_size(dir / "strobe.svg") > 1000);
   CHECK(v.frames_written == static_cast<int>(std::ceil(v.simulated_time_s / 1.0 - 1e-9)));
   CHECK(std::filesystem::file_size(dir / "frame_00000.png") > 100);
   CHECK(std::filesystem::exists(dir / ("frame_0000" + std::to_string(v.frames_written - 1) + ".png")));
