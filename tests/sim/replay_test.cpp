@@ -182,3 +182,32 @@ TEST_CASE("frames are written as PNG files, the strobe picture as SVG", "[sim]")
   CHECK(std::filesystem::exists(dir / ("frame_0000" + std::to_string(v.frames_written - 1) + ".png")));
   std::filesystem::remove_all(dir);
 }
+
+TEST_CASE("cylinder objects and mesh obstacles behave like their boxes", "[sim]") {
+  SECTION("a cylinder object of the box's half width is carried to the goal") {
+    Scene scene = make_scene();
+    scene.object.shape = CylinderShape{kHalf, 0.1};
+    const sim::Verdict v = sim::replay(scene, make_plan());
+    INFO(sim::describe(v));
+    CHECK(v.validated);
+    CHECK(v.final_object_pose.x == Approx(1.0).margin(0.02));
+  }
+  SECTION("a wall given as a mesh (one convex part) stops the agent like the box wall") {
+    Scene scene = make_scene(1.0);
+    MeshShape wall;
+    wall.file = "wall.stl";
+    wall.parts.emplace_back();
+    for (const double x : {-0.05, 0.05})
+      for (const double y : {-0.3, 0.3})
+        for (const double z : {0.0, 0.4}) wall.parts.back().push_back({x, y, z});
+    scene.obstacles[0].shape = wall;
+    const sim::Verdict v = sim::replay(scene, make_plan(1.0));
+    INFO(sim::describe(v));
+    CHECK_FALSE(v.validated);
+    const sim::Failure* pen = find_failure(v, "penetration");
+    REQUIRE(pen != nullptr);
+    CHECK(pen->phase == 0);
+    // The agent stops at the wall face x = -0.65: its centre at -0.8 (1 mm hull margin).
+    CHECK(v.final_agent_position.x() == Approx(-0.8).margin(0.003));
+  }
+}
