@@ -274,3 +274,31 @@ TEST_CASE("a scene with a non-positive agent radius is rejected", "[collision]")
   REQUIRE_THROWS_WITH(CollisionWorld(make_scene({}, BoxShape{{0.1, 0.1, 0.1}}, 0.0)),
                       Catch::Contains("test.yaml: robot: agent collision radius must be > 0"));
 }
+
+TEST_CASE("mesh object (octagon) vs a rotated box obstacle", "[collision]") {
+  const Pose2 pose{0.0, 0.0, 0.4};
+  const MeshShape oct = test::ngon_prism(8, 0.25, 0.2, 0.1);
+  const CollisionWorld world(make_scene({{BoxShape{{0.6, 0.2, 0.4}}, pose}}, oct));
+  const Footprint fo = footprint(BoxShape{{0.6, 0.2, 0.4}}, pose);
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-0.9, 0.9);
+  int hits = 0;
+  for (int i = 0; i < 1000; ++i) {
+    const Vec2 p(u(rng), u(rng));
+    const Footprint fb = footprint(oct, Pose2{p.x(), p.y(), 0.0});
+    const double d = world.object_nearest(p).distance;
+    INFO("p_WO = " << p.transpose() << " d = " << d);
+    REQUIRE(world.object_free(p) == !overlaps(fo, fb, 0.0));
+    if (!overlaps(fo, fb, -1e-9)) {
+      double expected = std::numeric_limits<double>::infinity();
+      for (const Vec2& v : fb.polygons[0]) expected = std::min(expected, signed_distance(fo, v));
+      for (const Vec2& v : fo.polygons[0]) expected = std::min(expected, signed_distance(fb, v));
+      REQUIRE(d == Approx(expected).margin(kTol));
+    } else if (-d > 1e-5) {
+      ++hits;
+      REQUIRE(overlaps(fo, fb, -d - 1e-6));
+      REQUIRE_FALSE(overlaps(fo, fb, -d + 1e-6));
+    }
+  }
+  CHECK(hits > 50);
+}
