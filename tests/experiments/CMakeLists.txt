@@ -2,3 +2,5 @@
 regrasp_add_test(test_cli SOURCES test_cli.cpp LIBS)
 target_compile_definitions(test_cli PRIVATE REGRASP_BIN="$<TARGET_FILE:regrasp>")
 add_dependencies(test_cli regrasp)
+# Maze sets, benchmark runner and tables (helper "bench").
+include(bench_tests.cmake)

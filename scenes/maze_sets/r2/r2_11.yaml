@@ -1,0 +1,36 @@
+# r2_11: maze problem of `regrasp mazes --seed 1` (candidate 17, seed 4474745284400108316).
+# Corridors one cell wide, 2 x 2 rooms at the corners and ends; min_regrasps 2 in a regrasp map at voxel 0.025 m.
+# Layout (8 x 8 cells of 0.500 m; '#' wall block):
+#   ###..###
+#   ###....#
+#   ##.##..#
+#   ##..##.#
+#   ##.....#
+#   #####..#
+#   ########
+#   ########
+name: r2_11
+bounds: [-2.000, -2.000, 2.000, 2.000]
+robot: ../../../robots/disc_agent_r20.urdf
+agent_start: [1.250, 0.250]
+object:
+  shape: {box: [0.25, 0.25, 0.2]}
+  start: [-0.750, 0.750]
+goal: {center: [0.750, 1.250], size: [0.3, 0.3]}
+obstacles:
+  - {shape: {box: [1.50, 0.50, 0.4]}, pose: [-1.250, 1.750]}
+  - {shape: {box: [1.50, 0.50, 0.4]}, pose: [1.250, 1.750]}
+  - {shape: {box: [1.50, 0.50, 0.4]}, pose: [-1.250, 1.250]}
+  - {shape: {box: [0.50, 0.50, 0.4]}, pose: [1.750, 1.250]}
+  - {shape: {box: [1.00, 0.50, 0.4]}, pose: [-1.500, 0.750]}
+  - {shape: {box: [1.00, 0.50, 0.4]}, pose: [0.000, 0.750]}
+  - {shape: {box: [0.50, 0.50, 0.4]}, pose: [1.750, 0.750]}
+  - {shape: {box: [1.00, 0.50, 0.4]}, pose: [-1.500, 0.250]}
+  - {shape: {box: [1.00, 0.50, 0.4]}, pose: [0.500, 0.250]}
+  - {shape: {box: [0.50, 0.50, 0.4]}, pose: [1.750, 0.250]}
+  - {shape: {box: [1.00, 0.50, 0.4]}, pose: [-1.500, -0.250]}
+  - {shape: {box: [0.50, 0.50, 0.4]}, pose: [1.750, -0.250]}
+  - {shape: {box: [2.50, 0.50, 0.4]}, pose: [-0.750, -0.750]}
+  - {shape: {box: [0.50, 0.50, 0.4]}, pose: [1.750, -0.750]}
+  - {shape: {box: [4.00, 0.50, 0.4]}, pose: [0.000, -1.250]}
+  - {shape: {box: [4.00, 0.50, 0.4]}, pose: [0.000, -1.750]}
