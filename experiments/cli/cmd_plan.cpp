@@ -27,6 +27,7 @@ struct PlanArgs {
   int grasps = 24;
   int depth = 1;
   bool quiet = false;
+  bool verbose = false;
 };
 
 int run_plan(const PlanArgs& a) {
@@ -42,6 +43,7 @@ int run_plan(const PlanArgs& a) {
   options.seed = a.seed;
   options.grasps.count = a.grasps;
   options.lgp.max_depth = a.depth;
+  options.verbose = a.verbose;
   const CollisionWorld world(scene);
   const Esdf esdf(scene, options.esdf_voxel_m);
   const Problem problem{&scene, &world, &esdf};
@@ -122,6 +124,7 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-depth", args->depth, "pick/place pairs tried by solve_lgp towards the goal")
       ->capture_default_str();
   cmd->add_flag("-q,--quiet", args->quiet, "print nothing");
+  cmd->add_flag("-v,--verbose", args->verbose, "trace every NLP attempt of the search on stderr");
   cmd->callback([args, &exit_code] { exit_code = run_plan(*args); });
 }
 

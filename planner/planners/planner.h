@@ -61,6 +61,7 @@ struct PlannerOptions final {
   /// intermediate placements altogether (the LGP alone from the start).
   int rnd_samples = 1;
   int rndh_candidates = 40;      ///< RNDh: samples drawn, filtered and ranked per expansion
+  bool verbose = false;          ///< one line per NLP attempt on stderr (what, where, result, time)
 };
 
 /// A planner. solve() may be called several times; each call is independent and deterministic for

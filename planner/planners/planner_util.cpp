@@ -1,6 +1,7 @@
 #include "planners/planner_util.h"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace regrasp::detail {
 
@@ -19,13 +20,22 @@ Rect place_region(const Scene& scene, const Vec2& p, double side) {
   return r;
 }
 
+void trace(bool on, Clock::time_point t0, const std::string& what, const std::string& detail) {
+  if (on) std::fprintf(stderr, "[%8.3f s] %-10s %s\n", seconds_since(t0), what.c_str(), detail.c_str());
+}
+
 bool try_lgp(const Problem& problem, SearchTree& tree, int node, const LgpOptions& options,
-             const Termination& termination, PlanResult& result) {
+             const Termination& termination, PlanResult& result, bool verbose, Clock::time_point t0) {
   if (tree[node].lgp_tried) return false;
   tree[node].lgp_tried = true;
+  const auto t_call = Clock::now();
   const Segment seg = solve_lgp(problem, tree[node].config, goal_target(*problem.scene), options,
                                 termination.deadline);
   result.stats.nlp_solves += seg.nlp_solves;
+  char line[200];
+  std::snprintf(line, sizeof line, "from node %d: %s (%d NLPs, %.3f s)%s%s", node, seg.success ? "solved" : "failed",
+                seg.nlp_solves, seconds_since(t_call), seg.success ? "" : ": ", seg.failure.c_str());
+  trace(verbose, t0, "solve_lgp", line);
   if (!seg.success) return false;
   result.status = PlanStatus::kSolved;
   result.plan = tree.plan_to(node, seg.phases);

@@ -24,10 +24,14 @@ using Clock = std::chrono::steady_clock;
 /// A square placement region of side `side` (m) around p, clipped to the object's centre bounds.
 [[nodiscard]] Rect place_region(const Scene& scene, const Vec2& p, double side);
 
+/// Prints one trace line to stderr when `on`: "[t s] what: detail".
+void trace(bool on, Clock::time_point t0, const std::string& what, const std::string& detail);
+
 /// Runs solve_lgp from tree node `node` (once per node). On success fills `result` (solved, plan,
 /// regrasps) and returns true.
 bool try_lgp(const Problem& problem, SearchTree& tree, int node, const LgpOptions& options,
-             const Termination& termination, PlanResult& result);
+             const Termination& termination, PlanResult& result, bool verbose = false,
+             Clock::time_point t0 = Clock::now());
 
 /// Fills the result for an already satisfied goal (empty plan) if the object starts in the goal.
 bool goal_already_satisfied(const Problem& problem, PlanResult& result);

@@ -1,6 +1,7 @@
 // RMP, RMPfix and RMPfree: Algorithm 3 of the paper, the refinement of regrasp plans.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <set>
 #include <utility>
@@ -26,6 +27,40 @@ std::vector<int> states_of(const RegraspMap& map, const MapState& state, const C
   }
   std::stable_sort(out.begin(), out.end(), [&](int a, int b) { return state.distance[a] < state.distance[b]; });
   return out;
+}
+
+/// Per node: true iff a goal node is reachable by transport edges alone (no regrasp), i.e. the map
+/// believes one pick/place can finish from there. Used to skip solve_lgp where the map says a regrasp
+/// is needed first; those nodes still get solve_lgp once the informed search has run dry.
+std::vector<char> regrasp_free_to_goal(const RegraspMap& map) {
+  std::vector<char> ok(map.nodes.size(), 0);
+  std::vector<int> stack(map.goal_nodes.begin(), map.goal_nodes.end());
+  for (int g : stack) ok[static_cast<size_t>(g)] = 1;
+  while (!stack.empty()) {
+    const int n = stack.back();
+    stack.pop_back();
+    for (int e = map.adjacency_offsets[static_cast<size_t>(n)]; e < map.adjacency_offsets[static_cast<size_t>(n) + 1]; ++e) {
+      const MapEdge& edge = map.edges[static_cast<size_t>(map.adjacency[static_cast<size_t>(e)])];
+      if (edge.regrasp) continue;
+      const int m = edge.a == n ? edge.b : edge.a;
+      if (!ok[static_cast<size_t>(m)]) {
+        ok[static_cast<size_t>(m)] = 1;
+        stack.push_back(m);
+      }
+    }
+  }
+  return ok;
+}
+
+/// True iff some map state of `config`'s area finishes without a regrasp (see above).
+bool lgp_promising(const RegraspMap& map, const std::vector<char>& finish, const Config& config) {
+  const int area = map.area_at(config.p_WO);
+  if (area < 0) return true;  // off the map: the map has no opinion
+  for (int k = 0; k < map.grasps(); ++k) {
+    const int n = map.node_of(area, k);
+    if (n >= 0 && finish[static_cast<size_t>(n)]) return true;
+  }
+  return false;
 }
 
 }  // namespace
@@ -68,6 +103,7 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
   SearchTree tree({scene.agent_start, scene.object.start});
   std::set<std::pair<int, int>> tried;  // (tree node, map node) attempted by use_grasp
   bool exhausted = false;
+  const std::vector<char> finish = regrasp_free_to_goal(map);
 
   while (!termination.reached(result.stats.nlp_solves)) {
     // select_node: the configuration whose map states are closest to the goal.
@@ -85,14 +121,19 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
       }
     }
     if (x < 0) {
-      exhausted = true;
+      // The informed search ran dry: give solve_lgp its chance wherever the map had skipped it.
+      for (int i = 0; i < tree.size() && !result.solved() && !termination.reached(result.stats.nlp_solves); ++i)
+        try_lgp(problem, tree, i, lgp, termination, result, options_.verbose, t0);
+      exhausted = !result.solved();
       break;
     }
     ++result.stats.nodes_expanded;
     ++tree[x].expansions;
 
-    // solve_lgp towards the goal.
-    if (try_lgp(problem, tree, x, lgp, termination, result)) break;
+    // solve_lgp towards the goal, where the map says one pick/place may finish.
+    if (lgp_promising(map, finish, tree[x].config) &&
+        try_lgp(problem, tree, x, lgp, termination, result, options_.verbose, t0))
+      break;
     if (termination.reached(result.stats.nlp_solves)) break;
 
     // get_state and next: the state within one regrasp with the lowest path cost.
@@ -135,9 +176,18 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     }
     std::optional<Vec2> anchor;
     if (variant_ != Variant::kFree) anchor = map.anchors[static_cast<size_t>(tn.grasp)];
+    const auto t_call = Clock::now();
     const Segment seg = use_grasp(problem, tree[x].config, anchor, PlaceTarget{region}, nlp,
                                   termination.deadline);
     result.stats.nlp_solves += seg.nlp_solves;
+    if (options_.verbose) {
+      char line[240];
+      std::snprintf(line, sizeof line,
+                    "from node %d to (area %d, grasp %d) at (%.3f, %.3f), map distance %.3f: %s (%d NLPs, %.3f s)",
+                    x, tn.area, tn.grasp, p.x(), p.y(), state.distance[static_cast<size_t>(target)],
+                    seg.success ? "reached" : "failed", seg.nlp_solves, seconds_since(t_call));
+      trace(true, t0, "use_grasp", line);
+    }
     if (variant_ != Variant::kFix) update(map, state, target, seg.success);
     if (!seg.success) continue;
     const int child = tree.add(x, seg);

@@ -133,7 +133,7 @@ PlanResult RandomPlacementPlanner::solve(const Problem& problem, const Terminati
     const int x = open[std::uniform_int_distribution<size_t>(0, open.size() - 1)(rng)];
     ++result.stats.nodes_expanded;
     ++tree[x].expansions;
-    if (try_lgp(problem, tree, x, lgp, termination, result)) break;
+    if (try_lgp(problem, tree, x, lgp, termination, result, options_.verbose, t0)) break;
     if (options_.rnd_samples <= 0) {
       tree[x].exhausted = true;
       continue;
@@ -168,6 +168,9 @@ PlanResult RandomPlacementPlanner::solve(const Problem& problem, const Terminati
       const Segment seg = use_grasp(problem, from, std::nullopt, PlaceTarget{place_region(scene, *q, 0.04)},
                                     nlp, termination.deadline);
       result.stats.nlp_solves += seg.nlp_solves;
+      trace(options_.verbose, t0, "use_grasp",
+            "from node " + std::to_string(x) + " to (" + std::to_string(q->x()) + ", " + std::to_string(q->y()) +
+                "): " + (seg.success ? "reached" : "failed"));
       if (!seg.success) continue;
       const int child = tree.add(x, seg);
       if (scene.goal.contains(tree[child].config.p_WO)) {
