@@ -104,24 +104,6 @@ Segment use_grasp(const Problem& problem, const Config& from, std::optional<Vec2
   const double offset = 0.5 * options.touch_max_m;
   double step_scale = 1.0;
   for (int attempt = 0; attempt < options.restarts && Clock::now() < deadline; ++attempt) {
-    // Grasp: along the anchor, else towards the agent first and random directions on restarts,
-    // preferring a pick pose that is free.
-    Vec2 grasp;
-    if (anchor_p_OA) {
-      grasp = nlp::touch_grasp(problem, angle_of(*anchor_p_OA), offset);
-      if ((grasp - *anchor_p_OA).norm() > options.anchor_tol_m) grasp = *anchor_p_OA;
-    } else {
-      double angle = attempt == 0 ? angle_of(from.p_WA - from.p_WO) : unit_angle(rng);
-      for (int i = 0; i < 16; ++i, angle = unit_angle(rng)) {
-        grasp = nlp::touch_grasp(problem, angle, offset);
-        if (nlp::agent_ok(problem, from.p_WO + grasp, options.margin_m)) break;
-      }
-    }
-    const auto q = nlp::find_placement(problem, place.region, grasp, options.margin_m, attempt == 0, rng);
-    if (!q) {
-      out.failure = "no free placement in the target region for the grasp";
-      continue;
-    }
     nlp::SkeletonSpec spec;
     spec.p_WA0 = from.p_WA;
     spec.p_WO0 = from.p_WO;
@@ -130,7 +112,31 @@ Segment use_grasp(const Problem& problem, const Config& from, std::optional<Vec2
     spec.max_step = step_scale * max_step(problem, options);
     spec.object_midpoints = sharp_corners(*problem.scene);
     nlp::TrajectoryValues guess;
-    nlp::initial_guess(problem, spec, {grasp}, {*q}, options, guess);
+    Vec2 grasp;
+    bool ready = false;
+    if (anchor_p_OA) {
+      grasp = nlp::touch_grasp(problem, angle_of(*anchor_p_OA), offset);
+      if ((grasp - *anchor_p_OA).norm() > options.anchor_tol_m) grasp = *anchor_p_OA;
+      const auto q = nlp::find_placement(problem, place.region, grasp, options.margin_m, attempt == 0, rng);
+      ready = q && nlp::initial_guess(problem, spec, {grasp}, {*q}, options, guess);
+    } else {
+      // Free grasp: among 16 directions (towards the agent first, then seeded random ones) the first
+      // whose pick pose is free, that has a free placement in the region (a pose bound) and whose
+      // grid paths exist (at most 4 grid-path trials).
+      double angle = attempt == 0 ? angle_of(from.p_WA - from.p_WO) : unit_angle(rng);
+      for (int i = 0, trials = 0; i < 16 && trials < 4 && !ready; ++i, angle = unit_angle(rng)) {
+        grasp = nlp::touch_grasp(problem, angle, offset);
+        if (!nlp::agent_ok(problem, from.p_WO + grasp, options.margin_m)) continue;
+        const auto q = nlp::find_placement(problem, place.region, grasp, options.margin_m, attempt == 0, rng);
+        if (!q) continue;
+        ++trials;
+        ready = nlp::initial_guess(problem, spec, {grasp}, {*q}, options, guess);
+      }
+    }
+    if (!ready) {
+      out.failure = "no free placement or grid path for the grasp";
+      continue;
+    }
     const auto res = nlp::solve_trajectory(problem, spec, guess, options, deadline);
     ++out.nlp_solves;
     if (!res.feasible) {
@@ -230,7 +236,10 @@ Segment solve_lgp(const Problem& problem, const Config& from, const Rect& goal,
         if (Clock::now() >= deadline) break;
         spec.max_step = step_scale * max_step(problem, nopt);
         nlp::TrajectoryValues guess;
-        nlp::initial_guess(problem, spec, key.values.grasps, key.values.places, nopt, guess);
+        if (!nlp::initial_guess(problem, spec, key.values.grasps, key.values.places, nopt, guess)) {
+          out.failure = "path bound (" + std::to_string(depth) + " pairs): no grid path between the keyframes";
+          break;
+        }
         const auto res = nlp::solve_trajectory(problem, spec, guess, nopt, deadline);
         ++out.nlp_solves;
         if (!res.feasible) {

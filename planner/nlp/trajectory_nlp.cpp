@@ -586,7 +586,11 @@ TrajectoryResult solve_trajectory(const Problem& problem, const SkeletonSpec& sp
   opt.SetIntegerValue("acceptable_iter", 5);
   opt.SetNumericValue("constr_viol_tol", 1e-5);
   opt.SetNumericValue("acceptable_constr_viol_tol", 1e-5);
+  // Adaptive barrier with the probing (Mehrotra) oracle: on these warm-started, nearly feasible
+  // trajectories it takes fewer and steadier iterations than the default quality-function oracle
+  // (bench_nlp: 11-20 ms vs 16-30 ms CPU per solve; Cage-Small free grasp fails without it).
   opt.SetStringValue("mu_strategy", "adaptive");
+  opt.SetStringValue("mu_oracle", "probing");
   // Small KKT systems: MUMPS' default 1000 % workspace over-allocates (page faults dominate); Ipopt
   // enlarges it on demand. AMD ordering suits the banded trajectory structure.
   opt.SetIntegerValue("mumps_mem_percent", 50);

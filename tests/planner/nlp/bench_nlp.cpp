@@ -3,6 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <map>
 
@@ -21,19 +22,55 @@ const test::Loaded& scene(const std::string& file) {
   return it->second;
 }
 
-/// One use_grasp solve from the start: the grasp is free (RMPfree), the target the scene's goal for
-/// scenes that need no regrasp, else a region near the object (a typical refiner step).
-void BM_UseGrasp(benchmark::State& state, const std::string& file, bool to_goal) {
+/// A use_grasp target that is solvable from the start: the goal if use_grasp reaches it, else the
+/// first 0.3 m square (centres 0.5 or 0.8 m from the object, 8 directions) it reaches; with the grasp
+/// of that solution as the anchor. Found once per scene (restarts 3), like a refiner step.
+struct Target {
+  bool found = false;
+  PlaceTarget place;
+  Vec2 anchor{0.0, 0.0};
+};
+
+const Target& target(const std::string& file) {
+  static std::map<std::string, Target> cache;
+  if (auto it = cache.find(file); it != cache.end()) return it->second;
   const auto& l = scene(file);
   const Problem pb = l.problem();
   const Config from{l.scene.agent_start, l.scene.object.start};
-  const Vec2 c = l.scene.object.start;
-  const PlaceTarget place{to_goal ? l.scene.goal : Rect{c - Vec2(0.5, 0.5), c + Vec2(0.5, 0.5)}};
+  std::vector<Rect> regions{l.scene.goal};
+  for (double d : {0.5, 0.8})
+    for (int i = 0; i < 8; ++i) {
+      const Vec2 c = l.scene.object.start + d * Vec2(std::cos(i * M_PI / 4), std::sin(i * M_PI / 4));
+      regions.push_back({c - Vec2(0.15, 0.15), c + Vec2(0.15, 0.15)});
+    }
+  Target t;
+  for (const Rect& r : regions) {
+    const Segment seg = use_grasp(pb, from, std::nullopt, PlaceTarget{r}, NlpOptions{},
+                                  Clock::now() + std::chrono::seconds(10));
+    if (seg.success) {
+      t = {true, PlaceTarget{r}, *seg.phases.at(1).grasp};
+      break;
+    }
+  }
+  return cache.emplace(file, t).first->second;
+}
+
+/// One 2-phase use_grasp solve from the start to the scene's target, anchored (RMP) or free (RMPfree).
+void BM_UseGrasp(benchmark::State& state, const std::string& file, bool anchored) {
+  const auto& l = scene(file);
+  const Target& t = target(file);
+  if (!t.found) {
+    state.SkipWithError("no solvable target found");
+    return;
+  }
+  const Problem pb = l.problem();
+  const Config from{l.scene.agent_start, l.scene.object.start};
   NlpOptions opt;
   opt.restarts = 1;
   int ok = 0, runs = 0, solves = 0;
   for (auto _ : state) {
-    const Segment seg = use_grasp(pb, from, std::nullopt, place, opt, Clock::now() + std::chrono::seconds(10));
+    const Segment seg = use_grasp(pb, from, anchored ? std::optional<Vec2>(t.anchor) : std::nullopt, t.place,
+                                  opt, Clock::now() + std::chrono::seconds(10));
     ok += seg.success;
     solves += seg.nlp_solves;
     ++runs;
@@ -55,12 +92,18 @@ void BM_SolveLgpCageSmall(benchmark::State& state) {
   state.counters["success_rate"] = runs ? static_cast<double>(ok) / runs : 0.0;
 }
 
-BENCHMARK_CAPTURE(BM_UseGrasp, cage_small_goal, std::string("cage_small.yaml"), true)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_UseGrasp, cage_near, std::string("cage.yaml"), false)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_UseGrasp, tunnel_near, std::string("tunnel.yaml"), false)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_UseGrasp, maze1_near, std::string("maze1.yaml"), false)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_UseGrasp, maze2_near, std::string("maze2.yaml"), false)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_UseGrasp, maze3_near, std::string("maze3.yaml"), false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_UseGrasp, cage_small_anchored, std::string("cage_small.yaml"), true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_UseGrasp, cage_small_free, std::string("cage_small.yaml"), false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_UseGrasp, cage_anchored, std::string("cage.yaml"), true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_UseGrasp, cage_free, std::string("cage.yaml"), false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_UseGrasp, tunnel_anchored, std::string("tunnel.yaml"), true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_UseGrasp, tunnel_free, std::string("tunnel.yaml"), false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_UseGrasp, maze1_anchored, std::string("maze1.yaml"), true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_UseGrasp, maze1_free, std::string("maze1.yaml"), false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_UseGrasp, maze2_anchored, std::string("maze2.yaml"), true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_UseGrasp, maze2_free, std::string("maze2.yaml"), false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_UseGrasp, maze3_anchored, std::string("maze3.yaml"), true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_UseGrasp, maze3_free, std::string("maze3.yaml"), false)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SolveLgpCageSmall)->Unit(benchmark::kMillisecond);
 
 }  // namespace
