@@ -93,9 +93,15 @@ struct Segment final {
                                 const NlpOptions& options, Deadline deadline);
 
 /// Multi-bound tree search (MBTS, Toussaint & Lopes 2017) over skeletons of 1 .. max_depth pick/place
-/// pairs ending with the object centre in `goal`: a pose bound (the final configuration is feasible),
-/// a keyframe bound (one configuration per mode switch, jointly), then the full path NLP. Returns the
-/// first full path found, shallowest skeleton first.
+/// pairs ending with the object centre in `goal` (intermediate places anywhere in the object bounds).
+/// Bounds, cheapest first, shallowest skeleton first; a skeleton is pruned as soon as one fails:
+///  1. pose bound: some touching grasp (pose_samples directions) has a free final configuration with
+///     the object in the goal (one pair: the same grasp must also be free at the pick) - sampled;
+///  2. keyframe bound: the NLP over one configuration per mode switch (picks and places), jointly,
+///     initialised from the pose bound's samples (keyframe_restarts attempts);
+///  3. path bound: the full trajectory NLP initialised from grid paths between the keyframes, then the
+///     densified check (re-solved once with 0.6 times the step on a corner cut).
+/// Returns the first full path found. On failure `failure` says which bound failed last.
 [[nodiscard]] Segment solve_lgp(const Problem& problem, const Config& from, const Rect& goal,
                                 const LgpOptions& options, Deadline deadline);
 

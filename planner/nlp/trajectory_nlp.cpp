@@ -95,7 +95,10 @@ class TrajectoryTnlp final : public Ipopt::TNLP {
     const Rect o = problem_.scene->object_center_bounds().shrunk(1e-5);
     for (int k = 0; k < pairs_; ++k) {
       for (int d = 0; d < 2; ++d) { x_l[gi(k) + d] = -grasp_reach_; x_u[gi(k) + d] = grasp_reach_; }
-      const Rect r = spec_.place_regions[static_cast<size_t>(k)].shrunk(1e-4);
+      // Placements keep a little inside their region (up to 2 cm, a quarter of its size), so that
+      // settling in the physics replay cannot leave it.
+      const Rect& full = spec_.place_regions[static_cast<size_t>(k)];
+      const Rect r = full.shrunk(std::max(1e-4, std::min(0.02, 0.25 * full.size().minCoeff())));
       x_l[pi(k)] = std::max(r.lo.x(), o.lo.x()); x_u[pi(k)] = std::min(r.hi.x(), o.hi.x());
       x_l[pi(k) + 1] = std::max(r.lo.y(), o.lo.y()); x_u[pi(k) + 1] = std::min(r.hi.y(), o.hi.y());
     }

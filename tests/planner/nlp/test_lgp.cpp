@@ -90,6 +90,22 @@ TEST_CASE("use_grasp: free grasp (RMPfree) reaches a region behind the wall", "[
   check_segment(pb, seg, from, l.scene.goal);
 }
 
+TEST_CASE("use_grasp: chained from the end of a previous segment (a regrasp)", "[nlp][use_grasp]") {
+  const auto l = test::finish(test::open_scene());
+  const Problem pb = l.problem();
+  const Config from{l.scene.agent_start, l.scene.object.start};
+  const PlaceTarget mid{{{-0.9, 0.6}, {-0.5, 1.0}}};
+  const Segment a = use_grasp(pb, from, nlp::touch_grasp(pb, -M_PI / 2, 0.001), mid, NlpOptions{},
+                              Clock::now() + std::chrono::seconds(20));
+  INFO(a.failure);
+  check_segment(pb, a, from, mid.region);
+  // Start touching the placed object, regrasp on its other side and carry it to the goal.
+  const Segment b = use_grasp(pb, a.end, nlp::touch_grasp(pb, M_PI, 0.001), PlaceTarget{l.scene.goal},
+                              NlpOptions{}, Clock::now() + std::chrono::seconds(20));
+  INFO(b.failure);
+  check_segment(pb, b, a.end, l.scene.goal);
+}
+
 TEST_CASE("use_grasp: deterministic for a seed", "[nlp][use_grasp]") {
   const auto l = test::finish(test::open_scene());
   const Problem pb = l.problem();
