@@ -167,15 +167,15 @@ class Replayer {
     if (distance > opt_.touch_tolerance_m) {
       v_.grasps_touched = false;
       record("touch",
-             fmt("phase %d: the agent at (%.4f, %.4f) does not touch the object at (%.4f, %.4f): distance %.4f m > "
+             fmt("the agent at (%.4f, %.4f) does not touch the object at (%.4f, %.4f): distance %.4f m > "
                  "%.4f m; the object is not grasped",
-                 phase, p_WA.x(), p_WA.y(), X_WO.x, X_WO.y, distance, opt_.touch_tolerance_m),
+                 p_WA.x(), p_WA.y(), X_WO.x, X_WO.y, distance, opt_.touch_tolerance_m),
              t, phase);
       return;
     }
     if (offset_error > opt_.grasp_offset_tolerance_m)
       record("grasp_offset",
-             fmt("phase %d: actual grasp (%.4f, %.4f) is %.4f m from the planned grasp (%.4f, %.4f) > %.4f m", phase,
+             fmt("actual grasp (%.4f, %.4f) is %.4f m from the planned grasp (%.4f, %.4f) > %.4f m",
                  p_OA.x(), p_OA.y(), offset_error, planned_p_OA.x(), planned_p_OA.y(),
                  opt_.grasp_offset_tolerance_m),
              t, phase);
