@@ -75,25 +75,23 @@ void Canvas::fill_rect(const Rect& r, Color c) {
 void Canvas::stroke_rect(const Rect& r, Color c, double w) {
   stroke_polygon({r.lo, {r.hi.x(), r.lo.y()}, r.hi, {r.lo.x(), r.hi.y()}}, c, w);
 }
-void Canvas::fill_polygon(const std::vector<Vec2>& pts, Color c) {
-  if (pts.empty()) return;
+void Canvas::trace_path(const std::vector<Vec2>& pts, bool closed) {
   double x, y;
   for (size_t i = 0; i < pts.size(); ++i) {
     to_px(pts[i], x, y);
     i == 0 ? cairo_move_to(cr_, x, y) : cairo_line_to(cr_, x, y);
   }
-  cairo_close_path(cr_);
+  if (closed) cairo_close_path(cr_);
+}
+void Canvas::fill_polygon(const std::vector<Vec2>& pts, Color c) {
+  if (pts.empty()) return;
+  trace_path(pts, true);
   set(cr_, c);
   cairo_fill(cr_);
 }
 void Canvas::stroke_polygon(const std::vector<Vec2>& pts, Color c, double w) {
   if (pts.empty()) return;
-  double x, y;
-  for (size_t i = 0; i < pts.size(); ++i) {
-    to_px(pts[i], x, y);
-    i == 0 ? cairo_move_to(cr_, x, y) : cairo_line_to(cr_, x, y);
-  }
-  cairo_close_path(cr_);
+  trace_path(pts, true);
   set(cr_, c);
   cairo_set_line_width(cr_, std::max(0.5, w * scale_));
   cairo_stroke(cr_);
@@ -118,11 +116,7 @@ void Canvas::stroke_disc(const Vec2& p, double r, Color c, double w) {
 void Canvas::line(const Vec2& a, const Vec2& b, Color c, double w) { polyline({a, b}, c, w); }
 void Canvas::polyline(const std::vector<Vec2>& pts, Color c, double w) {
   if (pts.size() < 2) return;
-  double x, y;
-  for (size_t i = 0; i < pts.size(); ++i) {
-    to_px(pts[i], x, y);
-    i == 0 ? cairo_move_to(cr_, x, y) : cairo_line_to(cr_, x, y);
-  }
+  trace_path(pts, false);
   set(cr_, c);
   cairo_set_line_width(cr_, std::max(0.5, w * scale_));
   cairo_stroke(cr_);

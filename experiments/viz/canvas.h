@@ -50,6 +50,7 @@ class Canvas final {
 
  private:
   void to_px(const Vec2& p, double& x, double& y) const;
+  void trace_path(const std::vector<Vec2>& pts, bool closed);
   Rect view_;
   double scale_ = 1;
   int width_ = 0, height_ = 0;

@@ -24,6 +24,15 @@ void trace(bool on, Clock::time_point t0, const std::string& what, const std::st
   if (on) std::fprintf(stderr, "[%8.3f s] %-10s %s\n", seconds_since(t0), what.c_str(), detail.c_str());
 }
 
+namespace {
+void set_solved(Plan plan, PlanResult& result) {
+  result.status = PlanStatus::kSolved;
+  result.plan = std::move(plan);
+  result.stats.regrasps = result.plan.regrasps();
+  result.message = "solved";
+}
+}  // namespace
+
 bool try_lgp(const Problem& problem, SearchTree& tree, int node, const LgpOptions& options,
              const Termination& termination, PlanResult& result, bool verbose, Clock::time_point t0) {
   if (tree[node].lgp_tried) return false;
@@ -37,10 +46,15 @@ bool try_lgp(const Problem& problem, SearchTree& tree, int node, const LgpOption
                 seg.nlp_solves, seconds_since(t_call), seg.success ? "" : ": ", seg.failure.c_str());
   trace(verbose, t0, "solve_lgp", line);
   if (!seg.success) return false;
-  result.status = PlanStatus::kSolved;
-  result.plan = tree.plan_to(node, seg.phases);
-  result.stats.regrasps = result.plan.regrasps();
-  result.message = "solved";
+  set_solved(tree.plan_to(node, seg.phases), result);
+  return true;
+}
+
+bool add_and_check_goal(const Scene& scene, SearchTree& tree, int parent, const Segment& segment,
+                        PlanResult& result) {
+  const int child = tree.add(parent, segment);
+  if (!scene.goal.contains(tree[child].config.p_WO)) return false;
+  set_solved(tree.plan_to(child, {}), result);
   return true;
 }
 

@@ -33,6 +33,11 @@ bool try_lgp(const Problem& problem, SearchTree& tree, int node, const LgpOption
              const Termination& termination, PlanResult& result, bool verbose = false,
              Clock::time_point t0 = Clock::now());
 
+/// Adds the configuration reached by `segment` from tree node `parent`; if its object rests in the
+/// goal, fills `result` (solved, plan, regrasps) and returns true.
+bool add_and_check_goal(const Scene& scene, SearchTree& tree, int parent, const Segment& segment,
+                        PlanResult& result);
+
 /// Fills the result for an already satisfied goal (empty plan) if the object starts in the goal.
 bool goal_already_satisfied(const Problem& problem, PlanResult& result);
 

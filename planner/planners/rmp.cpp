@@ -190,14 +190,7 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     }
     if (variant_ != Variant::kFix) update(map, state, target, seg.success);
     if (!seg.success) continue;
-    const int child = tree.add(x, seg);
-    if (scene.goal.contains(tree[child].config.p_WO)) {
-      result.status = PlanStatus::kSolved;
-      result.plan = tree.plan_to(child, {});
-      result.stats.regrasps = result.plan.regrasps();
-      result.message = "solved";
-      break;
-    }
+    if (add_and_check_goal(scene, tree, x, seg, result)) break;
   }
   if (!result.solved()) finish_unsolved(termination, exhausted, result);
   result.stats.configurations = tree.size();

@@ -172,14 +172,7 @@ PlanResult RandomPlacementPlanner::solve(const Problem& problem, const Terminati
             "from node " + std::to_string(x) + " to (" + std::to_string(q->x()) + ", " + std::to_string(q->y()) +
                 "): " + (seg.success ? "reached" : "failed"));
       if (!seg.success) continue;
-      const int child = tree.add(x, seg);
-      if (scene.goal.contains(tree[child].config.p_WO)) {
-        result.status = PlanStatus::kSolved;
-        result.plan = tree.plan_to(child, {});
-        result.stats.regrasps = result.plan.regrasps();
-        result.message = "solved";
-        break;
-      }
+      if (add_and_check_goal(scene, tree, x, seg, result)) break;
     }
     if (result.solved()) break;
   }
