@@ -55,8 +55,9 @@ const Target& target(const std::string& file) {
   return cache.emplace(file, t).first->second;
 }
 
-/// One 2-phase use_grasp solve from the start to the scene's target, anchored (RMP) or free (RMPfree).
-void BM_UseGrasp(benchmark::State& state, const std::string& file, bool anchored) {
+/// One 2-phase use_grasp solve from the start to the scene's target, anchored (RMP) or free (RMPfree);
+/// `lbfgs`: Ipopt's limited-memory Hessian instead of the Gauss-Newton one (for comparison).
+void BM_UseGrasp(benchmark::State& state, const std::string& file, bool anchored, bool lbfgs = false) {
   const auto& l = scene(file);
   const Target& t = target(file);
   if (!t.found) {
@@ -67,6 +68,7 @@ void BM_UseGrasp(benchmark::State& state, const std::string& file, bool anchored
   const Config from{l.scene.agent_start, l.scene.object.start};
   NlpOptions opt;
   opt.restarts = 1;
+  if (lbfgs) opt.hessian = NlpOptions::Hessian::kLimitedMemory;
   int ok = 0, runs = 0, solves = 0;
   for (auto _ : state) {
     const Segment seg = use_grasp(pb, from, anchored ? std::optional<Vec2>(t.anchor) : std::nullopt, t.place,
@@ -104,6 +106,8 @@ BENCHMARK_CAPTURE(BM_UseGrasp, maze2_anchored, std::string("maze2.yaml"), true)-
 BENCHMARK_CAPTURE(BM_UseGrasp, maze2_free, std::string("maze2.yaml"), false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_UseGrasp, maze3_anchored, std::string("maze3.yaml"), true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_UseGrasp, maze3_free, std::string("maze3.yaml"), false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_UseGrasp, tunnel_anchored_lbfgs, std::string("tunnel.yaml"), true, true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_UseGrasp, maze2_anchored_lbfgs, std::string("maze2.yaml"), true, true)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_SolveLgpCageSmall)->Unit(benchmark::kMillisecond);
 
 }  // namespace
