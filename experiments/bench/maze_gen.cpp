@@ -222,7 +222,9 @@ std::string scene_yaml(const MazeProblem& problem, const std::string& name, cons
   for (const auto& row : l.rows) out << "#   " << row << "\n";
   const auto pos = [&](const Cell& c) {
     const auto p = l.center(c);
-    return "[" + fmt3(p[0]) + ", " + fmt3(p[1]) + "]";
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "[%.3f, %.3f]", p[0], p[1]);
+    return std::string(buf);
   };
   out << "name: " << name << "\n"
       << "bounds: [" << fmt3(-half) << ", " << fmt3(-half) << ", " << fmt3(half) << ", " << fmt3(half) << "]\n"

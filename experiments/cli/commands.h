@@ -13,5 +13,7 @@ void add_map_command(CLI::App& app, int& exit_code);
 void add_plan_command(CLI::App& app, int& exit_code);
 void add_replay_command(CLI::App& app, int& exit_code);
 void add_mazes_command(CLI::App& app, int& exit_code);
+void add_bench_command(CLI::App& app, int& exit_code);
+void add_bench_merge_command(CLI::App& app, int& exit_code);
 
 }  // namespace regrasp::cli

@@ -1,0 +1,60 @@
+#pragma once
+/// \file One benchmark run (spec and result) and the results.csv file (DESIGN.md section 3): one row
+/// per finished run, appended as runs finish, so an interrupted bench resumes where it stopped.
+#include <cstdint>
+#include <filesystem>
+#include <set>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace regrasp::bench {
+
+/// What to run: one `regrasp plan` call.
+struct RunSpec final {
+  std::string suite;        ///< scenes | maze | quick | the --scenes folder name
+  std::string group;        ///< row of Table I: the set (r1..r4) for maze problems, else the scene name
+  std::string scene;        ///< scene name (file stem)
+  std::string scene_file;   ///< path passed to the worker
+  std::string method;       ///< rmp | rmpfix | rmpfree | rnd | rndh
+  std::uint64_t seed = 0;
+  /// Identity of a run for resuming: (suite, scene, method, seed).
+  [[nodiscard]] std::string key() const;
+};
+
+/// The outcome of one run: the PLAN.json summary plus what the parent saw.
+struct RunResult final {
+  RunSpec spec;
+  bool solved = false;
+  bool validated = false;    ///< false when not replayed or not valid
+  double time_s = 0.0;       ///< total planning time reported by the worker (s); wall time if none
+  double map_time_s = 0.0;
+  double refine_time_s = 0.0;
+  int nlp_solves = 0;
+  int regrasps = 0;
+  /// solved | not_validated | timeout (killed by the parent) | infeasible | error | crashed
+  /// (killed by a signal or no PLAN.json) | bad_input (worker exit 2) | any other worker status.
+  std::string status;
+  double wall_s = 0.0;       ///< wall time measured by the parent (s)
+  int exit_code = -1;        ///< worker exit code, -1 if killed by a signal
+  /// Counts in Table I: solved and validated in physics.
+  [[nodiscard]] bool success() const { return solved && validated; }
+};
+
+/// The results.csv header line (no newline).
+[[nodiscard]] std::string csv_header();
+/// One CSV line (no newline) of a result. Strings are quoted if they contain ',' or '"'.
+[[nodiscard]] std::string csv_row(const RunResult& r);
+/// Reads a results.csv. Throws InputError naming the file and line on a malformed row (a truncated
+/// last line, as left by a killed bench, is ignored).
+[[nodiscard]] std::vector<RunResult> read_results(const std::filesystem::path& file);
+/// Appends one row (writing the header first if the file is new or empty) and flushes it to disk.
+void append_result(const std::filesystem::path& file, const RunResult& r);
+/// Keys of the runs already in a results.csv (empty if the file does not exist).
+[[nodiscard]] std::set<std::string> finished_keys(const std::filesystem::path& file);
+
+/// Summary fields of a PLAN.json written by `regrasp plan`. Missing optional fields keep their
+/// defaults; throws InputError if the file is missing or not a JSON object.
+void read_plan_summary(const std::filesystem::path& plan_json, RunResult& r);
+
+}  // namespace regrasp::bench

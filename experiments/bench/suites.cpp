@@ -1,0 +1,127 @@
+/// \file Suites, run lists and shards (see suites.h).
+#include "bench/suites.h"
+
+#include <algorithm>
+
+#include "bench/maze_gen.h"
+#include "core/error.h"
+
+namespace regrasp::bench {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+/// One scene file: group = its stem (single scene) or `group`.
+void add_scene(std::vector<RunSpec>& out, const std::string& suite, const std::string& group, const fs::path& file,
+               const std::vector<std::string>& methods, int runs, std::uint64_t seed) {
+  if (!fs::exists(file)) throw InputError(file.string() + ": scene file not found; pass --root PROJECT_DIR");
+  const std::string scene = file.stem().string();
+  for (int r = 0; r < runs; ++r)
+    for (const auto& m : methods)
+      out.push_back({suite, group.empty() ? scene : group, scene, file.lexically_normal().string(), m,
+                     seed + static_cast<std::uint64_t>(r)});
+}
+
+void add_named(std::vector<RunSpec>& out, const SuiteRequest& q, const std::vector<std::string>& scenes,
+               const std::string& suite, const std::vector<std::string>& methods, int runs) {
+  for (const auto& s : scenes) add_scene(out, suite, "", q.root / "scenes" / (s + ".yaml"), methods, runs, q.seed);
+}
+
+void add_maze(std::vector<RunSpec>& out, const SuiteRequest& q, const std::vector<std::string>& methods, int runs) {
+  const fs::path dir = q.root / "scenes" / "maze_sets";
+  for (const auto& e : read_manifest(dir / "MANIFEST"))
+    add_scene(out, "maze", e.set, dir / e.set / (e.name + ".yaml"), methods, runs, q.seed);
+}
+
+}  // namespace
+
+const std::vector<std::string>& all_methods() {
+  static const std::vector<std::string> m{"rmp", "rmpfix", "rmpfree", "rnd", "rndh"};
+  return m;
+}
+
+const std::vector<std::string>& named_scenes() {
+  static const std::vector<std::string> s{"cage_small", "cage", "tunnel", "maze1", "maze2", "maze3"};
+  return s;
+}
+
+double default_time_limit(const std::string& suite) { return suite == "quick" ? 30.0 : 300.0; }
+
+fs::path default_root() {
+  if (fs::exists("scenes/cage.yaml")) return ".";
+#ifdef REGRASP_SOURCE_DIR
+  return REGRASP_SOURCE_DIR;
+#else
+  return ".";
+#endif
+}
+
+std::vector<RunSpec> make_runs(const SuiteRequest& q) {
+  std::vector<std::string> methods = q.methods;
+  if (methods.empty())
+    methods = q.suite == "quick" && q.scenes_dir.empty() ? std::vector<std::string>{"rmp", "rnd"} : all_methods();
+  for (const auto& m : methods)
+    if (std::find(all_methods().begin(), all_methods().end(), m) == all_methods().end())
+      throw InputError("--methods: unknown method `" + m + "`; use a comma-separated list of " + join(all_methods()));
+  if (q.runs == 0 || q.runs < -1) throw InputError("--runs: must be >= 1");
+  std::vector<RunSpec> out;
+  if (!q.scenes_dir.empty()) {
+    if (!fs::is_directory(q.scenes_dir))
+      throw InputError("--scenes " + q.scenes_dir.string() + ": not a folder; pass a folder of scene files");
+    std::vector<fs::path> files;
+    for (const auto& e : fs::directory_iterator(q.scenes_dir))
+      if (e.path().extension() == ".yaml" || e.path().extension() == ".yml") files.push_back(e.path());
+    std::sort(files.begin(), files.end());
+    if (files.empty()) throw InputError("--scenes " + q.scenes_dir.string() + ": no *.yaml scene files in it");
+    fs::path name = q.scenes_dir.lexically_normal();
+    if (name.filename().empty()) name = name.parent_path();
+    for (const auto& f : files) add_scene(out, name.filename().string(), "", f, methods, q.runs < 0 ? 1 : q.runs, q.seed);
+    return out;
+  }
+  if (q.suite == "scenes") {
+    add_named(out, q, named_scenes(), "scenes", methods, q.runs < 0 ? 10 : q.runs);
+  } else if (q.suite == "maze") {
+    add_maze(out, q, methods, q.runs < 0 ? 1 : q.runs);
+  } else if (q.suite == "paper") {
+    add_named(out, q, named_scenes(), "scenes", methods, q.runs < 0 ? 10 : q.runs);
+    add_maze(out, q, methods, q.runs < 0 ? 1 : q.runs);
+  } else if (q.suite == "quick") {
+    add_named(out, q, {"cage_small", "tunnel", "maze1"}, "quick", methods, q.runs < 0 ? 1 : q.runs);
+  } else {
+    throw InputError("--suite: unknown suite `" + q.suite + "`; use paper, scenes, maze or quick (or --scenes DIR)");
+  }
+  return out;
+}
+
+Shard parse_shard(const std::string& text) {
+  Shard s;
+  const auto slash = text.find('/');
+  try {
+    if (slash == std::string::npos) throw std::invalid_argument("no slash");
+    size_t used = 0;
+    s.index = std::stoi(text.substr(0, slash), &used);
+    if (used != slash) throw std::invalid_argument("index");
+    s.count = std::stoi(text.substr(slash + 1), &used);
+    if (used != text.size() - slash - 1) throw std::invalid_argument("count");
+  } catch (const std::exception&) {
+    throw InputError("--shard " + text + ": expected I/N, e.g. 0/4 (I from 0 to N-1)");
+  }
+  if (s.count < 1 || s.index < 0 || s.index >= s.count)
+    throw InputError("--shard " + text + ": need N >= 1 and 0 <= I < N (e.g. $SLURM_ARRAY_TASK_ID/4 with --array=0-3)");
+  return s;
+}
+
+std::vector<RunSpec> shard_runs(const std::vector<RunSpec>& runs, const Shard& shard) {
+  std::vector<RunSpec> out;
+  for (size_t i = 0; i < runs.size(); ++i)
+    if (static_cast<int>(i % static_cast<size_t>(shard.count)) == shard.index) out.push_back(runs[i]);
+  return out;
+}
+
+}  // namespace regrasp::bench

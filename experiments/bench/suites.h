@@ -1,0 +1,49 @@
+#pragma once
+/// \file The experiment grid: which scenes, methods and seeds a suite runs, and shards of it.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "bench/results.h"
+
+namespace regrasp::bench {
+
+/// The methods of the paper, in its order.
+[[nodiscard]] const std::vector<std::string>& all_methods();
+/// The six named scenes (scenes/NAME.yaml), in the paper's order.
+[[nodiscard]] const std::vector<std::string>& named_scenes();
+
+/// What to run. Suites: `scenes` (the six named scenes x `runs`, default 10, as in the paper), `maze`
+/// (every problem of scenes/maze_sets/MANIFEST, default 1 run), `paper` (both), `quick` (cage_small,
+/// tunnel, maze1 x rmp, rnd x 1 run: a few minutes, for CI). With `scenes_dir`: every *.yaml of that
+/// folder (sorted by name) as suite <folder name>, default 1 run.
+struct SuiteRequest final {
+  std::string suite = "paper";
+  std::filesystem::path scenes_dir;   ///< non-empty: run this folder instead of a named suite
+  std::filesystem::path root = ".";   ///< folder holding scenes/ (the project root)
+  std::vector<std::string> methods;   ///< empty: all five (quick: rmp, rnd)
+  int runs = -1;                      ///< runs per scene; < 0: the suite's default
+  std::uint64_t seed = 1;             ///< run r of a scene uses seed + r (same seeds for every method)
+};
+
+/// The run list, scene by scene, seed by seed, method by method. Throws InputError on an unknown
+/// suite or method, a missing scene file or MANIFEST, or an empty --scenes folder.
+[[nodiscard]] std::vector<RunSpec> make_runs(const SuiteRequest& request);
+
+/// Default per-run time limit (s) of a suite: quick 30, otherwise 300.
+[[nodiscard]] double default_time_limit(const std::string& suite);
+
+/// The project root: `.` if ./scenes/cage.yaml exists, else the compiled-in source folder.
+[[nodiscard]] std::filesystem::path default_root();
+
+/// "I/N" with 0 <= I < N. Throws InputError otherwise.
+struct Shard final {
+  int index = 0;
+  int count = 1;
+};
+[[nodiscard]] Shard parse_shard(const std::string& text);
+/// The I-th of N disjoint slices: runs i with i % N == I (round robin, so slices take similar time).
+[[nodiscard]] std::vector<RunSpec> shard_runs(const std::vector<RunSpec>& runs, const Shard& shard);
+
+}  // namespace regrasp::bench

@@ -1,0 +1,210 @@
+// `regrasp bench` (the experiment grid, resumable, sharded) and `regrasp bench-merge`.
+#include <unistd.h>
+
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "bench/report.h"
+#include "bench/runner.h"
+#include "bench/suites.h"
+#include "cli/commands.h"
+#include "core/error.h"
+
+namespace regrasp::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string now_iso() {
+  const std::time_t t = std::time(nullptr);
+  char buf[64];
+  std::strftime(buf, sizeof buf, "%Y-%m-%d %H:%M:%S %Z", std::localtime(&t));
+  return buf;
+}
+
+std::string command_line(const std::vector<std::string>& args) {
+  std::string s = "regrasp";
+  for (const auto& a : args) s += " " + a;
+  return s;
+}
+
+/// DIR/bench.json: the settings of the bench that wrote DIR (read back by bench-merge).
+void write_settings(const fs::path& dir, const bench::ReportInfo& info) {
+  nlohmann::json j{{"command", info.command}, {"date", info.date}, {"time_limit_s", info.time_limit},
+                   {"seed", info.seed},       {"wall_s", info.total_s}};
+  std::ofstream(dir / "bench.json") << j.dump(2) << "\n";
+}
+
+bench::ReportInfo read_settings(const fs::path& dir) {
+  bench::ReportInfo info;
+  std::ifstream in(dir / "bench.json");
+  if (!in) return info;
+  try {
+    const auto j = nlohmann::json::parse(in);
+    info.command = j.value("command", "");
+    info.date = j.value("date", "");
+    info.time_limit = j.value("time_limit_s", 0.0);
+    info.seed = j.value("seed", std::uint64_t{0});
+    info.total_s = j.value("wall_s", 0.0);
+  } catch (const std::exception& e) {
+    throw InputError((dir / "bench.json").string() + ": not valid JSON (" + e.what() + "); delete it");
+  }
+  return info;
+}
+
+struct BenchArgs {
+  std::string suite = "quick";
+  std::string scenes;
+  std::vector<std::string> methods;
+  int runs = -1;
+  double time_limit = -1.0;
+  double grace = 15.0;
+  int jobs = 1;
+  std::string out;
+  std::string shard = "0/1";
+  std::uint64_t seed = 1;
+  bool no_replay = false;
+  bool dry_run = false;
+  bool quiet = false;
+  std::string worker;
+  std::string paper;
+  std::string root;
+  std::vector<std::string> argv;
+};
+
+int run_bench(const BenchArgs& a) {
+  bench::SuiteRequest q;
+  q.suite = a.suite;
+  q.scenes_dir = a.scenes;
+  q.root = a.root.empty() ? bench::default_root() : fs::path(a.root);
+  q.methods = a.methods;
+  q.runs = a.runs;
+  q.seed = a.seed;
+  const auto shard = bench::parse_shard(a.shard);
+  const auto runs = bench::shard_runs(bench::make_runs(q), shard);
+  const std::string suite_name = a.scenes.empty() ? a.suite : runs.front().suite;
+  bench::RunnerOptions o;
+  o.worker = a.worker;
+  o.time_limit = a.time_limit > 0 ? a.time_limit : bench::default_time_limit(suite_name);
+  o.grace = a.grace;
+  o.jobs = a.jobs;
+  o.replay = !a.no_replay;
+  o.out = a.out.empty() ? fs::path("bench-out") / suite_name : fs::path(a.out);
+  o.progress_bar = isatty(STDERR_FILENO) != 0;
+  o.quiet = a.quiet;
+  const auto paper = bench::load_paper_numbers(a.paper.empty() ? bench::default_paper_numbers() : fs::path(a.paper));
+  if (a.dry_run) {
+    for (const auto& r : runs)
+      std::cout << r.suite << " " << r.group << " " << r.scene_file << " " << r.method << " " << r.seed << "\n";
+    return 0;
+  }
+  bench::ReportInfo info;
+  info.command = command_line(a.argv);
+  info.date = now_iso();
+  info.time_limit = o.time_limit;
+  info.seed = a.seed;
+  const auto summary = bench::run_all(runs, o);
+  info.total_s = summary.wall_s;
+  const auto results = bench::read_results(o.out / "results.csv");
+  bench::write_reports(results, paper, info, o.out);
+  write_settings(o.out, info);
+  std::cerr << "bench: " << summary.finished << " runs now (" << summary.succeeded << " solved and validated), "
+            << summary.skipped << " resumed; tables in " << o.out.string() << "/{table1.md,table2.md,fig5.png,ompl.log}\n";
+  if (summary.interrupted) {
+    std::cerr << "bench: interrupted; run the same command again to continue where it stopped\n";
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+void add_bench_command(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand(
+      "bench",
+      "Run the paper's experiment grid, each run a worker process `regrasp plan SCENE --method M --seed S\n"
+      "--time-limit T -o RUN.json`, --jobs at a time, each killed at time limit + grace (recorded as\n"
+      "`timeout`). Results are appended to OUT/results.csv as runs finish; rerunning the same command\n"
+      "skips finished runs (resume). Writes OUT/table1.md (success %, ours / paper), OUT/table2.md (time\n"
+      "of successful runs, map and refinement split, paper beside), OUT/fig5.png (r2-r4 times, log\n"
+      "scale), OUT/ompl.log (OMPL benchmark log for ompl_benchmark_statistics.py / Planner Arena).\n"
+      "Suites: paper (scenes + maze), scenes (six scenes x 10 runs), maze (r1-r4, 1 run each), quick\n"
+      "(cage_small, tunnel, maze1 x rmp, rnd x 1 run, 30 s limit). A success = solved AND validated.\n"
+      "Example: regrasp bench --suite paper --jobs 2 --out bench-out/paper\n"
+      "Cluster: regrasp bench --suite paper --shard $SLURM_ARRAY_TASK_ID/8 --out out/$SLURM_ARRAY_TASK_ID,\n"
+      "then regrasp bench-merge out/* --out merged");
+  auto a = std::make_shared<BenchArgs>();
+  cmd->add_option("--suite", a->suite, "paper | scenes | maze | quick")->capture_default_str();
+  cmd->add_option("--scenes", a->scenes, "run every *.yaml of this folder as a suite (default 1 run each)");
+  cmd->add_option("--methods", a->methods, "comma-separated: rmp,rmpfix,rmpfree,rnd,rndh (default all; quick: rmp,rnd)")
+      ->delimiter(',');
+  cmd->add_option("--runs", a->runs, "runs per scene (default: scenes 10, maze 1, quick 1, --scenes 1)");
+  cmd->add_option("--time-limit", a->time_limit, "per-run limit passed to the worker (s; default quick 30, else 300)");
+  cmd->add_option("--grace", a->grace, "extra seconds before the parent kills a worker")->capture_default_str();
+  cmd->add_option("--jobs,-j", a->jobs, "workers in parallel")->capture_default_str();
+  cmd->add_option("--out", a->out, "output folder (default bench-out/SUITE)");
+  cmd->add_option("--shard", a->shard, "run only slice I of N (I/N, 0 <= I < N; round robin)")->capture_default_str();
+  cmd->add_option("--seed", a->seed, "run r of a scene uses seed S + r")->capture_default_str();
+  cmd->add_flag("--no-replay", a->no_replay, "pass --no-replay to the workers (then nothing counts as a success)");
+  cmd->add_flag("--dry-run", a->dry_run, "print the run list (suite group scene method seed) and exit");
+  cmd->add_flag("--quiet", a->quiet, "no progress output");
+  cmd->add_option("--paper", a->paper, "paper numbers (default experiments/paper_numbers.json)");
+  cmd->add_option("--root", a->root, "project folder holding scenes/ (default . or the source tree)");
+  cmd->add_option("--worker", a->worker, "worker executable (default: this regrasp)")->group("");
+  cmd->callback([cmd, a, &exit_code] {
+    a->argv = {"bench"};
+    for (const auto* opt : cmd->get_options())
+      for (const auto& r : opt->results())
+        if (opt->get_name() != "--help") a->argv.push_back(opt->get_name() + " " + r);
+    exit_code = run_bench(*a);
+  });
+}
+
+void add_bench_merge_command(CLI::App& app, int& exit_code) {
+  auto* cmd = app.add_subcommand(
+      "bench-merge",
+      "Combine the results.csv of several bench folders (e.g. the shards of a cluster job) into OUT and\n"
+      "write the same tables, Fig. 5 and OMPL log there. A run present in several folders (same suite,\n"
+      "scene, method, seed) is taken from the first. Example: regrasp bench-merge out/* --out merged");
+  auto dirs = std::make_shared<std::vector<std::string>>();
+  auto out = std::make_shared<std::string>();
+  auto paper_file = std::make_shared<std::string>();
+  cmd->add_option("DIR", *dirs, "bench output folders")->required();
+  cmd->add_option("--out", *out, "merged output folder")->required();
+  cmd->add_option("--paper", *paper_file, "paper numbers (default experiments/paper_numbers.json)");
+  cmd->callback([dirs, out, paper_file, &exit_code] {
+    const auto paper =
+        bench::load_paper_numbers(paper_file->empty() ? bench::default_paper_numbers() : fs::path(*paper_file));
+    std::vector<bench::RunResult> merged;
+    std::set<std::string> keys;
+    bench::ReportInfo info;
+    info.command = "regrasp bench-merge";
+    for (const auto& d : *dirs) {
+      info.command += " " + d;
+      for (auto& r : bench::read_results(fs::path(d) / "results.csv"))
+        if (keys.insert(r.spec.key()).second) merged.push_back(std::move(r));
+      const auto s = read_settings(d);
+      info.time_limit = std::max(info.time_limit, s.time_limit);
+      info.total_s += s.total_s;
+      info.seed = s.seed;
+    }
+    info.command += " --out " + *out;
+    info.date = now_iso();
+    fs::create_directories(*out);
+    const fs::path csv = fs::path(*out) / "results.csv";
+    fs::remove(csv);
+    for (const auto& r : merged) bench::append_result(csv, r);
+    bench::write_reports(merged, paper, info, *out);
+    write_settings(*out, info);
+    std::cout << "merged " << merged.size() << " runs from " << dirs->size() << " folders into " << *out << "\n";
+    exit_code = 0;
+  });
+}
+
+}  // namespace regrasp::cli
