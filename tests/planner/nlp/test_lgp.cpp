@@ -156,8 +156,22 @@ TEST_CASE("solve_lgp: a walled-off goal fails within its time limit, without exc
   REQUIRE_NOTHROW(seg = solve_lgp(pb, from, l.scene.goal, LgpOptions{}, t0 + limit));
   const auto took = Clock::now() - t0;
   CHECK_FALSE(seg.success);
-  CHECK(!seg.failure.empty());
+  INFO(seg.failure);
+  CHECK(seg.failure.find("path bound") != std::string::npos);  // pose and keyframe bounds pass
   CHECK(took < limit + std::chrono::seconds(1));  // returns by its own deadline (+ one Ipopt iteration)
+}
+
+TEST_CASE("a passed deadline returns failure at once", "[nlp][lgp]") {
+  const auto l = test::finish(test::open_scene());
+  const Problem pb = l.problem();
+  const Config from{l.scene.agent_start, l.scene.object.start};
+  const auto past = Clock::now();
+  const Segment a = solve_lgp(pb, from, l.scene.goal, LgpOptions{}, past);
+  const Segment b = use_grasp(pb, from, std::nullopt, PlaceTarget{l.scene.goal}, NlpOptions{}, past);
+  CHECK_FALSE(a.success);
+  CHECK_FALSE(b.success);
+  CHECK(a.nlp_solves == 0);
+  CHECK(b.nlp_solves == 0);
 }
 
 TEST_CASE("nlp: invalid options are InputErrors naming the field", "[nlp]") {
