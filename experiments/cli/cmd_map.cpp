@@ -70,6 +70,7 @@ nlohmann::json to_json(const MapArgs& args, const Scene& scene, const RegraspPla
   j["threads"] = args.map.threads;
   j["seed"] = args.seed;
   j["alpha"] = args.map.alpha;
+  j["regrasp_weight"] = args.map.regrasp_weight;
   j["samples"] = args.map.feasibility.samples;
   j["epsilon"] = args.map.feasibility.epsilon;
   j["esdf_voxel"] = args.map.use_esdf ? nlohmann::json(args.map.esdf_voxel) : nlohmann::json(nullptr);
@@ -169,6 +170,9 @@ void add_map_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--samples", a->map.feasibility.samples, "B, perturbed grasps per score (1..255)")
       ->capture_default_str();
   cmd->add_option("--epsilon", a->map.feasibility.epsilon, "perturbation radius of the grasps (m)")
+      ->capture_default_str();
+  cmd->add_option("--regrasp-weight", a->map.regrasp_weight,
+                  "added to every regrasp edge weight (0: the paper's Eq. 4 weights)")
       ->capture_default_str();
   cmd->add_option("--esdf-voxel", a->map.esdf_voxel, "voxel of the ESDF pre-filter (m)")->capture_default_str();
   cmd->add_flag("--no-esdf", a->no_esdf, "ask Bullet for every check (no ESDF pre-filter)");

@@ -191,18 +191,21 @@ void write_graph_picture(const Scene& scene, const RegraspMap& map, const std::v
   stops.push_back({scene.object.start, map.start_area, -1, legs.empty() ? -1 : legs.front().grasp});
   for (size_t l = 0; l < legs.size(); ++l)
     stops.push_back({legs[l].place, legs[l].areas.back(), legs[l].grasp, l + 1 < legs.size() ? legs[l + 1].grasp : -1});
-  // Route of the object between stops, in the colour of the grasp used on the leg.
-  for (size_t s = 1; s < stops.size(); ++s)
-    cv.line(stops[s - 1].p_WO, stops[s].p_WO, with_alpha(grasp_color(stops[s].before, K), 0.9), 2.0 * unit);
+  // Route of the object on each leg (cell path through the leg's areas), in the leg's grasp colour.
+  for (size_t l = 0; l < legs.size(); ++l) {
+    const std::vector<Vec2> route = leg_route(map, legs[l], stops[l].p_WO);
+    cv.polyline(route, {1, 1, 1, 0.9}, 4.0 * unit);
+    cv.polyline(route, grasp_color(legs[l].grasp, K), 2.2 * unit);
+  }
   const double font = font_px(cv, scene);
+  std::string legend;
   for (size_t s = 0; s < stops.size(); ++s) {
     const Stop& st = stops[s];
     draw_object(cv, scene, st.p_WO, 0.75);
     const std::uint64_t sig = st.area >= 0 ? map.areas[st.area].signature : 0;
     for (int k = 0; k < K; ++k) {
       const Vec2 p = st.p_WO + map.anchors[k];
-      const bool used = k == st.before || k == st.after;
-      if (used) {
+      if (k == st.before || k == st.after) {
         cv.stroke_disc(p, scene.agent.radius, with_alpha(grasp_color(k, K), 0.9), 1.2 * unit);
         cv.fill_disc(p, 4.0 * unit, grasp_color(k, K));
         cv.stroke_disc(p, 4.0 * unit, kText, 0.8 * unit);
@@ -212,12 +215,18 @@ void write_graph_picture(const Scene& scene, const RegraspMap& map, const std::v
         cv.fill_disc(p, 1.3 * unit, {0.45, 0.45, 0.45, 0.8});
       }
     }
-    std::string label = s == 0 ? "start" : (st.after < 0 ? "goal" : "regrasp " + std::to_string(s));
-    if (st.before >= 0 && st.after >= 0) label += ": u" + std::to_string(st.before) + " -> u" + std::to_string(st.after);
-    else if (st.after >= 0) label += ": u" + std::to_string(st.after);
-    const double lift = circumradius(scene.object.shape) + scene.agent.radius * 1.1;
-    cv.text(st.p_WO + Vec2(-0.5 * lift, lift), label, kText, font);
+    const std::string tag = s == 0 ? "S" : (st.after < 0 ? "G" : std::to_string(s));
+    const Vec2 at = st.p_WO + Vec2(0.35 * scene.agent.radius, 0.35 * scene.agent.radius);
+    cv.fill_disc(at + Vec2(0.25 * font / cv.pixels_per_metre(), 0.35 * font / cv.pixels_per_metre()),
+                 0.75 * font / cv.pixels_per_metre(), {1, 1, 1, 0.85});
+    cv.text(at, tag, kText, font);
+    if (!legend.empty()) legend += "   ";
+    if (s == 0) legend += "S: start" + (st.after >= 0 ? ", u" + std::to_string(st.after) : std::string());
+    else if (st.after < 0) legend += "G: goal";
+    else legend += tag + ": u" + std::to_string(st.before) + " -> u" + std::to_string(st.after);
   }
+  const double m = scene.bounds.lo.y() - scene_view(scene).lo.y();
+  cv.text({scene.bounds.lo.x(), scene.bounds.lo.y() - 0.75 * m}, legend, kText, font);
   cv.save();
 }
 

@@ -17,7 +17,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double weight_of(const RegraspMap& map, const MapState& state, int e) {
   const MapEdge& edge = map.edges[e];
-  return -std::log(std::min(state.phi[edge.a], state.phi[edge.b]) - map.weight_epsilon);
+  return -std::log(std::min(state.phi[edge.a], state.phi[edge.b]) - map.weight_epsilon) +
+         (edge.regrasp ? map.regrasp_weight : 0.0);
 }
 
 void check_node(const RegraspMap& map, int node, const char* what) {
@@ -154,6 +155,45 @@ std::vector<RegraspLeg> regrasp_legs(const RegraspMap& map, const std::vector<in
                                         : map.placement(area, legs[l].grasp, legs[l].grasp, &goal);
   }
   return legs;
+}
+
+std::vector<Vec2> leg_route(const RegraspMap& map, const RegraspLeg& leg, const Vec2& from) {
+  const MapGrid& g = map.grid;
+  std::vector<char> allowed(map.areas.size(), 0);
+  for (int a : leg.areas) allowed[a] = 1;
+  auto inside = [&](int c) { return c >= 0 && map.cell_area[c] >= 0 && allowed[map.cell_area[c]]; };
+  int source = g.cell_at(from);
+  if (!inside(source)) {
+    double best = std::numeric_limits<double>::infinity();
+    for (int c : map.areas[leg.areas.front()].cells)
+      if (const double d = (g.center(c) - from).squaredNorm(); d < best) { best = d; source = c; }
+  }
+  const int target = g.cell_at(leg.place);
+  std::vector<int> parent(g.cells(), -2);
+  std::deque<int> queue{source};
+  parent[source] = -1;
+  while (!queue.empty() && parent[target] == -2) {
+    const int c = queue.front();
+    queue.pop_front();
+    const int i = c % g.nx, j = c / g.nx;
+    const int nb[4] = {i > 0 && (map.links[c - 1] & 1) ? c - 1 : -1, (map.links[c] & 1) ? c + 1 : -1,
+                       j > 0 && (map.links[c - g.nx] & 2) ? c - g.nx : -1, (map.links[c] & 2) ? c + g.nx : -1};
+    for (int n : nb) {
+      if (n >= 0 && parent[n] == -2 && inside(n)) {
+        parent[n] = c;
+        queue.push_back(n);
+      }
+    }
+  }
+  std::vector<Vec2> route{from};
+  if (target < 0 || parent[target] == -2) {
+    route.push_back(leg.place);
+    return route;
+  }
+  std::vector<int> cells;
+  for (int c = target; c >= 0; c = parent[c]) cells.push_back(c);
+  for (auto it = cells.rbegin(); it != cells.rend(); ++it) route.push_back(g.center(*it));
+  return route;
 }
 
 int next_node(const RegraspMap& map, const MapState& state, int node) {

@@ -13,6 +13,7 @@ namespace regrasp {
 struct MapState final {
   std::vector<double> phi;       ///< per node: phi(a, u), starts at RegraspMap::area_phi
   std::vector<double> weight;    ///< per edge: -log(min(phi(a, u), phi(a', u')) - eps) > 0
+                                 ///< (+ RegraspMap::regrasp_weight on regrasp edges)
   std::vector<double> distance;  ///< per node: weighted distance to the nearest goal node (inf: none)
   std::vector<int> next;         ///< per node: next node on a shortest path to a goal (-1 at a goal or none)
 };
@@ -57,6 +58,11 @@ struct RegraspLeg final {
 /// any cell of its area does.
 [[nodiscard]] std::vector<RegraspLeg> regrasp_legs(const RegraspMap& map, const std::vector<int>& path,
                                                    const Rect& goal);
+
+/// Object route of a leg (m): `from`, then the cell centres of a shortest 4-connected cell path
+/// through the leg's areas (linked cells only, RegraspMap::links) from the cell nearest `from` in the
+/// leg's first area to the cell of leg.place. Just {from, leg.place} if the areas do not connect.
+[[nodiscard]] std::vector<Vec2> leg_route(const RegraspMap& map, const RegraspLeg& leg, const Vec2& from);
 
 /// The refinement's next(M, (a, u)): following the shortest path from `node`, the node reached
 /// within one regrasp: an optional regrasp at the start, then transport edges with one grasp up to

@@ -155,6 +155,9 @@ RegraspMap build_regrasp_map(const CollisionWorld& world, const Esdf* esdf,
     throw InputError("map: alpha = " + std::to_string(options.alpha) + " must be in (0, 1]; pass --alpha 0.5");
   if (!(options.weight_epsilon > 0.0 && options.weight_epsilon < options.alpha))
     throw InputError("map: weight epsilon must be in (0, alpha)");
+  if (!(options.regrasp_weight >= 0.0) || !std::isfinite(options.regrasp_weight))
+    throw InputError("map: regrasp weight = " + std::to_string(options.regrasp_weight) +
+                     " must be finite and >= 0; pass --regrasp-weight 0");
 
   RegraspMap map;
   map.grid = make_grid(scene, voxel);
@@ -162,6 +165,7 @@ RegraspMap build_regrasp_map(const CollisionWorld& world, const Esdf* esdf,
   map.samples = options.feasibility.samples;
   map.alpha = options.alpha;
   map.weight_epsilon = options.weight_epsilon;
+  map.regrasp_weight = options.regrasp_weight;
   const MapGrid& g = map.grid;
 
   // 1. Scores phi(q, u_k) for every cell.

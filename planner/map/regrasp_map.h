@@ -40,9 +40,18 @@ struct MapOptions final {
   /// least half of its perturbations are free, i.e. the anchor has room to be refined in some
   /// direction; 1.0 would drop every grasp touching a wall tangentially.
   double alpha = 0.5;
-  double voxel = 0.2;        ///< v0, first (coarsest) voxel of Algorithm 1 (m)
+  /// v0, first (coarsest) voxel of Algorithm 1 (m). 0.05: at 0.2 and 0.1 m the named scenes already
+  /// have paths, but pessimistic ones (Cage: 3 regrasps at 0.1 m, 2 from 0.05 m down, as the grid
+  /// oracle of the scenes says), and a 0.05 m level costs < 0.05 s.
+  double voxel = 0.05;
   double min_voxel = 0.0125; ///< gamma: Algorithm 1 stops below it (m); >= voxel means one level
   double weight_epsilon = 1e-3;  ///< the eps of Eq. 4, w = -log(min(phi, phi') - eps), in (0, alpha)
+  /// Added to the Eq. 4 weight of every regrasp edge (>= 0). 0 is the paper's weighting, under which
+  /// the shortest path often regrasps more than needed (a regrasp edge costs as little as one step of
+  /// transport, e.g. Maze1: 4 regrasps on the path, 1 needed). 1.0, about the cost of crossing an
+  /// area where the grasp is barely feasible (-log(0.5) = 0.7), gives the fewest regrasps on the
+  /// named scenes but Maze1 (2 vs 1). Refinement attempts cost per regrasp, hence the default.
+  double regrasp_weight = 1.0;
   double esdf_voxel = 0.01;  ///< ESDF voxel (m) of the pre-filter
   bool use_esdf = true;      ///< false: every check goes to Bullet (for tests)
   int threads = 0;           ///< score threads; 0 = std::thread::hardware_concurrency()
@@ -95,6 +104,7 @@ struct RegraspMap final {
   int samples = 1;                   ///< B: phi = count / B
   double alpha = 0.5;
   double weight_epsilon = 1e-3;
+  double regrasp_weight = 0.0;       ///< MapOptions::regrasp_weight
   std::vector<std::uint8_t> counts;  ///< per cell * K + k: free perturbed samples (0 if blocked)
   std::vector<int> cell_area;        ///< per cell: area id, kCellBlocked or kCellNoGrasp
   /// Per cell, between cells that both have a grasp: bit 0 set iff the object can translate to the

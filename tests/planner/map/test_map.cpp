@@ -222,7 +222,8 @@ TEST_CASE("update lowers or raises phi and recomputes the distances", "[map][sea
   for (int i = map.adjacency_offsets[node]; i < map.adjacency_offsets[node + 1]; ++i) {
     const MapEdge& e = map.edges[map.adjacency[i]];
     CHECK(state.weight[map.adjacency[i]] ==
-          Approx(-std::log(std::min(state.phi[e.a], state.phi[e.b]) - map.weight_epsilon)));
+          Approx(-std::log(std::min(state.phi[e.a], state.phi[e.b]) - map.weight_epsilon) +
+                 (e.regrasp ? map.regrasp_weight : 0.0)));
   }
   CHECK(state.distance[start] >= before);
   for (int k = 0; k < 30; ++k) update(map, state, node, false);
