@@ -85,12 +85,20 @@ Vec2 interpolate(const std::vector<Waypoint>& path, double t, Vec2& velocity) {
   return {a.x + s * (b.x - a.x), a.y + s * (b.y - a.y)};
 }
 
+/// How far p lies outside r (m), 0 inside.
+double outside(const Rect& r, const Vec2& p) {
+  const double dx = std::max({r.lo.x() - p.x(), p.x() - r.hi.x(), 0.0});
+  const double dy = std::max({r.lo.y() - p.y(), p.y() - r.hi.y(), 0.0});
+  return std::hypot(dx, dy);
+}
+
 /// One replay: the world, the verdict being filled and the running state.
 class Replayer {
  public:
   Replayer(const Scene& scene, const Plan& plan, const ReplayOptions& opt)
       : scene_(scene), plan_(plan), opt_(opt), chain_(read_agent_chain(scene.agent.urdf)),
-        world_(scene, chain_, opt.physics, opt.time_step_s), rest_(scene.object.start) {
+        world_(scene, chain_, opt.physics, opt.time_step_s), rest_(scene.object.start),
+        agent_box_(scene.agent_center_bounds()), object_box_(scene.object_center_bounds()) {
     if (std::abs(chain_.radius - scene.agent.radius) > 1e-9)
       throw InputError(scene.agent.urdf.string() + ": cylinder radius " + std::to_string(chain_.radius) +
                        " m differs from the scene's agent radius " + std::to_string(scene.agent.radius) +
@@ -219,8 +227,19 @@ class Replayer {
                  opt_.penetration_tolerance_m),
              t, phase);
 
+    const Vec2 p_WO_now = world_.object_pose().position();
+    const double agent_out = outside(agent_box_, p_WA), object_out = outside(object_box_, p_WO_now);
+    v_.max_bounds_violation_m = std::max({v_.max_bounds_violation_m, agent_out, object_out});
+    if (std::max(agent_out, object_out) > opt_.penetration_tolerance_m)
+      record("bounds",
+             fmt("%s centre (%.4f, %.4f) is %.4f m outside the scene bounds (shrunk by its size) > %.4f m",
+                 agent_out >= object_out ? "agent" : "object", agent_out >= object_out ? p_WA.x() : p_WO_now.x(),
+                 agent_out >= object_out ? p_WA.y() : p_WO_now.y(), std::max(agent_out, object_out),
+                 opt_.penetration_tolerance_m),
+             t, phase);
+
     if (!world_.attached()) {
-      const Vec2 p_WO = world_.object_pose().position();
+      const Vec2& p_WO = p_WO_now;
       const double drift = (p_WO - rest_).norm();
       v_.max_object_drift_m = std::max(v_.max_object_drift_m, drift);
       if (drift > opt_.drift_tolerance_m)
@@ -289,6 +308,7 @@ class Replayer {
   AgentChain chain_;
   PhysicsWorld world_;
   Vec2 rest_;
+  Rect agent_box_, object_box_;
   int grasps_ = 0;
   double next_frame_s_ = 0.0;
   double next_strobe_s_ = 0.0;

@@ -57,7 +57,7 @@ struct ReplayOptions final {
 
 /// The first failure of one kind of check.
 struct Failure final {
-  std::string check;   ///< penetration | pushing | drift | tracking | touch | grasp_offset | goal | rest
+  std::string check;   ///< penetration | pushing | drift | tracking | bounds | touch | grasp_offset | goal | rest
   std::string reason;  ///< one line with the numbers
   double time_s = 0.0; ///< plan time (s)
   int phase = 0;       ///< index into Plan::phases
@@ -73,6 +73,9 @@ struct Verdict final {
   double max_penetration_m = 0.0;
   double max_object_drift_m = 0.0;  ///< from the rest position (start or last release) while not grasped
   double max_tracking_error_m = 0.0;
+  /// Largest distance (m) of the agent centre outside Scene::agent_center_bounds() or of the object
+  /// centre outside Scene::object_center_bounds(); must stay <= penetration_tolerance_m.
+  double max_bounds_violation_m = 0.0;
   double max_grasp_distance_m = 0.0;  ///< largest agent-object signed distance at a grasp (m)
   double max_grasp_offset_error_m = 0.0;  ///< largest |actual p_OA - planned grasp| at a grasp (m)
   std::vector<Failure> failures;  ///< first failure of each check, in time order; empty iff validated

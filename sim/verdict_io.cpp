@@ -23,6 +23,7 @@ nlohmann::json to_json(const Verdict& v) {
       {"max_penetration_m", v.max_penetration_m},
       {"max_object_drift_m", v.max_object_drift_m},
       {"max_tracking_error_m", v.max_tracking_error_m},
+      {"max_bounds_violation_m", v.max_bounds_violation_m},
       {"max_grasp_distance_m", v.max_grasp_distance_m},
       {"max_grasp_offset_error_m", v.max_grasp_offset_error_m},
       {"failure_reason", v.validated ? json(nullptr) : json(v.failure_reason)},

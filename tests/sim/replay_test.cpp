@@ -211,3 +211,17 @@ TEST_CASE("cylinder objects and mesh obstacles behave like their boxes", "[sim]"
     CHECK(v.final_agent_position.x() == Approx(-0.8).margin(0.003));
   }
 }
+
+TEST_CASE("leaving the scene bounds fails even without walls there", "[sim]") {
+  Plan plan;
+  // The agent centre may go down to x = -2 + 0.15; this transit goes 5 cm further.
+  plan.phases.push_back(transit(0.0, {-1.0, 0.0}, {-1.9, 0.0}, 2.0));
+  const sim::Verdict v = sim::replay(make_scene(), plan);
+  INFO(sim::describe(v));
+  CHECK_FALSE(v.validated);
+  CHECK(v.max_bounds_violation_m == Approx(0.05).margin(0.003));
+  const sim::Failure* out = find_failure(v, "bounds");
+  REQUIRE(out != nullptr);
+  CHECK_THAT(out->reason, Catch::Contains("agent centre"));
+  CHECK(v.max_penetration_m == 0.0);
+}
