@@ -1,5 +1,6 @@
 // `regrasp map SCENE ...`: grasp anchors, the regrasp map (Algorithms 1-2), JSON and pictures.
 #include <algorithm>
+#include <filesystem>
 #include <cstdio>
 #include <fstream>
 #include <iostream>
@@ -106,6 +107,11 @@ int run_map(const MapArgs& in) {
   args.map.use_esdf = !args.no_esdf;
   if (args.repeat < 1) throw InputError("map: --repeat " + std::to_string(args.repeat) + " must be >= 1");
   if (args.map.threads < 0) throw InputError("map: --threads must be >= 0 (0: all cores)");
+  for (const std::string* picture : {&args.picture, &args.esdf_picture, &args.graph_picture, &args.grasps_picture}) {
+    const std::string ext = std::filesystem::path(*picture).extension().string();
+    if (!picture->empty() && ext != ".png" && ext != ".svg")
+      throw InputError(*picture + ": picture must end in .png or .svg (got '" + ext + "')");
+  }
   const Scene scene = load_scene(args.scene);
   const CollisionWorld world(scene);
   std::optional<RegraspPlans> result;

@@ -175,11 +175,20 @@ void write_graph_picture(const Scene& scene, const RegraspMap& map, const std::v
   draw_goal(cv, scene);
   // The rest of the graph, faint: area centres joined where a transport edge exists.
   const double unit = std::max(scene.bounds.size().x(), scene.bounds.size().y()) / 400.0;
+  std::vector<Vec2> centre(map.areas.size());  // the area's cell nearest its centroid
+  for (size_t a = 0; a < map.areas.size(); ++a) {
+    double best = 1e300;
+    for (int c : map.areas[a].cells)
+      if (const double d = (map.grid.center(c) - map.areas[a].centroid).squaredNorm(); d < best) {
+        best = d;
+        centre[a] = map.grid.center(c);
+      }
+  }
   for (size_t a = 0; a < map.areas.size(); ++a) {
     for (int b : map.areas[a].neighbours)
       if (b > static_cast<int>(a) && (map.areas[a].signature & map.areas[b].signature))
-        cv.line(map.areas[a].centroid, map.areas[b].centroid, {0.3, 0.3, 0.3, 0.25}, 0.5 * unit);
-    cv.fill_disc(map.areas[a].centroid, 0.9 * unit, {0.3, 0.3, 0.3, 0.45});
+        cv.line(centre[a], centre[b], {0.3, 0.3, 0.3, 0.18}, 0.5 * unit);
+    cv.fill_disc(centre[a], 0.9 * unit, {0.3, 0.3, 0.3, 0.45});
   }
   // Placements: start, every regrasp, goal; each with the anchors around the object.
   struct Stop {

@@ -94,7 +94,7 @@ Rect MapGrid::cell_rect(int cell) const {
 
 MapGrid make_grid(const Scene& scene, double voxel) {
   if (!(voxel > 0.0) || !std::isfinite(voxel))
-    throw InputError("map: voxel = " + std::to_string(voxel) + " must be a positive length (m); pass --voxel 0.1");
+    throw InputError("map: voxel = " + std::to_string(voxel) + " must be a positive length (m); pass --voxel 0.05");
   const Rect b = scene.object_center_bounds();
   if (b.empty()) throw InputError(scene.file.string() + ": bounds: the object does not fit inside; enlarge bounds");
   MapGrid g;

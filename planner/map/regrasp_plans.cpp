@@ -20,7 +20,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 RegraspPlans find_regrasp_plans(const CollisionWorld& world, const Esdf* esdf, const GraspSet& grasps,
                                 const MapOptions& options) {
   if (!(options.voxel > 0.0) || !std::isfinite(options.voxel))
-    throw InputError("map: voxel = " + std::to_string(options.voxel) + " must be a positive length (m); pass --voxel 0.2");
+    throw InputError("map: voxel = " + std::to_string(options.voxel) + " must be a positive length (m); pass --voxel 0.05");
   if (!(options.min_voxel > 0.0) || !std::isfinite(options.min_voxel))
     throw InputError("map: min voxel = " + std::to_string(options.min_voxel) +
                      " must be a positive length (m); pass --min-voxel 0.0125");
