@@ -46,11 +46,23 @@ class ObjectReachability final {
       ++next;
     }
   }
-  /// Component of the grid point nearest p (-2 if blocked).
+  /// Component of the free grid point nearest p within two cells (-2 if there is none: p is in a
+  /// passage narrower than the grid resolves).
   [[nodiscard]] int component(const Vec2& p) const {
-    const int i = std::clamp(static_cast<int>(std::lround((p.x() - origin_.x()) / voxel_)), 0, nx_ - 1);
-    const int j = std::clamp(static_cast<int>(std::lround((p.y() - origin_.y()) / voxel_)), 0, ny_ - 1);
-    return label_[j * nx_ + i];
+    const double fi = (p.x() - origin_.x()) / voxel_, fj = (p.y() - origin_.y()) / voxel_;
+    const int ci = static_cast<int>(std::lround(fi)), cj = static_cast<int>(std::lround(fj));
+    int best = -2;
+    double best_d = 1e18;
+    for (int j = cj - 2; j <= cj + 2; ++j)
+      for (int i = ci - 2; i <= ci + 2; ++i) {
+        if (i < 0 || j < 0 || i >= nx_ || j >= ny_ || label_[j * nx_ + i] < 0) continue;
+        const double d = (i - fi) * (i - fi) + (j - fj) * (j - fj);
+        if (d < best_d) {
+          best_d = d;
+          best = label_[j * nx_ + i];
+        }
+      }
+    return best;
   }
 
  private:
@@ -150,7 +162,8 @@ PlanResult RandomPlacementPlanner::solve(const Problem& problem, const Terminati
         const int component = reach->component(from.p_WO);
         for (int c = 0; c < options_.rndh_candidates; ++c) {
           const auto cq = sample_free();
-          if (!cq || reach->component(*cq) != component || !touchable(world, *cq)) continue;
+          // Unresolved start component (-2): the grid cannot tell, so do not filter on it.
+          if (!cq || (component >= 0 && reach->component(*cq) != component) || !touchable(world, *cq)) continue;
           const bool sees_goal = line_of_sight(world, *cq, goal.center(), true);
           const bool sees_agent = line_of_sight(world, from.p_WA, *cq, false);
           if (!sees_goal && !sees_agent) continue;
@@ -159,8 +172,11 @@ PlanResult RandomPlacementPlanner::solve(const Problem& problem, const Terminati
         std::sort(kept.begin(), kept.end(), [](const Candidate& a, const Candidate& b) {
           return a.score != b.score ? a.score > b.score : a.goal_distance < b.goal_distance;
         });
+        // Exploit the ranking half of the time (one of the best three), explore the rest (any kept
+        // candidate): the pure greedy choice keeps proposing goal-side placements that need a regrasp.
         if (!kept.empty()) {
-          const size_t top = std::min<size_t>(3, kept.size());
+          const bool greedy = std::uniform_int_distribution<int>(0, 1)(rng) == 0;
+          const size_t top = greedy ? std::min<size_t>(3, kept.size()) : kept.size();
           q = kept[std::uniform_int_distribution<size_t>(0, top - 1)(rng)].q;
         }
       }
