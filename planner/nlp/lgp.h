@@ -48,7 +48,9 @@ struct NlpOptions final {
   double touch_max_m = 0.002;       ///< the pick touch: agent-object distance in [0, touch_max_m] (m)
   double object_clearance_m = 0.005;///< transit waypoints keep this from the resting object (m)
   double anchor_tol_m = 0.02;       ///< grasp pose constraint |p_OA - anchor| <= anchor_tol_m (m)
-  double penetration_tol_m = 0.004; ///< tolerated penetration between waypoints (densified check), m
+  /// Tolerated penetration between waypoints (densified check, m); the physics replay adds about
+  /// 1.5 mm of tracking error and allows 5 mm.
+  double penetration_tol_m = 0.0025;
   double max_speed_mps = 0.5;       ///< peak agent speed of the returned time parameterization (m/s)
   double min_step_time_s = 0.05;    ///< smallest time between two waypoints (s)
   double grid_m = 0.05;             ///< cell size of the initialisation grid paths (m)
