@@ -61,6 +61,9 @@ struct PlannerOptions final {
   /// intermediate placements altogether (the LGP alone from the start).
   int rnd_samples = 1;
   int rndh_candidates = 40;      ///< RNDh: samples drawn, filtered and ranked per expansion
+  /// RMP family: solve_lgp from the start runs before the map is built, bounded by this (s); 0 builds
+  /// the map first.
+  double root_lgp_budget_s = 0.5;
   bool verbose = false;          ///< one line per NLP attempt on stderr (what, where, result, time)
 };
 

@@ -85,22 +85,40 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     return result;
   }
 
-  // Algorithm 1: anchors, then maps from coarse to fine until a start-to-goal path exists.
-  GraspOptions grasp_options = options_.grasps;
-  grasp_options.seed = options_.seed;
-  RegraspPlans plans = find_regrasp_plans(*problem.world, grasp_options, options_.map);
-  result.stats.map_s = seconds_since(t0);
-  result.stats.min_regrasps = plans.min_regrasps;
-  const RegraspMap& map = plans.map;
-  MapState& state = plans.state;
-  const auto t_refine = Clock::now();
-
   NlpOptions nlp = options_.nlp;
   nlp.seed = options_.seed;
   LgpOptions lgp = options_.lgp;
   lgp.nlp.seed = options_.seed;
-
   SearchTree tree({scene.agent_start, scene.object.start});
+
+  // Algorithm 3 starts with solve_lgp(x0). Run it before the map, with a short budget: a problem
+  // that needs no regrasp is then solved without paying for the map at all.
+  if (options_.root_lgp_budget_s > 0.0) {
+    Termination root = termination;
+    root.deadline = std::min(termination.deadline,
+                             Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                std::chrono::duration<double>(options_.root_lgp_budget_s)));
+    if (try_lgp(problem, tree, 0, lgp, root, result, options_.verbose, t0)) {
+      result.stats.configurations = 1;
+      result.stats.nodes_expanded = 1;
+      result.stats.refine_s = result.stats.total_s = seconds_since(t0);
+      return result;
+    }
+  }
+
+  // Algorithm 1: anchors, then maps from coarse to fine until a start-to-goal path exists.
+  const auto t_map = Clock::now();
+  GraspOptions grasp_options = options_.grasps;
+  grasp_options.seed = options_.seed;
+  RegraspPlans plans = find_regrasp_plans(*problem.world, grasp_options, options_.map);
+  result.stats.map_s = seconds_since(t_map);
+  result.stats.min_regrasps = plans.min_regrasps;
+  trace(options_.verbose, t0, "map", "voxel " + std::to_string(plans.map.grid.voxel) + " m, " +
+                                         std::to_string(plans.map.areas.size()) + " areas, min_regrasps " +
+                                         std::to_string(plans.min_regrasps));
+  const RegraspMap& map = plans.map;
+  MapState& state = plans.state;
+
   std::set<std::pair<int, int>> tried;  // (tree node, map node) attempted by use_grasp
   bool exhausted = false;
   const std::vector<char> finish = regrasp_free_to_goal(map);
@@ -194,8 +212,8 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
   }
   if (!result.solved()) finish_unsolved(termination, exhausted, result);
   result.stats.configurations = tree.size();
-  result.stats.refine_s = seconds_since(t_refine);
   result.stats.total_s = seconds_since(t0);
+  result.stats.refine_s = result.stats.total_s - result.stats.map_s;
   return result;
 }
 
