@@ -1,9 +1,13 @@
 # One Catch2 executable per library, mirroring the source folders.
 # REGRASP_SOURCE_DIR lets tests find scenes/ and robots/.
+# Catch2's main, compiled once for all test executables.
+add_library(regrasp_test_main STATIC main.cpp)
+target_link_libraries(regrasp_test_main PUBLIC Catch2::Catch2)
+
 function(regrasp_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
-  add_executable(${name} ${PROJECT_SOURCE_DIR}/tests/main.cpp ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE Catch2::Catch2 regrasp::warnings ${T_LIBS})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE regrasp_test_main regrasp::warnings ${T_LIBS})
   target_compile_definitions(${name} PRIVATE REGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES TIMEOUT 600)
 endfunction()
