@@ -200,7 +200,9 @@ std::string table2_markdown(const std::vector<RunResult>& results, const PaperNu
   for (size_t i = 0; i < methods.size(); ++i) o << "---|";
   o << "\n";
   for (const auto& g : group_order(results, paper)) {
-    if (scene_count(results, g) != 1) continue;  // sets: see fig5.png
+    const bool is_set = std::any_of(results.begin(), results.end(),
+                                    [&](const RunResult& r) { return r.spec.group == g && r.spec.scene != g; });
+    if (is_set) continue;  // sets (r1-r4): see fig5.png
     o << "| " << paper.row_label(g) << " (ours) |";
     for (const auto& m : methods) {
       std::vector<double> total, refine, map;

@@ -114,7 +114,8 @@ int run_bench(const BenchArgs& a) {
   const auto results = bench::read_results(o.out / "results.csv");
   bench::write_reports(results, paper, info, o.out);
   write_settings(o.out, info);
-  std::cerr << "bench: " << summary.finished << " runs now (" << summary.succeeded << " solved and validated), "
+  if (!a.quiet)
+    std::cerr << "bench: " << summary.finished << " runs now (" << summary.succeeded << " solved and validated), "
             << summary.skipped << " resumed; tables in " << o.out.string() << "/{table1.md,table2.md,fig5.png,ompl.log}\n";
   if (summary.interrupted) {
     std::cerr << "bench: interrupted; run the same command again to continue where it stopped\n";

@@ -51,8 +51,10 @@ void add_mazes_command(CLI::App& app, int& exit_code) {
     co.grasps.count = a->grasps;
     if (!a->classify.empty()) {
       GraspSet cache;
-      for (const auto& f : a->classify)
-        std::cout << f << " min_regrasps " << bench::classify_scene(f, co, cache) << "\n";
+      for (const auto& f : a->classify) {
+        const int k = bench::classify_scene(f, co, cache);
+        std::cout << f << " min_regrasps " << k << "\n";
+      }
       exit_code = 0;
       return;
     }

@@ -1,2 +1,7 @@
 # Tests of regrasp::bench (owned by helper "bench"), included from tests/experiments/CMakeLists.txt.
 regrasp_add_test(test_bench_mazes SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_bench_mazes.cpp LIBS regrasp::bench)
+regrasp_add_test(test_bench_runner SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_bench_runner.cpp LIBS regrasp::bench)
+regrasp_add_test(test_bench_report SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_bench_report.cpp LIBS regrasp::bench)
+regrasp_add_test(test_bench_cli SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_bench_cli.cpp LIBS regrasp::bench)
+target_compile_definitions(test_bench_cli PRIVATE REGRASP_BIN="$<TARGET_FILE:regrasp>")
+add_dependencies(test_bench_cli regrasp)

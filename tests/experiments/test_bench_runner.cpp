@@ -1,0 +1,257 @@
+// The benchmark runner with a scripted worker (/bin/sh): statuses, the parent's hard time limit,
+// process-group kill, resumability; results.csv round trip; suites and shards.
+#include <catch2/catch.hpp>
+
+#include <signal.h>
+#include <sys/stat.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <thread>
+
+#include "bench/results.h"
+#include "bench/runner.h"
+#include "bench/suites.h"
+
+namespace fs = std::filesystem;
+using namespace regrasp::bench;
+
+namespace {
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("regrasp_test_bench_runner_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+/// A worker speaking the `regrasp plan` command line: $1 = plan, $2 = scene, then --method M --seed S
+/// --time-limit T -o FILE. Behaviour by method: rmp solves and validates, rnd does not solve, rndh
+/// hangs (with a child process in its group), rmpfix exits 2 (bad input), rmpfree dies by a signal.
+fs::path write_worker(const fs::path& dir) {
+  const fs::path script = dir / "worker.sh";
+  std::ofstream(script) << R"(#!/bin/sh
+[ "$1" = plan ] || exit 2
+scene=$2; shift 2
+while [ $# -gt 0 ]; do
+  case $1 in
+    --method) method=$2; shift 2;;
+    --seed) seed=$2; shift 2;;
+    --time-limit) limit=$2; shift 2;;
+    -o) out=$2; shift 2;;
+    *) shift;;
+  esac
+done
+echo "worker: $scene $method $seed $limit"
+case $method in
+  rmp) printf '{"scene":"%s","method":"%s","seed":%s,"solved":true,"validated":true,"time_s":1.5,"map_time_s":1.0,"refine_time_s":0.25,"nlp_solves":7,"regrasps":2,"status":"solved"}' "$scene" "$method" "$seed" > "$out";;
+  rnd) printf '{"solved":false,"validated":null,"time_s":0.5,"status":"infeasible"}' > "$out"; exit 1;;
+  rndh) sleep 1000 & echo $! > "$(dirname "$out")/child.pid"; wait;;
+  rmpfix) echo "error: bad scene" >&2; exit 2;;
+  rmpfree) kill -SEGV $$;;
+esac
+)";
+  fs::permissions(script, fs::perms::owner_all);
+  return script;
+}
+
+RunSpec spec(const std::string& method, std::uint64_t seed = 1) {
+  return {"test", "g", "s", "scenes/s.yaml", method, seed};
+}
+
+/// True once the process is gone or a zombie (polls up to 10 s).
+bool process_ended(pid_t pid) {
+  for (int i = 0; i < 500; ++i) {
+    std::ifstream stat("/proc/" + std::to_string(pid) + "/stat");
+    if (!stat) return true;
+    std::string s;
+    std::getline(stat, s);
+    const auto close = s.rfind(')');
+    if (close != std::string::npos && close + 2 < s.size() && s[close + 2] == 'Z') return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("worker_args follow the regrasp plan command line", "[bench][runner]") {
+  RunnerOptions o;
+  o.time_limit = 12.5;
+  const auto a = worker_args(spec("rmp", 3), o, "out/r.json");
+  REQUIRE(a == std::vector<std::string>{"plan", "scenes/s.yaml", "--method", "rmp", "--seed", "3", "--time-limit",
+                                        "12.5", "-o", "out/r.json"});
+  o.replay = false;
+  REQUIRE(worker_args(spec("rmp"), o, "r.json").back() == "--no-replay");
+}
+
+TEST_CASE("run_all records statuses, kills runs past the limit with their group, and resumes", "[bench][runner]") {
+  const fs::path dir = temp_dir("run");
+  RunnerOptions o;
+  o.worker = write_worker(dir);
+  o.out = dir / "out";
+  o.time_limit = 0.5;
+  o.grace = 0.5;
+  o.jobs = 3;
+  o.quiet = true;
+  const std::vector<RunSpec> specs{spec("rmp"), spec("rnd"), spec("rndh"), spec("rmpfix"), spec("rmpfree"),
+                                   spec("rmp", 2)};
+  const RunSummary s = run_all(specs, o);
+  REQUIRE_FALSE(s.interrupted);
+  REQUIRE(s.skipped == 0);
+  REQUIRE(s.finished == 6);
+  REQUIRE(s.succeeded == 2);
+
+  const auto rows = read_results(o.out / "results.csv");
+  REQUIRE(rows.size() == 6);
+  std::map<std::string, RunResult> by;
+  for (const auto& r : rows) by[r.spec.method + std::to_string(r.spec.seed)] = r;
+  const RunResult& ok = by.at("rmp1");
+  CHECK(ok.success());
+  CHECK(ok.status == "solved");
+  CHECK(ok.time_s == Approx(1.5));
+  CHECK(ok.map_time_s == Approx(1.0));
+  CHECK(ok.refine_time_s == Approx(0.25));
+  CHECK(ok.nlp_solves == 7);
+  CHECK(ok.regrasps == 2);
+  CHECK(ok.exit_code == 0);
+  CHECK(by.at("rnd1").status == "infeasible");
+  CHECK_FALSE(by.at("rnd1").solved);
+  CHECK(by.at("rnd1").exit_code == 1);
+  CHECK(by.at("rndh1").status == "timeout");
+  CHECK_FALSE(by.at("rndh1").success());
+  CHECK(by.at("rmpfix1").status == "bad_input");
+  CHECK(by.at("rmpfree1").status == "crashed");
+  CHECK(by.at("rmpfree1").exit_code == -1);
+  CHECK(by.at("rmp2").success());
+  // The worker's output went to its log; the hanging worker's child died with its process group.
+  const fs::path run_dir = o.out / "runs" / "test" / "s";
+  std::ifstream log(run_dir / "rmp_s1.log");
+  std::string first;
+  std::getline(log, first);
+  CHECK(first == "worker: scenes/s.yaml rmp 1 0.5");
+  pid_t child = 0;
+  std::ifstream(run_dir / "child.pid") >> child;
+  REQUIRE(child > 0);
+  CHECK(process_ended(child));
+
+  // Resume: nothing runs again; a new seed runs alone.
+  const RunSummary again = run_all(specs, o);
+  CHECK(again.skipped == 6);
+  CHECK(again.finished == 0);
+  auto more = specs;
+  more.push_back(spec("rmp", 3));
+  const RunSummary third = run_all(more, o);
+  CHECK(third.skipped == 6);
+  CHECK(third.finished == 1);
+  CHECK(read_results(o.out / "results.csv").size() == 7);
+}
+
+TEST_CASE("run_all rejects bad options before running anything", "[bench][runner]") {
+  const fs::path dir = temp_dir("bad");
+  RunnerOptions o;
+  o.out = dir / "out";
+  o.worker = dir / "missing";
+  REQUIRE_THROWS_WITH(run_all({spec("rmp")}, o), Catch::Contains("not an executable"));
+  o.worker = write_worker(dir);
+  o.jobs = 0;
+  REQUIRE_THROWS_WITH(run_all({spec("rmp")}, o), Catch::Contains("--jobs"));
+  o.jobs = 1;
+  o.time_limit = 0;
+  REQUIRE_THROWS_WITH(run_all({spec("rmp")}, o), Catch::Contains("--time-limit"));
+  REQUIRE_FALSE(fs::exists(o.out / "results.csv"));
+}
+
+TEST_CASE("results.csv round trip, quoting, truncated last line", "[bench][results]") {
+  const fs::path dir = temp_dir("csv");
+  RunResult r;
+  r.spec = {"my,suite", "g\"q", "s", "a b/s.yaml", "rmp", 42};
+  r.solved = true;
+  r.validated = true;
+  r.time_s = 3.25;
+  r.status = "solved";
+  r.nlp_solves = 9;
+  append_result(dir / "results.csv", r);
+  r.spec.seed = 43;
+  r.validated = false;
+  append_result(dir / "results.csv", r);
+  auto rows = read_results(dir / "results.csv");
+  REQUIRE(rows.size() == 2);
+  CHECK(rows[0].spec.suite == "my,suite");
+  CHECK(rows[0].spec.group == "g\"q");
+  CHECK(rows[0].spec.scene_file == "a b/s.yaml");
+  CHECK(rows[0].spec.seed == 42);
+  CHECK(rows[0].success());
+  CHECK_FALSE(rows[1].success());
+  CHECK(rows[0].time_s == Approx(3.25));
+  CHECK(rows[0].nlp_solves == 9);
+  CHECK(finished_keys(dir / "results.csv").size() == 2);
+  // A bench killed while writing leaves a partial last line: ignored. A bad middle line is an error.
+  std::ofstream(dir / "results.csv", std::ios::app) << "test,g,s,x,rmp,7,tr";
+  CHECK(read_results(dir / "results.csv").size() == 2);
+  std::ofstream(dir / "results.csv", std::ios::app) << "\n" << csv_row(r) << "\n";
+  REQUIRE_THROWS_WITH(read_results(dir / "results.csv"), Catch::Contains("line 4"));
+  std::ofstream(dir / "other.csv") << "a,b\n";
+  REQUIRE_THROWS_WITH(read_results(dir / "other.csv"), Catch::Contains("header"));
+}
+
+TEST_CASE("suites list the paper's grid; shards are disjoint and cover it", "[bench][suites]") {
+  SuiteRequest q;
+  q.root = REGRASP_SOURCE_DIR;
+  q.suite = "scenes";
+  CHECK(make_runs(q).size() == 6 * 10 * 5);
+  q.suite = "maze";
+  const auto maze = make_runs(q);
+  CHECK(maze.size() == 100 * 5);
+  std::map<std::string, int> sets;
+  for (const auto& r : maze) sets[r.group] += r.method == "rmp";
+  CHECK(sets == std::map<std::string, int>{{"r1", 36}, {"r2", 37}, {"r3", 18}, {"r4", 9}});
+  q.suite = "quick";
+  const auto quick = make_runs(q);
+  CHECK(quick.size() == 6);
+  q.suite = "paper";
+  q.methods = {"rmp", "rndh"};
+  const auto paper = make_runs(q);
+  CHECK(paper.size() == (60 + 100) * 2);
+  // Seeds: run r uses seed + r, the same for every method.
+  q.suite = "scenes";
+  q.seed = 100;
+  std::set<std::uint64_t> seeds;
+  for (const auto& r : make_runs(q)) seeds.insert(r.seed);
+  CHECK(seeds == std::set<std::uint64_t>{100, 101, 102, 103, 104, 105, 106, 107, 108, 109});
+
+  std::set<std::string> all;
+  size_t total = 0;
+  for (int i = 0; i < 3; ++i) {
+    const auto part = shard_runs(paper, parse_shard(std::to_string(i) + "/3"));
+    total += part.size();
+    for (const auto& r : part) all.insert(r.key());
+  }
+  CHECK(total == paper.size());
+  CHECK(all.size() == paper.size());
+
+  REQUIRE_THROWS_WITH(parse_shard("3/3"), Catch::Contains("0 <= I < N"));
+  REQUIRE_THROWS_WITH(parse_shard("1-3"), Catch::Contains("expected I/N"));
+  q.methods = {"rmp", "astar"};
+  REQUIRE_THROWS_WITH(make_runs(q), Catch::Contains("unknown method `astar`"));
+  q.methods = {};
+  q.suite = "nope";
+  REQUIRE_THROWS_WITH(make_runs(q), Catch::Contains("unknown suite `nope`"));
+  q.scenes_dir = temp_dir("empty_scenes");
+  REQUIRE_THROWS_WITH(make_runs(q), Catch::Contains("no *.yaml"));
+}
+
+TEST_CASE("--scenes runs every scene file of a folder as its own suite", "[bench][suites]") {
+  SuiteRequest q;
+  q.scenes_dir = fs::path(REGRASP_SOURCE_DIR) / "scenes" / "maze_sets" / "r4";
+  q.methods = {"rmp"};
+  const auto runs = make_runs(q);
+  REQUIRE(runs.size() == 9);
+  CHECK(runs.front().suite == "r4");
+  CHECK(runs.front().scene == "r4_01");
+  CHECK(runs.front().group == "r4_01");
+}
