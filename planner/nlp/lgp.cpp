@@ -120,13 +120,21 @@ Segment use_grasp(const Problem& problem, const Config& from, std::optional<Vec2
       const auto q = nlp::find_placement(problem, place.region, grasp, options.margin_m, attempt == 0, rng);
       ready = q && nlp::initial_guess(problem, spec, {grasp}, {*q}, options, guess);
     } else {
-      // Free grasp: among 16 directions (towards the agent first, then seeded random ones) the first
-      // whose pick pose is free, that has a free placement in the region (a pose bound) and whose
-      // grid paths exist (at most 4 grid-path trials).
+      // Free grasp: among 16 directions (towards the agent first, then seeded random ones) whose pick
+      // pose is free, by decreasing pick clearance (capped at 5 cm, ties keep that order), the first
+      // with a free placement in the region (a pose bound) and grid paths (at most 4 path trials).
+      std::vector<std::pair<double, Vec2>> cands;
       double angle = attempt == 0 ? angle_of(from.p_WA - from.p_WO) : unit_angle(rng);
-      for (int i = 0, trials = 0; i < 16 && trials < 4 && !ready; ++i, angle = unit_angle(rng)) {
-        grasp = nlp::touch_grasp(problem, angle, offset);
-        if (!nlp::agent_ok(problem, from.p_WO + grasp, options.margin_m)) continue;
+      for (int i = 0; i < 16; ++i, angle = unit_angle(rng)) {
+        const Vec2 g = nlp::touch_grasp(problem, angle, offset);
+        if (!nlp::agent_ok(problem, from.p_WO + g, options.margin_m)) continue;
+        cands.emplace_back(std::min(0.05, problem.world->agent_nearest(from.p_WO + g, 0.05).distance), g);
+      }
+      std::stable_sort(cands.begin(), cands.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+      int trials = 0;
+      for (const auto& [clearance, g] : cands) {
+        if (ready || trials >= 4) break;
+        grasp = g;
         const auto q = nlp::find_placement(problem, place.region, grasp, options.margin_m, attempt == 0, rng);
         if (!q) continue;
         ++trials;

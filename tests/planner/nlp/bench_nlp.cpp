@@ -55,7 +55,8 @@ const Target& target(const std::string& file) {
   return cache.emplace(file, t).first->second;
 }
 
-/// One 2-phase use_grasp solve from the start to the scene's target, anchored (RMP) or free (RMPfree);
+/// use_grasp from the start to the scene's target: anchored (RMP), one attempt = one 2-phase NLP
+/// solve; or free (RMPfree) with the default restarts, as the planners call it.
 /// `lbfgs`: Ipopt's limited-memory Hessian instead of the Gauss-Newton one (for comparison).
 void BM_UseGrasp(benchmark::State& state, const std::string& file, bool anchored, bool lbfgs = false) {
   const auto& l = scene(file);
@@ -67,7 +68,7 @@ void BM_UseGrasp(benchmark::State& state, const std::string& file, bool anchored
   const Problem pb = l.problem();
   const Config from{l.scene.agent_start, l.scene.object.start};
   NlpOptions opt;
-  opt.restarts = 1;
+  if (anchored) opt.restarts = 1;
   if (lbfgs) opt.hessian = NlpOptions::Hessian::kLimitedMemory;
   int ok = 0, runs = 0, solves = 0;
   for (auto _ : state) {
