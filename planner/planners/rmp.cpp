@@ -15,6 +15,7 @@ namespace regrasp::detail {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kFailurePenalty = 0.25;  ///< select_node score per failed attempt (map distance units)
 
 /// Map nodes of the area holding the object of `config`, by goal distance (finite only).
 std::vector<int> states_of(const RegraspMap& map, const MapState& state, const Config& config) {
@@ -132,7 +133,11 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
       const auto s = states_of(map, state, tree[i].config);
       const double d = s.empty() ? kInf : state.distance[static_cast<size_t>(s.front())];
       // Unexpanded configurations may still reach the goal by solve_lgp alone: keep them eligible.
-      const double score = std::isfinite(d) ? d : (tree[i].lgp_tried ? kInf : 1e6);
+      // Each failed attempt from a configuration makes it a little less attractive, so that a
+      // configuration whose every next step fails yields to the others instead of draining the
+      // time limit (the map's own update only penalises the states it was asked about).
+      const double score =
+          (std::isfinite(d) ? d : (tree[i].lgp_tried ? kInf : 1e6)) + kFailurePenalty * tree[i].failures;
       if (score < best || (score == best && x >= 0 && tree[i].expansions < tree[x].expansions)) {
         best = score;
         x = i;
@@ -177,6 +182,7 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     }
     tried.insert({x, target});
 
+    const int from_area = map.area_at(tree[x].config.p_WO);
     // use_grasp: pick with the target's grasp, place in the target's area where the next grasp on the
     // shortest path is feasible as well.
     const MapNode& tn = map.nodes[static_cast<size_t>(target)];
@@ -206,8 +212,17 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
                     seg.success ? "reached" : "failed", seg.nlp_solves, seconds_since(t_call));
       trace(true, t0, "use_grasp", line);
     }
-    if (variant_ != Variant::kFix) update(map, state, target, seg.success);
-    if (!seg.success) continue;
+    if (variant_ != Variant::kFix) {
+      // update(M, u, a, succ): the attempted connection is the pick of grasp u where the object is
+      // now and the transport to area a; a failure lowers both states, a success raises the target.
+      update(map, state, target, seg.success);
+      const int source = map.node_of(from_area, tn.grasp);
+      if (!seg.success && source >= 0 && source != target) update(map, state, source, false);
+    }
+    if (!seg.success) {
+      ++tree[x].failures;
+      continue;
+    }
     if (add_and_check_goal(scene, tree, x, seg, result)) break;
   }
   if (!result.solved()) finish_unsolved(termination, exhausted, result);

@@ -15,6 +15,7 @@ struct TreeNode final {
   bool lgp_tried = false;        ///< solve_lgp to the goal was run from here
   bool exhausted = false;        ///< nothing left to try from here
   int expansions = 0;
+  int failures = 0;               ///< failed use_grasp attempts from here
 };
 
 class SearchTree final {
