@@ -74,6 +74,19 @@ std::string header(const std::string& title, const ReportInfo& info) {
   return o.str();
 }
 
+/// The Markdown header and separator lines of a table with one column per method.
+std::string column_header(const std::string& first, const std::vector<std::string>& methods, const PaperNumbers& paper) {
+  std::ostringstream h, sep;
+  h << "| " << first << " |";
+  sep << "|---|";
+  for (const auto& m : methods) {
+    h << " " << paper.method_label(m) << " |";
+    sep << "---|";
+  }
+  h << "\n" << sep.str() << "\n";
+  return h.str();
+}
+
 const nlohmann::json& at(const nlohmann::json& j, const char* key, const std::string& where) {
   if (!j.is_object() || !j.contains(key)) throw InputError(where + ": missing key `" + key + "`");
   return j.at(key);
@@ -158,11 +171,8 @@ std::string table1_markdown(const std::vector<RunResult>& results, const PaperNu
     << "Each cell: **ours** (successes/runs) / paper. A run counts as a success only if it was solved AND "
        "validated in the physics replay; timeouts and crashes count as failures. For sets (r1-r4) over the "
        "problems of the set, for single scenes over the runs. Paper: '-' = not solved, 'n/a' = no value in "
-       "the paper.\n\n| Test set (size) |";
-  for (const auto& m : methods) o << " " << paper.method_label(m) << " |";
-  o << "\n|---|";
-  for (size_t i = 0; i < methods.size(); ++i) o << "---|";
-  o << "\n";
+       "the paper.\n\n"
+    << column_header("Test set (size)", methods, paper);
   for (const auto& g : groups) {
     o << "| " << paper.row_label(g) << " (" << scene_count(results, g) << ") |";
     for (const auto& m : methods) {
@@ -194,11 +204,8 @@ std::string table2_markdown(const std::vector<RunResult>& results, const PaperNu
     << "Mean ± std over the successful runs (solved and validated; their count in parentheses). For RMP "
        "methods the time includes the regrasp map construction; in [brackets] the refinement time, in "
        "{braces} the map construction time (ours only; the paper gives total and refinement). '-' = no "
-       "successful run. Paper hardware: i7-11700 @ 2.5 GHz, ESDF on an RTX 3060.\n\n| Scene |";
-  for (const auto& m : methods) o << " " << paper.method_label(m) << " |";
-  o << "\n|---|";
-  for (size_t i = 0; i < methods.size(); ++i) o << "---|";
-  o << "\n";
+       "successful run. Paper hardware: i7-11700 @ 2.5 GHz, ESDF on an RTX 3060.\n\n"
+    << column_header("Scene", methods, paper);
   for (const auto& g : group_order(results, paper)) {
     const bool is_set = std::any_of(results.begin(), results.end(),
                                     [&](const RunResult& r) { return r.spec.group == g && r.spec.scene != g; });
