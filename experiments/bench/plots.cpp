@@ -107,10 +107,12 @@ std::string ompl_log(const std::vector<RunResult>& results, const std::string& e
   std::vector<std::string> statuses;
   for (const auto& r : results)
     if (std::find(statuses.begin(), statuses.end(), r.status) == statuses.end()) statuses.push_back(r.status);
-  std::vector<std::pair<std::string, std::string>> planners;  // (method, group) in order of appearance
+  std::sort(statuses.begin(), statuses.end());
+  std::vector<std::pair<std::string, std::string>> planners;  // (method, group)
   for (const auto& r : results)
     if (std::find(planners.begin(), planners.end(), std::pair{r.spec.method, r.spec.group}) == planners.end())
       planners.emplace_back(r.spec.method, r.spec.group);
+  std::sort(planners.begin(), planners.end());  // independent of the order runs finished in
   std::ostringstream o;
   o << "regrasp version 0.1.0\n"
     << "Experiment " << experiment << "\n"
