@@ -261,7 +261,7 @@ void write_reports(const std::vector<RunResult>& results, const PaperNumbers& pa
   };
   write("table1.md", table1_markdown(results, paper, info));
   write("table2.md", table2_markdown(results, paper, info));
-  write("ompl.log", ompl_log(results, "regrasp bench", info));
+  write("ompl.log", ompl_log(results, "regrasp_bench", info));  // one token: OMPL reads the last word
   write_fig5(results, paper, dir / "fig5.png");
 }
 

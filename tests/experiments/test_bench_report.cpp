@@ -104,7 +104,7 @@ TEST_CASE("Fig. 5 is written as a PNG; the OMPL log lists every run with typed p
   std::ifstream log(dir / "ompl.log");
   std::vector<std::string> lines;
   for (std::string l; std::getline(log, l);) lines.push_back(l);
-  CHECK(lines[1] == "Experiment regrasp bench");
+  CHECK(lines[1] == "Experiment regrasp_bench");
   CHECK(std::find(lines.begin(), lines.end(), "7 is the random seed") != lines.end());
   CHECK(std::find(lines.begin(), lines.end(), "60 seconds per run") != lines.end());
   const auto planners = std::find(lines.begin(), lines.end(), "3 planners");
