@@ -28,6 +28,7 @@ struct PlanArgs {
   int depth = 1;
   bool quiet = false;
   bool verbose = false;
+  double margin = -1.0;
 };
 
 int run_plan(const PlanArgs& a) {
@@ -44,6 +45,7 @@ int run_plan(const PlanArgs& a) {
   options.grasps.count = a.grasps;
   options.lgp.max_depth = a.depth;
   options.verbose = a.verbose;
+  if (a.margin >= 0.0) options.nlp.margin_m = options.lgp.nlp.margin_m = a.margin;
   const CollisionWorld world(scene);
   const Esdf esdf(scene, options.esdf_voxel_m);
   const Problem problem{&scene, &world, &esdf};
@@ -124,6 +126,8 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-depth", args->depth, "pick/place pairs tried by solve_lgp towards the goal")
       ->capture_default_str();
   cmd->add_flag("-q,--quiet", args->quiet, "print nothing");
+  cmd->add_option("--margin", args->margin,
+                  "clearance the optimizer keeps from static obstacles (m; default 0.013)");
   cmd->add_flag("-v,--verbose", args->verbose, "trace every NLP attempt of the search on stderr");
   cmd->callback([args, &exit_code] { exit_code = run_plan(*args); });
 }

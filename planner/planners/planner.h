@@ -49,11 +49,21 @@ struct PlanResult final {
   [[nodiscard]] bool solved() const { return status == PlanStatus::kSolved; }
 };
 
+/// NLP options of the planners: the optimizer keeps 13 mm from static obstacles (NlpOptions' own
+/// default is 10 mm). Between waypoints a carried box can cut a box corner by up to ~2.5 mm and the
+/// replay tracks within ~2-4 mm, so 10 mm left some plans at 5.3 mm in the replay against its 5 mm
+/// tolerance (Maze3, seed 3); 13 mm validated all 18 runs of the six scenes x seeds 1-3.
+[[nodiscard]] inline NlpOptions planner_nlp_defaults() {
+  NlpOptions o;
+  o.margin_m = 0.013;
+  return o;
+}
+
 /// Options shared by all planners. Field comments give units; defaults are the tuned values.
 struct PlannerOptions final {
   std::uint64_t seed = 1;
-  LgpOptions lgp;                ///< solve_lgp towards the goal (depth, NLP options)
-  NlpOptions nlp;                ///< use_grasp subproblems
+  LgpOptions lgp{planner_nlp_defaults()};  ///< solve_lgp towards the goal (depth, NLP options)
+  NlpOptions nlp = planner_nlp_defaults();  ///< use_grasp subproblems
   GraspOptions grasps;           ///< RMP family: anchors
   MapOptions map;                ///< RMP family: Algorithm 1 and 2
   double esdf_voxel_m = 0.02;    ///< ESDF for the NLP initialisation (m)
