@@ -160,9 +160,14 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--worker", a->worker, "worker executable (default: this regrasp)")->group("");
   cmd->callback([cmd, a, &exit_code] {
     a->argv = {"bench"};
-    for (const auto* opt : cmd->get_options())
-      for (const auto& r : opt->results())
-        if (opt->get_name() != "--help") a->argv.push_back(opt->get_name() + " " + r);
+    for (const auto* opt : cmd->get_options()) {
+      if (opt->get_lnames().empty() || opt->get_lnames().front() == "help") continue;
+      const std::string name = "--" + opt->get_lnames().front();
+      if (opt->count() == 0) continue;
+      std::string values;
+      for (const auto& r : opt->results()) values += (values.empty() ? "" : ",") + r;
+      a->argv.push_back(opt->get_expected_min() == 0 ? name : name + " " + values);
+    }
     exit_code = run_bench(*a);
   });
 }
