@@ -1,6 +1,7 @@
 #pragma once
 /// \file The tree of reached configurations shared by every planner: each node is a configuration
 /// reached from its parent by a solved segment; a plan is the chain of segments from the root.
+#include <utility>
 #include <vector>
 
 #include "core/plan.h"
@@ -20,9 +21,17 @@ struct TreeNode final {
 
 class SearchTree final {
  public:
-  explicit SearchTree(const Config& root) { nodes_.push_back({root}); }
+  explicit SearchTree(const Config& root) {
+    TreeNode node;
+    node.config = root;
+    nodes_.push_back(std::move(node));
+  }
   [[nodiscard]] int add(int parent, const Segment& segment) {
-    nodes_.push_back({segment.end, parent, segment.phases});
+    TreeNode node;
+    node.config = segment.end;
+    node.parent = parent;
+    node.phases = segment.phases;
+    nodes_.push_back(std::move(node));
     return static_cast<int>(nodes_.size()) - 1;
   }
   [[nodiscard]] TreeNode& operator[](int i) { return nodes_[static_cast<size_t>(i)]; }
