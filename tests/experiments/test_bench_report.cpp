@@ -83,7 +83,7 @@ TEST_CASE("Table II gives mean and std of successful runs with map and refinemen
   CHECK(row(t2, "r3") == "");  // sets are in Fig. 5, not in Table II
 }
 
-TEST_CASE("Fig. 5 is written as a PNG; the OMPL log lists every run with typed properties", "[bench][report]") {
+TEST_CASE("Fig. 5 is written as a PNG and the OMPL log lists every run with typed properties", "[bench][report]") {
   const fs::path dir = fs::temp_directory_path() / "regrasp_test_bench_report";
   fs::remove_all(dir);
   fs::create_directories(dir);

@@ -199,7 +199,7 @@ TEST_CASE("results.csv round trip, quoting, truncated last line", "[bench][resul
   REQUIRE_THROWS_WITH(read_results(dir / "other.csv"), Catch::Contains("header"));
 }
 
-TEST_CASE("suites list the paper's grid; shards are disjoint and cover it", "[bench][suites]") {
+TEST_CASE("suites list the paper grid, shards are disjoint and cover it", "[bench][suites]") {
   SuiteRequest q;
   q.root = REGRASP_SOURCE_DIR;
   q.suite = "scenes";
@@ -245,7 +245,7 @@ TEST_CASE("suites list the paper's grid; shards are disjoint and cover it", "[be
   REQUIRE_THROWS_WITH(make_runs(q), Catch::Contains("no *.yaml"));
 }
 
-TEST_CASE("--scenes runs every scene file of a folder as its own suite", "[bench][suites]") {
+TEST_CASE("bench --scenes runs every scene file of a folder as its own suite", "[bench][suites]") {
   SuiteRequest q;
   q.scenes_dir = fs::path(REGRASP_SOURCE_DIR) / "scenes" / "maze_sets" / "r4";
   q.methods = {"rmp"};

@@ -30,7 +30,7 @@ TEST_CASE("footprint of a rotated box is its CCW rectangle", "[geometry]") {
   for (const Vec2& v : f.polygons[0]) CHECK(std::abs(box_sd(0.9, 0.1, {0.5, -0.25, 0.4}, v)) < 1e-12);
 }
 
-TEST_CASE("footprint of a cylinder is a disc; of a mesh the hull of each part", "[geometry]") {
+TEST_CASE("footprint of a cylinder is a disc, of a mesh the hull of each part", "[geometry]") {
   const Footprint c = footprint(CylinderShape{0.05, 0.4}, Pose2{0.3, -0.7, 1.0});
   REQUIRE(c.discs.size() == 1);
   CHECK(c.discs[0].first.isApprox(Vec2(0.3, -0.7)));
