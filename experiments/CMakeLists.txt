@@ -22,3 +22,5 @@ add_executable(regrasp
 )
 target_include_directories(regrasp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(regrasp PRIVATE regrasp::bench regrasp::planners regrasp::sim regrasp::viz regrasp::core CLI11::CLI11 regrasp::warnings)
+# `build/regrasp`: the command sits at the top of the build folder, as the README and scripts use it.
+set_target_properties(regrasp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
