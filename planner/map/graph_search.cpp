@@ -111,6 +111,26 @@ int count_regrasps(const RegraspMap& map, const std::vector<int>& path) {
   return r;
 }
 
+std::vector<char> regrasp_free_to_goal(const RegraspMap& map) {
+  std::vector<char> ok(map.nodes.size(), 0);
+  std::vector<int> stack(map.goal_nodes.begin(), map.goal_nodes.end());
+  for (int g : stack) ok[static_cast<size_t>(g)] = 1;
+  while (!stack.empty()) {
+    const int n = stack.back();
+    stack.pop_back();
+    for (int e = map.adjacency_offsets[static_cast<size_t>(n)]; e < map.adjacency_offsets[static_cast<size_t>(n) + 1]; ++e) {
+      const MapEdge& edge = map.edges[static_cast<size_t>(map.adjacency[static_cast<size_t>(e)])];
+      if (edge.regrasp) continue;
+      const int m = edge.a == n ? edge.b : edge.a;
+      if (!ok[static_cast<size_t>(m)]) {
+        ok[static_cast<size_t>(m)] = 1;
+        stack.push_back(m);
+      }
+    }
+  }
+  return ok;
+}
+
 int min_regrasps(const RegraspMap& map) {
   const int N = static_cast<int>(map.nodes.size());
   std::vector<int> dist(N, std::numeric_limits<int>::max());

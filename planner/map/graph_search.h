@@ -45,6 +45,9 @@ void set_phi(const RegraspMap& map, MapState& state, int node, double phi, const
 [[nodiscard]] int count_regrasps(const RegraspMap& map, const std::vector<int>& path);
 /// Fewest regrasp edges over all start-to-goal paths (0-1 BFS: regrasp 1, transport 0); -1 if none.
 [[nodiscard]] int min_regrasps(const RegraspMap& map);
+/// Per node: 1 iff a goal node is reachable from it by transport edges alone (no regrasp): the map
+/// believes one pick/place can finish from there.
+[[nodiscard]] std::vector<char> regrasp_free_to_goal(const RegraspMap& map);
 
 /// One leg of a regrasp sequence: the object carried with one grasp through `areas`, then placed at
 /// `place` (a regrasp placement, or a goal placement for the last leg).

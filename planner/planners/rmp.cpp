@@ -30,29 +30,6 @@ std::vector<int> states_of(const RegraspMap& map, const MapState& state, const C
   return out;
 }
 
-/// Per node: true iff a goal node is reachable by transport edges alone (no regrasp), i.e. the map
-/// believes one pick/place can finish from there. Used to skip solve_lgp where the map says a regrasp
-/// is needed first; those nodes still get solve_lgp once the informed search has run dry.
-std::vector<char> regrasp_free_to_goal(const RegraspMap& map) {
-  std::vector<char> ok(map.nodes.size(), 0);
-  std::vector<int> stack(map.goal_nodes.begin(), map.goal_nodes.end());
-  for (int g : stack) ok[static_cast<size_t>(g)] = 1;
-  while (!stack.empty()) {
-    const int n = stack.back();
-    stack.pop_back();
-    for (int e = map.adjacency_offsets[static_cast<size_t>(n)]; e < map.adjacency_offsets[static_cast<size_t>(n) + 1]; ++e) {
-      const MapEdge& edge = map.edges[static_cast<size_t>(map.adjacency[static_cast<size_t>(e)])];
-      if (edge.regrasp) continue;
-      const int m = edge.a == n ? edge.b : edge.a;
-      if (!ok[static_cast<size_t>(m)]) {
-        ok[static_cast<size_t>(m)] = 1;
-        stack.push_back(m);
-      }
-    }
-  }
-  return ok;
-}
-
 /// True iff some map state of `config`'s area finishes without a regrasp (see above).
 bool lgp_promising(const RegraspMap& map, const std::vector<char>& finish, const Config& config) {
   const int area = map.area_at(config.p_WO);
