@@ -41,7 +41,7 @@ struct NlpOptions final {
   /// so that no step exceeds the step-length rule (see max_step()).
   int steps_per_phase = 20;
   /// Upper bound on the steps of one phase (>= steps_per_phase).
-  int max_steps_per_phase = 60;
+  int max_steps_per_phase = 200;
   int max_iterations = 80;          ///< Ipopt max_iter per solve (successful solves take 10-40)
   double max_cpu_time_s = 2.0;      ///< Ipopt max_cpu_time per solve (s)
   double margin_m = 0.01;           ///< required clearance from static obstacles (m), >= 0

@@ -187,7 +187,7 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
                     "from node %d to (area %d, grasp %d) at (%.3f, %.3f), map distance %.3f: %s (%d NLPs, %.3f s)",
                     x, tn.area, tn.grasp, p.x(), p.y(), state.distance[static_cast<size_t>(target)],
                     seg.success ? "reached" : "failed", seg.nlp_solves, seconds_since(t_call));
-      trace(true, t0, "use_grasp", line);
+      trace(true, t0, "use_grasp", seg.success ? std::string(line) : line + (": " + seg.failure));
     }
     if (variant_ != Variant::kFix) {
       // update(M, u, a, succ): the attempted connection is the pick of grasp u where the object is
