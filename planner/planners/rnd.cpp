@@ -164,10 +164,12 @@ PlanResult RandomPlacementPlanner::solve(const Problem& problem, const Terminati
           const auto cq = sample_free();
           // Unresolved start component (-2): the grid cannot tell, so do not filter on it.
           if (!cq || (component >= 0 && reach->component(*cq) != component) || !touchable(world, *cq)) continue;
+          // Visibility towards the robot: the object, where the robot picks it up, sees the
+          // candidate (a straight carry); towards the goal: the candidate sees the goal.
           const bool sees_goal = line_of_sight(world, *cq, goal.center(), true);
-          const bool sees_agent = line_of_sight(world, from.p_WA, *cq, false);
-          if (!sees_goal && !sees_agent) continue;
-          kept.push_back({*cq, 2 * sees_goal + sees_agent, (*cq - goal.center()).norm()});
+          const bool sees_robot = line_of_sight(world, from.p_WO, *cq, true);
+          if (!sees_goal && !sees_robot) continue;
+          kept.push_back({*cq, 2 * (sees_goal && sees_robot) + sees_robot, (*cq - goal.center()).norm()});
         }
         std::sort(kept.begin(), kept.end(), [](const Candidate& a, const Candidate& b) {
           return a.score != b.score ? a.score > b.score : a.goal_distance < b.goal_distance;
@@ -186,7 +188,8 @@ PlanResult RandomPlacementPlanner::solve(const Problem& problem, const Terminati
       result.stats.nlp_solves += seg.nlp_solves;
       trace(options_.verbose, t0, "use_grasp",
             "from node " + std::to_string(x) + " to (" + std::to_string(q->x()) + ", " + std::to_string(q->y()) +
-                "): " + (seg.success ? "reached" : "failed"));
+                "): " + (seg.success ? "reached" : "failed: " + seg.failure) + " (" +
+                std::to_string(seg.nlp_solves) + " NLPs)");
       if (!seg.success) continue;
       if (add_and_check_goal(scene, tree, x, seg, result)) break;
     }
