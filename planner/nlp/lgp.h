@@ -40,7 +40,9 @@ struct NlpOptions final {
   /// Minimum number of time steps per phase (>= 2). A phase gets more when its initial path is long,
   /// so that no step exceeds the step-length rule (see max_step()).
   int steps_per_phase = 20;
-  /// Upper bound on the steps of one phase (>= steps_per_phase).
+  /// Upper bound on the steps of one phase (>= steps_per_phase). A phase whose initial path needs
+  /// more steps than this under the step rule cannot be solved: 200 covers ~13 m at the 4 x 4 m
+  /// mazes' step of ~6.6 cm (their longest transits are ~8 m).
   int max_steps_per_phase = 200;
   int max_iterations = 80;          ///< Ipopt max_iter per solve (successful solves take 10-40)
   double max_cpu_time_s = 2.0;      ///< Ipopt max_cpu_time per solve (s)

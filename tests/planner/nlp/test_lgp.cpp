@@ -106,6 +106,27 @@ TEST_CASE("use_grasp: chained from the end of a previous segment (a regrasp)", "
   check_segment(pb, b, a.end, l.scene.goal);
 }
 
+TEST_CASE("use_grasp: a transit of ~8 m around a maze (more steps than the step rule's 60)", "[nlp][use_grasp]") {
+  // r3_15: the agent starts in the top room, the object rests at the dead end of the left corridor;
+  // the approach winds around the whole maze, which needs ~120 steps of at most max_step.
+  const auto l = test::load_named("maze_sets/r3/r3_15.yaml");
+  const Problem pb = l.problem();
+  const Config from{l.scene.agent_start, l.scene.object.start};
+  const PlaceTarget place{{{-1.80, -1.45}, {-1.70, -1.35}}};
+  const NlpOptions opt;
+  const Segment seg = use_grasp(pb, from, std::nullopt, place, opt, Clock::now() + std::chrono::seconds(30));
+  INFO(seg.failure);
+  check_segment(pb, seg, from, place.region);
+  REQUIRE(seg.phases.front().kind == PhaseKind::kTransit);
+  const auto& transit = seg.phases.front().path;
+  double length = 0.0;
+  for (size_t i = 1; i < transit.size(); ++i)
+    length += std::hypot(transit[i].x - transit[i - 1].x, transit[i].y - transit[i - 1].y);
+  CHECK(length > 6.0);
+  CHECK(static_cast<int>(transit.size()) > 60);
+  CHECK(static_cast<int>(transit.size()) <= opt.max_steps_per_phase + 1);
+}
+
 TEST_CASE("use_grasp: deterministic for a seed", "[nlp][use_grasp]") {
   const auto l = test::finish(test::open_scene());
   const Problem pb = l.problem();
