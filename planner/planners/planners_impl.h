@@ -21,9 +21,11 @@ class RmpPlanner final : public Planner {
 };
 
 /// Forward search over intermediate placements. RND: placements sampled uniformly among the object's
-/// collision-free positions (not biased to the goal). RNDh: candidates filtered by reachability (the
-/// object can be moved there from its current position and the agent can touch it there) and ranked by
-/// line-of-sight visibility towards the agent or the goal (Levit et al., ICRA 2024).
+/// collision-free positions (not biased to the goal). RNDh (Levit et al., ICRA 2024): candidates
+/// filtered by reachability (the object can be moved there from its current position and the agent
+/// can touch it there) and by line-of-sight visibility towards the robot (from where it picks the
+/// object: a straight carry) or the goal; ranked by the object's grid distance to the goal around the
+/// obstacles (half of the picks one of the best three, half any kept candidate).
 class RandomPlacementPlanner final : public Planner {
  public:
   RandomPlacementPlanner(bool heuristic, const PlannerOptions& options);

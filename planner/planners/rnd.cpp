@@ -1,6 +1,7 @@
 // RND and RNDh: forward search over randomly sampled intermediate placements.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <queue>
 #include <random>
 
@@ -29,29 +30,59 @@ class ObjectReachability final {
       std::queue<int> q;
       q.push(static_cast<int>(c));
       label_[c] = next;
-      while (!q.empty()) {
-        const int u = q.front();
-        q.pop();
-        const int i = u % nx_, j = u / nx_;
-        const int nb[4][2] = {{i + 1, j}, {i - 1, j}, {i, j + 1}, {i, j - 1}};
-        for (const auto& n : nb) {
-          if (n[0] < 0 || n[1] < 0 || n[0] >= nx_ || n[1] >= ny_) continue;
-          const int v = n[1] * nx_ + n[0];
-          if (label_[v] == -1) {
-            label_[v] = next;
-            q.push(v);
-          }
-        }
-      }
+      flood(q, [&](int, int v) { return label_[v] == -1 && (label_[v] = next, true); });
       ++next;
     }
+  }
+  /// Fills the object's 4-connected grid distance to `goal` (m, along the free grid; infinite where
+  /// the goal cannot be reached or no free grid point lies inside the goal).
+  void distances_to(const Rect& goal) {
+    to_goal_.assign(label_.size(), std::numeric_limits<double>::infinity());
+    std::queue<int> q;
+    for (int j = 0; j < ny_; ++j)
+      for (int i = 0; i < nx_; ++i)
+        if (label_[j * nx_ + i] >= 0 && goal.contains(origin_ + voxel_ * Vec2(i, j))) {
+          to_goal_[j * nx_ + i] = 0.0;
+          q.push(j * nx_ + i);
+        }
+    flood(q, [&](int u, int v) {
+      return !std::isfinite(to_goal_[v]) && (to_goal_[v] = to_goal_[u] + voxel_, true);
+    });
+  }
+  /// Grid distance to the goal (distances_to) of the free grid point nearest p within two cells.
+  [[nodiscard]] double distance_to_goal(const Vec2& p) const {
+    const int c = nearest(p);
+    return c < 0 || to_goal_.empty() ? std::numeric_limits<double>::infinity() : to_goal_[static_cast<size_t>(c)];
   }
   /// Component of the free grid point nearest p within two cells (-2 if there is none: p is in a
   /// passage narrower than the grid resolves).
   [[nodiscard]] int component(const Vec2& p) const {
+    const int c = nearest(p);
+    return c < 0 ? -2 : label_[static_cast<size_t>(c)];
+  }
+
+ private:
+  /// Breadth-first search from the queued grid points: `visit(u, v)` is called for every free
+  /// 4-neighbour v of a dequeued point u and returns true to enqueue v.
+  template <class Visit>
+  void flood(std::queue<int>& q, Visit visit) {
+    while (!q.empty()) {
+      const int u = q.front();
+      q.pop();
+      const int i = u % nx_, j = u / nx_;
+      const int nb[4][2] = {{i + 1, j}, {i - 1, j}, {i, j + 1}, {i, j - 1}};
+      for (const auto& n : nb) {
+        if (n[0] < 0 || n[1] < 0 || n[0] >= nx_ || n[1] >= ny_) continue;
+        const int v = n[1] * nx_ + n[0];
+        if (label_[static_cast<size_t>(v)] != -2 && visit(u, v)) q.push(v);
+      }
+    }
+  }
+  /// Index of the free grid point nearest p within two cells, -1 if none.
+  [[nodiscard]] int nearest(const Vec2& p) const {
     const double fi = (p.x() - origin_.x()) / voxel_, fj = (p.y() - origin_.y()) / voxel_;
     const int ci = static_cast<int>(std::lround(fi)), cj = static_cast<int>(std::lround(fj));
-    int best = -2;
+    int best = -1;
     double best_d = 1e18;
     for (int j = cj - 2; j <= cj + 2; ++j)
       for (int i = ci - 2; i <= ci + 2; ++i) {
@@ -59,17 +90,17 @@ class ObjectReachability final {
         const double d = (i - fi) * (i - fi) + (j - fj) * (j - fj);
         if (d < best_d) {
           best_d = d;
-          best = label_[j * nx_ + i];
+          best = j * nx_ + i;
         }
       }
     return best;
   }
 
- private:
   double voxel_;
   Vec2 origin_;
   int nx_ = 0, ny_ = 0;
   std::vector<int> label_;
+  std::vector<double> to_goal_;
 };
 
 /// True iff the agent can touch the object resting at q from some free position (16 directions).
@@ -129,7 +160,10 @@ PlanResult RandomPlacementPlanner::solve(const Problem& problem, const Terminati
     return std::nullopt;
   };
   std::optional<ObjectReachability> reach;
-  if (heuristic_) reach.emplace(world, 0.05);
+  if (heuristic_) {
+    reach.emplace(world, 0.05);
+    reach->distances_to(scene.goal);
+  }
 
   SearchTree tree({scene.agent_start, scene.object.start});
   bool exhausted = false;
@@ -157,7 +191,7 @@ PlanResult RandomPlacementPlanner::solve(const Problem& problem, const Terminati
         q = sample_free();
       } else {
         // Draw candidates, keep the reachable ones, rank by visibility towards the goal or the agent.
-        struct Candidate { Vec2 q; int score; double goal_distance; };
+        struct Candidate { Vec2 q; int score; double to_goal; };
         std::vector<Candidate> kept;
         const int component = reach->component(from.p_WO);
         for (int c = 0; c < options_.rndh_candidates; ++c) {
@@ -169,10 +203,11 @@ PlanResult RandomPlacementPlanner::solve(const Problem& problem, const Terminati
           const bool sees_goal = line_of_sight(world, *cq, goal.center(), true);
           const bool sees_robot = line_of_sight(world, from.p_WO, *cq, true);
           if (!sees_goal && !sees_robot) continue;
-          kept.push_back({*cq, 2 * (sees_goal && sees_robot) + sees_robot, (*cq - goal.center()).norm()});
+          kept.push_back({*cq, 2 * (sees_goal && sees_robot) + sees_robot, reach->distance_to_goal(*cq)});
         }
+        // Rank by the object's grid distance to the goal around the obstacles, visibility breaking ties.
         std::sort(kept.begin(), kept.end(), [](const Candidate& a, const Candidate& b) {
-          return a.score != b.score ? a.score > b.score : a.goal_distance < b.goal_distance;
+          return a.to_goal != b.to_goal ? a.to_goal < b.to_goal : a.score > b.score;
         });
         // Exploit the ranking half of the time (one of the best three), explore the rest (any kept
         // candidate): the pure greedy choice keeps proposing goal-side placements that need a regrasp.

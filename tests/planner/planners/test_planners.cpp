@@ -74,6 +74,21 @@ TEST_CASE("every planner solves Cage-Small and returns a well-formed plan", "[pl
   }
 }
 
+TEST_CASE("every planner solves Maze1, which needs a regrasp", "[planners][maze1]") {
+  Fixture f(load_scene(scene_path("maze1")));
+  for (const auto& method : planner_methods()) {
+    DYNAMIC_SECTION(method) {
+      PlannerOptions options;
+      options.seed = 1;
+      const PlanResult r = make_planner(method, options)->solve(f.problem(), Termination::after(60.0));
+      INFO(r.message);
+      REQUIRE(r.status == PlanStatus::kSolved);
+      check_plan_shape(f.scene, r.plan);
+      CHECK(r.plan.regrasps() >= 1);
+    }
+  }
+}
+
 TEST_CASE("a goal already satisfied gives an empty plan, solved", "[planners]") {
   Scene s = load_scene(scene_path("cage_small"));
   s.goal = {s.object.start - Vec2(0.1, 0.1), s.object.start + Vec2(0.1, 0.1)};
