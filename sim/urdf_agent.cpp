@@ -1,13 +1,10 @@
-// Reading the agent chain from its URDF with urdfdom (which returns null instead of throwing).
+// Reading the agent chain from its URDF (parsed by core/urdf_file.h).
 #include "urdf_agent.h"
 
-#include <urdf_parser/urdf_parser.h>
-
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "core/error.h"
+#include "core/urdf_file.h"
 
 namespace regrasp::sim {
 namespace {
@@ -33,17 +30,7 @@ Vec3 AgentChain::collider_at_zero() const { return link_origin_at_zero(collider_
 AgentChain read_agent_chain(const std::filesystem::path& urdf) {
   const std::string file = urdf.string();
   auto fail = [&](const std::string& what) { throw InputError(file + ": " + what); };
-  std::ifstream in(urdf);
-  if (!in) fail("cannot open the robot URDF (does the file exist?)");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  urdf::ModelInterfaceSharedPtr model;
-  try {
-    model = urdf::parseURDF(ss.str());
-  } catch (const std::exception& e) {
-    fail(std::string("not a valid URDF: ") + e.what());
-  }
-  if (!model || !model->getRoot()) fail("not a valid URDF (urdfdom could not parse it); check the XML");
+  const urdf::ModelInterfaceSharedPtr model = parse_urdf_file(urdf);
 
   AgentChain chain;
   chain.name = model->getName();

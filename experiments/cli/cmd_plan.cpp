@@ -25,7 +25,7 @@ struct PlanArgs {
   std::string picture;
   bool no_replay = false;
   int grasps = 24;
-  int depth = 1;
+  int depth = PlannerOptions{}.lgp.max_depth;
   bool quiet = false;
   bool verbose = false;
   double margin = -1.0;

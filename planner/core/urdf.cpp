@@ -14,6 +14,7 @@
 
 #include "core/format.h"
 #include "core/scene.h"
+#include "core/urdf_file.h"
 
 namespace regrasp {
 namespace {
@@ -102,7 +103,7 @@ const char* geometry_name(int type) {
 
 }  // namespace
 
-AgentModel load_agent_urdf(const std::filesystem::path& urdf_path) {
+urdf::ModelInterfaceSharedPtr parse_urdf_file(const std::filesystem::path& urdf_path) {
   const std::string f = urdf_path.string();
   auto fail = [&](const std::string& what, const std::string& fix) -> void {
     throw InputError(f + ": " + what + "; " + fix);
@@ -120,14 +121,23 @@ AgentModel load_agent_urdf(const std::filesystem::path& urdf_path) {
     fail("URDF file is empty", "write a <robot> with two prismatic joints (x, y) and a cylinder collision link");
 
   std::vector<std::string> messages;
-  const auto model = parse_quietly(xml, messages);
-  if (!model) {
+  auto model = parse_quietly(xml, messages);
+  if (!model || !model->getRoot()) {
     std::string why;
     for (const auto& m : messages) why += (why.empty() ? "" : " / ") + m;
     if (why.empty()) why = "no reason given";
     fail("not a valid URDF (urdfdom: " + why + ")",
          "fix the XML so that it is a <robot> with links and joints (see robots/disc_agent.urdf)");
   }
+  return model;
+}
+
+AgentModel load_agent_urdf(const std::filesystem::path& urdf_path) {
+  const std::string f = urdf_path.string();
+  auto fail = [&](const std::string& what, const std::string& fix) -> void {
+    throw InputError(f + ": " + what + "; " + fix);
+  };
+  const auto model = parse_urdf_file(urdf_path);
 
   AgentModel agent;
   agent.urdf = urdf_path;

@@ -4,6 +4,7 @@ add_library(regrasp_planners
   search_tree.cpp
   rmp.cpp
   rnd.cpp
+  object_reachability.cpp
 )
 add_library(regrasp::planners ALIAS regrasp_planners)
 target_include_directories(regrasp_planners PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/planner>)

@@ -59,10 +59,20 @@ struct PlanResult final {
   return o;
 }
 
+/// solve_lgp options of the planners: skeletons of one pick/place pair towards the goal (LgpOptions'
+/// own default is 2). The map (RMP) or the sampled placements (RND, RNDh) supply the regrasps; a
+/// second pair mostly spends the time of failing two-pair NLPs where no short regrasp exists.
+[[nodiscard]] inline LgpOptions planner_lgp_defaults() {
+  LgpOptions o;
+  o.nlp = planner_nlp_defaults();
+  o.max_depth = 1;
+  return o;
+}
+
 /// Options shared by all planners. Field comments give units; defaults are the tuned values.
 struct PlannerOptions final {
   std::uint64_t seed = 1;
-  LgpOptions lgp{planner_nlp_defaults()};  ///< solve_lgp towards the goal (depth, NLP options)
+  LgpOptions lgp = planner_lgp_defaults();  ///< solve_lgp towards the goal (depth, NLP options)
   NlpOptions nlp = planner_nlp_defaults();  ///< use_grasp subproblems
   GraspOptions grasps;           ///< RMP family: anchors
   MapOptions map;                ///< RMP family: Algorithm 1 and 2

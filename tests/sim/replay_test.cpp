@@ -52,7 +52,7 @@ TEST_CASE("a URDF that is not a 2-DoF prismatic disc is refused with the joint n
   }
   REQUIRE_THROWS_AS(sim::read_agent_chain(file), InputError);
   REQUIRE_THROWS_WITH(sim::read_agent_chain(file), Catch::Contains("joint 'spin'") && Catch::Contains("prismatic"));
-  REQUIRE_THROWS_WITH(sim::read_agent_chain("/nonexistent/agent.urdf"), Catch::Contains("cannot open"));
+  REQUIRE_THROWS_WITH(sim::read_agent_chain("/nonexistent/agent.urdf"), Catch::Contains("URDF file not found"));
   std::filesystem::remove(file);
 }
 

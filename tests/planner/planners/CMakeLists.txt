@@ -1,1 +1,2 @@
 regrasp_add_test(test_planners SOURCES test_planners.cpp LIBS regrasp::planners)
+regrasp_add_test(test_object_reachability SOURCES test_object_reachability.cpp LIBS regrasp::planners)
