@@ -120,12 +120,16 @@ Segment use_grasp(const Problem& problem, const Config& from, std::optional<Vec2
       const auto q = nlp::find_placement(problem, place.region, grasp, options.margin_m, attempt == 0, rng);
       ready = q && nlp::initial_guess(problem, spec, {grasp}, {*q}, options, guess);
     } else {
-      // Free grasp: among 16 directions (towards the agent first, then seeded random ones) whose pick
-      // pose is free, by decreasing pick clearance (capped at 5 cm, ties keep that order), the first
-      // with a free placement in the region (a pose bound) and grid paths (at most 4 path trials).
+      // Free grasp: among 17 directions (towards the agent on the first attempt, a random one later,
+      // then 16 evenly spaced ones: at multiples of 22.5 degrees first, at a random phase later) whose
+      // pick pose is free, by decreasing pick clearance (capped at 5 cm, ties keep that order), the
+      // first with a free placement in the region (a pose bound) and grid paths (at most 4 path
+      // trials). The even directions find the few free picks of an object in a narrow corridor.
       std::vector<std::pair<double, Vec2>> cands;
-      double angle = attempt == 0 ? angle_of(from.p_WA - from.p_WO) : unit_angle(rng);
-      for (int i = 0; i < 16; ++i, angle = unit_angle(rng)) {
+      const double first = attempt == 0 ? angle_of(from.p_WA - from.p_WO) : unit_angle(rng);
+      const double phase = attempt == 0 ? 0.0 : unit_angle(rng);
+      for (int i = 0; i < 17; ++i) {
+        const double angle = i == 0 ? first : phase + M_PI / 8.0 * (i - 1);
         const Vec2 g = nlp::touch_grasp(problem, angle, offset);
         if (!nlp::agent_ok(problem, from.p_WO + g, options.margin_m)) continue;
         cands.emplace_back(std::min(0.05, problem.world->agent_nearest(from.p_WO + g, 0.05).distance), g);

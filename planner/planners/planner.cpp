@@ -10,6 +10,7 @@ std::string to_string(PlanStatus status) {
     case PlanStatus::kSolved: return "solved";
     case PlanStatus::kTimeout: return "timeout";
     case PlanStatus::kInfeasible: return "infeasible";
+    case PlanStatus::kExhausted: return "exhausted";
     default: return "error";
   }
 }

@@ -15,7 +15,10 @@
 
 namespace regrasp {
 
-enum class PlanStatus { kSolved, kTimeout, kInfeasible, kError };
+/// How a solve ended. kInfeasible: the regrasp map has no start-to-goal path even at its finest
+/// voxel (a proof at that resolution); kExhausted: the search ran out of configurations to expand
+/// (an incomplete planner's give-up, not a proof); kTimeout: the time limit or NLP budget came first.
+enum class PlanStatus { kSolved, kTimeout, kInfeasible, kExhausted, kError };
 [[nodiscard]] std::string to_string(PlanStatus status);
 
 /// When a planner must stop: a wall-clock deadline and an optional budget of NLP solves.

@@ -65,12 +65,16 @@ bool goal_already_satisfied(const Problem& problem, PlanResult& result) {
   return true;
 }
 
-void finish_unsolved(const Termination& termination, bool exhausted, PlanResult& result) {
+void finish_unsolved(const Termination& termination, bool exhausted, bool no_map_path, PlanResult& result) {
   if (!exhausted && termination.reached(result.stats.nlp_solves)) {
     result.status = PlanStatus::kTimeout;
     result.message = "time limit (or NLP budget) reached before a solution was found";
-  } else {
+  } else if (no_map_path) {
     result.status = PlanStatus::kInfeasible;
+    result.message = "the regrasp map has no start-to-goal path at its finest voxel, and no configuration "
+                     "reached the goal by solve_lgp";
+  } else {
+    result.status = PlanStatus::kExhausted;
     result.message = "search space exhausted: no configuration left to expand";
   }
 }

@@ -41,7 +41,8 @@ bool add_and_check_goal(const Scene& scene, SearchTree& tree, int parent, const 
 /// Fills the result for an already satisfied goal (empty plan) if the object starts in the goal.
 bool goal_already_satisfied(const Problem& problem, PlanResult& result);
 
-/// Status and message for a search that stopped without a solution.
-void finish_unsolved(const Termination& termination, bool exhausted, PlanResult& result);
+/// Status and message for a search that stopped without a solution: timeout unless `exhausted`;
+/// then infeasible if `no_map_path` (the regrasp map found no start-to-goal path), else exhausted.
+void finish_unsolved(const Termination& termination, bool exhausted, bool no_map_path, PlanResult& result);
 
 }  // namespace regrasp::detail

@@ -202,7 +202,7 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     }
     if (add_and_check_goal(scene, tree, x, seg, result)) break;
   }
-  if (!result.solved()) finish_unsolved(termination, exhausted, result);
+  if (!result.solved()) finish_unsolved(termination, exhausted, !plans.found(), result);
   result.stats.configurations = tree.size();
   result.stats.total_s = seconds_since(t0);
   result.stats.refine_s = result.stats.total_s - result.stats.map_s;

@@ -137,7 +137,7 @@ PlanResult RandomPlacementPlanner::solve(const Problem& problem, const Terminati
     }
     if (result.solved()) break;
   }
-  if (!result.solved()) finish_unsolved(termination, exhausted, result);
+  if (!result.solved()) finish_unsolved(termination, exhausted, false, result);
   result.stats.configurations = tree.size();
   result.stats.refine_s = seconds_since(t0);
   result.stats.total_s = result.stats.refine_s;

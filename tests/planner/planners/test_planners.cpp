@@ -116,7 +116,9 @@ TEST_CASE("a walled-off goal is a status, within the time limit", "[planners]") 
     const PlanResult r = make_planner(method, {})->solve(f.problem(), Termination::after(limit));
     INFO(method << ": " << r.message);
     CHECK(elapsed(t0) < limit + 1.0);
-    CHECK((r.status == PlanStatus::kInfeasible || r.status == PlanStatus::kTimeout));
+    // RMP: the map proves that no transport path exists; RND can only give up (or run out of time).
+    if (method == "rmp") CHECK(r.status == PlanStatus::kInfeasible);
+    else CHECK((r.status == PlanStatus::kExhausted || r.status == PlanStatus::kTimeout));
     CHECK(r.plan.phases.empty());
   }
 }
