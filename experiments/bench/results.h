@@ -32,7 +32,8 @@ struct RunResult final {
   double refine_time_s = 0.0;
   int nlp_solves = 0;
   int regrasps = 0;
-  /// solved | not_validated | timeout (killed by the parent) | infeasible | error | crashed
+  /// solved | not_validated | timeout (the planner's or killed by the parent) | infeasible (the map
+  /// has no path) | exhausted (the search gave up) | error | crashed
   /// (killed by a signal or no PLAN.json) | bad_input (worker exit 2) | any other worker status.
   std::string status;
   double wall_s = 0.0;       ///< wall time measured by the parent (s)
