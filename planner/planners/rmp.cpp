@@ -174,6 +174,11 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     if (goal_area && goal.contains(p)) {
       region.lo = region.lo.cwiseMax(goal.lo);
       region.hi = region.hi.cwiseMin(goal.hi);
+    } else if (goal_area) {
+      // The goal area overlaps the goal but none of its cell centres lies in it (a goal smaller than
+      // the voxel): place in the goal itself. A place at p would leave the object outside the goal,
+      // in the goal area again, and the search would repeat the same move without end.
+      region = goal;
     }
     std::optional<Vec2> anchor;
     if (variant_ != Variant::kFree) anchor = map.anchors[static_cast<size_t>(tn.grasp)];
