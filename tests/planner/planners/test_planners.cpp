@@ -89,6 +89,22 @@ TEST_CASE("every planner solves Maze1, which needs a regrasp", "[planners][maze1
   }
 }
 
+TEST_CASE("RMPfree finishes where the goal area has no cell centre inside the goal", "[planners][puzzles]") {
+  // auto_a11_6 (public puzzle): the map's goal area touches the goal only along its edge; placing at
+  // the area's best cell left the object outside the goal, and RMPfree repeated that move until the
+  // time limit. Now the last place targets the goal itself.
+  const auto file = std::filesystem::path(REGRASP_SOURCE_DIR) / ".." / "shared" / "benchmarks" / "puzzles" / "auto_a11_6.yaml";
+  REQUIRE(std::filesystem::exists(file));
+  Fixture f(load_scene(file));
+  PlannerOptions options;
+  options.seed = 1;
+  const PlanResult r = make_planner("rmpfree", options)->solve(f.problem(), Termination::after(30.0));
+  INFO(r.message);
+  REQUIRE(r.status == PlanStatus::kSolved);
+  check_plan_shape(f.scene, r.plan);
+  CHECK(r.stats.nlp_solves < 50);
+}
+
 TEST_CASE("a goal already satisfied gives an empty plan, solved", "[planners]") {
   Scene s = load_scene(scene_path("cage_small"));
   s.goal = {s.object.start - Vec2(0.1, 0.1), s.object.start + Vec2(0.1, 0.1)};
