@@ -227,19 +227,20 @@ class Replayer {
                  opt_.penetration_tolerance_m),
              t, phase);
 
-    const Vec2 p_WO_now = world_.object_pose().position();
-    const double agent_out = outside(agent_box_, p_WA), object_out = outside(object_box_, p_WO_now);
-    v_.max_bounds_violation_m = std::max({v_.max_bounds_violation_m, agent_out, object_out});
-    if (std::max(agent_out, object_out) > opt_.penetration_tolerance_m)
+    const Vec2 p_WO = world_.object_pose().position();
+    const double agent_out = outside(agent_box_, p_WA), object_out = outside(object_box_, p_WO);
+    const bool by_agent = agent_out >= object_out;
+    const double out = by_agent ? agent_out : object_out;
+    v_.max_bounds_violation_m = std::max(v_.max_bounds_violation_m, out);
+    if (out > opt_.penetration_tolerance_m) {
+      const Vec2& p = by_agent ? p_WA : p_WO;
       record("bounds",
              fmt("%s centre (%.4f, %.4f) is %.4f m outside the scene bounds (shrunk by its size) > %.4f m",
-                 agent_out >= object_out ? "agent" : "object", agent_out >= object_out ? p_WA.x() : p_WO_now.x(),
-                 agent_out >= object_out ? p_WA.y() : p_WO_now.y(), std::max(agent_out, object_out),
-                 opt_.penetration_tolerance_m),
+                 by_agent ? "agent" : "object", p.x(), p.y(), out, opt_.penetration_tolerance_m),
              t, phase);
+    }
 
     if (!world_.attached()) {
-      const Vec2& p_WO = p_WO_now;
       const double drift = (p_WO - rest_).norm();
       v_.max_object_drift_m = std::max(v_.max_object_drift_m, drift);
       if (drift > opt_.drift_tolerance_m)

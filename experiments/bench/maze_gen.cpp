@@ -221,6 +221,7 @@ std::string scene_yaml(const MazeProblem& problem, const std::string& name, cons
   out << "# Layout (" << n << " x " << n << " cells of " << fmt3(l.cell) << " m; '#' wall block):\n";
   for (const auto& row : l.rows) out << "#   " << row << "\n";
   const auto pos = [&](const Cell& c) {
+    // One snprintf, not "[" + fmt3(x) + ...: GCC 12 warns falsely (-Wrestrict, PR 105329) on that chain.
     const auto p = l.center(c);
     char buf[64];
     std::snprintf(buf, sizeof buf, "[%.3f, %.3f]", p[0], p[1]);

@@ -76,8 +76,6 @@ void write_fig5(const std::vector<RunResult>& results, const PaperNumbers& paper
   for (size_t s = 0; s < sets.size(); ++s) {
     const double gx = x0 + s * group_w;
     if (s > 0) c.line({gx, y0}, {gx, y1}, grid, 0.03);
-    int n_set = 0;
-    for (const auto& r : results) n_set += r.spec.group == sets[s] && r.spec.method == methods.front();
     c.text({gx + 0.4 * group_w, 1.2}, sets[s], ink, 24);
     for (size_t m = 0; m < methods.size(); ++m) {
       const double mx = gx + (m + 1.0) * slot;

@@ -137,6 +137,13 @@ void append_result(const std::filesystem::path& file, const RunResult& r) {
   if (n != static_cast<ssize_t>(text.size())) throw InputError(file.string() + ": short write; disk full?");
 }
 
+void write_results(const std::filesystem::path& file, const std::vector<RunResult>& results) {
+  std::ofstream out(file, std::ios::trunc);
+  out << csv_header() << "\n";
+  for (const auto& r : results) out << csv_row(r) << "\n";
+  if (!out) throw InputError(file.string() + ": cannot write; check the --out folder");
+}
+
 std::set<std::string> finished_keys(const std::filesystem::path& file) {
   std::set<std::string> keys;
   if (!std::filesystem::exists(file)) return keys;

@@ -51,6 +51,8 @@ struct RunResult final {
 [[nodiscard]] std::vector<RunResult> read_results(const std::filesystem::path& file);
 /// Appends one row (writing the header first if the file is new or empty) and flushes it to disk.
 void append_result(const std::filesystem::path& file, const RunResult& r);
+/// Writes `results` as a whole results.csv (header and one row each), replacing `file`.
+void write_results(const std::filesystem::path& file, const std::vector<RunResult>& results);
 /// Keys of the runs already in a results.csv (empty if the file does not exist).
 [[nodiscard]] std::set<std::string> finished_keys(const std::filesystem::path& file);
 

@@ -122,7 +122,6 @@ class Progress final {
 /// A running worker.
 struct Job final {
   RunSpec spec;
-  pid_t pid = -1;
   Clock::time_point start;
   std::filesystem::path plan_json;
   bool killed = false;
@@ -176,13 +175,11 @@ RunResult collect(const Job& job, int wait_status, double wall_s) {
     r.status = "bad_input";
     return r;
   }
+  const RunResult seen_by_parent = r;
   try {
     read_plan_summary(job.plan_json, r);
   } catch (const InputError&) {
-    r = RunResult{};
-    r.spec = job.spec;
-    r.wall_s = r.time_s = wall_s;
-    r.exit_code = WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : -1;
+    r = seen_by_parent;
     r.status = "crashed";
     return r;
   }
@@ -247,8 +244,8 @@ RunSummary run_all(const std::vector<RunSpec>& specs, const RunnerOptions& optio
       job.plan_json = dir / (stem + ".json");
       fs::remove(job.plan_json);  // never read a stale plan of an interrupted run
       job.start = Clock::now();
-      job.pid = spawn(exe, worker_args(job.spec, options, job.plan_json), dir / (stem + ".log"));
-      running.emplace(job.pid, std::move(job));
+      const pid_t pid = spawn(exe, worker_args(job.spec, options, job.plan_json), dir / (stem + ".log"));
+      running.emplace(pid, std::move(job));
     }
     if (g_stop) {  // interrupted: kill what runs, keep what finished
       for (auto& [pid, job] : running) kill(-pid, SIGKILL);

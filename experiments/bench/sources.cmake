@@ -11,7 +11,7 @@ add_library(regrasp_bench
 add_library(regrasp::bench ALIAS regrasp_bench)
 target_include_directories(regrasp_bench PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(regrasp_bench PUBLIC regrasp::map regrasp::viz regrasp::core nlohmann_json::nlohmann_json
-  PRIVATE regrasp::warnings)
+  PRIVATE regrasp::planners regrasp::warnings)
 # Fallback location of scenes/ and experiments/paper_numbers.json when not run from the project root.
 target_compile_definitions(regrasp_bench PRIVATE REGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

@@ -5,6 +5,7 @@
 
 #include "bench/maze_gen.h"
 #include "core/error.h"
+#include "planners/planner.h"
 
 namespace regrasp::bench {
 namespace {
@@ -41,10 +42,7 @@ void add_maze(std::vector<RunSpec>& out, const SuiteRequest& q, const std::vecto
 
 }  // namespace
 
-const std::vector<std::string>& all_methods() {
-  static const std::vector<std::string> m{"rmp", "rmpfix", "rmpfree", "rnd", "rndh"};
-  return m;
-}
+const std::vector<std::string>& all_methods() { return planner_methods(); }
 
 const std::vector<std::string>& named_scenes() {
   static const std::vector<std::string> s{"cage_small", "cage", "tunnel", "maze1", "maze2", "maze3"};

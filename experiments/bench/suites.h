@@ -9,7 +9,7 @@
 
 namespace regrasp::bench {
 
-/// The methods of the paper, in its order.
+/// The methods of the paper, in its order (planner_methods()).
 [[nodiscard]] const std::vector<std::string>& all_methods();
 /// The six named scenes (scenes/NAME.yaml), in the paper's order.
 [[nodiscard]] const std::vector<std::string>& named_scenes();

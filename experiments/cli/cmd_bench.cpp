@@ -203,9 +203,7 @@ void add_bench_merge_command(CLI::App& app, int& exit_code) {
     info.command += " --out " + *out;
     info.date = now_iso();
     fs::create_directories(*out);
-    const fs::path csv = fs::path(*out) / "results.csv";
-    fs::remove(csv);
-    for (const auto& r : merged) bench::append_result(csv, r);
+    bench::write_results(fs::path(*out) / "results.csv", merged);
     bench::write_reports(merged, paper, info, *out);
     write_settings(*out, info);
     std::cout << "merged " << merged.size() << " runs from " << dirs->size() << " folders into " << *out << "\n";

@@ -1,5 +1,6 @@
 // `regrasp plan`: plan with one of the five methods, replay in physics, write PLAN.json and a picture.
 #include <chrono>
+#include <cstdio>
 #include <iomanip>
 #include <iostream>
 
@@ -126,8 +127,10 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-depth", args->depth, "pick/place pairs tried by solve_lgp towards the goal")
       ->capture_default_str();
   cmd->add_flag("-q,--quiet", args->quiet, "print nothing");
-  cmd->add_option("--margin", args->margin,
-                  "clearance the optimizer keeps from static obstacles (m; default 0.013)");
+  char margin_help[96];
+  std::snprintf(margin_help, sizeof margin_help, "clearance the optimizer keeps from static obstacles (m; default %g)",
+                planner_nlp_defaults().margin_m);
+  cmd->add_option("--margin", args->margin, margin_help);
   cmd->add_flag("-v,--verbose", args->verbose, "trace every NLP attempt of the search on stderr");
   cmd->callback([args, &exit_code] { exit_code = run_plan(*args); });
 }

@@ -136,9 +136,9 @@ Segment use_grasp(const Problem& problem, const Config& from, std::optional<Vec2
       }
       std::stable_sort(cands.begin(), cands.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
       int trials = 0;
-      for (const auto& [clearance, g] : cands) {
+      for (const auto& cand : cands) {
         if (ready || trials >= 4) break;
-        grasp = g;
+        grasp = cand.second;
         const auto q = nlp::find_placement(problem, place.region, grasp, options.margin_m, attempt == 0, rng);
         if (!q) continue;
         ++trials;

@@ -39,7 +39,11 @@ ObjectReachability::ObjectReachability(const CollisionWorld& world, double voxel
     std::queue<int> q;
     q.push(static_cast<int>(c));
     label_[c] = next;
-    flood(q, [&](int, int v) { return label_[v] == -1 && (label_[v] = next, true); });
+    flood(q, [&](int, int v) {
+      if (label_[v] != -1) return false;
+      label_[v] = next;
+      return true;
+    });
     ++next;
   }
 }
@@ -54,7 +58,9 @@ void ObjectReachability::distances_to(const Rect& goal) {
         q.push(j * nx_ + i);
       }
   flood(q, [&](int u, int v) {
-    return !std::isfinite(to_goal_[v]) && (to_goal_[v] = to_goal_[u] + voxel_, true);
+    if (std::isfinite(to_goal_[v])) return false;
+    to_goal_[v] = to_goal_[u] + voxel_;
+    return true;
   });
 }
 

@@ -30,7 +30,7 @@ std::vector<int> states_of(const RegraspMap& map, const MapState& state, const C
   return out;
 }
 
-/// True iff some map state of `config`'s area finishes without a regrasp (see above).
+/// True iff some map state of `config`'s area finishes without a regrasp (regrasp_free_to_goal).
 bool lgp_promising(const RegraspMap& map, const std::vector<char>& finish, const Config& config) {
   const int area = map.area_at(config.p_WO);
   if (area < 0) return true;  // off the map: the map has no opinion
@@ -73,9 +73,7 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
   // that needs no regrasp is then solved without paying for the map at all.
   if (options_.root_lgp_budget_s > 0.0) {
     Termination root = termination;
-    root.deadline = std::min(termination.deadline,
-                             Clock::now() + std::chrono::duration_cast<Clock::duration>(
-                                                std::chrono::duration<double>(options_.root_lgp_budget_s)));
+    root.deadline = std::min(termination.deadline, Termination::after(options_.root_lgp_budget_s).deadline);
     if (try_lgp(problem, tree, 0, lgp, root, result, options_.verbose, t0)) {
       result.stats.configurations = 1;
       result.stats.nodes_expanded = 1;
@@ -170,15 +168,17 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     const bool goal_area = map.areas[static_cast<size_t>(tn.area)].goal;
     const Rect goal = goal_target(scene);
     const Vec2 p = map.placement(tn.area, tn.grasp, next_grasp, goal_area ? &goal : nullptr);
+    // Into a goal area: the place must end in the goal. Where none of the area's cell centres lies in
+    // the goal (p outside it), place in the goal itself: a place at p would leave the object in the
+    // goal area but outside the goal, and the search would repeat the same move without end.
     Rect region = place_region(scene, p, map.grid.voxel);
-    if (goal_area && goal.contains(p)) {
-      region.lo = region.lo.cwiseMax(goal.lo);
-      region.hi = region.hi.cwiseMin(goal.hi);
-    } else if (goal_area) {
-      // The goal area overlaps the goal but none of its cell centres lies in it (a goal smaller than
-      // the voxel): place in the goal itself. A place at p would leave the object outside the goal,
-      // in the goal area again, and the search would repeat the same move without end.
-      region = goal;
+    if (goal_area) {
+      if (goal.contains(p)) {
+        region.lo = region.lo.cwiseMax(goal.lo);
+        region.hi = region.hi.cwiseMin(goal.hi);
+      } else {
+        region = goal;
+      }
     }
     std::optional<Vec2> anchor;
     if (variant_ != Variant::kFree) anchor = map.anchors[static_cast<size_t>(tn.grasp)];

@@ -97,7 +97,8 @@ PlanResult RandomPlacementPlanner::solve(const Problem& problem, const Terminati
       if (!heuristic_) {
         q = sample_free();
       } else {
-        // Draw candidates, keep the reachable ones, rank by visibility towards the goal or the agent.
+        // Draw candidates, keep the reachable ones that see the robot or the goal, rank them by the
+        // object's grid distance to the goal.
         struct Candidate { Vec2 q; int score; double to_goal; };
         std::vector<Candidate> kept;
         const int component = reach->component(from.p_WO);

@@ -122,10 +122,7 @@ TEST_CASE("the geometric check and the physics replay agree on planned and pertu
     options.seed = 1;
     const PlanResult result = make_planner("rmp", options)->solve(problem, Termination::after(60.0));
     INFO("scene " << name << ": " << result.message);
-    if (!result.solved()) {
-      WARN("scene " << name << " not solved by rmp (seed 1): " << result.message);
-      continue;
-    }
+    REQUIRE(result.solved());  // all six, so that the totals below cover 24 cases
     const std::pair<const char*, Plan> cases[] = {{"as planned", result.plan},
                                                   {"bumped 0.25 m", bumped(result.plan, 0.25)},
                                                   {"bumped 0.04 m", bumped(result.plan, 0.04)},
@@ -136,7 +133,7 @@ TEST_CASE("the geometric check and the physics replay agree on planned and pertu
       INFO(label << ": geometry pen " << g.penetration << " push " << g.pushing << " touch " << g.touch
                  << " offset " << g.grasp_offset << " bounds " << g.bounds << " goal margin " << g.goal_margin
                  << "\n" << sim::describe(v));
-      if (std::string(label) == "as planned") {
+      if (&plan == &cases[0].second) {
         // The optimizer's own tolerances: 4 mm between waypoints (LgpOptions), touch within 2 mm.
         CHECK(g.penetration <= 0.004);
         CHECK(g.touch <= 0.0025);

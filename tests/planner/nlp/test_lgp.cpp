@@ -119,12 +119,15 @@ TEST_CASE("use_grasp: a transit of ~8 m around a maze (more steps than the step 
   check_segment(pb, seg, from, place.region);
   REQUIRE(seg.phases.front().kind == PhaseKind::kTransit);
   const auto& transit = seg.phases.front().path;
-  double length = 0.0;
-  for (size_t i = 1; i < transit.size(); ++i)
-    length += std::hypot(transit[i].x - transit[i - 1].x, transit[i].y - transit[i - 1].y);
+  double length = 0.0, longest = 0.0;
+  for (size_t i = 1; i < transit.size(); ++i) {
+    const double step = std::hypot(transit[i].x - transit[i - 1].x, transit[i].y - transit[i - 1].y);
+    length += step;
+    longest = std::max(longest, step);
+  }
   CHECK(length > 6.0);
-  CHECK(static_cast<int>(transit.size()) > 60);
-  CHECK(static_cast<int>(transit.size()) <= opt.max_steps_per_phase + 1);
+  CHECK(static_cast<int>(transit.size()) > 60);  // the old cap on steps per phase
+  CHECK(longest <= max_step(pb, opt) + 1e-6);     // the step rule holds along the whole transit
 }
 
 TEST_CASE("use_grasp: deterministic for a seed", "[nlp][use_grasp]") {
