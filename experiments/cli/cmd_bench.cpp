@@ -87,8 +87,9 @@ int run_bench(const BenchArgs& a) {
   q.runs = a.runs;
   q.seed = a.seed;
   const auto shard = bench::parse_shard(a.shard);
-  const auto runs = bench::shard_runs(bench::make_runs(q), shard);
-  const std::string suite_name = a.scenes.empty() ? a.suite : runs.front().suite;
+  const auto all_runs = bench::make_runs(q);
+  const auto runs = bench::shard_runs(all_runs, shard);  // may be empty: more shards than runs
+  const std::string suite_name = a.scenes.empty() || all_runs.empty() ? a.suite : all_runs.front().suite;
   bench::RunnerOptions o;
   o.worker = a.worker;
   o.time_limit = a.time_limit > 0 ? a.time_limit : bench::default_time_limit(suite_name);
@@ -111,7 +112,9 @@ int run_bench(const BenchArgs& a) {
   info.seed = a.seed;
   const auto summary = bench::run_all(runs, o);
   info.total_s = summary.wall_s;
-  const auto results = bench::read_results(o.out / "results.csv");
+  const fs::path csv = o.out / "results.csv";
+  if (!fs::exists(csv)) bench::write_results(csv, {});  // an empty shard: header only, still mergeable
+  const auto results = bench::read_results(csv);
   bench::write_reports(results, paper, info, o.out);
   write_settings(o.out, info);
   if (!a.quiet)
