@@ -189,6 +189,11 @@ std::vector<Vec2> leg_route(const RegraspMap& map, const RegraspLeg& leg, const 
       if (const double d = (g.center(c) - from).squaredNorm(); d < best) { best = d; source = c; }
   }
   const int target = g.cell_at(leg.place);
+  std::vector<Vec2> route{from};
+  if (target < 0) {  // the place is off the grid: a straight line
+    route.push_back(leg.place);
+    return route;
+  }
   std::vector<int> parent(g.cells(), -2);
   std::deque<int> queue{source};
   parent[source] = -1;
@@ -205,8 +210,7 @@ std::vector<Vec2> leg_route(const RegraspMap& map, const RegraspLeg& leg, const 
       }
     }
   }
-  std::vector<Vec2> route{from};
-  if (target < 0 || parent[target] == -2) {
+  if (parent[target] == -2) {
     route.push_back(leg.place);
     return route;
   }
