@@ -1,9 +1,14 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages regrasp needs (as root, or with sudo). Safe to run again.
+# Every library the build links is here with its development package, also where a -dev package
+# would bring it in as a dependency: Ipopt's pkg-config names -llapack -ldmumps_seq -lgfortran
+# -lquadmath -lblas, and `--no-install-recommends` leaves the libblas.so / liblapack.so links
+# (libblas-dev, liblapack-dev) out on a bare Debian 12.
 set -euo pipefail
 pkgs=(g++ cmake make pkg-config libbullet-dev libeigen3-dev coinor-libipopt-dev liburdfdom-dev
       libassimp-dev catch2 libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libcairo2-dev
-      libbenchmark-dev python3)
+      libbenchmark-dev python3
+      libblas-dev liblapack-dev libmumps-seq-dev libgfortran-12-dev libgcc-12-dev libc6-dev)
 missing=()
 for p in "${pkgs[@]}"; do dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing+=("$p"); done
 if [ ${#missing[@]} -gt 0 ]; then

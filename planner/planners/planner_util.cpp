@@ -20,6 +20,16 @@ Rect place_region(const Scene& scene, const Vec2& p, double side) {
   return r;
 }
 
+Rect area_place_region(const Scene& scene, const RegraspMap& map, int area, const Vec2& p) {
+  Rect region = place_region(scene, p, map.grid.voxel);
+  if (!map.areas[static_cast<size_t>(area)].goal) return region;
+  const Rect goal = goal_target(scene);
+  if (!goal.contains(p)) return goal;
+  region.lo = region.lo.cwiseMax(goal.lo);
+  region.hi = region.hi.cwiseMin(goal.hi);
+  return region;
+}
+
 void trace(bool on, Clock::time_point t0, const std::string& what, const std::string& detail) {
   if (on) std::fprintf(stderr, "[%8.3f s] %-10s %s\n", seconds_since(t0), what.c_str(), detail.c_str());
 }

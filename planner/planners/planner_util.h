@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/geometry.h"
+#include "map/regrasp_map.h"
 #include "nlp/lgp.h"
 #include "planners/planner.h"
 #include "planners/search_tree.h"
@@ -23,6 +24,13 @@ using Clock = std::chrono::steady_clock;
 
 /// A square placement region of side `side` (m) around p, clipped to the object's centre bounds.
 [[nodiscard]] Rect place_region(const Scene& scene, const Vec2& p, double side);
+
+/// Where use_grasp places the object to enter map area `area` at the map's placement p (a cell
+/// centre of the area): the voxel square around p. Into a goal area the square is clipped to
+/// goal_target(); where p lies outside goal_target() (none of the area's cell centres does, e.g. a goal
+/// area that touches the goal only along its edge) the region is goal_target() itself: a place at p
+/// would leave the object in the goal area but outside the goal, and the search would repeat it.
+[[nodiscard]] Rect area_place_region(const Scene& scene, const RegraspMap& map, int area, const Vec2& p);
 
 /// Prints one trace line to stderr when `on`: "[t s] what: detail".
 void trace(bool on, Clock::time_point t0, const std::string& what, const std::string& detail);

@@ -95,6 +95,7 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
   const RegraspMap& map = plans.map;
   MapState& state = plans.state;
 
+  const Rect goal = goal_target(scene);
   std::set<std::pair<int, int>> tried;  // (tree node, map node) attempted by use_grasp
   bool exhausted = false;
   const std::vector<char> finish = regrasp_free_to_goal(map);
@@ -165,21 +166,9 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     const auto path = path_to_goal(map, state, target);
     if (path.size() >= 2 && map.nodes[static_cast<size_t>(path[1])].area == tn.area)
       next_grasp = map.nodes[static_cast<size_t>(path[1])].grasp;
-    const bool goal_area = map.areas[static_cast<size_t>(tn.area)].goal;
-    const Rect goal = goal_target(scene);
-    const Vec2 p = map.placement(tn.area, tn.grasp, next_grasp, goal_area ? &goal : nullptr);
-    // Into a goal area: the place must end in the goal. Where none of the area's cell centres lies in
-    // the goal (p outside it), place in the goal itself: a place at p would leave the object in the
-    // goal area but outside the goal, and the search would repeat the same move without end.
-    Rect region = place_region(scene, p, map.grid.voxel);
-    if (goal_area) {
-      if (goal.contains(p)) {
-        region.lo = region.lo.cwiseMax(goal.lo);
-        region.hi = region.hi.cwiseMin(goal.hi);
-      } else {
-        region = goal;
-      }
-    }
+    const Vec2 p = map.placement(tn.area, tn.grasp, next_grasp,
+                                 map.areas[static_cast<size_t>(tn.area)].goal ? &goal : nullptr);
+    const Rect region = area_place_region(scene, map, tn.area, p);
     std::optional<Vec2> anchor;
     if (variant_ != Variant::kFree) anchor = map.anchors[static_cast<size_t>(tn.grasp)];
     const auto t_call = Clock::now();

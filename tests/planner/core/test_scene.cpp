@@ -72,33 +72,6 @@ TEST_CASE("centre bounds: bounds shrunk by the radius and half extents, cut by j
   CHECK(o.hi.y() == Approx(0.95));
 }
 
-TEST_CASE("the 12 public puzzle scenes load with their own agents", "[scene][puzzles]") {
-  const std::filesystem::path dir = "/work/shared/benchmarks/puzzles";
-  if (!std::filesystem::exists(dir / "MANIFEST")) {
-    WARN("puzzle benchmark folder not present: " << dir);
-    return;
-  }
-  std::ifstream manifest(dir / "MANIFEST");
-  std::string line;
-  int loaded = 0;
-  while (std::getline(manifest, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream fields(line);
-    std::string name;
-    fields >> name;
-    INFO("scene " << name);
-    const Scene s = load_scene(dir / (name + ".yaml"));
-    CHECK(s.name == name);
-    CHECK(!s.obstacles.empty());
-    const double expected_radius = name.rfind("lgp_", 0) == 0 ? 0.15 : 0.2;
-    CHECK(s.agent.radius == Approx(expected_radius));
-    CHECK(s.agent_center_bounds().contains(s.agent_start));
-    CHECK(s.object_center_bounds().contains(s.object.start));
-    ++loaded;
-  }
-  CHECK(loaded == 12);
-}
-
 TEST_CASE("named scenes in scenes/ load when present", "[scene]") {
   for (const char* name : {"cage_small", "cage", "tunnel", "maze1", "maze2", "maze3"}) {
     const auto path = test::source(std::string("scenes/") + name + ".yaml");

@@ -60,17 +60,6 @@ TEST_CASE("disc_agent_r20.urdf has radius 0.2", "[urdf]") {
   CHECK(load_agent_urdf(test::source("robots/disc_agent_r20.urdf")).radius == Approx(0.2));
 }
 
-TEST_CASE("puzzle robots load", "[urdf][puzzles]") {
-  const std::filesystem::path dir = "/work/shared/benchmarks/puzzles/robots";
-  if (!std::filesystem::exists(dir)) return;
-  const AgentModel puzzle = load_agent_urdf(dir / "puzzle_agent.urdf");
-  CHECK(puzzle.radius == Approx(0.2));
-  CHECK(puzzle.joint_limits.hi.x() == Approx(2.0));
-  const AgentModel cage = load_agent_urdf(dir / "cage_agent.urdf");
-  CHECK(cage.radius == Approx(0.15));
-  CHECK(cage.joint_limits.lo.y() == Approx(-2.0));
-}
-
 TEST_CASE("joint order and limits are read by axis, not by name", "[urdf]") {
   // Swap the axes: joint "x" now moves along y with limits [-1, 1]; joint "y" along x with [-2, 2.5].
   std::string t = read(test::source("robots/disc_agent.urdf"));

@@ -89,20 +89,22 @@ TEST_CASE("every planner solves Maze1, which needs a regrasp", "[planners][maze1
   }
 }
 
-TEST_CASE("RMPfree finishes where the goal area has no cell centre inside the goal", "[planners][puzzles]") {
-  // auto_a11_6 (public puzzle): the map's goal area touches the goal only along its edge; placing at
-  // the area's best cell left the object outside the goal, and RMPfree repeated that move until the
-  // time limit. Now the last place targets the goal itself.
-  const auto file = std::filesystem::path(REGRASP_SOURCE_DIR) / ".." / "shared" / "benchmarks" / "puzzles" / "auto_a11_6.yaml";
-  REQUIRE(std::filesystem::exists(file));
-  Fixture f(load_scene(file));
-  PlannerOptions options;
-  options.seed = 1;
-  const PlanResult r = make_planner("rmpfree", options)->solve(f.problem(), Termination::after(30.0));
-  INFO(r.message);
-  REQUIRE(r.status == PlanStatus::kSolved);
-  check_plan_shape(f.scene, r.plan);
-  CHECK(r.stats.nlp_solves < 50);
+TEST_CASE("RMP variants finish where goal areas touch the goal only along its edge", "[planners]") {
+  // scenes/test/goal_edge.yaml (the case of the public puzzle auto_a11_6 in a scene of our own): the
+  // goal areas' only cell centres in the goal lie 1 mm inside its edge, none in the goal the planners
+  // aim for. area_place_region() then places in the goal itself (its own test is in test_planner_util).
+  Fixture f(load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes/test/goal_edge.yaml"));
+  for (const std::string method : {"rmp", "rmpfree"}) {
+    DYNAMIC_SECTION(method) {
+      PlannerOptions options;
+      options.seed = 1;
+      const PlanResult r = make_planner(method, options)->solve(f.problem(), Termination::after(30.0));
+      INFO(r.message);
+      REQUIRE(r.status == PlanStatus::kSolved);
+      check_plan_shape(f.scene, r.plan);
+      CHECK(r.stats.nlp_solves < 50);
+    }
+  }
 }
 
 TEST_CASE("a goal already satisfied gives an empty plan, solved", "[planners]") {
