@@ -53,12 +53,16 @@ std::vector<Vec2> perturbation_offsets(int samples, double epsilon, std::uint64_
 
 FeasibilityChecker::FeasibilityChecker(const CollisionWorld& world, const std::vector<Vec2>& anchors,
                                        const FeasibilityOptions& options, const Esdf* esdf)
-    : world_(world),
+    : world_((options.clearance_m >= 0.0 && options.clearance_m < 1.0)
+                 ? world
+                 : throw InputError("feasibility: clearance = " + std::to_string(options.clearance_m) +
+                                    " m must be in [0, 1); pass 0.004")),
       anchors_(anchors),
       esdf_(esdf),
       offsets_(perturbation_offsets(options.samples, options.epsilon, options.seed)),
       epsilon_(options.epsilon),
-      radius_(world.agent_radius()),
+      radius_(world.agent_radius() + options.clearance_m),
+      clearance_(options.clearance_m),
       esdf_error_(esdf ? esdf->error_bound() : 0.0),
       agent_bounds_(world.scene().agent_center_bounds()),
       object_bounds_(world.scene().object_center_bounds()) {
@@ -92,14 +96,14 @@ bool FeasibilityChecker::object_free(const Vec2& p_WO, CheckStats* stats) const 
   if (esdf_) {
     const double e = esdf_error_ + kTieMargin;
     for (const auto& [c, rho] : inner_) {
-      if (esdf_->distance(p_WO + c) + e < rho) {
+      if (esdf_->distance(p_WO + c) + e < rho + clearance_) {
         if (stats) ++stats->esdf_decided;
         return false;
       }
     }
     bool certainly_free = true;
     for (const auto& [c, rho] : cover_) {
-      if (esdf_->distance(p_WO + c) - e < rho) { certainly_free = false; break; }
+      if (esdf_->distance(p_WO + c) - e < rho + clearance_) { certainly_free = false; break; }
     }
     if (certainly_free) {
       if (stats) ++stats->esdf_decided;
@@ -107,7 +111,7 @@ bool FeasibilityChecker::object_free(const Vec2& p_WO, CheckStats* stats) const 
     }
   }
   if (stats) ++stats->bullet_calls;
-  return world_.object_free(p_WO);
+  return world_.object_free(p_WO, clearance_);
 }
 
 double FeasibilityChecker::object_clearance_bound(const Vec2& p_WO) const {
@@ -145,7 +149,7 @@ bool FeasibilityChecker::object_path_free(const Vec2& a, const Vec2& b, CheckSta
 int FeasibilityChecker::esdf_agent(const Vec2& p, double slack) const {
   const double d = esdf_->distance(p);
   const double e = esdf_error_ + kTieMargin;
-  if (d - e >= radius_ + slack) return 1;
+  if (d - e >= radius_ + slack) return 1;   // radius_ includes the clearance
   if (d + e < radius_ - slack) return -1;
   return 0;
 }
@@ -160,7 +164,7 @@ bool FeasibilityChecker::agent_sample_free(const Vec2& p_WA, CheckStats* stats) 
     }
   }
   if (stats) ++stats->bullet_calls;
-  return world_.agent_free(p_WA);
+  return world_.agent_free(p_WA, clearance_);
 }
 
 int FeasibilityChecker::free_samples(const Vec2& p_WO, int k, CheckStats* stats) const {

@@ -10,6 +10,7 @@
 
 #include "collision/collision_world.h"
 #include "collision/esdf.h"
+#include "core/clearance.h"
 #include "core/geometry.h"
 
 namespace regrasp {
@@ -22,6 +23,10 @@ struct FeasibilityOptions final {
   int samples = 16;          ///< B in [1, 255]
   double epsilon = 0.02;     ///< perturbation radius (m), >= 0
   std::uint64_t seed = 1;    ///< rotates the sample pattern; the same offsets for every cell
+  /// A sample (agent disc) or object cell is free only with this clearance from the static obstacles
+  /// (m, >= 0): the refiner's smallest clearance (core/clearance.h), so that the map never calls a
+  /// state feasible that the NLP cannot attempt.
+  double clearance_m = clearance::kNarrowM;
 };
 
 /// Counters of one or many queries (how often the ESDF decided and how often Bullet was asked).
@@ -79,7 +84,8 @@ class FeasibilityChecker final {
   const Esdf* esdf_;
   std::vector<Vec2> offsets_;
   double epsilon_ = 0.0;
-  double radius_ = 0.0;
+  double radius_ = 0.0;     ///< agent radius plus the clearance (m)
+  double clearance_ = 0.0;
   double esdf_error_ = 0.0;
   Rect agent_bounds_;
   Rect object_bounds_;

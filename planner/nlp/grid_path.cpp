@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <queue>
+#include <unordered_map>
 
 namespace regrasp::nlp {
 namespace {
@@ -14,20 +15,19 @@ struct Grid {
   double cell = 0.05;
   int nx = 0, ny = 0;
   [[nodiscard]] Vec2 center(int i, int j) const { return origin + cell * Vec2(i, j); }
-  [[nodiscard]] int index(int i, int j) const { return j * nx + i; }
+  [[nodiscard]] long long index(int i, int j) const { return static_cast<long long>(j) * nx + i; }
   [[nodiscard]] bool inside(int i, int j) const { return i >= 0 && j >= 0 && i < nx && j < ny; }
 };
 
-/// Lazily evaluated free cells.
+/// Lazily evaluated free cells, stored sparsely: a search touches a thin band of a fine grid.
 class CellCache {
  public:
-  CellCache(const Grid& grid, const FreeFn& free)
-      : grid_(grid), free_(free), state_(static_cast<size_t>(grid.nx * grid.ny), -1) {}
+  CellCache(const Grid& grid, const FreeFn& free) : grid_(grid), free_(free) {}
   bool operator()(int i, int j) {
     if (!grid_.inside(i, j)) return false;
-    int8_t& s = state_[static_cast<size_t>(grid_.index(i, j))];
-    if (s < 0) s = free_(grid_.center(i, j)) ? 1 : 0;
-    return s == 1;
+    const auto [it, fresh] = state_.try_emplace(grid_.index(i, j), false);
+    if (fresh) it->second = free_(grid_.center(i, j));
+    return it->second;
   }
   /// True iff every cell the segment a-b passes (sampled at a third of a cell) is free.
   bool segment(const Vec2& a, const Vec2& b) {
@@ -44,17 +44,17 @@ class CellCache {
  private:
   const Grid& grid_;
   const FreeFn& free_;
-  std::vector<int8_t> state_;
+  std::unordered_map<long long, bool> state_;
 };
 
-/// Nearest free cell within two cells of p, or -1.
-int snap(const Grid& g, CellCache& cells, const Vec2& p) {
+/// Nearest free cell within `radius` cells of p, or -1.
+long long snap(const Grid& g, CellCache& cells, const Vec2& p, int radius) {
   const Vec2 q = (p - g.origin) / g.cell;
   const int ci = static_cast<int>(std::lround(q.x())), cj = static_cast<int>(std::lround(q.y()));
-  int best = -1;
+  long long best = -1;
   double best_d = 1e300;
-  for (int dj = -2; dj <= 2; ++dj)
-    for (int di = -2; di <= 2; ++di) {
+  for (int dj = -radius; dj <= radius; ++dj)
+    for (int di = -radius; di <= radius; ++di) {
       const int i = ci + di, j = cj + dj;
       if (!cells(i, j)) continue;
       const double d = (g.center(i, j) - p).squaredNorm();
@@ -63,44 +63,51 @@ int snap(const Grid& g, CellCache& cells, const Vec2& p) {
   return best;
 }
 
+struct Node {
+  double cost = 1e300;
+  long long parent = -1;
+  bool closed = false;
+};
+
 }  // namespace
 
 std::vector<Vec2> grid_path(const Rect& box, double cell, const Vec2& start, const Vec2& goal,
-                            const FreeFn& free, int max_expansions) {
-  if (box.empty() || cell <= 0.0) return {};
+                            const FreeFn& free, const GridSearchOptions& options) {
+  if (box.empty() || !(cell > 0.0)) return {};
+  const double cells_x = std::floor(box.size().x() / cell), cells_y = std::floor(box.size().y() / cell);
+  if (!(cells_x * cells_y <= 1e12)) return {};  // beyond any search budget
   Grid g;
   g.cell = cell;
-  g.origin = box.lo + Vec2(0.5 * cell, 0.5 * cell);
-  g.nx = std::max(1, static_cast<int>(std::floor(box.size().x() / cell)));
-  g.ny = std::max(1, static_cast<int>(std::floor(box.size().y() / cell)));
+  g.nx = std::max(1, static_cast<int>(cells_x));
+  g.ny = std::max(1, static_cast<int>(cells_y));
   // Centre the cells in the box.
   g.origin = box.center() - 0.5 * cell * Vec2(g.nx - 1, g.ny - 1);
   CellCache cells(g, free);
-  const int s = snap(g, cells, start), t = snap(g, cells, goal);
+  const int radius = std::max(2, static_cast<int>(std::ceil(options.snap_radius_m / cell)));
+  const long long s = snap(g, cells, start, radius), t = snap(g, cells, goal, radius);
   if (s < 0 || t < 0) return {};
-  const int n = g.nx * g.ny;
-  std::vector<double> cost(static_cast<size_t>(n), 1e300);
-  std::vector<int> parent(static_cast<size_t>(n), -1);
-  std::vector<char> closed(static_cast<size_t>(n), 0);
-  const int ti = t % g.nx, tj = t / g.nx;
-  auto heuristic = [&](int i, int j) {  // octile distance in cells
+  std::unordered_map<long long, Node> nodes;
+  const int ti = static_cast<int>(t % g.nx), tj = static_cast<int>(t / g.nx);
+  auto heuristic = [&](int i, int j) {  // octile distance in cells, inflated by the weight
     const double dx = std::abs(i - ti), dy = std::abs(j - tj);
-    return std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy);
+    return options.heuristic_weight * (std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy));
   };
-  using Item = std::pair<double, int>;
+  using Item = std::pair<double, long long>;
   std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  cost[static_cast<size_t>(s)] = 0.0;
-  open.emplace(heuristic(s % g.nx, s / g.nx), s);
+  nodes[s].cost = 0.0;
+  open.emplace(heuristic(static_cast<int>(s % g.nx), static_cast<int>(s / g.nx)), s);
   int expansions = 0;
   bool found = false;
   while (!open.empty()) {
-    const int u = open.top().second;
+    const long long u = open.top().second;
     open.pop();
-    if (closed[static_cast<size_t>(u)]) continue;
-    closed[static_cast<size_t>(u)] = 1;
+    Node& nu = nodes[u];
+    if (nu.closed) continue;
+    nu.closed = true;
     if (u == t) { found = true; break; }
-    if (++expansions > max_expansions) break;
-    const int ui = u % g.nx, uj = u / g.nx;
+    if (++expansions > options.max_expansions) break;
+    const double cu = nu.cost;
+    const int ui = static_cast<int>(u % g.nx), uj = static_cast<int>(u / g.nx);
     for (int dj = -1; dj <= 1; ++dj)
       for (int di = -1; di <= 1; ++di) {
         if (di == 0 && dj == 0) continue;
@@ -108,18 +115,20 @@ std::vector<Vec2> grid_path(const Rect& box, double cell, const Vec2& start, con
         if (!cells(vi, vj)) continue;
         // Diagonal moves must not cut a blocked corner.
         if (di != 0 && dj != 0 && (!cells(ui + di, uj) || !cells(ui, uj + dj))) continue;
-        const int v = g.index(vi, vj);
-        const double c = cost[static_cast<size_t>(u)] + ((di != 0 && dj != 0) ? std::sqrt(2.0) : 1.0);
-        if (c < cost[static_cast<size_t>(v)]) {
-          cost[static_cast<size_t>(v)] = c;
-          parent[static_cast<size_t>(v)] = u;
+        const long long v = g.index(vi, vj);
+        const double c = cu + ((di != 0 && dj != 0) ? std::sqrt(2.0) : 1.0);
+        Node& nv = nodes[v];
+        if (c < nv.cost) {
+          nv.cost = c;
+          nv.parent = u;
           open.emplace(c + heuristic(vi, vj), v);
         }
       }
   }
   if (!found) return {};
   std::vector<Vec2> cellpath;
-  for (int v = t; v >= 0; v = parent[static_cast<size_t>(v)]) cellpath.push_back(g.center(v % g.nx, v / g.nx));
+  for (long long v = t; v >= 0; v = nodes[v].parent)
+    cellpath.push_back(g.center(static_cast<int>(v % g.nx), static_cast<int>(v / g.nx)));
   std::reverse(cellpath.begin(), cellpath.end());
   // Line-of-sight shortening over the free cells (greedy, farthest visible point first).
   std::vector<Vec2> path{start, cellpath.front()};
@@ -137,6 +146,30 @@ std::vector<Vec2> grid_path(const Rect& box, double cell, const Vec2& start, con
              }), path.end());
   if (path.size() == 1) path.push_back(goal);
   return path;
+}
+
+std::vector<Vec2> seed_path(const Rect& box, double cell, const Vec2& start, const Vec2& goal,
+                            const std::function<FreeFn(double)>& free_at, double clearance,
+                            double min_clearance, double min_cell) {
+  // 1. The coarse grid, at the comfortable clearance, then at the smallest one.
+  for (double c : {clearance, min_clearance}) {
+    auto path = grid_path(box, cell, start, goal, free_at(c));
+    if (!path.empty()) return path;
+  }
+  // 2. Narrow passages: a free window for the centre narrower than a cell can fall between the cell
+  //    centres. Distances are 1-Lipschitz, so a cell that holds a point with clearance c has its
+  //    centre at clearance >= c - cell / sqrt 2: the coarse grid with that relaxed test is a
+  //    necessary condition (no path there: no path at any resolution). If it holds, search finer
+  //    grids (weighted A*, sparse storage) at the smallest clearance down to `min_cell`.
+  if (grid_path(box, cell, start, goal, free_at(min_clearance - cell / std::sqrt(2.0))).empty()) return {};
+  GridSearchOptions fine;
+  fine.heuristic_weight = 1.5;
+  fine.max_expansions = 400000;
+  for (double h = 0.5 * cell; h >= min_cell - 1e-12; h *= 0.5) {
+    auto path = grid_path(box, h, start, goal, free_at(min_clearance), fine);
+    if (!path.empty()) return path;
+  }
+  return {};
 }
 
 double path_length(const std::vector<Vec2>& path) {

@@ -12,13 +12,29 @@ namespace regrasp::nlp {
 /// Free-space test of a point (m, world frame). Called lazily, at most once per grid cell.
 using FreeFn = std::function<bool(const Vec2&)>;
 
+/// Search limits of grid_path().
+struct GridSearchOptions final {
+  int max_expansions = 200000;    ///< cells expanded at most (the search gives up beyond)
+  double heuristic_weight = 1.0;  ///< A* heuristic inflation (>= 1; 1 = shortest grid path)
+  double snap_radius_m = 0.1;     ///< endpoints join the nearest free cell within this (m; >= 2 cells)
+};
+
 /// Shortest 8-connected grid path over cells of size `cell` (m) inside `box`, from `start` to `goal`,
 /// through cells whose centre is free, shortened by line-of-sight over the free cells. The endpoints
-/// are exact even if they are not free themselves (each is joined to the nearest free cell within two
-/// cells). Empty if there is no path or more than `max_expansions` cells were expanded.
+/// are exact even if they are not free themselves (each is joined to the nearest free cell within
+/// options.snap_radius_m). Empty if there is no path or more than `max_expansions` cells were
+/// expanded. Memory grows with the cells touched, not with the grid: fine grids are fine.
 [[nodiscard]] std::vector<Vec2> grid_path(const Rect& box, double cell, const Vec2& start,
                                           const Vec2& goal, const FreeFn& free,
-                                          int max_expansions = 200000);
+                                          const GridSearchOptions& options = {});
+
+/// A path seed that threads narrow passages: grid_path() on `cell` at `clearance`, then at
+/// `min_clearance`; if both fail and a relaxed coarse search says a passage may exist, on grids of
+/// cell / 2, cell / 4, ... down to `min_cell` at `min_clearance`. `free_at(c)` is the free test at
+/// clearance c (m; may be asked for a negative c: penetration up to -c allowed). Empty if none.
+[[nodiscard]] std::vector<Vec2> seed_path(const Rect& box, double cell, const Vec2& start,
+                                          const Vec2& goal, const std::function<FreeFn(double)>& free_at,
+                                          double clearance, double min_clearance, double min_cell);
 
 /// Polyline length (m).
 [[nodiscard]] double path_length(const std::vector<Vec2>& path);

@@ -27,6 +27,7 @@ void validate(const Problem& problem, const NlpOptions& o) {
   if (o.max_iterations < 1) bad("max_iterations", "must be >= 1");
   if (!(o.max_cpu_time_s > 0.0)) bad("max_cpu_time_s", "must be > 0");
   if (!(o.margin_m >= 0.0)) bad("margin_m", "must be >= 0");
+  if (!(o.min_margin_m >= 0.0 && o.min_margin_m <= o.margin_m)) bad("min_margin_m", "must be in [0, margin_m]");
   if (!(o.touch_max_m > 0.0)) bad("touch_max_m", "must be > 0");
   if (!(o.object_clearance_m >= 0.0)) bad("object_clearance_m", "must be >= 0");
   if (!(o.anchor_tol_m > 0.0)) bad("anchor_tol_m", "must be > 0");
@@ -56,6 +57,47 @@ Segment success_segment(const Problem& problem, const nlp::SkeletonSpec& spec,
   seg.success = failure.empty();
   seg.end = {v.agent.back(), v.places.back()};
   return seg;
+}
+
+/// A free placement in `region` for grasp p_OA keeping the comfortable margin, else the
+/// narrow-passage one (find_placement).
+std::optional<Vec2> placement(const Problem& problem, const Rect& region, const Vec2& p_OA,
+                              const NlpOptions& options, bool centre_first, std::mt19937_64& rng) {
+  if (auto q = nlp::find_placement(problem, region, p_OA, options.margin_m, centre_first, rng)) return q;
+  if (options.min_margin_m >= options.margin_m) return std::nullopt;
+  return nlp::find_placement(problem, region, p_OA, options.min_margin_m, centre_first, rng);
+}
+
+/// Smallest clearance (m, capped at `cap`) of the seed's agent positions from the static obstacles,
+/// and of the carried object in transfer phases.
+double seed_clearance(const Problem& problem, const nlp::SkeletonSpec& spec, const nlp::TrajectoryValues& guess,
+                      double cap) {
+  const CollisionWorld& world = *problem.world;
+  double clear = cap;
+  size_t s = 0;
+  for (size_t j = 0; j < spec.steps.size(); ++j)
+    for (int i = 0; i < spec.steps[j] && s < guess.agent.size(); ++i, ++s) {
+      const Vec2& p = guess.agent[s];
+      clear = std::min(clear, world.agent_nearest(p, clear).distance);
+      if (j % 2 == 1) clear = std::min(clear, world.object_nearest(p - guess.grasps[j / 2], clear).distance);
+    }
+  return clear;
+}
+
+/// The NLP options for a seed: the comfortable margin where the seed path keeps it; where it cannot
+/// (a narrow passage: the seed search found a path only at a smaller clearance), the narrow-passage
+/// margin min_margin_m, with the step rule and the seed redone for it.
+NlpOptions options_for_seed(const Problem& problem, nlp::SkeletonSpec& spec, nlp::TrajectoryValues& guess,
+                            const NlpOptions& options, double step_scale) {
+  if (options.min_margin_m >= options.margin_m || spec.keyframes ||
+      seed_clearance(problem, spec, guess, options.margin_m) >= options.margin_m)
+    return options;
+  NlpOptions tight = options;
+  tight.margin_m = options.min_margin_m;
+  spec.max_step = step_scale * max_step(problem, tight);
+  const auto grasps = guess.grasps, places = guess.places;
+  nlp::initial_guess(problem, spec, grasps, places, tight, guess);
+  return tight;
 }
 
 }  // namespace
@@ -117,7 +159,7 @@ Segment use_grasp(const Problem& problem, const Config& from, std::optional<Vec2
     if (anchor_p_OA) {
       grasp = nlp::touch_grasp(problem, angle_of(*anchor_p_OA), offset);
       if ((grasp - *anchor_p_OA).norm() > options.anchor_tol_m) grasp = *anchor_p_OA;
-      const auto q = nlp::find_placement(problem, place.region, grasp, options.margin_m, attempt == 0, rng);
+      const auto q = placement(problem, place.region, grasp, options, attempt == 0, rng);
       ready = q && nlp::initial_guess(problem, spec, {grasp}, {*q}, options, guess);
     } else {
       // Free grasp: among 17 directions (towards the agent on the first attempt, a random one later,
@@ -131,7 +173,7 @@ Segment use_grasp(const Problem& problem, const Config& from, std::optional<Vec2
       for (int i = 0; i < 17; ++i) {
         const double angle = i == 0 ? first : phase + M_PI / 8.0 * (i - 1);
         const Vec2 g = nlp::touch_grasp(problem, angle, offset);
-        if (!nlp::agent_ok(problem, from.p_WO + g, options.margin_m)) continue;
+        if (!nlp::agent_ok(problem, from.p_WO + g, options.min_margin_m)) continue;
         cands.emplace_back(std::min(0.05, problem.world->agent_nearest(from.p_WO + g, 0.05).distance), g);
       }
       std::stable_sort(cands.begin(), cands.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
@@ -139,7 +181,7 @@ Segment use_grasp(const Problem& problem, const Config& from, std::optional<Vec2
       for (const auto& cand : cands) {
         if (ready || trials >= 4) break;
         grasp = cand.second;
-        const auto q = nlp::find_placement(problem, place.region, grasp, options.margin_m, attempt == 0, rng);
+        const auto q = placement(problem, place.region, grasp, options, attempt == 0, rng);
         if (!q) continue;
         ++trials;
         ready = nlp::initial_guess(problem, spec, {grasp}, {*q}, options, guess);
@@ -149,14 +191,15 @@ Segment use_grasp(const Problem& problem, const Config& from, std::optional<Vec2
       out.failure = "no free placement or grid path for the grasp";
       continue;
     }
-    const auto res = nlp::solve_trajectory(problem, spec, guess, options, deadline);
+    const NlpOptions nopt = options_for_seed(problem, spec, guess, options, step_scale);
+    const auto res = nlp::solve_trajectory(problem, spec, guess, nopt, deadline);
     ++out.nlp_solves;
     if (!res.feasible) {
       out.failure = "trajectory NLP: " + res.status;
       continue;
     }
     std::string failure;
-    Segment seg = success_segment(problem, spec, res.values, options, place.region, failure);
+    Segment seg = success_segment(problem, spec, res.values, nopt, place.region, failure);
     seg.nlp_solves = out.nlp_solves;
     if (seg.success) return seg;
     out.failure = "densified check: " + failure;
@@ -175,7 +218,6 @@ Segment solve_lgp(const Problem& problem, const Config& from, const Rect& goal,
   Segment out;
   out.failure = "pose bound infeasible for every skeleton";
   std::mt19937_64 rng(nopt.seed);
-  const double m = nopt.margin_m;
   const Rect anywhere = problem.scene->object_center_bounds();
 
   // Candidate grasps: touching grasps in evenly spaced directions (seeded phase). They serve the
@@ -188,12 +230,12 @@ Segment solve_lgp(const Problem& problem, const Config& from, const Rect& goal,
                                       0.5 * nopt.touch_max_m));
   std::vector<int> start_ok;  // grasps whose pick at the start is free
   for (int i = 0; i < options.pose_samples; ++i)
-    if (nlp::agent_ok(problem, from.p_WO + grasps[static_cast<size_t>(i)], m)) start_ok.push_back(i);
+    if (nlp::agent_ok(problem, from.p_WO + grasps[static_cast<size_t>(i)], nopt.min_margin_m)) start_ok.push_back(i);
   // Pose bound: a final configuration (grasp, placement in the goal) that is free.
   struct Final { int grasp; Vec2 place; };
   std::vector<Final> finals;
   for (int i = 0; i < options.pose_samples && Clock::now() < deadline; ++i)
-    if (auto q = nlp::find_placement(problem, goal, grasps[static_cast<size_t>(i)], m, true, rng))
+    if (auto q = placement(problem, goal, grasps[static_cast<size_t>(i)], nopt, true, rng))
       finals.push_back({i, *q});
 
   for (int depth = 1; depth <= options.max_depth && Clock::now() < deadline; ++depth) {
@@ -221,7 +263,7 @@ Segment solve_lgp(const Problem& problem, const Config& from, const Rect& goal,
         if (last) {
           p0[static_cast<size_t>(k)] = fin.place;
         } else {
-          auto q = nlp::find_placement(problem, anywhere, g0[static_cast<size_t>(k)], m, false, rng);
+          auto q = placement(problem, anywhere, g0[static_cast<size_t>(k)], nopt, false, rng);
           p0[static_cast<size_t>(k)] = q ? *q : anywhere.center();
         }
       }
@@ -252,14 +294,15 @@ Segment solve_lgp(const Problem& problem, const Config& from, const Rect& goal,
           out.failure = "path bound (" + std::to_string(depth) + " pairs): no grid path between the keyframes";
           break;
         }
-        const auto res = nlp::solve_trajectory(problem, spec, guess, nopt, deadline);
+        const NlpOptions popt = options_for_seed(problem, spec, guess, nopt, step_scale);
+        const auto res = nlp::solve_trajectory(problem, spec, guess, popt, deadline);
         ++out.nlp_solves;
         if (!res.feasible) {
           out.failure = "path bound (" + std::to_string(depth) + " pairs): " + res.status;
           break;
         }
         std::string failure;
-        Segment seg = success_segment(problem, spec, res.values, nopt, goal, failure);
+        Segment seg = success_segment(problem, spec, res.values, popt, goal, failure);
         seg.nlp_solves = out.nlp_solves;
         if (seg.success) return seg;
         out.failure = "densified check (" + std::to_string(depth) + " pairs): " + failure;

@@ -12,6 +12,7 @@
 
 #include "collision/collision_world.h"
 #include "collision/esdf.h"
+#include "core/clearance.h"
 #include "core/plan.h"
 #include "core/scene.h"
 
@@ -47,6 +48,10 @@ struct NlpOptions final {
   int max_iterations = 80;          ///< Ipopt max_iter per solve (successful solves take 10-40)
   double max_cpu_time_s = 2.0;      ///< Ipopt max_cpu_time per solve (s)
   double margin_m = 0.01;           ///< required clearance from static obstacles (m), >= 0
+  /// The clearance of narrow passages (m), in [0, margin_m]: where the seed path cannot keep
+  /// margin_m (a detour or slot with less room), the NLP requires only this; placements and picks
+  /// fall back to it too (the clearance model, core/clearance.h).
+  double min_margin_m = clearance::kNarrowM;
   double touch_max_m = 0.002;       ///< the pick touch: agent-object distance in [0, touch_max_m] (m)
   double object_clearance_m = 0.005;///< transit waypoints keep this from the resting object (m)
   double anchor_tol_m = 0.02;       ///< grasp pose constraint |p_OA - anchor| <= anchor_tol_m (m)

@@ -62,13 +62,13 @@ std::optional<Vec2> find_placement(const Problem& problem, const Rect& region, c
 
 namespace {
 
-/// A grid path, trying the clearance first and then none; a straight line if neither exists.
+/// A seed path (seed_path: the clearance, then the narrow-passage one, finer grids in narrow
+/// passages); a straight line if none exists.
 std::vector<Vec2> phase_path(const Rect& box, double cell, const Vec2& from, const Vec2& to,
-                             const std::function<FreeFn(double)>& make_free, double clearance, bool& ok) {
-  for (double c : {clearance, 0.25 * clearance}) {
-    auto path = grid_path(box, cell, from, to, make_free(c));
-    if (!path.empty()) return path;
-  }
+                             const std::function<FreeFn(double)>& make_free, double clearance,
+                             double min_clearance, bool& ok) {
+  auto path = seed_path(box, cell, from, to, make_free, clearance, min_clearance, cell / 8.0);
+  if (!path.empty()) return path;
   ok = false;
   return {from, to};
 }
@@ -83,7 +83,10 @@ int steps_for(double length, const SkeletonSpec& spec, const NlpOptions& options
 bool initial_guess(const Problem& problem, SkeletonSpec& spec, const std::vector<Vec2>& grasps,
                    const std::vector<Vec2>& places, const NlpOptions& options, TrajectoryValues& guess) {
   bool ok = true;
+  // Seeds keep 1 cm more than the NLP's margin where they can, the narrow-passage margin (at most a
+  // quarter of that) where they cannot.
   const double clearance = options.margin_m + 0.01;
+  const double min_clearance = std::min(0.25 * clearance, std::max(options.min_margin_m, 1e-3));
   const double cell = options.grid_m;
   guess = TrajectoryValues{};
   guess.grasps = grasps;
@@ -103,7 +106,8 @@ bool initial_guess(const Problem& problem, SkeletonSpec& spec, const std::vector
       guess.agent.push_back(pick);
     } else {
       const auto transit = phase_path(problem.scene->agent_center_bounds(), cell, agent, pick,
-                                      [&](double c) { return agent_free_fn(problem, rest, c); }, clearance, ok);
+                                      [&](double c) { return agent_free_fn(problem, rest, c); }, clearance,
+                                      min_clearance, ok);
       const int steps = steps_for(path_length(transit), spec, options);
       spec.steps.push_back(steps);
       append(transit, Vec2::Zero(), steps);
@@ -114,7 +118,7 @@ bool initial_guess(const Problem& problem, SkeletonSpec& spec, const std::vector
     } else {
       const auto transfer = phase_path(problem.scene->object_center_bounds(), cell, rest, places[k],
                                        [&](double c) { return carried_free_fn(problem, grasps[k], c); },
-                                       clearance, ok);
+                                       clearance, min_clearance, ok);
       const int steps = steps_for(path_length(transfer), spec, options);
       spec.steps.push_back(steps);
       append(transfer, grasps[k], steps);

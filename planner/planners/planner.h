@@ -52,13 +52,14 @@ struct PlanResult final {
   [[nodiscard]] bool solved() const { return status == PlanStatus::kSolved; }
 };
 
-/// NLP options of the planners: the optimizer keeps 13 mm from static obstacles (NlpOptions' own
-/// default is 10 mm). Between waypoints a carried box can cut a box corner by up to ~2.5 mm and the
-/// replay tracks within ~2-4 mm, so 10 mm left some plans at 5.3 mm in the replay against its 5 mm
+/// NLP options of the planners: the optimizer keeps clearance::kComfortM = 13 mm from static
+/// obstacles where its seed can (NlpOptions' own default is 10 mm), clearance::kNarrowM in narrow
+/// passages. Between waypoints a carried box can cut a box corner by up to ~2.5 mm and the replay
+/// tracks within ~2-4 mm, so 10 mm left some plans at 5.3 mm in the replay against its 5 mm
 /// tolerance (Maze3, seed 3); 13 mm validated all 18 runs of the six scenes x seeds 1-3.
 [[nodiscard]] inline NlpOptions planner_nlp_defaults() {
   NlpOptions o;
-  o.margin_m = 0.013;
+  o.margin_m = clearance::kComfortM;
   return o;
 }
 
