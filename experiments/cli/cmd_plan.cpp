@@ -46,7 +46,12 @@ int run_plan(const PlanArgs& a) {
   options.grasps.count = a.grasps;
   options.lgp.max_depth = a.depth;
   options.verbose = a.verbose;
-  if (a.margin >= 0.0) options.nlp.margin_m = options.lgp.nlp.margin_m = a.margin;
+  if (a.margin >= 0.0) {
+    for (NlpOptions* o : {&options.nlp, &options.lgp.nlp}) {
+      o->margin_m = a.margin;
+      o->min_margin_m = std::min(o->min_margin_m, a.margin);
+    }
+  }
   const CollisionWorld world(scene);
   const Esdf esdf(scene, options.esdf_voxel_m);
   const Problem problem{&scene, &world, &esdf};
@@ -64,12 +69,16 @@ int run_plan(const PlanArgs& a) {
   file.refine_time_s = result.stats.refine_s;
   file.nlp_solves = result.stats.nlp_solves;
   file.regrasps = result.stats.regrasps;
+  for (int c = 1; c < kFailureCauses; ++c)
+    if (const int n = result.stats.failures[static_cast<size_t>(c)]; n > 0)
+      file.failures[to_string(static_cast<FailureCause>(c))] = n;
   file.plan = result.plan;
 
   std::optional<sim::Verdict> verdict;
   if (result.solved() && !a.no_replay) {
     verdict = sim::replay(scene, result.plan);
     file.validated = verdict->validated;
+    if (!verdict->validated) file.failures["replay_rejected"] = 1;
   }
   file.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!a.out.empty()) write_plan_file(file, a.out);
@@ -85,6 +94,10 @@ int run_plan(const PlanArgs& a) {
               << "  nlp_solves: " << file.nlp_solves << "  nodes_expanded: " << result.stats.nodes_expanded
               << "\n";
     if (result.stats.min_regrasps >= 0) std::cout << "map min_regrasps: " << result.stats.min_regrasps << "\n";
+    std::cout << "refinement failures:";
+    if (file.failures.empty()) std::cout << " none";
+    for (const auto& [cause, n] : file.failures) std::cout << " " << cause << " " << n;
+    std::cout << "\n";
     std::cout << "time_s: " << file.time_s << "  (map " << file.map_time_s << ", refine " << file.refine_time_s
               << ")\n";
     if (verdict) {

@@ -46,6 +46,7 @@ json to_json(const PlanFile& f) {
   j["refine_time_s"] = f.refine_time_s;
   j["nlp_solves"] = f.nlp_solves;
   j["regrasps"] = f.regrasps;
+  if (!f.failures.empty()) j["failures"] = f.failures;
   j["phases"] = std::move(phases);
   return j;
 }
@@ -100,6 +101,14 @@ PlanFile plan_from_json(const json& j, const std::string& source) {
   f.refine_time_s = number(field(j, "refine_time_s", source, ""), source, "refine_time_s");
   f.nlp_solves = static_cast<int>(number(field(j, "nlp_solves", source, ""), source, "nlp_solves"));
   f.regrasps = static_cast<int>(number(field(j, "regrasps", source, ""), source, "regrasps"));
+  if (const auto it = j.find("failures"); it != j.end()) {
+    if (!it->is_object()) fail(source, "failures", "expected an object {cause: count}");
+    for (const auto& [cause, n] : it->items()) {
+      if (!n.is_number_unsigned() || n.get<std::uint64_t>() > 1000000000u)
+        fail(source, "failures." + cause, "expected a count (an integer in [0, 1e9])");
+      f.failures[cause] = static_cast<int>(n.get<std::uint64_t>());
+    }
+  }
   const json& phases = field(j, "phases", source, "");
   if (!phases.is_array()) fail(source, "phases", "expected a list of phases");
   double last_t = -std::numeric_limits<double>::infinity();

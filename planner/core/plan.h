@@ -1,6 +1,7 @@
 #pragma once
 /// \file A manipulation plan and its JSON file (DESIGN.md section 3, PLAN.json).
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -50,6 +51,9 @@ struct PlanFile final {
   double refine_time_s = 0.0;
   int nlp_solves = 0;
   int regrasps = 0;
+  /// Optional extension: failed refinement calls by cause (FailureCause names, plus replay_rejected
+  /// when the physics replay rejected the plan); causes that never occurred are left out.
+  std::map<std::string, int> failures;
   Plan plan;
 };
 

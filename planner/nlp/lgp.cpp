@@ -100,7 +100,29 @@ NlpOptions options_for_seed(const Problem& problem, nlp::SkeletonSpec& spec, nlp
   return tight;
 }
 
+/// The cause of a failed trajectory NLP from its status.
+FailureCause nlp_cause(const std::string& status) {
+  if (status == "deadline") return FailureCause::kDeadline;
+  if (status == "max_iter" || status == "max_cpu_time") return FailureCause::kNlpBudget;
+  return FailureCause::kNlpInfeasible;
+}
+
 }  // namespace
+
+const char* to_string(FailureCause cause) {
+  switch (cause) {
+    case FailureCause::kNone: return "none";
+    case FailureCause::kNoPlacement: return "no_placement";
+    case FailureCause::kNoPathSeed: return "no_path_seed";
+    case FailureCause::kPoseBound: return "pose_bound";
+    case FailureCause::kKeyframeBound: return "keyframe_bound";
+    case FailureCause::kNlpInfeasible: return "nlp_infeasible";
+    case FailureCause::kNlpBudget: return "nlp_budget";
+    case FailureCause::kDensifiedCheck: return "densified_check";
+    case FailureCause::kDeadline: return "deadline";
+  }
+  return "unknown";
+}
 
 double max_step(const Problem& problem, const NlpOptions& o) {
   // A straight segment between two waypoints that keep clearance m from a convex corner of radius
@@ -141,6 +163,7 @@ Segment use_grasp(const Problem& problem, const Config& from, std::optional<Vec2
   validate(problem, options);
   Segment out;
   out.failure = "no attempt made (deadline)";
+  out.cause = FailureCause::kDeadline;
   std::mt19937_64 rng(options.seed);
   std::uniform_real_distribution<double> unit_angle(-M_PI, M_PI);
   const double offset = 0.5 * options.touch_max_m;
@@ -155,11 +178,12 @@ Segment use_grasp(const Problem& problem, const Config& from, std::optional<Vec2
     spec.object_midpoints = sharp_corners(*problem.scene);
     nlp::TrajectoryValues guess;
     Vec2 grasp;
-    bool ready = false;
+    bool ready = false, placed = false;
     if (anchor_p_OA) {
       grasp = nlp::touch_grasp(problem, angle_of(*anchor_p_OA), offset);
       if ((grasp - *anchor_p_OA).norm() > options.anchor_tol_m) grasp = *anchor_p_OA;
       const auto q = placement(problem, place.region, grasp, options, attempt == 0, rng);
+      placed = q.has_value();
       ready = q && nlp::initial_guess(problem, spec, {grasp}, {*q}, options, guess);
     } else {
       // Free grasp: among 17 directions (towards the agent on the first attempt, a random one later,
@@ -183,12 +207,15 @@ Segment use_grasp(const Problem& problem, const Config& from, std::optional<Vec2
         grasp = cand.second;
         const auto q = placement(problem, place.region, grasp, options, attempt == 0, rng);
         if (!q) continue;
+        placed = true;
         ++trials;
         ready = nlp::initial_guess(problem, spec, {grasp}, {*q}, options, guess);
       }
     }
     if (!ready) {
-      out.failure = "no free placement or grid path for the grasp";
+      out.cause = placed ? FailureCause::kNoPathSeed : FailureCause::kNoPlacement;
+      out.failure = placed ? "no seed path (transit or transfer) for the grasp"
+                           : "no free placement in the region for the grasp";
       continue;
     }
     const NlpOptions nopt = options_for_seed(problem, spec, guess, options, step_scale);
@@ -196,6 +223,7 @@ Segment use_grasp(const Problem& problem, const Config& from, std::optional<Vec2
     ++out.nlp_solves;
     if (!res.feasible) {
       out.failure = "trajectory NLP: " + res.status;
+      out.cause = nlp_cause(res.status);
       continue;
     }
     std::string failure;
@@ -203,6 +231,7 @@ Segment use_grasp(const Problem& problem, const Config& from, std::optional<Vec2
     seg.nlp_solves = out.nlp_solves;
     if (seg.success) return seg;
     out.failure = "densified check: " + failure;
+    out.cause = FailureCause::kDensifiedCheck;
     step_scale *= 0.6;  // corner cutting between waypoints: retry with shorter steps
   }
   return out;
@@ -217,6 +246,7 @@ Segment solve_lgp(const Problem& problem, const Config& from, const Rect& goal,
   const NlpOptions& nopt = options.nlp;
   Segment out;
   out.failure = "pose bound infeasible for every skeleton";
+  out.cause = FailureCause::kPoseBound;
   std::mt19937_64 rng(nopt.seed);
   const Rect anywhere = problem.scene->object_center_bounds();
 
@@ -279,6 +309,7 @@ Segment solve_lgp(const Problem& problem, const Config& from, const Rect& goal,
       ++out.nlp_solves;
       if (!key.feasible) {
         out.failure = "keyframe bound (" + std::to_string(depth) + " pairs): " + key.status;
+        out.cause = key.status == "deadline" ? FailureCause::kDeadline : FailureCause::kKeyframeBound;
         continue;
       }
       // Path bound: the full trajectory NLP initialised from the keyframes (re-solved once with
@@ -291,7 +322,8 @@ Segment solve_lgp(const Problem& problem, const Config& from, const Rect& goal,
         spec.max_step = step_scale * max_step(problem, nopt);
         nlp::TrajectoryValues guess;
         if (!nlp::initial_guess(problem, spec, key.values.grasps, key.values.places, nopt, guess)) {
-          out.failure = "path bound (" + std::to_string(depth) + " pairs): no grid path between the keyframes";
+          out.failure = "path bound (" + std::to_string(depth) + " pairs): no seed path between the keyframes";
+          out.cause = FailureCause::kNoPathSeed;
           break;
         }
         const NlpOptions popt = options_for_seed(problem, spec, guess, nopt, step_scale);
@@ -299,6 +331,7 @@ Segment solve_lgp(const Problem& problem, const Config& from, const Rect& goal,
         ++out.nlp_solves;
         if (!res.feasible) {
           out.failure = "path bound (" + std::to_string(depth) + " pairs): " + res.status;
+          out.cause = nlp_cause(res.status);
           break;
         }
         std::string failure;
@@ -306,11 +339,14 @@ Segment solve_lgp(const Problem& problem, const Config& from, const Rect& goal,
         seg.nlp_solves = out.nlp_solves;
         if (seg.success) return seg;
         out.failure = "densified check (" + std::to_string(depth) + " pairs): " + failure;
+        out.cause = FailureCause::kDensifiedCheck;
       }
     }
   }
-  if (Clock::now() >= deadline && out.failure.find("deadline") == std::string::npos)
+  if (Clock::now() >= deadline && out.failure.find("deadline") == std::string::npos) {
     out.failure += " (deadline reached)";
+    out.cause = FailureCause::kDeadline;
+  }
   return out;
 }
 

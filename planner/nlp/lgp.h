@@ -80,6 +80,23 @@ struct LgpOptions final {
 /// Every solve stops by this time point (checked in Ipopt's intermediate callback and between solves).
 using Deadline = std::chrono::steady_clock::time_point;
 
+/// Why a use_grasp or solve_lgp call failed, by the step that stopped it (Segment::cause).
+enum class FailureCause {
+  kNone,            ///< succeeded
+  kNoPlacement,     ///< no free placement of the object (and agent) in the target region
+  kNoPathSeed,      ///< no collision-free seed path for a transit or transfer (seed_path)
+  kPoseBound,       ///< solve_lgp: no free final configuration in the goal (pose bound)
+  kKeyframeBound,   ///< solve_lgp: the keyframe NLP failed (sequence bound)
+  kNlpInfeasible,   ///< the trajectory NLP converged to an infeasible point or its restoration failed
+  kNlpBudget,       ///< the trajectory NLP ran out of iterations or CPU time
+  kDensifiedCheck,  ///< the NLP solution failed the independent check along the densified path
+  kDeadline,        ///< the time limit came first
+};
+inline constexpr int kFailureCauses = 9;
+/// snake_case name: none, no_placement, no_path_seed, pose_bound, keyframe_bound, nlp_infeasible,
+/// nlp_budget, densified_check, deadline.
+[[nodiscard]] const char* to_string(FailureCause cause);
+
 /// A solved (or failed) piece of a plan.
 struct Segment final {
   bool success = false;
@@ -89,6 +106,7 @@ struct Segment final {
   Config end;               ///< configuration at the end (object resting at its last placement)
   int nlp_solves = 0;       ///< Ipopt solves run (including failed ones and bounds)
   std::string failure;      ///< why it failed (empty on success)
+  FailureCause cause = FailureCause::kNone;  ///< the step that stopped it (kNone on success)
 };
 
 /// The 2-phase pick/place NLP of the refiner (use_grasp of Alg. 3): transit from `from` to a pick that

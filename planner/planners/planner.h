@@ -2,6 +2,7 @@
 /// \file One interface for every planner (OMPL style): solve(problem, termination) returns a status
 /// value, never throws for an unsolved problem. Planners: RMP (the paper's Algorithm 3), RMPfix,
 /// RMPfree, and the baselines RND and RNDh.
+#include <array>
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -42,6 +43,12 @@ struct PlanStats final {
   int nodes_expanded = 0;    ///< configurations selected from the queue
   int configurations = 0;    ///< configurations reached (queue size at the end, start included)
   int min_regrasps = -1;     ///< the map's fewest regrasps (RMP family), -1 otherwise
+  /// Failed use_grasp and solve_lgp calls, indexed by FailureCause (index 0, kNone, stays 0).
+  std::array<int, kFailureCauses> failures{};
+  /// Counts a finished call: nothing if it succeeded, else one failure of its cause.
+  void count(const Segment& segment) {
+    if (!segment.success) ++failures[static_cast<size_t>(segment.cause)];
+  }
 };
 
 struct PlanResult final {

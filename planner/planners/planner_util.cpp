@@ -51,6 +51,7 @@ bool try_lgp(const Problem& problem, SearchTree& tree, int node, const LgpOption
   const Segment seg = solve_lgp(problem, tree[node].config, goal_target(*problem.scene), options,
                                 termination.deadline);
   result.stats.nlp_solves += seg.nlp_solves;
+  result.stats.count(seg);
   char line[200];
   std::snprintf(line, sizeof line, "from node %d: %s (%d NLPs, %.3f s)%s%s", node, seg.success ? "solved" : "failed",
                 seg.nlp_solves, seconds_since(t_call), seg.success ? "" : ": ", seg.failure.c_str());

@@ -175,6 +175,7 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     const Segment seg = use_grasp(problem, tree[x].config, anchor, PlaceTarget{region}, nlp,
                                   termination.deadline);
     result.stats.nlp_solves += seg.nlp_solves;
+    result.stats.count(seg);
     if (options_.verbose) {
       char line[240];
       std::snprintf(line, sizeof line,

@@ -129,6 +129,7 @@ PlanResult RandomPlacementPlanner::solve(const Problem& problem, const Terminati
       const Segment seg = use_grasp(problem, from, std::nullopt, PlaceTarget{place_region(scene, *q, 0.04)},
                                     nlp, termination.deadline);
       result.stats.nlp_solves += seg.nlp_solves;
+      result.stats.count(seg);
       trace(options_.verbose, t0, "use_grasp",
             "from node " + std::to_string(x) + " to (" + std::to_string(q->x()) + ", " + std::to_string(q->y()) +
                 "): " + (seg.success ? "reached" : "failed: " + seg.failure) + " (" +

@@ -210,4 +210,39 @@ TEST_CASE("nlp: invalid options are InputErrors naming the field", "[nlp]") {
                     InputError);
 }
 
+TEST_CASE("use_grasp and solve_lgp say which step failed", "[nlp][use_grasp]") {
+  const auto deadline = [] { return Clock::now() + std::chrono::seconds(20); };
+  SECTION("a place region inside the wall: no placement") {
+    const auto l = test::finish(test::open_scene());
+    const Config from{l.scene.agent_start, l.scene.object.start};
+    const Segment seg = use_grasp(l.problem(), from, nlp::touch_grasp(l.problem(), M_PI, 0.001),
+                                  PlaceTarget{{{0.78, 0.1}, {0.82, 0.3}}}, NlpOptions{}, deadline());
+    CHECK(!seg.success);
+    CHECK(seg.cause == FailureCause::kNoPlacement);
+    CHECK(seg.nlp_solves == 0);
+  }
+  SECTION("a walled-off goal: free placements inside, no seed path to them") {
+    const auto l = test::finish(test::walled_goal_scene());
+    const Config from{l.scene.agent_start, l.scene.object.start};
+    const Segment seg = use_grasp(l.problem(), from, nlp::touch_grasp(l.problem(), M_PI, 0.001),
+                                  PlaceTarget{l.scene.goal}, NlpOptions{}, deadline());
+    CHECK(!seg.success);
+    CHECK(seg.cause == FailureCause::kNoPathSeed);
+    CHECK(std::string(to_string(seg.cause)) == "no_path_seed");
+  }
+  SECTION("a passed deadline") {
+    const auto l = test::finish(test::open_scene());
+    const Segment seg = solve_lgp(l.problem(), {l.scene.agent_start, l.scene.object.start}, l.scene.goal,
+                                  LgpOptions{}, Clock::now() - std::chrono::seconds(1));
+    CHECK(seg.cause == FailureCause::kDeadline);
+  }
+  SECTION("success has no cause") {
+    const auto l = test::finish(test::open_scene());
+    const Segment seg = use_grasp(l.problem(), {l.scene.agent_start, l.scene.object.start}, std::nullopt,
+                                  PlaceTarget{l.scene.goal}, NlpOptions{}, deadline());
+    REQUIRE(seg.success);
+    CHECK(seg.cause == FailureCause::kNone);
+  }
+}
+
 }  // namespace regrasp

@@ -177,3 +177,19 @@ TEST_CASE("same seed, same plan", "[planners]") {
 TEST_CASE("unknown method names are bad input", "[planners]") {
   CHECK_THROWS_WITH(make_planner("astar", {}), Catch::Contains("unknown method 'astar'"));
 }
+
+TEST_CASE("RMP solves a slot with agent detours of 1 cm clearance", "[planners][generality]") {
+  // scenes/test/slot_detour.yaml: the stick passes a slot through a thick wall and the agent walks
+  // round through 0.38 m gaps (agent 0.36 m): free windows for the agent's centre and the carried
+  // stick narrower than a 5 cm seed-grid cell, and than the NLP's 13 mm comfort margin allows.
+  Fixture f(load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes/test/slot_detour.yaml"));
+  PlannerOptions options;
+  options.seed = 1;
+  const PlanResult r = make_planner("rmp", options)->solve(f.problem(), Termination::after(60.0));
+  INFO(r.message);
+  REQUIRE(r.status == PlanStatus::kSolved);
+  check_plan_shape(f.scene, r.plan);
+  CHECK(r.stats.min_regrasps == 1);
+  CHECK(r.plan.regrasps() >= 1);
+  CHECK(r.plan.regrasps() <= r.stats.min_regrasps + 2);
+}
