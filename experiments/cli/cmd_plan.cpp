@@ -30,6 +30,7 @@ struct PlanArgs {
   bool quiet = false;
   bool verbose = false;
   double margin = -1.0;
+  double narrow_margin = -1.0;
 };
 
 int run_plan(const PlanArgs& a) {
@@ -51,6 +52,10 @@ int run_plan(const PlanArgs& a) {
       o->margin_m = a.margin;
       o->min_margin_m = std::min(o->min_margin_m, a.margin);
     }
+  }
+  if (a.narrow_margin >= 0.0) {
+    for (NlpOptions* o : {&options.nlp, &options.lgp.nlp}) o->min_margin_m = std::min(a.narrow_margin, o->margin_m);
+    options.map.feasibility.clearance_m = a.narrow_margin;
   }
   const CollisionWorld world(scene);
   const Esdf esdf(scene, options.esdf_voxel_m);
@@ -144,6 +149,12 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   std::snprintf(margin_help, sizeof margin_help, "clearance the optimizer keeps from static obstacles (m; default %g)",
                 planner_nlp_defaults().margin_m);
   cmd->add_option("--margin", args->margin, margin_help);
+  char narrow_help[200];
+  std::snprintf(narrow_help, sizeof narrow_help,
+                "clearance of narrow passages (m; default %g): the map's feasibility clearance, and the "
+                "optimizer's margin where no seed path keeps --margin (at most --margin)",
+                clearance::kNarrowM);
+  cmd->add_option("--narrow-margin", args->narrow_margin, narrow_help)->check(CLI::Range(0.0, 0.1));
   cmd->add_flag("-v,--verbose", args->verbose, "trace every NLP attempt of the search on stderr");
   cmd->callback([args, &exit_code] { exit_code = run_plan(*args); });
 }

@@ -2,6 +2,7 @@
 #include "nlp/grid_path.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <queue>
@@ -106,6 +107,7 @@ std::vector<Vec2> grid_path(const Rect& box, double cell, const Vec2& start, con
     nu.closed = true;
     if (u == t) { found = true; break; }
     if (++expansions > options.max_expansions) break;
+    if (expansions % 512 == 0 && std::chrono::steady_clock::now() >= options.deadline) break;
     const double cu = nu.cost;
     const int ui = static_cast<int>(u % g.nx), uj = static_cast<int>(u / g.nx);
     for (int dj = -1; dj <= 1; ++dj)
@@ -150,24 +152,35 @@ std::vector<Vec2> grid_path(const Rect& box, double cell, const Vec2& start, con
 
 std::vector<Vec2> seed_path(const Rect& box, double cell, const Vec2& start, const Vec2& goal,
                             const std::function<FreeFn(double)>& free_at, double clearance,
-                            double min_clearance, double min_cell) {
-  // 1. The coarse grid, at the comfortable clearance, then at the smallest one.
-  for (double c : {clearance, min_clearance}) {
-    auto path = grid_path(box, cell, start, goal, free_at(c));
-    if (!path.empty()) return path;
+                            double comfort, double min_clearance, double min_cell, Deadline deadline,
+                            bool* narrow) {
+  if (narrow) *narrow = false;
+  GridSearchOptions coarse;
+  coarse.deadline = deadline;
+  // 1. The coarse grid, at the preferred clearance, the comfortable one, then the smallest one.
+  for (double c : {clearance, comfort, min_clearance}) {
+    auto path = grid_path(box, cell, start, goal, free_at(c), coarse);
+    if (!path.empty()) {
+      if (narrow) *narrow = c < comfort;
+      return path;
+    }
   }
   // 2. Narrow passages: a free window for the centre narrower than a cell can fall between the cell
   //    centres. Distances are 1-Lipschitz, so a cell that holds a point with clearance c has its
   //    centre at clearance >= c - cell / sqrt 2: the coarse grid with that relaxed test is a
   //    necessary condition (no path there: no path at any resolution). If it holds, search finer
   //    grids (weighted A*, sparse storage) at the smallest clearance down to `min_cell`.
-  if (grid_path(box, cell, start, goal, free_at(min_clearance - cell / std::sqrt(2.0))).empty()) return {};
+  if (grid_path(box, cell, start, goal, free_at(min_clearance - cell / std::sqrt(2.0)), coarse).empty()) return {};
   GridSearchOptions fine;
+  fine.deadline = deadline;
   fine.heuristic_weight = 1.5;
   fine.max_expansions = 400000;
   for (double h = 0.5 * cell; h >= min_cell - 1e-12; h *= 0.5) {
     auto path = grid_path(box, h, start, goal, free_at(min_clearance), fine);
-    if (!path.empty()) return path;
+    if (!path.empty()) {
+      if (narrow) *narrow = true;
+      return path;
+    }
   }
   return {};
 }

@@ -17,6 +17,7 @@ struct GridSearchOptions final {
   int max_expansions = 200000;    ///< cells expanded at most (the search gives up beyond)
   double heuristic_weight = 1.0;  ///< A* heuristic inflation (>= 1; 1 = shortest grid path)
   double snap_radius_m = 0.1;     ///< endpoints join the nearest free cell within this (m; >= 2 cells)
+  Deadline deadline = Deadline::max();  ///< the search gives up (empty path) once this has passed
 };
 
 /// Shortest 8-connected grid path over cells of size `cell` (m) inside `box`, from `start` to `goal`,
@@ -28,13 +29,17 @@ struct GridSearchOptions final {
                                           const Vec2& goal, const FreeFn& free,
                                           const GridSearchOptions& options = {});
 
-/// A path seed that threads narrow passages: grid_path() on `cell` at `clearance`, then at
-/// `min_clearance`; if both fail and a relaxed coarse search says a passage may exist, on grids of
-/// cell / 2, cell / 4, ... down to `min_cell` at `min_clearance`. `free_at(c)` is the free test at
-/// clearance c (m; may be asked for a negative c: penetration up to -c allowed). Empty if none.
+/// A path seed that threads narrow passages: grid_path() on `cell` at `clearance`, at `comfort`, then
+/// at `min_clearance` (clearance >= comfort >= min_clearance); if all fail and a relaxed coarse search
+/// says a passage may exist, on grids of cell / 2, cell / 4, ... down to `min_cell` at
+/// `min_clearance`. `free_at(c)` is the free test at clearance c (m; may be asked for a negative c:
+/// penetration up to -c allowed). Empty if none. `narrow`, if given, is set iff the path was found
+/// only below `comfort`.
 [[nodiscard]] std::vector<Vec2> seed_path(const Rect& box, double cell, const Vec2& start,
                                           const Vec2& goal, const std::function<FreeFn(double)>& free_at,
-                                          double clearance, double min_clearance, double min_cell);
+                                          double clearance, double comfort, double min_clearance,
+                                          double min_cell, Deadline deadline = Deadline::max(),
+                                          bool* narrow = nullptr);
 
 /// Polyline length (m).
 [[nodiscard]] double path_length(const std::vector<Vec2>& path);

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <utility>
 #include <variant>
 
 #include "core/error.h"
@@ -68,36 +69,43 @@ std::optional<Vec2> placement(const Problem& problem, const Rect& region, const 
   return nlp::find_placement(problem, region, p_OA, options.min_margin_m, centre_first, rng);
 }
 
-/// Smallest clearance (m, capped at `cap`) of the seed's agent positions from the static obstacles,
-/// and of the carried object in transfer phases.
-double seed_clearance(const Problem& problem, const nlp::SkeletonSpec& spec, const nlp::TrajectoryValues& guess,
-                      double cap) {
-  const CollisionWorld& world = *problem.world;
-  double clear = cap;
-  size_t s = 0;
-  for (size_t j = 0; j < spec.steps.size(); ++j)
-    for (int i = 0; i < spec.steps[j] && s < guess.agent.size(); ++i, ++s) {
-      const Vec2& p = guess.agent[s];
-      clear = std::min(clear, world.agent_nearest(p, clear).distance);
-      if (j % 2 == 1) clear = std::min(clear, world.object_nearest(p - guess.grasps[j / 2], clear).distance);
-    }
-  return clear;
-}
-
-/// The NLP options for a seed: the comfortable margin where the seed path keeps it; where it cannot
-/// (a narrow passage: the seed search found a path only at a smaller clearance), the narrow-passage
-/// margin min_margin_m, with the step rule and the seed redone for it.
+/// The NLP options for a seed whose comfortable NLP failed: the comfortable margin unless some
+/// phase's seed path exists only below it (a detour or slot with less room than margin_m; seed_path).
+/// Then the seed and step rule are redone for the narrow-passage margin min_margin_m, which the steps
+/// of those phases keep; the other phases keep margin_m (spec.step_margins).
 NlpOptions options_for_seed(const Problem& problem, nlp::SkeletonSpec& spec, nlp::TrajectoryValues& guess,
-                            const NlpOptions& options, double step_scale) {
-  if (options.min_margin_m >= options.margin_m || spec.keyframes ||
-      seed_clearance(problem, spec, guess, options.margin_m) >= options.margin_m)
+                            const std::vector<bool>& narrow, const NlpOptions& options, double step_scale,
+                            Deadline deadline) {
+  spec.step_margins.clear();
+  if (options.min_margin_m >= options.margin_m || spec.keyframes || narrow.size() != spec.steps.size())
     return options;
+  if (std::none_of(narrow.begin(), narrow.end(), [](bool b) { return b; })) return options;
   NlpOptions tight = options;
   tight.margin_m = options.min_margin_m;
   spec.max_step = step_scale * max_step(problem, tight);
   const auto grasps = guess.grasps, places = guess.places;
-  nlp::initial_guess(problem, spec, grasps, places, tight, guess);
+  nlp::initial_guess(problem, spec, grasps, places, tight, guess, deadline);
+  for (size_t j = 0; j < spec.steps.size(); ++j)
+    spec.step_margins.insert(spec.step_margins.end(), static_cast<size_t>(spec.steps[j]),
+                             narrow[j] ? options.min_margin_m : options.margin_m);
   return tight;
+}
+
+/// The trajectory NLP at the comfortable margin; where it fails and some phase's seed exists only
+/// below that margin (`narrow`), once more with the narrow-passage margin in those phases
+/// (options_for_seed). Returns the last result and the options it was solved with.
+std::pair<nlp::TrajectoryResult, NlpOptions> solve_with_margins(
+    const Problem& problem, nlp::SkeletonSpec& spec, nlp::TrajectoryValues& guess, const std::vector<bool>& narrow,
+    const NlpOptions& options, double step_scale, Deadline deadline, int& nlp_solves) {
+  auto res = nlp::solve_trajectory(problem, spec, guess, options, deadline);
+  ++nlp_solves;
+  if (res.feasible || res.status == "deadline" ||
+      std::none_of(narrow.begin(), narrow.end(), [](bool b) { return b; }))
+    return {res, options};
+  const NlpOptions tight = options_for_seed(problem, spec, guess, narrow, options, step_scale, deadline);
+  res = nlp::solve_trajectory(problem, spec, guess, tight, deadline);
+  ++nlp_solves;
+  return {res, tight};
 }
 
 /// The cause of a failed trajectory NLP from its status.
@@ -177,6 +185,7 @@ Segment use_grasp(const Problem& problem, const Config& from, std::optional<Vec2
     spec.max_step = step_scale * max_step(problem, options);
     spec.object_midpoints = sharp_corners(*problem.scene);
     nlp::TrajectoryValues guess;
+    std::vector<bool> narrow;  // per phase: the seed keeps only the narrow-passage clearance
     Vec2 grasp;
     bool ready = false, placed = false;
     if (anchor_p_OA) {
@@ -184,7 +193,7 @@ Segment use_grasp(const Problem& problem, const Config& from, std::optional<Vec2
       if ((grasp - *anchor_p_OA).norm() > options.anchor_tol_m) grasp = *anchor_p_OA;
       const auto q = placement(problem, place.region, grasp, options, attempt == 0, rng);
       placed = q.has_value();
-      ready = q && nlp::initial_guess(problem, spec, {grasp}, {*q}, options, guess);
+      ready = q && nlp::initial_guess(problem, spec, {grasp}, {*q}, options, guess, deadline, &narrow);
     } else {
       // Free grasp: among 17 directions (towards the agent on the first attempt, a random one later,
       // then 16 evenly spaced ones: at multiples of 22.5 degrees first, at a random phase later) whose
@@ -201,15 +210,19 @@ Segment use_grasp(const Problem& problem, const Config& from, std::optional<Vec2
         cands.emplace_back(std::min(0.05, problem.world->agent_nearest(from.p_WO + g, 0.05).distance), g);
       }
       std::stable_sort(cands.begin(), cands.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+      // Placements with the comfortable margin for every candidate first, the narrow one after.
       int trials = 0;
-      for (const auto& cand : cands) {
-        if (ready || trials >= 4) break;
-        grasp = cand.second;
-        const auto q = placement(problem, place.region, grasp, options, attempt == 0, rng);
-        if (!q) continue;
-        placed = true;
-        ++trials;
-        ready = nlp::initial_guess(problem, spec, {grasp}, {*q}, options, guess);
+      for (const double margin : {options.margin_m, options.min_margin_m}) {
+        for (const auto& cand : cands) {
+          if (ready || trials >= 4) break;
+          grasp = cand.second;
+          const auto q = nlp::find_placement(problem, place.region, grasp, margin, attempt == 0, rng);
+          if (!q) continue;
+          placed = true;
+          ++trials;
+          ready = nlp::initial_guess(problem, spec, {grasp}, {*q}, options, guess, deadline, &narrow);
+        }
+        if (ready || trials >= 4 || margin <= options.min_margin_m) break;
       }
     }
     if (!ready) {
@@ -218,9 +231,8 @@ Segment use_grasp(const Problem& problem, const Config& from, std::optional<Vec2
                            : "no free placement in the region for the grasp";
       continue;
     }
-    const NlpOptions nopt = options_for_seed(problem, spec, guess, options, step_scale);
-    const auto res = nlp::solve_trajectory(problem, spec, guess, nopt, deadline);
-    ++out.nlp_solves;
+    const auto [res, nopt] =
+        solve_with_margins(problem, spec, guess, narrow, options, step_scale, deadline, out.nlp_solves);
     if (!res.feasible) {
       out.failure = "trajectory NLP: " + res.status;
       out.cause = nlp_cause(res.status);
@@ -258,15 +270,23 @@ Segment solve_lgp(const Problem& problem, const Config& from, const Rect& goal,
   for (int i = 0; i < options.pose_samples; ++i)
     grasps.push_back(nlp::touch_grasp(problem, phase + 2.0 * M_PI * i / options.pose_samples,
                                       0.5 * nopt.touch_max_m));
-  std::vector<int> start_ok;  // grasps whose pick at the start is free
-  for (int i = 0; i < options.pose_samples; ++i)
-    if (nlp::agent_ok(problem, from.p_WO + grasps[static_cast<size_t>(i)], nopt.min_margin_m)) start_ok.push_back(i);
+  std::vector<int> start_ok;  // grasps whose pick at the start is free (comfortably, else narrowly)
+  for (const double margin : {nopt.margin_m, nopt.min_margin_m}) {
+    for (int i = 0; i < options.pose_samples; ++i)
+      if (nlp::agent_ok(problem, from.p_WO + grasps[static_cast<size_t>(i)], margin)) start_ok.push_back(i);
+    if (!start_ok.empty() || margin <= nopt.min_margin_m) break;
+  }
   // Pose bound: a final configuration (grasp, placement in the goal) that is free.
   struct Final { int grasp; Vec2 place; };
   std::vector<Final> finals;
-  for (int i = 0; i < options.pose_samples && Clock::now() < deadline; ++i)
-    if (auto q = placement(problem, goal, grasps[static_cast<size_t>(i)], nopt, true, rng))
-      finals.push_back({i, *q});
+  // Placements keep the comfortable margin where any grasp allows one; only a goal that no grasp can
+  // reach with it gets the narrow-passage margin (a place near a wall is where the replay is tightest).
+  for (const double margin : {nopt.margin_m, nopt.min_margin_m}) {
+    for (int i = 0; i < options.pose_samples && Clock::now() < deadline; ++i)
+      if (auto q = nlp::find_placement(problem, goal, grasps[static_cast<size_t>(i)], margin, true, rng))
+        finals.push_back({i, *q});
+    if (!finals.empty() || margin <= nopt.min_margin_m) break;
+  }
 
   for (int depth = 1; depth <= options.max_depth && Clock::now() < deadline; ++depth) {
     // Pose bound of the skeleton with `depth` pick/place pairs: with one pair the same grasp must
@@ -304,7 +324,7 @@ Segment solve_lgp(const Problem& problem, const Config& from, const Rect& goal,
       kspec.place_regions = regions;
       kspec.keyframes = true;
       nlp::TrajectoryValues kguess;
-      nlp::initial_guess(problem, kspec, g0, p0, nopt, kguess);
+      nlp::initial_guess(problem, kspec, g0, p0, nopt, kguess, deadline);
       const auto key = nlp::solve_trajectory(problem, kspec, kguess, nopt, deadline);
       ++out.nlp_solves;
       if (!key.feasible) {
@@ -321,14 +341,14 @@ Segment solve_lgp(const Problem& problem, const Config& from, const Rect& goal,
         if (Clock::now() >= deadline) break;
         spec.max_step = step_scale * max_step(problem, nopt);
         nlp::TrajectoryValues guess;
-        if (!nlp::initial_guess(problem, spec, key.values.grasps, key.values.places, nopt, guess)) {
+        std::vector<bool> narrow;
+        if (!nlp::initial_guess(problem, spec, key.values.grasps, key.values.places, nopt, guess, deadline, &narrow)) {
           out.failure = "path bound (" + std::to_string(depth) + " pairs): no seed path between the keyframes";
           out.cause = FailureCause::kNoPathSeed;
           break;
         }
-        const NlpOptions popt = options_for_seed(problem, spec, guess, nopt, step_scale);
-        const auto res = nlp::solve_trajectory(problem, spec, guess, popt, deadline);
-        ++out.nlp_solves;
+        const auto [res, popt] =
+            solve_with_margins(problem, spec, guess, narrow, nopt, step_scale, deadline, out.nlp_solves);
         if (!res.feasible) {
           out.failure = "path bound (" + std::to_string(depth) + " pairs): " + res.status;
           out.cause = nlp_cause(res.status);

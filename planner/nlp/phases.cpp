@@ -66,8 +66,12 @@ namespace {
 /// passages); a straight line if none exists.
 std::vector<Vec2> phase_path(const Rect& box, double cell, const Vec2& from, const Vec2& to,
                              const std::function<FreeFn(double)>& make_free, double clearance,
-                             double min_clearance, bool& ok) {
-  auto path = seed_path(box, cell, from, to, make_free, clearance, min_clearance, cell / 8.0);
+                             double comfort, double min_clearance, Deadline deadline, bool& ok,
+                             std::vector<bool>* narrow) {
+  bool tight = false;
+  auto path = seed_path(box, cell, from, to, make_free, clearance, comfort, min_clearance, cell / 8.0,
+                        deadline, &tight);
+  if (narrow) narrow->push_back(tight);
   if (!path.empty()) return path;
   ok = false;
   return {from, to};
@@ -81,12 +85,15 @@ int steps_for(double length, const SkeletonSpec& spec, const NlpOptions& options
 }  // namespace
 
 bool initial_guess(const Problem& problem, SkeletonSpec& spec, const std::vector<Vec2>& grasps,
-                   const std::vector<Vec2>& places, const NlpOptions& options, TrajectoryValues& guess) {
+                   const std::vector<Vec2>& places, const NlpOptions& options, TrajectoryValues& guess,
+                   Deadline deadline, std::vector<bool>* narrow) {
   bool ok = true;
+  if (narrow) narrow->clear();
   // Seeds keep 1 cm more than the NLP's margin where they can, the narrow-passage margin (at most a
   // quarter of that) where they cannot.
   const double clearance = options.margin_m + 0.01;
   const double min_clearance = std::min(0.25 * clearance, std::max(options.min_margin_m, 1e-3));
+  const double comfort = std::max(options.margin_m, min_clearance);
   const double cell = options.grid_m;
   guess = TrajectoryValues{};
   guess.grasps = grasps;
@@ -107,7 +114,7 @@ bool initial_guess(const Problem& problem, SkeletonSpec& spec, const std::vector
     } else {
       const auto transit = phase_path(problem.scene->agent_center_bounds(), cell, agent, pick,
                                       [&](double c) { return agent_free_fn(problem, rest, c); }, clearance,
-                                      min_clearance, ok);
+                                      comfort, min_clearance, deadline, ok, narrow);
       const int steps = steps_for(path_length(transit), spec, options);
       spec.steps.push_back(steps);
       append(transit, Vec2::Zero(), steps);
@@ -118,7 +125,7 @@ bool initial_guess(const Problem& problem, SkeletonSpec& spec, const std::vector
     } else {
       const auto transfer = phase_path(problem.scene->object_center_bounds(), cell, rest, places[k],
                                        [&](double c) { return carried_free_fn(problem, grasps[k], c); },
-                                       clearance, min_clearance, ok);
+                                       clearance, comfort, min_clearance, deadline, ok, narrow);
       const int steps = steps_for(path_length(transfer), spec, options);
       spec.steps.push_back(steps);
       append(transfer, grasps[k], steps);

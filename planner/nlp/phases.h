@@ -31,8 +31,11 @@ namespace regrasp::nlp {
 /// resting object; transfer: the carried object and agent) between the given grasps and placements,
 /// resampled evenly so that a step is at most 0.7 max_step. Fills spec.steps. Returns false if a grid
 /// path does not exist (a straight line is used instead, the NLP may still repair it).
+/// The seed searches give up at `deadline` (then false). `narrow`, if given, gets one entry per
+/// phase: true iff its seed path keeps only the narrow-passage clearance (seed_path).
 bool initial_guess(const Problem& problem, SkeletonSpec& spec, const std::vector<Vec2>& grasps,
-                   const std::vector<Vec2>& places, const NlpOptions& options, TrajectoryValues& guess);
+                   const std::vector<Vec2>& places, const NlpOptions& options, TrajectoryValues& guess,
+                   Deadline deadline = Deadline::max(), std::vector<bool>* narrow = nullptr);
 
 /// The plan phases of a solved skeleton, with times: per phase a constant step time chosen so that no
 /// step is faster than max_speed (the squared-acceleration cost makes the profile start and stop

@@ -307,14 +307,16 @@ class TrajectoryTnlp final : public Ipopt::TNLP {
   [[nodiscard]] int pair_of(int s) const { return phase_of_[static_cast<size_t>(s)] / 2; }
 
   void build_rows() {
-    const double c = cutoff_, m = options_.margin_m;
-    const double hinge_max = (c - m) * (c - m);
+    const double c = cutoff_;
     const Rect o = problem_.scene->object_center_bounds().shrunk(1e-5);
     const Scene& scene = *problem_.scene;
     grasp_reach_ = circumradius(scene.object.shape) + scene.agent.radius + 0.05;
     for (int s = 1; s <= n_steps_; ++s) {
       const int k = pair_of(s);
       const bool last = last_of_phase_[static_cast<size_t>(s)];
+      const double m = spec_.step_margins.empty() ? options_.margin_m
+                                                  : std::min(spec_.step_margins[static_cast<size_t>(s - 1)], c);
+      const double hinge_max = (c - m) * (c - m);
       rows_.push_back({RowType::kObsAgent, s, k, 0, -kInf, hinge_max});
       if (transit(s)) {
         if (last) {
@@ -560,6 +562,8 @@ TrajectoryResult solve_trajectory(const Problem& problem, const SkeletonSpec& sp
   for (int s : spec.steps)
     if (s < (spec.keyframes ? 1 : 2))
       throw InputError("nlp: skeleton: steps per phase must be >= 2 (>= 1 for keyframes)");
+  if (!spec.step_margins.empty() && spec.step_margins.size() != static_cast<size_t>(spec.total_steps()))
+    throw InputError("nlp: skeleton: step_margins needs one entry per step (or none)");
   if (guess.agent.size() != static_cast<size_t>(spec.total_steps()) ||
       guess.grasps.size() != static_cast<size_t>(spec.pairs()) ||
       guess.places.size() != static_cast<size_t>(spec.pairs()))

@@ -39,6 +39,10 @@ struct SkeletonSpec final {
   /// Also constrain the carried object half way between consecutive steps (for sharp corners: box
   /// object among box obstacles, where straight segments can cut a corner; see max_step()).
   bool object_midpoints = false;
+  /// Per step 1..N (entry s - 1): the obstacle clearance that step must keep (m), in
+  /// [0, NlpOptions::margin_m + 2 cm]; empty: NlpOptions::margin_m everywhere. Narrow passages get
+  /// the small margin only where the seed needs it (options_for_seed in lgp.cpp).
+  std::vector<double> step_margins;
   [[nodiscard]] int pairs() const { return static_cast<int>(place_regions.size()); }
   [[nodiscard]] int total_steps() const;
 };

@@ -57,7 +57,7 @@ TEST_CASE("seed_path threads a passage narrower than a grid cell, which grid_pat
   const SlotWorld w;
   const Vec2 a(-0.8, 0.0), b(0.8, 0.0);
   CHECK(grid_path(kBox, 0.05, a, b, w.free_at(0.005)).empty());
-  const auto path = seed_path(kBox, 0.05, a, b, [&](double c) { return w.free_at(c); }, 0.02, 0.005, 0.05 / 8);
+  const auto path = seed_path(kBox, 0.05, a, b, [&](double c) { return w.free_at(c); }, 0.02, 0.01, 0.005, 0.05 / 8);
   REQUIRE(!path.empty());
   CHECK(min_distance(w, {path.begin() + 1, path.end() - 1}) >= 0.0);
   CHECK(path_length(path) < 1.7);
@@ -71,7 +71,7 @@ TEST_CASE("seed_path gives up at once where no passage exists at any resolution"
                               [&](double c) {
                                 return FreeFn([&, c](const Vec2& p) { ++calls; return w.distance(p) >= c; });
                               },
-                              0.02, 0.005, 0.05 / 8);
+                              0.02, 0.01, 0.005, 0.05 / 8);
   CHECK(path.empty());
   // The relaxed coarse check cannot rule this gap out (the relaxed test passes 3.5 cm into the
   // wall); a closed wall can: then no fine grid is searched.
@@ -80,8 +80,8 @@ TEST_CASE("seed_path gives up at once where no passage exists at any resolution"
   calls = 0;
   CHECK(seed_path(kBox, 0.05, {-0.8, 0.0}, {0.8, 0.0}, [&](double c) {
           return FreeFn([&, c](const Vec2& p) { ++calls; return closed.distance(p) >= c; });
-        }, 0.02, 0.005, 0.05 / 8).empty());
-  CHECK(calls < 3 * 40 * 20 + 100);  // three coarse searches of the 40 x 20 grid, no fine one
+        }, 0.02, 0.01, 0.005, 0.05 / 8).empty());
+  CHECK(calls < 4 * 40 * 20 + 100);  // four coarse searches of the 40 x 20 grid, no fine one
 }
 
 }  // namespace regrasp::nlp
