@@ -11,6 +11,7 @@
 #include <system_error>
 
 #include "core/error.h"
+#include "core/limits.h"
 #include "frames.h"
 #include "urdf_agent.h"
 
@@ -48,6 +49,10 @@ void check_plan(const Plan& plan) {
       last_t = w.t;
     }
   }
+  const double duration = last_t - plan.phases.front().path.front().t;
+  if (!(duration <= limits::kMaxPlanDuration))
+    throw InputError("plan: phases: the plan lasts " + std::to_string(duration) + " s, more than the " +
+                     std::to_string(limits::kMaxPlanDuration) + " s the replay accepts; split or shorten the plan");
 }
 
 void check_options(const ReplayOptions& o) {
@@ -56,6 +61,8 @@ void check_options(const ReplayOptions& o) {
       throw InputError(std::string("replay options: ") + name + " must be a positive number");
   };
   positive(o.time_step_s, "time_step_s");
+  if (!(o.time_step_s >= 1e-5 && o.time_step_s <= 0.1))
+    throw InputError("replay options: time_step_s must be in [1e-5, 0.1] s (the default is 1/240)");
   positive(o.penetration_tolerance_m, "penetration_tolerance_m");
   positive(o.drift_tolerance_m, "drift_tolerance_m");
   positive(o.tracking_tolerance_m, "tracking_tolerance_m");
@@ -124,9 +131,11 @@ class Replayer {
       std::vector<Waypoint> seg = ph.path;
       if (k + 1 < n && plan_.phases[k + 1].path.front().t > seg.back().t)
         seg.push_back(plan_.phases[k + 1].path.front());
-      const double t_end = seg.back().t;
-      while (t < t_end) {
-        t = std::min(t + opt_.time_step_s, t_end);
+      // Advance by step count from the segment start: adding dt to a large t may not change it.
+      const double t_start = t, t_end = seg.back().t;
+      const double steps = t_end > t_start ? std::ceil((t_end - t_start) / opt_.time_step_s - 1e-9) : 0.0;
+      for (long i = 1; i <= static_cast<long>(steps); ++i) {
+        t = i == static_cast<long>(steps) ? t_end : std::min(t_start + static_cast<double>(i) * opt_.time_step_s, t_end);
         Vec2 v;
         const Vec2 target = interpolate(seg, t, v);
         step(target, v, t, phase);

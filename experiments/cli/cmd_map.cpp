@@ -1,5 +1,7 @@
 // `regrasp map SCENE ...`: grasp anchors, the regrasp map (Algorithms 1-2), JSON and pictures.
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <cstdio>
 #include <fstream>
@@ -29,6 +31,7 @@ struct MapArgs {
   MapOptions map;
   std::uint64_t seed = 1;
   int repeat = 1;
+  double time_limit = 120.0;
   std::string json, picture, esdf_picture, graph_picture, grasps_picture;
   bool no_esdf = false;
 };
@@ -101,7 +104,13 @@ nlohmann::json to_json(const MapArgs& args, const Scene& scene, const RegraspPla
 }
 
 int run_map(const MapArgs& in) {
+  const auto t0 = std::chrono::steady_clock::now();
   MapArgs args = in;
+  if (!(args.time_limit > 0.0) || !std::isfinite(args.time_limit))
+    throw InputError("map: --time-limit: must be a positive number of seconds");
+  const auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                 std::chrono::duration<double>(std::min(args.time_limit, 1e7)));
+  args.grasps.deadline = args.map.deadline = deadline;
   args.grasps.seed = args.seed;
   args.map.feasibility.seed = args.seed;
   args.map.use_esdf = !args.no_esdf;
@@ -116,9 +125,14 @@ int run_map(const MapArgs& in) {
   const CollisionWorld world(scene);
   std::optional<RegraspPlans> result;
   std::vector<MapTimings> runs;
-  for (int i = 0; i < args.repeat; ++i) {
-    result = find_regrasp_plans(world, args.grasps, args.map);
-    runs.push_back(result->timings);
+  try {
+    for (int i = 0; i < args.repeat; ++i) {
+      result = find_regrasp_plans(world, args.grasps, args.map);
+      runs.push_back(result->timings);
+    }
+  } catch (const TimeLimitReached& e) {
+    std::fprintf(stderr, "%s: %s (--time-limit %g s)\n", args.scene.c_str(), e.what(), args.time_limit);
+    return 1;
   }
   const RegraspPlans& r = *result;
   const nlohmann::json j = to_json(args, scene, r, runs);
@@ -161,7 +175,8 @@ void add_map_command(CLI::App& app, int& exit_code) {
       "graph of (area, grasp) states with Eq. 4 weights, and Dijkstra to the goal. The voxel starts at\n"
       "--voxel and is halved until a start-to-goal path exists or it falls below --min-voxel.\n"
       "Prints a summary; --json writes grasps, voxel, cells, free_cells, areas, nodes, edges, min_regrasps,\n"
-      "time_s and the per-stage times, the path and the regrasp sequence. Exit 0 if a path exists, 1 if not.\n"
+      "time_s and the per-stage times, the path and the regrasp sequence. Exit 0 if a path exists, 1 if not\n"
+      "(or if --time-limit runs out).\n"
       "Example: regrasp map scenes/tunnel.yaml --json m.json -o m.png --graph-picture g.png");
   auto a = std::make_shared<MapArgs>();
   cmd->add_option("SCENE", a->scene, "scene file (YAML, DESIGN.md section 2)")->required();
@@ -186,6 +201,9 @@ void add_map_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--threads", a->map.threads, "score threads, 0 = all cores")->capture_default_str();
   cmd->add_option("--repeat", a->repeat, "build N times and report median times")->capture_default_str();
+  cmd->add_option("--time-limit", a->time_limit,
+                  "wall-clock limit of the map construction, grasps included (s); exit 1 when it runs out")
+      ->capture_default_str();
   cmd->add_option("--json", a->json, "write the map summary as JSON");
   cmd->add_option("-o,--picture", a->picture, "segmentation picture (.png or .svg)");
   cmd->add_option("--esdf-picture", a->esdf_picture, "ESDF heat map picture (.png or .svg)");

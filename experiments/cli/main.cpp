@@ -31,6 +31,9 @@ int main(int argc, char** argv) {
   } catch (const regrasp::InputError& e) {
     std::cerr << "error: " << e.what() << "\n";
     return 2;
+  } catch (const regrasp::TimeLimitReached& e) {
+    std::cerr << "time limit: " << e.what() << "\n";
+    return 1;
   } catch (const std::exception& e) {
     std::cerr << "internal error: " << e.what() << "\n";
     return 3;

@@ -119,15 +119,53 @@ Rect bounding_rect(const Footprint& f) {
 
 }  // namespace
 
-Esdf::Esdf(const Scene& scene, double voxel) : voxel_(voxel) {
+EsdfSize check_esdf_size(const Scene& scene, double voxel) {
+  const std::string f = scene.file.string() + ": ";
   if (!(voxel > 0.0) || !std::isfinite(voxel))
-    throw InputError("esdf: voxel: must be a finite number > 0 (m), got " + std::to_string(voxel));
+    throw InputError(f + "esdf voxel: must be a finite number > 0 (m), got " + std::to_string(voxel) +
+                     "; pass --esdf-voxel 0.02");
+  // Index arithmetic in double first: the casts to int below happen only once the sizes are known small.
+  const double v = voxel;
+  const Vec2 origin = scene.bounds.lo - Vec2(2.0 * v, 2.0 * v);
+  const double nx = std::ceil(scene.bounds.size().x() / v - 1e-9) + 4;
+  const double ny = std::ceil(scene.bounds.size().y() / v - 1e-9) + 4;
+  if (nx * ny > kMaxCells)
+    throw InputError(f + "bounds: the ESDF grid with voxel " + std::to_string(voxel) + " m would have " +
+                     std::to_string(nx * ny) + " cells, more than " + std::to_string(kMaxCells) +
+                     "; pass a larger --esdf-voxel or shrink the bounds");
+  EsdfSize size;
+  size.nx = static_cast<int>(nx);
+  size.ny = static_cast<int>(ny);
+  double i_lo = 0, j_lo = 0, i_hi = nx, j_hi = ny;  // work grid in public cell indices [lo, hi)
+  int furthest = -1;
+  for (size_t k = 0; k < scene.obstacles.size(); ++k) {
+    const Rect b = bounding_rect(footprint(scene.obstacles[k].shape, scene.obstacles[k].pose));
+    const double area = (i_hi - i_lo) * (j_hi - j_lo);
+    i_lo = std::min(i_lo, std::floor((b.lo.x() - origin.x()) / v) - 2);
+    j_lo = std::min(j_lo, std::floor((b.lo.y() - origin.y()) / v) - 2);
+    i_hi = std::max(i_hi, std::ceil((b.hi.x() - origin.x()) / v) + 2);
+    j_hi = std::max(j_hi, std::ceil((b.hi.y() - origin.y()) / v) + 2);
+    if ((i_hi - i_lo) * (j_hi - j_lo) > area) furthest = static_cast<int>(k);
+  }
+  const double work = (i_hi - i_lo) * (j_hi - j_lo);
+  if (!(work <= kMaxWorkCells))
+    throw InputError(f + "obstacles[" + std::to_string(furthest) + "]: reaches so far outside the bounds that the "
+                     "ESDF grid with voxel " + std::to_string(voxel) + " m would have " + std::to_string(work) +
+                     " cells, more than " + std::to_string(kMaxWorkCells) +
+                     "; move the obstacle inside the bounds or pass a larger --esdf-voxel");
+  size.i_lo = static_cast<int>(i_lo);
+  size.j_lo = static_cast<int>(j_lo);
+  size.wx = static_cast<int>(i_hi - i_lo);
+  size.wy = static_cast<int>(j_hi - j_lo);
+  return size;
+}
+
+Esdf::Esdf(const Scene& scene, double voxel) : voxel_(voxel) {
+  const EsdfSize size = check_esdf_size(scene, voxel);
   const double v = voxel, h = 0.5 * voxel, hs2 = h * std::sqrt(2.0);
   origin_ = scene.bounds.lo - Vec2(2.0 * v, 2.0 * v);
-  nx_ = static_cast<int>(std::ceil(scene.bounds.size().x() / v - 1e-9)) + 4;
-  ny_ = static_cast<int>(std::ceil(scene.bounds.size().y() / v - 1e-9)) + 4;
-  if (static_cast<double>(nx_) * ny_ > 1e8)
-    throw InputError("esdf: voxel: " + std::to_string(voxel) + " m gives more than 1e8 cells; use a larger voxel");
+  nx_ = size.nx;
+  ny_ = size.ny;
 
   // Convex pieces as one-piece footprints, and the work grid covering the public grid and them.
   std::vector<Footprint> pieces;
@@ -136,19 +174,9 @@ Esdf::Esdf(const Scene& scene, double voxel) : voxel_(voxel) {
     for (const auto& poly : f.polygons) pieces.push_back(Footprint{{poly}, {}});
     for (const auto& d : f.discs) pieces.push_back(Footprint{{}, {d}});
   }
-  int i_lo = 0, j_lo = 0, i_hi = nx_, j_hi = ny_;  // work grid in public cell indices [lo, hi)
   std::vector<Rect> boxes;
-  for (const auto& p : pieces) {
-    const Rect b = bounding_rect(p);
-    boxes.push_back(b);
-    i_lo = std::min(i_lo, static_cast<int>(std::floor((b.lo.x() - origin_.x()) / v)) - 2);
-    j_lo = std::min(j_lo, static_cast<int>(std::floor((b.lo.y() - origin_.y()) / v)) - 2);
-    i_hi = std::max(i_hi, static_cast<int>(std::ceil((b.hi.x() - origin_.x()) / v)) + 2);
-    j_hi = std::max(j_hi, static_cast<int>(std::ceil((b.hi.y() - origin_.y()) / v)) + 2);
-  }
-  const int wx = i_hi - i_lo, wy = j_hi - j_lo;
-  if (static_cast<double>(wx) * wy > 4e8)
-    throw InputError("esdf: obstacles extend too far outside the bounds for voxel " + std::to_string(voxel));
+  for (const auto& p : pieces) boxes.push_back(bounding_rect(p));
+  const int i_lo = size.i_lo, j_lo = size.j_lo, wx = size.wx, wy = size.wy;
   const Vec2 w_origin = origin_ + Vec2(i_lo * v, j_lo * v);
   const size_t wn = static_cast<size_t>(wx) * wy;
   // Scratch buffers are reused per thread: fresh multi-megabyte allocations cost more in page faults

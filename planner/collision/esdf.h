@@ -8,10 +8,24 @@
 
 namespace regrasp {
 
+/// Grid sizes of the ESDF of a scene (see check_esdf_size).
+struct EsdfSize final {
+  int nx = 0, ny = 0;          ///< public grid: bounds padded by two voxels
+  int i_lo = 0, j_lo = 0;      ///< work grid origin in public cell indices (<= 0)
+  int wx = 0, wy = 0;          ///< work grid size: the public grid and every obstacle
+};
+inline constexpr double kMaxCells = 1e8;      ///< public ESDF grid cells at most
+inline constexpr double kMaxWorkCells = 4e8;  ///< work grid cells at most
+
+/// The grid sizes of Esdf(scene, voxel), computed without building it. Throws InputError naming the
+/// scene file and the key (bounds, obstacles[i]) when the voxel is not positive or the grids are
+/// too large. Cheap: call it before any expensive work that will need the ESDF.
+[[nodiscard]] EsdfSize check_esdf_size(const Scene& scene, double voxel);
+
 class Esdf final {
  public:
   /// Grid over scene.bounds padded by two voxels, cell centres at origin + (i + 0.5, j + 0.5) * voxel.
-  /// `voxel` > 0 (m).
+  /// `voxel` > 0 (m). Throws InputError as check_esdf_size does.
   Esdf(const Scene& scene, double voxel);
 
   /// Signed distance (m) at p, bilinear between cell centres; clamped to the grid outside it.

@@ -12,4 +12,11 @@ class InputError final : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// A wall-clock limit ran out before a command finished its work (exit code 1: it ran but did not
+/// finish). The message says which stage was running and how to give it more time.
+class TimeLimitReached final : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 }  // namespace regrasp

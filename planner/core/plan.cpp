@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "core/error.h"
+#include "core/limits.h"
 
 namespace regrasp {
 
@@ -52,6 +53,8 @@ json to_json(const PlanFile& f) {
 
 namespace {
 
+std::string j_text(double v) { return json(v).dump(); }
+
 [[noreturn]] void fail(const std::string& source, const std::string& key, const std::string& what) {
   throw InputError(source + ": " + key + ": " + what);
 }
@@ -64,11 +67,93 @@ const json& field(const json& j, const char* key, const std::string& source, con
   return *it;
 }
 
-double number(const json& j, const std::string& source, const std::string& key) {
+/// A number in [lo, hi].
+double number(const json& j, const std::string& source, const std::string& key, double lo, double hi) {
   if (!j.is_number()) fail(source, key, "expected a number, got " + std::string(j.type_name()));
   const double v = j.get<double>();
   if (!std::isfinite(v)) fail(source, key, "must be finite");
+  if (v < lo || v > hi)
+    fail(source, key, "found " + j.dump() + ", expected a number in [" + j_text(lo) + ", " + j_text(hi) + "]");
   return v;
+}
+
+/// A position (m) within the coordinate limit.
+double coordinate(const json& j, const std::string& source, const std::string& key) {
+  return number(j, source, key, -limits::kMaxCoordinate, limits::kMaxCoordinate);
+}
+
+/// A count: an integer in [0, limits::kMaxCount] (not a float such as 1e308, not negative).
+int count(const json& j, const std::string& source, const std::string& key) {
+  if (!j.is_number_integer() || j.get<long long>() < 0 || j.get<long long>() > limits::kMaxCount)
+    fail(source, key, "found " + j.dump() + ", expected an integer in [0, " + std::to_string(limits::kMaxCount) + "]");
+  return static_cast<int>(j.get<long long>());
+}
+
+/// The key path of the first number out of range (parse error 406) in JSON text: a SAX pass that
+/// tracks where it is and stops at the first error.
+class PathTracker final : public nlohmann::json_sax<json> {
+ public:
+  bool null() override { return value(); }
+  bool boolean(bool) override { return value(); }
+  bool number_integer(number_integer_t) override { return value(); }
+  bool number_unsigned(number_unsigned_t) override { return value(); }
+  bool number_float(number_float_t, const string_t&) override { return value(); }
+  bool string(string_t&) override { return value(); }
+  bool binary(binary_t&) override { return value(); }
+  bool start_object(std::size_t) override {
+    enter();
+    stack_.push_back({false, 0, ""});
+    return true;
+  }
+  bool key(string_t& k) override {
+    stack_.back().key = k;
+    return true;
+  }
+  bool end_object() override { return leave(); }
+  bool start_array(std::size_t) override {
+    enter();
+    stack_.push_back({true, -1, ""});
+    return true;
+  }
+  bool end_array() override { return leave(); }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) override {
+    // The failing value is the next element of the innermost container.
+    if (!stack_.empty() && stack_.back().array) ++stack_.back().index;
+    return false;
+  }
+  /// e.g. "phases[2].path[0][1]"; "(top level)" outside every container.
+  [[nodiscard]] std::string path() const {
+    std::string p;
+    for (const auto& l : stack_) {
+      if (l.array) p += "[" + std::to_string(std::max(l.index, 0L)) + "]";
+      else p += (p.empty() ? "" : ".") + l.key;
+    }
+    return p.empty() ? "(top level)" : p;
+  }
+
+ private:
+  struct Level {
+    bool array;
+    long index;
+    std::string key;
+  };
+  bool value() {
+    if (!stack_.empty() && stack_.back().array) ++stack_.back().index;
+    return true;
+  }
+  void enter() { value(); }
+  bool leave() {
+    stack_.pop_back();
+    return true;
+  }
+  std::vector<Level> stack_;
+};
+
+/// The key path in `text` where parsing failed.
+std::string error_path(const std::string& text) {
+  PathTracker tracker;
+  json::sax_parse(text, &tracker, json::input_format_t::json, false);
+  return tracker.path();
 }
 
 }  // namespace
@@ -86,8 +171,8 @@ PlanFile plan_from_json(const json& j, const std::string& source) {
   f.method = str("method");
   if (j.contains("status") && j["status"].is_string()) f.status = j["status"];
   const json& seed = field(j, "seed", source, "");
-  if (!seed.is_number_unsigned() && !seed.is_number_integer())
-    fail(source, "seed", "expected a non-negative integer");
+  if (!seed.is_number_unsigned())  // nlohmann stores every non-negative integer as unsigned
+    fail(source, "seed", "found " + seed.dump() + ", expected an integer in [0, 18446744073709551615]");
   f.seed = seed.get<std::uint64_t>();
   const json& solved = field(j, "solved", source, "");
   if (!solved.is_boolean()) fail(source, "solved", "expected true or false");
@@ -95,13 +180,15 @@ PlanFile plan_from_json(const json& j, const std::string& source) {
   const json& validated = field(j, "validated", source, "");
   if (validated.is_boolean()) f.validated = validated.get<bool>();
   else if (!validated.is_null()) fail(source, "validated", "expected true, false or null");
-  f.time_s = number(field(j, "time_s", source, ""), source, "time_s");
-  f.map_time_s = number(field(j, "map_time_s", source, ""), source, "map_time_s");
-  f.refine_time_s = number(field(j, "refine_time_s", source, ""), source, "refine_time_s");
-  f.nlp_solves = static_cast<int>(number(field(j, "nlp_solves", source, ""), source, "nlp_solves"));
-  f.regrasps = static_cast<int>(number(field(j, "regrasps", source, ""), source, "regrasps"));
+  const auto seconds = [&](const char* k) { return number(field(j, k, source, ""), source, k, 0.0, limits::kMaxTime); };
+  f.time_s = seconds("time_s");
+  f.map_time_s = seconds("map_time_s");
+  f.refine_time_s = seconds("refine_time_s");
+  f.nlp_solves = count(field(j, "nlp_solves", source, ""), source, "nlp_solves");
+  f.regrasps = count(field(j, "regrasps", source, ""), source, "regrasps");
   const json& phases = field(j, "phases", source, "");
   if (!phases.is_array()) fail(source, "phases", "expected a list of phases");
+  double first_t = std::numeric_limits<double>::quiet_NaN();
   double last_t = -std::numeric_limits<double>::infinity();
   for (size_t i = 0; i < phases.size(); ++i) {
     const std::string at = "phases[" + std::to_string(i) + "]";
@@ -116,7 +203,7 @@ PlanFile plan_from_json(const json& j, const std::string& source) {
     if (ph.kind == PhaseKind::kTransfer) {
       if (!grasp.is_array() || grasp.size() != 2)
         fail(source, at + ".grasp", "a transfer phase needs a grasp [ux, uy] (m)");
-      ph.grasp = Vec2(number(grasp[0], source, at + ".grasp[0]"), number(grasp[1], source, at + ".grasp[1]"));
+      ph.grasp = Vec2(coordinate(grasp[0], source, at + ".grasp[0]"), coordinate(grasp[1], source, at + ".grasp[1]"));
     } else if (!grasp.is_null()) {
       fail(source, at + ".grasp", "a transit phase has grasp null");
     }
@@ -125,9 +212,14 @@ PlanFile plan_from_json(const json& j, const std::string& source) {
     for (size_t k = 0; k < path.size(); ++k) {
       const std::string wk = at + ".path[" + std::to_string(k) + "]";
       if (!path[k].is_array() || path[k].size() != 3) fail(source, wk, "expected [t, x, y]");
-      Waypoint w{number(path[k][0], source, wk + "[0]"), number(path[k][1], source, wk + "[1]"),
-                 number(path[k][2], source, wk + "[2]")};
+      Waypoint w{number(path[k][0], source, wk + "[0]", -limits::kMaxTime, limits::kMaxTime),
+                 coordinate(path[k][1], source, wk + "[1]"), coordinate(path[k][2], source, wk + "[2]")};
       if (w.t < last_t) fail(source, wk, "time goes backwards (times must not decrease over the plan)");
+      if (std::isnan(first_t)) first_t = w.t;
+      if (w.t - first_t > limits::kMaxPlanDuration)
+        fail(source, wk + "[0]",
+             "t = " + j_text(w.t) + " s is " + j_text(w.t - first_t) + " s after the first waypoint; a plan may last at most " +
+                 j_text(limits::kMaxPlanDuration) + " s");
       last_t = w.t;
       ph.path.push_back(w);
     }
@@ -143,18 +235,25 @@ void write_plan_file(const PlanFile& file, const std::filesystem::path& path) {
   if (!out) throw InputError(path.string() + ": writing the plan file failed");
 }
 
+PlanFile parse_plan_text(const std::string& text, const std::string& source) {
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    throw InputError(source + ": not valid JSON (truncated or malformed?): " + e.what());
+  } catch (const json::exception& e) {  // out_of_range 406: a number too large for a double (1e999)
+    throw InputError(source + ": " + error_path(text) +
+                     ": a number is too large (beyond +-1.8e308); write a finite number in range (" + e.what() + ")");
+  }
+  return plan_from_json(j, source);
+}
+
 PlanFile read_plan_file(const std::filesystem::path& path) {
   std::ifstream in(path);
   if (!in) throw InputError(path.string() + ": cannot open the plan file (does it exist?)");
   std::stringstream ss;
   ss << in.rdbuf();
-  json j;
-  try {
-    j = json::parse(ss.str());
-  } catch (const json::parse_error& e) {
-    throw InputError(path.string() + ": not valid JSON (truncated or malformed?): " + e.what());
-  }
-  return plan_from_json(j, path.string());
+  return parse_plan_text(ss.str(), path.string());
 }
 
 }  // namespace regrasp

@@ -56,6 +56,9 @@ struct PlanFile final {
 [[nodiscard]] nlohmann::json to_json(const PlanFile& file);
 /// Parses PLAN.json. Throws InputError naming `source` and the field on malformed or truncated input.
 [[nodiscard]] PlanFile plan_from_json(const nlohmann::json& j, const std::string& source);
+/// Parses the text of PLAN.json (as read_plan_file does). Throws InputError naming `source` and the
+/// field on malformed JSON, numbers beyond double range, and fields of the wrong type or out of range.
+[[nodiscard]] PlanFile parse_plan_text(const std::string& text, const std::string& source);
 void write_plan_file(const PlanFile& file, const std::filesystem::path& path);
 [[nodiscard]] PlanFile read_plan_file(const std::filesystem::path& path);
 

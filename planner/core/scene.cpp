@@ -5,11 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <regex>
 #include <set>
 #include <sstream>
 
 #include "core/format.h"
+#include "core/limits.h"
 #include "core/scene.h"
 
 namespace regrasp {
@@ -56,7 +56,7 @@ std::string found(const YAML::Node& n) {
     case YAML::NodeType::Sequence: return "a list of " + std::to_string(n.size());
     case YAML::NodeType::Map: {
       std::vector<std::string> keys;
-      for (const auto& kv : n) keys.push_back(kv.first.Scalar());
+      for (const auto& kv : n) keys.push_back(kv.first.IsScalar() ? kv.first.Scalar() : "(" + found(kv.first) + ")");
       return "a map with keys {" + join(keys) + "}";
     }
   }
@@ -89,6 +89,9 @@ class Reader {
     allowed.insert(allowed.end(), optional.begin(), optional.end());
     std::set<std::string> seen;
     for (const auto& kv : n) {
+      if (!kv.first.IsScalar())
+        fail(kv.first, path, "found " + found(kv.first) + " used as a key, expected a plain key name",
+             "write " + example);
       const std::string key = kv.first.Scalar();
       const std::string key_path = path.empty() ? key : path + "." + key;
       if (!seen.insert(key).second) fail(kv.first, key_path, "key appears twice", "keep one of them");
@@ -115,15 +118,40 @@ class Reader {
     return v;
   }
 
-  double positive(const YAML::Node& n, const std::string& path, const std::string& expect) const {
+  /// A number in (0, max] (a size, a mass, a scale).
+  double positive(const YAML::Node& n, const std::string& path, const std::string& expect,
+                  double max = limits::kMaxLength) const {
     const double v = number(n, path, expect);
     if (!(v > 0)) fail(n, path, "found " + found(n) + ", a size must be positive", "write " + expect);
+    if (v > max) fail(n, path, "found " + found(n) + ", larger than the limit " + fmt(max), "write " + expect);
     return v;
   }
 
-  /// A list of exactly one of the lengths in `sizes` of finite numbers (positive if `positive_only`).
+  /// What the numbers of a list are, for their range check.
+  enum class Kind {
+    kCoordinate,  ///< a position (m), |v| <= limits::kMaxCoordinate
+    kLength,      ///< a size (m), in (0, max_length()]
+    kAngle,       ///< a yaw (rad), |v| <= limits::kMaxYaw
+  };
+
+  /// Largest size of a shape: twice the larger side of the bounds once they are known (m).
+  void set_max_length(double max) { max_length_ = std::min(max, limits::kMaxLength); }
+
+  double value(const YAML::Node& n, const std::string& path, Kind kind, const std::string& expect) const {
+    if (kind == Kind::kLength) return positive(n, path, expect, max_length_);
+    const double v = number(n, path, expect);
+    const double max = kind == Kind::kAngle ? limits::kMaxYaw : limits::kMaxCoordinate;
+    if (std::abs(v) > max)
+      fail(n, path,
+           "found " + found(n) + ", outside [-" + fmt(max) + ", " + fmt(max) + "]" +
+               (kind == Kind::kAngle ? " rad (angles are in radians)" : " m"),
+           "write " + expect);
+    return v;
+  }
+
+  /// A list of exactly one of the lengths in `sizes` of numbers; element i is of kinds[min(i, last)].
   std::vector<double> numbers(const YAML::Node& n, const std::string& path, std::vector<std::size_t> sizes,
-                              const std::string& expect, bool positive_only = false) const {
+                              const std::string& expect, const std::vector<Kind>& kinds) const {
     if (!n.IsSequence() || std::find(sizes.begin(), sizes.end(), n.size()) == sizes.end()) {
       std::string want;
       for (auto s : sizes) want += (want.empty() ? "" : " or ") + std::to_string(s);
@@ -132,13 +160,13 @@ class Reader {
     std::vector<double> v;
     for (std::size_t i = 0; i < n.size(); ++i) {
       const std::string p = path + "[" + std::to_string(i) + "]";
-      v.push_back(positive_only ? positive(n[i], p, expect) : number(n[i], p, expect));
+      v.push_back(value(n[i], p, kinds[std::min(i, kinds.size() - 1)], expect));
     }
     return v;
   }
 
   Vec2 point(const YAML::Node& n, const std::string& path) const {
-    const auto v = numbers(n, path, {2}, "[x, y] in metres");
+    const auto v = numbers(n, path, {2}, "[x, y] in metres", {Kind::kCoordinate});
     return {v[0], v[1]};
   }
 
@@ -159,30 +187,47 @@ class Reader {
     const std::string kind = kv.first.Scalar();
     const std::string p = path + "." + kind;
     if (kind == "box") {
-      const auto s = numbers(kv.second, p, {3}, "[size_x, size_y, size_z], all > 0 (m)", true);
+      const auto s = numbers(kv.second, p, {3}, "[size_x, size_y, size_z], all > 0 (m)", {Kind::kLength});
       return BoxShape{Vec3(s[0], s[1], s[2])};
     }
     if (kind == "cylinder") {
-      const auto s = numbers(kv.second, p, {2}, "[radius, height], both > 0 (m)", true);
+      const auto s = numbers(kv.second, p, {2}, "[radius, height], both > 0 (m)", {Kind::kLength});
       return CylinderShape{s[0], s[1]};
     }
     if (kind == "mesh") {
       const YAML::Node m = kv.second;
       check_map(m, p, {"file"}, {"scale"}, "{file: meshes/rock.stl, scale: 0.001}");
       const std::string rel = text(m["file"], p + ".file", "a mesh path relative to the scene file");
-      const double scale =
-          m["scale"] ? positive(m["scale"], p + ".scale", "metres per file unit, > 0 (e.g. 0.001 for mm)") : 1.0;
+      const double scale = m["scale"] ? positive(m["scale"], p + ".scale",
+                                                 "metres per file unit, > 0 (e.g. 0.001 for mm)",
+                                                 limits::kMaxMeshScale)
+                                      : 1.0;
       const std::filesystem::path resolved = (dir / rel).lexically_normal();
       std::error_code ec;
       if (!std::filesystem::exists(resolved, ec))
         fail(m["file"], p + ".file",
              "mesh file '" + rel + "' not found (looked for " + resolved.string() + ")",
              "fix the path; it is relative to the scene file");
+      MeshShape mesh;
       try {
-        return load_mesh(resolved, scale);
+        mesh = load_mesh(resolved, scale);
       } catch (const InputError& e) {
         fail_nested(m["file"], p + ".file", e);
       }
+      Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+      for (const auto& part : mesh.parts)
+        for (const auto& v : part) {
+          lo = lo.cwiseMin(v);
+          hi = hi.cwiseMax(v);
+        }
+      const double reach = std::max(lo.head<2>().cwiseAbs().maxCoeff(), hi.head<2>().cwiseAbs().maxCoeff());
+      const double extent = (hi - lo).maxCoeff();
+      if (extent > max_length_ || reach > max_length_)
+        fail(m["scale"] ? m["scale"] : m["file"], p + ".scale",
+             "the mesh '" + rel + "' reaches " + fmt(std::max(extent, reach)) + " m from its origin after scale " +
+                 fmt(scale) + ", more than the limit " + fmt(max_length_) + " m (twice the larger side of the bounds)",
+             "check the scale (STL files are often in millimetres: scale 0.001)");
+      return mesh;
     }
     std::string hint = "use box, cylinder or mesh";
     for (const std::string k : {"box", "cylinder", "mesh"})
@@ -192,7 +237,16 @@ class Reader {
 
  private:
   std::string file_;
+  double max_length_ = limits::kMaxLength;
 };
+
+/// True iff `name` is non-empty and only has characters [a-z0-9_-] (a hand-written check: std::regex
+/// recurses per character and overflows the stack on long input).
+bool valid_name(const std::string& name) {
+  return !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_' || c == '-';
+  });
+}
 
 Footprint agent_disc(const Vec2& p_WA, double radius) { return Footprint{{}, {{p_WA, radius}}}; }
 
@@ -248,16 +302,23 @@ Scene load_scene(const std::filesystem::path& file) {
   Scene scene;
   scene.file = file;
   scene.name = rd.text(root["name"], "name", "a name of lower-case letters, digits, '_' and '-'");
-  if (!std::regex_match(scene.name, std::regex("[a-z0-9_-]+")))
-    rd.fail(root["name"], "name", "found '" + scene.name + "', which has characters outside [a-z0-9_-]",
+  if (scene.name.size() > limits::kMaxNameLength)
+    rd.fail(root["name"], "name",
+            "found a name of " + std::to_string(scene.name.size()) + " characters, more than the limit " +
+                std::to_string(limits::kMaxNameLength),
+            "use a shorter name");
+  if (!valid_name(scene.name))
+    rd.fail(root["name"], "name", "found " + found(root["name"]) + ", which has characters outside [a-z0-9_-]",
             "use only lower-case letters, digits, '_' and '-'");
 
-  const auto b = rd.numbers(root["bounds"], "bounds", {4}, "[xmin, ymin, xmax, ymax] in metres");
+  const auto b = rd.numbers(root["bounds"], "bounds", {4}, "[xmin, ymin, xmax, ymax] in metres",
+                            {Reader::Kind::kCoordinate});
   if (!(b[0] < b[2]) || !(b[1] < b[3]))
     rd.fail(root["bounds"], "bounds", "found xmin " + fmt(b[0]) + ", ymin " + fmt(b[1]) + ", xmax " + fmt(b[2]) +
                                           ", ymax " + fmt(b[3]) + ": empty rectangle",
             "write [xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax");
   scene.bounds = {{b[0], b[1]}, {b[2], b[3]}};
+  rd.set_max_length(2.0 * scene.bounds.size().maxCoeff());
 
   const std::string robot = rd.text(root["robot"], "robot", "the URDF path relative to the scene file");
   try {
@@ -271,12 +332,14 @@ Scene load_scene(const std::filesystem::path& file) {
   rd.check_map(obj, "object", {"shape", "start"}, {"mass"}, "{shape: {box: [0.9, 0.1, 0.1]}, start: [x, y]}");
   scene.object.shape = rd.shape(obj["shape"], "object.shape", dir);
   scene.object.start = rd.point(obj["start"], "object.start");
-  if (obj["mass"]) scene.object.mass = rd.positive(obj["mass"], "object.mass", "the object mass in kg, > 0");
+  if (obj["mass"])
+    scene.object.mass = rd.positive(obj["mass"], "object.mass", "the object mass in kg, > 0", limits::kMaxMass);
 
   const YAML::Node goal = root["goal"];
   rd.check_map(goal, "goal", {"center", "size"}, {}, "{center: [x, y], size: [sx, sy]}");
   const Vec2 gc = rd.point(goal["center"], "goal.center");
-  const auto gs = rd.numbers(goal["size"], "goal.size", {2}, "[size_x, size_y], both > 0 (m)", true);
+  const auto gs = rd.numbers(goal["size"], "goal.size", {2}, "[size_x, size_y], both > 0 (m)",
+                                {Reader::Kind::kLength});
   scene.goal = {gc - 0.5 * Vec2(gs[0], gs[1]), gc + 0.5 * Vec2(gs[0], gs[1])};
 
   const YAML::Node obstacles = root["obstacles"];
@@ -284,13 +347,19 @@ Scene load_scene(const std::filesystem::path& file) {
     if (!obstacles.IsSequence())
       rd.fail(obstacles, "obstacles", "found " + found(obstacles) + ", expected a list",
               "write a list of {shape: ..., pose: [x, y] or [x, y, yaw]}");
+    if (obstacles.size() > limits::kMaxObstacles)
+      rd.fail(obstacles, "obstacles",
+              "found " + std::to_string(obstacles.size()) + " obstacles, more than the limit " +
+                  std::to_string(limits::kMaxObstacles),
+              "merge obstacles into fewer, larger shapes");
     for (std::size_t i = 0; i < obstacles.size(); ++i) {
       const std::string p = "obstacles[" + std::to_string(i) + "]";
       const YAML::Node o = obstacles[i];
       rd.check_map(o, p, {"shape", "pose"}, {}, "{shape: {box: [sx, sy, sz]}, pose: [x, y] or [x, y, yaw]}");
       Obstacle ob;
       ob.shape = rd.shape(o["shape"], p + ".shape", dir);
-      const auto pose = rd.numbers(o["pose"], p + ".pose", {2, 3}, "[x, y] or [x, y, yaw] (m, rad)");
+      const auto pose = rd.numbers(o["pose"], p + ".pose", {2, 3}, "[x, y] or [x, y, yaw] (m, rad)",
+                                 {Reader::Kind::kCoordinate, Reader::Kind::kCoordinate, Reader::Kind::kAngle});
       ob.pose = {pose[0], pose[1], pose.size() == 3 ? pose[2] : 0.0};
       scene.obstacles.push_back(std::move(ob));
     }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/format.h"
+#include "core/limits.h"
 #include "core/scene.h"
 #include "core/urdf_file.h"
 
@@ -47,6 +48,12 @@ urdf::ModelInterfaceSharedPtr parse_quietly(const std::string& xml, std::vector<
 }
 
 using detail::fmt;
+
+// Ranges of the agent's physical parameters (the physics replay drives the joints with them).
+constexpr double kMinVelocity = 1e-3;   // m/s: slower agents give plans longer than the replay takes
+constexpr double kMaxVelocity = 1e3;    // m/s
+constexpr double kMaxEffort = 1e9;      // N
+constexpr double kMaxAgentMass = 1e6;   // kg
 
 std::string fmt(const urdf::Vector3& v) { return fmt(v.x) + " " + fmt(v.y) + " " + fmt(v.z); }
 
@@ -181,12 +188,14 @@ AgentModel load_agent_urdf(const std::filesystem::path& urdf_path) {
     if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi))
       fail("joint '" + j.name + "' limits [" + fmt(lo) + ", " + fmt(hi) + "] are empty or not finite",
            "set <limit lower=... upper=...> with lower < upper (m)");
-    if (!(j.limits->velocity > 0) || !std::isfinite(j.limits->velocity))
-      fail("joint '" + j.name + "' velocity limit " + fmt(j.limits->velocity) + " is not positive",
-           "set <limit velocity=...> > 0 (m/s)");
-    if (!(j.limits->effort > 0) || !std::isfinite(j.limits->effort))
-      fail("joint '" + j.name + "' effort limit " + fmt(j.limits->effort) + " is not positive",
-           "set <limit effort=...> > 0 (N)");
+    if (!(j.limits->velocity >= kMinVelocity && j.limits->velocity <= kMaxVelocity))
+      fail("joint '" + j.name + "' velocity limit " + fmt(j.limits->velocity) + " is outside [" + fmt(kMinVelocity) +
+               ", " + fmt(kMaxVelocity) + "] m/s",
+           "set <limit velocity=...> in that range (m/s)");
+    if (!(j.limits->effort > 0 && j.limits->effort <= kMaxEffort))
+      fail("joint '" + j.name + "' effort limit " + fmt(j.limits->effort) + " is outside (0, " + fmt(kMaxEffort) +
+               "] N",
+           "set <limit effort=...> in that range (N)");
   };
   read_limits(*jx, agent.joint_limits.lo.x(), agent.joint_limits.hi.x());
   read_limits(*jy, agent.joint_limits.lo.y(), agent.joint_limits.hi.y());
@@ -214,9 +223,9 @@ AgentModel load_agent_urdf(const std::filesystem::path& urdf_path) {
              " collision geometry",
          "use <cylinder radius=... length=.../> (the agent is a disc)");
   const auto& cyl = static_cast<const urdf::Cylinder&>(*collision->geometry);
-  if (!(cyl.radius > 0) || !std::isfinite(cyl.radius) || !(cyl.length > 0) || !std::isfinite(cyl.length))
+  if (!(cyl.radius > 0 && cyl.radius <= limits::kMaxLength) || !(cyl.length > 0 && cyl.length <= limits::kMaxLength))
     fail("link '" + link_name + "' cylinder radius " + fmt(cyl.radius) + " / length " + fmt(cyl.length) +
-             " is not positive",
+             " is outside (0, " + fmt(limits::kMaxLength) + "] m",
          "set radius > 0 and length > 0 (m)");
   const auto& co = collision->origin.position;
   if (std::abs(co.x) > 1e-9 || std::abs(co.y) > 1e-9)
@@ -240,8 +249,9 @@ AgentModel load_agent_urdf(const std::filesystem::path& urdf_path) {
   for (const auto& [name, link] : model->links_)
     if ((moved_by(*model, name, *jx) || moved_by(*model, name, *jy)) && link->inertial)
       mass += link->inertial->mass;
-  if (!(mass > 0) || !std::isfinite(mass))
-    fail("the moving links have total mass " + fmt(mass), "add <inertial><mass value=.../></inertial> (kg) to them");
+  if (!(mass > 0 && mass <= kMaxAgentMass))
+    fail("the moving links have total mass " + fmt(mass) + " kg, outside (0, " + fmt(kMaxAgentMass) + "]",
+         "add <inertial><mass value=.../></inertial> (kg) to them");
   agent.mass = mass;
   return agent;
 }

@@ -6,9 +6,12 @@
 #include <coin/IpTNLP.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <numeric>
+#include <optional>
+#include <variant>
 #include <string>
 
 #include "core/error.h"
@@ -21,10 +24,66 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
+/// Signed distance (m) between a disc of radius r at p and a footprint (union of convex CCW polygons
+/// and discs), with its gradient in p: per polygon the distance to the closest boundary point outside
+/// and the largest edge-line offset inside; the smallest over the pieces.
+Contact footprint_contact(const Footprint& f, const Vec2& p, double r) {
+  Contact best;
+  for (const auto& poly : f.polygons) {
+    double inside = -std::numeric_limits<double>::infinity(), outside = std::numeric_limits<double>::infinity();
+    Vec2 n_in(1.0, 0.0), n_out(1.0, 0.0);
+    for (size_t e = 0; e < poly.size(); ++e) {
+      const Vec2 a = poly[e], d = poly[(e + 1) % poly.size()] - a;
+      const double len2 = d.squaredNorm();
+      if (!(len2 > 0.0)) continue;
+      const Vec2 n = Vec2(d.y(), -d.x()) / std::sqrt(len2);  // outward for counter-clockwise vertices
+      const double offset = n.dot(p - a);
+      if (offset > inside) { inside = offset; n_in = n; }
+      const Vec2 q = a + std::clamp((p - a).dot(d) / len2, 0.0, 1.0) * d;
+      const double dist = (p - q).norm();
+      if (dist < outside) { outside = dist; n_out = dist > 0.0 ? Vec2((p - q) / dist) : n; }
+    }
+    const bool in = poly.size() >= 3 && inside <= 0.0;
+    const double d = in ? inside : outside;
+    if (d - r < best.distance) {
+      best.distance = d - r;
+      best.normal = in ? n_in : n_out;
+    }
+  }
+  for (const auto& [c, rad] : f.discs) {
+    const double dist = (p - c).norm();
+    if (dist - rad - r < best.distance) {
+      best.distance = dist - rad - r;
+      best.normal = dist > 0.0 ? Vec2((p - c) / dist) : Vec2(1.0, 0.0);
+    }
+  }
+  return best;
+}
+
+/// Agent-object contact with the object at the origin, as the grasp NLPs see it. Boxes and cylinders:
+/// Bullet's exact query. Meshes: the 2-D footprint (the convex hull of each part's outline), which is
+/// what the agent disc touches in the plane; Bullet's hull-hull GJK made the 300 grasp NLPs of a
+/// two-part mesh take 156 s, the footprint takes milliseconds.
+class ObjectDistance final {
+ public:
+  explicit ObjectDistance(const CollisionWorld& world) : world_(world) {
+    if (std::holds_alternative<MeshShape>(world.scene().object.shape))
+      footprint_ = footprint(world.scene().object.shape, Pose2{});
+  }
+  [[nodiscard]] Contact at(const Vec2& p_OA) const {
+    return footprint_ ? footprint_contact(*footprint_, p_OA, world_.agent_radius())
+                      : world_.agent_object(p_OA, Vec2::Zero());
+  }
+
+ private:
+  const CollisionWorld& world_;
+  std::optional<Footprint> footprint_;
+};
+
 /// min ||p - p0||^2  s.t.  d(p) = 0, d = signed distance agent disc at p / object at the origin.
 class GraspNlp final : public Ipopt::TNLP {
  public:
-  GraspNlp(const CollisionWorld& world, const Vec2& p0) : world_(world), p0_(p0) {}
+  GraspNlp(const ObjectDistance& world, const Vec2& p0) : world_(world), p0_(p0) {}
   /// Re-targets the problem to a new start (for IpoptApplication::ReOptimizeTNLP).
   void reset(const Vec2& p0) {
     p0_ = p0;
@@ -95,13 +154,13 @@ class GraspNlp final : public Ipopt::TNLP {
  private:
   bool query(const Number* x, bool new_x) {
     if (new_x || !cached_) {
-      contact_ = world_.agent_object(Vec2(x[0], x[1]), Vec2::Zero());
+      contact_ = world_.at(Vec2(x[0], x[1]));
       cached_ = std::isfinite(contact_.distance) && contact_.normal.allFinite();
     }
     return cached_;
   }
 
-  const CollisionWorld& world_;
+  const ObjectDistance& world_;
   Vec2 p0_;
   Contact contact_;
   bool cached_ = false;
@@ -191,7 +250,12 @@ GraspSet generate_grasps(const CollisionWorld& world, const GraspOptions& option
   app->Options()->SetNumericValue("tol", options.tolerance);
   app->Options()->SetNumericValue("constr_viol_tol", options.tolerance);
   app->Options()->SetStringValue("hessian_approximation", "limited-memory");
-  app->Options()->SetIntegerValue("max_iter", 200);
+  // A mesh footprint is a union of convex parts: its touching curve has kinks at concave corners,
+  // where the projection has no smooth KKT point and Ipopt oscillates until max_iter (measured on
+  // scenes/test/mesh_object.yaml: 9 of 300 starts used 1,800 of the 2,095 iterations). Those solves
+  // fail either way; smooth starts converge in 1-3 iterations.
+  const bool mesh = std::holds_alternative<MeshShape>(world.scene().object.shape);
+  app->Options()->SetIntegerValue("max_iter", mesh ? options.mesh_max_iterations : 200);
   app->Options()->SetIntegerValue("mumps_mem_percent", 5);  // 2x2 KKT systems: tiny workspace
   if (app->Initialize() != Ipopt::Solve_Succeeded)
     throw std::runtime_error("grasps: Ipopt failed to initialise");
@@ -200,24 +264,29 @@ GraspSet generate_grasps(const CollisionWorld& world, const GraspOptions& option
   SplitMix64 rng(options.seed);
   // One TNLP re-targeted per start: ReOptimizeTNLP skips most of Ipopt's set-up (a fresh
   // OptimizeTNLP costs milliseconds for this 2-variable problem).
-  Ipopt::SmartPtr<GraspNlp> nlp = new GraspNlp(world, Vec2::Zero());
+  const ObjectDistance distance(world);
+  Ipopt::SmartPtr<GraspNlp> nlp = new GraspNlp(distance, Vec2::Zero());
   for (int s = 0; s < options.samples; ++s) {
+    if (std::chrono::steady_clock::now() >= options.deadline)
+      throw TimeLimitReached("grasps: the time limit ran out after " + std::to_string(s) + " of " +
+                             std::to_string(options.samples) + " grasp NLPs; raise --time-limit or lower --grasp-samples");
     const Vec2 p0(rng.uniform(lo.x(), hi.x()), rng.uniform(lo.y(), hi.y()));
     nlp->reset(p0);
     if (s == 0) app->OptimizeTNLP(nlp); else app->ReOptimizeTNLP(nlp);
     const Vec2 p = nlp->solution();
     set.iterations += nlp->iterations();
     if (nlp->converged() && p.allFinite() &&
-        std::abs(world.agent_object(p, Vec2::Zero()).distance) <= options.touch_tolerance) {
+        std::abs(distance.at(p).distance) <= options.touch_tolerance) {
       set.solutions.push_back(p);
     } else {
       ++set.failed_solves;
     }
   }
   if (static_cast<int>(set.solutions.size()) < K)
-    throw InputError("grasps: only " + std::to_string(set.solutions.size()) + " of " +
-                     std::to_string(options.samples) + " grasp NLPs converged, fewer than K = " +
-                     std::to_string(K) + "; raise --samples or lower --grasps");
+    throw InputError(world.scene().file.string() + ": object.shape: only " + std::to_string(set.solutions.size()) +
+                     " of " + std::to_string(options.samples) + " grasp NLPs found a grasp of " +
+                     describe(world.scene().object.shape) + ", fewer than K = " + std::to_string(K) +
+                     "; check the object's shape and size, raise --grasp-samples or lower --grasps");
 
   std::vector<Vec2> centres;
   const std::vector<int> label = kmeans(set.solutions, K, options.seed, options.kmeans_iterations, centres);

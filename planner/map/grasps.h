@@ -3,6 +3,7 @@
 /// which the agent disc touches the object, found by solving many small grasp NLPs with Ipopt from
 /// random starts and clustering the solutions with seeded k-means++ into K representatives.
 #include <cstdint>
+#include <chrono>
 #include <vector>
 
 #include "collision/collision_world.h"
@@ -22,6 +23,9 @@ struct GraspOptions final {
   double tolerance = 1e-9;        ///< Ipopt `tol` (and `constr_viol_tol`)
   double touch_tolerance = 1e-7;  ///< a solution is accepted iff |d(p)| <= this (m)
   int kmeans_iterations = 100; ///< Lloyd iterations at most
+  int mesh_max_iterations = 20;  ///< Ipopt iterations per grasp NLP of a mesh object (200 otherwise)
+  /// generate_grasps throws TimeLimitReached when a solve would start after this time.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
 
 /// The anchors and everything needed to draw the paper's Fig. 2.

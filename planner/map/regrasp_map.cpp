@@ -93,17 +93,22 @@ Rect MapGrid::cell_rect(int cell) const {
 }
 
 MapGrid make_grid(const Scene& scene, double voxel) {
+  const std::string f = scene.file.string() + ": ";
   if (!(voxel > 0.0) || !std::isfinite(voxel))
-    throw InputError("map: voxel = " + std::to_string(voxel) + " must be a positive length (m); pass --voxel 0.05");
+    throw InputError(f + "map voxel = " + std::to_string(voxel) + " must be a positive length (m); pass --voxel 0.05");
   const Rect b = scene.object_center_bounds();
-  if (b.empty()) throw InputError(scene.file.string() + ": bounds: the object does not fit inside; enlarge bounds");
+  if (b.empty()) throw InputError(f + "bounds: the object does not fit inside; enlarge bounds");
   MapGrid g;
   g.voxel = voxel;
   const Vec2 size = b.size();
-  g.nx = std::max(1, static_cast<int>(std::floor(size.x() / voxel + 1e-9)));
-  g.ny = std::max(1, static_cast<int>(std::floor(size.y() / voxel + 1e-9)));
-  if (static_cast<double>(g.nx) * g.ny > 2e7)
-    throw InputError("map: voxel " + std::to_string(voxel) + " m gives more than 2e7 cells; use a larger voxel");
+  const double nx = std::max(1.0, std::floor(size.x() / voxel + 1e-9));  // in double: may exceed int
+  const double ny = std::max(1.0, std::floor(size.y() / voxel + 1e-9));
+  if (nx * ny > kMaxMapCells)
+    throw InputError(f + "bounds: the map grid with voxel " + std::to_string(voxel) + " m would have " +
+                     std::to_string(nx * ny) + " cells, more than " + std::to_string(kMaxMapCells) +
+                     "; pass a larger --voxel (and --min-voxel) or shrink the bounds");
+  g.nx = static_cast<int>(nx);
+  g.ny = static_cast<int>(ny);
   g.origin = b.center() - 0.5 * voxel * Vec2(g.nx, g.ny);
   return g;
 }
@@ -146,11 +151,7 @@ Vec2 RegraspMap::placement(int area, int ka, int kb, const Rect* in_goal) const 
   return grid.center(best);
 }
 
-RegraspMap build_regrasp_map(const CollisionWorld& world, const Esdf* esdf,
-                             const std::vector<Vec2>& anchors, double voxel, const MapOptions& options) {
-  const Scene& scene = world.scene();
-  const int K = static_cast<int>(anchors.size());
-  if (K < 1 || K > 64) throw InputError("map: " + std::to_string(K) + " grasps; need 1..64");
+void check_score_options(const MapOptions& options) {
   if (!(options.alpha > 0.0 && options.alpha <= 1.0))
     throw InputError("map: alpha = " + std::to_string(options.alpha) + " must be in (0, 1]; pass --alpha 0.5");
   if (!(options.weight_epsilon > 0.0 && options.weight_epsilon < options.alpha))
@@ -158,6 +159,15 @@ RegraspMap build_regrasp_map(const CollisionWorld& world, const Esdf* esdf,
   if (!(options.regrasp_weight >= 0.0) || !std::isfinite(options.regrasp_weight))
     throw InputError("map: regrasp weight = " + std::to_string(options.regrasp_weight) +
                      " must be finite and >= 0; pass --regrasp-weight 0");
+  (void)perturbation_offsets(options.feasibility.samples, options.feasibility.epsilon, 0);
+}
+
+RegraspMap build_regrasp_map(const CollisionWorld& world, const Esdf* esdf,
+                             const std::vector<Vec2>& anchors, double voxel, const MapOptions& options) {
+  const Scene& scene = world.scene();
+  const int K = static_cast<int>(anchors.size());
+  if (K < 1 || K > 64) throw InputError("map: " + std::to_string(K) + " grasps; need 1..64");
+  check_score_options(options);
 
   RegraspMap map;
   map.grid = make_grid(scene, voxel);

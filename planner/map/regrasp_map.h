@@ -8,6 +8,7 @@
 /// grasp, adjacent areas). Immutable once built; the mutable weights and goal distances of a query
 /// live in MapState (graph_search.h), Pinocchio style: algo(map, state, ...).
 #include <cstdint>
+#include <chrono>
 #include <vector>
 
 #include "collision/collision_world.h"
@@ -55,7 +56,12 @@ struct MapOptions final {
   double esdf_voxel = 0.01;  ///< ESDF voxel (m) of the pre-filter
   bool use_esdf = true;      ///< false: every check goes to Bullet (for tests)
   int threads = 0;           ///< score threads; 0 = std::thread::hardware_concurrency()
+  /// find_regrasp_plans throws TimeLimitReached when a level would start after this time.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
+
+/// Map grid cells at most (make_grid throws InputError beyond).
+inline constexpr double kMaxMapCells = 2e7;
 
 /// Cell classes in RegraspMap::cell_area besides area ids >= 0.
 inline constexpr int kCellBlocked = -1;  ///< the object collides or leaves its bounds
@@ -146,6 +152,10 @@ struct RegraspMap final {
 [[nodiscard]] RegraspMap build_regrasp_map(const CollisionWorld& world, const Esdf* esdf,
                                            const std::vector<Vec2>& anchors, double voxel,
                                            const MapOptions& options);
+
+/// Checks alpha, the weight epsilon, the regrasp weight and the feasibility samples and epsilon
+/// (InputError naming the option), as build_regrasp_map() does first.
+void check_score_options(const MapOptions& options);
 
 /// The grid build_regrasp_map() uses for a scene and voxel. Throws InputError if voxel <= 0.
 [[nodiscard]] MapGrid make_grid(const Scene& scene, double voxel);

@@ -17,18 +17,28 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-RegraspPlans find_regrasp_plans(const CollisionWorld& world, const Esdf* esdf, const GraspSet& grasps,
-                                const MapOptions& options) {
+void check_map_options(const Scene& scene, const MapOptions& options) {
   if (!(options.voxel > 0.0) || !std::isfinite(options.voxel))
     throw InputError("map: voxel = " + std::to_string(options.voxel) + " must be a positive length (m); pass --voxel 0.05");
   if (!(options.min_voxel > 0.0) || !std::isfinite(options.min_voxel))
     throw InputError("map: min voxel = " + std::to_string(options.min_voxel) +
                      " must be a positive length (m); pass --min-voxel 0.0125");
+  check_score_options(options);
+  (void)make_grid(scene, options.voxel);
+  if (options.use_esdf) (void)check_esdf_size(scene, options.esdf_voxel);
+}
+
+RegraspPlans find_regrasp_plans(const CollisionWorld& world, const Esdf* esdf, const GraspSet& grasps,
+                                const MapOptions& options) {
+  check_map_options(world.scene(), options);
   const auto start_time = std::chrono::steady_clock::now();
   RegraspPlans out;
   out.grasps = grasps;
   for (double v = options.voxel;; v *= 0.5) {
     const auto t0 = std::chrono::steady_clock::now();
+    if (t0 >= options.deadline)
+      throw TimeLimitReached("map: the time limit ran out before the level with voxel " + std::to_string(v) +
+                             " m; raise --time-limit or pass a larger --min-voxel");
     RegraspMap map = build_regrasp_map(world, esdf, grasps.anchors, v, options);
     const auto t1 = std::chrono::steady_clock::now();
     MapState state = make_state(map);
@@ -62,6 +72,8 @@ RegraspPlans find_regrasp_plans(const CollisionWorld& world, const Esdf* esdf, c
 
 RegraspPlans find_regrasp_plans(const CollisionWorld& world, const GraspOptions& grasp_options,
                                 const MapOptions& options) {
+  // Sizes first, before any expensive work: the first map level and the ESDF grid.
+  check_map_options(world.scene(), options);
   const auto t0 = std::chrono::steady_clock::now();
   GraspSet grasps = generate_grasps(world, grasp_options);
   const double grasps_s = seconds_since(t0);

@@ -47,8 +47,12 @@ struct RegraspPlans final {
   [[nodiscard]] bool found() const { return !path.empty(); }
 };
 
+/// Checks the options and the sizes of the first map level and of the ESDF grid (cheap: no grid is
+/// built). Throws InputError naming the scene file and key, or the option, when they cannot work.
+void check_map_options(const Scene& scene, const MapOptions& options);
+
 /// Algorithm 1 with precomputed anchors and ESDF (esdf may be null: Bullet only). Throws InputError
-/// on bad options (voxel <= 0, alpha outside (0, 1], ...).
+/// on bad options (voxel <= 0, alpha outside (0, 1], ...), TimeLimitReached past options.deadline.
 [[nodiscard]] RegraspPlans find_regrasp_plans(const CollisionWorld& world, const Esdf* esdf,
                                               const GraspSet& grasps, const MapOptions& options);
 /// Algorithm 1 from scratch: generates the anchors and (if options.use_esdf) the ESDF, timing both.

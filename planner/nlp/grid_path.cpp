@@ -67,12 +67,15 @@ int snap(const Grid& g, CellCache& cells, const Vec2& p) {
 
 std::vector<Vec2> grid_path(const Rect& box, double cell, const Vec2& start, const Vec2& goal,
                             const FreeFn& free, int max_expansions) {
-  if (box.empty() || cell <= 0.0) return {};
+  if (box.empty() || !(cell > 0.0)) return {};
+  // Sizes in double first: a grid too large for int indices (or memory) has no path here.
+  const double nx = std::max(1.0, std::floor(box.size().x() / cell)), ny = std::max(1.0, std::floor(box.size().y() / cell));
+  if (!(nx * ny <= kMaxGridPathCells)) return {};
   Grid g;
   g.cell = cell;
   g.origin = box.lo + Vec2(0.5 * cell, 0.5 * cell);
-  g.nx = std::max(1, static_cast<int>(std::floor(box.size().x() / cell)));
-  g.ny = std::max(1, static_cast<int>(std::floor(box.size().y() / cell)));
+  g.nx = static_cast<int>(nx);
+  g.ny = static_cast<int>(ny);
   // Centre the cells in the box.
   g.origin = box.center() - 0.5 * cell * Vec2(g.nx - 1, g.ny - 1);
   CellCache cells(g, free);

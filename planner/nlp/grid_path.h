@@ -12,10 +12,13 @@ namespace regrasp::nlp {
 /// Free-space test of a point (m, world frame). Called lazily, at most once per grid cell.
 using FreeFn = std::function<bool(const Vec2&)>;
 
+inline constexpr double kMaxGridPathCells = 2e7;
+
 /// Shortest 8-connected grid path over cells of size `cell` (m) inside `box`, from `start` to `goal`,
 /// through cells whose centre is free, shortened by line-of-sight over the free cells. The endpoints
 /// are exact even if they are not free themselves (each is joined to the nearest free cell within two
-/// cells). Empty if there is no path or more than `max_expansions` cells were expanded.
+/// cells). Empty if there is no path, more than `max_expansions` cells were expanded or the grid would
+/// have more than kMaxGridPathCells cells.
 [[nodiscard]] std::vector<Vec2> grid_path(const Rect& box, double cell, const Vec2& start,
                                           const Vec2& goal, const FreeFn& free,
                                           int max_expansions = 200000);

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -95,4 +96,74 @@ TEST_CASE("usage errors exit 2, --help exits 0", "[cli]") {
   CHECK(help.code == 0);
   CHECK_THAT(help.out, Contains("--width"));
   CHECK_THAT(help.out, Contains(".png or .svg"));
+}
+
+namespace {
+/// Seconds since t0.
+double since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+/// scenes/test/basic.yaml with `from` replaced by `to`, written into `dir` (paths made absolute).
+std::filesystem::path basic_with(const regrasp::test::TempDir& dir, const std::string& from, const std::string& to) {
+  std::string text = slurp(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes/test/basic.yaml");
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, from.size(), to);
+  const std::string rel = "../../robots/", abs = std::string(REGRASP_SOURCE_DIR) + "/robots/";
+  const auto r = text.find(rel);
+  REQUIRE(r != std::string::npos);
+  text.replace(r, rel.size(), abs);
+  return dir.write("scene.yaml", text);
+}
+}  // namespace
+
+/// Runs `regrasp COMMAND scene` on basic.yaml edited (`from` -> `to`): exit 2, naming the file and `expected`.
+void check_refused(const std::string& command, const std::string& from, const std::string& to,
+                   const std::string& expected) {
+  regrasp::test::TempDir dir;
+  const auto scene = basic_with(dir, from, to);
+  const Run r = run(command + " '" + scene.string() + "'");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Contains(scene.string() + ":") && Contains(expected));
+}
+
+TEST_CASE("a scene name of 30,000 characters exits 2 (it overflowed the stack in std::regex)", "[cli][limits]") {
+  check_refused("info", "name: basic", "name: " + std::string(30000, 'a'), ": name: found a name of 30000 characters");
+}
+
+TEST_CASE("map: an obstacle at 1e18 m exits 2 at load (it overflowed int in the ESDF)", "[cli][limits]") {
+  check_refused("map", "obstacles:\n", "obstacles:\n  - {shape: {box: [0.1, 0.1, 0.1]}, pose: [1e18, 0]}\n",
+                "obstacles[0].pose[0]: found '1e18'");
+}
+
+TEST_CASE("map: grids too large are refused before the grasp NLPs, naming the file and key", "[cli][limits]") {
+  regrasp::test::TempDir dir;
+  const auto big = basic_with(dir, "bounds: [-1.0, -1.0, 1.0, 1.0]", "bounds: [-9000, -9000, 9000, 9000]");
+  const auto t0 = std::chrono::steady_clock::now();
+  const Run r = run("map '" + big.string() + "'");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Contains(big.string() + ": bounds: the map grid with voxel 0.05") && Contains("cells, more than"));
+  CHECK(since(t0) < 20.0);  // was 199 s of grasp NLPs before the check; generous for a loaded machine
+  const Run esdf = run("map scenes/test/basic.yaml --esdf-voxel 0.00001");
+  CHECK(esdf.code == 2);
+  CHECK_THAT(esdf.err, Contains("scenes/test/basic.yaml: bounds: the ESDF grid with voxel"));
+}
+
+TEST_CASE("map of a mesh object finishes quickly; --time-limit is honoured", "[cli][limits]") {
+  regrasp::test::TempDir dir;
+  const auto json = dir.path() / "m.json";
+  auto t0 = std::chrono::steady_clock::now();
+  const Run r = run("map scenes/test/mesh_object.yaml --json '" + json.string() + "'");
+  const double took = since(t0);
+  INFO(r.out << r.err);
+  CHECK((r.code == 0 || r.code == 1));
+  const std::string j = slurp(json);
+  CHECK_THAT(j, Contains("\"grasps_s\""));
+  CHECK(took < 30.0);  // 157 s before the grasp NLPs used the mesh footprint; generous under load
+  t0 = std::chrono::steady_clock::now();
+  const Run limited = run("map scenes/test/mesh_object.yaml --grasp-samples 5000000 --time-limit 1");
+  CHECK(limited.code == 1);
+  CHECK_THAT(limited.err, Contains("scenes/test/mesh_object.yaml: grasps: the time limit ran out after"));
+  CHECK(since(t0) < 1.0 + 15.0);  // the limit, plus a generous margin for start-up under load
+  CHECK(run("map scenes/test/mesh_object.yaml --time-limit -1").code == 2);
 }

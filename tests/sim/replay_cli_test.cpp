@@ -117,4 +117,29 @@ TEST_CASE("replay refuses bad input with exit 2 and a precise message", "[sim][c
     CHECK(r.code == 2);
     CHECK_THAT(r.err, Contains("nothing.json"));
   }
+  SECTION("a number beyond double range (was exit 3, internal error)") {
+    std::string text = read_text(dir.path() / "plan.json");
+    const auto at = text.find("\"time_s\": 0.0");
+    REQUIRE(at != std::string::npos);
+    dir.write("huge.json", text.replace(at, 14, "\"time_s\": 1e999"));
+    const Run r = replay_cmd(dir, "huge.json");
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Contains("huge.json: time_s: a number is too large"));
+  }
+  SECTION("a plan shifted to 1e14 s or lasting 1e4 s is refused at load") {
+    Plan shifted = make_plan();
+    for (auto& ph : shifted.phases)
+      for (auto& w : ph.path) w.t += 1e14;
+    write_case(dir, shifted);
+    Run r = replay_cmd(dir, "plan.json");
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Contains("plan.json: phases[0].path[0][0]: found 1"));
+    Plan longer = make_plan();
+    longer.phases.back().path.push_back(longer.phases.back().path.back());
+    longer.phases.back().path.back().t = 1e4;
+    write_case(dir, longer);
+    r = replay_cmd(dir, "plan.json");
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Contains("plan.json: phases[") && Contains("a plan may last at most 1000.0 s"));
+  }
 }

@@ -225,3 +225,25 @@ TEST_CASE("leaving the scene bounds fails even without walls there", "[sim]") {
   CHECK_THAT(out->reason, Catch::Contains("agent centre"));
   CHECK(v.max_penetration_m == 0.0);
 }
+
+TEST_CASE("a plan shifted to t = 1e14 s replays in as many steps as the unshifted one", "[sim][limits]") {
+  // In double precision 1e14 + 1/240 == 1e14: a loop adding dt to t never advanced.
+  const Scene scene = make_scene();
+  Plan shifted = make_plan();
+  for (auto& ph : shifted.phases)
+    for (auto& w : ph.path) w.t += 1e14;
+  const sim::Verdict a = sim::replay(scene, make_plan());
+  const sim::Verdict b = sim::replay(scene, shifted);
+  INFO(sim::describe(b));
+  CHECK(b.steps > 0);
+  CHECK(std::abs(b.steps - a.steps) <= a.steps / 50);
+  CHECK(b.validated == a.validated);
+}
+
+TEST_CASE("a plan longer than the replay's limit is refused before stepping", "[sim][limits]") {
+  Plan plan = make_plan();
+  plan.phases.back().path.push_back(plan.phases.back().path.back());
+  plan.phases.back().path.back().t = 1e4;
+  REQUIRE_THROWS_WITH(sim::replay(make_scene(), plan),
+                      Catch::Contains("plan: phases: the plan lasts") && Catch::Contains("more than the 1000"));
+}

@@ -63,3 +63,58 @@ TEST_CASE("malformed plan files name the field", "[plan]") {
   CHECK_THROWS_WITH(plan_from_json(j, "p.json"), Catch::Contains("transit"));
   CHECK_THROWS_AS(read_plan_file("/nonexistent/plan.json"), InputError);
 }
+
+namespace {
+/// The sample plan as JSON text with the first occurrence of `from` replaced by `to`.
+std::string sample_text_with(const std::string& from, const std::string& to) {
+  std::string text = to_json(sample()).dump();
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  return text.replace(at, from.size(), to);
+}
+std::string error_of(const std::string& text) {
+  try {
+    (void)parse_plan_text(text, "p.json");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Catch::StartsWith("p.json: "));
+    return e.what();
+  }
+  FAIL("the plan loaded, expected an InputError");
+  return {};
+}
+}  // namespace
+
+TEST_CASE("numbers beyond double range name the file and the field", "[plan][limits]") {
+  // nlohmann throws out_of_range 406 for these; it used to escape as an internal error (exit 3).
+  CHECK_THAT(error_of(sample_text_with("[0.5,1.5,2.0]", "[0.5,1e999,2.0]")),
+             Catch::StartsWith("p.json: phases[0].path[1][1]: a number is too large"));
+  CHECK_THAT(error_of(sample_text_with("\"nlp_solves\":0", "\"nlp_solves\":" + std::string(5000, '9'))),
+             Catch::StartsWith("p.json: nlp_solves: a number is too large"));
+  CHECK_THAT(error_of("1e999"), Catch::StartsWith("p.json: (top level): a number is too large"));
+  CHECK_NOTHROW(parse_plan_text(to_json(sample()).dump(), "p.json"));
+}
+
+TEST_CASE("seeds and counts are integers in range", "[plan][limits]") {
+  CHECK_THAT(error_of(sample_text_with("\"seed\":3", "\"seed\":-1")),
+             Catch::Contains("p.json: seed: found -1, expected an integer in [0, 18446744073709551615]"));
+  CHECK_THAT(error_of(sample_text_with("\"seed\":3", "\"seed\":3.5")), Catch::Contains("seed: found 3.5"));
+  CHECK(parse_plan_text(sample_text_with("\"seed\":3", "\"seed\":18446744073709551615"), "p.json").seed ==
+        18446744073709551615ULL);
+  CHECK_THAT(error_of(sample_text_with("\"nlp_solves\":0", "\"nlp_solves\":1e308")),
+             Catch::Contains("p.json: nlp_solves: found 1e+308, expected an integer in [0, 1000000000]"));
+  CHECK_THAT(error_of(sample_text_with("\"regrasps\":0", "\"regrasps\":-2")), Catch::Contains("regrasps: found -2"));
+  CHECK_THAT(error_of(sample_text_with("\"time_s\":1.5", "\"time_s\":-1.5")), Catch::Contains("time_s: found -1.5"));
+}
+
+TEST_CASE("waypoints are in range and a plan lasts at most the stated duration", "[plan][limits]") {
+  CHECK_THAT(error_of(sample_text_with("[0.5,1.5,2.0]", "[0.5,1e18,2.0]")),
+             Catch::Contains("p.json: phases[0].path[1][1]: found 1e+18, expected a number in [-10000.0, 10000.0]"));
+  CHECK_THAT(error_of(sample_text_with("[0.2,0.0]", "[0.2,-1e300]")), Catch::Contains("phases[1].grasp[1]: found"));
+  CHECK_THAT(error_of(sample_text_with("[0.0,1.0,2.0]", "[100000000000000.0,1.0,2.0]")),
+             Catch::Contains("phases[0].path[0][0]: found 100000000000000.0, expected a number in [-1000000000.0, "
+                             "1000000000.0]"));
+  CHECK_THAT(error_of(sample_text_with("[2.0,0.0,0.0]", "[1e4,0.0,0.0]")),
+             Catch::Contains("p.json: phases[3].path[1][0]: t = 10000.0 s is 10000.0 s after the first waypoint; a "
+                             "plan may last at most 1000.0 s"));
+  CHECK_NOTHROW(parse_plan_text(sample_text_with("[2.0,0.0,0.0]", "[999.0,0.0,0.0]"), "p.json"));
+}

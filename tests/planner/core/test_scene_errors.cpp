@@ -289,3 +289,71 @@ TEST_CASE("names must match [a-z0-9_-]+", "[scene][errors]") {
   const auto msg = error_of(with("name: t", "name: Tunnel 2"));
   CHECK_THAT(msg, Contains("scene.yaml:1: name: found 'Tunnel 2', which has characters outside [a-z0-9_-]"));
 }
+
+TEST_CASE("a long name is rejected by its length, not by a recursive regex", "[scene][errors][limits]") {
+  // std::regex_match recursed per character and overflowed the stack from a few thousand characters.
+  const std::string long_name(100000, 'a');
+  const auto msg = error_of(with("name: t", "name: " + long_name));
+  CHECK_THAT(msg, Contains("scene.yaml:1: name: found a name of 100000 characters, more than the limit 128"));
+  const std::string long_bad = std::string(100, 'a') + "X";
+  CHECK_THAT(error_of(with("name: t", "name: " + long_bad)), Contains("which has characters outside [a-z0-9_-]"));
+  test::TempDir dir;
+  CHECK_NOTHROW(load_scene(dir.write("scene.yaml", with("name: t", "name: " + std::string(128, 'z')))));
+}
+
+TEST_CASE("positions, poses and bounds beyond 1e4 m are rejected at load", "[scene][errors][limits]") {
+  SECTION("obstacle pose 1e18") {
+    const auto msg = error_of(with("pose: [0.5, -0.3]", "pose: [1e18, -0.3]"));
+    CHECK_THAT(msg, Contains("scene.yaml:11: obstacles[1].pose[0]: found '1e18', outside [-10000, 10000] m"));
+  }
+  SECTION("obstacle pose 2^70") {
+    const auto msg = error_of(with("pose: [0.5, -0.3]", "pose: [0.5, 1180591620717411303424]"));
+    CHECK_THAT(msg, Contains("obstacles[1].pose[1]: found '1180591620717411303424', outside"));
+  }
+  SECTION("obstacle pose -1e308") {
+    CHECK_THAT(error_of(with("pose: [0.5, -0.3]", "pose: [-1e308, -0.3]")), Contains("obstacles[1].pose[0]"));
+  }
+  SECTION("yaw in degrees") {
+    const auto msg = error_of(with("pose: [-0.4, 0.0]", "pose: [-0.4, 0.0, 90]"));
+    CHECK_THAT(msg, Contains("obstacles[0].pose[2]: found '90'"));
+    CHECK_THAT(msg, Contains("angles are in radians"));
+  }
+  SECTION("bounds") {
+    CHECK_THAT(error_of(with("bounds: [-1.0, -1.0, 1.0, 1.0]", "bounds: [-1e6, -1.0, 1e6, 1.0]")),
+               Contains("scene.yaml:2: bounds[0]: found '-1e6', outside [-10000, 10000] m"));
+  }
+  SECTION("starts and goal") {
+    CHECK_THAT(error_of(with("agent_start: [-0.6, -0.6]", "agent_start: [-0.6, 1e300]")), Contains("agent_start[1]"));
+    CHECK_THAT(error_of(with("start: [0.0, -0.5]", "start: [2e4, -0.5]")), Contains("object.start[0]"));
+    CHECK_THAT(error_of(with("center: [0.5, 0.6]", "center: [0.5, 1e18]")), Contains("goal.center[1]"));
+  }
+}
+
+TEST_CASE("sizes larger than twice the bounds are rejected at load", "[scene][errors][limits]") {
+  // The bounds are 2 m across: sizes up to 4 m are accepted.
+  CHECK_THAT(error_of(with("box: [1.2, 0.1, 0.3]", "box: [1e18, 0.1, 0.3]")),
+             Contains("scene.yaml:10: obstacles[0].shape.box[0]: found '1e18', larger than the limit 4"));
+  CHECK_THAT(error_of(with("cylinder: [0.05, 0.3]", "cylinder: [0.05, 4.5]")),
+             Contains("obstacles[1].shape.cylinder[1]: found '4.5', larger than the limit 4"));
+  CHECK_THAT(error_of(with("size: [0.2, 0.2]", "size: [0.2, 1e300]")), Contains("goal.size[1]"));
+  CHECK_THAT(error_of(with("  start: [0.0, -0.5]\n", "  start: [0.0, -0.5]\n  mass: 1e300\n")),
+             Contains("object.mass: found '1e300', larger than the limit 10000"));
+  test::TempDir dir;
+  CHECK_NOTHROW(load_scene(dir.write("scene.yaml", with("box: [1.2, 0.1, 0.3]", "box: [4.0, 0.1, 0.3]"))));
+}
+
+TEST_CASE("a mesh scaled beyond the scene is rejected at load", "[scene][errors][limits][mesh]") {
+  const std::string ell = test::source("scenes/meshes/ell.obj").string();
+  const auto scene = with("  - {shape: {cylinder: [0.05, 0.3]}, pose: [0.5, -0.3]}\n",
+                          "  - {shape: {mesh: {file: " + ell + ", scale: 1e3}}, pose: [0.5, 0.5]}\n");
+  const auto msg = error_of(scene);
+  CHECK_THAT(msg, Contains("obstacles[1].shape.mesh.scale: the mesh"));
+  CHECK_THAT(msg, Contains("more than the limit 4 m"));
+  CHECK_THAT(error_of(with("scale: 1e3", "scale: 1e300", scene)), Contains("larger than the limit 10000"));
+}
+
+TEST_CASE("keys that are lists or maps are named as such", "[scene][errors]") {
+  const auto msg = error_of(with("  start: [0.0, -0.5]\n", "  start: [0.0, -0.5]\n  [a, b]: 1\n"));
+  CHECK_THAT(msg, Contains("scene.yaml:8: object: found a list of 2 used as a key, expected a plain key name"));
+  CHECK_THAT(error_of(with("name: t\n", "name: t\n{a: 1}: 2\n")), Contains("found a map with keys {a} used as a key"));
+}

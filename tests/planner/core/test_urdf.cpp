@@ -139,3 +139,13 @@ TEST_CASE("URDF problems give precise errors", "[urdf][errors]") {
     CHECK_THAT(msg, Contains("the moving links have total mass 0"));
   }
 }
+
+TEST_CASE("URDF values outside their physical range are rejected", "[urdf][errors][limits]") {
+  CHECK_THAT(error_of(edited("velocity=\"2.0\"", "velocity=\"1e308\"")),
+             Contains("velocity limit 1e+308 is outside [0.001, 1000] m/s"));
+  CHECK_THAT(error_of(edited("velocity=\"2.0\"", "velocity=\"1e-9\"")), Contains("is outside [0.001, 1000] m/s"));
+  CHECK_THAT(error_of(edited("effort=\"100\"", "effort=\"1e300\"")), Contains("effort limit 1e+300 is outside (0, 1e+09] N"));
+  CHECK_THAT(error_of(edited("radius=\"0.15\"", "radius=\"1e18\"")), Contains("is outside (0, 20000] m"));
+  CHECK_THAT(error_of(edited("<mass value=\"1.0\"/>", "<mass value=\"1e300\"/>")),
+             Contains("total mass 1e+300 kg, outside (0, 1e+06]"));
+}

@@ -4,9 +4,4 @@ regrasp_add_test(test_map
   LIBS regrasp::map regrasp::core)
 
 # Benchmark of map construction per named scene (not a ctest): build bench_map and run it by hand.
-find_package(benchmark QUIET)
-if(benchmark_FOUND)
-  add_executable(bench_map bench_map.cpp)
-  target_link_libraries(bench_map PRIVATE regrasp::map benchmark::benchmark regrasp::warnings)
-  target_compile_definitions(bench_map PRIVATE REGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-endif()
+regrasp_add_benchmark(bench_map SOURCES bench_map.cpp LIBS regrasp::map)

@@ -41,7 +41,8 @@ static void BM_Map(benchmark::State& state, const std::string& name, int threads
 }
 
 int main(int argc, char** argv) {
-  for (const char* name : {"cage_small", "cage", "tunnel", "maze1", "maze2", "maze3"})
+  // test/mesh_object: a two-part mesh as the object (its grasp NLPs took 156 s on Bullet's hull query).
+  for (const char* name : {"cage_small", "cage", "tunnel", "maze1", "maze2", "maze3", "test/mesh_object"})
     for (int threads : {1, 2})
       benchmark::RegisterBenchmark((std::string(name) + "/threads:" + std::to_string(threads)).c_str(),
                                    BM_Map, std::string(name), threads)

@@ -3,9 +3,4 @@ regrasp_add_test(test_nlp
   LIBS regrasp::nlp)
 
 # Speed benchmark (not a ctest): median times of use_grasp and solve_lgp on the named scenes.
-find_package(benchmark QUIET)
-if(benchmark_FOUND)
-  add_executable(bench_nlp bench_nlp.cpp)
-  target_link_libraries(bench_nlp PRIVATE regrasp::nlp benchmark::benchmark regrasp::warnings)
-  target_compile_definitions(bench_nlp PRIVATE REGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-endif()
+regrasp_add_benchmark(bench_nlp SOURCES bench_nlp.cpp LIBS regrasp::nlp)

@@ -1,2 +1,6 @@
 regrasp_add_test(test_planners SOURCES test_planners.cpp LIBS regrasp::planners)
 regrasp_add_test(test_object_reachability SOURCES test_object_reachability.cpp LIBS regrasp::planners)
+
+# Tight time-limit figures (not a ctest; the tests assert only generous margins): build bench_planners
+# and run it by hand on an idle machine.
+regrasp_add_benchmark(bench_planners SOURCES bench_planners.cpp LIBS regrasp::planners)

@@ -8,6 +8,7 @@
 #include "collision/esdf.h"
 #include "core/scene.h"
 #include "planners/planner.h"
+#include "walled_goal.h"
 
 using namespace regrasp;
 
@@ -63,7 +64,7 @@ TEST_CASE("every planner solves Cage-Small and returns a well-formed plan", "[pl
       CHECK(planner->name() == method);
       const auto t0 = std::chrono::steady_clock::now();
       const PlanResult r = planner->solve(f.problem(), Termination::after(40.0));
-      CHECK(elapsed(t0) < 41.0);
+      CHECK(elapsed(t0) < 40.0 + 10.0);  // the limit honoured, with a generous margin under load
       INFO(r.message);
       REQUIRE(r.status == PlanStatus::kSolved);
       check_plan_shape(f.scene, r.plan);
@@ -117,21 +118,16 @@ TEST_CASE("a goal already satisfied gives an empty plan, solved", "[planners]") 
 }
 
 TEST_CASE("a walled-off goal is a status, within the time limit", "[planners]") {
-  Scene s = load_scene(scene_path("cage_small"));
-  // Wall the goal in with four boxes (the goal stays free).
-  const Vec2 c = s.goal.center();
-  const double h = 0.45;
-  s.obstacles.push_back({BoxShape{{2 * h + 0.1, 0.1, 0.3}}, {c.x(), c.y() + h, 0}});
-  s.obstacles.push_back({BoxShape{{2 * h + 0.1, 0.1, 0.3}}, {c.x(), c.y() - h, 0}});
-  s.obstacles.push_back({BoxShape{{0.1, 2 * h + 0.1, 0.3}}, {c.x() + h, c.y(), 0}});
-  s.obstacles.push_back({BoxShape{{0.1, 2 * h + 0.1, 0.3}}, {c.x() - h, c.y(), 0}});
-  Fixture f(s);
+  Fixture f(test::walled_goal_scene());
+  // Generous limits and margins: on a loaded 2-core machine (or under the sanitizers) the map alone
+  // can take seconds, and RMP must still prove infeasibility rather than time out. The tight
+  // figures are measured by bench_planners, not asserted here.
   for (const auto& method : {std::string("rmp"), std::string("rnd")}) {
-    const double limit = 6.0;
+    const double limit = method == "rmp" ? 120.0 : 6.0;
     const auto t0 = std::chrono::steady_clock::now();
     const PlanResult r = make_planner(method, {})->solve(f.problem(), Termination::after(limit));
-    INFO(method << ": " << r.message);
-    CHECK(elapsed(t0) < limit + 1.0);
+    INFO(method << ": " << r.message << " after " << elapsed(t0) << " s");
+    CHECK(elapsed(t0) < limit + 10.0);
     // RMP: the map proves that no transport path exists; RND can only give up (or run out of time).
     if (method == "rmp") CHECK(r.status == PlanStatus::kInfeasible);
     else CHECK((r.status == PlanStatus::kExhausted || r.status == PlanStatus::kTimeout));

@@ -1,0 +1,19 @@
+#!/usr/bin/env bash
+# Builds regrasp with AddressSanitizer + UBSan (including float-cast-overflow) into build-asan and runs
+# the whole test suite there, LeakSanitizer on, with scripts/lsan.supp for leaks inside fontconfig and
+# assimp (each justified there). Any sanitizer report fails the test that triggered it.
+# Usage: scripts/sanitize.sh [ctest arguments, e.g. -R test_core]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BUILD_DIR=${BUILD_DIR:-build-asan}
+JOBS=${JOBS:-2}
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DREGRASP_SANITIZE=ON "${launcher[@]}" >/dev/null
+cmake --build "$BUILD_DIR" -j"$JOBS"
+supp="$PWD/scripts/lsan.supp"
+export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=0
+export LSAN_OPTIONS=suppressions=$supp:print_suppressions=0
+export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
+# Sanitized code runs several times slower: generous per-test timeout.
+ctest --test-dir "$BUILD_DIR" --output-on-failure -j"$JOBS" --timeout 3000 "$@"
