@@ -150,3 +150,21 @@ TEST_CASE("ESDF of a scene without obstacles is +infinity", "[esdf]") {
   CHECK(e.distance(Vec2(0.0, 0.0)) == std::numeric_limits<double>::infinity());
   CHECK(e.gradient(Vec2(0.0, 0.0)) == Vec2::Zero());
 }
+
+TEST_CASE("ESDF grid sizes are checked in double before any cast, naming the key", "[esdf][limits]") {
+  Scene far = make_scene({{BoxShape{{0.2, 0.2, 0.4}}, Pose2{0.5, 0.5, 0.0}},
+                          {BoxShape{{0.2, 0.2, 0.4}}, Pose2{9000.0, -9000.0, 0.0}}});
+  far.file = "far.yaml";
+  CHECK_THROWS_WITH(check_esdf_size(far, 0.01),
+                    Catch::StartsWith("far.yaml: obstacles[1]: reaches so far outside the bounds"));
+  CHECK_THROWS_WITH(Esdf(far, 0.01), Catch::Contains("obstacles[1]"));
+  // 1e18 m (rejected by the scene loader; a scene built in code must not reach an int cast either).
+  far.obstacles[1].pose = {1e18, 0.0, 0.0};
+  CHECK_THROWS_WITH(check_esdf_size(far, 0.01), Catch::Contains("obstacles[1]"));
+  far.obstacles.pop_back();
+  CHECK_THROWS_WITH(check_esdf_size(far, 1e-9), Catch::StartsWith("far.yaml: bounds: the ESDF grid with voxel"));
+  const EsdfSize size = check_esdf_size(far, 0.01);
+  const Esdf esdf(far, 0.01);
+  CHECK(size.nx == esdf.nx());
+  CHECK(size.ny == esdf.ny());
+}
