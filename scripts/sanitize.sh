@@ -2,15 +2,18 @@
 # Builds regrasp with AddressSanitizer + UBSan (including float-cast-overflow) into build-asan and runs
 # the whole test suite there, LeakSanitizer on, with scripts/lsan.supp for leaks inside fontconfig and
 # assimp (each justified there). Any sanitizer report fails the test that triggered it.
-# Usage: scripts/sanitize.sh [ctest arguments, e.g. -R test_core]
+# Usage: scripts/sanitize.sh [ctest arguments, e.g. -R "scene|plan"]
+#   TARGETS="test_core regrasp" scripts/sanitize.sh ...   builds only those targets first
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BUILD_DIR=${BUILD_DIR:-build-asan}
 JOBS=${JOBS:-2}
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DREGRASP_SANITIZE=ON "${launcher[@]}" >/dev/null
-cmake --build "$BUILD_DIR" -j"$JOBS"
+# -O1 -g1: sanitized builds compile slowly; this keeps them at about twice the Release build time.
+cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
+  -DREGRASP_SANITIZE=ON "${launcher[@]}" >/dev/null
+cmake --build "$BUILD_DIR" -j"$JOBS" ${TARGETS:+--target $TARGETS}
 supp="$PWD/scripts/lsan.supp"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=0
 export LSAN_OPTIONS=suppressions=$supp:print_suppressions=0

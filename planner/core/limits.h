@@ -25,7 +25,7 @@ inline constexpr std::size_t kMaxObstacles = 100000;
 /// |t| of a plan waypoint (s).
 inline constexpr double kMaxTime = 1e9;
 /// Longest plan (last waypoint time minus the first) the replay accepts (s): 240,000 physics steps
-/// of 1/240 s, about a minute of replay. The planner's longest bench plans last a few minutes.
+/// of 1/240 s, about a minute of replay. RMP's plan of Maze3 (10 phases) lasts 31 s, Tunnel 19 s.
 inline constexpr double kMaxPlanDuration = 1000.0;
 /// Counts in a plan file (nlp_solves, regrasps).
 inline constexpr long long kMaxCount = 1000000000;
