@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "bench/rng.h"
 #include "collision/collision_world.h"
 #include "collision/esdf.h"
 #include "core/error.h"
@@ -16,17 +17,6 @@
 
 namespace regrasp::bench {
 namespace {
-
-/// Bounded integers from SplitMix64 (portable; the tiny modulo bias does not matter here).
-class Rng final {
- public:
-  explicit Rng(std::uint64_t seed) : g_(seed) {}
-  int below(int n) { return static_cast<int>(g_.next() % static_cast<std::uint64_t>(n)); }
-  bool coin() { return (g_.next() >> 63) != 0; }
-
- private:
-  SplitMix64 g_;
-};
 
 constexpr Cell kDirs[4] = {{-1, 0}, {0, 1}, {1, 0}, {0, -1}};  // up, right, down, left
 Cell add(const Cell& a, const Cell& d, int k = 1) { return {a.row + k * d.row, a.col + k * d.col}; }

@@ -17,7 +17,7 @@ namespace {
 constexpr const char* kColumns[] = {"suite",         "group",      "scene",  "scene_file", "method",
                                     "seed",          "solved",     "validated", "time_s",  "map_time_s",
                                     "refine_time_s", "nlp_solves", "regrasps", "status",   "wall_s",
-                                    "exit_code"};
+                                    "exit_code",     "min_regrasps"};
 constexpr int kColumnCount = sizeof kColumns / sizeof kColumns[0];
 
 std::string quote(const std::string& s) {
@@ -68,7 +68,10 @@ std::string RunSpec::key() const { return suite + "|" + scene + "|" + method + "
 
 std::string csv_header() {
   std::string h;
-  for (int i = 0; i < kColumnCount; ++i) h += (i ? "," : "") + std::string(kColumns[i]);
+  for (int i = 0; i < kColumnCount; ++i) {  // not `(i ? "," : "") + std::string(...)`: GCC 12 -Wrestrict false positive
+    if (i) h += ',';
+    h += kColumns[i];
+  }
   return h;
 }
 
@@ -79,7 +82,7 @@ std::string csv_row(const RunResult& r) {
     << quote(s.method) << ',' << s.seed << ',' << (r.solved ? "true" : "false") << ','
     << (r.validated ? "true" : "false") << ',' << num(r.time_s) << ',' << num(r.map_time_s) << ','
     << num(r.refine_time_s) << ',' << r.nlp_solves << ',' << r.regrasps << ',' << quote(r.status) << ','
-    << num(r.wall_s) << ',' << r.exit_code;
+    << num(r.wall_s) << ',' << r.exit_code << ',' << s.min_regrasps;
   return o.str();
 }
 
@@ -92,16 +95,18 @@ std::vector<RunResult> read_results(const std::filesystem::path& file) {
   if (lines.empty()) return out;
   std::vector<std::string> f;
   split(lines[0], f);
-  if (f.size() < static_cast<size_t>(kColumnCount) || f[0] != "suite")
+  // Files of earlier versions lack the last column (min_regrasps).
+  const size_t columns = f.size() >= static_cast<size_t>(kColumnCount) ? kColumnCount : kColumnCount - 1;
+  if (f.size() < columns || f[0] != "suite")
     throw InputError(file.string() + ": line 1: expected the header `" + csv_header() +
                      "`; is this a results.csv of `regrasp bench`?");
   for (size_t i = 1; i < lines.size(); ++i) {
     if (lines[i].empty()) continue;
     const std::string where = file.string() + ": line " + std::to_string(i + 1);
     const bool last = i + 1 == lines.size();
-    if (!split(lines[i], f) || f.size() != static_cast<size_t>(kColumnCount)) {
+    if (!split(lines[i], f) || f.size() != columns) {
       if (last) break;  // truncated by an interrupted bench
-      throw InputError(where + ": expected " + std::to_string(kColumnCount) + " fields, found " +
+      throw InputError(where + ": expected " + std::to_string(columns) + " fields, found " +
                        std::to_string(f.size()) + "; remove the line to rerun that run");
     }
     RunResult r;
@@ -117,6 +122,7 @@ std::vector<RunResult> read_results(const std::filesystem::path& file) {
       r.status = f[13];
       r.wall_s = std::stod(f[14]);
       r.exit_code = std::stoi(f[15]);
+      if (columns > 16) r.spec.min_regrasps = std::stoi(f[16]);
     } catch (const std::exception&) {
       if (last) break;
       throw InputError(where + ": a number field does not parse; remove the line to rerun that run");

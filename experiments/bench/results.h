@@ -18,6 +18,8 @@ struct RunSpec final {
   std::string scene_file;   ///< path passed to the worker
   std::string method;       ///< rmp | rmpfix | rmpfree | rnd | rndh
   std::uint64_t seed = 0;
+  /// Fewest regrasps of the scene's regrasp map, from its set's MANIFEST; -1 if unknown.
+  int min_regrasps = -1;
   /// Identity of a run for resuming: (suite, scene, method, seed).
   [[nodiscard]] std::string key() const;
 };
@@ -42,7 +44,8 @@ struct RunResult final {
   [[nodiscard]] bool success() const { return solved && validated; }
 };
 
-/// The results.csv header line (no newline).
+/// The results.csv header line (no newline): the contract columns, then wall_s, exit_code and
+/// min_regrasps (appended last; files without it read with min_regrasps -1).
 [[nodiscard]] std::string csv_header();
 /// One CSV line (no newline) of a result. Strings are quoted if they contain ',' or '"'.
 [[nodiscard]] std::string csv_row(const RunResult& r);

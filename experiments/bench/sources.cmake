@@ -2,6 +2,7 @@
 # OMPL benchmark log. Included from experiments/CMakeLists.txt.
 add_library(regrasp_bench
   ${CMAKE_CURRENT_LIST_DIR}/maze_gen.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/scene_families.cpp
   ${CMAKE_CURRENT_LIST_DIR}/results.cpp
   ${CMAKE_CURRENT_LIST_DIR}/runner.cpp
   ${CMAKE_CURRENT_LIST_DIR}/suites.cpp
@@ -18,5 +19,6 @@ target_compile_definitions(regrasp_bench PRIVATE REGRASP_SOURCE_DIR="${PROJECT_S
 # The bench subcommands of the `regrasp` executable.
 set(REGRASP_BENCH_CLI_SOURCES
   ${CMAKE_CURRENT_LIST_DIR}/../cli/cmd_mazes.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/../cli/cmd_scenes.cpp
   ${CMAKE_CURRENT_LIST_DIR}/../cli/cmd_bench.cpp
 )

@@ -2,8 +2,12 @@
 #include "bench/suites.h"
 
 #include <algorithm>
+#include <fstream>
+#include <map>
+#include <sstream>
 
 #include "bench/maze_gen.h"
+#include "bench/scene_families.h"
 #include "core/error.h"
 #include "planners/planner.h"
 
@@ -20,13 +24,13 @@ std::string join(const std::vector<std::string>& v) {
 
 /// One scene file: group = its stem (single scene) or `group`.
 void add_scene(std::vector<RunSpec>& out, const std::string& suite, const std::string& group, const fs::path& file,
-               const std::vector<std::string>& methods, int runs, std::uint64_t seed) {
+               const std::vector<std::string>& methods, int runs, std::uint64_t seed, int min_regrasps = -1) {
   if (!fs::exists(file)) throw InputError(file.string() + ": scene file not found; pass --root PROJECT_DIR");
   const std::string scene = file.stem().string();
   for (int r = 0; r < runs; ++r)
     for (const auto& m : methods)
       out.push_back({suite, group.empty() ? scene : group, scene, file.lexically_normal().string(), m,
-                     seed + static_cast<std::uint64_t>(r)});
+                     seed + static_cast<std::uint64_t>(r), min_regrasps});
 }
 
 void add_named(std::vector<RunSpec>& out, const SuiteRequest& q, const std::vector<std::string>& scenes,
@@ -37,7 +41,38 @@ void add_named(std::vector<RunSpec>& out, const SuiteRequest& q, const std::vect
 void add_maze(std::vector<RunSpec>& out, const SuiteRequest& q, const std::vector<std::string>& methods, int runs) {
   const fs::path dir = q.root / "scenes" / "maze_sets";
   for (const auto& e : read_manifest(dir / "MANIFEST"))
-    add_scene(out, "maze", e.set, dir / e.set / (e.name + ".yaml"), methods, runs, q.seed);
+    add_scene(out, "maze", e.set, dir / e.set / (e.name + ".yaml"), methods, runs, q.seed, e.min_regrasps);
+}
+
+/// MANIFEST entries by scene name if `dir` holds a generality MANIFEST (`regrasp scenes`), else none.
+std::map<std::string, ManifestEntry> family_manifest(const fs::path& dir) {
+  std::map<std::string, ManifestEntry> out;
+  std::ifstream in(dir / "MANIFEST");
+  std::stringstream text;
+  text << in.rdbuf();
+  if (text.str().find(kFamilyManifestColumns) == std::string::npos) return out;
+  for (const auto& e : read_manifest(dir / "MANIFEST")) out[e.name] = e;
+  return out;
+}
+
+/// Every *.yaml of a folder (sorted) as `suite`; group and min_regrasps from a generality MANIFEST.
+void add_folder(std::vector<RunSpec>& out, const fs::path& dir, const std::string& suite,
+                const std::vector<std::string>& methods, int runs, std::uint64_t seed) {
+  if (!fs::is_directory(dir))
+    throw InputError("--scenes " + dir.string() + ": not a folder; pass a folder of scene files");
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".yaml" || e.path().extension() == ".yml") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw InputError("--scenes " + dir.string() + ": no *.yaml scene files in it");
+  const auto manifest = family_manifest(dir);
+  for (const auto& f : files) {
+    const auto it = manifest.find(f.stem().string());
+    if (it == manifest.end())
+      add_scene(out, suite, "", f, methods, runs, seed);
+    else
+      add_scene(out, suite, it->second.set, f, methods, runs, seed, it->second.min_regrasps);
+  }
 }
 
 }  // namespace
@@ -70,16 +105,9 @@ std::vector<RunSpec> make_runs(const SuiteRequest& q) {
   if (q.runs == 0 || q.runs < -1) throw InputError("--runs: must be >= 1");
   std::vector<RunSpec> out;
   if (!q.scenes_dir.empty()) {
-    if (!fs::is_directory(q.scenes_dir))
-      throw InputError("--scenes " + q.scenes_dir.string() + ": not a folder; pass a folder of scene files");
-    std::vector<fs::path> files;
-    for (const auto& e : fs::directory_iterator(q.scenes_dir))
-      if (e.path().extension() == ".yaml" || e.path().extension() == ".yml") files.push_back(e.path());
-    std::sort(files.begin(), files.end());
-    if (files.empty()) throw InputError("--scenes " + q.scenes_dir.string() + ": no *.yaml scene files in it");
     fs::path name = q.scenes_dir.lexically_normal();
     if (name.filename().empty()) name = name.parent_path();
-    for (const auto& f : files) add_scene(out, name.filename().string(), "", f, methods, q.runs < 0 ? 1 : q.runs, q.seed);
+    add_folder(out, q.scenes_dir, name.filename().string(), methods, q.runs < 0 ? 1 : q.runs, q.seed);
     return out;
   }
   if (q.suite == "scenes") {
@@ -91,8 +119,15 @@ std::vector<RunSpec> make_runs(const SuiteRequest& q) {
     add_maze(out, q, methods, q.runs < 0 ? 1 : q.runs);
   } else if (q.suite == "quick") {
     add_named(out, q, {"cage_small", "tunnel", "maze1"}, "quick", methods, q.runs < 0 ? 1 : q.runs);
+  } else if (q.suite == "generality-dev" || q.suite == "generality-test") {
+    const fs::path dir = q.root / "scenes" / "generality" / q.suite.substr(11);
+    if (!fs::exists(dir / "MANIFEST"))
+      throw InputError(dir.string() + "/MANIFEST: not found; pass --root PROJECT_DIR or generate the set with "
+                       "`regrasp scenes --family all --set " + q.suite.substr(11) + " --out " + dir.string() + "`");
+    add_folder(out, dir, q.suite, methods, q.runs < 0 ? 1 : q.runs, q.seed);
   } else {
-    throw InputError("--suite: unknown suite `" + q.suite + "`; use paper, scenes, maze or quick (or --scenes DIR)");
+    throw InputError("--suite: unknown suite `" + q.suite +
+                     "`; use paper, scenes, maze, quick, generality-dev or generality-test (or --scenes DIR)");
   }
   return out;
 }

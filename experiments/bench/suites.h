@@ -17,7 +17,9 @@ namespace regrasp::bench {
 /// What to run. Suites: `scenes` (the six named scenes x `runs`, default 10, as in the paper), `maze`
 /// (every problem of scenes/maze_sets/MANIFEST, default 1 run), `paper` (both), `quick` (cage_small,
 /// tunnel, maze1 x rmp, rnd x 1 run: a few minutes, for CI). With `scenes_dir`: every *.yaml of that
-/// folder (sorted by name) as suite <folder name>, default 1 run.
+/// folder (sorted by name) as suite <folder name>, default 1 run. `generality-dev`, `generality-test`:
+/// every scene of scenes/generality/{dev,test} (1 run). For a folder with a generality MANIFEST
+/// (`regrasp scenes`) the group is the problem's family and min_regrasps comes from the MANIFEST.
 struct SuiteRequest final {
   std::string suite = "paper";
   std::filesystem::path scenes_dir;   ///< non-empty: run this folder instead of a named suite

@@ -144,7 +144,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       "Cluster: regrasp bench --suite paper --shard $SLURM_ARRAY_TASK_ID/8 --out out/$SLURM_ARRAY_TASK_ID,\n"
       "then regrasp bench-merge out/* --out merged");
   auto a = std::make_shared<BenchArgs>();
-  cmd->add_option("--suite", a->suite, "paper | scenes | maze | quick")->capture_default_str();
+  cmd->add_option("--suite", a->suite, "paper | scenes | maze | quick | generality-dev | generality-test (scenes/generality/SET, 1 run each)")->capture_default_str();
   cmd->add_option("--scenes", a->scenes, "run every *.yaml of this folder as a suite (default 1 run each)");
   cmd->add_option("--methods", a->methods, "comma-separated: rmp,rmpfix,rmpfree,rnd,rndh (default all; quick: rmp,rnd)")
       ->delimiter(',');

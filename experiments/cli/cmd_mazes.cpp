@@ -12,6 +12,15 @@
 
 namespace regrasp::cli {
 
+std::function<void(const std::string&)> elapsed_log(bool quiet) {
+  if (quiet) return {};
+  const auto t0 = std::chrono::steady_clock::now();
+  return [t0](const std::string& line) {
+    const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    std::cerr << "[" << static_cast<int>(t) << " s] " << line << "\n";
+  };
+}
+
 void add_mazes_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
       "mazes",
@@ -63,13 +72,7 @@ void add_mazes_command(CLI::App& app, int& exit_code) {
     for (int i = 0; i < 4; ++i) o.sizes[i] = a->sizes[i];
     o.max_candidates = a->max_candidates;
     o.classify = co;
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto log = [a, t0](const std::string& line) {
-      if (a->quiet) return;
-      const double t = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::cerr << "[" << static_cast<int>(t) << " s] " << line << "\n";
-    };
-    const auto entries = bench::generate_maze_sets(a->out, o, log);
+    const auto entries = bench::generate_maze_sets(a->out, o, elapsed_log(a->quiet));
     std::cout << "wrote " << entries.size() << " problems to " << a->out << " (MANIFEST beside)\n";
     exit_code = 0;
   });

@@ -5,6 +5,9 @@
 /// and turned into exit code 2 with the message on stderr by main().
 #include <CLI/CLI.hpp>
 
+#include <functional>
+#include <string>
+
 namespace regrasp::cli {
 
 void add_info_command(CLI::App& app, int& exit_code);
@@ -13,7 +16,12 @@ void add_map_command(CLI::App& app, int& exit_code);
 void add_plan_command(CLI::App& app, int& exit_code);
 void add_replay_command(CLI::App& app, int& exit_code);
 void add_mazes_command(CLI::App& app, int& exit_code);
+void add_scenes_command(CLI::App& app, int& exit_code);
 void add_bench_command(CLI::App& app, int& exit_code);
 void add_bench_merge_command(CLI::App& app, int& exit_code);
+
+/// A progress log for the generators: each line goes to stderr as "[T s] line" (T seconds since
+/// this call), nothing if `quiet`.
+[[nodiscard]] std::function<void(const std::string&)> elapsed_log(bool quiet);
 
 }  // namespace regrasp::cli

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   regrasp::cli::add_plan_command(app, exit_code);
   regrasp::cli::add_replay_command(app, exit_code);
   regrasp::cli::add_mazes_command(app, exit_code);
+  regrasp::cli::add_scenes_command(app, exit_code);
   regrasp::cli::add_bench_command(app, exit_code);
   regrasp::cli::add_bench_merge_command(app, exit_code);
   try {

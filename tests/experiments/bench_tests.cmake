@@ -5,3 +5,6 @@ regrasp_add_test(test_bench_report SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_bench_
 regrasp_add_test(test_bench_cli SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_bench_cli.cpp LIBS regrasp::bench)
 target_compile_definitions(test_bench_cli PRIVATE REGRASP_BIN="$<TARGET_FILE:regrasp>")
 add_dependencies(test_bench_cli regrasp)
+regrasp_add_test(test_bench_families SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_bench_families.cpp LIBS regrasp::bench)
+target_compile_definitions(test_bench_families PRIVATE REGRASP_BIN="$<TARGET_FILE:regrasp>")
+add_dependencies(test_bench_families regrasp)

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "bench/maze_gen.h"
+#include "bench_test_util.h"
 #include "core/scene.h"
 
 namespace fs = std::filesystem;
@@ -16,20 +17,8 @@ using namespace regrasp::bench;
 
 namespace {
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-/// Every file under `dir` (relative path -> contents).
-std::map<std::string, std::string> tree(const fs::path& dir) {
-  std::map<std::string, std::string> out;
-  for (const auto& e : fs::recursive_directory_iterator(dir))
-    if (e.is_regular_file()) out[fs::relative(e.path(), dir).string()] = slurp(e.path());
-  return out;
-}
+using testing::slurp;
+using testing::tree;
 
 int connected_free_cells(const MazeLayout& l) {
   const auto cells = l.free_cells();

@@ -1,0 +1,133 @@
+#pragma once
+/// \file Scene families for the generality sets (issue 12): seeded generators of maze, staircase,
+/// serpentine and slot problems with their parameters (agent radius, corridor width relative to the
+/// agent, object shape), each problem written as a scene file (DESIGN.md section 2) and classified by
+/// min_regrasps of a regrasp map. Development and test sets come from disjoint seed ranges.
+/// Deterministic for a seed on every platform (SplitMix64, no std distributions).
+#include <array>
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "bench/maze_gen.h"
+
+namespace regrasp::bench {
+
+/// The families, in the order `--family all` generates them: maze, staircase, serpentine, slot.
+[[nodiscard]] const std::vector<std::string>& family_names();
+/// The object shapes: box, stick, cylinder, ell.
+[[nodiscard]] const std::vector<std::string>& object_shapes();
+
+/// Parameters of a family. An unset field is drawn per problem from the seed (the set ranges in
+/// brackets); a set field is used as given and must lie in its valid range (InputError otherwise).
+struct FamilyOptions final {
+  std::string family = "maze";            ///< maze | staircase | serpentine | slot
+  std::optional<double> agent_radius;     ///< m, valid [0.1, 0.25] (sets: 0.10, 0.11, ..., 0.25)
+  /// Corridor (cell) width / agent diameter, valid [1.1, 3] (sets [1.15, 1.5]); grid families only.
+  std::optional<double> corridor;
+  std::optional<std::string> shape;       ///< box | stick | cylinder | ell (slot: stick only)
+  std::optional<double> aspect;           ///< stick length / width, valid [2, 5] (sets 2, 3, 4, 5)
+  /// Longest side of the object / corridor width, valid [0.2, 0.8] (sets [0.4, 0.7]); grid families.
+  std::optional<double> object_size;
+  std::optional<int> size;                ///< maze: cells per side N, valid [7, 40] (sets [7, 40])
+  std::optional<int> corners;             ///< staircase [1, 32], serpentine [2, 32]; valid [1, 60]
+  /// Corridor cells between two rooms: staircase valid [1, 8] (sets [1, 3]); serpentine long runs
+  /// valid [2, 40] (sets [3, 12]).
+  std::optional<int> run;
+  std::optional<int> walls;               ///< slot: dividing walls M, valid [1, 8] (sets [1, 4])
+  /// Slot: clearance per side of the agent's detour gaps (m), valid [0.01, 0.1] (sets [0.01, 0.05]).
+  std::optional<double> clearance;
+  /// Slot: write the dividing walls as STL meshes in millimetres (sets: a third of the problems).
+  std::optional<bool> mesh_walls;
+};
+
+/// Checks the set fields of `o` against their ranges and each other; throws InputError naming the
+/// command-line option (e.g. `--agent-radius`) and the fix.
+void check_family_options(const FamilyOptions& o);
+
+/// A static wall box (m, world frame).
+struct WallBox final {
+  double cx = 0.0, cy = 0.0, sx = 0.0, sy = 0.0;
+};
+
+/// One generated problem, everything needed to write its scene file.
+struct FamilyProblem final {
+  std::string family;
+  std::uint64_t seed = 0;
+  double agent_radius = 0.0;       ///< m
+  std::string shape;               ///< box | stick | cylinder | ell
+  double object_x = 0.0;           ///< object extent along x (m); cylinder: diameter
+  double object_y = 0.0;           ///< along y
+  double object_h = 0.2;           ///< height (m)
+  std::array<double, 4> bounds{};  ///< xmin ymin xmax ymax (m)
+  std::array<double, 2> agent_start{};
+  std::array<double, 2> object_start{};
+  std::array<double, 2> goal_center{};
+  double goal_size = 0.3;          ///< side of the square goal (m)
+  std::vector<WallBox> walls;      ///< box obstacles
+  std::vector<WallBox> mesh_walls; ///< obstacles written as STL meshes in millimetres (slot)
+  std::vector<std::string> layout; ///< grid families: rows, top first ('#' wall, '.' free); for the comment
+  std::string params;              ///< "key=value ..." of the drawn parameters (MANIFEST, comment)
+  int expected_regrasps = -1;      ///< what the construction forces, where it is known analytically
+};
+
+/// The problem of `family` for `seed` (all unset options drawn from the seed). Throws InputError on
+/// bad options or if the options cannot make a valid problem (naming the option to change).
+[[nodiscard]] FamilyProblem make_problem(const FamilyOptions& options, std::uint64_t seed);
+
+/// File names (relative to the scene folder) of the agent URDF and the L-shaped object mesh.
+[[nodiscard]] std::string agent_urdf_name(double radius);
+inline constexpr const char* kEllMeshName = "meshes/ell.obj";
+/// Text of a disc-agent URDF of radius r (m) with joint limits +-limit (m), like robots/disc_agent.urdf.
+[[nodiscard]] std::string agent_urdf(double radius, double limit);
+/// Text of the L-shaped mesh (OBJ, metres, two convex parts, footprint 0.6 x 0.6 m, height 0.4 m).
+[[nodiscard]] std::string ell_mesh_obj();
+
+/// Writes `problem` as out/<name>.yaml plus the URDF, meshes it needs (robots/, meshes/ beside it).
+/// Returns the scene file path.
+std::filesystem::path write_problem(const FamilyProblem& problem, const std::string& name,
+                                    const std::filesystem::path& out, const std::string& comment);
+
+/// The two seed ranges: dev draws candidates from seeds 1, 2, ..., 999999; test from 1000001, ...
+/// 1999999. A family's problem of seed s is make_problem(options, s) in both.
+struct SeedRange final {
+  std::uint64_t first = 1;
+  std::uint64_t last = 999999;
+};
+/// "dev" or "test"; InputError naming --set otherwise.
+[[nodiscard]] SeedRange seed_range(const std::string& set);
+
+/// The column line of a generality MANIFEST (read_manifest() reads it: set = family, params ignored).
+inline constexpr const char* kFamilyManifestColumns = "# name family min_regrasps seed params";
+
+/// Options of generate_family_set().
+struct FamilySetOptions final {
+  std::vector<std::string> families{"maze"};  ///< in this order
+  std::string set = "dev";                    ///< dev | test
+  int count = 10;                             ///< problems kept per family, >= 1
+  FamilyOptions family;                       ///< family field ignored (taken from `families`)
+  ClassifyOptions classify;
+  int max_candidates = 1000;                  ///< per family; InputError after this many
+};
+
+/// One line of a generality MANIFEST.
+struct FamilyEntry final {
+  std::string name;
+  std::string family;
+  int min_regrasps = -1;
+  std::uint64_t seed = 0;
+  std::string params;
+  double classify_s = 0.0;  ///< map classification time (s), not written to the MANIFEST
+};
+
+/// Generates `count` problems per family into out/ (candidates from the set's seed range in order;
+/// one whose map has no start-to-goal path is discarded), names them <family>_<set>_<NNN>, writes
+/// out/MANIFEST (name family min_regrasps seed params) and returns the entries. Removes stale
+/// *.yaml of an earlier run first. `log` (may be empty) gets one line per candidate.
+std::vector<FamilyEntry> generate_family_set(const std::filesystem::path& out, const FamilySetOptions& options,
+                                             const std::function<void(const std::string&)>& log = {});
+
+}  // namespace regrasp::bench

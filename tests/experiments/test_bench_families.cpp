@@ -1,0 +1,241 @@
+// The generality scene families: valid scenes for every family, deterministic files, disjoint dev and
+// test seeds, the map's min_regrasps where the construction fixes it, `regrasp scenes` errors, and the
+// min_regrasps column of the bench.
+#include <catch2/catch.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "bench/results.h"
+#include "bench/scene_families.h"
+#include "bench/suites.h"
+#include "bench_test_util.h"
+#include "core/scene.h"
+
+namespace fs = std::filesystem;
+using namespace regrasp;
+using namespace regrasp::bench;
+
+namespace {
+
+fs::path temp_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("regrasp_test_families_" + name);
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+using testing::sh;
+using testing::slurp;
+using testing::tree;
+
+/// Small instances whose fewest regrasps the construction fixes (agent 0.2 m, 0.5 m corridors, box
+/// 0.25 m: the agent never fits beside the object in a corridor).
+FamilyOptions small(const std::string& family) {
+  FamilyOptions o;
+  o.family = family;
+  o.agent_radius = 0.2;
+  if (family != "slot") {
+    o.corridor = 1.25;
+    o.shape = "box";
+    o.object_size = 0.5;
+  }
+  return o;
+}
+
+ClassifyOptions quick_classify() {
+  ClassifyOptions c;
+  c.voxel = 0.025;
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("every family writes scenes that load, with the agent and object starting free", "[bench][families]") {
+  const fs::path d = temp_dir("valid");
+  std::set<std::string> shapes;
+  std::set<std::string> radii;
+  for (const auto& family : family_names()) {
+    FamilyOptions o;
+    o.family = family;
+    if (family == "maze") o.size = 13;  // keep the files small; sizes are checked below
+    if (family != "maze") o.corners = 6;
+    for (std::uint64_t seed = 1; seed <= 25; ++seed) {
+      const FamilyProblem p = make_problem(o, seed);
+      const std::string name = family + "_" + std::to_string(seed);
+      const fs::path file = write_problem(p, name, d, "test");
+      INFO(file.string() << ": " << p.params);
+      Scene s;
+      REQUIRE_NOTHROW(s = load_scene(file));  // load_scene rejects starts in collision or out of bounds
+      CHECK(s.agent.radius == Approx(p.agent_radius));
+      CHECK(s.agent.radius >= 0.1 - 1e-9);
+      CHECK(s.agent.radius <= 0.25 + 1e-9);
+      CHECK(s.agent_center_bounds().contains(s.agent_start));
+      shapes.insert(p.shape);
+      radii.insert(agent_urdf_name(p.agent_radius));
+      // The same seed gives the same problem; another seed another one.
+      CHECK(make_problem(o, seed).params == p.params);
+      CHECK(make_problem(o, seed).walls.size() == p.walls.size());
+    }
+  }
+  CHECK(shapes == std::set<std::string>(object_shapes().begin(), object_shapes().end()));
+  CHECK(radii.size() >= 8);
+}
+
+TEST_CASE("maze sizes span 7 to 40 cells and the largest loads", "[bench][families]") {
+  const fs::path d = temp_dir("maze_sizes");
+  FamilyOptions o = small("maze");
+  for (int n : {7, 40}) {
+    o.size = n;
+    const FamilyProblem p = make_problem(o, 3);
+    REQUIRE(static_cast<int>(p.layout.size()) == n);
+    CHECK(p.bounds[2] - p.bounds[0] == Approx(0.5 * n));
+    REQUIRE_NOTHROW(load_scene(write_problem(p, "maze_" + std::to_string(n), d, "test")));
+  }
+}
+
+TEST_CASE("the map needs one regrasp per staircase or serpentine corner and one per single slot wall",
+          "[bench][families][classify]") {
+  const fs::path d = temp_dir("classify");
+  GraspSet grasps;  // same agent and object for the grid families
+  for (const std::string family : {"staircase", "serpentine"}) {
+    for (int k : {2, 3}) {
+      FamilyOptions o = small(family);
+      o.corners = k;
+      o.run = 2;
+      const FamilyProblem p = make_problem(o, 7);
+      REQUIRE(p.expected_regrasps == k);
+      const fs::path file = write_problem(p, family + std::to_string(k), d, "test");
+      INFO(file.string());
+      CHECK(classify_scene(file, quick_classify(), grasps) == k);
+    }
+  }
+  FamilyOptions o = small("slot");
+  o.walls = 1;
+  o.aspect = 4;
+  o.clearance = 0.01;
+  for (std::uint64_t seed : {1, 2}) {
+    const FamilyProblem p = make_problem(o, seed);
+    REQUIRE(p.expected_regrasps == 1);
+    const fs::path file = write_problem(p, "slot" + std::to_string(seed), d, "test");
+    INFO(file.string() << ": " << p.params);
+    GraspSet stick;
+    CHECK(classify_scene(file, quick_classify(), stick) == 1);
+  }
+}
+
+TEST_CASE("a slot's detour gap is 2r + 2c and the stick cannot pass it", "[bench][families]") {
+  FamilyOptions o = small("slot");
+  o.clearance = 0.01;
+  o.walls = 2;
+  o.mesh_walls = true;
+  const FamilyProblem p = make_problem(o, 5);
+  CHECK(p.params.find("gap=0.420") != std::string::npos);
+  CHECK(p.object_x > 0.42 + 0.05 - 1e-9);       // longer than the gap
+  CHECK(p.object_y + 0.06 <= 0.4 - 0.04 + 1e-9);  // slot narrower than the agent
+  CHECK(p.mesh_walls.size() == 4);              // two pieces per dividing wall
+  const fs::path d = temp_dir("slot_mesh");
+  const fs::path file = write_problem(p, "slot_mesh", d, "test");
+  CHECK(slurp(file).find("scale: 0.001") != std::string::npos);
+  const Scene s = load_scene(file);
+  int meshes = 0;
+  for (const auto& ob : s.obstacles) meshes += std::holds_alternative<MeshShape>(ob.shape);
+  CHECK(meshes == 4);
+}
+
+TEST_CASE("a set is deterministic, dev and test seeds are disjoint, the MANIFEST is read by the bench",
+          "[bench][families][classify]") {
+  FamilySetOptions o;
+  o.families = {"staircase", "slot"};
+  o.count = 2;
+  o.family.agent_radius = 0.2;
+  o.family.corners = 2;
+  o.family.walls = 1;
+  o.classify = quick_classify();
+  const fs::path a = temp_dir("set_a"), b = temp_dir("set_b"), t = temp_dir("set_test");
+  const auto ea = generate_family_set(a, o, {});
+  generate_family_set(b, o, {});
+  REQUIRE(ea.size() == 4);
+  CHECK(tree(a) == tree(b));
+  o.set = "test";
+  const auto et = generate_family_set(t, o, {});
+  std::set<std::uint64_t> dev_seeds, test_seeds;
+  for (const auto& e : ea) dev_seeds.insert(e.seed);
+  for (const auto& e : et) test_seeds.insert(e.seed);
+  for (auto s : dev_seeds) CHECK(s <= seed_range("dev").last);
+  for (auto s : test_seeds) CHECK(s >= seed_range("test").first);
+  CHECK(seed_range("dev").last < seed_range("test").first);
+  CHECK(slurp(a / "staircase_dev_001.yaml") != slurp(t / "staircase_test_001.yaml"));
+  for (const auto& e : ea) {
+    CHECK(e.min_regrasps >= 1);
+    CHECK(fs::exists(a / (e.name + ".yaml")));
+  }
+  // The bench takes group (family) and min_regrasps from the MANIFEST.
+  SuiteRequest q;
+  q.scenes_dir = a;
+  q.methods = {"rmp"};
+  const auto runs = make_runs(q);
+  REQUIRE(runs.size() == 4);
+  for (const auto& r : runs) {
+    const auto it = std::find_if(ea.begin(), ea.end(), [&](const FamilyEntry& e) { return e.name == r.scene; });
+    REQUIRE(it != ea.end());
+    CHECK(r.group == it->family);
+    CHECK(r.min_regrasps == it->min_regrasps);
+  }
+}
+
+TEST_CASE("results.csv carries min_regrasps last and still reads files without it", "[bench][families]") {
+  const fs::path d = temp_dir("csv");
+  RunResult r;
+  r.spec = {"generality-dev", "slot", "slot_dev_001", "x.yaml", "rmp", 1, 3};
+  r.status = "solved";
+  write_results(d / "new.csv", {r});
+  const std::string text = slurp(d / "new.csv");
+  CHECK(text.substr(0, text.find('\n')).ends_with(",exit_code,min_regrasps"));
+  CHECK(read_results(d / "new.csv").at(0).spec.min_regrasps == 3);
+  std::ofstream(d / "old.csv") << "suite,group,scene,scene_file,method,seed,solved,validated,time_s,map_time_s,"
+                                  "refine_time_s,nlp_solves,regrasps,status,wall_s,exit_code\n"
+                                  "maze,r1,r1_01,a.yaml,rmp,1,true,true,1,0.5,0.5,3,1,solved,1.2,0\n";
+  const auto old = read_results(d / "old.csv");
+  REQUIRE(old.size() == 1);
+  CHECK(old[0].spec.min_regrasps == -1);
+  CHECK(old[0].regrasps == 1);
+}
+
+TEST_CASE("regrasp scenes: bad options exit 2 naming the option", "[bench][families][cli]") {
+  const std::string bin = REGRASP_BIN;
+  const fs::path d = temp_dir("cli");
+  const auto run = [&](const std::string& args) {
+    return sh(bin + " scenes --quiet --out " + (d / "out").string() + " " + args + " 2> " + (d / "err").string());
+  };
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"--family tree", "--family"},
+      {"--count 0", "--count"},
+      {"--family maze --size -3", "--size"},
+      {"--family maze --size 41", "--size"},
+      {"--agent-radius 0.3", "--agent-radius"},
+      {"--agent-radius -0.1", "--agent-radius"},
+      {"--family maze --corridor 1.0", "--corridor"},
+      {"--family slot --agent-radius 0.1 --aspect 2 --clearance 0.05", "--aspect"},
+      {"--family slot --shape box", "--shape"},
+      {"--family maze --walls 2", "--walls"},
+      {"--set train", "--set"},
+      {"--family staircase --corners -1", "--corners"},
+      {"--shape sphere", "--shape"},
+  };
+  for (const auto& [args, option] : cases) {
+    INFO(args);
+    CHECK(run(args) == 2);
+    CHECK(slurp(d / "err").find(option) != std::string::npos);
+  }
+  CHECK(!fs::exists(d / "out" / "MANIFEST"));
+  CHECK(sh(bin + " scenes --help > " + (d / "help").string()) == 0);
+  const std::string help = slurp(d / "help");
+  for (const char* opt : {"--family", "--set", "--count", "--agent-radius", "--corridor", "--shape", "--aspect",
+                          "--clearance", "--walls", "--corners", "--size"})
+    CHECK(help.find(opt) != std::string::npos);
+}
