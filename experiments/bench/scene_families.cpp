@@ -544,8 +544,12 @@ std::string ell_mesh_obj() {
 
 fs::path write_problem(const FamilyProblem& p, const std::string& name, const fs::path& out, const std::string& comment) {
   const std::string robot = agent_urdf_name(p.agent_radius);
-  const double limit = std::ceil(std::max({std::abs(p.bounds[0]), std::abs(p.bounds[1]), p.bounds[2], p.bounds[3]}) + 1.0);
-  write_file(out / robot, agent_urdf(p.agent_radius, limit));
+  // One URDF per radius, shared by every scene of the folder: its joint limits must not depend on
+  // the scene, so they are wider than any scene's bounds (which then bound the agent alone).
+  if (std::max({-p.bounds[0], -p.bounds[1], p.bounds[2], p.bounds[3]}) > kAgentJointLimit)
+    throw InputError("the scene is wider than the agent's joint limits (+-" + fmt("%g", kAgentJointLimit) +
+                     " m); lower --size, --corners or --run");
+  write_file(out / robot, agent_urdf(p.agent_radius, kAgentJointLimit));
   std::ostringstream y;
   std::istringstream lines(comment);
   for (std::string line; std::getline(lines, line);) y << "# " << line << "\n";

@@ -81,6 +81,8 @@ struct FamilyProblem final {
 /// File names (relative to the scene folder) of the agent URDF and the L-shaped object mesh.
 [[nodiscard]] std::string agent_urdf_name(double radius);
 inline constexpr const char* kEllMeshName = "meshes/ell.obj";
+/// Joint limits (m) of the generated agent URDFs: one file per radius serves every scene beside it.
+inline constexpr double kAgentJointLimit = 500.0;
 /// Text of a disc-agent URDF of radius r (m) with joint limits +-limit (m), like robots/disc_agent.urdf.
 [[nodiscard]] std::string agent_urdf(double radius, double limit);
 /// Text of the L-shaped mesh (OBJ, metres, two convex parts, footprint 0.6 x 0.6 m, height 0.4 m).

@@ -86,6 +86,22 @@ TEST_CASE("every family writes scenes that load, with the agent and object start
   CHECK(radii.size() >= 8);
 }
 
+TEST_CASE("scenes of every size share one agent URDF per radius", "[bench][families]") {
+  // A later, smaller scene must not narrow the joint limits of an earlier, larger one beside it.
+  const fs::path d = temp_dir("shared_urdf");
+  FamilyOptions o = small("maze");
+  std::vector<fs::path> files;
+  for (int n : {40, 7}) {
+    o.size = n;
+    files.push_back(write_problem(make_problem(o, 11), "maze_" + std::to_string(n), d, "test"));
+  }
+  for (const auto& f : files) {
+    INFO(f.string());
+    const Scene s = load_scene(f);
+    CHECK(s.agent_center_bounds().size().x() == Approx(s.bounds.size().x() - 0.4));
+  }
+}
+
 TEST_CASE("maze sizes span 7 to 40 cells and the largest loads", "[bench][families]") {
   const fs::path d = temp_dir("maze_sizes");
   FamilyOptions o = small("maze");

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- The regrasp disc agent of radius 0.180 m (written by `regrasp scenes`): a cylinder translating
-     in the plane through two prismatic joints (x, then y), joint limits +-7.0 m. -->
+     in the plane through two prismatic joints (x, then y), joint limits +-500.0 m. -->
 <robot name="disc_agent_r180">
   <link name="world"/>
   <link name="slider_x">
@@ -13,10 +13,10 @@
   </link>
   <joint name="x" type="prismatic">
     <parent link="world"/><child link="slider_x"/><origin xyz="0 0 0.1"/>
-    <axis xyz="1 0 0"/><limit lower="-7.0" upper="7.0" effort="100" velocity="2.0"/>
+    <axis xyz="1 0 0"/><limit lower="-500.0" upper="500.0" effort="100" velocity="2.0"/>
   </joint>
   <joint name="y" type="prismatic">
     <parent link="slider_x"/><child link="agent"/>
-    <axis xyz="0 1 0"/><limit lower="-7.0" upper="7.0" effort="100" velocity="2.0"/>
+    <axis xyz="0 1 0"/><limit lower="-500.0" upper="500.0" effort="100" velocity="2.0"/>
   </joint>
 </robot>
