@@ -86,12 +86,12 @@ TEST_CASE("bench --shard slices merge into the same tables as one bench", "[benc
 
 TEST_CASE("bench: a shard with no runs (more shards than runs) is an empty, mergeable result", "[bench][cli]") {
   const std::string bin = REGRASP_BIN;
-  const std::string scenes = std::string(REGRASP_SOURCE_DIR) + "/scenes/test";  // two scene files
+  const std::string scenes = std::string(REGRASP_SOURCE_DIR) + "/scenes/test";  // fewer than 100 scene files
   const fs::path out = temp_dir("empty_shard");
-  CHECK(sh(bin + " bench --scenes " + scenes + " --methods rmp --shard 3/4 --dry-run > " +
+  CHECK(sh(bin + " bench --scenes " + scenes + " --methods rmp --shard 99/100 --dry-run > " +
            (out / "list.txt").string()) == 0);
   CHECK(slurp(out / "list.txt").empty());
-  CHECK(sh(bin + " bench --scenes " + scenes + " --methods rmp --shard 3/4 --quiet --out " + (out / "b").string()) == 0);
+  CHECK(sh(bin + " bench --scenes " + scenes + " --methods rmp --shard 99/100 --quiet --out " + (out / "b").string()) == 0);
   CHECK(regrasp::bench::read_results(out / "b" / "results.csv").empty());
   CHECK(fs::exists(out / "b" / "table1.md"));
 }
