@@ -97,6 +97,7 @@ NlpOptions options_for_seed(const Problem& problem, nlp::SkeletonSpec& spec, nlp
 std::pair<nlp::TrajectoryResult, NlpOptions> solve_with_margins(
     const Problem& problem, nlp::SkeletonSpec& spec, nlp::TrajectoryValues& guess, const std::vector<bool>& narrow,
     const NlpOptions& options, double step_scale, Deadline deadline, int& nlp_solves) {
+  spec.step_margins.clear();  // the comfortable margin everywhere (a spec reused from a tight solve)
   auto res = nlp::solve_trajectory(problem, spec, guess, options, deadline);
   ++nlp_solves;
   if (res.feasible || res.status == "deadline" ||

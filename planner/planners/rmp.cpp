@@ -6,6 +6,7 @@
 #include <set>
 #include <utility>
 
+#include "core/error.h"
 #include "map/graph_search.h"
 #include "map/regrasp_plans.h"
 #include "planners/planner_util.h"
@@ -86,7 +87,18 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
   const auto t_map = Clock::now();
   GraspOptions grasp_options = options_.grasps;
   grasp_options.seed = options_.seed;
-  RegraspPlans plans = find_regrasp_plans(*problem.world, grasp_options, options_.map);
+  grasp_options.deadline = std::min(grasp_options.deadline, termination.deadline);
+  MapOptions map_options = options_.map;
+  map_options.deadline = std::min(map_options.deadline, termination.deadline);
+  RegraspPlans plans;
+  try {
+    plans = find_regrasp_plans(*problem.world, grasp_options, map_options);
+  } catch (const TimeLimitReached& e) {  // the time limit ran out while the map was built
+    result.status = PlanStatus::kTimeout;
+    result.message = std::string("time limit reached while building the regrasp map: ") + e.what();
+    result.stats.map_s = result.stats.total_s = seconds_since(t0);
+    return result;
+  }
   result.stats.map_s = seconds_since(t_map);
   result.stats.min_regrasps = plans.min_regrasps;
   trace(options_.verbose, t0, "map", "voxel " + std::to_string(plans.map.grid.voxel) + " m, " +

@@ -189,3 +189,28 @@ TEST_CASE("RMP solves a slot with agent detours of 1 cm clearance", "[planners][
   CHECK(r.plan.regrasps() >= 1);
   CHECK(r.plan.regrasps() <= r.stats.min_regrasps + 2);
 }
+
+TEST_CASE("RMP stops at a time limit that runs out while its map is built", "[planners]") {
+  // The map of Maze3 takes ~0.3 s (grasp NLPs and scores); a 20 ms limit ends inside it.
+  Fixture f(load_scene(scene_path("maze3")));
+  PlannerOptions options;
+  options.root_lgp_budget_s = 0.0;  // straight to the map
+  const auto t0 = std::chrono::steady_clock::now();
+  const PlanResult r = make_planner("rmp", options)->solve(f.problem(), Termination::after(0.02));
+  INFO(r.message);
+  CHECK(r.status == PlanStatus::kTimeout);
+  CHECK(r.plan.phases.empty());
+  CHECK(elapsed(t0) < 10.0);  // generous: the limit is honoured, not its tightness (a benchmark's job)
+}
+
+TEST_CASE("RMP solves r2_03 (a narrow-margin re-solve, then a shorter-step one of the same skeleton)", "[planners]") {
+  // Its final solve_lgp re-solves a skeleton with shorter steps after a narrow-margin solve: the
+  // per-step margins of the first must not leak into the second (they did: an InputError, exit 2).
+  Fixture f(load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes/maze_sets/r2/r2_03.yaml"));
+  PlannerOptions options;
+  options.seed = 1;
+  const PlanResult r = make_planner("rmp", options)->solve(f.problem(), Termination::after(60.0));
+  INFO(r.message);
+  REQUIRE(r.status == PlanStatus::kSolved);
+  check_plan_shape(f.scene, r.plan);
+}
