@@ -93,7 +93,9 @@ TEST_CASE("every planner solves Maze1, which needs a regrasp", "[planners][maze1
 TEST_CASE("RMP variants finish where goal areas touch the goal only along its edge", "[planners]") {
   // scenes/test/goal_edge.yaml (the case of the public puzzle auto_a11_6 in a scene of our own): the
   // goal areas' only cell centres in the goal lie 1 mm inside its edge, none in the goal the planners
-  // aim for. area_place_region() then places in the goal itself (its own test is in test_planner_util).
+  // aim for. area_place_region() then places in the goal itself. Here the planners finish without that
+  // rule too (the place still lands inside the goal); test_planner_util's test is the one that fails
+  // without it.
   Fixture f(load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes/test/goal_edge.yaml"));
   for (const std::string method : {"rmp", "rmpfree"}) {
     DYNAMIC_SECTION(method) {
