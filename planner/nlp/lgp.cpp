@@ -69,8 +69,8 @@ std::optional<Vec2> placement(const Problem& problem, const Rect& region, const 
   return nlp::find_placement(problem, region, p_OA, options.min_margin_m, centre_first, rng);
 }
 
-/// The NLP options for a seed whose comfortable NLP failed: the comfortable margin unless some
-/// phase's seed path exists only below it (a detour or slot with less room than margin_m; seed_path).
+/// The NLP options for a seed whose comfortable NLP failed and some of whose phases' seed paths exist
+/// only below margin_m (`narrow`: a detour or slot with less room; seed_path).
 /// Then the seed and step rule are redone for the narrow-passage margin min_margin_m, which the steps
 /// of those phases keep; the other phases keep margin_m (spec.step_margins).
 NlpOptions options_for_seed(const Problem& problem, nlp::SkeletonSpec& spec, nlp::TrajectoryValues& guess,
@@ -79,7 +79,6 @@ NlpOptions options_for_seed(const Problem& problem, nlp::SkeletonSpec& spec, nlp
   spec.step_margins.clear();
   if (options.min_margin_m >= options.margin_m || spec.keyframes || narrow.size() != spec.steps.size())
     return options;
-  if (std::none_of(narrow.begin(), narrow.end(), [](bool b) { return b; })) return options;
   NlpOptions tight = options;
   tight.margin_m = options.min_margin_m;
   spec.max_step = step_scale * max_step(problem, tight);

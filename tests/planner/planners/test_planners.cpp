@@ -52,6 +52,19 @@ void check_plan_shape(const Scene& scene, const Plan& plan) {
   }
 }
 
+/// The plan of `method` (seed 1) for the scene at `relative` (to the project root), asserted solved
+/// and well formed.
+PlanResult solved_seed1(const std::string& relative, const std::string& method = "rmp", double limit = 60.0) {
+  Fixture f(load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / relative));
+  PlannerOptions options;
+  options.seed = 1;
+  PlanResult r = make_planner(method, options)->solve(f.problem(), Termination::after(limit));
+  INFO(method << " on " << relative << ": " << r.message);
+  REQUIRE(r.status == PlanStatus::kSolved);
+  check_plan_shape(f.scene, r.plan);
+  return r;
+}
+
 }  // namespace
 
 TEST_CASE("every planner solves Cage-Small and returns a well-formed plan", "[planners]") {
@@ -96,16 +109,9 @@ TEST_CASE("RMP variants finish where goal areas touch the goal only along its ed
   // aim for. area_place_region() then places in the goal itself. Here the planners finish without that
   // rule too (the place still lands inside the goal); test_planner_util's test is the one that fails
   // without it.
-  Fixture f(load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes/test/goal_edge.yaml"));
   for (const std::string method : {"rmp", "rmpfree"}) {
     DYNAMIC_SECTION(method) {
-      PlannerOptions options;
-      options.seed = 1;
-      const PlanResult r = make_planner(method, options)->solve(f.problem(), Termination::after(30.0));
-      INFO(r.message);
-      REQUIRE(r.status == PlanStatus::kSolved);
-      check_plan_shape(f.scene, r.plan);
-      CHECK(r.stats.nlp_solves < 50);
+      CHECK(solved_seed1("scenes/test/goal_edge.yaml", method, 30.0).stats.nlp_solves < 50);
     }
   }
 }
@@ -180,13 +186,7 @@ TEST_CASE("RMP solves a slot with agent detours of 1 cm clearance", "[planners][
   // scenes/test/slot_detour.yaml: the stick passes a slot through a thick wall and the agent walks
   // round through 0.38 m gaps (agent 0.36 m): free windows for the agent's centre and the carried
   // stick narrower than a 5 cm seed-grid cell, and than the NLP's 13 mm comfort margin allows.
-  Fixture f(load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes/test/slot_detour.yaml"));
-  PlannerOptions options;
-  options.seed = 1;
-  const PlanResult r = make_planner("rmp", options)->solve(f.problem(), Termination::after(60.0));
-  INFO(r.message);
-  REQUIRE(r.status == PlanStatus::kSolved);
-  check_plan_shape(f.scene, r.plan);
+  const PlanResult r = solved_seed1("scenes/test/slot_detour.yaml");
   CHECK(r.stats.min_regrasps == 1);
   CHECK(r.plan.regrasps() >= 1);
   CHECK(r.plan.regrasps() <= r.stats.min_regrasps + 2);
@@ -208,11 +208,5 @@ TEST_CASE("RMP stops at a time limit that runs out while its map is built", "[pl
 TEST_CASE("RMP solves r2_03 (a narrow-margin re-solve, then a shorter-step one of the same skeleton)", "[planners]") {
   // Its final solve_lgp re-solves a skeleton with shorter steps after a narrow-margin solve: the
   // per-step margins of the first must not leak into the second (they did: an InputError, exit 2).
-  Fixture f(load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes/maze_sets/r2/r2_03.yaml"));
-  PlannerOptions options;
-  options.seed = 1;
-  const PlanResult r = make_planner("rmp", options)->solve(f.problem(), Termination::after(60.0));
-  INFO(r.message);
-  REQUIRE(r.status == PlanStatus::kSolved);
-  check_plan_shape(f.scene, r.plan);
+  (void)solved_seed1("scenes/maze_sets/r2/r2_03.yaml");
 }
