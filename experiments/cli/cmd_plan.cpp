@@ -31,6 +31,7 @@ struct PlanArgs {
   bool verbose = false;
   double margin = -1.0;
   double narrow_margin = -1.0;
+  bool no_agent_reach = false;
 };
 
 int run_plan(const PlanArgs& a) {
@@ -47,6 +48,7 @@ int run_plan(const PlanArgs& a) {
   options.grasps.count = a.grasps;
   options.lgp.max_depth = a.depth;
   options.verbose = a.verbose;
+  options.agent_reach = !a.no_agent_reach;
   if (a.margin >= 0.0) {
     for (NlpOptions* o : {&options.nlp, &options.lgp.nlp}) {
       o->margin_m = a.margin;
@@ -155,6 +157,9 @@ void add_plan_command(CLI::App& app, int& exit_code) {
                 "optimizer's margin where no seed path keeps --margin (at most --margin)",
                 clearance::kNarrowM);
   cmd->add_option("--narrow-margin", args->narrow_margin, narrow_help)->check(CLI::Range(0.0, 0.1));
+  cmd->add_flag("--no-agent-reach", args->no_agent_reach,
+                "RMP family: attempt map states and regrasps without checking that the agent can walk round "
+                "the resting object to the grasp (the paper's refinement; PlannerOptions::agent_reach)");
   cmd->add_flag("-v,--verbose", args->verbose, "trace every NLP attempt of the search on stderr");
   cmd->callback([args, &exit_code] { exit_code = run_plan(*args); });
 }

@@ -16,6 +16,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 double weight_of(const RegraspMap& map, const MapState& state, int e) {
+  if (!state.blocked.empty() && state.blocked[static_cast<size_t>(e)]) return kInf;
   const MapEdge& edge = map.edges[e];
   return -std::log(std::min(state.phi[edge.a], state.phi[edge.b]) - map.weight_epsilon) +
          (edge.regrasp ? map.regrasp_weight : 0.0);
@@ -88,6 +89,25 @@ void update(const RegraspMap& map, MapState& state, int node, bool succeeded, co
   check_node(map, node, "update");
   const double p = state.phi[node];
   set_phi(map, state, node, succeeded ? p + rule.success_gain * (1.0 - p) : p * rule.failure_factor, rule);
+}
+
+void block_edges(const RegraspMap& map, MapState& state, const std::vector<std::pair<int, int>>& pairs) {
+  state.blocked.resize(map.edges.size(), 0);
+  bool changed = false;
+  for (const auto& [a, b] : pairs) {
+    check_node(map, a, "block_edges");
+    check_node(map, b, "block_edges");
+    for (int i = map.adjacency_offsets[a]; i < map.adjacency_offsets[a + 1]; ++i) {
+      const int e = map.adjacency[i];
+      const MapEdge& edge = map.edges[e];
+      if (!((edge.a == a && edge.b == b) || (edge.a == b && edge.b == a)) || state.blocked[static_cast<size_t>(e)])
+        continue;
+      state.blocked[static_cast<size_t>(e)] = 1;
+      state.weight[e] = kInf;
+      changed = true;
+    }
+  }
+  if (changed) find_paths(map, state);
 }
 
 int best_start_node(const RegraspMap& map, const MapState& state) {

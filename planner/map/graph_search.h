@@ -3,6 +3,7 @@
 /// (`find_paths`), path extraction, the fewest regrasps (0-1 BFS), the refinement's `next` and
 /// `update`. The map is immutable; everything a query changes lives in MapState.
 #include <limits>
+#include <utility>
 #include <vector>
 
 #include "map/regrasp_map.h"
@@ -16,6 +17,7 @@ struct MapState final {
                                  ///< (+ RegraspMap::regrasp_weight on regrasp edges)
   std::vector<double> distance;  ///< per node: weighted distance to the nearest goal node (inf: none)
   std::vector<int> next;         ///< per node: next node on a shortest path to a goal (-1 at a goal or none)
+  std::vector<char> blocked;     ///< per edge: refuted by the refinement (block_edge), weight infinite
 };
 
 /// How update() changes the phi of a node after an attempted refinement.
@@ -36,6 +38,11 @@ void find_paths(const RegraspMap& map, MapState& state);
 void update(const RegraspMap& map, MapState& state, int node, bool succeeded, const UpdateRule& rule = {});
 /// Sets the phi of `node` (clamped to [min_phi, 1]), recomputes its edge weights and find_paths().
 void set_phi(const RegraspMap& map, MapState& state, int node, double phi, const UpdateRule& rule = {});
+
+/// Removes the edge between the nodes of each pair from every later path (weight infinite: a
+/// refinement found the connection impossible, e.g. a regrasp the agent cannot walk round the object
+/// for) and reruns find_paths() once. Pairs that share no edge are ignored.
+void block_edges(const RegraspMap& map, MapState& state, const std::vector<std::pair<int, int>>& pairs);
 
 /// Start node with the smallest goal distance, or -1 if no start node reaches a goal.
 [[nodiscard]] int best_start_node(const RegraspMap& map, const MapState& state);

@@ -20,6 +20,20 @@ struct Grid {
   [[nodiscard]] bool inside(int i, int j) const { return i >= 0 && j >= 0 && i < nx && j < ny; }
 };
 
+/// The grid of `cell` (m) centred in `box`; empty for an empty box, a cell <= 0 or more than 1e12
+/// cells (beyond any search budget).
+std::optional<Grid> grid_in(const Rect& box, double cell) {
+  if (box.empty() || !(cell > 0.0)) return std::nullopt;
+  const double cells_x = std::floor(box.size().x() / cell), cells_y = std::floor(box.size().y() / cell);
+  if (!(cells_x * cells_y <= 1e12)) return std::nullopt;
+  Grid g;
+  g.cell = cell;
+  g.nx = std::max(1, static_cast<int>(cells_x));
+  g.ny = std::max(1, static_cast<int>(cells_y));
+  g.origin = box.center() - 0.5 * cell * Vec2(g.nx - 1, g.ny - 1);
+  return g;
+}
+
 /// Lazily evaluated free cells, stored sparsely: a search touches a thin band of a fine grid.
 class CellCache {
  public:
@@ -74,15 +88,9 @@ struct Node {
 
 std::vector<Vec2> grid_path(const Rect& box, double cell, const Vec2& start, const Vec2& goal,
                             const FreeFn& free, const GridSearchOptions& options) {
-  if (box.empty() || !(cell > 0.0)) return {};
-  const double cells_x = std::floor(box.size().x() / cell), cells_y = std::floor(box.size().y() / cell);
-  if (!(cells_x * cells_y <= 1e12)) return {};  // beyond any search budget
-  Grid g;
-  g.cell = cell;
-  g.nx = std::max(1, static_cast<int>(cells_x));
-  g.ny = std::max(1, static_cast<int>(cells_y));
-  // Centre the cells in the box.
-  g.origin = box.center() - 0.5 * cell * Vec2(g.nx - 1, g.ny - 1);
+  const auto grid = grid_in(box, cell);
+  if (!grid) return {};
+  const Grid& g = *grid;
   CellCache cells(g, free);
   const int radius = std::max(2, static_cast<int>(std::ceil(options.snap_radius_m / cell)));
   const long long s = snap(g, cells, start, radius), t = snap(g, cells, goal, radius);
@@ -181,8 +189,68 @@ std::vector<Vec2> seed_path(const Rect& box, double cell, const Vec2& start, con
       if (narrow) *narrow = true;
       return path;
     }
+    // The same necessary condition on this grid: if it fails, no finer grid can succeed.
+    if (h * 0.5 >= min_cell - 1e-12 &&
+        grid_path(box, h, start, goal, free_at(min_clearance - h / std::sqrt(2.0)), fine).empty())
+      return {};
   }
   return {};
+}
+
+Reach reachable(const Rect& box, double cell, const Vec2& start, const std::vector<Vec2>& targets,
+                const FreeFn& free, int max_cells, Deadline deadline) {
+  Reach out;
+  out.reached.assign(targets.size(), false);
+  if (targets.empty()) return out;
+  const auto grid = grid_in(box, cell);
+  if (!grid) {
+    out.complete = false;
+    return out;
+  }
+  const Grid& g = *grid;
+  CellCache cells(g, free);
+  auto cell_of = [&](const Vec2& p) {
+    const Vec2 q = (p - g.origin) / g.cell;
+    return std::pair<int, int>(static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y())));
+  };
+  // Each target is reached through its own cell or one of the 8 around it.
+  std::unordered_map<long long, std::vector<size_t>> waiting;
+  for (size_t t = 0; t < targets.size(); ++t) {
+    const auto [ti, tj] = cell_of(targets[t]);
+    for (int dj = -1; dj <= 1; ++dj)
+      for (int di = -1; di <= 1; ++di)
+        if (g.inside(ti + di, tj + dj)) waiting[g.index(ti + di, tj + dj)].push_back(t);
+  }
+  size_t left = targets.size();
+  std::unordered_map<long long, char> seen;
+  std::vector<std::pair<int, int>> stack;
+  auto visit = [&](int i, int j) {
+    if (!cells(i, j) || !seen.try_emplace(g.index(i, j), 1).second) return;
+    stack.emplace_back(i, j);
+    if (auto it = waiting.find(g.index(i, j)); it != waiting.end()) {
+      for (size_t t : it->second)
+        if (!out.reached[t]) { out.reached[t] = true; --left; }
+    }
+  };
+  const auto [si, sj] = cell_of(start);
+  visit(si, sj);
+  if (stack.empty())  // the start cell is not free: join a free 8-neighbour
+    for (int dj = -1; dj <= 1; ++dj)
+      for (int di = -1; di <= 1; ++di) visit(si + di, sj + dj);
+  int visited = 0;
+  while (!stack.empty() && left > 0) {
+    if (++visited > max_cells ||
+        (visited % 512 == 0 && std::chrono::steady_clock::now() >= deadline)) {
+      out.complete = false;
+      return out;
+    }
+    const auto [i, j] = stack.back();
+    stack.pop_back();
+    for (int dj = -1; dj <= 1; ++dj)
+      for (int di = -1; di <= 1; ++di)
+        if (di != 0 || dj != 0) visit(i + di, j + dj);
+  }
+  return out;
 }
 
 double path_length(const std::vector<Vec2>& path) {

@@ -41,6 +41,20 @@ struct GridSearchOptions final {
                                           double min_cell, Deadline deadline = Deadline::max(),
                                           bool* narrow = nullptr);
 
+/// Result of reachable().
+struct Reach final {
+  std::vector<bool> reached;  ///< per target: its cell (or an 8-neighbour) was reached
+  bool complete = true;       ///< the flood ran out of cells: an unreached target is unreachable
+};
+
+/// Which `targets` (m) can be reached from `start`: an 8-connected flood fill over the cells of size
+/// `cell` inside `box` whose centre is `free`, from the cell of `start` (or a free 8-neighbour), until
+/// every target is reached, `max_cells` cells were visited or the deadline passed (then
+/// complete = false). With a free test relaxed by cell / sqrt 2 (distances are 1-Lipschitz), a
+/// target left unreached by a complete flood cannot be reached at the unrelaxed clearance.
+[[nodiscard]] Reach reachable(const Rect& box, double cell, const Vec2& start, const std::vector<Vec2>& targets,
+                              const FreeFn& free, int max_cells, Deadline deadline = Deadline::max());
+
 /// Polyline length (m).
 [[nodiscard]] double path_length(const std::vector<Vec2>& path);
 /// `n + 1` points evenly spaced by arc length along `path` (both ends included); n >= 1.

@@ -9,6 +9,7 @@
 #include <variant>
 
 #include "core/error.h"
+#include "nlp/grid_path.h"
 #include "nlp/phases.h"
 #include "nlp/trajectory_nlp.h"
 
@@ -164,6 +165,31 @@ double max_step(const Problem& problem, const NlpOptions& o) {
   if (std::isfinite(rho) && rho > 0.0) L = std::min(L, disc_rule(rho, m, tol));
   if (std::isfinite(thin)) L = std::min(L, 0.9 * (thin + 2.0 * std::min(r, inradius(sc.object.shape))));
   return L;
+}
+
+std::vector<bool> reachable_grasps(const Problem& problem, const Config& from, const std::vector<Vec2>& grasps,
+                                   const NlpOptions& options, const Rect& window, double cell_m, int max_cells,
+                                   Deadline deadline) {
+  validate(problem, options);
+  if (!(cell_m > 0.0)) throw InputError("nlp: reachable_grasps: cell_m must be > 0");
+  const Rect a = problem.scene->agent_center_bounds();
+  const Rect box{a.lo.cwiseMax(window.lo), a.hi.cwiseMin(window.hi)};
+  std::vector<Vec2> targets;
+  targets.reserve(grasps.size());
+  for (const Vec2& g : grasps) targets.push_back(from.p_WO + g);
+  const auto free = nlp::agent_free_fn(problem, from.p_WO, options.min_margin_m - cell_m / std::sqrt(2.0));
+  const nlp::Reach reach = nlp::reachable(box, cell_m, from.p_WA, targets, free, max_cells, deadline);
+  std::vector<bool> out(grasps.size());
+  for (size_t k = 0; k < grasps.size(); ++k) out[k] = reach.reached[k] || !reach.complete;
+  return out;
+}
+
+bool transit_seed_exists(const Problem& problem, const Config& from, const Vec2& p_OA, const NlpOptions& options,
+                         const Rect& window, Deadline deadline) {
+  validate(problem, options);
+  const Rect a = problem.scene->agent_center_bounds();
+  const Rect box{a.lo.cwiseMax(window.lo), a.hi.cwiseMin(window.hi)};
+  return !nlp::transit_seed(problem, from, from.p_WO + p_OA, box, options, deadline).empty();
 }
 
 Segment use_grasp(const Problem& problem, const Config& from, std::optional<Vec2> anchor_p_OA,

@@ -41,10 +41,12 @@ struct NlpOptions final {
   /// Minimum number of time steps per phase (>= 2). A phase gets more when its initial path is long,
   /// so that no step exceeds the step-length rule (see max_step()).
   int steps_per_phase = 20;
-  /// Upper bound on the steps of one phase (>= steps_per_phase). A phase whose initial path needs
-  /// more steps than this under the step rule cannot be solved: 200 covers ~13 m at the 4 x 4 m
-  /// mazes' step of ~6.6 cm (their longest transits are ~8 m).
-  int max_steps_per_phase = 200;
+  /// Upper bound on the steps of one phase (>= steps_per_phase): a phase whose initial path needs
+  /// more steps under the step rule cannot be solved. 1500 covers ~100 m at the 4 x 4 m mazes' step
+  /// of ~6.6 cm; the NLP grows linearly with the steps. (200, the old bound, covered 13 m: every long
+  /// transfer of the 20-27 m generality mazes started from a seed that broke the step rule and
+  /// ended at max_iter.)
+  int max_steps_per_phase = 1500;
   int max_iterations = 80;          ///< Ipopt max_iter per solve (successful solves take 10-40)
   double max_cpu_time_s = 2.0;      ///< Ipopt max_cpu_time per solve (s)
   double margin_m = 0.01;           ///< required clearance from static obstacles (m), >= 0
@@ -131,6 +133,24 @@ struct Segment final {
 /// Returns the first full path found. On failure `failure` says which bound failed last.
 [[nodiscard]] Segment solve_lgp(const Problem& problem, const Config& from, const Rect& goal,
                                 const LgpOptions& options, Deadline deadline);
+
+/// Which of `grasps` (p_OA, m) the agent may reach from `from`: false only if the agent surely cannot
+/// get from from.p_WA to from.p_WO + p_OA round the resting object and the obstacles keeping
+/// NlpOptions::min_margin_m, inside `window` (intersected with the agent's bounds). A flood fill over
+/// cells of `cell_m` with the free test relaxed by cell_m / sqrt 2 (a necessary condition: a complete
+/// flood that misses a grasp proves it unreachable); a flood cut short by `max_cells` or the deadline
+/// answers true for the grasps it has not reached. Cost: one agent check per visited cell.
+[[nodiscard]] std::vector<bool> reachable_grasps(const Problem& problem, const Config& from,
+                                                 const std::vector<Vec2>& grasps, const NlpOptions& options,
+                                                 const Rect& window, double cell_m, int max_cells,
+                                                 Deadline deadline = Deadline::max());
+
+/// True iff the transit seed of use_grasp (the same grid paths and clearances) exists from from.p_WA
+/// to from.p_WO + p_OA round the resting object, searched inside `window` (m) only: the exact test
+/// that reachable_grasps() bounds from above.
+[[nodiscard]] bool transit_seed_exists(const Problem& problem, const Config& from, const Vec2& p_OA,
+                                       const NlpOptions& options, const Rect& window,
+                                       Deadline deadline = Deadline::max());
 
 /// The step-length rule: the largest agent displacement between two waypoints (m) such that nothing
 /// tunnels through the thinnest obstacle and a straight segment between two waypoints that keep

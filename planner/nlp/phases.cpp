@@ -84,16 +84,28 @@ int steps_for(double length, const SkeletonSpec& spec, const NlpOptions& options
 
 }  // namespace
 
+SeedClearances seed_clearances(const NlpOptions& options) {
+  SeedClearances c;
+  c.clearance = options.margin_m + 0.01;
+  c.min_clearance = std::min(0.25 * c.clearance, std::max(options.min_margin_m, 1e-3));
+  c.comfort = std::max(options.margin_m, c.min_clearance);
+  return c;
+}
+
+std::vector<Vec2> transit_seed(const Problem& problem, const Config& from, const Vec2& to, const Rect& box,
+                               const NlpOptions& options, Deadline deadline) {
+  const SeedClearances c = seed_clearances(options);
+  return seed_path(box, options.grid_m, from.p_WA, to,
+                   [&](double cl) { return agent_free_fn(problem, from.p_WO, cl); }, c.clearance, c.comfort,
+                   c.min_clearance, options.grid_m / 8.0, deadline);
+}
+
 bool initial_guess(const Problem& problem, SkeletonSpec& spec, const std::vector<Vec2>& grasps,
                    const std::vector<Vec2>& places, const NlpOptions& options, TrajectoryValues& guess,
                    Deadline deadline, std::vector<bool>* narrow) {
   bool ok = true;
   if (narrow) narrow->clear();
-  // Seeds keep 1 cm more than the NLP's margin where they can, the narrow-passage margin (at most a
-  // quarter of that) where they cannot.
-  const double clearance = options.margin_m + 0.01;
-  const double min_clearance = std::min(0.25 * clearance, std::max(options.min_margin_m, 1e-3));
-  const double comfort = std::max(options.margin_m, min_clearance);
+  const auto [clearance, comfort, min_clearance] = seed_clearances(options);
   const double cell = options.grid_m;
   guess = TrajectoryValues{};
   guess.grasps = grasps;

@@ -27,6 +27,20 @@ namespace regrasp::nlp {
                                                  const Vec2& p_OA, double clearance,
                                                  bool centre_first, std::mt19937_64& rng);
 
+/// The clearances of the seed paths (seed_path): 1 cm more than the NLP's margin where they can, the
+/// margin, then the narrow-passage one (at most a quarter of the first).
+struct SeedClearances final {
+  double clearance = 0.0;
+  double comfort = 0.0;
+  double min_clearance = 0.0;
+};
+[[nodiscard]] SeedClearances seed_clearances(const NlpOptions& options);
+
+/// The transit seed path of initial_guess() from from.p_WA to `to` round the object resting at
+/// from.p_WO, searched inside `box` only (m). Empty if none.
+[[nodiscard]] std::vector<Vec2> transit_seed(const Problem& problem, const Config& from, const Vec2& to,
+                                             const Rect& box, const NlpOptions& options, Deadline deadline);
+
 /// Steps per phase and the initial trajectory: grid paths (transit: agent avoiding obstacles and the
 /// resting object; transfer: the carried object and agent) between the given grasps and placements,
 /// resampled evenly so that a step is at most 0.7 max_step. Fills spec.steps. Returns false if a grid

@@ -3,6 +3,7 @@ add_library(regrasp_planners
   planner_util.cpp
   search_tree.cpp
   rmp.cpp
+  regrasp_walks.cpp
   rnd.cpp
   object_reachability.cpp
 )

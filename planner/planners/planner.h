@@ -95,6 +95,12 @@ struct PlannerOptions final {
   /// RMP family: solve_lgp from the start runs before the map is built, bounded by this (s); 0 builds
   /// the map first.
   double root_lgp_budget_s = 0.5;
+  /// RMP family: the agent's walk round the resting object, which the map does not model
+  /// (regrasp_walks.h). A map state is attempted only if the agent may walk to its grasp, and a
+  /// regrasp is placed where use_grasp's transit seed from the old grasp to the new one exists; a
+  /// regrasp that no cell of its area allows is removed from the map (block_edges). Off: the map's
+  /// states and placements as they are (the paper).
+  bool agent_reach = true;
   bool verbose = false;          ///< one line per NLP attempt on stderr (what, where, result, time)
 };
 

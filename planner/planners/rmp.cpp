@@ -11,6 +11,7 @@
 #include "map/regrasp_plans.h"
 #include "planners/planner_util.h"
 #include "planners/planners_impl.h"
+#include "planners/regrasp_walks.h"
 
 namespace regrasp::detail {
 namespace {
@@ -109,6 +110,11 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
 
   const Rect goal = goal_target(scene);
   std::set<std::pair<int, int>> tried;  // (tree node, map node) attempted by use_grasp
+  RegraspWalks walks(problem, map, nlp);
+  auto accessible = [&](int node, int grasp) {
+    return !options_.agent_reach || variant_ == Variant::kFree ||
+           walks.accessible(node, tree[node].config, grasp, termination.deadline);
+  };
   bool exhausted = false;
   const std::vector<char> finish = regrasp_free_to_goal(map);
 
@@ -152,12 +158,12 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     int target = -1;
     for (int from : states) {
       const int n = variant_ == Variant::kFix ? -1 : next_node(map, state, from);
-      if (n >= 0 && !tried.count({x, n})) {
+      if (n >= 0 && !tried.count({x, n}) && accessible(x, map.nodes[static_cast<size_t>(n)].grasp)) {
         target = n;
         break;
       }
       for (int c : one_regrasp_candidates(map, state, from)) {
-        if (!tried.count({x, c})) {
+        if (!tried.count({x, c}) && accessible(x, map.nodes[static_cast<size_t>(c)].grasp)) {
           target = c;
           break;
         }
@@ -178,8 +184,26 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     const auto path = path_to_goal(map, state, target);
     if (path.size() >= 2 && map.nodes[static_cast<size_t>(path[1])].area == tn.area)
       next_grasp = map.nodes[static_cast<size_t>(path[1])].grasp;
-    const Vec2 p = map.placement(tn.area, tn.grasp, next_grasp,
-                                 map.areas[static_cast<size_t>(tn.area)].goal ? &goal : nullptr);
+    const Rect* in_goal = map.areas[static_cast<size_t>(tn.area)].goal ? &goal : nullptr;
+    Vec2 p = map.placement(tn.area, tn.grasp, next_grasp, in_goal);
+    if (options_.agent_reach && variant_ != Variant::kFree && next_grasp != tn.grasp) {
+      // The regrasp after this place: where in the area can the agent walk round the object to the
+      // next grasp? Nowhere: the map's regrasp edge is wrong; remove it (and its twins in the
+      // neighbouring areas) and select again.
+      const auto q = walks.placement(tn.area, tn.grasp, next_grasp, in_goal, true, termination.deadline);
+      if (!q) {
+        if (variant_ != Variant::kFix) {
+          const int blocked = walks.refute(state, tn.area, tn.grasp, next_grasp, termination.deadline);
+          tried.erase({x, target});
+          trace(options_.verbose, t0, "regrasp",
+                "area " + std::to_string(tn.area) + ": the agent cannot walk from grasp " + std::to_string(tn.grasp) +
+                    " to " + std::to_string(next_grasp) + " round the object; " + std::to_string(blocked) +
+                    " regrasp edges removed");
+        }
+        continue;
+      }
+      p = *q;
+    }
     const Rect region = area_place_region(scene, map, tn.area, p);
     std::optional<Vec2> anchor;
     if (variant_ != Variant::kFree) anchor = map.anchors[static_cast<size_t>(tn.grasp)];

@@ -234,6 +234,35 @@ TEST_CASE("update lowers or raises phi and recomputes the distances", "[map][sea
   CHECK(state.distance[start] == Approx(before));
 }
 
+TEST_CASE("block_edges removes edges from every path and keeps them removed", "[map][search]") {
+  Fixture& f = fixture();
+  const RegraspMap map = build_regrasp_map(f.world, &f.esdf, f.grasps.anchors, 0.05, options());
+  MapState state = make_state(map);
+  const int start = best_start_node(map, state);
+  REQUIRE(start >= 0);
+  std::vector<int> path = path_to_goal(map, state, start);
+  REQUIRE(path.size() >= 2);
+  const double before = state.distance[start];
+  const std::pair<int, int> first{path[0], path[1]};
+  block_edges(map, state, {first, {start, start}});  // a pair without an edge is ignored
+  path = path_to_goal(map, state, start);
+  for (size_t i = 1; i < path.size(); ++i)
+    CHECK_FALSE((std::minmax(path[i - 1], path[i]) == std::minmax(first.first, first.second)));
+  CHECK(state.distance[start] >= before);
+  // Later weight updates do not bring a blocked edge back.
+  update(map, state, first.second, true);
+  update(map, state, first.first, true);
+  path = path_to_goal(map, state, start);
+  for (size_t i = 1; i < path.size(); ++i)
+    CHECK_FALSE((std::minmax(path[i - 1], path[i]) == std::minmax(first.first, first.second)));
+  // Blocking every edge of the start node cuts it off from the goal.
+  std::vector<std::pair<int, int>> all;
+  for (int i = map.adjacency_offsets[start]; i < map.adjacency_offsets[start + 1]; ++i)
+    all.emplace_back(map.edges[map.adjacency[i]].a, map.edges[map.adjacency[i]].b);
+  block_edges(map, state, all);
+  CHECK(std::isinf(state.distance[start]));
+}
+
 TEST_CASE("Algorithm 1 halves the voxel until a path exists", "[map]") {
   // A slot 0.24 m wide in a wall: the cylinder (0.2 m across) and the agent fit, but at 0.4 m voxels
   // the cell centres nearest the slot (y = +-0.2) are not in it, so the coarse map has no path.

@@ -84,4 +84,22 @@ TEST_CASE("seed_path gives up at once where no passage exists at any resolution"
   CHECK(calls < 4 * 40 * 20 + 100);  // four coarse searches of the 40 x 20 grid, no fine one
 }
 
+TEST_CASE("reachable: a flood stops at a closed wall, passes a gap, and says when it was cut short",
+          "[nlp][grid_path]") {
+  const Vec2 left{-0.8, 0.0}, right{0.8, 0.0}, also_left{-0.5, 0.3};
+  SlotWorld open;
+  open.width = 0.2;  // a wide gap
+  const Reach through = reachable(kBox, 0.05, left, {right, also_left}, open.free_at(0.0), 100000);
+  CHECK(through.complete);
+  CHECK(through.reached == std::vector<bool>{true, true});
+  SlotWorld closed;
+  closed.width = -1.0;
+  const Reach walled = reachable(kBox, 0.05, left, {right, also_left}, closed.free_at(0.0), 100000);
+  CHECK(walled.complete);  // the whole left half was flooded: the right target is unreachable
+  CHECK(walled.reached == std::vector<bool>{false, true});
+  const Reach cut = reachable(kBox, 0.05, left, {right}, closed.free_at(0.0), 50);
+  CHECK_FALSE(cut.complete);
+  CHECK_FALSE(cut.reached.front());
+}
+
 }  // namespace regrasp::nlp

@@ -130,6 +130,64 @@ TEST_CASE("use_grasp: a transit of ~8 m around a maze (more steps than the step 
   CHECK(longest <= max_step(pb, opt) + 1e-6);     // the step rule holds along the whole transit
 }
 
+namespace {
+/// A corridor 0.6 m wide and 5 m long (walls y = +-0.3 .. +-0.4), the 0.15 m agent at x = -1.5, a
+/// 0.3 m box resting in the middle: the 0.3 m left beside the box are less than the agent's 0.3 m
+/// diameter plus clearance, so the agent cannot pass it.
+Scene corridor_scene(double length = 5.0) {
+  Scene s = test::open_scene();
+  s.name = "corridor";
+  s.bounds = {{-0.5 * length, -0.5}, {0.5 * length, 0.5}};
+  s.agent.joint_limits = {{-0.5 * length, -0.5}, {0.5 * length, 0.5}};  // the URDF's are +-3 m
+  s.agent_start = {-1.5, 0.0};
+  s.object.shape = BoxShape{{0.3, 0.3, 0.1}};
+  s.object.start = {0.0, 0.0};
+  s.goal = {{0.5 * length - 0.4, -0.1}, {0.5 * length - 0.2, 0.1}};
+  s.obstacles = {{BoxShape{{length, 0.1, 0.3}}, Pose2{0.0, 0.35, 0.0}},
+                 {BoxShape{{length, 0.1, 0.3}}, Pose2{0.0, -0.35, 0.0}}};
+  return s;
+}
+}  // namespace
+
+TEST_CASE("reachable_grasps and transit_seed_exists: a box filling a corridor hides its far side",
+          "[nlp][reach]") {
+  const auto l = test::finish(corridor_scene());
+  const Problem pb = l.problem();
+  const Config from{l.scene.agent_start, l.scene.object.start};
+  const Vec2 near_side = nlp::touch_grasp(pb, M_PI, 0.001), far_side = nlp::touch_grasp(pb, 0.0, 0.001);
+  const NlpOptions opt = [] { NlpOptions o; o.margin_m = clearance::kComfortM; return o; }();
+  const Rect everywhere = l.scene.agent_center_bounds();
+  CHECK(reachable_grasps(pb, from, {near_side, far_side}, opt, everywhere, 0.05, 1 << 20) ==
+        std::vector<bool>{true, false});
+  CHECK(transit_seed_exists(pb, from, near_side, opt, everywhere));
+  CHECK_FALSE(transit_seed_exists(pb, from, far_side, opt, everywhere));
+  // From the other end it is the other way round; a window round the far side still finds it.
+  const Config behind{{1.5, 0.0}, l.scene.object.start};
+  CHECK(reachable_grasps(pb, behind, {near_side, far_side}, opt, everywhere, 0.05, 1 << 20) ==
+        std::vector<bool>{false, true});
+  const Rect window{{0.2, -0.5}, {2.5, 0.5}};
+  CHECK_FALSE(transit_seed_exists(pb, behind, near_side, opt, window));
+  CHECK(transit_seed_exists(pb, behind, far_side, opt, window));
+}
+
+TEST_CASE("use_grasp: a transfer of 28 m, more steps than the old bound of 200 per phase",
+          "[nlp][use_grasp]") {
+  Scene s = corridor_scene(30.0);
+  s.agent_start = {-14.0, 0.0};
+  s.object.start = {-13.5, 0.0};
+  const auto l = test::finish(s);
+  const Problem pb = l.problem();
+  const Config from{l.scene.agent_start, l.scene.object.start};
+  NlpOptions opt;
+  opt.margin_m = clearance::kComfortM;
+  const Segment seg = use_grasp(pb, from, nlp::touch_grasp(pb, M_PI, 0.001), PlaceTarget{l.scene.goal}, opt,
+                                Clock::now() + std::chrono::seconds(60));
+  INFO(seg.failure);
+  check_segment(pb, seg, from, l.scene.goal);
+  REQUIRE(seg.phases.size() == 2);
+  CHECK(seg.phases.back().path.size() > 200);
+}
+
 TEST_CASE("use_grasp: deterministic for a seed", "[nlp][use_grasp]") {
   const auto l = test::finish(test::open_scene());
   const Problem pb = l.problem();

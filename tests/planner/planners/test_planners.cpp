@@ -192,6 +192,26 @@ TEST_CASE("RMP solves a slot with agent detours of 1 cm clearance", "[planners][
   CHECK(r.plan.regrasps() <= r.stats.min_regrasps + 2);
 }
 
+TEST_CASE("RMP with agent reach attempts only grasps the agent can walk to", "[planners][generality]") {
+  // scenes/test/serpentine_block.yaml: the L-shaped object fills the corridor, so at every rest the
+  // agent can reach the grasps on its own side only. Without the check, the map's states on the far
+  // side are attempted and fail for want of a transit seed (17 of 20 expansions, seed 1).
+  Fixture f(load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes/test/serpentine_block.yaml"));
+  PlanStats with, without;
+  for (const bool reach : {true, false}) {
+    PlannerOptions options;
+    options.agent_reach = reach;
+    const PlanResult r = make_planner("rmp", options)->solve(f.problem(), Termination::after(60.0));
+    INFO("agent_reach " << reach << ": " << r.message);
+    REQUIRE(r.status == PlanStatus::kSolved);
+    check_plan_shape(f.scene, r.plan);
+    (reach ? with : without) = r.stats;
+  }
+  const auto seeds = [](const PlanStats& s) { return s.failures[static_cast<size_t>(FailureCause::kNoPathSeed)]; };
+  CHECK(seeds(with) < seeds(without));
+  CHECK(with.nodes_expanded <= without.nodes_expanded);
+}
+
 TEST_CASE("RMP stops at a time limit that runs out while its map is built", "[planners]") {
   // The map of Maze3 takes ~0.3 s (grasp NLPs and scores); a 20 ms limit ends inside it.
   Fixture f(load_scene(scene_path("maze3")));
