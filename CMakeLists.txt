@@ -12,6 +12,20 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(REGRASP_SANITIZE "Build with AddressSanitizer and UBSan (scripts/sanitize.sh)" OFF)
 option(REGRASP_FUZZ "Build the libFuzzer targets under tests/fuzz (clang only; scripts/fuzz.sh)" OFF)
+# The Python module (python/): off by default in sanitized and fuzz builds, whose extension would need
+# the sanitizer runtime preloaded into python3.
+if(REGRASP_SANITIZE OR REGRASP_FUZZ)
+  set(_regrasp_python_default OFF)
+else()
+  set(_regrasp_python_default ON)
+endif()
+option(REGRASP_PYTHON "Build the Python module `regrasp` (pybind11) and its tests" ${_regrasp_python_default})
+
+include(GNUInstallDirs)
+set(REGRASP_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/regrasp)
+set(REGRASP_INSTALL_DATADIR ${CMAKE_INSTALL_DATADIR}/regrasp)  # robots/ and scenes/
+# The static libraries also go into the Python module and into users' shared libraries.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 
 # Dependencies: Debian 12 packages only (see README).
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
@@ -25,6 +39,15 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
+if(REGRASP_PYTHON)
+  # Debian's python3: the one python3-numpy and python3-pytest (scripts/deps.sh) install for, also where
+  # another python3 comes first on PATH (override with -DPython_EXECUTABLE=...).
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
+  find_package(pybind11 2.10 CONFIG REQUIRED)
+endif()
 
 # Per-target warnings: link regrasp::warnings privately.
 add_library(regrasp_warnings INTERFACE)
@@ -46,6 +69,11 @@ endif()
 add_subdirectory(planner)
 add_subdirectory(sim)
 add_subdirectory(experiments)
+if(REGRASP_PYTHON)
+  add_subdirectory(python)
+endif()
+# `cmake --install`: headers, libraries, the command, robots and scenes, regraspConfig.cmake.
+include(cmake/RegraspInstall.cmake)
 
 if(PROJECT_IS_TOP_LEVEL)
   include(CTest)

@@ -3,11 +3,13 @@
 # Every library the build links is here with its development package, also where a -dev package
 # would bring it in as a dependency: Ipopt's pkg-config names -llapack -ldmumps_seq -lgfortran
 # -lquadmath -lblas, and `--no-install-recommends` leaves the libblas.so / liblapack.so links
-# (libblas-dev, liblapack-dev) out on a bare Debian 12.
+# (libblas-dev, liblapack-dev) out on a bare Debian 12. The Python module (python/) needs pybind11-dev
+# and python3-dev; its tests need python3-numpy and python3-pytest (for Debian's /usr/bin/python3).
 set -euo pipefail
 pkgs=(g++ cmake make pkg-config libbullet-dev libeigen3-dev coinor-libipopt-dev liburdfdom-dev
       libassimp-dev catch2 libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libcairo2-dev
       libbenchmark-dev python3
+      pybind11-dev python3-dev python3-numpy python3-pytest
       libblas-dev liblapack-dev libmumps-seq-dev libgfortran-12-dev libgcc-12-dev libc6-dev)
 missing=()
 for p in "${pkgs[@]}"; do dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed" || missing+=("$p"); done

@@ -9,6 +9,7 @@
 #include "collision/esdf.h"
 #include "core/plan.h"
 #include "core/scene.h"
+#include "planners/plan_record.h"
 #include "planners/planner.h"
 #include "sim/replay.h"
 #include "viz/plan_picture.h"
@@ -63,21 +64,7 @@ int run_plan(const PlanArgs& a) {
   auto planner = make_planner(a.method, options);
   const PlanResult result = planner->solve(problem, termination);
 
-  PlanFile file;
-  file.scene = a.scene;
-  file.scene_name = scene.name;
-  file.method = planner->name();
-  file.seed = a.seed;
-  file.solved = result.solved();
-  file.status = to_string(result.status);
-  file.map_time_s = result.stats.map_s;
-  file.refine_time_s = result.stats.refine_s;
-  file.nlp_solves = result.stats.nlp_solves;
-  file.regrasps = result.stats.regrasps;
-  for (int c = 1; c < kFailureCauses; ++c)
-    if (const int n = result.stats.failures[static_cast<size_t>(c)]; n > 0)
-      file.failures[to_string(static_cast<FailureCause>(c))] = n;
-  file.plan = result.plan;
+  PlanFile file = plan_record(result, a.scene, scene, planner->name(), a.seed);
 
   std::optional<sim::Verdict> verdict;
   if (result.solved() && !a.no_replay) {

@@ -38,27 +38,11 @@ std::filesystem::path scene_of(const PlanFile& pf, const std::string& plan_path)
                    "' not found (neither from the current folder nor beside the plan); pass --scene SCENE");
 }
 
-std::string point(double x, double y) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "(%.4f, %.4f)", x, y);
-  return buf;
-}
-
 void run_replay(const ReplayArgs& a, int& exit_code) {
   const PlanFile pf = read_plan_file(a.plan);
   const std::filesystem::path scene_path = a.scene.empty() ? scene_of(pf, a.plan) : std::filesystem::path(a.scene);
   const Scene scene = load_scene(scene_path);
-  if (!pf.scene_name.empty() && pf.scene_name != scene.name)
-    throw InputError(a.plan + ": scene_name: the plan is for scene '" + pf.scene_name + "' but " +
-                     scene_path.string() + " is scene '" + scene.name +
-                     "'; replay it with the scene it was planned for (--scene)");
-  if (pf.plan.phases.empty() || pf.plan.phases.front().path.empty())
-    throw InputError(a.plan + ": phases: empty (status '" + pf.status + "'); there is no plan to replay");
-  const Waypoint& w0 = pf.plan.phases.front().path.front();
-  if ((Vec2(w0.x, w0.y) - scene.agent_start).norm() > 1e-3)
-    throw InputError(a.plan + ": phases[0].path[0]: the plan starts the agent at " + point(w0.x, w0.y) + " but " +
-                     scene_path.string() + " starts it at " + point(scene.agent_start.x(), scene.agent_start.y()) +
-                     "; the plan is for another scene or start (--scene)");
+  check_plan_for_scene(pf, a.plan, scene, scene_path.string());
 
   sim::ReplayOptions opt;
   if (!a.frames.empty()) {

@@ -5,4 +5,4 @@ add_library(regrasp_collision
 add_library(regrasp::collision ALIAS regrasp_collision)
 target_link_libraries(regrasp_collision
   PUBLIC regrasp::core PkgConfig::BULLET Threads::Threads
-  PRIVATE regrasp::warnings)
+  PRIVATE $<BUILD_INTERFACE:regrasp::warnings>)

@@ -9,5 +9,5 @@ add_library(regrasp::core ALIAS regrasp_core)
 target_include_directories(regrasp_core PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/planner>)
 target_link_libraries(regrasp_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE yaml-cpp ${urdfdom_LIBRARIES} assimp::assimp regrasp::warnings)
+  PRIVATE yaml-cpp ${urdfdom_LIBRARIES} assimp::assimp $<BUILD_INTERFACE:regrasp::warnings>)
 target_include_directories(regrasp_core PRIVATE ${urdfdom_INCLUDE_DIRS})

@@ -1,6 +1,7 @@
 #include "core/plan.h"
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <nlohmann/json.hpp>
@@ -8,6 +9,7 @@
 
 #include "core/error.h"
 #include "core/limits.h"
+#include "core/scene.h"
 
 namespace regrasp {
 
@@ -263,6 +265,28 @@ PlanFile read_plan_file(const std::filesystem::path& path) {
   std::stringstream ss;
   ss << in.rdbuf();
   return parse_plan_text(ss.str(), path.string());
+}
+
+namespace {
+std::string point(double x, double y) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "(%.4f, %.4f)", x, y);
+  return buf;
+}
+}  // namespace
+
+void check_plan_for_scene(const PlanFile& pf, const std::string& plan_source, const Scene& scene,
+                          const std::string& scene_source) {
+  if (!pf.scene_name.empty() && pf.scene_name != scene.name)
+    throw InputError(plan_source + ": scene_name: the plan is for scene '" + pf.scene_name + "' but " + scene_source +
+                     " is scene '" + scene.name + "'; replay it with the scene it was planned for (--scene)");
+  if (pf.plan.phases.empty() || pf.plan.phases.front().path.empty())
+    throw InputError(plan_source + ": phases: empty (status '" + pf.status + "'); there is no plan to replay");
+  const Waypoint& w0 = pf.plan.phases.front().path.front();
+  if ((Vec2(w0.x, w0.y) - scene.agent_start).norm() > 1e-3)
+    throw InputError(plan_source + ": phases[0].path[0]: the plan starts the agent at " + point(w0.x, w0.y) +
+                     " but " + scene_source + " starts it at " + point(scene.agent_start.x(), scene.agent_start.y()) +
+                     "; the plan is for another scene or start (--scene)");
 }
 
 }  // namespace regrasp

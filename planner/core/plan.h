@@ -12,6 +12,8 @@
 
 namespace regrasp {
 
+struct Scene;
+
 /// Agent centre at time t (s), position (m).
 struct Waypoint final {
   double t = 0.0;
@@ -65,5 +67,11 @@ struct PlanFile final {
 [[nodiscard]] PlanFile parse_plan_text(const std::string& text, const std::string& source);
 void write_plan_file(const PlanFile& file, const std::filesystem::path& path);
 [[nodiscard]] PlanFile read_plan_file(const std::filesystem::path& path);
+
+/// Checks that `file` (read from `plan_source`) is a plan for `scene` (loaded from `scene_source`):
+/// the same scene name (if the plan names one), a first phase with a waypoint, and that waypoint at
+/// the scene's agent start (within 1 mm). Throws InputError naming both, as `regrasp replay` says it.
+void check_plan_for_scene(const PlanFile& file, const std::string& plan_source, const Scene& scene,
+                          const std::string& scene_source);
 
 }  // namespace regrasp

@@ -10,4 +10,4 @@ add_library(regrasp::map ALIAS regrasp_map)
 target_include_directories(regrasp_map PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/planner>)
 target_link_libraries(regrasp_map
   PUBLIC regrasp::collision PkgConfig::IPOPT Threads::Threads
-  PRIVATE regrasp::warnings)
+  PRIVATE $<BUILD_INTERFACE:regrasp::warnings>)

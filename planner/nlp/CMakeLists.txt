@@ -9,4 +9,4 @@ add_library(regrasp::nlp ALIAS regrasp_nlp)
 target_include_directories(regrasp_nlp PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/planner>)
 target_link_libraries(regrasp_nlp
   PUBLIC regrasp::collision PkgConfig::IPOPT
-  PRIVATE regrasp::warnings)
+  PRIVATE $<BUILD_INTERFACE:regrasp::warnings>)

@@ -5,7 +5,8 @@ add_library(regrasp_planners
   rmp.cpp
   rnd.cpp
   object_reachability.cpp
+  plan_record.cpp
 )
 add_library(regrasp::planners ALIAS regrasp_planners)
 target_include_directories(regrasp_planners PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/planner>)
-target_link_libraries(regrasp_planners PUBLIC regrasp::map regrasp::nlp PRIVATE regrasp::warnings)
+target_link_libraries(regrasp_planners PUBLIC regrasp::map regrasp::nlp PRIVATE $<BUILD_INTERFACE:regrasp::warnings>)

@@ -3,6 +3,7 @@
 /// value, never throws for an unsolved problem. Planners: RMP (the paper's Algorithm 3), RMPfix,
 /// RMPfree, and the baselines RND and RNDh.
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -22,14 +23,19 @@ namespace regrasp {
 enum class PlanStatus { kSolved, kTimeout, kInfeasible, kExhausted, kError };
 [[nodiscard]] std::string to_string(PlanStatus status);
 
-/// When a planner must stop: a wall-clock deadline and an optional budget of NLP solves.
+/// When a planner must stop: a wall-clock deadline, an optional budget of NLP solves, and an optional
+/// cancel flag that another thread may set (e.g. on Ctrl-C in the Python module).
 struct Termination final {
   Deadline deadline = Deadline::max();
   int max_nlp_solves = 1 << 30;
+  /// Not owned; must outlive the solve. Once it reads true, the planner stops between two refinement
+  /// steps (an NLP solve or a map build under way finishes first) with status kTimeout.
+  const std::atomic<bool>* cancel = nullptr;
   /// A termination `seconds` (> 0) from now.
   [[nodiscard]] static Termination after(double seconds);
   [[nodiscard]] bool reached(int nlp_solves) const {
-    return nlp_solves >= max_nlp_solves || std::chrono::steady_clock::now() >= deadline;
+    return nlp_solves >= max_nlp_solves || std::chrono::steady_clock::now() >= deadline ||
+           (cancel != nullptr && cancel->load(std::memory_order_relaxed));
   }
 };
 

@@ -1,0 +1,26 @@
+#include "planners/plan_record.h"
+
+namespace regrasp {
+
+PlanFile plan_record(const PlanResult& result, const std::string& scene_path, const Scene& scene,
+                     const std::string& method, std::uint64_t seed) {
+  PlanFile file;
+  file.scene = scene_path;
+  file.scene_name = scene.name;
+  file.method = method;
+  file.seed = seed;
+  file.solved = result.solved();
+  file.status = to_string(result.status);
+  file.time_s = result.stats.total_s;
+  file.map_time_s = result.stats.map_s;
+  file.refine_time_s = result.stats.refine_s;
+  file.nlp_solves = result.stats.nlp_solves;
+  file.regrasps = result.stats.regrasps;
+  for (int c = 1; c < kFailureCauses; ++c)
+    if (const int n = result.stats.failures[static_cast<size_t>(c)]; n > 0)
+      file.failures[to_string(static_cast<FailureCause>(c))] = n;
+  file.plan = result.plan;
+  return file;
+}
+
+}  // namespace regrasp

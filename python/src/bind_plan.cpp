@@ -1,0 +1,274 @@
+// regrasp.plan, regrasp.replay and their value types: Plan (PLAN.json), Phase, PlanStats,
+// PlanResult, Verdict.
+#include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "collision/collision_world.h"
+#include "collision/esdf.h"
+#include "core/error.h"
+#include "core/plan.h"
+#include "planners/plan_record.h"
+#include "planners/planner.h"
+#include "sim/replay.h"
+#include "viz/plan_picture.h"
+
+#include "common.h"
+
+namespace regrasp::python {
+
+namespace {
+
+static_assert(sizeof(Waypoint) == 3 * sizeof(double) && offsetof(Waypoint, t) == 0 &&
+                  offsetof(Waypoint, x) == sizeof(double) && offsetof(Waypoint, y) == 2 * sizeof(double),
+              "Phase.path views a std::vector<Waypoint> as an (n, 3) array [t, x, y]");
+
+/// What plan() returns: how the solve ended, its PLAN.json record and its counters.
+struct PlanOutcome final {
+  PlanStatus status = PlanStatus::kError;
+  std::string message;
+  PlanFile plan;
+  PlanStats stats;
+};
+
+PlanOutcome plan(const std::shared_ptr<Scene>& scene, const std::string& method, std::uint64_t seed,
+                 double time_limit, int grasps, int max_depth, std::optional<int> max_nlp_solves, bool verbose) {
+  if (!(time_limit > 0.0) || !std::isfinite(time_limit))
+    throw InputError("plan: time_limit: must be a positive number of seconds");
+  if (max_nlp_solves && *max_nlp_solves < 1) throw InputError("plan: max_nlp_solves: must be >= 1");
+  PlannerOptions options;
+  options.seed = seed;
+  options.grasps.count = grasps;
+  options.lgp.max_depth = max_depth;
+  options.verbose = verbose;
+  auto planner = make_planner(method, options);  // InputError for an unknown method
+  PlanOutcome out;
+  run_released(
+      [&](const std::atomic<bool>& cancel) {
+        Termination termination = Termination::after(std::min(time_limit, 1e7));
+        if (max_nlp_solves) termination.max_nlp_solves = *max_nlp_solves;
+        termination.cancel = &cancel;
+        const CollisionWorld world(*scene);
+        const Esdf esdf(*scene, options.esdf_voxel_m);
+        const PlanResult result = planner->solve(Problem{scene.get(), &world, &esdf}, termination);
+        out.status = result.status;
+        out.message = result.message;
+        out.stats = result.stats;
+        out.plan = plan_record(result, scene->file.string(), *scene, planner->name(), seed);
+      },
+      /*solver_lock=*/true);
+  return out;
+}
+
+std::string source_of(const py::object& plan) {
+  return py::hasattr(plan, "_source") ? plan.attr("_source").cast<std::string>() : std::string("plan");
+}
+
+sim::Verdict replay(const std::shared_ptr<Scene>& scene, const py::object& plan_object,
+                    const std::optional<std::filesystem::path>& frames,
+                    const std::optional<std::filesystem::path>& strobe) {
+  const PlanFile& file = plan_object.cast<const PlanFile&>();
+  check_plan_for_scene(file, source_of(plan_object), *scene, scene->file.string());
+  sim::ReplayOptions options;
+  if (frames) options.frames_dir = *frames;
+  if (strobe) options.strobe_file = *strobe;
+  const Plan copy = file.plan;  // the replay runs without the GIL: no Python thread can touch it
+  sim::Verdict verdict;
+  run_released([&](const std::atomic<bool>&) { verdict = sim::replay(*scene, copy, options); },
+               /*solver_lock=*/false);
+  return verdict;
+}
+
+py::dict failures_to_py(const std::array<int, kFailureCauses>& failures) {
+  py::dict d;
+  for (int c = 1; c < kFailureCauses; ++c)
+    if (const int n = failures[static_cast<size_t>(c)]; n > 0) d[to_string(static_cast<FailureCause>(c))] = n;
+  return d;
+}
+
+py::object phase_grasp(const Phase& p) { return p.grasp ? py::object(to_py(*p.grasp)) : py::object(py::none()); }
+
+void bind_phase(py::module_& m) {
+  py::class_<Phase>(m, "Phase",
+                    "One phase of a plan: the agent moves alone (transit) or carries the object rigidly (transfer: "
+                    "object centre = agent centre - grasp).")
+      .def_property_readonly("kind",
+                             [](const Phase& p) { return p.kind == PhaseKind::kTransfer ? "transfer" : "transit"; })
+      .def_property_readonly("grasp", &phase_grasp, "p_OA (x, y) (m) of a transfer, None in a transit")
+      .def_property_readonly(
+          "path",
+          [](py::object self) {
+            const auto& p = self.cast<const Phase&>();
+            return readonly_view<double, 2>(reinterpret_cast<const double*>(p.path.data()),
+                                            {static_cast<py::ssize_t>(p.path.size()), 3},
+                                            {sizeof(Waypoint), sizeof(double)}, self);
+          },
+          "(n, 3) float64: agent waypoints [t (s), x (m), y (m)] (a view)")
+      .def_property_readonly(
+          "object_path",
+          [](const Phase& p) {
+            py::array_t<double> a({static_cast<py::ssize_t>(p.path.size()), py::ssize_t{3}});
+            auto v = a.mutable_unchecked<2>();
+            const Vec2 g = p.grasp.value_or(Vec2::Zero());
+            for (size_t i = 0; i < p.path.size(); ++i) {
+              v(i, 0) = p.path[i].t;
+              v(i, 1) = p.path[i].x - g.x();
+              v(i, 2) = p.path[i].y - g.y();
+            }
+            return a;
+          },
+          "(n, 3) float64 [t, x, y]: the object centre along a transfer (agent - grasp); in a transit the agent "
+          "path, as the object rests")
+      .def("__repr__", [](const Phase& p) {
+        return std::string("<regrasp.Phase ") + (p.kind == PhaseKind::kTransfer ? "transfer" : "transit") + ", " +
+               std::to_string(p.path.size()) + " waypoints>";
+      });
+}
+
+void bind_plan_file(py::module_& m) {
+  py::class_<PlanFile>(m, "Plan", py::dynamic_attr(),
+                       "A plan with its PLAN.json record (DESIGN.md section 3): what `regrasp plan -o` writes and "
+                       "`regrasp replay` reads.")
+      .def_static(
+          "load",
+          [](const std::filesystem::path& path) {
+            py::object plan = py::cast(read_plan_file(path));
+            plan.attr("_source") = path.string();  // replay() names the file in its errors, as the command does
+            return plan;
+          },
+          py::arg("path"), "Reads PLAN.json. Raises InputError naming the file and the field.")
+      .def(
+          "save", [](const PlanFile& f, const std::filesystem::path& path) { write_plan_file(f, path); },
+          py::arg("path"),
+           "Writes PLAN.json (replayable with `regrasp replay PATH`).")
+      .def_readwrite("scene", &PlanFile::scene, "scene path as given")
+      .def_readwrite("scene_name", &PlanFile::scene_name)
+      .def_readwrite("method", &PlanFile::method)
+      .def_readwrite("seed", &PlanFile::seed)
+      .def_readwrite("solved", &PlanFile::solved)
+      .def_readwrite("validated", &PlanFile::validated, "True/False after a replay, None if not replayed")
+      .def_readwrite("status", &PlanFile::status, "solved | timeout | infeasible | exhausted | error")
+      .def_readwrite("time_s", &PlanFile::time_s)
+      .def_readwrite("map_time_s", &PlanFile::map_time_s)
+      .def_readwrite("refine_time_s", &PlanFile::refine_time_s)
+      .def_readwrite("nlp_solves", &PlanFile::nlp_solves)
+      .def_readwrite("regrasps", &PlanFile::regrasps)
+      .def_readwrite("failures", &PlanFile::failures, "failed refinement calls by cause")
+      .def_property_readonly(
+          "phases",
+          [](py::object self) {
+            py::list l;
+            for (const Phase& p : self.cast<const PlanFile&>().plan.phases)
+              l.append(py::cast(&p, py::return_value_policy::reference_internal, self));
+            return l;
+          },
+          "list of Phase")
+      .def_property_readonly("duration", [](const PlanFile& f) { return f.plan.duration(); }, "s")
+      .def("to_dict", [](const PlanFile& f) { return to_py(to_json(f)); }, "the PLAN.json content")
+      .def(
+          "picture",
+          [](const PlanFile& f, const std::shared_ptr<Scene>& scene, int width_px) {
+            return png_bytes([&](const std::filesystem::path& path) {
+              viz::write_plan_picture(*scene, f.plan, path, width_px);
+            });
+          },
+          py::arg("scene"), py::arg("width") = 900, "A picture of the plan over its scene as PNG bytes.")
+      .def("__repr__", [](const PlanFile& f) {
+        return "<regrasp.Plan " + f.method + " on '" + f.scene_name + "': " + f.status + ", " +
+               std::to_string(f.plan.phases.size()) + " phases, " + std::to_string(f.regrasps) + " regrasps>";
+      });
+}
+
+void bind_results(py::module_& m) {
+  py::class_<PlanStats>(m, "PlanStats", "Counters and wall times (s) of one solve.")
+      .def_readonly("total_s", &PlanStats::total_s)
+      .def_readonly("map_s", &PlanStats::map_s, "regrasp map construction, grasps included (RMP family)")
+      .def_readonly("refine_s", &PlanStats::refine_s)
+      .def_readonly("nlp_solves", &PlanStats::nlp_solves)
+      .def_readonly("regrasps", &PlanStats::regrasps)
+      .def_readonly("nodes_expanded", &PlanStats::nodes_expanded)
+      .def_readonly("configurations", &PlanStats::configurations)
+      .def_readonly("min_regrasps", &PlanStats::min_regrasps, "the map's fewest regrasps (RMP family), else -1")
+      .def_property_readonly("failures", [](const PlanStats& s) { return failures_to_py(s.failures); },
+                             "failed refinement calls by cause");
+
+  py::class_<PlanOutcome>(m, "PlanResult", "What plan() returns.")
+      .def_property_readonly("status", [](const PlanOutcome& o) { return to_string(o.status); },
+                             "solved | timeout | infeasible | exhausted | error")
+      .def_property_readonly("solved", [](const PlanOutcome& o) { return o.status == PlanStatus::kSolved; })
+      .def_readonly("message", &PlanOutcome::message, "one line: why it stopped")
+      .def_property_readonly(
+          "plan", [](py::object self) { return py::cast(&self.cast<PlanOutcome&>().plan,
+                                                        py::return_value_policy::reference_internal, self); },
+          "the Plan (empty phases unless solved)")
+      .def_property_readonly(
+          "stats", [](py::object self) { return py::cast(&self.cast<const PlanOutcome&>().stats,
+                                                         py::return_value_policy::reference_internal, self); })
+      .def("__repr__", [](const PlanOutcome& o) {
+        return "<regrasp.PlanResult " + to_string(o.status) + ": " + o.message + ">";
+      });
+
+  py::class_<sim::Verdict>(m, "Verdict", "The physics replay's verdict (sim/replay.h).")
+      .def_readonly("validated", &sim::Verdict::validated)
+      .def_readonly("goal_reached", &sim::Verdict::goal_reached)
+      .def_readonly("object_at_rest", &sim::Verdict::object_at_rest)
+      .def_readonly("grasps_touched", &sim::Verdict::grasps_touched)
+      .def_readonly("max_penetration_m", &sim::Verdict::max_penetration_m)
+      .def_readonly("max_object_drift_m", &sim::Verdict::max_object_drift_m)
+      .def_readonly("max_tracking_error_m", &sim::Verdict::max_tracking_error_m)
+      .def_readonly("max_bounds_violation_m", &sim::Verdict::max_bounds_violation_m)
+      .def_readonly("max_grasp_distance_m", &sim::Verdict::max_grasp_distance_m)
+      .def_readonly("max_grasp_offset_error_m", &sim::Verdict::max_grasp_offset_error_m)
+      .def_readonly("failure_reason", &sim::Verdict::failure_reason)
+      .def_readonly("failure_time_s", &sim::Verdict::failure_time_s)
+      .def_readonly("failure_phase", &sim::Verdict::failure_phase)
+      .def_property_readonly("failures", [](const sim::Verdict& v) { return to_py(sim::to_json(v)["failures"]); },
+                             "first failure of each check: [{'check', 'reason', 'time_s', 'phase'}, ...]")
+      .def_property_readonly("final_object_pose", [](const sim::Verdict& v) {
+        return py::make_tuple(v.final_object_pose.x, v.final_object_pose.y, v.final_object_pose.yaw);
+      })
+      .def_property_readonly("final_agent_position",
+                             [](const sim::Verdict& v) { return to_py(v.final_agent_position); })
+      .def_readonly("final_object_speed_mps", &sim::Verdict::final_object_speed_mps)
+      .def_readonly("simulated_time_s", &sim::Verdict::simulated_time_s)
+      .def_readonly("steps", &sim::Verdict::steps)
+      .def_readonly("frames_written", &sim::Verdict::frames_written)
+      .def_readonly("state_hash", &sim::Verdict::state_hash)
+      .def("to_dict", [](const sim::Verdict& v) { return to_py(sim::to_json(v)); },
+           "as `regrasp replay --json` writes it")
+      .def("__str__", &sim::describe)
+      .def("__repr__", [](const sim::Verdict& v) {
+        return std::string("<regrasp.Verdict validated=") + (v.validated ? "True" : "False") + ">";
+      });
+}
+
+}  // namespace
+
+void bind_plan(py::module_& m) {
+  bind_phase(m);
+  bind_plan_file(m);
+  bind_results(m);
+  const PlannerOptions defaults;
+  m.def("plan", &plan, py::arg("scene"), py::arg("method") = "rmp", py::arg("seed") = 1,
+        py::arg("time_limit") = 60.0, py::arg("grasps") = defaults.grasps.count,
+        py::arg("max_depth") = defaults.lgp.max_depth, py::arg("max_nlp_solves") = py::none(),
+        py::arg("verbose") = false,
+        "Plans the scene's task with one of regrasp.methods() (as `regrasp plan --no-replay`) within "
+        "time_limit (s). Runs with the GIL released, one plan at a time in the process (Ipopt); Ctrl-C stops "
+        "it (KeyboardInterrupt) after the refinement step under way. An unsolved problem is a result, not an "
+        "error; bad input raises InputError.");
+  m.def("replay", &replay, py::arg("scene"), py::arg("plan"), py::arg("frames_dir") = py::none(),
+        py::arg("strobe") = py::none(),
+        "Replays the plan in Bullet physics (as `regrasp replay`) and returns the Verdict; frames_dir: PNG "
+        "frames there, strobe: one overlaid picture (.png or .svg). Raises InputError for a plan of another "
+        "scene. Runs with the GIL released.");
+  m.def("methods", &planner_methods, "the planner names plan() accepts");
+}
+
+}  // namespace regrasp::python

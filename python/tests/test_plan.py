@@ -1,0 +1,105 @@
+"""plan, replay, Plan.save / Plan.load on the named scenes; the command line replays Python's plans."""
+import json
+
+import numpy as np
+import pytest
+
+import regrasp
+from conftest import NAMED, run_cli, scene_path
+
+
+@pytest.fixture(scope="module")
+def results(scenes):
+    """RMP, seed 1, on every named scene (about 0.1-1 s each)."""
+    return {name: regrasp.plan(scenes[name], method="rmp", seed=1, time_limit=60.0) for name in NAMED}
+
+
+@pytest.mark.parametrize("name", NAMED)
+def test_plan_and_replay_the_named_scenes(scenes, results, name):
+    r = results[name]
+    assert r.solved and r.status == "solved", r.message
+    plan = r.plan
+    assert plan.solved and plan.validated is None and plan.method == "rmp" and plan.seed == 1
+    assert plan.scene == str(scene_path(name)) and plan.scene_name == name
+    assert r.stats.regrasps == plan.regrasps >= 0 and r.stats.nlp_solves == plan.nlp_solves > 0
+    assert r.stats.total_s > 0 and isinstance(r.stats.failures, dict)
+    verdict = regrasp.replay(scenes[name], plan)
+    assert verdict.validated, str(verdict)
+    assert verdict.goal_reached and verdict.max_penetration_m <= 0.005 and verdict.failures == []
+    assert str(verdict).startswith("validated: true")
+    assert verdict.to_dict()["validated"] is True
+
+
+def test_phases_are_numpy_views(results):
+    plan = results["tunnel"].plan
+    assert [p.kind for p in plan.phases].count("transfer") == plan.regrasps + 1
+    last_t = -1.0
+    for p in plan.phases:
+        path = p.path
+        assert path.dtype == np.float64 and path.ndim == 2 and path.shape[1] == 3 and len(path) >= 1
+        assert not path.flags.owndata and not path.flags.writeable
+        assert np.all(np.diff(path[:, 0]) > 0) and path[0, 0] >= last_t
+        last_t = path[-1, 0]
+        if p.kind == "transfer":
+            gx, gy = p.grasp
+            assert np.allclose(p.object_path[:, 1:], path[:, 1:] - (gx, gy))
+        else:
+            assert p.grasp is None
+    assert plan.duration == pytest.approx(last_t)
+    assert plan.picture(regrasp.Scene.load(scene_path("tunnel")), width=300).startswith(b"\x89PNG")
+
+
+def test_stats_of_rmp(results):
+    stats = results["cage"].stats
+    assert stats.min_regrasps == 2 and stats.map_s > 0 and stats.regrasps >= 2
+
+
+def test_saved_plan_replays_with_the_command_line(results, tmp_path):
+    plan = results["tunnel"].plan
+    path = tmp_path / "plan.json"
+    plan.save(path)
+    data = json.loads(path.read_text())
+    assert data["method"] == "rmp" and data["scene"] == str(scene_path("tunnel")) and len(data["phases"]) > 0
+    cli = run_cli("replay", path, "--json", tmp_path / "verdict.json")
+    assert cli.returncode == 0, cli.stdout + cli.stderr
+    assert "validated: true" in cli.stdout
+    loaded = regrasp.Plan.load(path)
+    assert loaded.to_dict() == plan.to_dict()
+    assert [p.path.tolist() for p in loaded.phases] == [p.path.tolist() for p in plan.phases]
+
+
+def test_a_plan_of_the_command_line_loads_and_replays(scenes, tmp_path):
+    path = tmp_path / "cli.json"
+    cli = run_cli("plan", scene_path("cage_small"), "--seed", "2", "-o", path)
+    assert cli.returncode == 0, cli.stdout + cli.stderr
+    plan = regrasp.Plan.load(path)
+    assert plan.validated is True and plan.seed == 2
+    assert regrasp.replay(scenes["cage_small"], plan).validated
+
+
+def test_replay_in_another_scene_is_the_command_lines_input_error(scenes, results, tmp_path):
+    path = tmp_path / "tunnel.json"
+    results["tunnel"].plan.save(path)
+    with pytest.raises(regrasp.InputError) as e:
+        regrasp.replay(scenes["cage"], regrasp.Plan.load(path))
+    cli = run_cli("replay", path, "--scene", scene_path("cage"))
+    assert cli.returncode == 2 and cli.stderr.strip() == f"error: {e.value}"
+
+
+def test_malformed_plan_file_is_the_command_lines_input_error(tmp_path):
+    path = tmp_path / "bad.json"
+    path.write_text('{"scene": "x.yaml", "method": "rmp", "phases": [{"kind": "fly"}]}')
+    with pytest.raises(regrasp.InputError) as e:
+        regrasp.Plan.load(path)
+    cli = run_cli("replay", path)
+    assert cli.returncode == 2 and cli.stderr.strip() == f"error: {e.value}"
+
+
+def test_unsolved_is_a_result_and_bad_input_an_error(scenes):
+    r = regrasp.plan(scenes["cage"], method="rmpfix", seed=1, max_nlp_solves=1)
+    assert not r.solved and r.status == "timeout" and r.plan.phases == []
+    with pytest.raises(regrasp.InputError, match="nope"):
+        regrasp.plan(scenes["cage"], method="nope")
+    with pytest.raises(regrasp.InputError, match="time_limit"):
+        regrasp.plan(scenes["cage"], time_limit=0)
+    assert regrasp.methods() == ["rmp", "rmpfix", "rmpfree", "rnd", "rndh"]

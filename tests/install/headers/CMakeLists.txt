@@ -1,0 +1,18 @@
+# ctest install_headers: every installed public header, all in one translation unit, compiled
+# against the installed tree only (find_package(regrasp) from REGRASP_PREFIX).
+cmake_minimum_required(VERSION 3.25)
+project(regrasp_install_headers LANGUAGES CXX)
+find_package(regrasp 0.1 REQUIRED)
+file(GLOB_RECURSE headers RELATIVE "${REGRASP_PREFIX}/include" "${REGRASP_PREFIX}/include/regrasp/*.h")
+list(LENGTH headers count)
+if(count LESS 30)
+  message(FATAL_ERROR "only ${count} headers under ${REGRASP_PREFIX}/include/regrasp")
+endif()
+set(text "")
+foreach(h IN LISTS headers)
+  string(APPEND text "#include <${h}>\n")
+endforeach()
+string(APPEND text "int main() { return 0; }\n")
+file(WRITE "${CMAKE_BINARY_DIR}/all_headers.cpp" "${text}")
+add_executable(all_headers "${CMAKE_BINARY_DIR}/all_headers.cpp")
+target_link_libraries(all_headers PRIVATE regrasp::planner regrasp::sim regrasp::viz)

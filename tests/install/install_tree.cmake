@@ -1,0 +1,20 @@
+# ctest install_tree: a fresh `cmake --install BUILD --prefix PREFIX` (cmake -DBUILD=... -DPREFIX=... -P).
+file(REMOVE_RECURSE "${PREFIX}")
+execute_process(COMMAND "${CMAKE_COMMAND}" --install "${BUILD}" --prefix "${PREFIX}" OUTPUT_QUIET
+                RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "cmake --install ${BUILD} --prefix ${PREFIX} failed (${rc})")
+endif()
+foreach(f lib/cmake/regrasp/regraspConfig.cmake lib/cmake/regrasp/regraspConfigVersion.cmake bin/regrasp
+          include/regrasp/map/regrasp_map.h share/regrasp/scenes/tunnel.yaml share/regrasp/robots)
+  if(NOT EXISTS "${PREFIX}/${f}")
+    message(FATAL_ERROR "${PREFIX}/${f}: not installed")
+  endif()
+endforeach()
+file(GLOB_RECURSE leaked "${PREFIX}/include/*.h")
+foreach(h IN LISTS leaked)
+  file(STRINGS "${h}" bad REGEX "#include \"(core|collision|map|nlp|planners|sim|viz)/")
+  if(bad)
+    message(FATAL_ERROR "${h}: project include not rewritten to regrasp/...: ${bad}")
+  endif()
+endforeach()
