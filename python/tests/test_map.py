@@ -83,3 +83,9 @@ def test_bad_options_raise_input_error(scenes):
         regrasp.build_map(scenes["tunnel"], alpha=2.0)
     with pytest.raises(regrasp.InputError):
         regrasp.build_map(scenes["tunnel"], grasps=0)
+
+
+def test_time_limit_raises_time_limit_reached(scenes):
+    with pytest.raises(regrasp.TimeLimitReached):
+        regrasp.build_map(scenes["maze3"], time_limit=1e-6)
+    assert issubclass(regrasp.TimeLimitReached, RuntimeError)
