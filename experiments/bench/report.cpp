@@ -263,6 +263,10 @@ void write_reports(const std::vector<RunResult>& results, const PaperNumbers& pa
   write("table2.md", table2_markdown(results, paper, info));
   write("ompl.log", ompl_log(results, "regrasp_bench", info));  // one token: OMPL reads the last word
   write_fig5(results, paper, dir / "fig5.png");
+  if (has_generality_runs(results)) {
+    write("generality.md", generality_markdown(results, paper, info));
+    write_time_vs_regrasps(results, paper, dir / "time_vs_regrasps.png");
+  }
 }
 
 }  // namespace regrasp::bench

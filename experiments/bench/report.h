@@ -73,7 +73,31 @@ void write_fig5(const std::vector<RunResult>& results, const PaperNumbers& paper
 [[nodiscard]] std::string ompl_log(const std::vector<RunResult>& results, const std::string& experiment,
                                    const ReportInfo& info);
 
-/// Writes table1.md, table2.md, fig5.png and ompl.log into `dir`.
+/// A bin of min_regrasps, [lo, hi] inclusive; regrasp_bins(): 0, 1-2, 3-5, 6-10, ..., 26-30, 31+.
+struct RegraspBin final {
+  int lo = 0;
+  int hi = 0;
+};
+[[nodiscard]] const std::vector<RegraspBin>& regrasp_bins();
+/// Median of v (NaN if empty).
+[[nodiscard]] double median(std::vector<double> v);
+/// The methods of `results` in the order they first appear.
+[[nodiscard]] std::vector<std::string> methods_of(const std::vector<RunResult>& results);
+
+/// True iff some run knows its problem's min_regrasps (a generality suite).
+[[nodiscard]] bool has_generality_runs(const std::vector<RunResult>& results);
+/// The generality report over runs with min_regrasps >= 0: per family (group) and method the success
+/// rate and median time, the plan length as regrasps - min_regrasps, the other outcomes, and the
+/// median time against min_regrasps.
+[[nodiscard]] std::string generality_markdown(const std::vector<RunResult>& results, const PaperNumbers& paper,
+                                              const ReportInfo& info);
+/// Times of successful runs against min_regrasps, one colour per method, log-scale y, with the
+/// median per bin of min_regrasps as a line; PNG (or SVG).
+void write_time_vs_regrasps(const std::vector<RunResult>& results, const PaperNumbers& paper,
+                            const std::filesystem::path& file);
+
+/// Writes table1.md, table2.md, fig5.png and ompl.log into `dir`; for generality runs also
+/// generality.md and time_vs_regrasps.png.
 void write_reports(const std::vector<RunResult>& results, const PaperNumbers& paper, const ReportInfo& info,
                    const std::filesystem::path& dir);
 

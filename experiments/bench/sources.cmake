@@ -8,6 +8,7 @@ add_library(regrasp_bench
   ${CMAKE_CURRENT_LIST_DIR}/suites.cpp
   ${CMAKE_CURRENT_LIST_DIR}/report.cpp
   ${CMAKE_CURRENT_LIST_DIR}/plots.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/generality_report.cpp
 )
 add_library(regrasp::bench ALIAS regrasp_bench)
 target_include_directories(regrasp_bench PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)

@@ -129,6 +129,35 @@ TEST_CASE("Fig. 5 is written as a PNG and the OMPL log lists every run with type
   CHECK(i == lines.size());
 }
 
+TEST_CASE("the generality report counts per family, plan length against min_regrasps, and the time curve",
+          "[bench][report]") {
+  auto gen = [](const std::string& family, int k, bool ok, int regrasps, double t, int min_regrasps) {
+    RunResult r = run(family, family + "_" + std::to_string(k), "rmp", 1, ok, ok, t);
+    r.spec.min_regrasps = min_regrasps;
+    r.regrasps = regrasps;
+    return r;
+  };
+  const std::vector<RunResult> results{gen("maze", 1, true, 3, 2.0, 3), gen("maze", 2, true, 9, 4.0, 5),
+                                       gen("maze", 3, false, 0, 60.0, 20), gen("slot", 1, true, 1, 1.0, 1)};
+  CHECK(has_generality_runs(results));
+  CHECK_FALSE(has_generality_runs({run("Tunnel", "tunnel", "rmp", 1, true, true, 1.0)}));
+  const std::string md = generality_markdown(results, paper(), ReportInfo{"regrasp bench", "today", 60.0, 1, 1.0});
+  // Success: 2 of 3 mazes, median of 2 s and 4 s; plan length: one +0, one +4 (3 or more).
+  CHECK(row(md, "maze").find("66.7 (2/3), 3.00 s") != std::string::npos);
+  CHECK(row(md, "**all**").find("75.0 (3/4)") != std::string::npos);
+  CHECK(md.find("| maze | 1 / 0 / 0 / 1; 33.3 % |") != std::string::npos);
+  CHECK(md.find("RMP: timeout 1") != std::string::npos);
+  CHECK(row(md, "3-5").find("3.00 (2/2)") != std::string::npos);
+  CHECK(row(md, "16-20").find("- (0/1)") != std::string::npos);
+  const fs::path png = fs::temp_directory_path() / "regrasp_time_vs_regrasps.png";
+  write_time_vs_regrasps(results, paper(), png);
+  std::ifstream in(png, std::ios::binary);
+  char magic[4] = {};
+  in.read(magic, 4);
+  CHECK(std::string(magic + 1, 3) == "PNG");
+  fs::remove(png);
+}
+
 TEST_CASE("load_paper_numbers names the file and the problem", "[bench][report]") {
   const fs::path f = fs::temp_directory_path() / "regrasp_test_paper_numbers.json";
   std::ofstream(f) << R"({"methods": [{"id": "rmp"}], "rows": [], "table1": {}, "table2": {}})";
