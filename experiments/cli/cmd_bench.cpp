@@ -15,6 +15,7 @@
 #include "bench/suites.h"
 #include "cli/commands.h"
 #include "core/error.h"
+#include "core/limits.h"
 
 namespace regrasp::cli {
 namespace {
@@ -149,12 +150,15 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--methods", a->methods, "comma-separated: rmp,rmpfix,rmpfree,rnd,rndh (default all; quick: rmp,rnd)")
       ->delimiter(',');
   cmd->add_option("--runs", a->runs, "runs per scene (default: scenes 10, maze 1, quick 1, --scenes 1)");
-  cmd->add_option("--time-limit", a->time_limit, "per-run limit passed to the worker (s; default quick 30, else 300)");
-  cmd->add_option("--grace", a->grace, "extra seconds before the parent kills a worker")->capture_default_str();
+  cmd->add_option("--time-limit", a->time_limit, "per-run limit passed to the worker (s; default quick 30, else 300)")
+      ->check(positive_finite(limits::kMaxTimeLimit));
+  cmd->add_option("--grace", a->grace, "extra seconds before the parent kills a worker")
+      ->check(finite_range(0.0, limits::kMaxTimeLimit))
+      ->capture_default_str();
   cmd->add_option("--jobs,-j", a->jobs, "workers in parallel")->capture_default_str();
   cmd->add_option("--out", a->out, "output folder (default bench-out/SUITE)");
   cmd->add_option("--shard", a->shard, "run only slice I of N (I/N, 0 <= I < N; round robin)")->capture_default_str();
-  cmd->add_option("--seed", a->seed, "run r of a scene uses seed S + r")->capture_default_str();
+  cmd->add_option("--seed", a->seed, "run r of a scene uses seed S + r")->check(non_negative_integer())->capture_default_str();
   cmd->add_flag("--no-replay", a->no_replay, "pass --no-replay to the workers (then nothing counts as a success)");
   cmd->add_flag("--dry-run", a->dry_run, "print the run list (suite group scene method seed) and exit");
   cmd->add_flag("--quiet", a->quiet, "no progress output");

@@ -17,6 +17,7 @@
 #include "collision/collision_world.h"
 #include "collision/esdf.h"
 #include "core/error.h"
+#include "core/limits.h"
 #include "core/scene.h"
 #include "map/graph_search.h"
 #include "map/regrasp_plans.h"
@@ -109,7 +110,7 @@ int run_map(const MapArgs& in) {
   if (!(args.time_limit > 0.0) || !std::isfinite(args.time_limit))
     throw InputError("map: --time-limit: must be a positive number of seconds");
   const auto deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                 std::chrono::duration<double>(std::min(args.time_limit, 1e7)));
+                                 std::chrono::duration<double>(std::min(args.time_limit, limits::kMaxTimeLimit)));
   args.grasps.deadline = args.map.deadline = deadline;
   args.grasps.seed = args.seed;
   args.map.feasibility.seed = args.seed;
@@ -198,6 +199,7 @@ void add_map_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--esdf-voxel", a->map.esdf_voxel, "voxel of the ESDF pre-filter (m)")->capture_default_str();
   cmd->add_flag("--no-esdf", a->no_esdf, "ask Bullet for every check (no ESDF pre-filter)");
   cmd->add_option("--seed", a->seed, "seed of the grasp starts, k-means++ and the perturbations")
+      ->check(non_negative_integer())
       ->capture_default_str();
   cmd->add_option("--threads", a->map.threads, "score threads, 0 = all cores")->capture_default_str();
   cmd->add_option("--repeat", a->repeat, "build N times and report median times")->capture_default_str();

@@ -43,7 +43,7 @@ void add_mazes_command(CLI::App& app, int& exit_code) {
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("--out", a->out, "output folder (created)")->capture_default_str();
-  cmd->add_option("--seed", a->seed, "generator seed")->capture_default_str();
+  cmd->add_option("--seed", a->seed, "generator seed")->check(non_negative_integer())->capture_default_str();
   cmd->add_option("--sizes", a->sizes, "problems in r1 r2 r3 r4 (4 numbers, comma separated)")
       ->delimiter(',')
       ->expected(4)

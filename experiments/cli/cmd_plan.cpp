@@ -7,6 +7,7 @@
 #include "cli/commands.h"
 #include "collision/collision_world.h"
 #include "collision/esdf.h"
+#include "core/limits.h"
 #include "core/plan.h"
 #include "core/scene.h"
 #include "planners/planner.h"
@@ -35,10 +36,12 @@ struct PlanArgs {
 
 int run_plan(const PlanArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (!(a.time_limit > 0.0)) throw InputError("--time-limit: must be a positive number of seconds");
+  if (!(a.time_limit > 0.0) || !std::isfinite(a.time_limit))
+    throw InputError("--time-limit: must be a positive number of seconds");
+  const double limit = std::min(a.time_limit, limits::kMaxTimeLimit);  // 1e308 s overflowed the clock
   const Scene scene = load_scene(a.scene);
   // Leave room for the replay inside the limit: the whole command returns within it (plus ~1 s).
-  const double planning_budget = a.time_limit > 4.0 ? a.time_limit - 1.0 : 0.75 * a.time_limit;
+  const double planning_budget = limit > 4.0 ? limit - 1.0 : 0.75 * limit;
   Termination termination;
   termination.deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                   std::chrono::duration<double>(planning_budget));
@@ -135,26 +138,31 @@ void add_plan_command(CLI::App& app, int& exit_code) {
                   "pose constraint; rnd: random placements; rndh: RND with the visibility heuristic")
       ->check(CLI::IsMember({"rmp", "rmpfix", "rmpfree", "rnd", "rndh"}))
       ->capture_default_str();
-  cmd->add_option("--seed", args->seed, "random seed (same seed, same plan)")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "random seed (same seed, same plan)")
+      ->check(non_negative_integer())
+      ->capture_default_str();
   cmd->add_option("--time-limit", args->time_limit, "wall-clock limit of the whole command (s)")
       ->capture_default_str();
   cmd->add_option("-o,--out", args->out, "write PLAN.json here");
   cmd->add_option("--picture", args->picture, "write a picture of the plan (.png or .svg)");
   cmd->add_flag("--no-replay", args->no_replay, "skip the physics replay (validated: null)");
-  cmd->add_option("--grasps", args->grasps, "K, grasp anchors of the regrasp map")->capture_default_str();
+  cmd->add_option("--grasps", args->grasps, "K, grasp anchors of the regrasp map")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
   cmd->add_option("--max-depth", args->depth, "pick/place pairs tried by solve_lgp towards the goal")
+      ->check(CLI::Range(1, 64))
       ->capture_default_str();
   cmd->add_flag("-q,--quiet", args->quiet, "print nothing");
   char margin_help[96];
   std::snprintf(margin_help, sizeof margin_help, "clearance the optimizer keeps from static obstacles (m; default %g)",
                 planner_nlp_defaults().margin_m);
-  cmd->add_option("--margin", args->margin, margin_help);
+  cmd->add_option("--margin", args->margin, margin_help)->check(finite_range(0.0, 1.0));
   char narrow_help[200];
   std::snprintf(narrow_help, sizeof narrow_help,
                 "clearance of narrow passages (m; default %g): the map's feasibility clearance, and the "
                 "optimizer's margin where no seed path keeps --margin (at most --margin)",
                 clearance::kNarrowM);
-  cmd->add_option("--narrow-margin", args->narrow_margin, narrow_help)->check(CLI::Range(0.0, 0.1));
+  cmd->add_option("--narrow-margin", args->narrow_margin, narrow_help)->check(finite_range(0.0, 0.1));
   cmd->add_flag("-v,--verbose", args->verbose, "trace every NLP attempt of the search on stderr");
   cmd->callback([args, &exit_code] { exit_code = run_plan(*args); });
 }

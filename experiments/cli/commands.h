@@ -5,8 +5,11 @@
 /// and turned into exit code 2 with the message on stderr by main().
 #include <CLI/CLI.hpp>
 
+#include <cmath>
 #include <functional>
 #include <string>
+
+#include "core/format.h"
 
 namespace regrasp::cli {
 
@@ -19,6 +22,43 @@ void add_mazes_command(CLI::App& app, int& exit_code);
 void add_scenes_command(CLI::App& app, int& exit_code);
 void add_bench_command(CLI::App& app, int& exit_code);
 void add_bench_merge_command(CLI::App& app, int& exit_code);
+
+/// Option checks that CLI11's own miss: CLI::Range lets NaN through (every comparison with NaN is
+/// false), and an unsigned option reads "-1" as 2^64 - 1.
+/// A finite number in [lo, hi].
+inline CLI::Validator finite_range(double lo, double hi) {
+  const std::string range = "[" + detail::fmt(lo) + ", " + detail::fmt(hi) + "]";
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        double v = 0.0;
+        if (!CLI::detail::lexical_cast(text, v) || !std::isfinite(v) || v < lo || v > hi)
+          return "Value " + text + " is not a finite number in " + range;
+        return {};
+      },
+      "FINITE in " + range);
+}
+/// A finite number in (0, hi].
+inline CLI::Validator positive_finite(double hi) {
+  const std::string range = "(0, " + detail::fmt(hi) + "]";
+  return CLI::Validator(
+      [hi, range](std::string& text) -> std::string {
+        double v = 0.0;
+        if (!CLI::detail::lexical_cast(text, v) || !std::isfinite(v) || !(v > 0.0) || v > hi)
+          return "Value " + text + " is not a finite number in " + range;
+        return {};
+      },
+      "FINITE in " + range);
+}
+/// An integer >= 0 written in decimal digits (for seeds).
+inline CLI::Validator non_negative_integer() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos)
+          return "Value " + text + " is not an integer >= 0";
+        return {};
+      },
+      "INTEGER >= 0");
+}
 
 /// A progress log for the generators: each line goes to stderr as "[T s] line" (T seconds since
 /// this call), nothing if `quiet`.

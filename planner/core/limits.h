@@ -18,6 +18,19 @@ inline constexpr double kMaxLength = 2.0 * kMaxCoordinate;
 inline constexpr double kMaxMass = 1e4;
 /// Mesh scale (metres per file unit).
 inline constexpr double kMaxMeshScale = 1e4;
+/// Mesh file size (bytes), checked before assimp reads it: a binary STL of 64 MiB holds 1.4 million
+/// triangles, far more detail than a planar footprint needs.
+inline constexpr unsigned long long kMaxMeshFileBytes = 64ull << 20;
+/// Parts (meshes) of one mesh file. Each part is a convex piece of the footprint, a Bullet hull and an
+/// ESDF piece; the grasp NLPs of an object of 100 parts take ~20 s, as many as 6,000 Ipopt iterations.
+inline constexpr std::size_t kMaxMeshParts = 256;
+/// Distinct vertices of one mesh file, over all parts (the physics replay puts every vertex of a part
+/// into its Bullet hull).
+inline constexpr std::size_t kMaxMeshVertices = 100000;
+/// Corners of a mesh's footprint, summed over its parts (each part's outline is the convex hull of its
+/// projection). The feasibility scores of the map visit every corner per cell: an outline of 50,000
+/// corners took 26 s of scores.
+inline constexpr std::size_t kMaxMeshCorners = 4096;
 /// Scene name: characters [a-z0-9_-], at most this many.
 inline constexpr std::size_t kMaxNameLength = 128;
 /// Static obstacles per scene.
@@ -27,6 +40,9 @@ inline constexpr double kMaxTime = 1e9;
 /// Longest plan (last waypoint time minus the first) the replay accepts (s): 240,000 physics steps
 /// of 1/240 s, about a minute of replay. RMP's plan of Maze3 (10 phases) lasts 31 s, Tunnel 19 s.
 inline constexpr double kMaxPlanDuration = 1000.0;
+/// Longest wall-clock limit of a command (s), about 116 days: longer limits (`--time-limit 1e308`) are
+/// cut to this one, since converting them to clock ticks would overflow.
+inline constexpr double kMaxTimeLimit = 1e7;
 /// Counts in a plan file (nlp_solves, regrasps).
 inline constexpr long long kMaxCount = 1000000000;
 

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "core/format.h"
+#include "core/limits.h"
 #include "core/scene.h"
 
 namespace regrasp {
@@ -55,6 +56,11 @@ MeshShape load_mesh(const std::filesystem::path& file, double scale) {
   if (!std::filesystem::exists(file, ec))
     fail("mesh file not found", "check the path (relative paths are relative to the scene file)");
   if (!std::filesystem::is_regular_file(file, ec)) fail("is not a regular file", "name a mesh file (.stl, .obj)");
+  const auto bytes = std::filesystem::file_size(file, ec);
+  if (!ec && bytes > limits::kMaxMeshFileBytes)
+    fail("the mesh file has " + std::to_string(bytes) + " bytes, more than the limit " +
+             std::to_string(limits::kMaxMeshFileBytes),
+         "decimate the mesh (the planner only uses its outline in the plane)");
 
   Assimp::Importer importer;
   const aiScene* scene = importer.ReadFile(f, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
@@ -69,6 +75,10 @@ MeshShape load_mesh(const std::filesystem::path& file, double scale) {
   shape.scale = scale;
   collect(*scene, *scene->mRootNode, aiMatrix4x4(), scale, shape.parts);
   if (shape.parts.empty()) fail("the mesh has no faces", "give a mesh with at least one triangle");
+  if (shape.parts.size() > limits::kMaxMeshParts)
+    fail("the mesh has " + std::to_string(shape.parts.size()) + " parts, more than the limit " +
+             std::to_string(limits::kMaxMeshParts),
+         "merge parts (each part is one convex piece of the outline)");
 
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::infinity());
   Vec3 hi = -lo;
@@ -83,8 +93,27 @@ MeshShape load_mesh(const std::filesystem::path& file, double scale) {
     fail("the mesh is flat (extent " + fmt(extent.x()) + " x " + fmt(extent.y()) + " x " + fmt(extent.z()) +
              " m after scale " + fmt(scale) + ")",
          "give a solid mesh, and check the scale (STL files are often in millimetres: scale 0.001)");
+  std::size_t vertices = 0;
+  for (std::size_t p = 0; p < shape.parts.size(); ++p) {
+    vertices += shape.parts[p].size();
+    // The physics replay gives each part a Bullet convex hull, which needs a solid.
+    if (shape.parts[p].size() < 4)
+      fail("mesh part " + std::to_string(p) + " has only " + std::to_string(shape.parts[p].size()) +
+               " distinct vertices",
+           "make every part a solid (at least 4 vertices), or remove the stray faces");
+  }
+  if (vertices > limits::kMaxMeshVertices)
+    fail("the mesh has " + std::to_string(vertices) + " distinct vertices, more than the limit " +
+             std::to_string(limits::kMaxMeshVertices),
+         "decimate the mesh (the planner only uses its outline in the plane)");
   for (auto& part : shape.parts)
     for (auto& v : part) v.z() -= lo.z();
+  std::size_t corners = 0;
+  for (const auto& poly : footprint(shape, Pose2{}).polygons) corners += poly.size();
+  if (corners > limits::kMaxMeshCorners)
+    fail("the mesh's outline in the plane has " + std::to_string(corners) + " corners, more than the limit " +
+             std::to_string(limits::kMaxMeshCorners),
+         "simplify the mesh (fewer vertices on each part's outline)");
   return shape;
 }
 

@@ -223,7 +223,12 @@ PlanFile plan_from_json(const json& j, const std::string& source) {
       if (!path[k].is_array() || path[k].size() != 3) fail(source, wk, "expected [t, x, y]");
       Waypoint w{number(path[k][0], source, wk + "[0]", -limits::kMaxTime, limits::kMaxTime),
                  coordinate(path[k][1], source, wk + "[1]"), coordinate(path[k][2], source, wk + "[2]")};
+      // The replay's rule: times increase along the plan; only a phase's first waypoint may repeat
+      // the previous phase's last time (the replay used to refuse the rest without naming the file).
       if (w.t < last_t) fail(source, wk, "time goes backwards (times must not decrease over the plan)");
+      if (w.t == last_t && k > 0)
+        fail(source, wk + "[0]",
+             "t = " + j_text(w.t) + " s repeats the previous waypoint's time; times must increase within a phase");
       if (std::isnan(first_t)) first_t = w.t;
       if (w.t - first_t > limits::kMaxPlanDuration)
         fail(source, wk + "[0]",

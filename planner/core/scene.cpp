@@ -184,6 +184,9 @@ class Reader {
       fail(n, path, "found " + found(n) + ", expected a map with one shape", "write " + example);
     }
     const auto kv = *n.begin();
+    if (!kv.first.IsScalar())
+      fail(kv.first, path, "found " + found(kv.first) + " used as the shape kind, expected box, cylinder or mesh",
+           "write " + example);
     const std::string kind = kv.first.Scalar();
     const std::string p = path + "." + kind;
     if (kind == "box") {

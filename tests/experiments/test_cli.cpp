@@ -167,3 +167,28 @@ TEST_CASE("map of a mesh object finishes quickly; --time-limit is honoured", "[c
   CHECK(since(t0) < 1.0 + 15.0);  // the limit, plus a generous margin for start-up under load
   CHECK(run("map scenes/test/mesh_object.yaml --time-limit -1").code == 2);
 }
+
+TEST_CASE("numeric options: seeds are integers >= 0, limits and margins finite and in range", "[cli][limits]") {
+  // CLI11 read --seed -1 as 2^64 - 1 and let NaN through CLI::Range; --time-limit 1e308 overflowed
+  // the clock (a deadline in the past: exit 1 at once); bench took --time-limit 0 or nan as its default.
+  const auto refused = [](const std::string& args, const std::string& expected) {
+    const Run r = run(args);
+    INFO(args << ": " << r.err);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Contains(expected));
+  };
+  refused("plan scenes/test/basic.yaml --seed -1 --no-replay", "--seed: Value -1 is not an integer >= 0");
+  refused("map scenes/test/basic.yaml --seed -3", "--seed: Value -3 is not an integer >= 0");
+  refused("bench --seed -1 --dry-run", "--seed: Value -1 is not an integer >= 0");
+  refused("plan scenes/test/basic.yaml --time-limit inf --no-replay", "--time-limit: must be a positive number");
+  refused("plan scenes/test/basic.yaml --margin nan --no-replay", "--margin: Value nan is not a finite number in [0, 1]");
+  refused("plan scenes/test/basic.yaml --narrow-margin nan --no-replay", "--narrow-margin: Value nan is not a finite");
+  refused("plan scenes/test/basic.yaml --grasps 0 --no-replay", "--grasps: Value 0 not in range 1 to 64");
+  refused("plan scenes/test/basic.yaml --max-depth 0 --no-replay", "--max-depth: Value 0 not in range 1 to 64");
+  refused("bench --time-limit nan --dry-run", "--time-limit: Value nan is not a finite number in (0, 1e+07]");
+  refused("bench --time-limit 0 --dry-run", "--time-limit: Value 0 is not a finite number");
+  refused("bench --grace inf --dry-run", "--grace: Value inf is not a finite number");
+  const Run huge = run("plan scenes/cage_small.yaml --time-limit 1e308 --no-replay");
+  INFO(huge.out << huge.err);
+  CHECK(huge.code == 0);  // a limit this long is cut to limits::kMaxTimeLimit, not wrapped round
+}

@@ -142,4 +142,13 @@ TEST_CASE("replay refuses bad input with exit 2 and a precise message", "[sim][c
     CHECK(r.code == 2);
     CHECK_THAT(r.err, Contains("plan.json: phases[") && Contains("a plan may last at most 1000.0 s"));
   }
+  SECTION("two waypoints of a phase at the same time are refused at load, naming the file") {
+    // The replay refused them too, but as "plan: phases[0].path[1].t: ...", without the file.
+    Plan twice = make_plan();
+    twice.phases.front().path[1].t = twice.phases.front().path[0].t;
+    write_case(dir, twice);
+    const Run r = replay_cmd(dir, "plan.json");
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Contains("plan.json: phases[0].path[1][0]: t = ") && Contains("repeats the previous waypoint's time"));
+  }
 }

@@ -56,6 +56,13 @@ TEST_CASE("malformed plan files name the field", "[plan]") {
   j["phases"][2]["path"][0][0] = 0.1;  // time goes backwards
   CHECK_THROWS_WITH(plan_from_json(j, "p.json"), Catch::Contains("backwards"));
   j = to_json(sample());
+  j["phases"][1]["path"][1][0] = 0.6;  // within a phase, a repeated time (the replay refused it as "plan: ...")
+  CHECK_THROWS_WITH(plan_from_json(j, "p.json"),
+                    Catch::StartsWith("p.json: phases[1].path[1][0]: t = 0.6 s repeats the previous waypoint's time"));
+  j = to_json(sample());
+  j["phases"][2]["path"][0][0] = 1.0;  // a phase may start at the previous phase's last time
+  CHECK_NOTHROW(plan_from_json(j, "p.json"));
+  j = to_json(sample());
   j.erase("seed");
   CHECK_THROWS_WITH(plan_from_json(j, "p.json"), Catch::Contains("seed") && Catch::Contains("missing"));
   j = to_json(sample());

@@ -356,4 +356,9 @@ TEST_CASE("keys that are lists or maps are named as such", "[scene][errors]") {
   const auto msg = error_of(with("  start: [0.0, -0.5]\n", "  start: [0.0, -0.5]\n  [a, b]: 1\n"));
   CHECK_THAT(msg, Contains("scene.yaml:8: object: found a list of 2 used as a key, expected a plain key name"));
   CHECK_THAT(error_of(with("name: t\n", "name: t\n{a: 1}: 2\n")), Contains("found a map with keys {a} used as a key"));
+  // The shape's one key is its kind: a list there printed as "object.shape.: unknown shape kind ''".
+  CHECK_THAT(error_of(with("shape: {box: [0.4, 0.1, 0.1]}", "shape: {[box]: [0.4, 0.1, 0.1]}")),
+             Contains("scene.yaml:6: object.shape: found a list of 1 used as the shape kind, expected box, cylinder or mesh"));
+  CHECK_THAT(error_of(with("{shape: {box: [1.2, 0.1, 0.3]}", "{shape: {{box: 1}: [1.2, 0.1, 0.3]}")),
+             Contains("obstacles[0].shape: found a map with keys {box} used as the shape kind"));
 }

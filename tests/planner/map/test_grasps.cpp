@@ -117,6 +117,18 @@ TEST_CASE("grasp options are checked", "[grasps]") {
   CHECK_THROWS_WITH(generate_grasps(world, opt), Catch::Contains("must be >= the number of grasps"));
 }
 
+TEST_CASE("too few grasps is bad input naming the scene file and the object's shape", "[grasps][errors]") {
+  // `map` printed "grasps: only 0 of 300 grasp NLPs converged", naming neither the file nor a key.
+  const Scene scene = test::map_scene({}, BoxShape{{0.9, 0.1, 0.1}}, {0.0, 0.0}, {{1.0, 1.0}, {1.5, 1.5}});
+  const CollisionWorld world(scene);
+  GraspOptions opt;
+  opt.samples = 30;
+  opt.touch_tolerance = -1.0;  // no solution touches: every solve counts as failed
+  CHECK_THROWS_WITH(generate_grasps(world, opt),
+                    Catch::StartsWith("map-test.yaml: object.shape: only 0 of 30 grasp NLPs found a grasp of box") &&
+                        Catch::Contains("fewer than K = 24"));
+}
+
 TEST_CASE("k-means++ separates well-separated clusters", "[grasps]") {
   std::vector<Vec2> pts;
   for (int c = 0; c < 3; ++c)
