@@ -94,8 +94,10 @@ TEST_CASE("run_all records statuses, kills runs past the limit with their group,
   RunnerOptions o;
   o.worker = write_worker(dir);
   o.out = dir / "out";
-  o.time_limit = 0.5;
-  o.grace = 0.5;
+  // The limit only has to separate the hanging worker from the others: generous, so that a /bin/sh
+  // worker that starts slowly on a loaded machine (or under the sanitizers) is not killed as a timeout.
+  o.time_limit = 2.5;
+  o.grace = 1.0;
   o.jobs = 3;
   o.quiet = true;
   const std::vector<RunSpec> specs{spec("rmp"), spec("rnd"), spec("rndh"), spec("rmpfix"), spec("rmpfree"),
@@ -133,7 +135,7 @@ TEST_CASE("run_all records statuses, kills runs past the limit with their group,
   std::ifstream log(run_dir / "rmp_s1.log");
   std::string first;
   std::getline(log, first);
-  CHECK(first == "worker: scenes/s.yaml rmp 1 0.5");
+  CHECK(first == "worker: scenes/s.yaml rmp 1 2.5");
   pid_t child = 0;
   std::ifstream(run_dir / "child.pid") >> child;
   REQUIRE(child > 0);

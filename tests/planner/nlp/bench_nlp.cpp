@@ -1,7 +1,9 @@
-// Speed of the NLP layer: one 2-phase use_grasp solve on each named scene, solve_lgp on Cage-Small.
+// Speed of the NLP layer: one 2-phase use_grasp solve on each named scene, solve_lgp on Cage-Small, and
+// solve_lgp's deadline figures (how long it takes, how far past a deadline it returns).
 // Run: bench_nlp --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -95,6 +97,30 @@ void BM_SolveLgpCageSmall(benchmark::State& state) {
   state.counters["success_rate"] = runs ? static_cast<double>(ok) / runs : 0.0;
 }
 
+/// The tight figures behind test_lgp's "walled-off goal fails within its time limit", which asserts
+/// only a generous margin: how long solve_lgp takes to give up on the walled-off goal (5 s deadline),
+/// and how far past a 0.2 s deadline it returns on Maze3 (one Ipopt iteration at most, by design).
+void BM_SolveLgpDeadline(benchmark::State& state, bool walled, double limit_s) {
+  static const test::Loaded walled_goal = test::finish(test::walled_goal_scene());
+  const auto& l = walled ? walled_goal : scene("maze3.yaml");
+  const Problem pb = l.problem();
+  const Config from{l.scene.agent_start, l.scene.object.start};
+  const auto limit = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limit_s));
+  double took = 0.0, overshoot = -limit_s;  // the largest of (time taken - limit) over the runs
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    const Segment seg = solve_lgp(pb, from, l.scene.goal, LgpOptions{}, t0 + limit);
+    const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+    benchmark::DoNotOptimize(seg.success);
+    took += s;
+    overshoot = std::max(overshoot, s - limit_s);
+  }
+  state.counters["took_s"] = took / static_cast<double>(state.iterations());
+  state.counters["max_overshoot_s"] = overshoot;  // negative: every run returned before the deadline
+}
+
+BENCHMARK_CAPTURE(BM_SolveLgpDeadline, walled_goal_5s, true, 5.0)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK_CAPTURE(BM_SolveLgpDeadline, maze3_200ms, false, 0.2)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 BENCHMARK_CAPTURE(BM_UseGrasp, cage_small_anchored, std::string("cage_small.yaml"), true)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_UseGrasp, cage_small_free, std::string("cage_small.yaml"), false)->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_UseGrasp, cage_anchored, std::string("cage.yaml"), true)->Unit(benchmark::kMillisecond);
