@@ -12,11 +12,12 @@ launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 # -O1 -g1: sanitized builds compile slowly; this keeps them at about twice the Release build time.
 cmake -S . -B "$BUILD_DIR" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1" \
-  -DREGRASP_SANITIZE=ON "${launcher[@]}" >/dev/null
+  -DREGRASP_SANITIZE=ON -DREGRASP_TEST_TIMEOUT=3000 "${launcher[@]}" >/dev/null
 cmake --build "$BUILD_DIR" -j"$JOBS" ${TARGETS:+--target $TARGETS}
 supp="$PWD/scripts/lsan.supp"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=0
 export LSAN_OPTIONS=suppressions=$supp:print_suppressions=0
 export UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1
-# Sanitized code runs several times slower: generous per-test timeout.
-ctest --test-dir "$BUILD_DIR" --output-on-failure -j"$JOBS" --timeout 3000 "$@"
+# Sanitized code runs several times slower: a generous per-test timeout (REGRASP_TEST_TIMEOUT above;
+# each test's TIMEOUT property overrides `ctest --timeout`).
+ctest --test-dir "$BUILD_DIR" --output-on-failure -j"$JOBS" "$@"

@@ -1,5 +1,9 @@
 # One Catch2 executable per library, mirroring the source folders.
 # REGRASP_SOURCE_DIR lets tests find scenes/ and robots/.
+# Per-test timeout (s). The TIMEOUT property wins over `ctest --timeout`, so sanitized builds, which
+# run several times slower, raise it here (scripts/sanitize.sh passes -DREGRASP_TEST_TIMEOUT=3000).
+set(REGRASP_TEST_TIMEOUT 600 CACHE STRING "Timeout of each Catch2 test case under ctest (s)")
+
 # Catch2's main, compiled once for all test executables.
 add_library(regrasp_test_main STATIC main.cpp)
 target_link_libraries(regrasp_test_main PUBLIC Catch2::Catch2)
@@ -9,7 +13,7 @@ function(regrasp_add_test name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE regrasp_test_main regrasp::warnings ${T_LIBS})
   target_compile_definitions(${name} PRIVATE REGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES TIMEOUT 600)
+  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES TIMEOUT ${REGRASP_TEST_TIMEOUT})
 endfunction()
 
 # A google-benchmark executable (not a ctest, run by hand), if the library is installed.
