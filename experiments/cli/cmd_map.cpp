@@ -62,6 +62,9 @@ nlohmann::json to_json(const MapArgs& args, const Scene& scene, const RegraspPla
   j["nodes"] = m.nodes.size();
   j["edges"] = m.edges.size();
   j["min_regrasps"] = r.min_regrasps;
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(map_fingerprint(m)));
+  j["map_hash"] = hash;
   j["time_s"] = med(&MapTimings::total_s);
   j["grasps_s"] = med(&MapTimings::grasps_s);
   j["esdf_s"] = med(&MapTimings::esdf_s);

@@ -160,4 +160,9 @@ void check_score_options(const MapOptions& options);
 /// The grid build_regrasp_map() uses for a scene and voxel. Throws InputError if voxel <= 0.
 [[nodiscard]] MapGrid make_grid(const Scene& scene, double voxel);
 
+/// 64-bit FNV-1a hash of everything a map decides: grid, anchors (bit patterns), counts, cell areas,
+/// links, area signatures and cells, nodes and edges (not the timings). Equal maps, equal hashes: a
+/// cheap check that a speed-up or another thread count built the same map.
+[[nodiscard]] std::uint64_t map_fingerprint(const RegraspMap& map);
+
 }  // namespace regrasp
