@@ -328,11 +328,13 @@ std::uint64_t map_fingerprint(const RegraspMap& map) {
   bytes(map.links.data(), map.links.size());
   for (const MapArea& a : map.areas) {
     value(a.signature);
+    value(a.goal);
     bytes(a.cells.data(), a.cells.size() * sizeof(int));
   }
   for (const MapNode& n : map.nodes) { value(n.area); value(n.grasp); }
   for (const MapEdge& e : map.edges) { value(e.a); value(e.b); value(e.regrasp); }
   value(map.start_area);
+  bytes(map.goal_nodes.data(), map.goal_nodes.size() * sizeof(int));
   return h;
 }
 
