@@ -162,8 +162,8 @@ void check_score_options(const MapOptions& options);
 
 /// 64-bit FNV-1a hash of everything a map decides: grid, anchors (bit patterns), counts, cell areas,
 /// links, area signatures, cells and goal flags, nodes, edges, start area and goal nodes (not the
-/// timings). Equal maps, equal hashes: a
-/// cheap check that a speed-up or another thread count built the same map.
+/// timings). Equal maps, equal hashes: a cheap check that a speed-up or another thread count built
+/// the same map.
 [[nodiscard]] std::uint64_t map_fingerprint(const RegraspMap& map);
 
 }  // namespace regrasp
