@@ -16,6 +16,11 @@
 ///   run, on polytope cores (margins off), where it terminates on an exact face.
 /// - Broad phase: per-piece 2-D bounding rectangles, read-only; a query visits pieces in order of
 ///   their rectangle lower bound and stops when the bound exceeds the best distance or the cutoff.
+///   A uniform grid of bins over the pieces' rectangles hands a query with a finite cutoff only the
+///   pieces near it (every piece whose rectangle lower bound can be below the cutoff lies in a bin
+///   that the query's rectangle grown by the cutoff overlaps), so a query in a scene of hundreds of
+///   walls no longer scans them all; the visited pieces, their order and so the answers are those of
+///   the full scan.
 /// Thread safety: btGjkEpaSolver2 keeps its GJK/EPA state on the caller's stack and the shapes are only
 /// read, so every const query may run concurrently.
 #include "collision/collision_world.h"
@@ -179,12 +184,86 @@ Contact pair_distance(const Piece& a, const Vec2& t_a, const Piece& b, const Vec
   return c;
 }
 
+/// Uniform grid of bins over rectangles (the obstacle pieces'); bin (i, j) lists, in CSR form, the
+/// rectangles that overlap it.
+class Bins {
+ public:
+  void build(const std::vector<Rect>& rects) {
+    count_ = rects.size();
+    if (rects.empty()) return;
+    Rect u = rects.front();
+    for (const Rect& r : rects) { u.lo = u.lo.cwiseMin(r.lo); u.hi = u.hi.cwiseMax(r.hi); }
+    const Vec2 size = u.hi - u.lo;
+    if (!size.allFinite()) return;  // never used then: every query scans all pieces
+    // About four bins per piece, at most about 10^6 bins; one bin of padding on each side.
+    const double target = std::sqrt(std::max(size.x(), 1e-9) * std::max(size.y(), 1e-9) / (4.0 * rects.size()));
+    cell_ = std::max({target, std::max(size.x(), size.y()) / 1000.0, 1e-6});
+    nx_ = static_cast<int>(std::ceil(size.x() / cell_)) + 3;
+    ny_ = static_cast<int>(std::ceil(size.y() / cell_)) + 3;
+    origin_ = u.lo - Vec2(cell_, cell_);
+    std::vector<std::vector<int>> bins(static_cast<size_t>(nx_) * ny_);
+    for (size_t k = 0; k < rects.size(); ++k) {
+      int i0, i1, j0, j1;
+      if (!range(rects[k], i0, i1, j0, j1)) continue;
+      for (int j = j0; j <= j1; ++j)
+        for (int i = i0; i <= i1; ++i) bins[static_cast<size_t>(j) * nx_ + i].push_back(static_cast<int>(k));
+    }
+    offsets_.assign(bins.size() + 1, 0);
+    for (size_t b = 0; b < bins.size(); ++b) offsets_[b + 1] = offsets_[b] + static_cast<int>(bins[b].size());
+    items_.reserve(offsets_.back());
+    for (const auto& b : bins) items_.insert(items_.end(), b.begin(), b.end());
+  }
+
+  /// Writes to `out` (ascending, no repeats) every rectangle that overlaps `r` grown by `grow` (a
+  /// superset). False when the grid does not help (no finite grow, or most of the grid): then the
+  /// caller scans every rectangle.
+  bool near(const Rect& r, double grow, std::vector<int>& out) const {
+    out.clear();
+    if (count_ == 0) return true;
+    if (nx_ == 0 || !(grow < kInf)) return false;
+    const double g = grow + 1e-9 * (1.0 + std::abs(grow));  // rounding of the grown corners
+    const Rect q{r.lo - Vec2(g, g), r.hi + Vec2(g, g)};
+    if (!q.lo.allFinite() || !q.hi.allFinite()) return false;
+    int i0, i1, j0, j1;
+    if (!range(q, i0, i1, j0, j1)) return true;  // outside every bin
+    if (static_cast<double>(i1 - i0 + 1) * (j1 - j0 + 1) > 0.25 * nx_ * ny_) return false;
+    for (int j = j0; j <= j1; ++j)
+      for (int i = i0; i <= i1; ++i) {
+        const size_t b = static_cast<size_t>(j) * nx_ + i;
+        out.insert(out.end(), items_.begin() + offsets_[b], items_.begin() + offsets_[b + 1]);
+      }
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return true;
+  }
+
+ private:
+  /// Bin index ranges of a rectangle (clamped to the grid); false if it overlaps no bin.
+  bool range(const Rect& r, int& i0, int& i1, int& j0, int& j1) const {
+    const double fi0 = std::floor((r.lo.x() - origin_.x()) / cell_), fi1 = std::floor((r.hi.x() - origin_.x()) / cell_);
+    const double fj0 = std::floor((r.lo.y() - origin_.y()) / cell_), fj1 = std::floor((r.hi.y() - origin_.y()) / cell_);
+    if (!(fi1 >= 0.0 && fj1 >= 0.0 && fi0 <= nx_ - 1.0 && fj0 <= ny_ - 1.0)) return false;
+    i0 = static_cast<int>(std::max(fi0, 0.0));
+    j0 = static_cast<int>(std::max(fj0, 0.0));
+    i1 = static_cast<int>(std::min(fi1, nx_ - 1.0));
+    j1 = static_cast<int>(std::min(fj1, ny_ - 1.0));
+    return true;
+  }
+
+  size_t count_ = 0;
+  Vec2 origin_{0.0, 0.0};
+  double cell_ = 1.0;
+  int nx_ = 0, ny_ = 0;
+  std::vector<int> offsets_, items_;
+};
+
 }  // namespace
 
 struct CollisionWorld::Impl {
   Scene scene;
   double H = 10.0;
   std::vector<Piece> obstacles;  ///< world frame
+  Bins bins;                     ///< broad phase over the obstacles' rectangles
   Piece agent;                   ///< point core at the origin, radius = agent radius
   std::vector<Piece> object;     ///< object frame (centre at the origin)
 
@@ -193,12 +272,19 @@ struct CollisionWorld::Impl {
   template <class Limit, class Visit>
   void sweep(std::span<const Piece> body, const Vec2& t, Limit limit, Visit visit) const {
     thread_local std::vector<std::pair<double, std::pair<int, int>>> order;
+    thread_local std::vector<int> near;
     order.clear();
+    const double limit0 = limit();  // limit() only falls during the sweep
     for (size_t k = 0; k < body.size(); ++k) {
       const Rect bb = translated(body[k].box, t);
-      for (size_t i = 0; i < obstacles.size(); ++i) {
+      auto consider = [&](int i) {
         const double lb = rect_lower_bound(bb, obstacles[i].box);
-        if (lb < limit()) order.push_back({lb, {static_cast<int>(k), static_cast<int>(i)}});
+        if (lb < limit()) order.push_back({lb, {static_cast<int>(k), i}});
+      };
+      if (bins.near(bb, limit0, near)) {
+        for (int i : near) consider(i);
+      } else {
+        for (size_t i = 0; i < obstacles.size(); ++i) consider(static_cast<int>(i));
       }
     }
     std::sort(order.begin(), order.end());
@@ -256,6 +342,9 @@ CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl
     auto pieces = make_pieces(scene.obstacles[i].shape, scene.obstacles[i].pose, m.H, static_cast<int>(i));
     for (auto& p : pieces) m.obstacles.push_back(std::move(p));
   }
+  std::vector<Rect> boxes;
+  for (const Piece& p : m.obstacles) boxes.push_back(p.box);
+  m.bins.build(boxes);
   m.agent.core = std::make_unique<btSphereShape>(scene.agent.radius);  // used without margin: a point
   m.agent.radius = scene.agent.radius;
   m.agent.box = {Vec2(-scene.agent.radius, -scene.agent.radius), Vec2(scene.agent.radius, scene.agent.radius)};

@@ -143,6 +143,47 @@ TEST_CASE("agent_free, agent_contacts and the cutoff agree with brute force", "[
   CHECK(empty.agent_contacts(Vec2(0, 0), 10.0).empty());
 }
 
+TEST_CASE("the binned broad phase answers exactly as a scan of every obstacle", "[collision]") {
+  // 300 walls and posts of a dense random 12 x 12 m scene (and two far outside it): a query with a
+  // finite cutoff visits only the pieces in nearby bins; one with an infinite cutoff scans them all.
+  // Distances, obstacle ids and verdicts must be the same to the bit.
+  std::vector<Obstacle> obs;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-6.0, 6.0), yaw(-M_PI, M_PI), sz(0.02, 1.5);
+  for (int k = 0; k < 240; ++k) obs.push_back({BoxShape{{sz(rng), 0.1 * sz(rng), 0.4}}, Pose2{u(rng), u(rng), yaw(rng)}});
+  for (int k = 0; k < 58; ++k) obs.push_back({CylinderShape{0.1 * sz(rng), 0.4}, Pose2{u(rng), u(rng), 0.0}});
+  obs.push_back({test::ngon_prism(8, 0.3, 0.5), Pose2{40.0, -3.0, 0.2}});
+  obs.push_back({BoxShape{{30.0, 0.2, 0.4}}, Pose2{0.0, 7.5, 0.0}});
+  Scene scene = make_scene(obs);
+  scene.bounds = {{-8.0, -8.0}, {8.0, 8.0}};
+  scene.object.shape = test::ngon_prism(6, 0.15, 0.3);  // a mesh object: several pieces per query
+  const CollisionWorld world(scene);
+  std::uniform_real_distribution<double> q(-9.0, 9.0);
+  int hits = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const Vec2 p(q(rng), q(rng));
+    INFO("p = " << p.transpose());
+    const Contact a = world.agent_nearest(p), o = world.object_nearest(p);  // full scans
+    const std::vector<Contact> all_a = world.agent_contacts(p, std::numeric_limits<double>::infinity());
+    for (double cutoff : {0.0, 0.004, 0.05, 0.4, 3.0}) {
+      const Contact ac = world.agent_nearest(p, cutoff), oc = world.object_nearest(p, cutoff);
+      REQUIRE(ac.distance == std::min(cutoff, a.distance));
+      REQUIRE(oc.distance == std::min(cutoff, o.distance));
+      if (a.distance < cutoff) REQUIRE(ac.obstacle == a.obstacle);
+      if (o.distance < cutoff) REQUIRE(oc.obstacle == o.obstacle);
+      REQUIRE(world.agent_free(p, cutoff) == (a.distance >= cutoff));
+      REQUIRE(world.object_free(p, cutoff) == (o.distance >= cutoff));
+      std::vector<int> expected, got;
+      for (const Contact& c : all_a)
+        if (c.distance < cutoff) expected.push_back(c.obstacle);
+      for (const Contact& c : world.agent_contacts(p, cutoff)) got.push_back(c.obstacle);
+      REQUIRE(got == expected);
+      hits += a.distance < cutoff;
+    }
+  }
+  CHECK(hits > 1000);
+}
+
 TEST_CASE("mesh obstacle (octagonal prism): hit, miss and distance", "[collision]") {
   const Pose2 pose{0.5, -0.2, 0.3};
   const MeshShape oct = test::ngon_prism(8, 0.3, 0.5);
