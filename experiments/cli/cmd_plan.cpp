@@ -1,5 +1,7 @@
 // `regrasp plan`: plan with one of the five methods, replay in physics, write PLAN.json and a picture.
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iomanip>
 #include <iostream>

@@ -1,6 +1,8 @@
 // libFuzzer target: mesh files (load_mesh: assimp plus our checks), then the footprint that every
 // later stage uses. The extension follows the content (assimp picks the importer by it): "solid" or
 // binary data is an STL, the rest an OBJ. Bad input must be an InputError; anything else is a finding.
+// Throughput: about 25 inputs/s, set by assimp's OBJ importer, which allocates and zeroes a 16 MiB read
+// buffer per file (perf: 70% of the time in libassimp's memset and page faults, not in our code).
 #include <algorithm>
 
 #include "core/error.h"
