@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <queue>
 #include <unordered_map>
+#include <utility>
 
 namespace regrasp::nlp {
 namespace {
@@ -18,6 +19,11 @@ struct Grid {
   [[nodiscard]] Vec2 center(int i, int j) const { return origin + cell * Vec2(i, j); }
   [[nodiscard]] long long index(int i, int j) const { return static_cast<long long>(j) * nx + i; }
   [[nodiscard]] bool inside(int i, int j) const { return i >= 0 && j >= 0 && i < nx && j < ny; }
+  /// Indices (i, j) of the cell whose centre is nearest p (possibly outside the grid).
+  [[nodiscard]] std::pair<int, int> nearest(const Vec2& p) const {
+    const Vec2 q = (p - origin) / cell;
+    return {static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y()))};
+  }
 };
 
 /// The grid of `cell` (m) centred in `box`; empty for an empty box, a cell <= 0 or more than 1e12
@@ -48,10 +54,8 @@ class CellCache {
   bool segment(const Vec2& a, const Vec2& b) {
     const int n = std::max(1, static_cast<int>(std::ceil(3.0 * (b - a).norm() / grid_.cell)));
     for (int t = 0; t <= n; ++t) {
-      const Vec2 p = a + (b - a) * (static_cast<double>(t) / n);
-      const Vec2 q = (p - grid_.origin) / grid_.cell;
-      if (!(*this)(static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y()))))
-        return false;
+      const auto [i, j] = grid_.nearest(a + (b - a) * (static_cast<double>(t) / n));
+      if (!(*this)(i, j)) return false;
     }
     return true;
   }
@@ -64,8 +68,7 @@ class CellCache {
 
 /// Nearest free cell within `radius` cells of p, or -1.
 long long snap(const Grid& g, CellCache& cells, const Vec2& p, int radius) {
-  const Vec2 q = (p - g.origin) / g.cell;
-  const int ci = static_cast<int>(std::lround(q.x())), cj = static_cast<int>(std::lround(q.y()));
+  const auto [ci, cj] = g.nearest(p);
   long long best = -1;
   double best_d = 1e300;
   for (int dj = -radius; dj <= radius; ++dj)
@@ -209,14 +212,10 @@ Reach reachable(const Rect& box, double cell, const Vec2& start, const std::vect
   }
   const Grid& g = *grid;
   CellCache cells(g, free);
-  auto cell_of = [&](const Vec2& p) {
-    const Vec2 q = (p - g.origin) / g.cell;
-    return std::pair<int, int>(static_cast<int>(std::lround(q.x())), static_cast<int>(std::lround(q.y())));
-  };
   // Each target is reached through its own cell or one of the 8 around it.
   std::unordered_map<long long, std::vector<size_t>> waiting;
   for (size_t t = 0; t < targets.size(); ++t) {
-    const auto [ti, tj] = cell_of(targets[t]);
+    const auto [ti, tj] = g.nearest(targets[t]);
     for (int dj = -1; dj <= 1; ++dj)
       for (int di = -1; di <= 1; ++di)
         if (g.inside(ti + di, tj + dj)) waiting[g.index(ti + di, tj + dj)].push_back(t);
@@ -232,7 +231,7 @@ Reach reachable(const Rect& box, double cell, const Vec2& start, const std::vect
         if (!out.reached[t]) { out.reached[t] = true; --left; }
     }
   };
-  const auto [si, sj] = cell_of(start);
+  const auto [si, sj] = g.nearest(start);
   visit(si, sj);
   if (stack.empty())  // the start cell is not free: join a free 8-neighbour
     for (int dj = -1; dj <= 1; ++dj)

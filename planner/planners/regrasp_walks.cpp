@@ -18,23 +18,23 @@ RegraspWalks::RegraspWalks(const Problem& problem, const RegraspMap& map, const 
     : problem_(problem), map_(map), nlp_(nlp),
       window_(2.0 * (circumradius(problem.scene->object.shape) + 2.0 * problem.scene->agent.radius + 0.25)) {}
 
-bool RegraspWalks::walkable(const Vec2& p, int u, int v, bool global, Deadline deadline) {
-  if (u == v) return true;
+bool RegraspWalks::walk(const Config& at, int k, bool global, Deadline deadline) const {
+  const Vec2& g = map_.anchors[static_cast<size_t>(k)];
   const Vec2 half = Vec2::Constant(0.5 * window_);
-  const Config at{p + map_.anchors[static_cast<size_t>(u)], p};
-  const Vec2& g = map_.anchors[static_cast<size_t>(v)];
-  return transit_seed_exists(problem_, at, g, nlp_, Rect{p - half, p + half}, deadline) ||
+  return transit_seed_exists(problem_, at, g, nlp_, Rect{at.p_WO - half, at.p_WO + half}, deadline) ||
          (global && transit_seed_exists(problem_, at, g, nlp_, problem_.scene->agent_center_bounds(), deadline));
+}
+
+bool RegraspWalks::walkable(const Vec2& p, int u, int v, bool global, Deadline deadline) {
+  return u == v || walk(Config{p + map_.anchors[static_cast<size_t>(u)], p}, v, global, deadline);
 }
 
 bool RegraspWalks::accessible(int node, const Config& config, int k, Deadline deadline) {
   const auto [it, fresh] = access_.try_emplace({node, k}, true);
   if (!fresh) return it->second;
   const Vec2 half = Vec2::Constant(0.5 * window_);
-  const Vec2& g = map_.anchors[static_cast<size_t>(k)];
   if (((config.p_WA - config.p_WO).array().abs() < half.array()).all()) {
-    it->second = transit_seed_exists(problem_, config, g, nlp_, Rect{config.p_WO - half, config.p_WO + half}, deadline) ||
-                 transit_seed_exists(problem_, config, g, nlp_, problem_.scene->agent_center_bounds(), deadline);
+    it->second = walk(config, k, true, deadline);
     return it->second;
   }
   auto [flood, first] = flood_.try_emplace(node);

@@ -43,6 +43,10 @@ class RegraspWalks final {
   [[nodiscard]] double window() const { return window_; }
 
  private:
+  /// use_grasp's transit seed from at.p_WA to the pick of anchor k round the object at at.p_WO:
+  /// inside the window round the object, else (if `global`) anywhere in the scene.
+  [[nodiscard]] bool walk(const Config& at, int k, bool global, Deadline deadline) const;
+
   const Problem& problem_;
   const RegraspMap& map_;
   NlpOptions nlp_;

@@ -185,8 +185,10 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     if (path.size() >= 2 && map.nodes[static_cast<size_t>(path[1])].area == tn.area)
       next_grasp = map.nodes[static_cast<size_t>(path[1])].grasp;
     const Rect* in_goal = map.areas[static_cast<size_t>(tn.area)].goal ? &goal : nullptr;
-    Vec2 p = map.placement(tn.area, tn.grasp, next_grasp, in_goal);
-    if (options_.agent_reach && variant_ != Variant::kFree && next_grasp != tn.grasp) {
+    Vec2 p;
+    if (!options_.agent_reach || variant_ == Variant::kFree || next_grasp == tn.grasp) {
+      p = map.placement(tn.area, tn.grasp, next_grasp, in_goal);
+    } else {
       // The regrasp after this place: where in the area can the agent walk round the object to the
       // next grasp? Nowhere: the map's regrasp edge is wrong; remove it (and its twins in the
       // neighbouring areas) and select again.
