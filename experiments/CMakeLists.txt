@@ -16,6 +16,7 @@ add_executable(regrasp
   cli/main.cpp
   cli/cmd_info.cpp
   cli/cmd_plan.cpp
+  cli/watchdog.cpp
   cli/cmd_replay.cpp
   cli/cmd_map.cpp
   ${REGRASP_BENCH_CLI_SOURCES}

@@ -7,6 +7,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/watchdog.h"
 #include "collision/collision_world.h"
 #include "collision/esdf.h"
 #include "core/limits.h"
@@ -38,17 +39,48 @@ struct PlanArgs {
   bool no_agent_reach = false;
 };
 
+/// The summary of a run on stdout (unless --quiet).
+void print_report(const PlanArgs& a, const Scene& scene, const PlanFile& file, const PlanResult& result,
+                  const std::optional<sim::Verdict>& verdict) {
+  if (a.quiet) return;
+  std::cout << std::fixed << std::setprecision(3);
+  std::cout << "scene: " << scene.name << " (" << a.scene << ")\n"
+            << "method: " << file.method << "  seed: " << a.seed << "\n"
+            << "status: " << file.status << " - " << result.message << "\n"
+            << "solved: " << (file.solved ? "true" : "false") << "\n"
+            << "regrasps: " << file.regrasps << "  phases: " << result.plan.phases.size()
+            << "  nlp_solves: " << file.nlp_solves << "  nodes_expanded: " << result.stats.nodes_expanded << "\n";
+  if (result.stats.min_regrasps >= 0) std::cout << "map min_regrasps: " << result.stats.min_regrasps << "\n";
+  std::cout << "refinement failures:";
+  if (file.failures.empty()) std::cout << " none";
+  for (const auto& [cause, n] : file.failures) std::cout << " " << cause << " " << n;
+  std::cout << "\n";
+  std::cout << "time_s: " << file.time_s << "  (map " << file.map_time_s << ", refine " << file.refine_time_s << ")\n";
+  if (verdict) {
+    std::cout << "validated: " << (verdict->validated ? "true" : "false") << "  (penetration "
+              << verdict->max_penetration_m << " m, drift " << verdict->max_object_drift_m << " m, tracking "
+              << verdict->max_tracking_error_m << " m)\n";
+    if (!verdict->validated) std::cout << "replay failure: " << verdict->failure_reason << "\n";
+  } else {
+    std::cout << "validated: null (" << (a.no_replay ? "--no-replay" : "nothing to replay") << ")\n";
+  }
+  if (!a.out.empty()) std::cout << "plan: " << a.out << "\n";
+  if (!a.picture.empty() && result.solved()) std::cout << "picture: " << a.picture << "\n";
+}
+
 int run_plan(const PlanArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!(a.time_limit > 0.0) || !std::isfinite(a.time_limit))
     throw InputError("--time-limit: must be a positive number of seconds");
   const double limit = std::min(a.time_limit, limits::kMaxTimeLimit);  // 1e308 s overflowed the clock
+  auto after = [&](double seconds) {
+    return t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(seconds));
+  };
   const Scene scene = load_scene(a.scene);
   // Leave room for the replay inside the limit: the whole command returns within it (plus ~1 s).
   const double planning_budget = limit > 4.0 ? limit - 1.0 : 0.75 * limit;
   Termination termination;
-  termination.deadline = t0 + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                                  std::chrono::duration<double>(planning_budget));
+  termination.deadline = after(planning_budget);
   PlannerOptions options;
   options.seed = a.seed;
   options.grasps.count = a.grasps;
@@ -65,51 +97,39 @@ int run_plan(const PlanArgs& a) {
     for (NlpOptions* o : {&options.nlp, &options.lgp.nlp}) o->min_margin_m = std::min(a.narrow_margin, o->margin_m);
     options.map.feasibility.clearance_m = a.narrow_margin;
   }
+  auto planner = make_planner(a.method, options);
+  // The planner stops between two NLP iterations; the watchdog ends the command 1 s after the limit
+  // when one iteration (or the replay) runs on.
+  Watchdog watchdog(after(limit + 1.0), [&] {
+    PlanResult timeout;
+    timeout.status = PlanStatus::kTimeout;
+    timeout.message = "time limit reached inside an NLP solve or the replay; ended by the watchdog";
+    PlanFile file = plan_record(timeout, a.scene, scene, planner->name(), a.seed);
+    file.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    try {
+      if (!a.out.empty()) write_plan_file(file, a.out);
+    } catch (const std::exception& e) {
+      std::cerr << "regrasp plan: " << e.what() << "\n";
+    }
+    print_report(a, scene, file, timeout, std::nullopt);
+  });
   const CollisionWorld world(scene);
   const Esdf esdf(scene, options.esdf_voxel_m);
   const Problem problem{&scene, &world, &esdf};
-  auto planner = make_planner(a.method, options);
   const PlanResult result = planner->solve(problem, termination);
 
   PlanFile file = plan_record(result, a.scene, scene, planner->name(), a.seed);
-
   std::optional<sim::Verdict> verdict;
   if (result.solved() && !a.no_replay) {
     verdict = sim::replay(scene, result.plan);
     file.validated = verdict->validated;
     if (!verdict->validated) file.failures["replay_rejected"] = 1;
   }
+  watchdog.finish();
   file.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!a.out.empty()) write_plan_file(file, a.out);
   if (!a.picture.empty() && result.solved()) viz::write_plan_picture(scene, result.plan, a.picture);
-
-  if (!a.quiet) {
-    std::cout << std::fixed << std::setprecision(3);
-    std::cout << "scene: " << scene.name << " (" << a.scene << ")\n"
-              << "method: " << file.method << "  seed: " << a.seed << "\n"
-              << "status: " << file.status << " - " << result.message << "\n"
-              << "solved: " << (file.solved ? "true" : "false") << "\n"
-              << "regrasps: " << file.regrasps << "  phases: " << result.plan.phases.size()
-              << "  nlp_solves: " << file.nlp_solves << "  nodes_expanded: " << result.stats.nodes_expanded
-              << "\n";
-    if (result.stats.min_regrasps >= 0) std::cout << "map min_regrasps: " << result.stats.min_regrasps << "\n";
-    std::cout << "refinement failures:";
-    if (file.failures.empty()) std::cout << " none";
-    for (const auto& [cause, n] : file.failures) std::cout << " " << cause << " " << n;
-    std::cout << "\n";
-    std::cout << "time_s: " << file.time_s << "  (map " << file.map_time_s << ", refine " << file.refine_time_s
-              << ")\n";
-    if (verdict) {
-      std::cout << "validated: " << (verdict->validated ? "true" : "false")
-                << "  (penetration " << verdict->max_penetration_m << " m, drift " << verdict->max_object_drift_m
-                << " m, tracking " << verdict->max_tracking_error_m << " m)\n";
-      if (!verdict->validated) std::cout << "replay failure: " << verdict->failure_reason << "\n";
-    } else {
-      std::cout << "validated: null (" << (a.no_replay ? "--no-replay" : "nothing to replay") << ")\n";
-    }
-    if (!a.out.empty()) std::cout << "plan: " << a.out << "\n";
-    if (!a.picture.empty() && result.solved()) std::cout << "picture: " << a.picture << "\n";
-  }
+  print_report(a, scene, file, result, verdict);
   if (!result.solved()) return 1;
   if (verdict && !verdict->validated) return 1;
   return 0;

@@ -28,6 +28,7 @@ void validate(const Problem& problem, const NlpOptions& o) {
   if (o.max_steps_per_phase < o.steps_per_phase) bad("max_steps_per_phase", "must be >= steps_per_phase");
   if (o.max_iterations < 1) bad("max_iterations", "must be >= 1");
   if (!(o.max_cpu_time_s > 0.0)) bad("max_cpu_time_s", "must be > 0");
+  if (o.long_nlp_steps < 1) bad("long_nlp_steps", "must be >= 1");
   if (!(o.margin_m >= 0.0)) bad("margin_m", "must be >= 0");
   if (!(o.min_margin_m >= 0.0 && o.min_margin_m <= o.margin_m)) bad("min_margin_m", "must be in [0, margin_m]");
   if (!(o.touch_max_m > 0.0)) bad("touch_max_m", "must be > 0");
@@ -192,6 +193,34 @@ bool transit_seed_exists(const Problem& problem, const Config& from, const Vec2&
   return !nlp::transit_seed(problem, from, from.p_WO + p_OA, box, options, deadline).empty();
 }
 
+Vec2 anchored_grasp(const Problem& problem, const Vec2& p_WO, const Vec2& anchor, const NlpOptions& options) {
+  const double offset = 0.5 * options.touch_max_m;
+  const double tol = 0.9 * options.anchor_tol_m;
+  const double cap = nlp::seed_clearances(options).clearance;  // room enough: keep the anchor's direction
+  auto score = [&](const Vec2& g) {
+    const Vec2 p = p_WO + g;
+    if (!problem.scene->agent_center_bounds().contains(p)) return -std::numeric_limits<double>::infinity();
+    return std::min(cap, problem.world->agent_nearest(p, cap).distance);
+  };
+  const double a0 = angle_of(anchor);
+  Vec2 best = nlp::touch_grasp(problem, a0, offset);
+  if ((best - anchor).norm() > options.anchor_tol_m) best = anchor;
+  double best_score = score(best);
+  const double r = anchor.norm();
+  const double span = r > tol ? std::asin(tol / r) : M_PI;
+  for (int i = 1; i <= 8 && best_score < cap; ++i) {
+    for (const double side : {-1.0, 1.0}) {
+      const Vec2 g = nlp::touch_grasp(problem, a0 + side * span * i / 8.0, offset);
+      if ((g - anchor).norm() > tol) continue;
+      if (const double s = score(g); s > best_score + 1e-9) {
+        best_score = s;
+        best = g;
+      }
+    }
+  }
+  return best;
+}
+
 Segment use_grasp(const Problem& problem, const Config& from, std::optional<Vec2> anchor_p_OA,
                   const PlaceTarget& place, const NlpOptions& options, Deadline deadline) {
   validate(problem, options);
@@ -215,8 +244,7 @@ Segment use_grasp(const Problem& problem, const Config& from, std::optional<Vec2
     Vec2 grasp;
     bool ready = false, placed = false;
     if (anchor_p_OA) {
-      grasp = nlp::touch_grasp(problem, angle_of(*anchor_p_OA), offset);
-      if ((grasp - *anchor_p_OA).norm() > options.anchor_tol_m) grasp = *anchor_p_OA;
+      grasp = anchored_grasp(problem, from.p_WO, *anchor_p_OA, options);
       const auto q = placement(problem, place.region, grasp, options, attempt == 0, rng);
       placed = q.has_value();
       ready = q && nlp::initial_guess(problem, spec, {grasp}, {*q}, options, guess, deadline, &narrow);

@@ -48,7 +48,11 @@ struct NlpOptions final {
   /// ended at max_iter.)
   int max_steps_per_phase = 1500;
   int max_iterations = 80;          ///< Ipopt max_iter per solve (successful solves take 10-40)
-  double max_cpu_time_s = 2.0;      ///< Ipopt max_cpu_time per solve (s)
+  double max_cpu_time_s = 2.0;      ///< Ipopt max_cpu_time per solve (s), for up to long_nlp_steps steps
+  /// A trajectory NLP with more steps than this is long: its CPU time budget grows in proportion to
+  /// its steps, and Ipopt uses the monotone barrier from mu = 0.01 instead of the adaptive probing
+  /// oracle, which is faster on short warm-started NLPs but wanders off long seeds.
+  int long_nlp_steps = 400;
   double margin_m = 0.01;           ///< required clearance from static obstacles (m), >= 0
   /// The clearance of narrow passages (m), in [0, margin_m]: where the seed path cannot keep
   /// margin_m (a detour or slot with less room), the NLP requires only this; placements and picks
@@ -120,6 +124,16 @@ struct Segment final {
 [[nodiscard]] Segment use_grasp(const Problem& problem, const Config& from,
                                 std::optional<Vec2> anchor_p_OA, const PlaceTarget& place,
                                 const NlpOptions& options, Deadline deadline);
+
+/// The grasp (p_OA, m) whose pick use_grasp seeds for `anchor` with the object resting at p_WO: a
+/// touching grasp within 0.9 NlpOptions::anchor_tol_m of the anchor (the pose constraint's ball,
+/// which the map's perturbed feasibility samples cover too), the one at the anchor's direction unless
+/// a direction nearer the ball's edge gives the agent more clearance from the obstacles (compared up
+/// to the seed paths' preferred clearance; ties keep the nearest direction). In a corridor barely
+/// wider than the agent, an anchor a few cm off the centre line is in collision while the ball holds
+/// a free pick. Cost: up to 17 distance queries.
+[[nodiscard]] Vec2 anchored_grasp(const Problem& problem, const Vec2& p_WO, const Vec2& anchor,
+                                  const NlpOptions& options);
 
 /// Multi-bound tree search (MBTS, Toussaint & Lopes 2017) over skeletons of 1 .. max_depth pick/place
 /// pairs ending with the object centre in `goal` (intermediate places anywhere in the object bounds).

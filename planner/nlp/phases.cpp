@@ -148,6 +148,10 @@ bool initial_guess(const Problem& problem, SkeletonSpec& spec, const std::vector
   return ok;
 }
 
+double phase_speed(double margin_m, const NlpOptions& options) {
+  return options.max_speed_mps * std::clamp(margin_m / clearance::kComfortM, 0.25, 1.0);
+}
+
 std::vector<Phase> to_phases(const SkeletonSpec& spec, const TrajectoryValues& values,
                              const NlpOptions& options) {
   std::vector<Phase> phases;
@@ -158,9 +162,12 @@ std::vector<Phase> to_phases(const SkeletonSpec& spec, const TrajectoryValues& v
   int s0 = 1;  // first step of the phase
   for (size_t j = 0; j < spec.steps.size(); ++j) {
     const int s1 = s0 + spec.steps[j] - 1;  // last step
-    double longest = 0.0;
-    for (int s = s0; s <= s1; ++s) longest = std::max(longest, (x[static_cast<size_t>(s)] - x[static_cast<size_t>(s - 1)]).norm());
-    const double tau = std::max(options.min_step_time_s, longest / options.max_speed_mps);
+    double longest = 0.0, margin = options.margin_m;
+    for (int s = s0; s <= s1; ++s) {
+      longest = std::max(longest, (x[static_cast<size_t>(s)] - x[static_cast<size_t>(s - 1)]).norm());
+      if (!spec.step_margins.empty()) margin = std::min(margin, spec.step_margins[static_cast<size_t>(s - 1)]);
+    }
+    const double tau = std::max(options.min_step_time_s, longest / phase_speed(margin, options));
     Phase phase;
     phase.kind = j % 2 == 0 ? PhaseKind::kTransit : PhaseKind::kTransfer;
     if (j % 2 == 1) phase.grasp = values.grasps[j / 2];

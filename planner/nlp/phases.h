@@ -51,9 +51,16 @@ bool initial_guess(const Problem& problem, SkeletonSpec& spec, const std::vector
                    const std::vector<Vec2>& places, const NlpOptions& options, TrajectoryValues& guess,
                    Deadline deadline = Deadline::max(), std::vector<bool>* narrow = nullptr);
 
+/// The peak speed (m/s) of a phase whose steps keep `margin_m` from the obstacles: max_speed where
+/// the margin is clearance::kComfortM or more, slower in proportion below it, down to a quarter at
+/// kNarrowM and less. The replay's tracking error grows with speed and eats into the margin: at
+/// full speed, narrow-passage plans of the generality staircases left the carried object 6 mm deep
+/// in a wall (tracking 10 mm) against the replay's 5 mm tolerance.
+[[nodiscard]] double phase_speed(double margin_m, const NlpOptions& options);
+
 /// The plan phases of a solved skeleton, with times: per phase a constant step time chosen so that no
-/// step is faster than max_speed (the squared-acceleration cost makes the profile start and stop
-/// smoothly; every pick and place has a zero-velocity hold).
+/// step is faster than phase_speed() at the phase's smallest step margin (the squared-acceleration
+/// cost makes the profile start and stop smoothly; every pick and place has a zero-velocity hold).
 [[nodiscard]] std::vector<Phase> to_phases(const SkeletonSpec& spec, const TrajectoryValues& values,
                                            const NlpOptions& options);
 

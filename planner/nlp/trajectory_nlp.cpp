@@ -587,7 +587,10 @@ TrajectoryResult solve_trajectory(const Problem& problem, const SkeletonSpec& sp
   if (options.hessian == NlpOptions::Hessian::kLimitedMemory)
     opt.SetStringValue("hessian_approximation", "limited-memory");
   opt.SetIntegerValue("max_iter", debug.max_iterations >= 0 ? debug.max_iterations : options.max_iterations);
-  opt.SetNumericValue("max_cpu_time", options.max_cpu_time_s);
+  // Long NLPs (the 20-30 m transfers of large mazes) get CPU time in proportion to their size.
+  const bool long_nlp = spec.total_steps() > options.long_nlp_steps;
+  opt.SetNumericValue("max_cpu_time",
+                      options.max_cpu_time_s * std::max(1.0, spec.total_steps() / double(options.long_nlp_steps)));
   opt.SetNumericValue("tol", 1e-4);
   opt.SetNumericValue("acceptable_tol", 1e-2);
   opt.SetIntegerValue("acceptable_iter", 5);
@@ -596,8 +599,16 @@ TrajectoryResult solve_trajectory(const Problem& problem, const SkeletonSpec& sp
   // Adaptive barrier with the probing (Mehrotra) oracle: on these warm-started, nearly feasible
   // trajectories it takes fewer and steadier iterations than the default quality-function oracle
   // (bench_nlp: 11-20 ms vs 16-30 ms CPU per solve; Cage-Small free grasp fails without it).
-  opt.SetStringValue("mu_strategy", "adaptive");
-  opt.SetStringValue("mu_oracle", "probing");
+  // Long NLPs: the probing oracle's barrier parameter swings up to mu ~ 8 and the 1,800-step transfer
+  // of a 24 m maze (generality dev maze 6) wandered off its feasible seed for 60+ iterations; the
+  // monotone barrier from mu = 0.01 stays near the seed and converged in 38 (1.3 s CPU).
+  if (long_nlp) {
+    opt.SetStringValue("mu_strategy", "monotone");
+    opt.SetNumericValue("mu_init", 0.01);
+  } else {
+    opt.SetStringValue("mu_strategy", "adaptive");
+    opt.SetStringValue("mu_oracle", "probing");
+  }
   // Small KKT systems: MUMPS' default 1000 % workspace over-allocates (page faults dominate); Ipopt
   // enlarges it on demand. AMD ordering suits the banded trajectory structure.
   opt.SetIntegerValue("mumps_mem_percent", 50);

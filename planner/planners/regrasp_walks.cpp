@@ -19,14 +19,21 @@ RegraspWalks::RegraspWalks(const Problem& problem, const RegraspMap& map, const 
       window_(2.0 * (circumradius(problem.scene->object.shape) + 2.0 * problem.scene->agent.radius + 0.25)) {}
 
 bool RegraspWalks::walk(const Config& at, int k, bool global, Deadline deadline) const {
-  const Vec2& g = map_.anchors[static_cast<size_t>(k)];
+  const Vec2 g = anchored_grasp(problem_, at.p_WO, map_.anchors[static_cast<size_t>(k)], nlp_);
   const Vec2 half = Vec2::Constant(0.5 * window_);
   return transit_seed_exists(problem_, at, g, nlp_, Rect{at.p_WO - half, at.p_WO + half}, deadline) ||
          (global && transit_seed_exists(problem_, at, g, nlp_, problem_.scene->agent_center_bounds(), deadline));
 }
 
+bool RegraspWalks::pickable(const Vec2& p_WO, int k) const {
+  const Vec2 g = anchored_grasp(problem_, p_WO, map_.anchors[static_cast<size_t>(k)], nlp_);
+  return problem_.scene->agent_center_bounds().contains(p_WO + g) && problem_.world->agent_free(p_WO + g, nlp_.min_margin_m);
+}
+
 bool RegraspWalks::walkable(const Vec2& p, int u, int v, bool global, Deadline deadline) {
-  return u == v || walk(Config{p + map_.anchors[static_cast<size_t>(u)], p}, v, global, deadline);
+  return u == v ||
+         walk(Config{p + anchored_grasp(problem_, p, map_.anchors[static_cast<size_t>(u)], nlp_), p}, v, global,
+              deadline);
 }
 
 bool RegraspWalks::accessible(int node, const Config& config, int k, Deadline deadline) {
@@ -38,9 +45,12 @@ bool RegraspWalks::accessible(int node, const Config& config, int k, Deadline de
     return it->second;
   }
   auto [flood, first] = flood_.try_emplace(node);
-  if (first)
-    flood->second = reachable_grasps(problem_, config, map_.anchors, nlp_, problem_.scene->agent_center_bounds(),
+  if (first) {
+    std::vector<Vec2> grasps;
+    for (const Vec2& anchor : map_.anchors) grasps.push_back(anchored_grasp(problem_, config.p_WO, anchor, nlp_));
+    flood->second = reachable_grasps(problem_, config, grasps, nlp_, problem_.scene->agent_center_bounds(),
                                      nlp_.grid_m, 1 << 22, deadline);
+  }
   it->second = flood->second[static_cast<size_t>(k)];
   return it->second;
 }

@@ -39,6 +39,11 @@ class RegraspWalks final {
   /// over the scene (reachable_grasps on 5 cm cells, a necessary condition). `node` names the
   /// configuration (a search tree node): answers are cached per (node, k).
   [[nodiscard]] bool accessible(int node, const Config& config, int k, Deadline deadline);
+  /// True iff the agent may pick grasp k with the object resting exactly at p_WO: the pick of
+  /// anchored_grasp() keeps NlpOptions::min_margin_m and lies in the agent's bounds. The map scores
+  /// grasps at cell centres, up to half a voxel from where the object really rests: in a corridor
+  /// barely wider than the agent the two answers differ.
+  [[nodiscard]] bool pickable(const Vec2& p_WO, int k) const;
   /// Side of the checked square (m): the object, the agent on either side, room to step round.
   [[nodiscard]] double window() const { return window_; }
 

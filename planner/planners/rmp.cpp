@@ -19,14 +19,31 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kFailurePenalty = 0.25;  ///< select_node score per failed attempt (map distance units)
 
-/// Map nodes of the area holding the object of `config`, by goal distance (finite only).
-std::vector<int> states_of(const RegraspMap& map, const MapState& state, const Config& config) {
+/// Map nodes of the area holding the object of `config`, by goal distance (finite only). With
+/// `walks`, also the states the map misses because it scores grasps at cell centres: for a grasp
+/// pickable() where the object really rests but not in its area, the nearest-to-goal node of that
+/// grasp in the areas of the 8 cells around (the object is less than a voxel from them).
+std::vector<int> states_of(const RegraspMap& map, const MapState& state, const Config& config,
+                           const RegraspWalks* walks = nullptr) {
   std::vector<int> out;
   const int area = map.area_at(config.p_WO);
-  if (area < 0) return out;
+  auto finite = [&](int n) { return n >= 0 && std::isfinite(state.distance[static_cast<size_t>(n)]); };
   for (int k = 0; k < map.grasps(); ++k) {
-    const int n = map.node_of(area, k);
-    if (n >= 0 && std::isfinite(state.distance[static_cast<size_t>(n)])) out.push_back(n);
+    const int n = area >= 0 ? map.node_of(area, k) : -1;
+    if (finite(n)) {
+      out.push_back(n);
+      continue;
+    }
+    if (walks == nullptr || !walks->pickable(config.p_WO, k)) continue;
+    int best = -1;
+    for (int dj = -1; dj <= 1; ++dj)
+      for (int di = -1; di <= 1; ++di) {
+        const int a = map.area_at(config.p_WO + map.grid.voxel * Vec2(di, dj));
+        const int m = a >= 0 ? map.node_of(a, k) : -1;
+        if (finite(m) && (best < 0 || state.distance[static_cast<size_t>(m)] < state.distance[static_cast<size_t>(best)]))
+          best = m;
+      }
+    if (best >= 0) out.push_back(best);
   }
   std::stable_sort(out.begin(), out.end(), [&](int a, int b) { return state.distance[a] < state.distance[b]; });
   return out;
@@ -154,7 +171,7 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     if (termination.reached(result.stats.nlp_solves)) break;
 
     // get_state and next: the state within one regrasp with the lowest path cost.
-    const auto states = states_of(map, state, tree[x].config);
+    const auto states = states_of(map, state, tree[x].config, options_.agent_reach ? &walks : nullptr);
     int target = -1;
     for (int from : states) {
       const int n = variant_ == Variant::kFix ? -1 : next_node(map, state, from);

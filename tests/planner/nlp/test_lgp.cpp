@@ -170,6 +170,36 @@ TEST_CASE("reachable_grasps and transit_seed_exists: a box filling a corridor hi
   CHECK(transit_seed_exists(pb, behind, far_side, opt, window));
 }
 
+TEST_CASE("anchored_grasp: an anchor off a tight corridor's centre line moves within its ball to a free pick",
+          "[nlp][anchor]") {
+  // Inner half width 0.17 m for a 0.15 m agent: its centre may stray 2 cm from the centre line.
+  Scene s = corridor_scene();
+  s.object.shape = BoxShape{{0.1, 0.1, 0.1}};
+  s.obstacles = {{BoxShape{{5.0, 0.1, 0.3}}, Pose2{0.0, 0.22, 0.0}}, {BoxShape{{5.0, 0.1, 0.3}}, Pose2{0.0, -0.22, 0.0}}};
+  const auto l = test::finish(s);
+  const Problem pb = l.problem();
+  const NlpOptions opt = [] { NlpOptions o; o.margin_m = clearance::kComfortM; return o; }();
+  const Vec2 p_WO = l.scene.object.start;
+  const Vec2 anchor = nlp::touch_grasp(pb, M_PI - std::atan2(0.03, 0.2), 0.001);  // 3 cm off: collides
+  REQUIRE_FALSE(nlp::agent_ok(pb, p_WO + anchor, opt.min_margin_m));
+  const Vec2 g = anchored_grasp(pb, p_WO, anchor, opt);
+  CHECK((g - anchor).norm() <= 0.9 * opt.anchor_tol_m + 1e-9);
+  CHECK(nlp::agent_ok(pb, p_WO + g, opt.min_margin_m));
+  CHECK(std::abs(signed_distance(footprint(l.scene.object.shape, Pose2{}), g) - l.scene.agent.radius) < 2e-3);
+  // With room to spare the anchor's own direction is kept.
+  const Vec2 open = nlp::touch_grasp(pb, M_PI, 0.001);
+  CHECK((anchored_grasp(pb, p_WO, open, opt) - open).norm() < 1e-6);
+}
+
+TEST_CASE("phase_speed: full speed at the comfortable margin, slower in narrow passages", "[nlp][timing]") {
+  const NlpOptions o;
+  CHECK(nlp::phase_speed(clearance::kComfortM, o) == o.max_speed_mps);
+  CHECK(nlp::phase_speed(0.05, o) == o.max_speed_mps);
+  CHECK(nlp::phase_speed(clearance::kNarrowM, o) < 0.35 * o.max_speed_mps);
+  CHECK(nlp::phase_speed(0.0, o) == 0.25 * o.max_speed_mps);
+  CHECK(nlp::phase_speed(0.008, o) > nlp::phase_speed(0.006, o));
+}
+
 TEST_CASE("use_grasp: a transfer of 28 m, more steps than the old bound of 200 per phase",
           "[nlp][use_grasp]") {
   Scene s = corridor_scene(30.0);
