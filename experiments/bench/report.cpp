@@ -109,8 +109,10 @@ Stat stat(const std::vector<double>& values) {
 }
 
 std::string PaperNumbers::method_label(const std::string& id) const {
+  const size_t plus = id.find('+');  // option sets: the base's label, then the sets as given
+  const std::string base = id.substr(0, plus);
   for (const auto& [m, label] : methods)
-    if (m == id) return label;
+    if (m == base) return plus == std::string::npos ? label : label + id.substr(plus);
   return id;
 }
 

@@ -40,6 +40,7 @@ struct PaperNumbers final {
   std::map<std::string, std::map<std::string, std::optional<double>>> table1;
   /// table2[group][method]; present with no value where the paper prints '-'.
   std::map<std::string, std::map<std::string, std::optional<PaperTime>>> table2;
+  /// The paper's label of a method (RMP for rmp; RMP+paper for rmp+paper), else the id.
   [[nodiscard]] std::string method_label(const std::string& id) const;
   [[nodiscard]] std::string row_label(const std::string& group) const;
 };

@@ -16,7 +16,7 @@ struct RunSpec final {
   std::string group;        ///< row of Table I: the set (r1..r4) for maze problems, else the scene name
   std::string scene;        ///< scene name (file stem)
   std::string scene_file;   ///< path passed to the worker
-  std::string method;       ///< rmp | rmpfix | rmpfree | rnd | rndh
+  std::string method;       ///< rmp | rmpfix | rmpfree | rnd | rndh, optionally with option sets (rmp+paper)
   std::uint64_t seed = 0;
   /// Fewest regrasps of the scene's regrasp map, from its set's MANIFEST; -1 if unknown.
   int min_regrasps = -1;

@@ -99,9 +99,15 @@ std::vector<RunSpec> make_runs(const SuiteRequest& q) {
   std::vector<std::string> methods = q.methods;
   if (methods.empty())
     methods = q.suite == "quick" && q.scenes_dir.empty() ? std::vector<std::string>{"rmp", "rnd"} : all_methods();
-  for (const auto& m : methods)
-    if (std::find(all_methods().begin(), all_methods().end(), m) == all_methods().end())
-      throw InputError("--methods: unknown method `" + m + "`; use a comma-separated list of " + join(all_methods()));
+  for (const auto& m : methods) {
+    if (std::find(all_methods().begin(), all_methods().end(), m) != all_methods().end()) continue;
+    try {
+      (void)parse_method(m);  // a method with option sets, e.g. rmp+no-premap
+    } catch (const InputError& e) {
+      throw InputError("--methods: unknown method `" + m + "`; use a comma-separated list of " + join(all_methods()) +
+                       ", each optionally with option sets (" + e.what() + ")");
+    }
+  }
   if (q.runs == 0 || q.runs < -1) throw InputError("--runs: must be >= 1");
   std::vector<RunSpec> out;
   if (!q.scenes_dir.empty()) {

@@ -24,7 +24,9 @@ struct SuiteRequest final {
   std::string suite = "paper";
   std::filesystem::path scenes_dir;   ///< non-empty: run this folder instead of a named suite
   std::filesystem::path root = ".";   ///< folder holding scenes/ (the project root)
-  std::vector<std::string> methods;   ///< empty: all five (quick: rmp, rnd)
+  /// Empty: all five (quick: rmp, rnd). A method may carry option sets (parse_method()), e.g.
+  /// rmp+no-premap: its runs are keyed, reported and run (`--method rmp+no-premap`) under that name.
+  std::vector<std::string> methods;
   int runs = -1;                      ///< runs per scene; < 0: the suite's default
   std::uint64_t seed = 1;             ///< run r of a scene uses seed + r (same seeds for every method)
 };

@@ -147,7 +147,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<BenchArgs>();
   cmd->add_option("--suite", a->suite, "paper | scenes | maze | quick | generality-dev | generality-test (scenes/generality/SET, 1 run each)")->capture_default_str();
   cmd->add_option("--scenes", a->scenes, "run every *.yaml of this folder as a suite (default 1 run each)");
-  cmd->add_option("--methods", a->methods, "comma-separated: rmp,rmpfix,rmpfree,rnd,rndh (default all; quick: rmp,rnd)")
+  cmd->add_option("--methods", a->methods, "comma-separated: rmp,rmpfix,rmpfree,rnd,rndh (default all; quick: rmp,rnd), each with\n"
+                  "optional option sets as its own method, e.g. rmp+no-premap,rmp+paper (see plan --help)")
       ->delimiter(',');
   cmd->add_option("--runs", a->runs, "runs per scene (default: scenes 10, maze 1, quick 1, --scenes 1)");
   cmd->add_option("--time-limit", a->time_limit, "per-run limit passed to the worker (s; default quick 30, else 300)")

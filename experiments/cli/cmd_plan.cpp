@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <string>
+#include <vector>
 
 #include "cli/commands.h"
 #include "collision/collision_world.h"
@@ -35,14 +37,27 @@ struct PlanArgs {
   bool verbose = false;
   double margin = -1.0;
   double narrow_margin = -1.0;
-  bool no_agent_reach = false;
+  std::vector<std::string> off;  ///< additions switched off by --no-NAME flags (addition_names())
+  bool paper = false;            ///< --paper: every addition off
 };
+
+/// The method name with the addition flags appended as option sets: rmp --no-premap -> rmp+no-premap.
+std::string method_with_flags(const PlanArgs& a) {
+  std::string method = a.method;
+  if (a.paper) method += "+paper";
+  for (const auto& name : a.off) method += "+no-" + name;
+  return method;
+}
 
 int run_plan(const PlanArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!(a.time_limit > 0.0) || !std::isfinite(a.time_limit))
     throw InputError("--time-limit: must be a positive number of seconds");
   const double limit = std::min(a.time_limit, limits::kMaxTimeLimit);  // 1e308 s overflowed the clock
+  const std::string method = method_with_flags(a);
+  const MethodSpec spec = parse_method(method);  // bad names: exit 2 before the scene is loaded
+  if (a.margin >= 0.0 && !apply_sets(spec, default_additions(spec.base)).comfort_margin)
+    throw InputError("--margin: the comfort margin is off (--no-comfort or --paper); give one or the other");
   const Scene scene = load_scene(a.scene);
   // Leave room for the replay inside the limit: the whole command returns within it (plus ~1 s).
   const double planning_budget = limit > 4.0 ? limit - 1.0 : 0.75 * limit;
@@ -54,7 +69,6 @@ int run_plan(const PlanArgs& a) {
   options.grasps.count = a.grasps;
   options.lgp.max_depth = a.depth;
   options.verbose = a.verbose;
-  options.agent_reach = !a.no_agent_reach;
   if (a.margin >= 0.0) {
     for (NlpOptions* o : {&options.nlp, &options.lgp.nlp}) {
       o->margin_m = a.margin;
@@ -68,7 +82,7 @@ int run_plan(const PlanArgs& a) {
   const CollisionWorld world(scene);
   const Esdf esdf(scene, options.esdf_voxel_m);
   const Problem problem{&scene, &world, &esdf};
-  auto planner = make_planner(a.method, options);
+  auto planner = make_planner(method, options);
   const PlanResult result = planner->solve(problem, termination);
 
   PlanFile file = plan_record(result, a.scene, scene, planner->name(), a.seed);
@@ -126,8 +140,9 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_option("SCENE", args->scene, "scene file (YAML)")->required();
   cmd->add_option("--method", args->method,
                   "rmp: regrasp map + weight updates (Alg. 3); rmpfix: fixed map; rmpfree: no grasp\n"
-                  "pose constraint; rnd: random placements; rndh: RND with the visibility heuristic")
-      ->check(CLI::IsMember({"rmp", "rmpfix", "rmpfree", "rnd", "rndh"}))
+                  "pose constraint; rnd: random placements; rndh: RND with the visibility heuristic.\n"
+                  "Option sets may follow: METHOD+paper, +NAME, +no-NAME (NAME: see the flags below),\n"
+                  "e.g. rmp+no-premap, rmpfix+tried")
       ->capture_default_str();
   cmd->add_option("--seed", args->seed, "random seed (same seed, same plan)")
       ->check(non_negative_integer())
@@ -154,9 +169,15 @@ void add_plan_command(CLI::App& app, int& exit_code) {
                 "optimizer's margin where no seed path keeps --margin (at most --margin)",
                 clearance::kNarrowM);
   cmd->add_option("--narrow-margin", args->narrow_margin, narrow_help)->check(finite_range(0.0, 0.1));
-  cmd->add_flag("--no-agent-reach", args->no_agent_reach,
-                "RMP family: attempt map states and regrasps without checking that the agent can walk round "
-                "the resting object to the grasp (the paper's refinement; PlannerOptions::agent_reach)");
+  // Additions beyond the paper (PlannerAdditions), each on by default where it applies.
+  const std::string group =
+      "Additions beyond the paper (--no-NAME = --method METHOD+no-NAME; METHOD+NAME switches one on)";
+  cmd->add_flag("--paper", args->paper, "switch every addition below off (METHOD+paper)")->group(group);
+  for (const auto& name : addition_names()) {
+    cmd->add_flag_callback("--no-" + name, [args, name] { args->off.push_back(name); },
+                           "switch off " + name + ": " + addition_summary(name))
+        ->group(group);
+  }
   cmd->add_flag("-v,--verbose", args->verbose, "trace every NLP attempt of the search on stderr");
   cmd->callback([args, &exit_code] { exit_code = run_plan(*args); });
 }

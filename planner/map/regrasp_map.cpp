@@ -134,8 +134,12 @@ std::vector<int> RegraspMap::neighbours(int node) const {
   return out;
 }
 
-Vec2 RegraspMap::placement(int area, int ka, int kb, const Rect* in_goal) const {
-  const MapArea& a = areas[area];
+namespace {
+
+/// The cell centre of `a` maximising score(cell), ties to the one nearest the centroid; only cells
+/// inside `in_goal` if it is set and holds a cell centre of the area.
+template <typename Score>
+Vec2 best_cell(const MapGrid& grid, const MapArea& a, const Rect* in_goal, Score score) {
   bool any_in_goal = false;
   if (in_goal)
     for (int c : a.cells) any_in_goal = any_in_goal || in_goal->contains(grid.center(c));
@@ -144,11 +148,21 @@ Vec2 RegraspMap::placement(int area, int ka, int kb, const Rect* in_goal) const 
   for (int c : a.cells) {
     const Vec2 p = grid.center(c);
     if (any_in_goal && !in_goal->contains(p)) continue;
-    const double ph = std::min(phi(c, ka), phi(c, kb));
+    const double ph = score(c);
     const double d = (p - a.centroid).squaredNorm();
     if (ph > best_phi || (ph == best_phi && d < best_d)) { best = c; best_phi = ph; best_d = d; }
   }
   return grid.center(best);
+}
+
+}  // namespace
+
+Vec2 RegraspMap::placement(int area, int ka, int kb, const Rect* in_goal) const {
+  return best_cell(grid, areas[area], in_goal, [&](int c) { return std::min(phi(c, ka), phi(c, kb)); });
+}
+
+Vec2 RegraspMap::central_placement(int area, const Rect* in_goal) const {
+  return best_cell(grid, areas[area], in_goal, [](int) { return 0.0; });
 }
 
 void check_score_options(const MapOptions& options) {

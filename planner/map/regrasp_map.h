@@ -144,6 +144,9 @@ struct RegraspMap final {
   /// centre maximising min(phi(cell, ka), phi(cell, kb)), ties to the one nearest the centroid; inside
   /// Scene::goal if the area is a goal area and `in_goal` is set (if such a cell exists).
   [[nodiscard]] Vec2 placement(int area, int ka, int kb, const Rect* in_goal = nullptr) const;
+  /// A place for the object in `area` that reads no grasp score (RMPfree: the area, not the grasp):
+  /// the cell centre nearest the area's centroid; inside Scene::goal under the same rule as placement().
+  [[nodiscard]] Vec2 central_placement(int area, const Rect* in_goal = nullptr) const;
 };
 
 /// Algorithm 2 at one voxel: scores (in options.threads threads, identical results for any count),

@@ -1,5 +1,7 @@
 #include "planners/planner.h"
 
+#include <algorithm>
+
 #include "core/error.h"
 #include "planners/planners_impl.h"
 
@@ -27,14 +29,160 @@ const std::vector<std::string>& planner_methods() {
   return methods;
 }
 
+namespace {
+
+std::string join(const std::vector<std::string>& names) {
+  std::string out;
+  for (const auto& n : names) out += (out.empty() ? "" : ", ") + n;
+  return out;
+}
+
+/// One addition: its name in method names, its field, the bases it applies to, and what it does.
+struct AdditionInfo final {
+  const char* name;
+  bool PlannerAdditions::*field;
+  std::vector<std::string> bases;
+  const char* summary;
+};
+
+const std::vector<AdditionInfo>& addition_table() {
+  static const std::vector<std::string> family{"rmp", "rmpfix", "rmpfree"};
+  static const std::vector<AdditionInfo> table{
+      {"premap", &PlannerAdditions::premap_lgp, family, "solve_lgp from the start before the map is built"},
+      {"tried", &PlannerAdditions::tried_set, family,
+       "each (configuration, map state) attempted once; without, retries with fresh NLP seeds"},
+      {"penalty", &PlannerAdditions::failure_penalty, family,
+       "select_node adds 0.25 map distance per failed attempt from a configuration"},
+      {"lower-source", &PlannerAdditions::lower_source, {"rmp", "rmpfree"},
+       "a failed attempt lowers the source state's score as well as the target's"},
+      {"regrasp-cost", &PlannerAdditions::regrasp_edge_cost, family,
+       "+1.0 on every regrasp edge weight; without, Eq. 4 as printed"},
+      {"comfort", &PlannerAdditions::comfort_margin, {"rmp", "rmpfix", "rmpfree", "rnd", "rndh"},
+       "the NLPs keep 13 mm from obstacles; without, 10 mm"},
+      {"agent-reach", &PlannerAdditions::agent_reach, {"rmp", "rmpfix"},
+       "attempt only grasps and regrasps the agent can walk round the object to"},
+  };
+  return table;
+}
+
+bool applies(const AdditionInfo& a, const std::string& base) {
+  return std::find(a.bases.begin(), a.bases.end(), base) != a.bases.end();
+}
+
+std::vector<std::string> names_for(const std::string& base) {
+  std::vector<std::string> out;
+  for (const auto& a : addition_table())
+    if (applies(a, base)) out.push_back(a.name);
+  return out;
+}
+
+void check_base(const std::string& base, const std::string& what) {
+  const auto& m = planner_methods();
+  if (std::find(m.begin(), m.end(), base) == m.end())
+    throw InputError(what + ": unknown method '" + base + "'; expected one of " + join(m) +
+                     ", optionally followed by +OPTION sets (e.g. rmp+no-premap, rmp+paper)");
+}
+
+}  // namespace
+
+PlannerAdditions paper_additions() {
+  PlannerAdditions a;
+  for (const auto& info : addition_table()) a.*info.field = false;
+  return a;
+}
+
+PlannerAdditions default_additions(const std::string& base_method) {
+  check_base(base_method, "--method");
+  PlannerAdditions a;
+  for (const auto& info : addition_table())
+    if (!applies(info, base_method)) a.*info.field = false;
+  if (base_method == "rmpfix") a.tried_set = a.failure_penalty = false;
+  return a;
+}
+
+const std::vector<std::string>& addition_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& a : addition_table()) out.push_back(a.name);
+    return out;
+  }();
+  return names;
+}
+
+std::string addition_summary(const std::string& name) {
+  for (const auto& a : addition_table()) {
+    if (name != a.name) continue;
+    std::vector<std::string> off;
+    for (const auto& base : a.bases)
+      if (!(default_additions(base).*a.field)) off.push_back(base);
+    return std::string(a.summary) + " (" + join(a.bases) + (off.empty() ? "" : "; off in " + join(off)) + ")";
+  }
+  throw InputError("unknown option '" + name + "'; expected one of " + join(addition_names()));
+}
+
+MethodSpec parse_method(const std::string& text) {
+  MethodSpec spec;
+  spec.name = text;
+  size_t at = text.find('+');
+  spec.base = text.substr(0, at);
+  check_base(spec.base, "--method " + text);
+  while (at != std::string::npos) {
+    const size_t next = text.find('+', at + 1);
+    const std::string token = text.substr(at + 1, next == std::string::npos ? std::string::npos : next - at - 1);
+    at = next;
+    const std::vector<std::string> valid = names_for(spec.base);
+    const auto usage = [&] {
+      return "; " + spec.base + " takes paper, NAME or no-NAME with NAME one of " + join(valid);
+    };
+    if (token == "paper") {
+      spec.sets.emplace_back("paper", false);
+      continue;
+    }
+    const bool on = token.rfind("no-", 0) != 0;
+    const std::string name = on ? token : token.substr(3);
+    if (std::find(addition_names().begin(), addition_names().end(), name) == addition_names().end())
+      throw InputError("--method " + text + ": unknown option '" + token + "'" + usage());
+    if (std::find(valid.begin(), valid.end(), name) == valid.end())
+      throw InputError("--method " + text + ": option '" + name + "' does not apply to " + spec.base + usage());
+    spec.sets.emplace_back(name, on);
+  }
+  return spec;
+}
+
+PlannerAdditions apply_sets(const MethodSpec& spec, PlannerAdditions additions) {
+  for (const auto& [name, on] : spec.sets) {
+    if (name == "paper") {
+      additions = paper_additions();
+      continue;
+    }
+    for (const auto& a : addition_table())
+      if (name == a.name) additions.*a.field = on;
+  }
+  return additions;
+}
+
+PlannerOptions resolve_options(const std::string& base_method, PlannerOptions options) {
+  if (!options.additions) options.additions = default_additions(base_method);
+  if (!options.additions->comfort_margin) {
+    const double plain = NlpOptions{}.margin_m;
+    for (NlpOptions* o : {&options.nlp, &options.lgp.nlp}) {
+      o->margin_m = std::min(o->margin_m, plain);
+      o->min_margin_m = std::min(o->min_margin_m, o->margin_m);
+    }
+  }
+  return options;
+}
+
 std::unique_ptr<Planner> make_planner(const std::string& method, const PlannerOptions& options) {
   using detail::RmpPlanner;
-  if (method == "rmp") return std::make_unique<RmpPlanner>(RmpPlanner::Variant::kRmp, options);
-  if (method == "rmpfix") return std::make_unique<RmpPlanner>(RmpPlanner::Variant::kFix, options);
-  if (method == "rmpfree") return std::make_unique<RmpPlanner>(RmpPlanner::Variant::kFree, options);
-  if (method == "rnd") return std::make_unique<detail::RandomPlacementPlanner>(false, options);
-  if (method == "rndh") return std::make_unique<detail::RandomPlacementPlanner>(true, options);
-  throw InputError("--method: unknown method '" + method + "'; expected one of rmp, rmpfix, rmpfree, rnd, rndh");
+  const MethodSpec spec = parse_method(method);
+  PlannerOptions o = options;
+  if (!spec.sets.empty()) o.additions = apply_sets(spec, o.additions.value_or(default_additions(spec.base)));
+  o = resolve_options(spec.base, std::move(o));
+  if (spec.base == "rmp") return std::make_unique<RmpPlanner>(RmpPlanner::Variant::kRmp, o, spec.name);
+  if (spec.base == "rmpfix") return std::make_unique<RmpPlanner>(RmpPlanner::Variant::kFix, o, spec.name);
+  if (spec.base == "rmpfree") return std::make_unique<RmpPlanner>(RmpPlanner::Variant::kFree, o, spec.name);
+  return std::make_unique<detail::RandomPlacementPlanner>(spec.base == "rndh", o, spec.name);
 }
 
 }  // namespace regrasp

@@ -6,11 +6,15 @@
 #include <atomic>
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/plan.h"
+#include "map/graph_search.h"
 #include "map/grasps.h"
 #include "map/regrasp_map.h"
 #include "nlp/lgp.h"
@@ -86,6 +90,93 @@ struct PlanResult final {
   return o;
 }
 
+/// The planners' mechanisms beyond the paper. Each is an option so that a comparison can switch it
+/// off; default_additions() gives each method's set, paper_additions() none. The variants share
+/// RMP's additions except where one would undo what defines the variant (default_additions()).
+struct PlannerAdditions final {
+  /// RMP family: solve_lgp from the start runs before the map is built, for at most
+  /// PlannerOptions::root_lgp_budget_s: a problem that needs no regrasp (Cage-Small) is solved
+  /// without paying for the map. Off: the map first, as Algorithm 3 (the map is its input).
+  bool premap_lgp = true;
+  /// RMP family: use_grasp is attempted at most once per (configuration, map state); a configuration
+  /// with nothing left to attempt is exhausted. Off (the paper): next() may return a connection
+  /// already attempted. Either way the n-th repeat of a use_grasp with the same inputs
+  /// (configuration, area, grasp; RMPfree: configuration and area) runs with NLP seed seed + n: a
+  /// fresh sample, as the paper's randomised solver would draw (with the same seed a repeat would
+  /// fail exactly as before). With the tried set RMP never repeats one.
+  bool tried_set = true;
+  /// RMP family: select_node adds 0.25 (map distance units) per failed use_grasp from a
+  /// configuration, so that one whose every next step fails yields to the others. Off (the paper):
+  /// the configuration whose map states are closest to the goal, by distance alone.
+  bool failure_penalty = true;
+  /// RMP, RMPfree: after a failed use_grasp, update() lowers the source state (the target's grasp in
+  /// the object's current area: the pick may be what failed) as well as the target. Off (the
+  /// paper's update(M, u, a, succ)): the target only. RMPfix updates nothing.
+  bool lower_source = true;
+  /// RMP family: every regrasp edge weighs MapOptions::regrasp_weight (default 1.0) more than Eq. 4,
+  /// so that shortest paths do not regrasp where transport would do. Off: Eq. 4 as printed
+  /// (regrasp_weight 0).
+  bool regrasp_edge_cost = true;
+  /// Every planner: the NLPs keep NlpOptions::margin_m of PlannerOptions::nlp and ::lgp.nlp
+  /// (planner_nlp_defaults(): clearance::kComfortM, 13 mm) from static obstacles. Off: at most
+  /// NlpOptions' own default (10 mm; the paper states none).
+  bool comfort_margin = true;
+  /// RMP, RMPfix: the agent's walk round the resting object, which the map does not model
+  /// (regrasp_walks.h). A map state is attempted only if the agent may walk to its grasp, and a
+  /// regrasp is placed where use_grasp's transit seed from the old grasp to the new one exists; in
+  /// RMP a regrasp that no cell of its area allows is removed from the map (block_edges), in RMPfix
+  /// (fixed map) the state is skipped. Off: the map's states and placements as they are (the paper).
+  /// RMPfree attempts no grasp: nothing to walk to.
+  bool agent_reach = true;
+};
+
+/// Every addition off: the paper's mechanisms only.
+[[nodiscard]] PlannerAdditions paper_additions();
+/// The additions of a base method (planner_methods()). rmp: all. rmpfix: all but tried_set,
+/// failure_penalty and lower_source: those are failure feedback, and RMPfix is defined by having
+/// none (a fixed map, the next action chosen by adjacency and the initial distances; the paper
+/// explains its slowness by its retrying the same connections). rmpfree: all but agent_reach (no
+/// grasp to walk to); its defining change, no grasp pose constraint and a placement that reads no
+/// grasp score, is not an option. rnd, rndh: comfort_margin only (the others are RMP-family
+/// mechanisms). Throws InputError for another name.
+[[nodiscard]] PlannerAdditions default_additions(const std::string& base_method);
+
+/// A method with option sets, `BASE[+SET]...`: BASE one of planner_methods(); each SET is `paper`
+/// (every addition off), NAME (on) or `no-NAME` (off) with NAME one of addition_names(), applied
+/// left to right over the base's additions. E.g. rmp+no-premap, rmp+paper, rmpfix+tried.
+struct MethodSpec final {
+  std::string name;  ///< the text parsed, e.g. "rmp+no-premap"
+  std::string base;  ///< e.g. "rmp"
+  std::vector<std::pair<std::string, bool>> sets;  ///< (addition name or "paper", on)
+};
+/// Parses a method name. Throws InputError naming an unknown base or option, or one that does not
+/// apply to the base, with the valid ones.
+[[nodiscard]] MethodSpec parse_method(const std::string& text);
+/// The option names of PlannerAdditions in method names: premap, tried, penalty, lower-source,
+/// regrasp-cost, comfort, agent-reach.
+[[nodiscard]] const std::vector<std::string>& addition_names();
+/// One line on what addition `name` does, the methods it applies to and those that have it off by
+/// default (for --help); throws InputError for an unknown name.
+[[nodiscard]] std::string addition_summary(const std::string& name);
+/// `additions` with the spec's sets applied in order.
+[[nodiscard]] PlannerAdditions apply_sets(const MethodSpec& spec, PlannerAdditions additions);
+
+/// One use_grasp step of the RMP family, reported to PlannerOptions::on_use_grasp after the map's
+/// update (tests, tools).
+struct UseGraspStep final {
+  int node = -1;                    ///< search tree node (configuration) the attempt starts from
+  int target = -1;                  ///< map node (area, grasp) attempted
+  int source = -1;                  ///< map node (object's current area, target's grasp); -1 if none
+  std::optional<Vec2> anchor_p_OA;  ///< the grasp pose constraint given to use_grasp (none: RMPfree)
+  Vec2 placement{0.0, 0.0};         ///< map placement the place region is centred on (m)
+  Rect region;                      ///< the place region given to use_grasp (m)
+  NlpOptions nlp;                   ///< options of the call (seed and margins as used)
+  bool success = false;
+  const RegraspMap* map = nullptr;
+  MapState before;                  ///< the map state before update()
+  const MapState* after = nullptr;  ///< the map state after update() (valid during the call only)
+};
+
 /// Options shared by all planners. Field comments give units; defaults are the tuned values.
 struct PlannerOptions final {
   std::uint64_t seed = 1;
@@ -98,17 +189,19 @@ struct PlannerOptions final {
   /// intermediate placements altogether (the LGP alone from the start).
   int rnd_samples = 1;
   int rndh_candidates = 40;      ///< RNDh: samples drawn, filtered and ranked per expansion
-  /// RMP family: solve_lgp from the start runs before the map is built, bounded by this (s); 0 builds
-  /// the map first.
+  /// RMP family, with PlannerAdditions::premap_lgp: the budget of the solve_lgp from the start before
+  /// the map is built (s); 0 builds the map first.
   double root_lgp_budget_s = 0.5;
-  /// RMP family: the agent's walk round the resting object, which the map does not model
-  /// (regrasp_walks.h). A map state is attempted only if the agent may walk to its grasp, and a
-  /// regrasp is placed where use_grasp's transit seed from the old grasp to the new one exists; a
-  /// regrasp that no cell of its area allows is removed from the map (block_edges). Off: the map's
-  /// states and placements as they are (the paper).
-  bool agent_reach = true;
+  /// Mechanisms beyond the paper; empty: default_additions() of the method.
+  std::optional<PlannerAdditions> additions;
+  /// RMP family: called after every use_grasp and update (null: not called). Must not throw.
+  std::function<void(const UseGraspStep&)> on_use_grasp;
   bool verbose = false;          ///< one line per NLP attempt on stderr (what, where, result, time)
 };
+
+/// `options` as the planners of `base_method` run them: additions filled in (default_additions())
+/// and comfort_margin folded into the NLP margins. Idempotent.
+[[nodiscard]] PlannerOptions resolve_options(const std::string& base_method, PlannerOptions options);
 
 /// A planner. solve() may be called several times; each call is independent and deterministic for
 /// a given seed (up to the deadline). Not thread-safe (Ipopt).
@@ -119,9 +212,10 @@ class Planner {
   [[nodiscard]] virtual PlanResult solve(const Problem& problem, const Termination& termination) = 0;
 };
 
-/// The planner for a method name: rmp, rmpfix, rmpfree, rnd, rndh. Throws InputError otherwise.
+/// The planner for a method name: rmp, rmpfix, rmpfree, rnd, rndh, optionally with option sets
+/// (parse_method()); name() returns it as given. Throws InputError otherwise.
 [[nodiscard]] std::unique_ptr<Planner> make_planner(const std::string& method, const PlannerOptions& options);
-/// The accepted method names.
+/// The base method names.
 [[nodiscard]] const std::vector<std::string>& planner_methods();
 
 }  // namespace regrasp

@@ -7,17 +7,20 @@ namespace regrasp::detail {
 /// Algorithm 3. kRmp: grasp pose constraint at each pick, weights updated after every attempt and
 /// Dijkstra rerun (replanning). kFix: the map's initial distances only (no update, no replanning):
 /// candidates within one regrasp are tried in their initial order. kFree: like kRmp without the
-/// grasp pose constraint (the placement area only).
+/// grasp pose constraint, placed at the area's central cell (RegraspMap::central_placement: no
+/// grasp score read). PlannerOptions::additions switch the mechanisms beyond the paper.
 class RmpPlanner final : public Planner {
  public:
   enum class Variant { kRmp, kFix, kFree };
-  RmpPlanner(Variant variant, const PlannerOptions& options);
-  [[nodiscard]] std::string name() const override;
+  /// `name`: what name() returns; empty: the variant's base name.
+  RmpPlanner(Variant variant, const PlannerOptions& options, std::string name = "");
+  [[nodiscard]] std::string name() const override { return name_; }
   [[nodiscard]] PlanResult solve(const Problem& problem, const Termination& termination) override;
 
  private:
   Variant variant_;
   PlannerOptions options_;
+  std::string name_;
 };
 
 /// Forward search over intermediate placements. RND: placements sampled uniformly among the object's
@@ -28,13 +31,15 @@ class RmpPlanner final : public Planner {
 /// obstacles (half of the picks one of the best three, half any kept candidate).
 class RandomPlacementPlanner final : public Planner {
  public:
-  RandomPlacementPlanner(bool heuristic, const PlannerOptions& options);
-  [[nodiscard]] std::string name() const override { return heuristic_ ? "rndh" : "rnd"; }
+  /// `name`: what name() returns; empty: rnd or rndh.
+  RandomPlacementPlanner(bool heuristic, const PlannerOptions& options, std::string name = "");
+  [[nodiscard]] std::string name() const override { return name_; }
   [[nodiscard]] PlanResult solve(const Problem& problem, const Termination& termination) override;
 
  private:
   bool heuristic_;
   PlannerOptions options_;
+  std::string name_;
 };
 
 }  // namespace regrasp::detail

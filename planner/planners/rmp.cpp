@@ -3,7 +3,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <set>
+#include <tuple>
 #include <utility>
 
 #include "core/error.h"
@@ -45,16 +47,20 @@ bool lgp_promising(const RegraspMap& map, const std::vector<char>& finish, const
 
 }  // namespace
 
-RmpPlanner::RmpPlanner(Variant variant, const PlannerOptions& options)
-    : variant_(variant), options_(options) {}
-
-std::string RmpPlanner::name() const {
-  switch (variant_) {
-    case Variant::kFix: return "rmpfix";
-    case Variant::kFree: return "rmpfree";
+namespace {
+const char* base_name(RmpPlanner::Variant variant) {
+  switch (variant) {
+    case RmpPlanner::Variant::kFix: return "rmpfix";
+    case RmpPlanner::Variant::kFree: return "rmpfree";
     default: return "rmp";
   }
 }
+}  // namespace
+
+RmpPlanner::RmpPlanner(Variant variant, const PlannerOptions& options, std::string name)
+    : variant_(variant),
+      options_(resolve_options(base_name(variant), options)),
+      name_(name.empty() ? base_name(variant) : std::move(name)) {}
 
 PlanResult RmpPlanner::solve(const Problem& problem, const Termination& termination) {
   const auto t0 = Clock::now();
@@ -70,10 +76,11 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
   LgpOptions lgp = options_.lgp;
   lgp.nlp.seed = options_.seed;
   SearchTree tree({scene.agent_start, scene.object.start});
+  const PlannerAdditions& additions = *options_.additions;
 
   // Algorithm 3 starts with solve_lgp(x0). Run it before the map, with a short budget: a problem
   // that needs no regrasp is then solved without paying for the map at all.
-  if (options_.root_lgp_budget_s > 0.0) {
+  if (additions.premap_lgp && options_.root_lgp_budget_s > 0.0) {
     Termination root = termination;
     root.deadline = std::min(termination.deadline, Termination::after(options_.root_lgp_budget_s).deadline);
     if (try_lgp(problem, tree, 0, lgp, root, result, options_.verbose, t0)) {
@@ -91,6 +98,7 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
   grasp_options.deadline = std::min(grasp_options.deadline, termination.deadline);
   MapOptions map_options = options_.map;
   map_options.deadline = std::min(map_options.deadline, termination.deadline);
+  if (!additions.regrasp_edge_cost) map_options.regrasp_weight = 0.0;
   RegraspPlans plans;
   try {
     plans = find_regrasp_plans(*problem.world, grasp_options, map_options);
@@ -110,10 +118,17 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
 
   const Rect goal = goal_target(scene);
   std::set<std::pair<int, int>> tried;  // (tree node, map node) attempted by use_grasp
+  std::set<int> unwalkable;  // RMPfix: map nodes whose regrasp the agent cannot walk round (fixed map)
+  std::map<std::tuple<int, int, int>, int> calls;  // use_grasp calls per input (node, area, grasp or -1)
   RegraspWalks walks(problem, map, nlp);
   auto accessible = [&](int node, int grasp) {
-    return !options_.agent_reach || variant_ == Variant::kFree ||
+    return !additions.agent_reach || variant_ == Variant::kFree ||
            walks.accessible(node, tree[node].config, grasp, termination.deadline);
+  };
+  // A candidate map node for use_grasp from tree node `node`.
+  auto eligible = [&](int node, int n) {
+    return (!additions.tried_set || !tried.count({node, n})) && !unwalkable.count(n) &&
+           accessible(node, map.nodes[static_cast<size_t>(n)].grasp);
   };
   bool exhausted = false;
   const std::vector<char> finish = regrasp_free_to_goal(map);
@@ -130,8 +145,8 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
       // Each failed attempt from a configuration makes it a little less attractive, so that a
       // configuration whose every next step fails yields to the others instead of draining the
       // time limit (the map's own update only penalises the states it was asked about).
-      const double score =
-          (std::isfinite(d) ? d : (tree[i].lgp_tried ? kInf : 1e6)) + kFailurePenalty * tree[i].failures;
+      const double penalty = additions.failure_penalty ? kFailurePenalty * tree[i].failures : 0.0;
+      const double score = (std::isfinite(d) ? d : (tree[i].lgp_tried ? kInf : 1e6)) + penalty;
       if (score < best || (score == best && x >= 0 && tree[i].expansions < tree[x].expansions)) {
         best = score;
         x = i;
@@ -158,12 +173,12 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     int target = -1;
     for (int from : states) {
       const int n = variant_ == Variant::kFix ? -1 : next_node(map, state, from);
-      if (n >= 0 && !tried.count({x, n}) && accessible(x, map.nodes[static_cast<size_t>(n)].grasp)) {
+      if (n >= 0 && eligible(x, n)) {
         target = n;
         break;
       }
       for (int c : one_regrasp_candidates(map, state, from)) {
-        if (!tried.count({x, c}) && accessible(x, map.nodes[static_cast<size_t>(c)].grasp)) {
+        if (eligible(x, c)) {
           target = c;
           break;
         }
@@ -179,14 +194,19 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     const int from_area = map.area_at(tree[x].config.p_WO);
     // use_grasp: pick with the target's grasp, place in the target's area where the next grasp on the
     // shortest path is feasible as well.
+    // RMPfree: the area only, at its central cell (no grasp score read).
     const MapNode& tn = map.nodes[static_cast<size_t>(target)];
     int next_grasp = tn.grasp;
-    const auto path = path_to_goal(map, state, target);
-    if (path.size() >= 2 && map.nodes[static_cast<size_t>(path[1])].area == tn.area)
-      next_grasp = map.nodes[static_cast<size_t>(path[1])].grasp;
+    if (variant_ != Variant::kFree) {
+      const auto path = path_to_goal(map, state, target);
+      if (path.size() >= 2 && map.nodes[static_cast<size_t>(path[1])].area == tn.area)
+        next_grasp = map.nodes[static_cast<size_t>(path[1])].grasp;
+    }
     const Rect* in_goal = map.areas[static_cast<size_t>(tn.area)].goal ? &goal : nullptr;
     Vec2 p;
-    if (!options_.agent_reach || variant_ == Variant::kFree || next_grasp == tn.grasp) {
+    if (variant_ == Variant::kFree) {
+      p = map.central_placement(tn.area, in_goal);
+    } else if (!additions.agent_reach || next_grasp == tn.grasp) {
       p = map.placement(tn.area, tn.grasp, next_grasp, in_goal);
     } else {
       // The regrasp after this place: where in the area can the agent walk round the object to the
@@ -194,7 +214,9 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
       // neighbouring areas) and select again.
       const auto q = walks.placement(tn.area, tn.grasp, next_grasp, in_goal, true, termination.deadline);
       if (!q) {
-        if (variant_ != Variant::kFix) {
+        if (variant_ == Variant::kFix) {
+          unwalkable.insert(target);  // the map stays as it is: skip the state instead
+        } else {
           const int blocked = walks.refute(state, tn.area, tn.grasp, next_grasp, termination.deadline);
           tried.erase({x, target});
           trace(options_.verbose, t0, "regrasp",
@@ -209,8 +231,11 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     const Rect region = area_place_region(scene, map, tn.area, p);
     std::optional<Vec2> anchor;
     if (variant_ != Variant::kFree) anchor = map.anchors[static_cast<size_t>(tn.grasp)];
+    // A repeat of the same inputs draws a fresh NLP seed (PlannerAdditions::tried_set).
+    NlpOptions call = nlp;
+    call.seed += static_cast<std::uint64_t>(calls[{x, tn.area, anchor ? tn.grasp : -1}]++);
     const auto t_call = Clock::now();
-    const Segment seg = use_grasp(problem, tree[x].config, anchor, PlaceTarget{region}, nlp,
+    const Segment seg = use_grasp(problem, tree[x].config, anchor, PlaceTarget{region}, call,
                                   termination.deadline);
     result.stats.nlp_solves += seg.nlp_solves;
     result.stats.count(seg);
@@ -222,12 +247,29 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
                     seg.success ? "reached" : "failed", seg.nlp_solves, seconds_since(t_call));
       trace(true, t0, "use_grasp", seg.success ? std::string(line) : line + (": " + seg.failure));
     }
+    const int source = from_area >= 0 ? map.node_of(from_area, tn.grasp) : -1;
+    UseGraspStep step;
+    if (options_.on_use_grasp) step.before = state;
     if (variant_ != Variant::kFix) {
       // update(M, u, a, succ): the attempted connection is the pick of grasp u where the object is
-      // now and the transport to area a; a failure lowers both states, a success raises the target.
+      // now and the transport to area a; a failure lowers the target (and, with lower_source, the
+      // source state as well), a success raises the target.
       update(map, state, target, seg.success);
-      const int source = map.node_of(from_area, tn.grasp);
-      if (!seg.success && source >= 0 && source != target) update(map, state, source, false);
+      if (additions.lower_source && !seg.success && source >= 0 && source != target)
+        update(map, state, source, false);
+    }
+    if (options_.on_use_grasp) {
+      step.node = x;
+      step.target = target;
+      step.source = source;
+      step.anchor_p_OA = anchor;
+      step.placement = p;
+      step.region = region;
+      step.nlp = call;
+      step.success = seg.success;
+      step.map = &map;
+      step.after = &state;
+      options_.on_use_grasp(step);
     }
     if (!seg.success) {
       ++tree[x].failures;

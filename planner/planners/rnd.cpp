@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include "planners/object_reachability.h"
 #include "planners/planner_util.h"
@@ -39,8 +40,10 @@ bool line_of_sight(const CollisionWorld& world, const Vec2& a, const Vec2& b, bo
 
 }  // namespace
 
-RandomPlacementPlanner::RandomPlacementPlanner(bool heuristic, const PlannerOptions& options)
-    : heuristic_(heuristic), options_(options) {}
+RandomPlacementPlanner::RandomPlacementPlanner(bool heuristic, const PlannerOptions& options, std::string name)
+    : heuristic_(heuristic),
+      options_(resolve_options(heuristic ? "rndh" : "rnd", options)),
+      name_(name.empty() ? (heuristic ? "rndh" : "rnd") : std::move(name)) {}
 
 PlanResult RandomPlacementPlanner::solve(const Problem& problem, const Termination& termination) {
   const auto t0 = Clock::now();

@@ -83,6 +83,22 @@ TEST_CASE("Table II gives mean and std of successful runs with map and refinemen
   CHECK(row(t2, "r3") == "");  // sets are in Fig. 5, not in Table II
 }
 
+TEST_CASE("methods with option sets are their own columns in both tables", "[bench][report]") {
+  const std::vector<RunResult> rs{run("maze1", "maze1", "rmp", 1, true, true, 1.0, 0.5, 0.5),
+                                  run("maze1", "maze1", "rmp+paper", 1, true, true, 3.0, 0.5, 2.5),
+                                  run("maze1", "maze1", "rmp+no-premap", 1, false, false, 30.0)};
+  const PaperNumbers p = paper();
+  CHECK(p.method_label("rmp+paper") == "RMP+paper");
+  CHECK(p.method_label("rmpfix+tried+no-comfort") == "RMPfix+tried+no-comfort");
+  const std::string t1 = table1_markdown(rs, p, {});
+  CHECK(row(t1, "Test set") == "| Test set (size) | RMP | RMP+paper | RMP+no-premap |");
+  CHECK(row(t1, "Maze1") == "| Maze1 (1) | **100.0** (1/1) / n/a | **100.0** (1/1) / n/a | **0.0** (0/1) / n/a |");
+  const std::string t2 = table2_markdown(rs, p, {});
+  CHECK(row(t2, "Maze1 (ours)") ==
+        "| Maze1 (ours) | 1.00 ± 0.00 [0.50 ± 0.00] {0.50 ± 0.00} (1) | 3.00 ± 0.00 [2.50 ± 0.00] {0.50 ± 0.00} (1) | - |");
+  CHECK(row(t2, "Maze1 (paper)") == "| Maze1 (paper) | 30.38 ± 0.17 [17.37 ± 0.12] | n/a | n/a |");
+}
+
 TEST_CASE("Fig. 5 is written as a PNG and the OMPL log lists every run with typed properties", "[bench][report]") {
   const fs::path dir = fs::temp_directory_path() / "regrasp_test_bench_report";
   fs::remove_all(dir);

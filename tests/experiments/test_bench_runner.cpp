@@ -5,6 +5,7 @@
 #include <signal.h>
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -240,6 +241,14 @@ TEST_CASE("suites list the paper grid, shards are disjoint and cover it", "[benc
   REQUIRE_THROWS_WITH(parse_shard("1-3"), Catch::Contains("expected I/N"));
   q.methods = {"rmp", "astar"};
   REQUIRE_THROWS_WITH(make_runs(q), Catch::Contains("unknown method `astar`"));
+  // Option sets make methods of their own, keyed and run under their names.
+  q.methods = {"rmp", "rmp+paper", "rmpfix+tried"};
+  const auto with_sets = make_runs(q);
+  CHECK(with_sets.size() == 6 * 10 * 3);
+  CHECK(std::count_if(with_sets.begin(), with_sets.end(), [](const RunSpec& r) { return r.method == "rmp+paper"; }) == 60);
+  q.methods = {"rmp+no-bogus"};
+  REQUIRE_THROWS_WITH(make_runs(q), Catch::Contains("unknown method `rmp+no-bogus`") &&
+                                        Catch::Contains("unknown option 'no-bogus'") && Catch::Contains("premap"));
   q.methods = {};
   q.suite = "nope";
   REQUIRE_THROWS_WITH(make_runs(q), Catch::Contains("unknown suite `nope`"));

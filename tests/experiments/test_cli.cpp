@@ -98,6 +98,38 @@ TEST_CASE("usage errors exit 2, --help exits 0", "[cli]") {
   CHECK_THAT(help.out, Contains(".png or .svg"));
 }
 
+TEST_CASE("plan: option sets and --no-NAME flags - unknown ones exit 2 naming the valid ones", "[cli][options]") {
+  const Run bad = run("plan scenes/maze1.yaml --method rmp+bogus");
+  CHECK(bad.code == 2);
+  CHECK_THAT(bad.err, Contains("unknown option 'bogus'") && Contains("premap, tried, penalty") &&
+                          Contains("agent-reach"));
+  const Run misapplied = run("plan scenes/maze1.yaml --method rnd --no-tried");
+  CHECK(misapplied.code == 2);
+  CHECK_THAT(misapplied.err, Contains("'tried' does not apply to rnd"));
+  const Run both = run("plan scenes/maze1.yaml --no-comfort --margin 0.02");
+  CHECK(both.code == 2);
+  CHECK_THAT(both.err, Contains("--margin"));
+  const Run help = run("plan --help");
+  CHECK(help.code == 0);
+  for (const char* flag : {"--paper", "--no-premap", "--no-tried", "--no-penalty", "--no-lower-source",
+                           "--no-regrasp-cost", "--no-comfort", "--no-agent-reach"})
+    CHECK_THAT(help.out, Contains(flag));
+
+  regrasp::test::TempDir dir;
+  const auto plan = dir.path() / "plan.json";
+  const Run ok = run("plan scenes/cage_small.yaml --no-premap --no-replay --time-limit 60 -q -o '" + plan.string() + "'");
+  CHECK(ok.code == 0);
+  const std::string json = slurp(plan);
+  CHECK_THAT(json, Contains("\"method\": \"rmp+no-premap\""));
+  CHECK_THAT(json, !Contains("\"map_time_s\": 0.0,"));  // the map was built first
+  const Run list = run("bench --suite quick --methods rmp+paper,rmpfix+tried --dry-run");
+  CHECK(list.code == 0);
+  CHECK_THAT(list.out, Contains(" rmp+paper 1") && Contains(" rmpfix+tried 1"));
+  const Run bench_bad = run("bench --suite quick --methods rmp+nope --dry-run");
+  CHECK(bench_bad.code == 2);
+  CHECK_THAT(bench_bad.err, Contains("unknown option 'nope'"));
+}
+
 namespace {
 /// Seconds since t0.
 double since(std::chrono::steady_clock::time_point t0) {
@@ -149,7 +181,7 @@ TEST_CASE("map: grids too large are refused before the grasp NLPs, naming the fi
   CHECK_THAT(esdf.err, Contains("scenes/test/basic.yaml: bounds: the ESDF grid with voxel"));
 }
 
-TEST_CASE("map of a mesh object finishes quickly; --time-limit is honoured", "[cli][limits]") {
+TEST_CASE("map of a mesh object finishes quickly - --time-limit is honoured", "[cli][limits]") {
   regrasp::test::TempDir dir;
   const auto json = dir.path() / "m.json";
   auto t0 = std::chrono::steady_clock::now();

@@ -1,6 +1,7 @@
 regrasp_add_test(test_planners SOURCES test_planners.cpp LIBS regrasp::planners)
 regrasp_add_test(test_object_reachability SOURCES test_object_reachability.cpp LIBS regrasp::planners)
 regrasp_add_test(test_planner_util SOURCES test_planner_util.cpp LIBS regrasp::planners)
+regrasp_add_test(test_rmp_variants SOURCES test_rmp_variants.cpp LIBS regrasp::planners)
 
 # Tight time-limit figures (not a ctest; the tests assert only generous margins): build bench_planners
 # and run it by hand on an idle machine.

@@ -200,7 +200,8 @@ TEST_CASE("RMP with agent reach attempts only grasps the agent can walk to", "[p
   PlanStats with, without;
   for (const bool reach : {true, false}) {
     PlannerOptions options;
-    options.agent_reach = reach;
+    options.additions = default_additions("rmp");
+    options.additions->agent_reach = reach;
     const PlanResult r = make_planner("rmp", options)->solve(f.problem(), Termination::after(60.0));
     INFO("agent_reach " << reach << ": " << r.message);
     REQUIRE(r.status == PlanStatus::kSolved);
