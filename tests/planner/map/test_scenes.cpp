@@ -36,9 +36,9 @@ int map_min_regrasps(const std::string& name) {
 TEST_CASE("Cage-Small needs no regrasp", "[scenes]") { CHECK(map_min_regrasps("cage_small") == 0); }
 TEST_CASE("Tunnel needs exactly one regrasp", "[scenes]") { CHECK(map_min_regrasps("tunnel") == 1); }
 TEST_CASE("Cage needs two or more regrasps", "[scenes]") { CHECK(map_min_regrasps("cage") >= 2); }
-TEST_CASE("Maze1 needs a regrasp", "[scenes]") { CHECK(map_min_regrasps("maze1") >= 1); }
-TEST_CASE("Maze2 needs a regrasp", "[scenes]") { CHECK(map_min_regrasps("maze2") >= 1); }
-TEST_CASE("Maze3 needs a regrasp", "[scenes]") { CHECK(map_min_regrasps("maze3") >= 1); }
+TEST_CASE("Maze1 needs exactly one regrasp", "[scenes]") { CHECK(map_min_regrasps("maze1") == 1); }
+TEST_CASE("Maze2 needs exactly two regrasps", "[scenes]") { CHECK(map_min_regrasps("maze2") == 2); }
+TEST_CASE("Maze3 needs exactly three regrasps", "[scenes]") { CHECK(map_min_regrasps("maze3") == 3); }
 
 TEST_CASE("ESDF pre-filter equals Bullet-only on every cell of every named scene", "[scenes][esdf]") {
   for (const char* name : {"cage_small", "cage", "tunnel", "maze1", "maze2", "maze3"}) {

@@ -46,7 +46,7 @@ TEST_CASE("object reachability: empty arena, the grid distance is the Manhattan 
   }
 }
 
-TEST_CASE("object reachability: a wall across the arena splits it; a gap makes a detour", "[planners][rndh]") {
+TEST_CASE("object reachability: a wall across the arena splits it, a gap makes a detour", "[planners][rndh]") {
   Scene s = arena();
   SECTION("closed wall: two components, the far side unreachable") {
     s.obstacles.push_back({BoxShape{{0.1, 4.0, 0.3}}, Pose2{0.0, 0.0, 0.0}});
