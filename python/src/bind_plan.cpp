@@ -259,7 +259,8 @@ void bind_plan(py::module_& m) {
         py::arg("time_limit") = 60.0, py::arg("grasps") = defaults.grasps.count,
         py::arg("max_depth") = defaults.lgp.max_depth, py::arg("max_nlp_solves") = py::none(),
         py::arg("verbose") = false,
-        "Plans the scene's task with one of regrasp.methods() (as `regrasp plan --no-replay`) within "
+        "Plans the scene's task with one of regrasp.methods(), optionally with option sets such as "
+        "'rmp+no-premap' or 'rmp+paper' (see `regrasp plan --help`), as `regrasp plan --no-replay`, within "
         "time_limit (s). Runs with the GIL released, one plan at a time in the process (Ipopt); Ctrl-C stops "
         "it (KeyboardInterrupt) after the refinement step under way. An unsolved problem is a result, not an "
         "error; bad input raises InputError.");
@@ -268,7 +269,7 @@ void bind_plan(py::module_& m) {
         "Replays the plan in Bullet physics (as `regrasp replay`) and returns the Verdict; frames_dir: PNG "
         "frames there, strobe: one overlaid picture (.png or .svg). Raises InputError for a plan of another "
         "scene. Runs with the GIL released.");
-  m.def("methods", &planner_methods, "the planner names plan() accepts");
+  m.def("methods", &planner_methods, "the base planner names plan() accepts (each may carry option sets)");
 }
 
 }  // namespace regrasp::python

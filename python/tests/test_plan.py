@@ -100,6 +100,8 @@ def test_unsolved_is_a_result_and_bad_input_an_error(scenes):
     assert not r.solved and r.status == "timeout" and r.plan.phases == []
     with pytest.raises(regrasp.InputError, match="nope"):
         regrasp.plan(scenes["cage"], method="nope")
+    with pytest.raises(regrasp.InputError, match="unknown option 'nope'"):
+        regrasp.plan(scenes["cage"], method="rmp+nope")
     with pytest.raises(regrasp.InputError, match="time_limit"):
         regrasp.plan(scenes["cage"], time_limit=0)
     assert regrasp.methods() == ["rmp", "rmpfix", "rmpfree", "rnd", "rndh"]
