@@ -1,6 +1,6 @@
 #pragma once
 /// \file The agent's walk round the resting object between two grasps, which the regrasp map does
-/// not model (PlannerOptions::agent_reach). Internal to the planners.
+/// not model (PlannerAdditions::agent_reach). Internal to the planners.
 #include <map>
 #include <optional>
 #include <utility>
