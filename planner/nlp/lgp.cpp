@@ -196,7 +196,10 @@ bool transit_seed_exists(const Problem& problem, const Config& from, const Vec2&
 Vec2 anchored_grasp(const Problem& problem, const Vec2& p_WO, const Vec2& anchor, const NlpOptions& options) {
   const double offset = 0.5 * options.touch_max_m;
   const double tol = 0.9 * options.anchor_tol_m;
-  const double cap = nlp::seed_clearances(options).clearance;  // room enough: keep the anchor's direction
+  // Free enough: the nearest direction to the anchor's whose pick keeps the narrow margin (+1 mm).
+  // Moving farther than needed starts the NLP at the edge of the anchor ball, which made transfers
+  // through generality slots infeasible (slot_dev_006: 4 failed use_grasps, 0 at the anchor).
+  const double cap = options.min_margin_m + 1e-3;
   auto score = [&](const Vec2& g) {
     const Vec2 p = p_WO + g;
     if (!problem.scene->agent_center_bounds().contains(p)) return -std::numeric_limits<double>::infinity();

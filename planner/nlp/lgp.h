@@ -127,11 +127,10 @@ struct Segment final {
 
 /// The grasp (p_OA, m) whose pick use_grasp seeds for `anchor` with the object resting at p_WO: a
 /// touching grasp within 0.9 NlpOptions::anchor_tol_m of the anchor (the pose constraint's ball,
-/// which the map's perturbed feasibility samples cover too), the one at the anchor's direction unless
-/// a direction nearer the ball's edge gives the agent more clearance from the obstacles (compared up
-/// to the seed paths' preferred clearance; ties keep the nearest direction). In a corridor barely
-/// wider than the agent, an anchor a few cm off the centre line is in collision while the ball holds
-/// a free pick. Cost: up to 17 distance queries.
+/// which the map's perturbed feasibility samples cover too): the anchor's direction if its pick keeps
+/// NlpOptions::min_margin_m + 1 mm from the obstacles, else the nearest direction in the ball that
+/// does, else the freest one. In a corridor barely wider than the agent, an anchor a few cm off the
+/// centre line is in collision while the ball holds a free pick. Cost: up to 17 distance queries.
 [[nodiscard]] Vec2 anchored_grasp(const Problem& problem, const Vec2& p_WO, const Vec2& anchor,
                                   const NlpOptions& options);
 

@@ -24,10 +24,12 @@ constexpr double kFailurePenalty = 0.25;  ///< select_node score per failed atte
 /// Map nodes of the area holding the object of `config`, by goal distance (finite only). With
 /// `walks`, also the states the map misses because it scores grasps at cell centres: for a grasp
 /// pickable() where the object really rests but not in its area, the nearest-to-goal node of that
-/// grasp in the areas of the 8 cells around (the object is less than a voxel from them).
+/// grasp in the areas of the 8 cells around (the object is less than a voxel from them), after all
+/// of the area's own states (the map's belief first: on slot_dev_006 a neighbour's state ranked
+/// first cost four failed use_grasps).
 std::vector<int> states_of(const RegraspMap& map, const MapState& state, const Config& config,
                            const RegraspWalks* walks = nullptr) {
-  std::vector<int> out;
+  std::vector<int> out, extra;  // the area's own states first, the neighbours' after them
   const int area = map.area_at(config.p_WO);
   auto finite = [&](int n) { return n >= 0 && std::isfinite(state.distance[static_cast<size_t>(n)]); };
   for (int k = 0; k < map.grasps(); ++k) {
@@ -45,9 +47,12 @@ std::vector<int> states_of(const RegraspMap& map, const MapState& state, const C
         if (finite(m) && (best < 0 || state.distance[static_cast<size_t>(m)] < state.distance[static_cast<size_t>(best)]))
           best = m;
       }
-    if (best >= 0) out.push_back(best);
+    if (best >= 0) extra.push_back(best);
   }
-  std::stable_sort(out.begin(), out.end(), [&](int a, int b) { return state.distance[a] < state.distance[b]; });
+  auto by_distance = [&](int a, int b) { return state.distance[a] < state.distance[b]; };
+  std::stable_sort(out.begin(), out.end(), by_distance);
+  std::stable_sort(extra.begin(), extra.end(), by_distance);
+  out.insert(out.end(), extra.begin(), extra.end());
   return out;
 }
 
