@@ -2,14 +2,15 @@
 # Builds the libFuzzer targets (clang, ASan + UBSan) into build-fuzz and runs each for SECONDS
 # (default 60), seeded with the project's own files. Findings (crash-*, leak-*, timeout-*) land in
 # build-fuzz/findings/TARGET/; the script exits 1 if any target found something.
-# Usage: scripts/fuzz.sh [SECONDS] [TARGET...]   (targets: fuzz_scene fuzz_plan fuzz_urdf fuzz_mesh)
+# Usage: scripts/fuzz.sh [SECONDS] [TARGET...]   (targets: fuzz_scene fuzz_plan fuzz_urdf fuzz_mesh
+# fuzz_rai_g)
 # Needs: apt-get install -y clang-14 libclang-rt-14-dev
 set -euo pipefail
 cd "$(dirname "$0")/.."
 SECONDS_PER_TARGET=${1:-60}
 shift || true
 targets=("$@")
-[ ${#targets[@]} -eq 0 ] && targets=(fuzz_scene fuzz_plan fuzz_urdf fuzz_mesh)
+[ ${#targets[@]} -eq 0 ] && targets=(fuzz_scene fuzz_plan fuzz_urdf fuzz_mesh fuzz_rai_g)
 BUILD_DIR=${BUILD_DIR:-build-fuzz}
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
@@ -28,6 +29,7 @@ seed "$corpus/fuzz_scene" scenes/*.yaml scenes/test/*.yaml $(ls scenes/maze_sets
 seed "$corpus/fuzz_plan" tests/fuzz/seeds/*.json
 seed "$corpus/fuzz_urdf" robots/*.urdf
 seed "$corpus/fuzz_mesh" scenes/meshes/*
+seed "$corpus/fuzz_rai_g" tests/data/rai/*.g
 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
 export LSAN_OPTIONS=suppressions=$PWD/scripts/lsan.supp:print_suppressions=0

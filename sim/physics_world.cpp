@@ -93,6 +93,18 @@ struct PhysicsWorld::Impl {
       auto* c = own_shape<btCylinderShapeZ>(btVector3(cyl->radius, cyl->radius, 0.5 * cyl->height));
       c->setMargin(params.collision_margin_m);
       compound->addChildShape(centre, c);
+    } else if (const auto* parts = std::get_if<CompoundShape>(&shape)) {
+      for (const auto& part : parts->parts) {  // each part rests on the floor: bottom at z_base
+        const Shape s = part_shape(part);
+        btTransform X(btQuaternion(btVector3(0, 0, 1), part.pose.yaw),
+                      btVector3(part.pose.x, part.pose.y, z_base + 0.5 * height(s)));
+        btConvexInternalShape* child = nullptr;
+        if (const auto* b = std::get_if<BoxShape>(&s)) child = own_shape<btBoxShape>(bt(0.5 * b->size));
+        else child = own_shape<btCylinderShapeZ>(btVector3(std::get<CylinderShape>(s).radius,
+                                                           std::get<CylinderShape>(s).radius, 0.5 * height(s)));
+        child->setMargin(params.collision_margin_m);
+        compound->addChildShape(X, child);
+      }
     } else {
       const auto& mesh = std::get<MeshShape>(shape);
       for (std::size_t p = 0; p < mesh.parts.size(); ++p) {

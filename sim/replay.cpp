@@ -103,7 +103,7 @@ double outside(const Rect& r, const Vec2& p) {
 class Replayer {
  public:
   Replayer(const Scene& scene, const Plan& plan, const ReplayOptions& opt)
-      : scene_(scene), plan_(plan), opt_(opt), chain_(read_agent_chain(scene.agent.urdf)),
+      : scene_(scene), plan_(plan), opt_(opt), chain_(read_agent_chain(scene.agent)),
         world_(scene, chain_, opt.physics, opt.time_step_s), rest_(scene.object.start),
         agent_box_(scene.agent_center_bounds()), object_box_(scene.object_center_bounds()) {
     if (std::abs(chain_.radius - scene.agent.radius) > 1e-9)
@@ -223,13 +223,17 @@ class Replayer {
              t, phase);
 
     v_.max_penetration_m = std::max({v_.max_penetration_m, c.static_penetration_m, c.agent_object_penetration_m});
-    if (c.static_penetration_m > opt_.penetration_tolerance_m)
+    if (c.static_penetration_m > opt_.penetration_tolerance_m) {
+      const std::string movable =
+          c.static_obstacle >= 0 ? scene_.obstacles[static_cast<std::size_t>(c.static_obstacle)].movable : "";
+      const std::string named = movable.empty() ? "" : " (the resting movable '" + movable + "')";
       record("penetration",
-             fmt("%s penetrates obstacles[%d] by %.4f m > %.4f m (physical depth plus the planned position "
+             fmt("%s penetrates obstacles[%d]%s by %.4f m > %.4f m (physical depth plus the planned position "
                  "beyond the contact)",
-                 c.static_by_agent ? "agent" : "object",
-                 c.static_obstacle, c.static_penetration_m, opt_.penetration_tolerance_m),
+                 c.static_by_agent ? "agent" : "object", c.static_obstacle, named.c_str(), c.static_penetration_m,
+                 opt_.penetration_tolerance_m),
              t, phase);
+    }
     if (c.agent_object_penetration_m > opt_.penetration_tolerance_m)
       record("pushing",
              fmt("agent pushes into the free object by %.4f m > %.4f m", c.agent_object_penetration_m,
@@ -331,7 +335,16 @@ class Replayer {
 Verdict replay(const Scene& scene, const Plan& plan, const ReplayOptions& options) {
   check_options(options);
   check_plan(plan);
-  return Replayer(scene, plan, options).run();
+  for (std::size_t i = 0; i < plan.phases.size(); ++i) {
+    const std::string& carried = plan.phases[i].object;
+    if (!carried.empty() && carried != scene.object.name)
+      throw InputError("phases[" + std::to_string(i) + "].object: the plan carries '" + carried +
+                       "', not the target '" + scene.object.name +
+                       "'; the replay moves only the target so far (the other movables are fixed obstacles)");
+  }
+  if (scene.movables.empty()) return Replayer(scene, plan, options).run();
+  const Scene fixed = movables_as_obstacles(scene);
+  return Replayer(fixed, plan, options).run();
 }
 
 }  // namespace regrasp::sim

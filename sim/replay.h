@@ -14,6 +14,8 @@
 /// - While grasped the agent carries the object: the object's contacts with the floor and with the agent
 ///   are switched off (they would fight the constraint); it still collides with the obstacles.
 /// - After the last phase the world runs settle_s more before the final checks.
+/// - Movables besides the target (Scene::movables) are static obstacles where they start (as
+///   movables_as_obstacles() makes them); a plan that carries one of them is refused (InputError).
 /// - Times in the Verdict are plan times (s); the pauses do not advance them.
 #include <cstdint>
 #include <filesystem>
@@ -92,7 +94,8 @@ struct Verdict final {
 };
 
 /// Replays `plan` in `scene` under physics. Throws InputError if the plan is ill-formed (no phase,
-/// empty path, times not increasing, transfer without grasp) or the scene's agent URDF cannot be built,
+/// empty path, times not increasing, transfer without grasp, a transfer of another movable than the
+/// target) or the scene's agent URDF cannot be built,
 /// or the frames cannot be written. Deterministic: the same inputs give the same state_hash.
 [[nodiscard]] Verdict replay(const Scene& scene, const Plan& plan, const ReplayOptions& options = {});
 

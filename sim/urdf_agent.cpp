@@ -27,10 +27,11 @@ Vec3 AgentChain::link_origin_at_zero(int i) const {
 
 Vec3 AgentChain::collider_at_zero() const { return link_origin_at_zero(collider_link) + p_LK; }
 
-AgentChain read_agent_chain(const std::filesystem::path& urdf) {
-  const std::string file = urdf.string();
+namespace {
+
+/// The chain of a parsed URDF; `file` names it in messages.
+AgentChain chain_from_model(const urdf::ModelInterfaceSharedPtr& model, const std::string& file) {
   auto fail = [&](const std::string& what) { throw InputError(file + ": " + what); };
-  const urdf::ModelInterfaceSharedPtr model = parse_urdf_file(urdf);
 
   AgentChain chain;
   chain.name = model->getName();
@@ -108,6 +109,17 @@ AgentChain read_agent_chain(const std::filesystem::path& urdf) {
   if (chain.collider_link < chain.y_link)
     fail("no cylinder collision on or below the link moved by the y joint; the agent disc must move in x and y");
   return chain;
+}
+
+}  // namespace
+
+AgentChain read_agent_chain(const std::filesystem::path& urdf) {
+  return chain_from_model(parse_urdf_file(urdf), urdf.string());
+}
+
+AgentChain read_agent_chain(const AgentModel& agent) {
+  if (agent.urdf_text.empty()) return read_agent_chain(agent.urdf);
+  return chain_from_model(parse_urdf_text(agent.urdf_text, agent.urdf.string()), agent.urdf.string());
 }
 
 }  // namespace regrasp::sim

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/geometry.h"
+#include "core/scene.h"
 
 namespace regrasp::sim {
 
@@ -46,5 +47,8 @@ struct AgentChain final {
 
 /// Reads the chain from a URDF file. Throws InputError naming the file, the link or joint and the fix.
 [[nodiscard]] AgentChain read_agent_chain(const std::filesystem::path& urdf);
+/// The chain of a scene's agent: from AgentModel::urdf_text when it was built in memory (a rai scene),
+/// else from the file AgentModel::urdf.
+[[nodiscard]] AgentChain read_agent_chain(const AgentModel& agent);
 
 }  // namespace regrasp::sim

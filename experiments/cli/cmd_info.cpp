@@ -24,7 +24,29 @@ std::string rect(const Rect& r) {
          fmt("  (%.3f x %.3f m)", r.size().x(), r.size().y());
 }
 const char* kind(const Shape& s) {
-  return std::holds_alternative<BoxShape>(s) ? "box" : std::holds_alternative<CylinderShape>(s) ? "cylinder" : "mesh";
+  if (std::holds_alternative<BoxShape>(s)) return "box";
+  if (std::holds_alternative<CylinderShape>(s)) return "cylinder";
+  return std::holds_alternative<CompoundShape>(s) ? "compound" : "mesh";
+}
+
+/// The parts of a compound shape, one line each (nothing for other shapes).
+void print_parts(const Shape& shape, std::ostream& out) {
+  if (const auto* c = std::get_if<CompoundShape>(&shape))
+    for (const auto& part : c->parts)
+      out << "    part       " << describe(part_shape(part)) << " at " << point(part.pose.position())
+          << fmt(", yaw %.3f rad", part.pose.yaw) << "\n";
+}
+
+/// The movables beside the target, one line each.
+void print_movables(const Scene& s, std::ostream& out) {
+  if (s.movables.empty()) return;
+  out << "movables       " << s.movables.size() << " besides the object (blockers; the planners so far keep them "
+      << "fixed)\n";
+  for (const auto& m : s.movables) {
+    out << "  '" << m.name << "'" << std::string(m.name.size() < 10 ? 10 - m.name.size() : 1, ' ') << describe(m.shape)
+        << " at " << point(m.start) << "\n";
+    print_parts(m.shape, out);
+  }
 }
 
 /// The summary printed by `regrasp info`.
@@ -35,20 +57,24 @@ void print_summary(const Scene& s, std::ostream& out) {
       << "agent          disc r " << fmt("%.3f m, height %.3f m", a.radius, a.height)
       << fmt(", mass %.2f kg, v_max %.2f m/s", a.mass, a.max_velocity) << fmt(", effort %.0f N", a.max_effort)
       << "\n"
-      << "  URDF         " << a.urdf.string() << "  (robot '" << a.name << "')\n"
+      << "  URDF         " << a.urdf.string() << "  (robot '" << a.name << "'"
+      << (a.urdf_text.empty() ? "" : ", a disc built in memory from the .g file") << ")\n"
       << "  joint limits " << rect(a.joint_limits) << "\n"
       << "  start        " << point(s.agent_start) << "\n"
       << "  centre stays " << rect(s.agent_center_bounds()) << "\n"
-      << "object         " << describe(s.object.shape) << fmt(", mass %.2f kg", s.object.mass) << "\n"
+      << "object         " << describe(s.object.shape) << fmt(", mass %.2f kg", s.object.mass)
+      << (s.object.name == "object" ? "" : "  ('" + s.object.name + "')") << "\n"
       << "  start        " << point(s.object.start) << "\n"
-      << "  centre stays " << rect(s.object_center_bounds()) << "\n"
-      << "goal           centre " << point(s.goal.center()) << fmt(", size %.3f x %.3f m", s.goal.size().x(),
-                                                                     s.goal.size().y())
-      << "\n";
-  std::map<std::string, int> counts{{"box", 0}, {"cylinder", 0}, {"mesh", 0}};
+      << "  centre stays " << rect(s.object_center_bounds()) << "\n";
+  print_parts(s.object.shape, out);
+  out << "goal           centre " << point(s.goal.center())
+      << fmt(", size %.3f x %.3f m", s.goal.size().x(), s.goal.size().y()) << "\n";
+  print_movables(s, out);
+  std::map<std::string, int> counts{{"box", 0}, {"cylinder", 0}, {"mesh", 0}, {"compound", 0}};
   for (const auto& o : s.obstacles) ++counts[kind(o.shape)];
   out << "obstacles      " << s.obstacles.size() << " (" << counts["box"] << " box, " << counts["cylinder"]
-      << " cylinder, " << counts["mesh"] << " mesh)\n";
+      << " cylinder, " << counts["mesh"] << " mesh"
+      << (counts["compound"] ? ", " + std::to_string(counts["compound"]) + " compound" : "") << ")\n";
   for (const auto& o : s.obstacles)
     if (std::holds_alternative<MeshShape>(o.shape))
       out << "  " << describe(o.shape) << " at " << point(o.pose.position()) << fmt(", yaw %.3f rad", o.pose.yaw)
@@ -61,10 +87,11 @@ void add_info_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
       "info",
       "Load and validate a scene, then print a summary: name, bounds, the agent (radius, joint limits and\n"
-      "URDF), the object (shape, start), the goal, the obstacles by shape, and the rectangles the agent\n"
-      "and object centres must stay in. Exit 0 if the scene is valid, 2 (with the reason) if not.");
+      "URDF), the object (shape, start), the other movables, the goal, the obstacles by shape, and the\n"
+      "rectangles the agent and object centres must stay in. Exit 0 if the scene is valid, 2 (with the\n"
+      "reason) if not.");
   auto scene = std::make_shared<std::string>();
-  cmd->add_option("SCENE", *scene, "scene file (YAML, DESIGN.md section 2)")->required();
+  cmd->add_option("SCENE", *scene, "scene file (YAML, DESIGN.md section 2, or a rai .g file)")->required();
   cmd->callback([scene, &exit_code] {
     print_summary(load_scene(*scene), std::cout);
     exit_code = 0;
@@ -75,12 +102,13 @@ void add_render_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
       "render",
       "Draw a scene to scale: bounds (black outline), walls and obstacles (brown), the object at its start\n"
-      "(blue), the agent disc at its start (yellow), the goal rectangle (red), with the scene name and a\n"
-      "scale bar. Example: regrasp render scenes/tunnel.yaml -o tunnel.png");
+      "(blue), the other movables at their starts (grey, named), the agent disc at its start (yellow), the\n"
+      "goal rectangle (red), with the scene name and a scale bar.\n"
+      "Example: regrasp render scenes/tunnel.yaml -o tunnel.png");
   auto scene = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>();
   auto width = std::make_shared<int>(800);
-  cmd->add_option("SCENE", *scene, "scene file (YAML, DESIGN.md section 2)")->required();
+  cmd->add_option("SCENE", *scene, "scene file (YAML, DESIGN.md section 2, or a rai .g file)")->required();
   cmd->add_option("-o,--output", *out, "picture to write; the extension picks the format: .png or .svg")
       ->required();
   cmd->add_option("--width", *width, "picture width in pixels (the height follows the scene's aspect)")

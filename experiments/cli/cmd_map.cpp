@@ -125,7 +125,11 @@ int run_map(const MapArgs& in) {
     if (!picture->empty() && ext != ".png" && ext != ".svg")
       throw InputError(*picture + ": picture must end in .png or .svg (got '" + ext + "')");
   }
-  const Scene scene = load_scene(args.scene);
+  const Scene loaded = load_scene(args.scene);
+  const Scene scene = movables_as_obstacles(loaded);  // the target's map among the resting movables
+  if (!loaded.movables.empty())
+    std::printf("%s: %zu movables besides the object '%s' are fixed obstacles in this map\n", loaded.name.c_str(),
+                loaded.movables.size(), loaded.object.name.c_str());
   const CollisionWorld world(scene);
   std::optional<RegraspPlans> result;
   std::vector<MapTimings> runs;
@@ -139,7 +143,11 @@ int run_map(const MapArgs& in) {
     return 1;
   }
   const RegraspPlans& r = *result;
-  const nlohmann::json j = to_json(args, scene, r, runs);
+  nlohmann::json j = to_json(args, scene, r, runs);
+  if (!loaded.movables.empty()) {  // optional extension: which movables stood still as obstacles
+    j["fixed_movables"] = nlohmann::json::array();
+    for (const auto& m : loaded.movables) j["fixed_movables"].push_back(m.name);
+  }
 
   std::printf("%s: K %d, voxel %.4f m (%zu level%s), %d cells, %d free, %zu areas, %zu nodes, %zu edges\n",
               scene.name.c_str(), r.map.grasps(), r.map.grid.voxel, r.levels.size(), r.levels.size() == 1 ? "" : "s",
@@ -183,7 +191,9 @@ void add_map_command(CLI::App& app, int& exit_code) {
       "(or if --time-limit runs out).\n"
       "Example: regrasp map scenes/tunnel.yaml --json m.json -o m.png --graph-picture g.png");
   auto a = std::make_shared<MapArgs>();
-  cmd->add_option("SCENE", a->scene, "scene file (YAML, DESIGN.md section 2)")->required();
+  cmd->add_option("SCENE", a->scene,
+                  "scene file (YAML, DESIGN.md section 2, or rai .g); movables besides the object are obstacles")
+      ->required();
   cmd->add_option("--grasps", a->grasps.count, "K, number of grasp anchors (1..64)")->capture_default_str();
   cmd->add_option("--grasp-samples", a->grasps.samples, "grasp NLPs solved before clustering (>= K)")
       ->capture_default_str();

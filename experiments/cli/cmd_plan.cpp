@@ -43,7 +43,12 @@ int run_plan(const PlanArgs& a) {
   if (!(a.time_limit > 0.0) || !std::isfinite(a.time_limit))
     throw InputError("--time-limit: must be a positive number of seconds");
   const double limit = std::min(a.time_limit, limits::kMaxTimeLimit);  // 1e308 s overflowed the clock
-  const Scene scene = load_scene(a.scene);
+  const Scene loaded = load_scene(a.scene);
+  // No planner moves blockers yet (issue 15): the other movables are obstacles where they start.
+  const Scene scene = movables_as_obstacles(loaded);
+  if (!loaded.movables.empty() && !a.quiet)
+    std::cout << "movables: " << loaded.movables.size() << " besides the object '" << loaded.object.name
+              << "', kept fixed as obstacles where they start (no planner moves them yet)\n";
   // Leave room for the replay inside the limit: the whole command returns within it (plus ~1 s).
   const double planning_budget = limit > 4.0 ? limit - 1.0 : 0.75 * limit;
   Termination termination;
@@ -72,6 +77,7 @@ int run_plan(const PlanArgs& a) {
   const PlanResult result = planner->solve(problem, termination);
 
   PlanFile file = plan_record(result, a.scene, scene, planner->name(), a.seed);
+  for (const auto& m : loaded.movables) file.fixed_movables.push_back(m.name);
 
   std::optional<sim::Verdict> verdict;
   if (result.solved() && !a.no_replay) {
@@ -123,7 +129,9 @@ void add_plan_command(CLI::App& app, int& exit_code) {
       "plan",
       "Plan the scene's task, then replay the plan in Bullet physics (unless --no-replay).\n"
       "Exit 0 only if solved and validated; 1 if not solved or the replay fails; 2 on bad input.");
-  cmd->add_option("SCENE", args->scene, "scene file (YAML)")->required();
+  cmd->add_option("SCENE", args->scene,
+                  "scene file (YAML or rai .g); movables besides the object stay fixed as obstacles")
+      ->required();
   cmd->add_option("--method", args->method,
                   "rmp: regrasp map + weight updates (Alg. 3); rmpfix: fixed map; rmpfree: no grasp\n"
                   "pose constraint; rnd: random placements; rndh: RND with the visibility heuristic")

@@ -165,7 +165,17 @@ void draw_scene(Canvas& cv, const Scene& scene, bool draw_object, bool draw_agen
   cv.line(b0, b0 + Vec2(bar, 0), {0.1, 0.1, 0.1}, 0.12 * m);
   const std::string label = bar >= 1.0 ? "1 m" : (bar >= 0.5 ? "50 cm" : "10 cm");
   cv.text(b0 + Vec2(-(0.6 * font * label.size() + 0.4 * font) / ppm, -0.3 * font / ppm), label, {0.1, 0.1, 0.1}, font);
-  for (const auto& o : scene.obstacles) cv.fill_footprint(footprint(o.shape, o.pose), wall);
+  // A movable other than the target, at rest: grey with its name centred on its origin.
+  auto resting = [&](const Shape& shape, const Pose2& pose, const std::string& name) {
+    cv.fill_footprint(footprint(shape, pose), {0.55, 0.58, 0.65});
+    const double size = 0.8 * font;
+    cv.text(pose.position() + Vec2(-0.3 * size * name.size(), -0.35 * size) / ppm, name, {0.1, 0.1, 0.1}, size);
+  };
+  for (const auto& o : scene.obstacles) {
+    if (o.movable.empty()) cv.fill_footprint(footprint(o.shape, o.pose), wall);
+    else resting(o.shape, o.pose, o.movable);
+  }
+  for (const auto& mv : scene.movables) resting(mv.shape, {mv.start.x(), mv.start.y(), 0}, mv.name);
   cv.fill_rect(scene.goal, {0.90, 0.10, 0.10, 0.35});
   cv.stroke_rect(scene.goal, {0.85, 0.05, 0.05}, 0.008);
   if (draw_object)

@@ -60,7 +60,8 @@ class Canvas final {
   cairo_t* cr_ = nullptr;
 };
 
-/// Standard look of a scene: floor white, bounds outline, obstacles brown, goal red (translucent),
+/// Standard look of a scene: floor white, bounds outline, obstacles brown, the other movables grey
+/// (named, at their starts; also obstacles that stand for a resting movable), goal red (translucent),
 /// object blue at its start, agent yellow at its start. Drawn to scale.
 void draw_scene(Canvas& canvas, const Scene& scene, bool draw_object = true, bool draw_agent = true);
 /// The view rectangle used for a scene (bounds with a small margin).

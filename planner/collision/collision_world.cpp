@@ -8,7 +8,7 @@
 ///   box -> btBoxShape (margin 0, radius 0); mesh part -> btConvexHullShape of its extruded 2-D hull
 ///   (margin 0, radius 0); cylinder -> btCapsuleShapeZ whose core is its vertical axis segment and
 ///   whose radius is the cylinder radius; the agent disc -> a point core (btSphereShape, used without
-///   margin) with the agent radius.
+///   margin) with the agent radius; a compound -> one piece per part.
 /// - Distance = GJK distance between cores (margins disabled) minus both radii. GJK is exact (to
 ///   ~1e-12 relative) for polytope and segment cores, so disc vs box / hull / cylinder is exact outside
 ///   and inside as long as the cores are disjoint, i.e. also when the disc penetrates by less than its
@@ -91,6 +91,11 @@ std::vector<Piece> make_pieces(const Shape& shape, const Pose2& pose, double H, 
     p.obstacle = obstacle;
     out.push_back(std::move(p));
   };
+  if (const auto* compound = std::get_if<CompoundShape>(&shape)) {
+    for (const auto& part : compound->parts)
+      for (auto& p : make_pieces(part_shape(part), compose(pose, part.pose), H, obstacle)) out.push_back(std::move(p));
+    return out;
+  }
   const Footprint fp = footprint(shape, pose);
   if (const auto* box = std::get_if<BoxShape>(&shape)) {
     auto core = std::make_unique<btBoxShape>(btVector3(0.5 * box->size.x(), 0.5 * box->size.y(), H));
@@ -385,6 +390,10 @@ Contact CollisionWorld::agent_object(const Vec2& p_WA, const Vec2& p_WO) const {
 }
 
 const Scene& CollisionWorld::scene() const { return impl_->scene; }
+
+CollisionWorld resting_world(const Scene& scene, const std::string& moved, const Arrangement& at) {
+  return CollisionWorld(single_object_scene(scene, moved, at));
+}
 double CollisionWorld::agent_radius() const { return impl_->agent.radius; }
 
 }  // namespace regrasp

@@ -6,6 +6,7 @@
 /// shape; both translate only. Bounds are not obstacles: callers check Scene::agent_center_bounds().
 #include <limits>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "core/scene.h"
@@ -64,5 +65,12 @@ class CollisionWorld final {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// The collision world of moving the movable `moved` (the target's or a blocker's name) among the
+/// scene's static obstacles and every other movable resting where `at` puts it: the world of
+/// single_object_scene(scene, moved, at). A contact with a resting movable names it through
+/// `world.scene().obstacles[contact.obstacle].movable`. Throws std::invalid_argument as
+/// single_object_scene does.
+[[nodiscard]] CollisionWorld resting_world(const Scene& scene, const std::string& moved, const Arrangement& at);
 
 }  // namespace regrasp

@@ -1,6 +1,9 @@
 add_library(regrasp_core
   geometry.cpp
   scene.cpp
+  scene_check.cpp
+  rai_g.cpp
+  rai_scene.cpp
   urdf.cpp
   mesh.cpp
   plan.cpp

@@ -208,6 +208,15 @@ double polygon_overlap(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
 
 }  // namespace
 
+Shape part_shape(const CompoundPart& part) {
+  return std::visit([](const auto& s) -> Shape { return s; }, part.shape);
+}
+
+Pose2 compose(const Pose2& X_AB, const Pose2& X_BC) {
+  const Vec2 p = transform(X_AB, X_BC.position());
+  return {p.x(), p.y(), X_AB.yaw + X_BC.yaw};
+}
+
 Footprint footprint(const Shape& shape, const Pose2& pose) {
   Footprint f;
   if (const auto* box = std::get_if<BoxShape>(&shape)) {
@@ -216,6 +225,12 @@ Footprint footprint(const Shape& shape, const Pose2& pose) {
                           transform(pose, {hx, hy}), transform(pose, {-hx, hy})});
   } else if (const auto* cyl = std::get_if<CylinderShape>(&shape)) {
     f.discs.emplace_back(pose.position(), cyl->radius);
+  } else if (const auto* compound = std::get_if<CompoundShape>(&shape)) {
+    for (const auto& part : compound->parts) {
+      Footprint p = footprint(part_shape(part), compose(pose, part.pose));
+      for (auto& poly : p.polygons) f.polygons.push_back(std::move(poly));
+      for (const auto& disc : p.discs) f.discs.push_back(disc);
+    }
   } else {
     for (const auto& part : std::get<MeshShape>(shape).parts) {
       std::vector<Vec2> pts;
@@ -231,6 +246,11 @@ Footprint footprint(const Shape& shape, const Pose2& pose) {
 double height(const Shape& shape) {
   if (const auto* box = std::get_if<BoxShape>(&shape)) return box->size.z();
   if (const auto* cyl = std::get_if<CylinderShape>(&shape)) return cyl->height;
+  if (const auto* compound = std::get_if<CompoundShape>(&shape)) {
+    double h = 0.0;
+    for (const auto& part : compound->parts) h = std::max(h, height(part_shape(part)));
+    return h;
+  }
   double lo = kInf, hi = -kInf;
   for (const auto& part : std::get<MeshShape>(shape).parts)
     for (const auto& v : part) { lo = std::min(lo, v.z()); hi = std::max(hi, v.z()); }
@@ -240,6 +260,14 @@ double height(const Shape& shape) {
 double circumradius(const Shape& shape) {
   if (const auto* box = std::get_if<BoxShape>(&shape)) return 0.5 * box->size.head<2>().norm();
   if (const auto* cyl = std::get_if<CylinderShape>(&shape)) return cyl->radius;
+  if (std::holds_alternative<CompoundShape>(shape)) {
+    const Footprint f = footprint(shape, Pose2{});
+    double r = 0.0;
+    for (const auto& poly : f.polygons)
+      for (const auto& v : poly) r = std::max(r, v.norm());
+    for (const auto& [c, rad] : f.discs) r = std::max(r, c.norm() + rad);
+    return r;
+  }
   double r = 0.0;
   for (const auto& part : std::get<MeshShape>(shape).parts)
     for (const auto& v : part) r = std::max(r, v.head<2>().norm());
@@ -294,6 +322,17 @@ std::string describe(const Shape& shape) {
     std::snprintf(buf, sizeof buf, "box %.2f x %.2f x %.2f m", box->size.x(), box->size.y(), box->size.z());
   } else if (const auto* cyl = std::get_if<CylinderShape>(&shape)) {
     std::snprintf(buf, sizeof buf, "cylinder r %.3f m, h %.2f m", cyl->radius, cyl->height);
+  } else if (const auto* compound = std::get_if<CompoundShape>(&shape)) {
+    size_t boxes = 0;
+    for (const auto& part : compound->parts) boxes += std::holds_alternative<BoxShape>(part.shape);
+    const Footprint f = footprint(shape, Pose2{});
+    Vec2 lo = Vec2::Constant(kInf), hi = -lo;
+    for (const auto& poly : f.polygons)
+      for (const auto& v : poly) { lo = lo.cwiseMin(v); hi = hi.cwiseMax(v); }
+    for (const auto& [c, r] : f.discs) { lo = lo.cwiseMin(c - Vec2(r, r)); hi = hi.cwiseMax(c + Vec2(r, r)); }
+    std::snprintf(buf, sizeof buf, "compound of %zu part%s (%zu box, %zu cylinder), %.2f x %.2f m, h %.2f m",
+                  compound->parts.size(), compound->parts.size() == 1 ? "" : "s", boxes,
+                  compound->parts.size() - boxes, hi.x() - lo.x(), hi.y() - lo.y(), height(shape));
   } else {
     const auto& mesh = std::get<MeshShape>(shape);
     size_t nv = 0;

@@ -54,10 +54,26 @@ struct MeshShape final {
   double scale = 1.0;           ///< factor from file units to metres
   std::vector<std::vector<Vec3>> parts;  ///< vertices per part (m), each part non-empty
 };
-using Shape = std::variant<BoxShape, CylinderShape, MeshShape>;
+/// One part of a compound shape: a box or a cylinder at a pose in the compound's frame.
+struct CompoundPart final {
+  std::variant<BoxShape, CylinderShape> shape;
+  Pose2 pose;  ///< X_CP: the part's pose in the compound frame C (m, rad)
+};
+/// Rigidly joined boxes and cylinders (e.g. an L of three boxes), each resting on the floor. The
+/// footprint is the union of the parts' footprints; the compound's origin is its reference point (the
+/// object "centre" of a scene), which need not lie inside a part.
+struct CompoundShape final {
+  std::vector<CompoundPart> parts;  ///< at least one
+};
+using Shape = std::variant<BoxShape, CylinderShape, MeshShape, CompoundShape>;
+
+/// The part's shape as a Shape (a box or a cylinder).
+[[nodiscard]] Shape part_shape(const CompoundPart& part);
+/// Pose composition X_AC = X_AB * X_BC (planar: rotate X_BC's position by X_AB's yaw, then shift).
+[[nodiscard]] Pose2 compose(const Pose2& X_AB, const Pose2& X_BC);
 
 /// 2-D footprint of a shape: the union of convex polygons (counter-clockwise vertices, m) and discs.
-/// Exact for boxes and cylinders; the convex hull of each part's projection for meshes.
+/// Exact for boxes, cylinders and compounds; the convex hull of each part's projection for meshes.
 struct Footprint final {
   std::vector<std::vector<Vec2>> polygons;
   std::vector<std::pair<Vec2, double>> discs;  ///< (centre, radius)

@@ -33,6 +33,10 @@ inline constexpr std::size_t kMaxMeshVertices = 100000;
 inline constexpr std::size_t kMaxMeshCorners = 4096;
 /// Scene name: characters [a-z0-9_-], at most this many.
 inline constexpr std::size_t kMaxNameLength = 128;
+/// Movables per scene besides the target object (Scene::movables).
+inline constexpr std::size_t kMaxMovables = 64;
+/// Parts of one compound shape (each is a convex piece for the collision world and the ESDF).
+inline constexpr std::size_t kMaxCompoundParts = 256;
 /// Static obstacles per scene.
 inline constexpr std::size_t kMaxObstacles = 100000;
 /// |t| of a plan waypoint (s).

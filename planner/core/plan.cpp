@@ -32,9 +32,11 @@ json to_json(const PlanFile& f) {
   for (const auto& ph : f.plan.phases) {
     json path = json::array();
     for (const auto& w : ph.path) path.push_back({w.t, w.x, w.y});
-    phases.push_back({{"kind", ph.kind == PhaseKind::kTransit ? "transit" : "transfer"},
-                      {"grasp", ph.grasp ? json::array({ph.grasp->x(), ph.grasp->y()}) : json(nullptr)},
-                      {"path", std::move(path)}});
+    json phase = {{"kind", ph.kind == PhaseKind::kTransit ? "transit" : "transfer"},
+                  {"grasp", ph.grasp ? json::array({ph.grasp->x(), ph.grasp->y()}) : json(nullptr)}};
+    if (!ph.object.empty()) phase["object"] = ph.object;
+    phase["path"] = std::move(path);
+    phases.push_back(std::move(phase));
   }
   json j;
   j["scene"] = f.scene;
@@ -50,6 +52,7 @@ json to_json(const PlanFile& f) {
   j["nlp_solves"] = f.nlp_solves;
   j["regrasps"] = f.regrasps;
   if (!f.failures.empty()) j["failures"] = f.failures;
+  if (!f.fixed_movables.empty()) j["fixed_movables"] = f.fixed_movables;
   j["phases"] = std::move(phases);
   return j;
 }
@@ -197,6 +200,14 @@ PlanFile plan_from_json(const json& j, const std::string& source) {
       f.failures[cause] = static_cast<int>(n.get<std::uint64_t>());
     }
   }
+  if (const auto it = j.find("fixed_movables"); it != j.end()) {
+    if (!it->is_array() || it->size() > limits::kMaxMovables)
+      fail(source, "fixed_movables", "expected a list of at most " + std::to_string(limits::kMaxMovables) + " names");
+    for (const auto& n : *it) {
+      if (!n.is_string()) fail(source, "fixed_movables", "expected a list of names (strings)");
+      f.fixed_movables.push_back(n.get<std::string>());
+    }
+  }
   const json& phases = field(j, "phases", source, "");
   if (!phases.is_array()) fail(source, "phases", "expected a list of phases");
   double first_t = std::numeric_limits<double>::quiet_NaN();
@@ -217,6 +228,16 @@ PlanFile plan_from_json(const json& j, const std::string& source) {
       ph.grasp = Vec2(coordinate(grasp[0], source, at + ".grasp[0]"), coordinate(grasp[1], source, at + ".grasp[1]"));
     } else if (!grasp.is_null()) {
       fail(source, at + ".grasp", "a transit phase has grasp null");
+    }
+    if (const auto obj = p.find("object"); obj != p.end() && !obj->is_null()) {
+      if (ph.kind != PhaseKind::kTransfer)
+        fail(source, at + ".object", "a transit phase carries no object (leave object out or null)");
+      if (!obj->is_string() || obj->get<std::string>().empty() ||
+          obj->get<std::string>().size() > limits::kMaxNameLength)
+        fail(source, at + ".object",
+             "found " + obj->dump().substr(0, 60) + ", expected the name of the carried movable (a string of 1 to " +
+                 std::to_string(limits::kMaxNameLength) + " characters)");
+      ph.object = obj->get<std::string>();
     }
     const json& path = field(p, "path", source, at);
     if (!path.is_array() || path.empty()) fail(source, at + ".path", "expected a non-empty list of [t, x, y]");
@@ -287,6 +308,16 @@ void check_plan_for_scene(const PlanFile& pf, const std::string& plan_source, co
                      " is scene '" + scene.name + "'; replay it with the scene it was planned for (--scene)");
   if (pf.plan.phases.empty() || pf.plan.phases.front().path.empty())
     throw InputError(plan_source + ": phases: empty (status '" + pf.status + "'); there is no plan to replay");
+  for (std::size_t i = 0; i < pf.plan.phases.size(); ++i) {
+    const std::string& name = pf.plan.phases[i].object;
+    if (!name.empty() && !scene.find_movable(name)) {
+      std::string names = "'" + scene.object.name + "'";
+      for (const auto& m : scene.movables) names += ", '" + m.name + "'";
+      throw InputError(plan_source + ": phases[" + std::to_string(i) + "].object: the plan carries '" + name +
+                       "' but " + scene_source + " has no movable of that name (it has " + names +
+                       "); replay it with the scene it was planned for (--scene)");
+    }
+  }
   const Waypoint& w0 = pf.plan.phases.front().path.front();
   if ((Vec2(w0.x, w0.y) - scene.agent_start).norm() > 1e-3)
     throw InputError(plan_source + ": phases[0].path[0]: the plan starts the agent at " + point(w0.x, w0.y) +

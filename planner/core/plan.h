@@ -26,9 +26,15 @@ enum class PhaseKind { kTransit, kTransfer };
 /// One phase of a plan. In a transit phase the agent moves alone and the object rests. In a transfer
 /// phase the object follows the agent rigidly: object centre = agent centre - grasp.
 struct Phase final {
+  Phase() = default;
+  Phase(PhaseKind kind_, std::optional<Vec2> grasp_, std::vector<Waypoint> path_, std::string object_ = {})
+      : kind(kind_), grasp(std::move(grasp_)), path(std::move(path_)), object(std::move(object_)) {}
   PhaseKind kind = PhaseKind::kTransit;
   std::optional<Vec2> grasp;   ///< p_OA: agent centre in the object frame (m); set iff transfer
   std::vector<Waypoint> path;  ///< at least one waypoint, times strictly increasing across the plan
+  /// Name of the movable carried in a transfer phase (Scene::object or one of Scene::movables); empty:
+  /// the target, as in plan files written before scenes had several movables. Empty in a transit.
+  std::string object;
 };
 
 /// A plan: consecutive phases; the first starts at the agent start, each phase starts where the
@@ -56,6 +62,9 @@ struct PlanFile final {
   /// Optional extension: failed refinement calls by cause (FailureCause names, plus replay_rejected
   /// when the physics replay rejected the plan); causes that never occurred are left out.
   std::map<std::string, int> failures;
+  /// Optional extension: the movables besides the target that the planner kept fixed as obstacles
+  /// where they start (it planned no motion of them); left out when empty.
+  std::vector<std::string> fixed_movables;
   Plan plan;
 };
 
@@ -69,8 +78,9 @@ void write_plan_file(const PlanFile& file, const std::filesystem::path& path);
 [[nodiscard]] PlanFile read_plan_file(const std::filesystem::path& path);
 
 /// Checks that `file` (read from `plan_source`) is a plan for `scene` (loaded from `scene_source`):
-/// the same scene name (if the plan names one), a first phase with a waypoint, and that waypoint at
-/// the scene's agent start (within 1 mm). Throws InputError naming both, as `regrasp replay` says it.
+/// the same scene name (if the plan names one), a first phase with a waypoint, that waypoint at the
+/// scene's agent start (within 1 mm), and every transfer's object one of the scene's movables. Throws
+/// InputError naming both, as `regrasp replay` says it.
 void check_plan_for_scene(const PlanFile& file, const std::string& plan_source, const Scene& scene,
                           const std::string& scene_source);
 

@@ -5,21 +5,21 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <set>
+#include <stdexcept>
 #include <sstream>
 
 #include "core/format.h"
 #include "core/limits.h"
+#include "core/rai_g.h"
 #include "core/scene.h"
+#include "core/scene_check.h"
 
 namespace regrasp {
 namespace {
 
 using detail::fmt;
-std::string fmt(const Vec2& p) { return "(" + fmt(p.x()) + ", " + fmt(p.y()) + ")"; }
-std::string fmt(const Rect& r) {
-  return "[" + fmt(r.lo.x()) + ", " + fmt(r.hi.x()) + "] x [" + fmt(r.lo.y()) + ", " + fmt(r.hi.y()) + "]";
-}
 
 /// Levenshtein distance, for "did you mean" hints on unknown keys.
 std::size_t edit_distance(const std::string& a, const std::string& b) {
@@ -176,8 +176,20 @@ class Reader {
     return n.Scalar();
   }
 
+  BoxShape box(const YAML::Node& n, const std::string& path) const {
+    const auto s = numbers(n, path, {3}, "[size_x, size_y, size_z], all > 0 (m)", {Kind::kLength});
+    return BoxShape{Vec3(s[0], s[1], s[2])};
+  }
+
+  CylinderShape cylinder(const YAML::Node& n, const std::string& path) const {
+    const auto s = numbers(n, path, {2}, "[radius, height], both > 0 (m)", {Kind::kLength});
+    return CylinderShape{s[0], s[1]};
+  }
+
   Shape shape(const YAML::Node& n, const std::string& path, const std::filesystem::path& dir) const {
-    const std::string example = "{box: [sx, sy, sz]}, {cylinder: [radius, height]} or {mesh: {file: F, scale: S}}";
+    const std::string example =
+        "{box: [sx, sy, sz]}, {cylinder: [radius, height]}, {mesh: {file: F, scale: S}} or "
+        "{compound: [{box: [sx, sy, sz], pose: [x, y]}, ...]}";
     if (!n.IsMap() || n.size() != 1) {
       if (n.IsMap() && n.size() == 0) fail(n, path, "found an empty map, expected one shape", "write " + example);
       if (n.IsMap()) fail(n, path, "found " + found(n) + ", expected exactly one shape kind", "write " + example);
@@ -185,18 +197,14 @@ class Reader {
     }
     const auto kv = *n.begin();
     if (!kv.first.IsScalar())
-      fail(kv.first, path, "found " + found(kv.first) + " used as the shape kind, expected box, cylinder or mesh",
+      fail(kv.first, path,
+           "found " + found(kv.first) + " used as the shape kind, expected box, cylinder, mesh or compound",
            "write " + example);
     const std::string kind = kv.first.Scalar();
     const std::string p = path + "." + kind;
-    if (kind == "box") {
-      const auto s = numbers(kv.second, p, {3}, "[size_x, size_y, size_z], all > 0 (m)", {Kind::kLength});
-      return BoxShape{Vec3(s[0], s[1], s[2])};
-    }
-    if (kind == "cylinder") {
-      const auto s = numbers(kv.second, p, {2}, "[radius, height], both > 0 (m)", {Kind::kLength});
-      return CylinderShape{s[0], s[1]};
-    }
+    if (kind == "box") return box(kv.second, p);
+    if (kind == "cylinder") return cylinder(kv.second, p);
+    if (kind == "compound") return compound(kv.second, p);
     if (kind == "mesh") {
       const YAML::Node m = kv.second;
       check_map(m, p, {"file"}, {"scale"}, "{file: meshes/rock.stl, scale: 0.001}");
@@ -232,10 +240,44 @@ class Reader {
              "check the scale (STL files are often in millimetres: scale 0.001)");
       return mesh;
     }
-    std::string hint = "use box, cylinder or mesh";
-    for (const std::string k : {"box", "cylinder", "mesh"})
+    std::string hint = "use box, cylinder, mesh or compound";
+    for (const std::string k : {"box", "cylinder", "mesh", "compound"})
       if (edit_distance(kind, k) <= 2) hint = "did you mean '" + k + "'? (" + hint + ")";
     fail(kv.first, p, "unknown shape kind '" + kind + "'", hint);
+  }
+
+  /// [x, y] or [x, y, yaw] (m, rad).
+  Pose2 pose(const YAML::Node& n, const std::string& path) const {
+    const auto v = numbers(n, path, {2, 3}, "[x, y] or [x, y, yaw] (m, rad)",
+                           {Kind::kCoordinate, Kind::kCoordinate, Kind::kAngle});
+    return {v[0], v[1], v.size() == 3 ? v[2] : 0.0};
+  }
+
+  /// compound: a list of 1 to limits::kMaxCompoundParts parts {box: ... | cylinder: ..., pose: ...}.
+  CompoundShape compound(const YAML::Node& n, const std::string& path) const {
+    const std::string part_example = "{box: [sx, sy, sz], pose: [x, y]} or {cylinder: [radius, height], pose: [x, y]}";
+    if (!n.IsSequence() || n.size() == 0)
+      fail(n, path, "found " + found(n) + ", expected a non-empty list of parts",
+           "write [" + part_example + ", ...] (poses in the object frame)");
+    if (n.size() > limits::kMaxCompoundParts)
+      fail(n, path,
+           "found " + std::to_string(n.size()) + " parts, more than the limit " +
+               std::to_string(limits::kMaxCompoundParts),
+           "merge parts into fewer, larger boxes");
+    CompoundShape c;
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string p = path + "[" + std::to_string(i) + "]";
+      const YAML::Node part = n[i];
+      check_map(part, p, {"pose"}, {"box", "cylinder"}, part_example);
+      if (static_cast<bool>(part["box"]) == static_cast<bool>(part["cylinder"]))
+        fail(part, p, "found " + found(part) + ", expected exactly one of box and cylinder", "write " + part_example);
+      CompoundPart cp;
+      if (part["box"]) cp.shape = box(part["box"], p + ".box");
+      else cp.shape = cylinder(part["cylinder"], p + ".cylinder");
+      cp.pose = pose(part["pose"], p + ".pose");
+      c.parts.push_back(cp);
+    }
+    return c;
   }
 
  private:
@@ -251,41 +293,204 @@ bool valid_name(const std::string& name) {
   });
 }
 
-Footprint agent_disc(const Vec2& p_WA, double radius) { return Footprint{{}, {{p_WA, radius}}}; }
-
-/// Axis-aligned bounding box of a footprint.
-Rect bbox(const Footprint& f) {
-  const double inf = std::numeric_limits<double>::infinity();
-  Rect r{{inf, inf}, {-inf, -inf}};
-  for (const auto& poly : f.polygons)
-    for (const auto& v : poly) {
-      r.lo = r.lo.cwiseMin(v);
-      r.hi = r.hi.cwiseMax(v);
-    }
-  for (const auto& [c, rad] : f.discs) {
-    r.lo = r.lo.cwiseMin(c - Vec2(rad, rad));
-    r.hi = r.hi.cwiseMax(c + Vec2(rad, rad));
+/// One YAML scene file being read: the parsed document, the scene filled in so far, and the node of
+/// every key the consistency checks may name (for their line numbers).
+class YamlScene {
+ public:
+  YamlScene(const std::filesystem::path& file, YAML::Node root)
+      : file_(file), rd_(file.string()), root_(std::move(root)), dir_(file.parent_path()) {
+    scene_.file = file;
   }
-  return r;
-}
 
-Rect intersect(const Rect& a, const Rect& b) { return {a.lo.cwiseMax(b.lo), a.hi.cwiseMin(b.hi)}; }
+  Scene read() {
+    const std::string top_example =
+        "name, bounds, robot, agent_start, object, goal (and optional obstacles, movables)";
+    rd_.check_map(root_, "", {"name", "bounds", "robot", "agent_start", "object", "goal"}, {"obstacles", "movables"},
+                  "a map with keys " + top_example);
+    read_header();
+    scene_.object = movable(root_["object"], "object", false);
+    read_goal();
+    read_obstacles();
+    read_movables();
+    detail::check_scene(scene_, source());
+    return scene_;
+  }
+
+ private:
+  void read_header() {
+    const YAML::Node name = root_["name"];
+    scene_.name = rd_.text(name, "name", "a name of lower-case letters, digits, '_' and '-'");
+    if (scene_.name.size() > limits::kMaxNameLength)
+      rd_.fail(name, "name",
+               "found a name of " + std::to_string(scene_.name.size()) + " characters, more than the limit " +
+                   std::to_string(limits::kMaxNameLength),
+               "use a shorter name");
+    if (!valid_name(scene_.name))
+      rd_.fail(name, "name", "found " + found(name) + ", which has characters outside [a-z0-9_-]",
+               "use only lower-case letters, digits, '_' and '-'");
+
+    const YAML::Node bounds = remember("bounds", root_["bounds"]);
+    const auto b =
+        rd_.numbers(bounds, "bounds", {4}, "[xmin, ymin, xmax, ymax] in metres", {Reader::Kind::kCoordinate});
+    if (!(b[0] < b[2]) || !(b[1] < b[3]))
+      rd_.fail(bounds, "bounds", "found xmin " + fmt(b[0]) + ", ymin " + fmt(b[1]) + ", xmax " + fmt(b[2]) +
+                                      ", ymax " + fmt(b[3]) + ": empty rectangle",
+               "write [xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax");
+    scene_.bounds = {{b[0], b[1]}, {b[2], b[3]}};
+    rd_.set_max_length(2.0 * scene_.bounds.size().maxCoeff());
+
+    const std::string robot = rd_.text(root_["robot"], "robot", "the URDF path relative to the scene file");
+    try {
+      scene_.agent = load_agent_urdf((dir_ / robot).lexically_normal());
+    } catch (const InputError& e) {
+      rd_.fail_nested(root_["robot"], "robot", e);
+    }
+    scene_.agent_start = rd_.point(remember("agent_start", root_["agent_start"]), "agent_start");
+  }
+
+  /// The target (`object`, name optional) or a movable (`movables[i]`, name required).
+  MovableObject movable(const YAML::Node& n, const std::string& path, bool named) {
+    const std::string example = std::string("{") + (named ? "name: box1, " : "") +
+                                "shape: {box: [0.9, 0.1, 0.1]}, start: [x, y]}";
+    using Keys = std::vector<std::string>;
+    rd_.check_map(n, path, named ? Keys{"name", "shape", "start"} : Keys{"shape", "start"},
+                  named ? Keys{"mass"} : Keys{"mass", "name"}, example);
+    MovableObject m;
+    if (n["name"]) m.name = rd_.text(remember(path + ".name", n["name"]), path + ".name", "a name of [A-Za-z0-9_.-]");
+    m.shape = rd_.shape(remember(path + ".shape", n["shape"]), path + ".shape", dir_);
+    m.start = rd_.point(remember(path + ".start", n["start"]), path + ".start");
+    if (n["mass"]) m.mass = rd_.positive(n["mass"], path + ".mass", "the object mass in kg, > 0", limits::kMaxMass);
+    return m;
+  }
+
+  void read_goal() {
+    const YAML::Node goal = remember("goal", root_["goal"]);
+    rd_.check_map(goal, "goal", {"center", "size"}, {}, "{center: [x, y], size: [sx, sy]}");
+    const Vec2 gc = rd_.point(goal["center"], "goal.center");
+    const auto gs =
+        rd_.numbers(goal["size"], "goal.size", {2}, "[size_x, size_y], both > 0 (m)", {Reader::Kind::kLength});
+    scene_.goal = {gc - 0.5 * Vec2(gs[0], gs[1]), gc + 0.5 * Vec2(gs[0], gs[1])};
+  }
+
+  /// A list under `key` (absent or null: none), at most `max` long.
+  const YAML::Node list(const std::string& key, std::size_t max, const std::string& example, const std::string& fix) {
+    const YAML::Node n = root_[key];
+    if (!n || n.IsNull()) return YAML::Node(YAML::NodeType::Sequence);
+    if (!n.IsSequence()) rd_.fail(n, key, "found " + found(n) + ", expected a list", "write a list of " + example);
+    if (n.size() > max)
+      rd_.fail(n, key, "found " + std::to_string(n.size()) + " " + key + ", more than the limit " + std::to_string(max),
+               fix);
+    return n;
+  }
+
+  void read_obstacles() {
+    const YAML::Node obstacles = list("obstacles", limits::kMaxObstacles, "{shape: ..., pose: [x, y] or [x, y, yaw]}",
+                                      "merge obstacles into fewer, larger shapes");
+    for (std::size_t i = 0; i < obstacles.size(); ++i) {
+      const std::string p = "obstacles[" + std::to_string(i) + "]";
+      const YAML::Node o = remember(p, obstacles[i]);
+      rd_.check_map(o, p, {"shape", "pose"}, {}, "{shape: {box: [sx, sy, sz]}, pose: [x, y] or [x, y, yaw]}");
+      Obstacle ob;
+      ob.shape = rd_.shape(o["shape"], p + ".shape", dir_);
+      ob.pose = rd_.pose(o["pose"], p + ".pose");
+      scene_.obstacles.push_back(std::move(ob));
+    }
+  }
+
+  void read_movables() {
+    const YAML::Node movables = list("movables", limits::kMaxMovables, "{name: N, shape: ..., start: [x, y]}",
+                                     "keep at most " + std::to_string(limits::kMaxMovables) + " movables");
+    for (std::size_t i = 0; i < movables.size(); ++i)
+      scene_.movables.push_back(movable(movables[i], "movables[" + std::to_string(i) + "]", true));
+  }
+
+  const YAML::Node& remember(const std::string& key, const YAML::Node& n) { return nodes_[key] = n; }
+
+  /// Keys located by their nodes' lines; a key not remembered (e.g. goal.center) by its parent's.
+  detail::SceneSource source() const {
+    const std::string f = file_.string();
+    auto at = [this, f](const std::string& key) {
+      std::string k = key;
+      for (auto it = nodes_.find(k); ; it = nodes_.find(k)) {
+        if (it != nodes_.end() && it->second.IsDefined() && it->second.Mark().line >= 0)
+          return f + ":" + std::to_string(it->second.Mark().line + 1) + ": " + key;
+        const auto dot = k.find_last_of('.');
+        if (dot == std::string::npos) return f + ": " + key;
+        k = k.substr(0, dot);
+      }
+    };
+    return {at, [](const std::string& key) { return key; }};
+  }
+
+  std::filesystem::path file_;
+  Reader rd_;
+  YAML::Node root_;
+  std::filesystem::path dir_;
+  Scene scene_;
+  std::map<std::string, YAML::Node> nodes_;
+};
 
 }  // namespace
 
-Rect Scene::agent_center_bounds() const { return intersect(bounds.shrunk(agent.radius), agent.joint_limits); }
+Rect Scene::agent_center_bounds() const {
+  return detail::intersect(bounds.shrunk(agent.radius), agent.joint_limits);
+}
 
-Rect Scene::object_center_bounds() const {
-  const Rect box = bbox(footprint(object.shape, Pose2{}));
+Rect Scene::object_center_bounds() const { return movable_center_bounds(object); }
+
+Rect Scene::movable_center_bounds(const MovableObject& m) const {
+  const Rect box = detail::bounding_box(footprint(m.shape, Pose2{}));
   return {bounds.lo - box.lo, bounds.hi - box.hi};
+}
+
+const MovableObject* Scene::find_movable(const std::string& wanted) const {
+  if (object.name == wanted) return &object;
+  for (const auto& m : movables)
+    if (m.name == wanted) return &m;
+  return nullptr;
+}
+
+Arrangement Scene::start_arrangement() const {
+  Arrangement a;
+  a.p_WO = object.start;
+  for (const auto& m : movables) a.p_WM.push_back(m.start);
+  return a;
+}
+
+Scene single_object_scene(const Scene& scene, const std::string& moved, const Arrangement& at) {
+  if (at.p_WM.size() != scene.movables.size())
+    throw std::invalid_argument("single_object_scene: the arrangement places " + std::to_string(at.p_WM.size()) +
+                                " movables, the scene has " + std::to_string(scene.movables.size()));
+  if (!scene.find_movable(moved)) throw std::invalid_argument("single_object_scene: no movable '" + moved + "'");
+  Scene out = scene;
+  out.movables.clear();
+  auto rest = [&out](const MovableObject& m, const Vec2& p) {
+    out.obstacles.push_back(Obstacle{m.shape, Pose2{p.x(), p.y(), 0.0}, m.name, m.name});
+  };
+  const auto place = [&](const MovableObject& m, const Vec2& p) {
+    if (m.name == moved) {
+      out.object = m;
+      out.object.start = p;
+    } else {
+      rest(m, p);
+    }
+  };
+  place(scene.object, at.p_WO);
+  for (std::size_t i = 0; i < scene.movables.size(); ++i) place(scene.movables[i], at.p_WM[i]);
+  return out;
+}
+
+Scene movables_as_obstacles(const Scene& scene) {
+  if (scene.movables.empty()) return scene;
+  return single_object_scene(scene, scene.object.name, scene.start_arrangement());
 }
 
 Scene load_scene(const std::filesystem::path& file) {
   const std::string f = file.string();
-  Reader rd(f);
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) throw InputError(f + ": scene file not found; check the path");
   if (std::filesystem::is_directory(file, ec)) throw InputError(f + ": is a directory; name a .yaml scene file");
+  if (file.extension() == ".g") return load_rai_scene(file);
   YAML::Node root;
   try {
     root = YAML::LoadFile(f);
@@ -295,135 +500,10 @@ Scene load_scene(const std::filesystem::path& file) {
     throw InputError(f + ":" + std::to_string(e.mark.line + 1) + ":" + std::to_string(e.mark.column + 1) +
                      ": malformed YAML (" + e.msg + "); fix the syntax there (indentation, brackets, colons)");
   }
-  const std::string top_example = "name, bounds, robot, agent_start, object, goal (and optional obstacles)";
   if (root.IsNull() || !root.IsDefined())
-    throw InputError(f + ": the scene file is empty; write a map with keys " + top_example);
-  rd.check_map(root, "", {"name", "bounds", "robot", "agent_start", "object", "goal"}, {"obstacles"},
-               "a map with keys " + top_example);
-  const std::filesystem::path dir = file.parent_path();
-
-  Scene scene;
-  scene.file = file;
-  scene.name = rd.text(root["name"], "name", "a name of lower-case letters, digits, '_' and '-'");
-  if (scene.name.size() > limits::kMaxNameLength)
-    rd.fail(root["name"], "name",
-            "found a name of " + std::to_string(scene.name.size()) + " characters, more than the limit " +
-                std::to_string(limits::kMaxNameLength),
-            "use a shorter name");
-  if (!valid_name(scene.name))
-    rd.fail(root["name"], "name", "found " + found(root["name"]) + ", which has characters outside [a-z0-9_-]",
-            "use only lower-case letters, digits, '_' and '-'");
-
-  const auto b = rd.numbers(root["bounds"], "bounds", {4}, "[xmin, ymin, xmax, ymax] in metres",
-                            {Reader::Kind::kCoordinate});
-  if (!(b[0] < b[2]) || !(b[1] < b[3]))
-    rd.fail(root["bounds"], "bounds", "found xmin " + fmt(b[0]) + ", ymin " + fmt(b[1]) + ", xmax " + fmt(b[2]) +
-                                          ", ymax " + fmt(b[3]) + ": empty rectangle",
-            "write [xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax");
-  scene.bounds = {{b[0], b[1]}, {b[2], b[3]}};
-  rd.set_max_length(2.0 * scene.bounds.size().maxCoeff());
-
-  const std::string robot = rd.text(root["robot"], "robot", "the URDF path relative to the scene file");
-  try {
-    scene.agent = load_agent_urdf((dir / robot).lexically_normal());
-  } catch (const InputError& e) {
-    rd.fail_nested(root["robot"], "robot", e);
-  }
-  scene.agent_start = rd.point(root["agent_start"], "agent_start");
-
-  const YAML::Node obj = root["object"];
-  rd.check_map(obj, "object", {"shape", "start"}, {"mass"}, "{shape: {box: [0.9, 0.1, 0.1]}, start: [x, y]}");
-  scene.object.shape = rd.shape(obj["shape"], "object.shape", dir);
-  scene.object.start = rd.point(obj["start"], "object.start");
-  if (obj["mass"])
-    scene.object.mass = rd.positive(obj["mass"], "object.mass", "the object mass in kg, > 0", limits::kMaxMass);
-
-  const YAML::Node goal = root["goal"];
-  rd.check_map(goal, "goal", {"center", "size"}, {}, "{center: [x, y], size: [sx, sy]}");
-  const Vec2 gc = rd.point(goal["center"], "goal.center");
-  const auto gs = rd.numbers(goal["size"], "goal.size", {2}, "[size_x, size_y], both > 0 (m)",
-                                {Reader::Kind::kLength});
-  scene.goal = {gc - 0.5 * Vec2(gs[0], gs[1]), gc + 0.5 * Vec2(gs[0], gs[1])};
-
-  const YAML::Node obstacles = root["obstacles"];
-  if (obstacles && !obstacles.IsNull()) {
-    if (!obstacles.IsSequence())
-      rd.fail(obstacles, "obstacles", "found " + found(obstacles) + ", expected a list",
-              "write a list of {shape: ..., pose: [x, y] or [x, y, yaw]}");
-    if (obstacles.size() > limits::kMaxObstacles)
-      rd.fail(obstacles, "obstacles",
-              "found " + std::to_string(obstacles.size()) + " obstacles, more than the limit " +
-                  std::to_string(limits::kMaxObstacles),
-              "merge obstacles into fewer, larger shapes");
-    for (std::size_t i = 0; i < obstacles.size(); ++i) {
-      const std::string p = "obstacles[" + std::to_string(i) + "]";
-      const YAML::Node o = obstacles[i];
-      rd.check_map(o, p, {"shape", "pose"}, {}, "{shape: {box: [sx, sy, sz]}, pose: [x, y] or [x, y, yaw]}");
-      Obstacle ob;
-      ob.shape = rd.shape(o["shape"], p + ".shape", dir);
-      const auto pose = rd.numbers(o["pose"], p + ".pose", {2, 3}, "[x, y] or [x, y, yaw] (m, rad)",
-                                 {Reader::Kind::kCoordinate, Reader::Kind::kCoordinate, Reader::Kind::kAngle});
-      ob.pose = {pose[0], pose[1], pose.size() == 3 ? pose[2] : 0.0};
-      scene.obstacles.push_back(std::move(ob));
-    }
-  }
-
-  // Consistency: everything starts inside the bounds and free of collisions.
-  const Rect agent_box = scene.agent_center_bounds();
-  if (agent_box.empty())
-    rd.fail(root["bounds"], "bounds",
-            "no room for the agent: bounds " + fmt(scene.bounds) + " shrunk by its radius " +
-                fmt(scene.agent.radius) + " m and cut by the URDF joint limits " + fmt(scene.agent.joint_limits) +
-                " leave nothing",
-            "enlarge the bounds or widen the joint limits");
-  if (!agent_box.contains(scene.agent_start))
-    rd.fail(root["agent_start"], "agent_start",
-            "the agent centre " + fmt(scene.agent_start) + " is outside " + fmt(agent_box) +
-                " (bounds shrunk by the agent radius " + fmt(scene.agent.radius) + " m, cut by the joint limits)",
-            "move agent_start inside that rectangle");
-  const Rect object_box = scene.object_center_bounds();
-  if (object_box.empty())
-    rd.fail(obj["shape"], "object.shape", "the object (" + describe(scene.object.shape) + ") does not fit in bounds " +
-                                              fmt(scene.bounds),
-            "make the object smaller or the bounds larger");
-  if (!object_box.contains(scene.object.start))
-    rd.fail(obj["start"], "object.start",
-            "the object centre " + fmt(scene.object.start) + " is outside " + fmt(object_box) +
-                " (bounds shrunk by the object's half extents)",
-            "move object.start inside that rectangle");
-  const Rect goal_in = intersect(scene.goal, scene.bounds);
-  if (goal_in.lo != scene.goal.lo || goal_in.hi != scene.goal.hi)
-    rd.fail(goal, "goal", "the goal rectangle " + fmt(scene.goal) + " reaches outside bounds " + fmt(scene.bounds),
-            "move goal.center or shrink goal.size so that the goal lies inside the bounds");
-  if (intersect(scene.goal, object_box).empty())
-    rd.fail(goal, "goal",
-            "no object centre in the goal " + fmt(scene.goal) + " keeps the object inside the bounds (object centres "
-            "must stay in " + fmt(object_box) + ")",
-            "move the goal away from the boundary");
-
-  const Footprint object_fp = footprint(scene.object.shape, Pose2{scene.object.start.x(), scene.object.start.y(), 0});
-  const Footprint agent_fp = agent_disc(scene.agent_start, scene.agent.radius);
-  if (overlaps(agent_fp, object_fp))
-    rd.fail(root["agent_start"], "agent_start",
-            "the agent disc (radius " + fmt(scene.agent.radius) + " m) at " + fmt(scene.agent_start) +
-                " overlaps the object at " + fmt(scene.object.start),
-            "move agent_start or object.start apart");
-  for (std::size_t i = 0; i < scene.obstacles.size(); ++i) {
-    const auto& ob = scene.obstacles[i];
-    const Footprint fp = footprint(ob.shape, ob.pose);
-    const std::string what = "obstacles[" + std::to_string(i) + "] (" + describe(ob.shape) + " at " +
-                             fmt(ob.pose.position()) + ")";
-    if (overlaps(object_fp, fp))
-      rd.fail(obj["start"], "object.start",
-              "the object at " + fmt(scene.object.start) + " starts in collision with " + what,
-              "move object.start or that obstacle");
-    if (overlaps(agent_fp, fp))
-      rd.fail(root["agent_start"], "agent_start",
-              "the agent disc (radius " + fmt(scene.agent.radius) + " m) at " + fmt(scene.agent_start) +
-                  " starts in collision with " + what,
-              "move agent_start or that obstacle");
-  }
-  return scene;
+    throw InputError(f + ": the scene file is empty; write a map with keys name, bounds, robot, agent_start, "
+                     "object, goal (and optional obstacles, movables)");
+  return YamlScene(file, root).read();
 }
 
 }  // namespace regrasp

@@ -123,7 +123,13 @@ urdf::ModelInterfaceSharedPtr parse_urdf_file(const std::filesystem::path& urdf_
   if (!in) fail("cannot read the URDF file", "check its permissions");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  const std::string xml = buffer.str();
+  return parse_urdf_text(buffer.str(), f);
+}
+
+urdf::ModelInterfaceSharedPtr parse_urdf_text(const std::string& xml, const std::string& source) {
+  auto fail = [&](const std::string& what, const std::string& fix) -> void {
+    throw InputError(source + ": " + what + "; " + fix);
+  };
   if (xml.find_first_not_of(" \t\r\n") == std::string::npos)
     fail("URDF file is empty", "write a <robot> with two prismatic joints (x, y) and a cylinder collision link");
 
@@ -139,12 +145,14 @@ urdf::ModelInterfaceSharedPtr parse_urdf_file(const std::filesystem::path& urdf_
   return model;
 }
 
-AgentModel load_agent_urdf(const std::filesystem::path& urdf_path) {
+namespace {
+
+/// The agent model of a parsed URDF; `urdf_path` names it in messages.
+AgentModel agent_from_model(const urdf::ModelInterfaceSharedPtr& model, const std::filesystem::path& urdf_path) {
   const std::string f = urdf_path.string();
   auto fail = [&](const std::string& what, const std::string& fix) -> void {
     throw InputError(f + ": " + what + "; " + fix);
   };
-  const auto model = parse_urdf_file(urdf_path);
 
   AgentModel agent;
   agent.urdf = urdf_path;
@@ -253,6 +261,18 @@ AgentModel load_agent_urdf(const std::filesystem::path& urdf_path) {
     fail("the moving links have total mass " + fmt(mass) + " kg, outside (0, " + fmt(kMaxAgentMass) + "]",
          "add <inertial><mass value=.../></inertial> (kg) to them");
   agent.mass = mass;
+  return agent;
+}
+
+}  // namespace
+
+AgentModel load_agent_urdf(const std::filesystem::path& urdf_path) {
+  return agent_from_model(parse_urdf_file(urdf_path), urdf_path);
+}
+
+AgentModel load_agent_urdf_text(const std::string& xml, const std::filesystem::path& source) {
+  AgentModel agent = agent_from_model(parse_urdf_text(xml, source.string()), source);
+  agent.urdf_text = xml;
   return agent;
 }
 

@@ -20,6 +20,8 @@ PlanFile plan_record(const PlanResult& result, const std::string& scene_path, co
     if (const int n = result.stats.failures[static_cast<size_t>(c)]; n > 0)
       file.failures[to_string(static_cast<FailureCause>(c))] = n;
   file.plan = result.plan;
+  for (auto& ph : file.plan.phases)  // single-object planners carry the target
+    if (ph.kind == PhaseKind::kTransfer && ph.object.empty()) ph.object = scene.object.name;
   return file;
 }
 

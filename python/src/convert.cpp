@@ -23,6 +23,14 @@ py::dict to_py(const Shape& shape) {
     d["box"] = py::make_tuple(b->size.x(), b->size.y(), b->size.z());
   } else if (const auto* c = std::get_if<CylinderShape>(&shape)) {
     d["cylinder"] = py::make_tuple(c->radius, c->height);
+  } else if (const auto* compound = std::get_if<CompoundShape>(&shape)) {
+    py::list parts;
+    for (const auto& part : compound->parts) {
+      py::dict p = to_py(part_shape(part));
+      p["pose"] = py::make_tuple(part.pose.x, part.pose.y, part.pose.yaw);
+      parts.append(p);
+    }
+    d["compound"] = parts;
   } else {
     const auto& m = std::get<MeshShape>(shape);
     py::dict mesh;

@@ -192,3 +192,53 @@ TEST_CASE("numeric options: seeds are integers >= 0, limits and margins finite a
   INFO(huge.out << huge.err);
   CHECK(huge.code == 0);  // a limit this long is cut to limits::kMaxTimeLimit, not wrapped round
 }
+
+TEST_CASE("info and render read rai .g files and show the movables", "[cli][rai][movables]") {
+  Run r = run("info tests/data/rai/lock.g");
+  CHECK((r.code == 0 && r.err.empty()));
+  for (const char* line : {"disc r 0.150 m", "a disc built in memory from the .g file",
+                           "movables       1 besides the object",
+                           "'objL'      compound of 3 parts (3 box, 0 cylinder), 0.80 x 0.80 m",
+                           "    part       box 0.60 x 0.20 x 0.20 m at (0.400, 0.300)"})
+    CHECK_THAT(r.out, Contains(line));
+  r = run("info scenes/test/movables.yaml");
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Contains("('ell')"));
+  CHECK_THAT(r.out, Contains("'knob'"));
+  regrasp::test::TempDir dir;
+  const auto png = dir.path() / "blocks.png";
+  r = run("render tests/data/rai/blocks.g -o '" + png.string() + "' --width 300");
+  CHECK(r.code == 0);
+  CHECK(slurp(png).substr(1, 3) == "PNG");
+}
+
+TEST_CASE("map and plan keep the movables fixed and say so", "[cli][movables]") {
+  regrasp::test::TempDir dir;
+  const auto json = dir.path() / "m.json";
+  Run r = run("map tests/data/rai/blocks.g --json '" + json.string() + "'");
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Contains("blocks: 2 movables besides the object 'obj' are fixed obstacles in this map"));
+  CHECK_THAT(slurp(json), Contains("\"fixed_movables\": [\n    \"obj1\",\n    \"obj2\"\n  ]"));
+  const auto plan = dir.path() / "p.json";
+  r = run("plan scenes/test/movables.yaml --time-limit 30 -o '" + plan.string() + "'");
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Contains("movables: 2 besides the object 'ell', kept fixed as obstacles where they start"));
+  CHECK_THAT(r.out, Contains("validated: true"));
+  const std::string p = slurp(plan);
+  CHECK_THAT(p, Contains("\"fixed_movables\": [\n  \"bar\",\n  \"knob\"\n ]"));
+  CHECK_THAT(p, Contains("\"object\": \"ell\""));  // each transfer names what it carries
+  r = run("replay '" + plan.string() + "'");
+  CHECK(r.code == 0);
+}
+
+TEST_CASE("a bad .g file exits 2 with one message naming the file, line and key", "[cli][rai]") {
+  regrasp::test::TempDir dir;
+  const auto g = dir.write("bad.g", "floor { shape:ssBox, size:[2 2 .1 .01], contact:1, logical:{table} }\n"
+                                    "ego (floor) { shape:ssCylinder, size:[.2 .2 .02], joint:transXYPhi }\n");
+  const Run r = run("info '" + g.string() + "'");
+  CHECK(r.code == 2);
+  CHECK(r.out.empty());
+  CHECK_THAT(r.err, Contains(g.string() + ":2: ego.joint: found the word 'transXYPhi', an unsupported joint; use "
+                                          "joint:transXY"));
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+}

@@ -247,3 +247,45 @@ TEST_CASE("a plan longer than the replay's limit is refused before stepping", "[
   REQUIRE_THROWS_WITH(sim::replay(make_scene(), plan),
                       Catch::Contains("plan: phases: the plan lasts") && Catch::Contains("more than the 1000"));
 }
+
+TEST_CASE("movables besides the target rest as static obstacles; a plan through one fails", "[sim][movables]") {
+  Scene s = make_scene();
+  MovableObject crate;
+  crate.name = "crate";
+  crate.shape = BoxShape{{0.2, 0.2, 0.1}};
+  crate.start = {0.6, 0.0};  // on the carried object's way to the goal
+  s.movables.push_back(crate);
+  const sim::Verdict v = sim::replay(s, make_plan());
+  CHECK_FALSE(v.validated);
+  const sim::Failure* f = find_failure(v, "penetration");
+  REQUIRE(f);
+  CHECK_THAT(f->reason, Catch::Contains("object penetrates obstacles[1] (the resting movable 'crate')"));
+  CHECK(f->phase == 1);
+  s.movables[0].start = {0.6, -1.0};  // out of the way
+  CHECK(sim::replay(s, make_plan()).validated);
+}
+
+TEST_CASE("a plan that carries another movable than the target is refused", "[sim][movables]") {
+  Scene s = make_scene();
+  MovableObject crate;
+  crate.name = "crate";
+  crate.shape = BoxShape{{0.2, 0.2, 0.1}};
+  crate.start = {0.6, -1.0};
+  s.movables.push_back(crate);
+  Plan plan = make_plan();
+  plan.phases[1].object = "object";  // the target by name
+  CHECK(sim::replay(s, plan).validated);
+  plan.phases[1].object = "crate";
+  CHECK_THROWS_WITH(sim::replay(s, plan), Catch::Contains("phases[1].object: the plan carries 'crate', not the target "
+                                                          "'object'; the replay moves only the target so far"));
+}
+
+TEST_CASE("the agent chain of a rai scene comes from the URDF built in memory", "[sim][rai]") {
+  const Scene s = load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "tests/data/rai/blocks.g");
+  const sim::AgentChain c = sim::read_agent_chain(s.agent);
+  CHECK(c.name == "ego");
+  CHECK(c.radius == Approx(0.15));
+  CHECK(c.length == Approx(0.2));
+  CHECK(c.collider_at_zero().z() == Approx(0.1));  // cylinder bottom on the floor
+  CHECK(c.links[0].lower == Approx(-1.2));          // the gripper's limits about its joint frame
+}

@@ -4,6 +4,7 @@
 #include <regex>
 
 #include "core/scene.h"
+#include "input_errors.h"
 #include "test_files.h"
 
 using namespace regrasp;
@@ -12,41 +13,19 @@ using Catch::Matchers::Contains;
 namespace {
 
 /// A valid scene (agent radius 0.15 m); tests replace one piece of it.
-std::string base_scene() {
-  return "name: t\n"                                              // line 1
-         "bounds: [-1.0, -1.0, 1.0, 1.0]\n"                       // line 2
-         "robot: " + test::source("robots/disc_agent.urdf").string() + "\n"
-         "agent_start: [-0.6, -0.6]\n"                            // line 4
-         "object:\n"
-         "  shape: {box: [0.4, 0.1, 0.1]}\n"                      // line 6
-         "  start: [0.0, -0.5]\n"                                 // line 7
-         "goal: {center: [0.5, 0.6], size: [0.2, 0.2]}\n"         // line 8
-         "obstacles:\n"
-         "  - {shape: {box: [1.2, 0.1, 0.3]}, pose: [-0.4, 0.0]}\n"       // line 10
-         "  - {shape: {cylinder: [0.05, 0.3]}, pose: [0.5, -0.3]}\n";     // line 11
-}
+std::string base_scene() { return test::base_scene_yaml(); }
 
 /// The base scene with `from` replaced by `to` (which must occur).
 std::string with(const std::string& from, const std::string& to, std::string text = base_scene()) {
-  const auto at = text.find(from);
-  REQUIRE(at != std::string::npos);
-  return text.replace(at, from.size(), to);
+  return test::replaced(std::move(text), from, to);
 }
 
 /// Loads `text` as scene.yaml in a temp dir and returns the error message (fails if it loads).
 std::string error_of(const std::string& text, const test::TempDir& dir) {
   const auto file = dir.write("scene.yaml", text);
-  try {
-    (void)load_scene(file);
-  } catch (const InputError& e) {
-    const std::string msg = e.what();
-    CHECK_THAT(msg, Contains(file.string()));         // names the file
-    CHECK(msg.find('\n') == std::string::npos);       // one line
-    CHECK(msg.find("; ") != std::string::npos);       // and a fix after the problem
-    return msg;
-  }
-  FAIL("scene loaded, expected an InputError");
-  return {};
+  const std::string msg = test::scene_error(file);
+  CHECK_THAT(msg, Contains(file.string()));  // names the file itself
+  return msg;
 }
 
 std::string error_of(const std::string& text) {
@@ -358,7 +337,7 @@ TEST_CASE("keys that are lists or maps are named as such", "[scene][errors]") {
   CHECK_THAT(error_of(with("name: t\n", "name: t\n{a: 1}: 2\n")), Contains("found a map with keys {a} used as a key"));
   // The shape's one key is its kind: a list there printed as "object.shape.: unknown shape kind ''".
   CHECK_THAT(error_of(with("shape: {box: [0.4, 0.1, 0.1]}", "shape: {[box]: [0.4, 0.1, 0.1]}")),
-             Contains("scene.yaml:6: object.shape: found a list of 1 used as the shape kind, expected box, cylinder or mesh"));
+             Contains("scene.yaml:6: object.shape: found a list of 1 used as the shape kind, expected box, cylinder, mesh or compound"));
   CHECK_THAT(error_of(with("{shape: {box: [1.2, 0.1, 0.3]}", "{shape: {{box: 1}: [1.2, 0.1, 0.3]}")),
              Contains("obstacles[0].shape: found a map with keys {box} used as the shape kind"));
 }
