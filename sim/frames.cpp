@@ -8,10 +8,24 @@
 
 namespace regrasp::sim {
 
+namespace {
+
+/// The movables besides the target where the state has them (alpha a): grey, green when held.
+void draw_movables(viz::Canvas& cv, const Scene& scene, const FrameState& s, double a) {
+  for (std::size_t i = 0; i < scene.movables.size() && i < s.movables.size(); ++i) {
+    const bool held = static_cast<int>(i) == s.held_movable;
+    cv.fill_footprint(footprint(scene.movables[i].shape, s.movables[i]),
+                      held ? viz::Color{0.10, 0.55, 0.25, a} : viz::Color{0.55, 0.58, 0.65, a});
+  }
+}
+
+}  // namespace
+
 void write_frame(const Scene& scene, double agent_radius, const FrameState& s, const std::filesystem::path& file,
                  int width_px) {
   viz::Canvas cv(viz::scene_view(scene), width_px, file);
-  viz::draw_scene(cv, scene, false, false);
+  viz::draw_scene(cv, scene, false, false, false);
+  draw_movables(cv, scene, s, 1.0);
   const viz::Color object_colour = s.grasped ? viz::Color{0.10, 0.55, 0.25} : viz::Color{0.15, 0.35, 0.85};
   cv.fill_footprint(footprint(scene.object.shape, s.object), object_colour);
   cv.fill_disc(s.p_WA, agent_radius, {1.0, 0.82, 0.10, 0.9});
@@ -32,11 +46,12 @@ void write_frame(const Scene& scene, double agent_radius, const FrameState& s, c
 void write_strobe(const Scene& scene, double agent_radius, const std::vector<FrameState>& states,
                   const std::filesystem::path& file, int width_px) {
   viz::Canvas cv(viz::scene_view(scene), width_px, file);
-  viz::draw_scene(cv, scene, false, false);
+  viz::draw_scene(cv, scene, false, false, states.empty());
   const std::size_t n = states.size();
   for (std::size_t i = 0; i < n; ++i) {
     const FrameState& s = states[i];
     const double a = n > 1 ? 0.15 + 0.6 * static_cast<double>(i) / static_cast<double>(n - 1) : 0.75;
+    draw_movables(cv, scene, s, a);
     const viz::Color object_colour = s.grasped ? viz::Color{0.10, 0.55, 0.25, a} : viz::Color{0.15, 0.35, 0.85, a};
     cv.fill_footprint(footprint(scene.object.shape, s.object), object_colour);
     cv.stroke_disc(s.p_WA, agent_radius, {0.75, 0.55, 0.0, a}, 0.006);

@@ -1,5 +1,5 @@
 #pragma once
-/// \file PNG frames of a replay: the scene, the object and the agent where the physics has them.
+/// \file PNG frames of a replay: the scene, the movables and the agent where the physics has them.
 #include <filesystem>
 #include <vector>
 
@@ -16,7 +16,9 @@ struct FrameState final {
   Vec2 p_WA{0, 0};      ///< simulated agent centre (m)
   Vec2 target{0, 0};    ///< planned agent centre (m)
   Pose2 object;         ///< simulated object pose
-  bool grasped = false;
+  bool grasped = false;  ///< the target is held
+  std::vector<Pose2> movables;  ///< simulated poses of Scene::movables (drawn grey, green when held)
+  int held_movable = -1;        ///< index into Scene::movables of the one held, -1 if none
 };
 
 /// Draws `state` over the scene into the PNG `file`, `width_px` wide. Throws InputError on write failure.

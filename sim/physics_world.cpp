@@ -1,5 +1,5 @@
 // The Bullet world of one replay. Collision groups keep the agent off the floor (it hovers on its
-// prismatic joints, its cylinder bottom at z = 0) while the object rests on it with friction.
+// prismatic joints, its cylinder bottom at z = 0) while the movables rest on it with friction.
 #include "physics_world.h"
 
 #include <btBulletDynamicsCommon.h>
@@ -29,7 +29,10 @@ enum Role : int { kFloor = 0, kObstacle = 1, kObject = 2, kAgent = 3, kGhost = 4
 constexpr int kFloorGroup = 1 << 6, kObstacleGroup = 1 << 7, kObjectGroup = 1 << 8, kAgentGroup = 1 << 9;
 constexpr int kFloorMask = kObjectGroup;
 constexpr int kObstacleMask = kObjectGroup | kAgentGroup;
-constexpr int kObjectMask = kFloorGroup | kObstacleGroup | kAgentGroup;
+// Movables (the target and the others) share the object group, so they collide with each other.
+constexpr int kObjectMask = kFloorGroup | kObstacleGroup | kAgentGroup | kObjectGroup;
+// A grasped body: off the floor and the agent (they would fight the constraint), on the rest.
+constexpr int kHeldMask = kObstacleGroup | kObjectGroup;
 constexpr int kAgentMask = kObstacleGroup | kObjectGroup;
 constexpr double kGraspMaxForce = 1000.0;  // N, the fixed grasp constraint's force bound
 
@@ -50,7 +53,9 @@ struct PhysicsWorld::Impl {
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btRigidBody>> statics;  // floor, then the obstacles
-  std::unique_ptr<btRigidBody> object;
+  /// The movables: bodies[0] the target object, bodies[k] Scene::movables[k - 1] (user index 2 = k).
+  std::vector<std::unique_ptr<btRigidBody>> bodies;
+  int held = -1;  ///< the body the grasp holds, -1 if none
   std::unique_ptr<btMultiBody> agent;
   std::unique_ptr<btMultiBodyLinkCollider> collider;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> ghosts;  // see build_agent
@@ -66,7 +71,7 @@ struct PhysicsWorld::Impl {
     if (collider) world->removeCollisionObject(collider.get());
     for (auto& g : ghosts) world->removeCollisionObject(g.get());
     if (agent) world->removeMultiBody(agent.get());
-    if (object) world->removeRigidBody(object.get());
+    for (auto& b : bodies) world->removeRigidBody(b.get());
     for (auto& s : statics) world->removeRigidBody(s.get());
     world.reset();
   }
@@ -135,10 +140,32 @@ struct PhysicsWorld::Impl {
     return statics.back().get();
   }
 
-  /// Re-adds the object with a new collision mask (re-adding also drops its stale contact pairs).
-  void set_object_mask(int mask) {
-    world->removeRigidBody(object.get());
-    world->addRigidBody(object.get(), kObjectGroup, mask);
+  /// Re-adds body k with a new collision mask (re-adding also drops its stale contact pairs).
+  void set_body_mask(int k, int mask) {
+    btRigidBody* b = bodies[static_cast<std::size_t>(k)].get();
+    world->removeRigidBody(b);
+    world->addRigidBody(b, kObjectGroup, mask);
+  }
+
+  /// Adds a movable as a dynamic body resting on the floor with its centre at `start`.
+  void add_body(const MovableObject& m, const std::string& where) {
+    const double h = height(m.shape);
+    auto* shape = make_compound(m.shape, -0.5 * h, where);
+    btVector3 inertia(0, 0, 0);
+    shape->calculateLocalInertia(m.mass, inertia);
+    btRigidBody::btRigidBodyConstructionInfo info(m.mass, nullptr, shape, inertia);
+    info.m_startWorldTransform.setIdentity();
+    info.m_startWorldTransform.setOrigin(btVector3(m.start.x(), m.start.y(), 0.5 * h));
+    info.m_friction = params.object_friction;
+    info.m_restitution = 0.0;
+    info.m_linearDamping = params.object_linear_damping;
+    info.m_angularDamping = params.object_angular_damping;
+    auto body = std::make_unique<btRigidBody>(info);
+    body->setActivationState(DISABLE_DEACTIVATION);
+    body->setUserIndex(kObject);
+    body->setUserIndex2(static_cast<int>(bodies.size()));
+    world->addRigidBody(body.get(), kObjectGroup, kObjectMask);
+    bodies.push_back(std::move(body));
   }
 
   void build_agent(const Vec2& start) {
@@ -239,21 +266,9 @@ PhysicsWorld::PhysicsWorld(const Scene& scene, const AgentChain& chain, const Ph
                  kObstacleMask);
   }
 
-  const double h = height(scene.object.shape);
-  auto* shape = m.make_compound(scene.object.shape, -0.5 * h, "object");
-  btVector3 inertia(0, 0, 0);
-  shape->calculateLocalInertia(scene.object.mass, inertia);
-  btRigidBody::btRigidBodyConstructionInfo info(scene.object.mass, nullptr, shape, inertia);
-  info.m_startWorldTransform.setIdentity();
-  info.m_startWorldTransform.setOrigin(btVector3(scene.object.start.x(), scene.object.start.y(), 0.5 * h));
-  info.m_friction = params.object_friction;
-  info.m_restitution = 0.0;
-  info.m_linearDamping = params.object_linear_damping;
-  info.m_angularDamping = params.object_angular_damping;
-  m.object = std::make_unique<btRigidBody>(info);
-  m.object->setActivationState(DISABLE_DEACTIVATION);
-  m.object->setUserIndex(kObject);
-  m.world->addRigidBody(m.object.get(), kObjectGroup, kObjectMask);
+  m.add_body(scene.object, "object");
+  for (std::size_t i = 0; i < scene.movables.size(); ++i)
+    m.add_body(scene.movables[i], "movables[" + std::to_string(i) + "]");
 
   m.build_agent(scene.agent_start);
 }
@@ -280,35 +295,41 @@ Vec2 PhysicsWorld::agent_velocity() const {
   return {m.agent->getJointVel(m.chain.x_link), m.agent->getJointVel(m.chain.y_link)};
 }
 
-Pose2 PhysicsWorld::object_pose() const {
-  const btTransform& t = impl_->object->getWorldTransform();
+std::size_t PhysicsWorld::body_count() const { return impl_->bodies.size(); }
+
+Pose2 PhysicsWorld::object_pose() const { return body_pose(0); }
+
+Pose2 PhysicsWorld::body_pose(std::size_t k) const {
+  const btTransform& t = impl_->bodies.at(k)->getWorldTransform();
   const btQuaternion q = t.getRotation();
   const double yaw = std::atan2(2.0 * (q.w() * q.z() + q.x() * q.y()), 1.0 - 2.0 * (q.y() * q.y() + q.z() * q.z()));
   return {t.getOrigin().x(), t.getOrigin().y(), yaw};
 }
 
 Vec3 PhysicsWorld::object_velocity() const {
-  const btVector3& v = impl_->object->getLinearVelocity();
+  const btVector3& v = impl_->bodies[0]->getLinearVelocity();
   return {v.x(), v.y(), v.z()};
 }
 
-double PhysicsWorld::object_angular_speed() const { return impl_->object->getAngularVelocity().length(); }
+double PhysicsWorld::object_angular_speed() const { return impl_->bodies[0]->getAngularVelocity().length(); }
 
-void PhysicsWorld::attach() {
+void PhysicsWorld::attach(std::size_t k) {
   Impl& m = *impl_;
   if (m.grasp) return;
+  btRigidBody* body = m.bodies.at(k).get();
   const int c = m.chain.collider_link;
   const btTransform& T_WL = m.agent->getLink(c).m_cachedWorldTransform;
-  const btTransform& T_WO = m.object->getWorldTransform();
+  const btTransform& T_WO = body->getWorldTransform();
   const btVector3 pivot_in_link = T_WL.inverse() * T_WO.getOrigin();
   const btMatrix3x3 frame_in_link = T_WL.getBasis().transpose() * T_WO.getBasis();
-  m.grasp = std::make_unique<btMultiBodyFixedConstraint>(m.agent.get(), c, m.object.get(), pivot_in_link,
+  m.grasp = std::make_unique<btMultiBodyFixedConstraint>(m.agent.get(), c, body, pivot_in_link,
                                                          btVector3(0, 0, 0), frame_in_link,
                                                          btMatrix3x3::getIdentity());
   m.grasp->setMaxAppliedImpulse(kGraspMaxForce * m.dt);
   // The agent carries the object: its floor contact would fight the constraint (the solver's normal
   // impulses grow to the constraint's bound, and friction with them), and agent-object contact is internal.
-  m.set_object_mask(kObstacleGroup);
+  m.held = static_cast<int>(k);
+  m.set_body_mask(m.held, kHeldMask);
   m.world->addMultiBodyConstraint(m.grasp.get());
 }
 
@@ -317,10 +338,13 @@ void PhysicsWorld::detach() {
   if (!m.grasp) return;
   m.world->removeMultiBodyConstraint(m.grasp.get());
   m.grasp.reset();
-  m.set_object_mask(kObjectMask);
+  m.set_body_mask(m.held, kObjectMask);
+  m.held = -1;
 }
 
 bool PhysicsWorld::attached() const { return impl_->grasp != nullptr; }
+
+int PhysicsWorld::held_body() const { return impl_->held; }
 
 ContactSummary PhysicsWorld::contacts(const Vec2& target_WA) const {
   const Impl& m = *impl_;
@@ -332,11 +356,16 @@ ContactSummary PhysicsWorld::contacts(const Vec2& target_WA) const {
     const btPersistentManifold* man = d->getManifoldByIndexInternal(i);
     const int ra = man->getBody0()->getUserIndex(), rb = man->getBody1()->getUserIndex();
     const bool agent = ra == kAgent || rb == kAgent;
-    const bool object = ra == kObject || rb == kObject;
     const bool obstacle = ra == kObstacle || rb == kObstacle;
-    if (!(agent || object) || !(obstacle || (agent && object))) continue;
-    // The body driven by the plan: the agent, or the object while grasped (it moves with the agent).
-    const bool driven = agent || m.grasp != nullptr;
+    if (ra == kObject && rb == kObject) continue;  // one movable against another: the drift checks see it
+    const int body = ra == kObject ? man->getBody0()->getUserIndex2()
+                     : rb == kObject ? man->getBody1()->getUserIndex2()
+                                     : -1;
+    if (!(agent || body >= 0) || !(obstacle || (agent && body >= 0))) continue;
+    const bool held = body >= 0 && body == m.held;
+    if (agent && held) continue;  // the carried body's contact with its carrier is internal
+    // The body driven by the plan: the agent, or a movable while grasped (it moves with the agent).
+    const bool driven = agent || held;
     // m_normalWorldOnB points from B towards A; "into" points from the driven body into the other one.
     const bool driven_is_a = agent ? ra == kAgent : ra == kObject;
     for (int k = 0; k < man->getNumContacts(); ++k) {
@@ -354,8 +383,9 @@ ContactSummary PhysicsWorld::contacts(const Vec2& target_WA) const {
           s.static_obstacle = ra == kObstacle ? man->getBody0()->getUserIndex2() : man->getBody1()->getUserIndex2();
           s.static_by_agent = agent;
         }
-      } else if (!m.grasp) {
-        s.agent_object_penetration_m = std::max(s.agent_object_penetration_m, depth);
+      } else if (depth > s.agent_object_penetration_m) {  // the agent against a free movable
+        s.agent_object_penetration_m = depth;
+        s.pushed_body = body;
       }
     }
   }
@@ -372,13 +402,17 @@ std::uint64_t PhysicsWorld::state_hash() const {
       h *= 1099511628211ull;
     }
   };
-  const btTransform& t = m.object->getWorldTransform();
-  const btQuaternion q = t.getRotation();
-  for (int i = 0; i < 3; ++i) mix(t.getOrigin()[i]);
-  mix(q.x()), mix(q.y()), mix(q.z()), mix(q.w());
-  for (int i = 0; i < 3; ++i) mix(m.object->getLinearVelocity()[i]), mix(m.object->getAngularVelocity()[i]);
+  auto mix_body = [&mix](const btRigidBody& b) {
+    const btTransform& t = b.getWorldTransform();
+    const btQuaternion q = t.getRotation();
+    for (int i = 0; i < 3; ++i) mix(t.getOrigin()[i]);
+    mix(q.x()), mix(q.y()), mix(q.z()), mix(q.w());
+    for (int i = 0; i < 3; ++i) mix(b.getLinearVelocity()[i]), mix(b.getAngularVelocity()[i]);
+  };
+  mix_body(*m.bodies[0]);
   for (const int j : {m.chain.x_link, m.chain.y_link}) mix(m.agent->getJointPos(j)), mix(m.agent->getJointVel(j));
   mix(m.grasp ? 1.0 : 0.0);
+  for (std::size_t k = 1; k < m.bodies.size(); ++k) mix_body(*m.bodies[k]);  // single-object hashes unchanged
   return h;
 }
 

@@ -1,8 +1,9 @@
 #pragma once
 /// \file The Bullet dynamics world of one replay (double precision, btMultiBodyDynamicsWorld): floor,
-/// static obstacles, the movable object as a dynamic rigid body and the agent as a multibody built from
-/// its URDF chain, its two prismatic joints driven by velocity-and-position motors. Built fresh per
-/// replay so that a replay is deterministic to the bit.
+/// static obstacles, every movable (the target object and Scene::movables) as a dynamic rigid body and
+/// the agent as a multibody built from its URDF chain, its two prismatic joints driven by
+/// velocity-and-position motors. Built fresh per replay so that a replay is deterministic to the bit.
+/// Bodies are numbered 0 (the target) and k (Scene::movables[k - 1]).
 #include <cstdint>
 #include <memory>
 
@@ -36,13 +37,14 @@ struct ContactSummary final {
   double static_penetration_m = 0.0;  ///< deepest contact of agent or object with a static obstacle (m)
   int static_obstacle = -1;           ///< index of that obstacle in Scene::obstacles, -1 if none
   bool static_by_agent = false;       ///< true if that deepest contact is the agent's (else the object's)
-  double agent_object_penetration_m = 0.0;  ///< agent into the object while not grasped (m)
+  double agent_object_penetration_m = 0.0;  ///< agent into a movable it does not hold (m)
+  int pushed_body = -1;                     ///< that movable's body number, -1 if none
   bool agent_touches_obstacle = false;      ///< any agent-obstacle contact point
 };
 
 class PhysicsWorld final {
  public:
-  /// Builds the world: object at Scene::object.start, agent at Scene::agent_start. `dt` is the fixed
+  /// Builds the world: the movables at their starts, agent at Scene::agent_start. `dt` is the fixed
   /// step (s). Throws InputError for shapes Bullet cannot represent (e.g. a mesh part with < 4 points).
   PhysicsWorld(const Scene& scene, const AgentChain& chain, const PhysicsParams& params, double dt);
   ~PhysicsWorld();
@@ -56,14 +58,18 @@ class PhysicsWorld final {
 
   [[nodiscard]] Vec2 agent_position() const;  ///< p_WA (m), the cylinder centre
   [[nodiscard]] Vec2 agent_velocity() const;  ///< m/s
-  [[nodiscard]] Pose2 object_pose() const;    ///< centre p_WO (m) and yaw (rad)
+  [[nodiscard]] Pose2 object_pose() const;    ///< centre p_WO (m) and yaw (rad) of the target (body 0)
+  [[nodiscard]] std::size_t body_count() const;  ///< 1 + Scene::movables.size()
+  [[nodiscard]] Pose2 body_pose(std::size_t k) const;  ///< centre (m) and yaw (rad) of body k
   [[nodiscard]] Vec3 object_velocity() const;  ///< linear velocity (m/s)
   [[nodiscard]] double object_angular_speed() const;  ///< rad/s
 
-  /// Fixes the object to the agent link at their current relative pose (a btMultiBodyFixedConstraint).
-  void attach();
+  /// Fixes body k (default: the target) to the agent link at their current relative pose (a
+  /// btMultiBodyFixedConstraint). The held body then leaves the floor and the agent out of its contacts.
+  void attach(std::size_t k = 0);
   void detach();
   [[nodiscard]] bool attached() const;
+  [[nodiscard]] int held_body() const;  ///< the body attached, -1 if none
 
   /// Scans the contact manifolds of the last step; `target_WA` is the planned agent centre (m).
   [[nodiscard]] ContactSummary contacts(const Vec2& target_WA) const;

@@ -104,8 +104,13 @@ class Replayer {
  public:
   Replayer(const Scene& scene, const Plan& plan, const ReplayOptions& opt)
       : scene_(scene), plan_(plan), opt_(opt), chain_(read_agent_chain(scene.agent)),
-        world_(scene, chain_, opt.physics, opt.time_step_s), rest_(scene.object.start),
-        agent_box_(scene.agent_center_bounds()), object_box_(scene.object_center_bounds()) {
+        world_(scene, chain_, opt.physics, opt.time_step_s), agent_box_(scene.agent_center_bounds()) {
+    bodies_.push_back(&scene.object);
+    for (const MovableObject& m : scene.movables) bodies_.push_back(&m);
+    for (const MovableObject* m : bodies_) {
+      rest_.push_back(m->start);
+      body_box_.push_back(scene.movable_center_bounds(*m));
+    }
     if (std::abs(chain_.radius - scene.agent.radius) > 1e-9)
       throw InputError(scene.agent.urdf.string() + ": cylinder radius " + std::to_string(chain_.radius) +
                        " m differs from the scene's agent radius " + std::to_string(scene.agent.radius) +
@@ -126,7 +131,7 @@ class Replayer {
       // Boundary at the phase's first waypoint: settle there, release, grasp.
       hold({ph.path.front().x, ph.path.front().y}, t, phase, opt_.boundary_settle_s, true);
       if (k > 0 && plan_.phases[k - 1].kind == PhaseKind::kTransfer) release();
-      if (ph.kind == PhaseKind::kTransfer) grasp(*ph.grasp, t, phase);
+      if (ph.kind == PhaseKind::kTransfer) grasp(*ph.grasp, body_of(ph), t, phase);
       // The phase's path, and the gap up to the next phase's first waypoint (the agent should stay put).
       std::vector<Waypoint> seg = ph.path;
       if (k + 1 < n && plan_.phases[k + 1].path.front().t > seg.back().t)
@@ -170,10 +175,20 @@ class Replayer {
     }
   }
 
-  void grasp(const Vec2& planned_p_OA, double t, int phase) {
+  /// The body a transfer phase carries: 0 for the target (also when unnamed), k for Scene::movables[k - 1].
+  std::size_t body_of(const Phase& ph) const {
+    for (std::size_t k = 1; k < bodies_.size(); ++k)
+      if (bodies_[k]->name == ph.object) return k;
+    return 0;  // replay() refused names that are no movable's
+  }
+
+  /// The name of body k in messages: "object" for the target, "movable 'bar'" for the others.
+  std::string body_name(std::size_t k) const { return k == 0 ? "object" : "movable '" + bodies_[k]->name + "'"; }
+
+  void grasp(const Vec2& planned_p_OA, std::size_t body, double t, int phase) {
     const Vec2 p_WA = world_.agent_position();
-    const Pose2 X_WO = world_.object_pose();
-    const double distance = signed_distance(footprint(scene_.object.shape, X_WO), p_WA) - chain_.radius;
+    const Pose2 X_WO = world_.body_pose(body);
+    const double distance = signed_distance(footprint(bodies_[body]->shape, X_WO), p_WA) - chain_.radius;
     const Vec2 d = p_WA - X_WO.position();
     const double c = std::cos(X_WO.yaw), s = std::sin(X_WO.yaw);
     const Vec2 p_OA{c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
@@ -184,9 +199,9 @@ class Replayer {
     if (distance > opt_.touch_tolerance_m) {
       v_.grasps_touched = false;
       record("touch",
-             fmt("the agent at (%.4f, %.4f) does not touch the object at (%.4f, %.4f): distance %.4f m > "
-                 "%.4f m; the object is not grasped",
-                 p_WA.x(), p_WA.y(), X_WO.x, X_WO.y, distance, opt_.touch_tolerance_m),
+             fmt("the agent at (%.4f, %.4f) does not touch the %s at (%.4f, %.4f): distance %.4f m > "
+                 "%.4f m; it is not grasped",
+                 p_WA.x(), p_WA.y(), body_name(body).c_str(), X_WO.x, X_WO.y, distance, opt_.touch_tolerance_m),
              t, phase);
       return;
     }
@@ -196,13 +211,14 @@ class Replayer {
                  p_OA.x(), p_OA.y(), offset_error, planned_p_OA.x(), planned_p_OA.y(),
                  opt_.grasp_offset_tolerance_m),
              t, phase);
-    world_.attach();
+    world_.attach(body);
   }
 
   void release() {
     if (!world_.attached()) return;
+    const auto held = static_cast<std::size_t>(world_.held_body());
     world_.detach();
-    rest_ = world_.object_pose().position();
+    rest_[held] = world_.body_pose(held).position();
   }
 
   void step(const Vec2& target, const Vec2& velocity, double t, int phase) {
@@ -236,37 +252,16 @@ class Replayer {
     }
     if (c.agent_object_penetration_m > opt_.penetration_tolerance_m)
       record("pushing",
-             fmt("agent pushes into the free object by %.4f m > %.4f m", c.agent_object_penetration_m,
-                 opt_.penetration_tolerance_m),
+             fmt("agent pushes into the free %s by %.4f m > %.4f m",
+                 body_name(static_cast<std::size_t>(std::max(c.pushed_body, 0))).c_str(),
+                 c.agent_object_penetration_m, opt_.penetration_tolerance_m),
              t, phase);
-
-    const Vec2 p_WO = world_.object_pose().position();
-    const double agent_out = outside(agent_box_, p_WA), object_out = outside(object_box_, p_WO);
-    const bool by_agent = agent_out >= object_out;
-    const double out = by_agent ? agent_out : object_out;
-    v_.max_bounds_violation_m = std::max(v_.max_bounds_violation_m, out);
-    if (out > opt_.penetration_tolerance_m) {
-      const Vec2& p = by_agent ? p_WA : p_WO;
-      record("bounds",
-             fmt("%s centre (%.4f, %.4f) is %.4f m outside the scene bounds (shrunk by its size) > %.4f m",
-                 by_agent ? "agent" : "object", p.x(), p.y(), out, opt_.penetration_tolerance_m),
-             t, phase);
-    }
-
-    if (!world_.attached()) {
-      const double drift = (p_WO - rest_).norm();
-      v_.max_object_drift_m = std::max(v_.max_object_drift_m, drift);
-      if (drift > opt_.drift_tolerance_m)
-        record("drift",
-               fmt("object moved %.4f m from its rest position (%.4f, %.4f) while not grasped > %.4f m", drift,
-                   rest_.x(), rest_.y(), opt_.drift_tolerance_m),
-               t, phase);
-    }
+    check_bodies(p_WA, t, phase);
 
     const bool frame = !opt_.frames_dir.empty() && v_.simulated_time_s + 1e-9 >= next_frame_s_;
     const bool strobe = !opt_.strobe_file.empty() && v_.simulated_time_s + 1e-9 >= next_strobe_s_;
     if (frame || strobe) {
-      const FrameState state{v_.simulated_time_s, t, phase, p_WA, target, world_.object_pose(), world_.attached()};
+      const FrameState state = frame_state(t, phase, p_WA, target);
       if (strobe) {
         next_strobe_s_ += opt_.strobe_interval_s;
         strobe_.push_back(state);
@@ -279,6 +274,50 @@ class Replayer {
         ++v_.frames_written;
       }
     }
+  }
+
+  /// What a frame shows now: the agent at p_WA (planned at `target`), every movable where it is.
+  FrameState frame_state(double t, int phase, const Vec2& p_WA, const Vec2& target) const {
+    FrameState f;
+    f.sim_time_s = v_.simulated_time_s;
+    f.plan_time_s = t;
+    f.phase = phase;
+    f.p_WA = p_WA;
+    f.target = target;
+    f.object = world_.object_pose();
+    f.grasped = world_.held_body() == 0;
+    for (std::size_t k = 1; k < bodies_.size(); ++k) f.movables.push_back(world_.body_pose(k));
+    f.held_movable = world_.held_body() - 1;
+    return f;
+  }
+
+  /// Bounds of the agent and of every movable; drift of every movable not held.
+  void check_bodies(const Vec2& p_WA, double t, int phase) {
+    double out = outside(agent_box_, p_WA);
+    Vec2 where = p_WA;
+    std::string who = "agent";
+    for (std::size_t k = 0; k < bodies_.size(); ++k) {
+      const Vec2 p = world_.body_pose(k).position();
+      if (const double o = outside(body_box_[k], p); o > out) {
+        out = o;
+        where = p;
+        who = body_name(k);
+      }
+      if (world_.held_body() == static_cast<int>(k)) continue;
+      const double drift = (p - rest_[k]).norm();
+      v_.max_object_drift_m = std::max(v_.max_object_drift_m, drift);
+      if (drift > opt_.drift_tolerance_m)
+        record("drift",
+               fmt("%s moved %.4f m from its rest position (%.4f, %.4f) while not grasped > %.4f m",
+                   body_name(k).c_str(), drift, rest_[k].x(), rest_[k].y(), opt_.drift_tolerance_m),
+               t, phase);
+    }
+    v_.max_bounds_violation_m = std::max(v_.max_bounds_violation_m, out);
+    if (out > opt_.penetration_tolerance_m)
+      record("bounds",
+             fmt("%s centre (%.4f, %.4f) is %.4f m outside the scene bounds (shrunk by its size) > %.4f m",
+                 who.c_str(), where.x(), where.y(), out, opt_.penetration_tolerance_m),
+             t, phase);
   }
 
   void finish(double t, int phase) {
@@ -310,8 +349,7 @@ class Replayer {
     }
     v_.state_hash = world_.state_hash();
     if (!opt_.strobe_file.empty()) {
-      strobe_.push_back({v_.simulated_time_s, t, phase, v_.final_agent_position, v_.final_agent_position,
-                         v_.final_object_pose, world_.attached()});
+      strobe_.push_back(frame_state(t, phase, v_.final_agent_position, v_.final_agent_position));
       write_strobe(scene_, chain_.radius, strobe_, opt_.strobe_file, opt_.frame_width_px);
     }
   }
@@ -321,8 +359,10 @@ class Replayer {
   const ReplayOptions& opt_;
   AgentChain chain_;
   PhysicsWorld world_;
-  Vec2 rest_;
-  Rect agent_box_, object_box_;
+  std::vector<const MovableObject*> bodies_;  ///< body k of the world: the target, then Scene::movables
+  std::vector<Vec2> rest_;                    ///< per body: its start, or where it was last released
+  Rect agent_box_;
+  std::vector<Rect> body_box_;                ///< per body: Scene::movable_center_bounds
   int grasps_ = 0;
   double next_frame_s_ = 0.0;
   double next_strobe_s_ = 0.0;
@@ -337,14 +377,11 @@ Verdict replay(const Scene& scene, const Plan& plan, const ReplayOptions& option
   check_plan(plan);
   for (std::size_t i = 0; i < plan.phases.size(); ++i) {
     const std::string& carried = plan.phases[i].object;
-    if (!carried.empty() && carried != scene.object.name)
-      throw InputError("phases[" + std::to_string(i) + "].object: the plan carries '" + carried +
-                       "', not the target '" + scene.object.name +
-                       "'; the replay moves only the target so far (the other movables are fixed obstacles)");
+    if (!carried.empty() && !scene.find_movable(carried))
+      throw InputError("plan: phases[" + std::to_string(i) + "].object: the scene has no movable '" + carried +
+                       "'; replay the plan with the scene it was planned for");
   }
-  if (scene.movables.empty()) return Replayer(scene, plan, options).run();
-  const Scene fixed = movables_as_obstacles(scene);
-  return Replayer(fixed, plan, options).run();
+  return Replayer(scene, plan, options).run();
 }
 
 }  // namespace regrasp::sim

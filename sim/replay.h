@@ -12,10 +12,13 @@
 ///   it opens or closes the gripper only once it has arrived. Then a transfer ends with the constraint
 ///   removed (release), and the next transfer starts with a touch check and the constraint (grasp).
 /// - While grasped the agent carries the object: the object's contacts with the floor and with the agent
-///   are switched off (they would fight the constraint); it still collides with the obstacles.
+///   are switched off (they would fight the constraint); it still collides with the obstacles and the
+///   other movables.
 /// - After the last phase the world runs settle_s more before the final checks.
-/// - Movables besides the target (Scene::movables) are static obstacles where they start (as
-///   movables_as_obstacles() makes them); a plan that carries one of them is refused (InputError).
+/// - Every movable is a dynamic body: the target and Scene::movables. A transfer carries the movable its
+///   Phase::object names (the target when unnamed). Any movable that moves more than drift_tolerance_m
+///   while not held fails `drift`, the agent pressing into one fails `pushing`; movables push each other
+///   physically (a carried body knocking a resting one shows as the latter's drift).
 /// - Times in the Verdict are plan times (s); the pauses do not advance them.
 #include <cstdint>
 #include <filesystem>
@@ -73,10 +76,12 @@ struct Verdict final {
   /// Agent or object into a static obstacle, or agent into the free object (m): contact depth plus the
   /// planned position beyond the contact (see ContactSummary), so a wall that stops a plan counts.
   double max_penetration_m = 0.0;
-  double max_object_drift_m = 0.0;  ///< from the rest position (start or last release) while not grasped
+  /// Largest displacement of a movable (the target or another) from its rest position (start or last
+  /// release) while not grasped (m).
+  double max_object_drift_m = 0.0;
   double max_tracking_error_m = 0.0;
-  /// Largest distance (m) of the agent centre outside Scene::agent_center_bounds() or of the object
-  /// centre outside Scene::object_center_bounds(); must stay <= penetration_tolerance_m.
+  /// Largest distance (m) of the agent centre outside Scene::agent_center_bounds() or of a movable's
+  /// centre outside Scene::movable_center_bounds(); must stay <= penetration_tolerance_m.
   double max_bounds_violation_m = 0.0;
   double max_grasp_distance_m = 0.0;  ///< largest agent-object signed distance at a grasp (m)
   double max_grasp_offset_error_m = 0.0;  ///< largest |actual p_OA - planned grasp| at a grasp (m)
@@ -94,8 +99,8 @@ struct Verdict final {
 };
 
 /// Replays `plan` in `scene` under physics. Throws InputError if the plan is ill-formed (no phase,
-/// empty path, times not increasing, transfer without grasp, a transfer of another movable than the
-/// target) or the scene's agent URDF cannot be built,
+/// empty path, times not increasing, transfer without grasp, a transfer of a movable the scene does not
+/// have) or the scene's agent URDF cannot be built,
 /// or the frames cannot be written. Deterministic: the same inputs give the same state_hash.
 [[nodiscard]] Verdict replay(const Scene& scene, const Plan& plan, const ReplayOptions& options = {});
 

@@ -81,7 +81,7 @@ int run_plan(const PlanArgs& a) {
 
   std::optional<sim::Verdict> verdict;
   if (result.solved() && !a.no_replay) {
-    verdict = sim::replay(scene, result.plan);
+    verdict = sim::replay(loaded, result.plan);  // the movables are bodies: a push of one fails
     file.validated = verdict->validated;
     if (!verdict->validated) file.failures["replay_rejected"] = 1;
   }

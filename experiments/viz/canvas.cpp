@@ -151,7 +151,7 @@ Rect scene_view(const Scene& scene) {
   return {scene.bounds.lo - Vec2(m, m), scene.bounds.hi + Vec2(m, m)};
 }
 
-void draw_scene(Canvas& cv, const Scene& scene, bool draw_object, bool draw_agent) {
+void draw_scene(Canvas& cv, const Scene& scene, bool draw_object, bool draw_agent, bool draw_movables) {
   const Color wall{0.55, 0.35, 0.20};
   cv.fill_rect(scene_view(scene), {0.93, 0.93, 0.93});
   cv.fill_rect(scene.bounds, {1, 1, 1});
@@ -175,7 +175,8 @@ void draw_scene(Canvas& cv, const Scene& scene, bool draw_object, bool draw_agen
     if (o.movable.empty()) cv.fill_footprint(footprint(o.shape, o.pose), wall);
     else resting(o.shape, o.pose, o.movable);
   }
-  for (const auto& mv : scene.movables) resting(mv.shape, {mv.start.x(), mv.start.y(), 0}, mv.name);
+  if (draw_movables)
+    for (const auto& mv : scene.movables) resting(mv.shape, {mv.start.x(), mv.start.y(), 0}, mv.name);
   cv.fill_rect(scene.goal, {0.90, 0.10, 0.10, 0.35});
   cv.stroke_rect(scene.goal, {0.85, 0.05, 0.05}, 0.008);
   if (draw_object)

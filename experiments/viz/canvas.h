@@ -62,8 +62,10 @@ class Canvas final {
 
 /// Standard look of a scene: floor white, bounds outline, obstacles brown, the other movables grey
 /// (named, at their starts; also obstacles that stand for a resting movable), goal red (translucent),
-/// object blue at its start, agent yellow at its start. Drawn to scale.
-void draw_scene(Canvas& canvas, const Scene& scene, bool draw_object = true, bool draw_agent = true);
+/// object blue at its start, agent yellow at its start. Drawn to scale. Without `draw_movables` the
+/// movables besides the target are left out (a replay frame draws them where the physics has them).
+void draw_scene(Canvas& canvas, const Scene& scene, bool draw_object = true, bool draw_agent = true,
+                bool draw_movables = true);
 /// The view rectangle used for a scene (bounds with a small margin).
 [[nodiscard]] Rect scene_view(const Scene& scene);
 

@@ -248,36 +248,48 @@ TEST_CASE("a plan longer than the replay's limit is refused before stepping", "[
                       Catch::Contains("plan: phases: the plan lasts") && Catch::Contains("more than the 1000"));
 }
 
-TEST_CASE("movables besides the target rest as static obstacles; a plan through one fails", "[sim][movables]") {
+namespace {
+
+/// make_scene(0) with a second movable, a box like the object, at `at`.
+Scene with_crate(const Vec2& at) {
   Scene s = make_scene();
   MovableObject crate;
   crate.name = "crate";
-  crate.shape = BoxShape{{0.2, 0.2, 0.1}};
-  crate.start = {0.6, 0.0};  // on the carried object's way to the goal
+  crate.shape = BoxShape{{2 * kHalf, 2 * kHalf, 0.1}};
+  crate.start = at;
   s.movables.push_back(crate);
-  const sim::Verdict v = sim::replay(s, make_plan());
-  CHECK_FALSE(v.validated);
-  const sim::Failure* f = find_failure(v, "penetration");
-  REQUIRE(f);
-  CHECK_THAT(f->reason, Catch::Contains("object penetrates obstacles[1] (the resting movable 'crate')"));
-  CHECK(f->phase == 1);
-  s.movables[0].start = {0.6, -1.0};  // out of the way
-  CHECK(sim::replay(s, make_plan()).validated);
+  return s;
 }
 
-TEST_CASE("a plan that carries another movable than the target is refused", "[sim][movables]") {
-  Scene s = make_scene();
-  MovableObject crate;
-  crate.name = "crate";
-  crate.shape = BoxShape{{0.2, 0.2, 0.1}};
-  crate.start = {0.6, -1.0};
-  s.movables.push_back(crate);
-  Plan plan = make_plan();
-  plan.phases[1].object = "object";  // the target by name
-  CHECK(sim::replay(s, plan).validated);
-  plan.phases[1].object = "crate";
-  CHECK_THROWS_WITH(sim::replay(s, plan), Catch::Contains("phases[1].object: the plan carries 'crate', not the target "
-                                                          "'object'; the replay moves only the target so far"));
+}  // namespace
+
+TEST_CASE("every movable is a dynamic body: pushing one that nobody holds fails", "[sim][movables]") {
+  const sim::Verdict v = sim::replay(with_crate({0.6, 0.0}), make_plan());  // on the carried object's way
+  CHECK_FALSE(v.validated);
+  const sim::Failure* f = find_failure(v, "drift");
+  REQUIRE(f);
+  CHECK_THAT(f->reason, Catch::Contains("movable 'crate' moved"));
+  CHECK(f->phase == 1);
+  CHECK(find_failure(v, "penetration") == nullptr);  // it is pushed, not a wall
+  CHECK(sim::replay(with_crate({0.6, -1.0}), make_plan()).validated);  // out of the way
+}
+
+TEST_CASE("a transfer carries the movable it names", "[sim][movables]") {
+  const Scene s = with_crate({0.0, -1.0});
+  const Vec2 grasp{-(kHalf + kRadius + kGap), 0.0};
+  const Vec2 touch{grasp.x(), -1.0};
+  Plan plan;
+  plan.phases.push_back(transit(0.0, s.agent_start, touch, 2.5));
+  plan.phases.push_back(transfer(2.55, touch, touch + Vec2(1.0, 0.0), 3.0, grasp));
+  plan.phases.back().object = "crate";
+  plan.phases.push_back(transit(5.6, touch + Vec2(1.0, 0.0), touch + Vec2(0.65, 0.0), 1.5));
+  const sim::Verdict v = sim::replay(s, plan);
+  REQUIRE(v.failures.size() == 1);  // the crate was carried; only the target is not at the goal
+  CHECK(v.failures[0].check == "goal");
+  CHECK(v.grasps_touched);
+  CHECK(v.max_object_drift_m < 0.005);
+  plan.phases[1].object = "nope";
+  CHECK_THROWS_WITH(sim::replay(s, plan), Catch::Contains("plan: phases[1].object: the scene has no movable 'nope'"));
 }
 
 TEST_CASE("the agent chain of a rai scene comes from the URDF built in memory", "[sim][rai]") {
