@@ -91,7 +91,12 @@ int run_plan(const PlanArgs& a) {
   const MethodSpec spec = parse_method(method);  // bad names: exit 2 before the scene is loaded
   if (a.margin >= 0.0 && !apply_sets(spec, default_additions(spec.base)).comfort_margin)
     throw InputError("--margin: the comfort margin is off (--no-comfort or --paper); give one or the other");
-  const Scene scene = load_scene(a.scene);
+  const Scene loaded = load_scene(a.scene);
+  // No planner moves blockers yet (issue 15): the other movables are obstacles where they start.
+  const Scene scene = movables_as_obstacles(loaded);
+  if (!loaded.movables.empty() && !a.quiet)
+    std::cout << "movables: " << loaded.movables.size() << " besides the object '" << loaded.object.name
+              << "', kept fixed as obstacles where they start (no planner moves them yet)\n";
   // Leave room for the replay inside the limit: the whole command returns within it (plus ~1 s).
   const double planning_budget = limit > 4.0 ? limit - 1.0 : 0.75 * limit;
   Termination termination;
@@ -119,6 +124,7 @@ int run_plan(const PlanArgs& a) {
     timeout.status = PlanStatus::kTimeout;
     timeout.message = "time limit reached inside an NLP solve or the replay; ended by the watchdog";
     PlanFile file = plan_record(timeout, a.scene, scene, planner->name(), a.seed);
+    for (const auto& m : loaded.movables) file.fixed_movables.push_back(m.name);
     file.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     try {
       if (!a.out.empty()) write_plan_file(file, a.out);
@@ -133,9 +139,10 @@ int run_plan(const PlanArgs& a) {
   const PlanResult result = planner->solve(problem, termination);
 
   PlanFile file = plan_record(result, a.scene, scene, planner->name(), a.seed);
+  for (const auto& m : loaded.movables) file.fixed_movables.push_back(m.name);
   std::optional<sim::Verdict> verdict;
   if (result.solved() && !a.no_replay) {
-    verdict = sim::replay(scene, result.plan);
+    verdict = sim::replay(loaded, result.plan);  // the movables are bodies: a push of one fails
     file.validated = verdict->validated;
     if (!verdict->validated) file.failures["replay_rejected"] = 1;
   }
@@ -157,7 +164,9 @@ void add_plan_command(CLI::App& app, int& exit_code) {
       "plan",
       "Plan the scene's task, then replay the plan in Bullet physics (unless --no-replay).\n"
       "Exit 0 only if solved and validated; 1 if not solved or the replay fails; 2 on bad input.");
-  cmd->add_option("SCENE", args->scene, "scene file (YAML)")->required();
+  cmd->add_option("SCENE", args->scene,
+                  "scene file (YAML or rai .g); movables besides the object stay fixed as obstacles")
+      ->required();
   cmd->add_option("--method", args->method,
                   "rmp: regrasp map + weight updates (Alg. 3); rmpfix: fixed map; rmpfree: no grasp\n"
                   "pose constraint; rnd: random placements; rndh: RND with the visibility heuristic.\n"
