@@ -44,7 +44,8 @@ install(CODE "
   set(REGRASP_INCLUDE_DESTINATION \"${CMAKE_INSTALL_INCLUDEDIR}/regrasp\")
   include(\"${CMAKE_CURRENT_LIST_DIR}/RegraspInstallHeaders.cmake\")")
 
-install(DIRECTORY ${PROJECT_SOURCE_DIR}/robots ${PROJECT_SOURCE_DIR}/scenes DESTINATION ${REGRASP_INSTALL_DATADIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/robots ${PROJECT_SOURCE_DIR}/scenes DESTINATION ${REGRASP_INSTALL_DATADIR}
+        PATTERN ".regrasp-cache" EXCLUDE)  # grasp anchor caches (planner/map/grasp_cache.h)
 
 install(EXPORT regraspTargets NAMESPACE regrasp:: DESTINATION ${REGRASP_INSTALL_CMAKEDIR})
 configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/regraspConfig.cmake.in

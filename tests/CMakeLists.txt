@@ -4,6 +4,10 @@
 # run several times slower, raise it here (scripts/sanitize.sh passes -DREGRASP_TEST_TIMEOUT=3000).
 set(REGRASP_TEST_TIMEOUT 600 CACHE STRING "Timeout of each Catch2 test case under ctest (s)")
 
+# Grasp anchor caches (planner/map/grasp_cache.h) of every test go here, never beside the scenes of
+# the source tree; tests of the cache itself use their own temporary folders.
+set(REGRASP_TEST_GRASP_CACHE "REGRASP_GRASP_CACHE=${PROJECT_BINARY_DIR}/test-grasp-cache")
+
 # Catch2's main, compiled once for all test executables.
 add_library(regrasp_test_main STATIC main.cpp)
 target_link_libraries(regrasp_test_main PUBLIC Catch2::Catch2)
@@ -13,7 +17,8 @@ function(regrasp_add_test name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE regrasp_test_main regrasp::warnings ${T_LIBS})
   target_compile_definitions(${name} PRIVATE REGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} PROPERTIES TIMEOUT ${REGRASP_TEST_TIMEOUT})
+  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                       PROPERTIES TIMEOUT ${REGRASP_TEST_TIMEOUT} ENVIRONMENT "${REGRASP_TEST_GRASP_CACHE}")
 endfunction()
 
 # A google-benchmark executable (not a ctest, run by hand), if the library is installed.

@@ -1,6 +1,7 @@
 // `regrasp bench` (the experiment grid, resumable, sharded) and `regrasp bench-merge`.
 #include <unistd.h>
 
+#include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <iostream>
@@ -71,6 +72,7 @@ struct BenchArgs {
   std::string shard = "0/1";
   std::uint64_t seed = 1;
   bool no_replay = false;
+  bool no_grasp_cache = false;
   bool dry_run = false;
   bool quiet = false;
   std::string worker;
@@ -106,6 +108,8 @@ int run_bench(const BenchArgs& a) {
       std::cout << r.suite << " " << r.group << " " << r.scene_file << " " << r.method << " " << r.seed << "\n";
     return 0;
   }
+  // The workers inherit the environment: REGRASP_GRASP_CACHE=off turns their grasp cache off.
+  if (a.no_grasp_cache) ::setenv("REGRASP_GRASP_CACHE", "off", 1);
   bench::ReportInfo info;
   info.command = command_line(a.argv);
   info.date = now_iso();
@@ -160,6 +164,7 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--shard", a->shard, "run only slice I of N (I/N, 0 <= I < N; round robin)")->capture_default_str();
   cmd->add_option("--seed", a->seed, "run r of a scene uses seed S + r")->check(non_negative_integer())->capture_default_str();
   cmd->add_flag("--no-replay", a->no_replay, "pass --no-replay to the workers (then nothing counts as a success)");
+  cmd->add_flag("--no-grasp-cache", a->no_grasp_cache, std::string(kNoGraspCacheHelp) + " (in every worker)");
   cmd->add_flag("--dry-run", a->dry_run, "print the run list (suite group scene method seed) and exit");
   cmd->add_flag("--quiet", a->quiet, "no progress output");
   cmd->add_option("--paper", a->paper, "paper numbers (default experiments/paper_numbers.json)");

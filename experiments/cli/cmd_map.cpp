@@ -35,6 +35,7 @@ struct MapArgs {
   double time_limit = 120.0;
   std::string json, picture, esdf_picture, graph_picture, grasps_picture;
   bool no_esdf = false;
+  bool no_grasp_cache = false;
 };
 
 double median(std::vector<double> v) {
@@ -118,6 +119,7 @@ int run_map(const MapArgs& in) {
   args.grasps.seed = args.seed;
   args.map.feasibility.seed = args.seed;
   args.map.use_esdf = !args.no_esdf;
+  args.grasps.cache = !args.no_grasp_cache;
   if (args.repeat < 1) throw InputError("map: --repeat " + std::to_string(args.repeat) + " must be >= 1");
   if (args.map.threads < 0) throw InputError("map: --threads must be >= 0 (0: all cores)");
   for (const std::string* picture : {&args.picture, &args.esdf_picture, &args.graph_picture, &args.grasps_picture}) {
@@ -201,6 +203,7 @@ void add_map_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--esdf-voxel", a->map.esdf_voxel, "voxel of the ESDF pre-filter (m)")->capture_default_str();
   cmd->add_flag("--no-esdf", a->no_esdf, "ask Bullet for every check (no ESDF pre-filter)");
+  cmd->add_flag("--no-grasp-cache", a->no_grasp_cache, kNoGraspCacheHelp);
   cmd->add_option("--seed", a->seed, "seed of the grasp starts, k-means++ and the perturbations")
       ->check(non_negative_integer())
       ->capture_default_str();

@@ -36,6 +36,7 @@ struct PlanArgs {
   double margin = -1.0;
   double narrow_margin = -1.0;
   bool no_agent_reach = false;
+  bool no_grasp_cache = false;
 };
 
 int run_plan(const PlanArgs& a) {
@@ -52,6 +53,7 @@ int run_plan(const PlanArgs& a) {
   PlannerOptions options;
   options.seed = a.seed;
   options.grasps.count = a.grasps;
+  options.grasps.cache = !a.no_grasp_cache;
   options.lgp.max_depth = a.depth;
   options.verbose = a.verbose;
   options.agent_reach = !a.no_agent_reach;
@@ -158,6 +160,7 @@ void add_plan_command(CLI::App& app, int& exit_code) {
                 "RMP family: attempt map states and regrasps without checking that the agent can walk round "
                 "the resting object to the grasp (the paper's refinement; PlannerOptions::agent_reach)");
   cmd->add_flag("-v,--verbose", args->verbose, "trace every NLP attempt of the search on stderr");
+  cmd->add_flag("--no-grasp-cache", args->no_grasp_cache, kNoGraspCacheHelp);
   cmd->callback([args, &exit_code] { exit_code = run_plan(*args); });
 }
 

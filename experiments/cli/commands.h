@@ -23,6 +23,10 @@ void add_scenes_command(CLI::App& app, int& exit_code);
 void add_bench_command(CLI::App& app, int& exit_code);
 void add_bench_merge_command(CLI::App& app, int& exit_code);
 
+/// Help of --no-grasp-cache (map, plan, bench).
+inline constexpr const char* kNoGraspCacheHelp =
+    "compute the grasp anchors instead of reading them from SCENE_DIR/.regrasp-cache (same anchors, slower)";
+
 /// Option checks that CLI11's own miss: CLI::Range lets NaN through (every comparison with NaN is
 /// false), and an unsigned option reads "-1" as 2^64 - 1.
 /// A finite number in [lo, hi].

@@ -4,6 +4,7 @@
 /// random starts and clustering the solutions with seeded k-means++ into K representatives.
 #include <cstdint>
 #include <chrono>
+#include <filesystem>
 #include <vector>
 
 #include "collision/collision_world.h"
@@ -26,6 +27,11 @@ struct GraspOptions final {
   int mesh_max_iterations = 20;  ///< Ipopt iterations per grasp NLP of a mesh object (200 otherwise)
   /// generate_grasps throws TimeLimitReached when a solve would start after this time.
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  /// cached_grasps() (grasp_cache.h, used by find_regrasp_plans): read and store the anchors in a
+  /// cache file; false: always compute. Never changes the anchors, only the time.
+  bool cache = true;
+  /// Cache folder; empty: $REGRASP_GRASP_CACHE if set, else `<scene dir>/.regrasp-cache`.
+  std::filesystem::path cache_dir;
 };
 
 /// The anchors and everything needed to draw the paper's Fig. 2.

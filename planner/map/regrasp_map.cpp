@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "core/error.h"
+#include "map/hash.h"
 
 namespace regrasp {
 namespace {
@@ -311,31 +312,26 @@ RegraspMap build_regrasp_map(const CollisionWorld& world, const Esdf* esdf,
 }
 
 std::uint64_t map_fingerprint(const RegraspMap& map) {
-  std::uint64_t h = 0xcbf29ce484222325ull;
-  auto bytes = [&h](const void* data, size_t n) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 0x100000001b3ull;
-  };
-  auto value = [&bytes](const auto& v) { bytes(&v, sizeof v); };
-  value(map.grid.origin.x());
-  value(map.grid.origin.y());
-  value(map.grid.voxel);
-  value(map.grid.nx);
-  value(map.grid.ny);
-  for (const Vec2& u : map.anchors) { value(u.x()); value(u.y()); }
-  bytes(map.counts.data(), map.counts.size());
-  bytes(map.cell_area.data(), map.cell_area.size() * sizeof(int));
-  bytes(map.links.data(), map.links.size());
+  Fnv1a h;
+  h.value(map.grid.origin.x());
+  h.value(map.grid.origin.y());
+  h.value(map.grid.voxel);
+  h.value(map.grid.nx);
+  h.value(map.grid.ny);
+  for (const Vec2& u : map.anchors) { h.value(u.x()); h.value(u.y()); }
+  h.bytes(map.counts.data(), map.counts.size());
+  h.bytes(map.cell_area.data(), map.cell_area.size() * sizeof(int));
+  h.bytes(map.links.data(), map.links.size());
   for (const MapArea& a : map.areas) {
-    value(a.signature);
-    value(a.goal);
-    bytes(a.cells.data(), a.cells.size() * sizeof(int));
+    h.value(a.signature);
+    h.value(a.goal);
+    h.bytes(a.cells.data(), a.cells.size() * sizeof(int));
   }
-  for (const MapNode& n : map.nodes) { value(n.area); value(n.grasp); }
-  for (const MapEdge& e : map.edges) { value(e.a); value(e.b); value(e.regrasp); }
-  value(map.start_area);
-  bytes(map.goal_nodes.data(), map.goal_nodes.size() * sizeof(int));
-  return h;
+  for (const MapNode& n : map.nodes) { h.value(n.area); h.value(n.grasp); }
+  for (const MapEdge& e : map.edges) { h.value(e.a); h.value(e.b); h.value(e.regrasp); }
+  h.value(map.start_area);
+  h.bytes(map.goal_nodes.data(), map.goal_nodes.size() * sizeof(int));
+  return h.digest();
 }
 
 }  // namespace regrasp

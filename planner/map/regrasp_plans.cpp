@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "map/grasp_cache.h"
 
 namespace regrasp {
 namespace {
@@ -75,7 +76,7 @@ RegraspPlans find_regrasp_plans(const CollisionWorld& world, const GraspOptions&
   // Sizes first, before any expensive work: the first map level and the ESDF grid.
   check_map_options(world.scene(), options);
   const auto t0 = std::chrono::steady_clock::now();
-  GraspSet grasps = generate_grasps(world, grasp_options);
+  GraspSet grasps = cached_grasps(world, grasp_options);
   const double grasps_s = seconds_since(t0);
   const auto t1 = std::chrono::steady_clock::now();
   std::optional<Esdf> esdf;

@@ -55,7 +55,8 @@ void check_map_options(const Scene& scene, const MapOptions& options);
 /// on bad options (voxel <= 0, alpha outside (0, 1], ...), TimeLimitReached past options.deadline.
 [[nodiscard]] RegraspPlans find_regrasp_plans(const CollisionWorld& world, const Esdf* esdf,
                                               const GraspSet& grasps, const MapOptions& options);
-/// Algorithm 1 from scratch: generates the anchors and (if options.use_esdf) the ESDF, timing both.
+/// Algorithm 1 from scratch: the anchors (cached_grasps: from the grasp cache unless
+/// grasp_options.cache is off) and (if options.use_esdf) the ESDF, timing both.
 [[nodiscard]] RegraspPlans find_regrasp_plans(const CollisionWorld& world, const GraspOptions& grasp_options,
                                               const MapOptions& options);
 

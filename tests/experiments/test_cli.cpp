@@ -168,6 +168,35 @@ TEST_CASE("map of a mesh object finishes quickly; --time-limit is honoured", "[c
   CHECK(run("map scenes/test/mesh_object.yaml --time-limit -1").code == 2);
 }
 
+TEST_CASE("map: the grasp cache beside the scene gives the same map; --no-grasp-cache skips it", "[cli][cache]") {
+  // The suite points REGRASP_GRASP_CACHE into the build tree; here it is unset to test the default place.
+  regrasp::test::TempDir dir;
+  std::string scene = slurp(regrasp::test::source("scenes/tunnel.yaml"));
+  const std::string robot = "../robots/";
+  scene.replace(scene.find(robot), robot.size(), regrasp::test::source("robots").string() + "/");
+  const auto file = dir.write("tunnel.yaml", scene);
+  const auto cache = dir.path() / ".regrasp-cache";
+  auto map_hash = [&](const std::string& flags) {
+    const auto json = dir.path() / "m.json";
+    const Run r = run("map '" + file.string() + "' --json '" + json.string() + "' " + flags);
+    INFO(r.out << r.err);
+    CHECK(r.code == 0);
+    const std::string j = slurp(json);
+    const size_t at = j.find("\"map_hash\"");
+    return at == std::string::npos ? std::string() : j.substr(at, 32);
+  };
+  const char* suite_cache = std::getenv("REGRASP_GRASP_CACHE");
+  const std::string restore = suite_cache ? suite_cache : "";
+  ::setenv("REGRASP_GRASP_CACHE", "", 1);  // inherited by the child; empty means unset
+  const std::string fresh = map_hash("--no-grasp-cache");
+  CHECK_FALSE(std::filesystem::exists(cache));
+  CHECK(map_hash("") == fresh);  // computed and stored
+  CHECK(std::filesystem::is_directory(cache));
+  CHECK(map_hash("") == fresh);  // read back
+  CHECK_FALSE(fresh.empty());
+  if (suite_cache) ::setenv("REGRASP_GRASP_CACHE", restore.c_str(), 1); else ::unsetenv("REGRASP_GRASP_CACHE");
+}
+
 TEST_CASE("numeric options: seeds are integers >= 0, limits and margins finite and in range", "[cli][limits]") {
   // CLI11 read --seed -1 as 2^64 - 1 and let NaN through CLI::Range; --time-limit 1e308 overflowed
   // the clock (a deadline in the past: exit 1 at once); bench took --time-limit 0 or nan as its default.

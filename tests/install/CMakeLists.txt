@@ -21,11 +21,13 @@ add_test(NAME example_cpp
          COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${PROJECT_SOURCE_DIR}/examples/cpp
                  ${PROJECT_BINARY_DIR}/test-example-cpp --build-generator ${CMAKE_GENERATOR}
                  --build-options ${build_options} --test-command regrasp_example)
-set_tests_properties(install_headers example_cpp PROPERTIES FIXTURES_REQUIRED regrasp_installed TIMEOUT 300)
+set_tests_properties(install_headers example_cpp PROPERTIES FIXTURES_REQUIRED regrasp_installed TIMEOUT 300
+                     ENVIRONMENT "${REGRASP_TEST_GRASP_CACHE}")
 
 if(REGRASP_PYTHON)
   add_test(NAME install_python
            COMMAND ${Python_EXECUTABLE} -I ${CMAKE_CURRENT_SOURCE_DIR}/installed_python.py ${prefix}
                    ${prefix}/${REGRASP_PYTHON_INSTALL_DIR})
-  set_tests_properties(install_python PROPERTIES FIXTURES_REQUIRED regrasp_installed TIMEOUT 120)
+  set_tests_properties(install_python PROPERTIES FIXTURES_REQUIRED regrasp_installed TIMEOUT 120
+                       ENVIRONMENT "${REGRASP_TEST_GRASP_CACHE}")
 endif()
