@@ -3,10 +3,15 @@ PYTHONPATH=build/python REGRASP_BIN=build/regrasp python3 -m pytest python/tests
 import os
 import pathlib
 import subprocess
+import tempfile
 
 import pytest
 
 import regrasp
+
+# Grasp anchor caches go to a temporary folder, never beside the scenes of the source tree (CTest
+# sets a folder in the build tree).
+os.environ.setdefault("REGRASP_GRASP_CACHE", os.path.join(tempfile.gettempdir(), "regrasp-test-grasp-cache"))
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 BIN = os.environ.get("REGRASP_BIN", str(ROOT / "build" / "regrasp"))

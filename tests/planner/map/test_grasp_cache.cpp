@@ -112,16 +112,28 @@ TEST_CASE("an unusable grasp cache folder falls back to computing", "[grasps][ca
   CHECK_FALSE(fs::exists(tmp.path() / "off"));
 }
 
-TEST_CASE("the grasp cache lives beside the scene file, scenes built in code have none", "[grasps][cache]") {
+TEST_CASE("the grasp cache folder: options, then REGRASP_GRASP_CACHE, then beside the scene file", "[grasps][cache]") {
   const test::TempDir tmp;
+  const char* suite = std::getenv("REGRASP_GRASP_CACHE");  // the suite's folder, restored at the end
+  const std::string restore = suite ? suite : "";
   Scene scene = stick_scene();
   GraspOptions opt;
-  opt.cache_dir.clear();
-  if (std::getenv("REGRASP_GRASP_CACHE") == nullptr) CHECK_FALSE(grasp_cache_dir(scene, opt).has_value());
+  ::setenv("REGRASP_GRASP_CACHE", "", 1);  // empty: as if unset
+  CHECK_FALSE(grasp_cache_dir(scene, opt).has_value());  // built in code: no file, no cache
   write_text(tmp.path() / "scene.yaml", "name: x\n");
   scene.file = tmp.path() / "scene.yaml";
-  opt.cache_dir = tmp.path() / "elsewhere";
-  CHECK(grasp_cache_dir(scene, opt) == tmp.path() / "elsewhere");
+  CHECK(grasp_cache_dir(scene, opt) == tmp.path() / ".regrasp-cache");
+  ::setenv("REGRASP_GRASP_CACHE", (tmp.path() / "env").c_str(), 1);
+  CHECK(grasp_cache_dir(scene, opt) == tmp.path() / "env");
+  opt.cache_dir = tmp.path() / "option";
+  CHECK(grasp_cache_dir(scene, opt) == tmp.path() / "option");
+  opt.cache_dir.clear();
+  ::setenv("REGRASP_GRASP_CACHE", "off", 1);
+  CHECK_FALSE(grasp_cache_dir(scene, opt).has_value());
+  opt.cache_dir = tmp.path() / "option";
+  opt.cache = false;
+  CHECK_FALSE(grasp_cache_dir(scene, opt).has_value());
+  if (suite) ::setenv("REGRASP_GRASP_CACHE", restore.c_str(), 1); else ::unsetenv("REGRASP_GRASP_CACHE");
 }
 
 TEST_CASE("the grasp cache key changes with what the anchors depend on", "[grasps][cache]") {
