@@ -37,6 +37,8 @@
 #include <cmath>
 #include <limits>
 
+#include "collision/parallel.h"
+
 namespace regrasp {
 namespace {
 
@@ -79,25 +81,40 @@ void dt1d(double* data, int n, int stride, std::vector<double>& f, std::vector<i
   }
 }
 
-/// Exact 2-D squared Euclidean distance (in cells) from every cell to the nearest cell whose flag
-/// `(flags[i] & mask) != 0` equals `want`, written to g (resized to nx * ny).
-void edt2(const std::vector<unsigned char>& flags, unsigned char mask, bool want, int nx, int ny,
-          std::vector<double>& g) {
-  g.resize(flags.size());
-  for (size_t i = 0; i < flags.size(); ++i) g[i] = ((flags[i] & mask) != 0) == want ? 0.0 : kInf;
+/// Columns per block of the column pass: the block is gathered row by row (contiguous reads) instead
+/// of one strided column at a time.
+constexpr int kBlock = 16;
+
+/// Exact 2-D squared Euclidean distance transform (in cells) in place: g (nx * ny, row-major) holds 0
+/// at feature cells and +inf elsewhere. Columns in blocks, then rows, each pass on `threads` threads;
+/// every line is transformed exactly as alone, so the result does not depend on the thread count.
+void edt_in_place(std::vector<double>& g, int nx, int ny, int threads) {
   const int n = std::max(nx, ny);
-  thread_local std::vector<double> f, z, col;
-  thread_local std::vector<int> v;
-  f.resize(n);
-  z.resize(n + 1);
-  v.resize(n);
-  col.resize(ny);
-  for (int i = 0; i < nx; ++i) {  // columns, through a contiguous copy
-    for (int j = 0; j < ny; ++j) col[j] = g[static_cast<size_t>(j) * nx + i];
-    dt1d(col.data(), ny, 1, f, v, z);
-    for (int j = 0; j < ny; ++j) g[static_cast<size_t>(j) * nx + i] = col[j];
+  struct Scratch {
+    std::vector<double> f, z, block;
+    std::vector<int> v;
+  };
+  std::vector<Scratch> scratch(threads);
+  for (Scratch& s : scratch) {
+    s.f.resize(n);
+    s.z.resize(n + 1);
+    s.v.resize(n);
+    s.block.resize(static_cast<size_t>(ny) * kBlock);
   }
-  for (int j = 0; j < ny; ++j) dt1d(g.data() + static_cast<size_t>(j) * nx, nx, 1, f, v, z);  // rows
+  const int blocks = (nx + kBlock - 1) / kBlock;
+  parallel_items(blocks, threads, [&](int b, int w) {
+    Scratch& s = scratch[w];
+    const int i0 = b * kBlock, width = std::min(kBlock, nx - i0);
+    for (int j = 0; j < ny; ++j)
+      std::copy_n(&g[static_cast<size_t>(j) * nx + i0], width, &s.block[static_cast<size_t>(j) * kBlock]);
+    for (int c = 0; c < width; ++c) dt1d(s.block.data() + c, ny, kBlock, s.f, s.v, s.z);
+    for (int j = 0; j < ny; ++j)
+      std::copy_n(&s.block[static_cast<size_t>(j) * kBlock], width, &g[static_cast<size_t>(j) * nx + i0]);
+  });
+  parallel_items(ny, threads, [&](int j, int w) {
+    Scratch& s = scratch[w];
+    dt1d(g.data() + static_cast<size_t>(j) * nx, nx, 1, s.f, s.v, s.z);
+  });
 }
 
 Footprint square(const Vec2& c, double h) {
@@ -160,124 +177,195 @@ EsdfSize check_esdf_size(const Scene& scene, double voxel) {
   return size;
 }
 
-Esdf::Esdf(const Scene& scene, double voxel) : voxel_(voxel) {
-  const EsdfSize size = check_esdf_size(scene, voxel);
-  const double v = voxel, h = 0.5 * voxel, hs2 = h * std::sqrt(2.0);
-  origin_ = scene.bounds.lo - Vec2(2.0 * v, 2.0 * v);
-  nx_ = size.nx;
-  ny_ = size.ny;
+namespace {
 
-  // Convex pieces as one-piece footprints, and the work grid covering the public grid and them.
-  std::vector<Footprint> pieces;
+constexpr unsigned char kMeets = 1, kContained = 2;
+
+/// One convex piece of an obstacle footprint (one polygon or one disc), its bounding rectangle and,
+/// for a polygon, its edge lines (outward unit normal n, offset o).
+struct RasterPiece {
+  Footprint f;
+  Rect box;
+  std::vector<std::pair<Vec2, double>> lines;
+};
+
+std::vector<RasterPiece> raster_pieces(const Scene& scene) {
+  std::vector<RasterPiece> pieces;
   for (const auto& o : scene.obstacles) {
     const Footprint f = footprint(o.shape, o.pose);
-    for (const auto& poly : f.polygons) pieces.push_back(Footprint{{poly}, {}});
-    for (const auto& d : f.discs) pieces.push_back(Footprint{{}, {d}});
+    for (const auto& poly : f.polygons) pieces.push_back({Footprint{{poly}, {}}, {}, {}});
+    for (const auto& d : f.discs) pieces.push_back({Footprint{{}, {d}}, {}, {}});
   }
-  std::vector<Rect> boxes;
-  for (const auto& p : pieces) boxes.push_back(bounding_rect(p));
-  const int i_lo = size.i_lo, j_lo = size.j_lo, wx = size.wx, wy = size.wy;
-  const Vec2 w_origin = origin_ + Vec2(i_lo * v, j_lo * v);
-  const size_t wn = static_cast<size_t>(wx) * wy;
-  // Scratch buffers are reused per thread: fresh multi-megabyte allocations cost more in page faults
-  // than the whole transform.
-  constexpr unsigned char kMeets = 1, kContained = 2;
-  thread_local std::vector<unsigned char> flags;
-  thread_local std::vector<double> sd_min, d_out, d_in;
-  flags.assign(wn, 0);
-  sd_min.assign(wn, kInf);
-  for (size_t k = 0; k < pieces.size(); ++k) {
-    const Footprint& p = pieces[k];
-    // Edge lines of a convex polygon (outward unit normal n, offset o): L(c) = max (n.c - o) is the
-    // exact signed distance inside and a lower bound outside, so only the thin band 0 < L <= h sqrt2
-    // needs the full distance.
-    std::vector<std::pair<Vec2, double>> lines;
-    if (!p.polygons.empty() && p.polygons[0].size() >= 3) {
-      const auto& poly = p.polygons[0];
-      for (size_t e = 0; e < poly.size(); ++e) {
-        const Vec2 d = poly[(e + 1) % poly.size()] - poly[e];
-        const Vec2 n = Vec2(d.y(), -d.x()).normalized();
-        lines.emplace_back(n, n.dot(poly[e]));
-      }
+  for (RasterPiece& p : pieces) {
+    p.box = bounding_rect(p.f);
+    if (p.f.polygons.empty() || p.f.polygons[0].size() < 3) continue;
+    const auto& poly = p.f.polygons[0];
+    for (size_t e = 0; e < poly.size(); ++e) {
+      const Vec2 d = poly[(e + 1) % poly.size()] - poly[e];
+      const Vec2 n = Vec2(d.y(), -d.x()).normalized();
+      p.lines.emplace_back(n, n.dot(poly[e]));
     }
-    const int a0 = std::max(0, static_cast<int>(std::floor((boxes[k].lo.x() - h - w_origin.x()) / v)));
-    const int b0 = std::max(0, static_cast<int>(std::floor((boxes[k].lo.y() - h - w_origin.y()) / v)));
-    const int a1 = std::min(wx - 1, static_cast<int>(std::ceil((boxes[k].hi.x() + h - w_origin.x()) / v)));
-    const int b1 = std::min(wy - 1, static_cast<int>(std::ceil((boxes[k].hi.y() + h - w_origin.y()) / v)));
+  }
+  return pieces;
+}
+
+/// The work grid (public grid and every obstacle, EsdfSize) and where the public grid lies in it.
+struct WorkGrid {
+  Vec2 origin{0.0, 0.0};  ///< lower-left corner of work cell (0, 0)
+  double v = 0.0;
+  int wx = 0, wy = 0;
+  int i_lo = 0, j_lo = 0;  ///< public cell (i, j) is work cell (i - i_lo, j - j_lo)
+  int nx = 0, ny = 0;      ///< public grid
+  [[nodiscard]] size_t work(int i, int j) const { return static_cast<size_t>(j - j_lo) * wx + (i - i_lo); }
+};
+
+/// Work cells (inclusive index ranges) holding every contained cell; empty if lo > hi.
+struct CellBox {
+  int i0 = std::numeric_limits<int>::max(), j0 = std::numeric_limits<int>::max(), i1 = -1, j1 = -1;
+  void add(int i, int j) { i0 = std::min(i0, i); j0 = std::min(j0, j); i1 = std::max(i1, i); j1 = std::max(j1, j); }
+  void add(const CellBox& b) { if (b.i1 >= 0) { add(b.i0, b.j0); add(b.i1, b.j1); } }
+};
+
+/// Exact signed distance of cell centre c to piece p where it can matter (s <= h sqrt2); for a
+/// polygon, the edge-line bound (> h sqrt2) where it already rules the cell out.
+double piece_distance(const RasterPiece& p, const Vec2& c, double hs2) {
+  if (!p.f.discs.empty()) return (c - p.f.discs[0].first).norm() - p.f.discs[0].second;
+  if (p.lines.empty()) return signed_distance(p.f, c);
+  // L(c) = max (n.c - o) is the exact signed distance inside and a lower bound outside, so only the
+  // thin band 0 < L <= h sqrt2 needs the full distance.
+  double s = -kInf;
+  for (const auto& [n, o] : p.lines) s = std::max(s, n.dot(c) - o);
+  return s > 0.0 && s <= hs2 ? signed_distance(p.f, c) : s;
+}
+
+/// Rasterizes every piece into work rows [r0, r1): flags (kMeets, kContained), the smallest piece
+/// signed distance into `values` (public cells, for the boundary cells), contained cells into `inside`.
+void rasterize_rows(const std::vector<RasterPiece>& pieces, const WorkGrid& w, int r0, int r1,
+                    std::vector<unsigned char>& flags, std::vector<double>& values, CellBox& inside) {
+  const double v = w.v, h = 0.5 * v, hs2 = h * std::sqrt(2.0);
+  for (const RasterPiece& p : pieces) {
+    const int a0 = std::max(0, static_cast<int>(std::floor((p.box.lo.x() - h - w.origin.x()) / v)));
+    const int b0 = std::max(r0, static_cast<int>(std::floor((p.box.lo.y() - h - w.origin.y()) / v)));
+    const int a1 = std::min(w.wx - 1, static_cast<int>(std::ceil((p.box.hi.x() + h - w.origin.x()) / v)));
+    const int b1 = std::min(r1 - 1, static_cast<int>(std::ceil((p.box.hi.y() + h - w.origin.y()) / v)));
     for (int j = b0; j <= b1; ++j) {
       for (int i = a0; i <= a1; ++i) {
-        const Vec2 c = w_origin + Vec2((i + 0.5) * v, (j + 0.5) * v);
-        double s;
-        if (!p.discs.empty()) {
-          s = (c - p.discs[0].first).norm() - p.discs[0].second;
-        } else if (!lines.empty()) {
-          s = -kInf;
-          for (const auto& [n, o] : lines) s = std::max(s, n.dot(c) - o);
-          if (s > hs2) continue;
-          if (s > 0.0) s = signed_distance(p, c);
-        } else {
-          s = signed_distance(p, c);
-        }
-        const size_t idx = static_cast<size_t>(j) * wx + i;
-        sd_min[idx] = std::min(sd_min[idx], s);
+        const Vec2 c = w.origin + Vec2((i + 0.5) * v, (j + 0.5) * v);
+        const double s = piece_distance(p, c, hs2);
         if (s > hs2) continue;
+        const size_t idx = static_cast<size_t>(j) * w.wx + i;
+        const int pi = i + w.i_lo, pj = j + w.j_lo;
+        if (pi >= 0 && pj >= 0 && pi < w.nx && pj < w.ny) {
+          double& d = values[static_cast<size_t>(pj) * w.nx + pi];
+          d = std::min(d, s);
+        }
         // The square meets the convex piece: surely if the inscribed disc does, else test exactly.
-        if (s <= h || overlaps(p, square(c, h), -1e-12)) flags[idx] |= kMeets;
+        if (s <= h || overlaps(p.f, square(c, h), -1e-12)) flags[idx] |= kMeets;
         if (s < -h && !(flags[idx] & kContained)) {
           bool in = s < -hs2;  // the circumscribed disc lies inside
           if (!in) {           // convex piece: the square is inside iff its corners are
             in = true;
             const Footprint q = square(c, h);
-            for (const Vec2& corner : q.polygons[0]) in = in && signed_distance(p, corner) <= 0.0;
+            for (const Vec2& corner : q.polygons[0]) in = in && signed_distance(p.f, corner) <= 0.0;
           }
-          if (in) flags[idx] |= kContained;
+          if (in) {
+            flags[idx] |= kContained;
+            inside.add(i, j);
+          }
         }
       }
     }
   }
+}
 
-  edt2(flags, kMeets, true, wx, wy, d_out);       // to the nearest cell meeting O
-  edt2(flags, kContained, false, wx, wy, d_in);   // to the nearest cell not inside O
+/// Work rows per item of the row-parallel loops.
+constexpr int kRowBand = 32;
 
-  values_.assign(static_cast<size_t>(nx_) * ny_, 0.0);
-  for (int j = 0; j < ny_; ++j) {
-    for (int i = 0; i < nx_; ++i) {
-      const size_t w = static_cast<size_t>(j - j_lo) * wx + (i - i_lo);
-      double D;
-      if (flags[w] & kContained) D = -v * std::sqrt(d_in[w]);
-      else if (!(flags[w] & kMeets)) D = v * std::sqrt(d_out[w]);
-      else D = sd_min[w];
-      values_[static_cast<size_t>(j) * nx_ + i] = D;
+/// Rasterization on `threads` threads, in bands of rows (each cell is written by one thread, which
+/// visits the pieces in order: the same values as one thread).
+CellBox rasterize(const std::vector<RasterPiece>& pieces, const WorkGrid& w, int threads,
+                  std::vector<unsigned char>& flags, std::vector<double>& values) {
+  std::vector<CellBox> inside(threads);
+  const int bands = (w.wy + kRowBand - 1) / kRowBand;
+  parallel_items(bands, threads, [&](int b, int t) {
+    rasterize_rows(pieces, w, b * kRowBand, std::min(w.wy, (b + 1) * kRowBand), flags, values, inside[t]);
+  });
+  CellBox all;
+  for (const CellBox& b : inside) all.add(b);
+  return all;
+}
+
+/// Free cells (not meeting O): D = v * EDT to the nearest cell meeting O.
+void outside_distances(const WorkGrid& w, const std::vector<unsigned char>& flags, int threads,
+                       std::vector<double>& g, std::vector<double>& values) {
+  g.resize(flags.size());
+  parallel_items(w.wy, threads, [&](int j, int) {
+    for (size_t k = static_cast<size_t>(j) * w.wx, end = k + w.wx; k < end; ++k) g[k] = (flags[k] & kMeets) ? 0.0 : kInf;
+  });
+  edt_in_place(g, w.wx, w.wy, threads);
+  parallel_items(w.ny, threads, [&](int j, int) {
+    for (int i = 0; i < w.nx; ++i) {
+      const size_t k = w.work(i, j);
+      if (!(flags[k] & kMeets)) values[static_cast<size_t>(j) * w.nx + i] = w.v * std::sqrt(g[k]);
     }
-  }
+  });
 }
 
-namespace {
-struct Cell {
-  int i0, j0;
-  double tx, ty;
-};
-Cell locate(const Vec2& p, const Vec2& origin, double voxel, int nx, int ny) {
-  const double u = (p.x() - origin.x()) / voxel - 0.5, w = (p.y() - origin.y()) / voxel - 0.5;
-  const int i0 = std::clamp(static_cast<int>(std::floor(u)), 0, nx - 2);
-  const int j0 = std::clamp(static_cast<int>(std::floor(w)), 0, ny - 2);
-  return {i0, j0, std::clamp(u - i0, 0.0, 1.0), std::clamp(w - j0, 0.0, 1.0)};
+/// Interior cells: D = -v * EDT to the nearest cell not inside O, computed on the box of the
+/// contained cells grown by one cell only: every cell outside it is not contained, and the nearest
+/// non-contained cell of a contained cell, clamped into that box, is one at most as far.
+void inside_distances(const WorkGrid& w, const std::vector<unsigned char>& flags, const CellBox& box,
+                      int threads, std::vector<double>& g, std::vector<double>& values) {
+  if (box.i1 < 0) return;
+  const int i0 = std::max(0, box.i0 - 1), j0 = std::max(0, box.j0 - 1);
+  const int sx = std::min(w.wx - 1, box.i1 + 1) - i0 + 1, sy = std::min(w.wy - 1, box.j1 + 1) - j0 + 1;
+  g.resize(static_cast<size_t>(sx) * sy);
+  parallel_items(sy, threads, [&](int j, int) {
+    for (int i = 0; i < sx; ++i)
+      g[static_cast<size_t>(j) * sx + i] = (flags[static_cast<size_t>(j + j0) * w.wx + i + i0] & kContained) ? kInf : 0.0;
+  });
+  edt_in_place(g, sx, sy, threads);
+  parallel_items(w.ny, threads, [&](int j, int) {
+    for (int i = 0; i < w.nx; ++i) {
+      const size_t k = w.work(i, j);
+      if (!(flags[k] & kContained)) continue;
+      const int si = i - w.i_lo - i0, sj = j - w.j_lo - j0;
+      values[static_cast<size_t>(j) * w.nx + i] = -w.v * std::sqrt(g[static_cast<size_t>(sj) * sx + si]);
+    }
+  });
 }
+
 }  // namespace
 
-double Esdf::distance(const Vec2& p) const {
-  const Cell c = locate(p, origin_, voxel_, nx_, ny_);
-  const double d00 = at(c.i0, c.j0), d10 = at(c.i0 + 1, c.j0);
-  const double d01 = at(c.i0, c.j0 + 1), d11 = at(c.i0 + 1, c.j0 + 1);
-  if (!std::isfinite(d00 + d10 + d01 + d11)) {  // no obstacle at all (or nothing free): the nearest
-    const int i = c.i0 + (c.tx > 0.5), j = c.j0 + (c.ty > 0.5);
-    return at(i, j);
-  }
-  return (1 - c.ty) * ((1 - c.tx) * d00 + c.tx * d10) + c.ty * ((1 - c.tx) * d01 + c.tx * d11);
+Esdf::Esdf(const Scene& scene, double voxel, int threads) : voxel_(voxel) {
+  const EsdfSize size = check_esdf_size(scene, voxel);
+  origin_ = scene.bounds.lo - Vec2(2.0 * voxel, 2.0 * voxel);
+  nx_ = size.nx;
+  ny_ = size.ny;
+  WorkGrid w;
+  w.v = voxel;
+  w.wx = size.wx;
+  w.wy = size.wy;
+  w.i_lo = size.i_lo;
+  w.j_lo = size.j_lo;
+  w.nx = nx_;
+  w.ny = ny_;
+  w.origin = origin_ + Vec2(w.i_lo * voxel, w.j_lo * voxel);
+  threads = resolve_threads(threads, (w.wy + kRowBand - 1) / kRowBand);
+  // Scratch buffers are reused per thread: fresh multi-megabyte allocations cost more in page faults
+  // than the whole transform.
+  thread_local std::vector<unsigned char> flags;
+  thread_local std::vector<double> g;
+  flags.assign(static_cast<size_t>(w.wx) * w.wy, 0);
+  // Boundary cells (meeting O, not inside one piece) keep the smallest piece signed distance.
+  values_.assign(static_cast<size_t>(nx_) * ny_, kInf);
+  const CellBox inside = rasterize(raster_pieces(scene), w, threads, flags, values_);
+  outside_distances(w, flags, threads, g, values_);
+  inside_distances(w, flags, inside, threads, g, values_);
 }
 
 Vec2 Esdf::gradient(const Vec2& p) const {
-  const Cell c = locate(p, origin_, voxel_, nx_, ny_);
+  const Cell c = locate(p);
   const double d00 = at(c.i0, c.j0), d10 = at(c.i0 + 1, c.j0);
   const double d01 = at(c.i0, c.j0 + 1), d11 = at(c.i0 + 1, c.j0 + 1);
   if (!std::isfinite(d00 + d10 + d01 + d11)) return Vec2::Zero();

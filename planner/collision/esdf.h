@@ -2,6 +2,8 @@
 /// \file Euclidean signed distance field of the static obstacles (not the bounds) on a regular grid:
 /// an exact Euclidean distance transform (Felzenszwalb-Huttenlocher) of a rasterization at the
 /// chosen voxel size; negative inside obstacles.
+#include <algorithm>
+#include <cmath>
 #include <vector>
 
 #include "core/scene.h"
@@ -25,11 +27,22 @@ inline constexpr double kMaxWorkCells = 4e8;  ///< work grid cells at most
 class Esdf final {
  public:
   /// Grid over scene.bounds padded by two voxels, cell centres at origin + (i + 0.5, j + 0.5) * voxel.
-  /// `voxel` > 0 (m). Throws InputError as check_esdf_size does.
-  Esdf(const Scene& scene, double voxel);
+  /// `voxel` > 0 (m). Computed on `threads` threads (0: all cores); the same values for any count.
+  /// Throws InputError as check_esdf_size does.
+  Esdf(const Scene& scene, double voxel, int threads = 0);
 
-  /// Signed distance (m) at p, bilinear between cell centres; clamped to the grid outside it.
-  [[nodiscard]] double distance(const Vec2& p) const;
+  /// Signed distance (m) at p, bilinear between cell centres; clamped to the grid outside it. Inline:
+  /// the regrasp map asks millions of them.
+  [[nodiscard]] double distance(const Vec2& p) const {
+    const Cell c = locate(p);
+    const double d00 = at(c.i0, c.j0), d10 = at(c.i0 + 1, c.j0);
+    const double d01 = at(c.i0, c.j0 + 1), d11 = at(c.i0 + 1, c.j0 + 1);
+    if (!std::isfinite(d00 + d10 + d01 + d11)) {  // no obstacle at all (or nothing free): the nearest
+      const int i = c.i0 + (c.tx > 0.5), j = c.j0 + (c.ty > 0.5);
+      return at(i, j);
+    }
+    return (1 - c.ty) * ((1 - c.tx) * d00 + c.tx * d10) + c.ty * ((1 - c.tx) * d01 + c.tx * d11);
+  }
   /// Gradient of distance() at p (finite differences of the bilinear field).
   [[nodiscard]] Vec2 gradient(const Vec2& p) const;
   /// Guaranteed bound (m) on |distance(p) - true signed distance| for every p inside the grid.
@@ -44,6 +57,18 @@ class Esdf final {
   [[nodiscard]] const std::vector<double>& values() const { return values_; }
 
  private:
+  /// The cell whose centre is the lower-left of the four around p, and p's offsets from it (in [0, 1]).
+  struct Cell {
+    int i0, j0;
+    double tx, ty;
+  };
+  [[nodiscard]] Cell locate(const Vec2& p) const {
+    const double u = (p.x() - origin_.x()) / voxel_ - 0.5, w = (p.y() - origin_.y()) / voxel_ - 0.5;
+    const int i0 = std::clamp(static_cast<int>(std::floor(u)), 0, nx_ - 2);
+    const int j0 = std::clamp(static_cast<int>(std::floor(w)), 0, ny_ - 2);
+    return {i0, j0, std::clamp(u - i0, 0.0, 1.0), std::clamp(w - j0, 0.0, 1.0)};
+  }
+
   double voxel_ = 0.0;
   int nx_ = 0;
   int ny_ = 0;

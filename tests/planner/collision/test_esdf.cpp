@@ -168,3 +168,11 @@ TEST_CASE("ESDF grid sizes are checked in double before any cast, naming the key
   CHECK(size.nx == esdf.nx());
   CHECK(size.ny == esdf.ny());
 }
+
+TEST_CASE("ESDF values do not depend on the thread count", "[esdf]") {
+  const Scene s = mixed_scene();
+  for (double voxel : {0.01, 0.037}) {
+    const Esdf one(s, voxel, 1);
+    for (int threads : {2, 3, 8}) CHECK(Esdf(s, voxel, threads).values() == one.values());
+  }
+}
