@@ -21,6 +21,10 @@
 ///   that the query's rectangle grown by the cutoff overlaps), so a query in a scene of hundreds of
 ///   walls no longer scans them all; the visited pieces, their order and so the answers are those of
 ///   the full scan.
+/// - Free checks (agent_free, object_free) only compare a distance with a clearance: they first take the
+///   exact planar distance of the two pieces' 2-D outlines (point / disc / convex polygon formulas, equal
+///   to GJK's to about 1e-12 m) and ask GJK only when that lies within kTie of the clearance, so their
+///   answers are GJK's at a fraction of the cost (the regrasp map asks millions of them).
 /// Thread safety: btGjkEpaSolver2 keeps its GJK/EPA state on the caller's stack and the shapes are only
 /// read, so every const query may run concurrently.
 #include "collision/collision_world.h"
@@ -34,6 +38,8 @@
 #include <algorithm>
 #include <cmath>
 #include <span>
+#include <stdexcept>
+#include <string>
 
 namespace regrasp {
 namespace {
@@ -48,8 +54,15 @@ struct Piece {
   btTransform X = btTransform::getIdentity();
   Rect box;
   std::vector<Vec2> normals;  ///< outward edge normals of the core's footprint (world orientation)
+  Footprint outline;          ///< the swept piece's footprint (one polygon or one disc), same frame as X
+  /// Outline polygon: its edge lines (outward unit normal n, offset n.v), zero-length edges left out.
+  std::vector<std::pair<Vec2, double>> lines;
   int obstacle = -1;
 };
+
+/// Planar distances from the outlines (outline_verdict) and from GJK agree to about 1e-12 m; free()
+/// takes the outlines' answer unless it lies within this (m) of the threshold.
+constexpr double kTie = 1e-7;
 
 btTransform planar_transform(const Pose2& pose) {
   return btTransform(btQuaternion(btVector3(0, 0, 1), pose.yaw), btVector3(pose.x, pose.y, 0.0));
@@ -86,6 +99,16 @@ std::vector<Piece> make_pieces(const Shape& shape, const Pose2& pose, double H, 
     p.radius = radius;
     p.X = X;
     p.box = bounding_rect(f);
+    p.outline = f;
+    if (f.polygons.size() == 1 && f.polygons[0].size() >= 3) {
+      const auto& poly = f.polygons[0];
+      for (size_t i = 0; i < poly.size(); ++i) {
+        const Vec2 e = poly[(i + 1) % poly.size()] - poly[i];
+        if (!(e.norm() > 0.0)) continue;
+        const Vec2 n = Vec2(e.y(), -e.x()).normalized();
+        p.lines.emplace_back(n, n.dot(poly[i]));
+      }
+    }
     for (const auto& poly : f.polygons)
       for (const Vec2& n : edge_normals(poly)) p.normals.push_back(n);
     p.obstacle = obstacle;
@@ -123,8 +146,8 @@ std::vector<Piece> make_pieces(const Shape& shape, const Pose2& pose, double H, 
 double rect_lower_bound(const Rect& a, const Rect& b) {
   const double gx = std::max(a.lo.x() - b.hi.x(), b.lo.x() - a.hi.x());
   const double gy = std::max(a.lo.y() - b.hi.y(), b.lo.y() - a.hi.y());
-  if (gx > 0.0 || gy > 0.0) return std::hypot(std::max(gx, 0.0), std::max(gy, 0.0));
-  return std::max(gx, gy);
+  if (gx > 0.0 && gy > 0.0) return std::hypot(gx, gy);
+  return std::max(gx, gy);  // = hypot(gap, 0) when one gap is positive
 }
 
 Rect translated(const Rect& r, const Vec2& t) { return {r.lo + t, r.hi + t}; }
@@ -182,6 +205,76 @@ Contact pair_distance(const Piece& a, const Vec2& t_a, const Piece& b, const Vec
   c.distance = -rr;
   c.point = xy(Xa.getOrigin());
   return c;
+}
+
+double point_segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 d = b - a;
+  const double len2 = d.squaredNorm();
+  const double u = len2 > 0.0 ? std::clamp((p - a).dot(d) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + u * d)).norm();
+}
+
+/// Smallest distance from the vertices of q (shifted by tq) to the edges of polygon p (shifted by tp).
+double vertex_edge_distance(const std::vector<Vec2>& p, const Vec2& tp, const std::vector<Vec2>& q, const Vec2& tq) {
+  double d = kInf;
+  for (size_t i = 0; i < p.size(); ++i)
+    for (const Vec2& v : q) d = std::min(d, point_segment_distance(v + tq, p[i] + tp, p[(i + 1) % p.size()] + tp));
+  return d;
+}
+
+/// +1 if a distance d (m) certainly keeps the clearance c, -1 if it certainly does not, 0 within kTie.
+int verdict(double d, double c) { return d >= c + kTie ? 1 : (d < c - kTie ? -1 : 0); }
+
+/// Largest signed offset of point q from the edge lines of polygon piece p (shifted by tp): the exact
+/// signed distance inside the polygon, a lower bound of the distance outside.
+double line_offset(const Piece& p, const Vec2& tp, const Vec2& q) {
+  double h = -kInf;
+  for (const auto& [n, o] : p.lines) h = std::max(h, n.dot(q - tp) - o);
+  return h;
+}
+
+/// Disc (centre q, radius r) against polygon piece p shifted by tp, clearance c.
+int disc_polygon_verdict(const Vec2& q, double r, const Piece& p, const Vec2& tp, double c) {
+  const double h = line_offset(p, tp, q) - r;
+  if (h >= c + kTie) return 1;  // the lower bound suffices
+  if (h <= -r) return verdict(h, c);  // inside: exact
+  const auto& poly = p.outline.polygons[0];
+  double d = kInf;
+  for (size_t i = 0; i < poly.size(); ++i) d = std::min(d, point_segment_distance(q, poly[i] + tp, poly[(i + 1) % poly.size()] + tp));
+  return verdict(d - r, c);
+}
+
+/// Largest gap along the edge lines of polygon piece p (shifted by tp) to polygon q (shifted by tq).
+double largest_gap(const Piece& p, const Vec2& tp, const Piece& q, const Vec2& tq) {
+  double gap = -kInf;
+  for (const auto& [n, o] : p.lines) {
+    double lo = kInf;
+    for (const Vec2& v : q.outline.polygons[0]) lo = std::min(lo, n.dot(v + tq));
+    gap = std::max(gap, lo - o - n.dot(tp));
+  }
+  return gap;
+}
+
+/// Whether body piece b at t keeps clearance c from obstacle piece o, from their outlines: discs and
+/// convex polygons by the exact planar formulas (polygons: the largest separating-axis gap over both
+/// edge-line sets, which is their exact penetration when they overlap and a lower bound otherwise,
+/// then the smallest vertex-to-edge distance, their exact distance). 0: ask GJK (within kTie, or an
+/// outline these formulas do not cover).
+int outline_verdict(const Piece& b, const Vec2& t, const Piece& o, double c) {
+  const Footprint& fb = b.outline;
+  const Footprint& fo = o.outline;
+  const bool disc_b = fb.polygons.empty() && fb.discs.size() == 1, disc_o = fo.polygons.empty() && fo.discs.size() == 1;
+  const bool poly_b = fb.discs.empty() && b.lines.size() >= 3, poly_o = fo.discs.empty() && o.lines.size() >= 3;
+  if (disc_b && disc_o)
+    return verdict((fb.discs[0].first + t - fo.discs[0].first).norm() - fb.discs[0].second - fo.discs[0].second, c);
+  if (disc_b && poly_o) return disc_polygon_verdict(fb.discs[0].first + t, fb.discs[0].second, o, Vec2::Zero(), c);
+  if (poly_b && disc_o) return disc_polygon_verdict(fo.discs[0].first, fo.discs[0].second, b, t, c);
+  if (!poly_b || !poly_o) return 0;
+  const double gap = std::max(largest_gap(b, t, o, Vec2::Zero()), largest_gap(o, Vec2::Zero(), b, t));
+  if (gap >= c + kTie || gap <= 0.0) return verdict(gap, c);
+  const auto& pb = fb.polygons[0];
+  const auto& po = fo.polygons[0];
+  return verdict(std::min(vertex_edge_distance(pb, t, po, Vec2::Zero()), vertex_edge_distance(po, Vec2::Zero(), pb, t)), c);
 }
 
 /// Uniform grid of bins over rectangles (the obstacle pieces'); bin (i, j) lists, in CSR form, the
@@ -320,13 +413,52 @@ struct CollisionWorld::Impl {
     return out;
   }
 
+  /// Whether body piece b at t keeps the clearance from obstacle piece i (only pieces whose rectangle
+  /// bound is below it can fail: the broad phase of sweep()), GJK only where the outlines cannot tell.
+  bool keeps(const Piece& b, const Vec2& t, const Rect& bb, int i, double clearance) const {
+    const Piece& o = obstacles[i];
+    if (rect_lower_bound(bb, o.box) >= clearance) return true;
+    const int v = outline_verdict(b, t, o, clearance);
+    return v != 0 ? v > 0 : pair_distance(b, t, o, Vec2::Zero()).distance >= clearance;
+  }
+
+  /// Every obstacle piece near `query` (bins, or all of them) while `each` returns true.
+  template <class Each>
+  bool all_near(const Rect& query, double grow, Each each) const {
+    thread_local std::vector<int> near;
+    if (bins.near(query, grow, near)) return std::all_of(near.begin(), near.end(), each);
+    for (size_t i = 0; i < obstacles.size(); ++i)
+      if (!each(static_cast<int>(i))) return false;
+    return true;
+  }
+
+  /// True iff the body at t keeps the clearance from every obstacle: the answer of asking GJK for every
+  /// pair whose rectangle bound is below the clearance, with GJK asked only within kTie.
   bool free(std::span<const Piece> body, const Vec2& t, double clearance) const {
-    bool ok = true;
-    sweep(body, t, [&] { return clearance; }, [&](const Contact& c) {
-      ok = c.distance >= clearance;
-      return ok;
+    for (const Piece& b : body) {
+      const Rect bb = translated(b.box, t);
+      if (!all_near(bb, clearance, [&](int i) { return keeps(b, t, bb, i, clearance); })) return false;
+    }
+    return true;
+  }
+
+  /// free() of the agent at every point, one broad-phase query for all of them: the pieces near the
+  /// points' common rectangle include those near each point, and keeps() filters them per point.
+  void agent_free_many(std::span<const Vec2> points, double clearance, std::span<std::uint8_t> out) const {
+    if (points.empty()) return;
+    Rect all{points[0], points[0]};
+    for (const Vec2& p : points) { all.lo = all.lo.cwiseMin(p); all.hi = all.hi.cwiseMax(p); }
+    thread_local std::vector<int> near_all;
+    near_all.clear();
+    all_near({all.lo + agent.box.lo, all.hi + agent.box.hi}, clearance, [&](int i) {
+      near_all.push_back(i);
+      return true;
     });
-    return ok;
+    for (size_t k = 0; k < points.size(); ++k) {
+      const Rect bb = translated(agent.box, points[k]);
+      out[k] = std::all_of(near_all.begin(), near_all.end(),
+                           [&](int i) { return keeps(agent, points[k], bb, i, clearance); }) ? 1 : 0;
+    }
   }
 };
 
@@ -348,6 +480,7 @@ CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl
   m.agent.core = std::make_unique<btSphereShape>(scene.agent.radius);  // used without margin: a point
   m.agent.radius = scene.agent.radius;
   m.agent.box = {Vec2(-scene.agent.radius, -scene.agent.radius), Vec2(scene.agent.radius, scene.agent.radius)};
+  m.agent.outline.discs.emplace_back(Vec2::Zero(), scene.agent.radius);
   m.object = make_pieces(scene.object.shape, Pose2{}, m.H, -1);
 }
 
@@ -363,6 +496,12 @@ std::vector<Contact> CollisionWorld::agent_contacts(const Vec2& p_WA, double cut
 }
 bool CollisionWorld::agent_free(const Vec2& p_WA, double clearance) const {
   return impl_->free({&impl_->agent, 1}, p_WA, clearance);
+}
+void CollisionWorld::agent_free(std::span<const Vec2> p_WA, double clearance, std::span<std::uint8_t> free) const {
+  if (free.size() != p_WA.size())
+    throw std::invalid_argument("CollisionWorld::agent_free: " + std::to_string(free.size()) + " answers for " +
+                                std::to_string(p_WA.size()) + " points");
+  impl_->agent_free_many(p_WA, clearance, free);
 }
 Contact CollisionWorld::object_nearest(const Vec2& p_WO, double cutoff) const {
   return impl_->nearest(impl_->object, p_WO, cutoff);

@@ -4,8 +4,10 @@
 /// All bodies are vertical prisms resting on the floor, so every query is planar: distances are
 /// horizontal distances between footprints. The agent is its URDF's collision disc, the object its
 /// shape; both translate only. Bounds are not obstacles: callers check Scene::agent_center_bounds().
+#include <cstdint>
 #include <limits>
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "core/scene.h"
@@ -45,6 +47,9 @@ class CollisionWorld final {
   [[nodiscard]] std::vector<Contact> agent_contacts(const Vec2& p_WA, double cutoff) const;
   /// True iff the agent disc at p_WA keeps at least `clearance` (m) from every obstacle.
   [[nodiscard]] bool agent_free(const Vec2& p_WA, double clearance = 0.0) const;
+  /// agent_free(p_WA[i], clearance) for every i, written to free[i] (1 or 0; sizes must match): the
+  /// same answers, with one broad-phase query for all points (cheaper for points close together).
+  void agent_free(std::span<const Vec2> p_WA, double clearance, std::span<std::uint8_t> free) const;
 
   /// The same three queries for the object with its centre at p_WO (carried or resting: the object
   /// only translates, so both are the same query).

@@ -154,19 +154,6 @@ int FeasibilityChecker::esdf_agent(const Vec2& p, double slack) const {
   return 0;
 }
 
-bool FeasibilityChecker::agent_sample_free(const Vec2& p_WA, CheckStats* stats) const {
-  if (!agent_bounds_.contains(p_WA)) return false;
-  if (esdf_) {
-    const int verdict = esdf_agent(p_WA, 0.0);
-    if (verdict != 0) {
-      if (stats) ++stats->esdf_decided;
-      return verdict > 0;
-    }
-  }
-  if (stats) ++stats->bullet_calls;
-  return world_.agent_free(p_WA, clearance_);
-}
-
 int FeasibilityChecker::free_samples(const Vec2& p_WO, int k, CheckStats* stats) const {
   const Vec2 centre = p_WO + anchors_[k];
   const int B = samples();
@@ -183,8 +170,18 @@ int FeasibilityChecker::free_samples(const Vec2& p_WO, int k, CheckStats* stats)
       return B;
     }
   }
+  // The samples inside the bounds go to the collision world together (one broad phase, exact outline
+  // distances: cheaper than an ESDF look-up per sample, measured on a 24 x 24 m maze).
+  thread_local std::vector<Vec2> ask;
+  thread_local std::vector<std::uint8_t> answer;
+  ask.clear();
+  for (const auto& o : offsets_)
+    if (agent_bounds_.contains(centre + o)) ask.push_back(centre + o);
+  if (stats) stats->bullet_calls += static_cast<long long>(ask.size());
+  answer.resize(ask.size());
+  world_.agent_free(ask, clearance_, answer);
   int free = 0;
-  for (const auto& o : offsets_) free += agent_sample_free(centre + o, stats) ? 1 : 0;
+  for (std::uint8_t a : answer) free += a;
   return free;
 }
 

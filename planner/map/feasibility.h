@@ -2,9 +2,10 @@
 /// \file Grasp feasibility scores (paper Eq. 2): phi(q, u) is the fraction of B perturbed grasps
 /// p_b (within epsilon of the anchor u) at which the agent disc, centred at q + p_b, lies inside
 /// Scene::agent_center_bounds() and is collision-free against the static obstacles in Bullet.
-/// An ESDF answers the certain cases (certainly free / certainly colliding, with its guaranteed
-/// error bound), so Bullet is asked only near obstacle boundaries; the answers are identical to
-/// Bullet-only answers (tests/planner/map checks this on every cell of every named scene).
+/// An ESDF answers the certain cases (all B samples of an anchor certainly free / certainly colliding,
+/// the object certainly free / colliding, with its guaranteed error bound), so the collision world is
+/// asked only near obstacle boundaries; the answers are identical to collision-world-only answers
+/// (tests/planner/map checks this on every cell of every named scene).
 #include <cstdint>
 #include <vector>
 
@@ -32,7 +33,7 @@ struct FeasibilityOptions final {
 /// Counters of one or many queries (how often the ESDF decided and how often Bullet was asked).
 struct CheckStats final {
   long long esdf_decided = 0;   ///< agent or object checks decided by the ESDF alone
-  long long bullet_calls = 0;   ///< agent_free / object_free calls to Bullet
+  long long bullet_calls = 0;   ///< checks sent to the collision world (agent or object free, clearance)
   void add(const CheckStats& o) { esdf_decided += o.esdf_decided; bullet_calls += o.bullet_calls; }
 };
 
@@ -69,9 +70,8 @@ class FeasibilityChecker final {
   [[nodiscard]] const std::vector<Vec2>& offsets() const { return offsets_; }
 
  private:
-  /// -1 certainly colliding, +1 certainly free, 0 unknown: agent disc of radius r + slack at p.
+  /// -1 certainly colliding, +1 certainly free, 0 unknown: every agent disc centred within `slack` of p.
   [[nodiscard]] int esdf_agent(const Vec2& p, double slack) const;
-  [[nodiscard]] bool agent_sample_free(const Vec2& p_WA, CheckStats* stats) const;
   /// Lower bound (m) of the object's clearance at p_WO from the ESDF (-inf without an ESDF).
   [[nodiscard]] double object_clearance_bound(const Vec2& p_WO) const;
   /// Exact clearance from Bullet, capped at `cutoff`.

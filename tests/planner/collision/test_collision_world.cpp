@@ -2,6 +2,8 @@
 #include <catch2/catch.hpp>
 
 #include <random>
+#include <span>
+#include <stdexcept>
 #include <thread>
 
 #include "collision/collision_world.h"
@@ -342,4 +344,59 @@ TEST_CASE("mesh object (octagon) vs a rotated box obstacle", "[collision]") {
     }
   }
   CHECK(hits > 50);
+}
+
+TEST_CASE("free checks decided from the outlines answer as GJK does, also at a hair from the clearance",
+          "[collision]") {
+  // agent_free / object_free take the exact planar outline distance unless it lies within 1e-7 m of
+  // the clearance; the distances of agent_nearest / object_nearest are GJK's. Clearances a hair
+  // above and below every GJK distance must give the same verdicts; so must the batched agent_free.
+  std::vector<Obstacle> obs;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.8, 1.8), yaw(-M_PI, M_PI), sz(0.05, 0.8);
+  for (int k = 0; k < 12; ++k) obs.push_back({BoxShape{{sz(rng), 0.3 * sz(rng), 0.4}}, Pose2{u(rng), u(rng), yaw(rng)}});
+  for (int k = 0; k < 6; ++k) obs.push_back({CylinderShape{0.2 * sz(rng), 0.4}, Pose2{u(rng), u(rng), 0.0}});
+  obs.push_back({test::ngon_prism(5, 0.25, 0.5, 0.3), Pose2{0.4, -0.9, 0.7}});
+  for (const Shape& object : {Shape(BoxShape{{0.5, 0.12, 0.1}}), Shape(CylinderShape{0.1, 0.2}),
+                              Shape(test::ngon_prism(7, 0.12, 0.2))}) {
+    const CollisionWorld world(make_scene(obs, object, 0.15));
+    std::uniform_real_distribution<double> q(-2.0, 2.0);
+    std::vector<Vec2> points;
+    std::vector<double> clearances;
+    for (int i = 0; i < 1500; ++i) {
+      const Vec2 p(q(rng), q(rng));
+      INFO("p = " << p.transpose());
+      const double da = world.agent_nearest(p).distance, d_o = world.object_nearest(p).distance;
+      for (double delta : {-1e-6, -2e-7, -1e-7, -5e-8, -1e-9, 0.0, 1e-9, 5e-8, 1e-7, 2e-7, 1e-6}) {
+        if (da + delta >= 0.0) {
+          REQUIRE(world.agent_free(p, da + delta) == (da >= da + delta));
+          points.push_back(p);
+          clearances.push_back(da + delta);
+        }
+        if (d_o + delta >= 0.0) REQUIRE(world.object_free(p, d_o + delta) == (d_o >= d_o + delta));
+      }
+      for (double c : {0.0, 0.004, 0.02}) {
+        REQUIRE(world.agent_free(p, c) == (da >= c));
+        REQUIRE(world.object_free(p, c) == (d_o >= c));
+      }
+    }
+    // Batched: the same answers as one by one, for clusters of points near each other.
+    for (size_t i = 0; i + 16 <= points.size(); i += 16) {
+      const std::span<const Vec2> batch(points.data() + i, 16);
+      std::vector<std::uint8_t> got(16);
+      world.agent_free(batch, clearances[i], got);
+      for (size_t k = 0; k < 16; ++k) REQUIRE(got[k] == (world.agent_free(batch[k], clearances[i]) ? 1 : 0));
+    }
+    std::uniform_real_distribution<double> jitter(-0.05, 0.05);
+    for (int i = 0; i < 300; ++i) {
+      const Vec2 centre(q(rng), q(rng));
+      std::vector<Vec2> near(16);
+      for (Vec2& p : near) p = centre + Vec2(jitter(rng), jitter(rng));
+      std::vector<std::uint8_t> got(16);
+      world.agent_free(near, 0.004, got);
+      for (size_t k = 0; k < 16; ++k) REQUIRE(got[k] == (world.agent_free(near[k], 0.004) ? 1 : 0));
+    }
+    std::vector<std::uint8_t> wrong(3);
+    CHECK_THROWS_AS(world.agent_free(std::span<const Vec2>(points.data(), 2), 0.0, wrong), std::invalid_argument);
+  }
 }
