@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <string>
@@ -82,7 +83,7 @@ nlohmann::json to_json(const MapArgs& args, const Scene& scene, const RegraspPla
   j["regrasp_weight"] = args.map.regrasp_weight;
   j["samples"] = args.map.feasibility.samples;
   j["epsilon"] = args.map.feasibility.epsilon;
-  j["esdf_voxel"] = args.map.use_esdf ? nlohmann::json(args.map.esdf_voxel) : nlohmann::json(nullptr);
+  j["esdf_voxel"] = args.map.use_esdf ? nlohmann::json(map_esdf_voxel(scene, args.map)) : nlohmann::json(nullptr);
   j["found"] = r.found();
   j["path_regrasps"] = r.found() ? count_regrasps(m, r.path) : -1;
   j["path_cost"] = r.found() ? r.state.distance[r.path.front()] : -1.0;
@@ -165,7 +166,7 @@ int run_map(const MapArgs& in) {
   if (!args.graph_picture.empty()) viz::write_graph_picture(scene, r.map, r.path, args.graph_picture);
   if (!args.grasps_picture.empty()) viz::write_grasps_picture(scene, r.grasps, args.grasps_picture);
   if (!args.esdf_picture.empty()) {
-    const Esdf esdf(scene, args.map.esdf_voxel);
+    const Esdf esdf(scene, map_esdf_voxel(scene, args.map));
     viz::write_esdf_picture(scene, esdf, args.esdf_picture);
   }
   return r.min_regrasps >= 0 ? 0 : 1;
@@ -201,7 +202,10 @@ void add_map_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--regrasp-weight", a->map.regrasp_weight,
                   "added to every regrasp edge weight (0: the paper's Eq. 4 weights)")
       ->capture_default_str();
-  cmd->add_option("--esdf-voxel", a->map.esdf_voxel, "voxel of the ESDF pre-filter (m)")->capture_default_str();
+  auto* esdf_voxel = cmd->add_option("--esdf-voxel", a->map.esdf_voxel,
+                                     "voxel of the ESDF pre-filter (m); default: the given one, coarser in scenes so large "
+                                     "that its grid would exceed 1.5M cells (the map is the same for any ESDF voxel)")
+                         ->capture_default_str();
   cmd->add_flag("--no-esdf", a->no_esdf, "ask Bullet for every check (no ESDF pre-filter)");
   cmd->add_flag("--no-grasp-cache", a->no_grasp_cache, kNoGraspCacheHelp);
   cmd->add_option("--seed", a->seed, "seed of the grasp starts, k-means++ and the perturbations")
@@ -217,7 +221,10 @@ void add_map_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--esdf-picture", a->esdf_picture, "ESDF heat map picture (.png or .svg)");
   cmd->add_option("--graph-picture", a->graph_picture, "regrasp sequence over the scene (.png or .svg)");
   cmd->add_option("--grasps-picture", a->grasps_picture, "grasp NLP solutions and anchors (.png or .svg)");
-  cmd->callback([a, &exit_code] { exit_code = run_map(*a); });
+  cmd->callback([a, esdf_voxel, &exit_code] {
+    if (esdf_voxel->count() > 0) a->map.esdf_max_cells = std::numeric_limits<double>::infinity();  // exactly that voxel
+    exit_code = run_map(*a);
+  });
 }
 
 }  // namespace regrasp::cli

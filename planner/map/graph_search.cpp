@@ -4,8 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
-#include <functional>
-#include <queue>
 #include <string>
 
 #include "core/error.h"
@@ -45,32 +43,91 @@ MapState make_state(const RegraspMap& map) {
 }
 
 void compute_weights(const RegraspMap& map, MapState& state) {
+  // -log(min(phi, phi') - eps) is -log(phi_n - eps) of the endpoint n with the smaller phi: one
+  // logarithm per node instead of one per edge, the same values bit for bit.
+  std::vector<double> node_log(state.phi.size());
+  for (size_t n = 0; n < state.phi.size(); ++n) node_log[n] = -std::log(state.phi[n] - map.weight_epsilon);
   state.weight.resize(map.edges.size());
-  for (size_t e = 0; e < map.edges.size(); ++e) state.weight[e] = weight_of(map, state, static_cast<int>(e));
+  for (size_t e = 0; e < map.edges.size(); ++e) {
+    const MapEdge& edge = map.edges[e];
+    if (!state.blocked.empty() && state.blocked[e]) {
+      state.weight[e] = kInf;
+      continue;
+    }
+    const int low = state.phi[edge.b] < state.phi[edge.a] ? edge.b : edge.a;  // std::min(phi_a, phi_b)
+    state.weight[e] = node_log[low] + (edge.regrasp ? map.regrasp_weight : 0.0);
+  }
 }
+
+/// Binary min-heap of node ids keyed by (distance, id) with decrease-key: it pops the nodes in the
+/// same order as a std::priority_queue of (distance, id) pairs with stale entries skipped.
+class NodeHeap final {
+ public:
+  NodeHeap(const std::vector<double>& key, int nodes) : key_(key), pos_(nodes, -1) {}
+  [[nodiscard]] bool empty() const { return heap_.empty(); }
+  /// Inserts n, or moves it up after its key fell.
+  void push_or_decrease(int n) {
+    if (pos_[n] < 0) {
+      pos_[n] = static_cast<int>(heap_.size());
+      heap_.push_back(n);
+    }
+    up(pos_[n]);
+  }
+  int pop() {
+    const int top = heap_.front();
+    pos_[top] = -2;
+    const int last = heap_.back();
+    heap_.pop_back();
+    if (!heap_.empty()) {
+      heap_.front() = last;
+      pos_[last] = 0;
+      down(0);
+    }
+    return top;
+  }
+
+ private:
+  [[nodiscard]] bool less(int a, int b) const { return key_[a] < key_[b] || (key_[a] == key_[b] && a < b); }
+  void place(int i, int n) { heap_[i] = n; pos_[n] = i; }
+  void up(int i) {
+    const int n = heap_[i];
+    while (i > 0 && less(n, heap_[(i - 1) / 2])) { place(i, heap_[(i - 1) / 2]); i = (i - 1) / 2; }
+    place(i, n);
+  }
+  void down(int i) {
+    const int n = heap_[i], size = static_cast<int>(heap_.size());
+    for (int c = 2 * i + 1; c < size; c = 2 * i + 1) {
+      if (c + 1 < size && less(heap_[c + 1], heap_[c])) ++c;
+      if (!less(heap_[c], n)) break;
+      place(i, heap_[c]);
+      i = c;
+    }
+    place(i, n);
+  }
+  const std::vector<double>& key_;
+  std::vector<int> pos_;  ///< index in heap_, -1 never pushed, -2 popped
+  std::vector<int> heap_;
+};
 
 void find_paths(const RegraspMap& map, MapState& state) {
   const int N = static_cast<int>(map.nodes.size());
   state.distance.assign(N, kInf);
   state.next.assign(N, -1);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  NodeHeap heap(state.distance, N);
   for (int g : map.goal_nodes) {
     state.distance[g] = 0.0;
-    heap.emplace(0.0, g);
+    heap.push_or_decrease(g);
   }
   while (!heap.empty()) {
-    const auto [d, n] = heap.top();
-    heap.pop();
-    if (d > state.distance[n]) continue;
+    const int n = heap.pop();
+    const double d = state.distance[n];
     for (int i = map.adjacency_offsets[n]; i < map.adjacency_offsets[n + 1]; ++i) {
-      const int e = map.adjacency[i];
-      const int m = map.edges[e].a == n ? map.edges[e].b : map.edges[e].a;
-      const double dm = d + state.weight[e];
+      const int m = map.adjacency_nodes[i];
+      const double dm = d + state.weight[map.adjacency[i]];
       if (dm < state.distance[m]) {
         state.distance[m] = dm;
         state.next[m] = n;
-        heap.emplace(dm, m);
+        heap.push_or_decrease(m);
       }
     }
   }
@@ -152,8 +209,12 @@ std::vector<char> regrasp_free_to_goal(const RegraspMap& map) {
 }
 
 int min_regrasps(const RegraspMap& map) {
+  // 0-1 BFS (transport 0, regrasp 1). A regrasp joins every pair of nodes of an area, so an area's
+  // regrasp edges are relaxed once, from the first of its nodes to leave the queue: nodes leave in
+  // nondecreasing distance, so no later one of the area could give its other nodes a smaller one.
   const int N = static_cast<int>(map.nodes.size());
   std::vector<int> dist(N, std::numeric_limits<int>::max());
+  std::vector<char> regrasped(map.areas.size(), 0);
   std::deque<int> queue;
   for (int s : map.start_nodes) {
     dist[s] = 0;
@@ -162,13 +223,20 @@ int min_regrasps(const RegraspMap& map) {
   while (!queue.empty()) {
     const int n = queue.front();
     queue.pop_front();
-    for (int i = map.adjacency_offsets[n]; i < map.adjacency_offsets[n + 1]; ++i) {
-      const MapEdge& e = map.edges[map.adjacency[i]];
-      const int m = e.a == n ? e.b : e.a;
-      const int dm = dist[n] + (e.regrasp ? 1 : 0);
-      if (dm < dist[m]) {
-        dist[m] = dm;
-        if (e.regrasp) queue.push_back(m); else queue.push_front(m);
+    for (int i = map.transport_begin(n); i < map.adjacency_offsets[n + 1]; ++i) {
+      const int m = map.adjacency_nodes[i];
+      if (dist[n] < dist[m]) {
+        dist[m] = dist[n];
+        queue.push_front(m);
+      }
+    }
+    const MapArea& area = map.areas[map.nodes[n].area];
+    if (regrasped[map.nodes[n].area]) continue;
+    regrasped[map.nodes[n].area] = 1;
+    for (int m = area.first_node, end = m + std::popcount(area.signature); m < end; ++m) {
+      if (dist[n] + 1 < dist[m]) {
+        dist[m] = dist[n] + 1;
+        queue.push_back(m);
       }
     }
   }

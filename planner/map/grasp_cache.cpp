@@ -205,14 +205,24 @@ bool write_grasp_cache(const fs::path& file, const std::string& key, const Grasp
   }
 }
 
-GraspSet cached_grasps(const CollisionWorld& world, const GraspOptions& options) {
+std::optional<GraspSet> read_cached_grasps(const CollisionWorld& world, const GraspOptions& options) {
   const std::optional<fs::path> dir = grasp_cache_dir(world.scene(), options);
-  if (!dir) return generate_grasps(world, options);
+  if (!dir) return std::nullopt;
   const std::string key = grasp_cache_key(world, options);
-  const fs::path file = grasp_cache_file(*dir, key);
-  if (std::optional<GraspSet> stored = read_grasp_cache(file, key, options.count)) return std::move(*stored);
+  return read_grasp_cache(grasp_cache_file(*dir, key), key, options.count);
+}
+
+bool store_cached_grasps(const CollisionWorld& world, const GraspOptions& options, const GraspSet& set) {
+  const std::optional<fs::path> dir = grasp_cache_dir(world.scene(), options);
+  if (!dir) return false;
+  const std::string key = grasp_cache_key(world, options);
+  return write_grasp_cache(grasp_cache_file(*dir, key), key, set);
+}
+
+GraspSet cached_grasps(const CollisionWorld& world, const GraspOptions& options) {
+  if (std::optional<GraspSet> stored = read_cached_grasps(world, options)) return std::move(*stored);
   GraspSet set = generate_grasps(world, options);
-  (void)write_grasp_cache(file, key, set);
+  (void)store_cached_grasps(world, options, set);
   return set;
 }
 

@@ -42,6 +42,11 @@ inline constexpr int kGraspCacheVersion = 1;
 /// over it, so concurrent runs never see half a file). False if anything failed. Never throws.
 bool write_grasp_cache(const std::filesystem::path& file, const std::string& key, const GraspSet& set);
 
+/// The stored anchors of generate_grasps(world, options), if the cache is on and holds a valid file.
+[[nodiscard]] std::optional<GraspSet> read_cached_grasps(const CollisionWorld& world, const GraspOptions& options);
+/// Stores the result of generate_grasps(world, options) in the cache (if on); false if it could not.
+bool store_cached_grasps(const CollisionWorld& world, const GraspOptions& options, const GraspSet& set);
+
 /// generate_grasps() through the cache: the stored anchors if a valid cache file exists, else
 /// computed (and stored if the folder is writable). Identical results either way.
 [[nodiscard]] GraspSet cached_grasps(const CollisionWorld& world, const GraspOptions& options);

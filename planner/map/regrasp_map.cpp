@@ -2,14 +2,14 @@
 #include "map/regrasp_map.h"
 
 #include <algorithm>
-#include <atomic>
+#include <array>
 #include <bit>
 #include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
-#include <thread>
 
+#include "collision/parallel.h"
 #include "core/error.h"
 #include "map/hash.h"
 
@@ -20,22 +20,6 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-/// Runs work(row, worker) for every row 0..rows-1 on `threads` workers (rows handed out in order).
-template <class Work>
-void parallel_rows(int rows, int threads, const Work& work) {
-  std::atomic<int> next_row{0};
-  auto run = [&](int w) {
-    for (int j = next_row++; j < rows; j = next_row++) work(j, w);
-  };
-  if (threads <= 1) {
-    run(0);
-    return;
-  }
-  std::vector<std::thread> pool;
-  for (int w = 0; w < threads; ++w) pool.emplace_back(run, w);
-  for (auto& t : pool) t.join();
-}
-
 /// Fills counts and the object-free flags of all cells, rows handed out to `threads` workers.
 /// Every cell is computed independently, so the result does not depend on the thread count.
 void compute_scores(const FeasibilityChecker& checker, const MapGrid& grid, int threads,
@@ -44,7 +28,7 @@ void compute_scores(const FeasibilityChecker& checker, const MapGrid& grid, int 
   counts.assign(static_cast<size_t>(grid.cells()) * K, 0);
   free.assign(grid.cells(), 0);
   std::vector<CheckStats> worker_stats(threads);
-  parallel_rows(grid.ny, threads, [&](int j, int w) {
+  parallel_items(grid.ny, threads, [&](int j, int w) {
     for (int i = 0; i < grid.nx; ++i) {
       const int cell = j * grid.nx + i;
       const Vec2 p = grid.center(cell);
@@ -63,7 +47,7 @@ void compute_links(const FeasibilityChecker& checker, const MapGrid& grid, int t
                    CheckStats& stats) {
   links.assign(grid.cells(), 0);
   std::vector<CheckStats> worker_stats(threads);
-  parallel_rows(grid.ny, threads, [&](int j, int w) {
+  parallel_items(grid.ny, threads, [&](int j, int w) {
     for (int i = 0; i < grid.nx; ++i) {
       const int c = j * grid.nx + i;
       if (!sig[c]) continue;
@@ -76,6 +60,178 @@ void compute_links(const FeasibilityChecker& checker, const MapGrid& grid, int t
     }
   });
   for (const auto& s : worker_stats) stats.add(s);
+}
+
+/// Step 2: signatures e(q) (bit k iff counts >= alpha * B) and the cell classes: kCellBlocked,
+/// kCellNoGrasp, or kUnlabelled for cells with a signature (labelled by segment_areas()).
+constexpr int kUnlabelled = -3;
+
+std::vector<std::uint64_t> signatures(const std::vector<char>& free, double alpha, RegraspMap& map) {
+  const int K = map.grasps();
+  const int min_count = static_cast<int>(std::ceil(alpha * map.samples - 1e-9));
+  std::vector<std::uint64_t> sig(free.size(), 0);
+  map.cell_area.assign(free.size(), kCellBlocked);
+  for (size_t c = 0; c < free.size(); ++c) {
+    if (!free[c]) continue;
+    ++map.stats.free_cells;
+    const std::uint8_t* counts = &map.counts[c * K];
+    for (int k = 0; k < K; ++k)
+      if (counts[k] >= min_count) sig[c] |= 1ull << k;
+    map.cell_area[c] = sig[c] ? kUnlabelled : kCellNoGrasp;
+  }
+  return sig;
+}
+
+/// The linked 4-neighbours of cell c (-1 where there is none).
+std::array<int, 4> linked_neighbours(const MapGrid& g, const std::vector<std::uint8_t>& links, int c) {
+  const int i = c % g.nx, j = c / g.nx;
+  return {i > 0 && (links[c - 1] & 1) ? c - 1 : -1, (links[c] & 1) ? c + 1 : -1,
+          j > 0 && (links[c - g.nx] & 2) ? c - g.nx : -1, (links[c] & 2) ? c + g.nx : -1};
+}
+
+/// Cells, mean phi per grasp of the signature, centroid and goal flag of an area with `cells`.
+void describe_area(const RegraspMap& map, const Rect& goal, MapArea& area) {
+  const MapGrid& g = map.grid;
+  std::sort(area.cells.begin(), area.cells.end());
+  area.phi.assign(map.grasps(), 0.0);
+  for (int c : area.cells) {
+    area.centroid += g.center(c);
+    area.goal = area.goal || goal.contains(g.center(c));
+    for (int k = 0; k < map.grasps(); ++k)
+      if ((area.signature >> k) & 1u) area.phi[k] += map.phi(c, k);
+  }
+  const double n = static_cast<double>(area.cells.size());
+  area.centroid /= n;
+  for (double& p : area.phi) p /= n;
+}
+
+/// Step 3: areas = 4-connected components (over links) of cells with equal non-empty signatures,
+/// numbered in the order of their lowest cell.
+void segment_areas(const std::vector<std::uint64_t>& sig, const Rect& goal, RegraspMap& map) {
+  const MapGrid& g = map.grid;
+  std::vector<int> stack;
+  for (int c0 = 0; c0 < g.cells(); ++c0) {
+    if (map.cell_area[c0] != kUnlabelled) continue;
+    const int id = static_cast<int>(map.areas.size());
+    MapArea area;
+    area.signature = sig[c0];
+    map.cell_area[c0] = id;
+    stack.assign(1, c0);
+    while (!stack.empty()) {
+      const int c = stack.back();
+      stack.pop_back();
+      area.cells.push_back(c);
+      for (int n : linked_neighbours(g, map.links, c)) {
+        if (n >= 0 && map.cell_area[n] == kUnlabelled && sig[n] == area.signature) {
+          map.cell_area[n] = id;
+          stack.push_back(n);
+        }
+      }
+    }
+    describe_area(map, goal, area);
+    map.areas.push_back(std::move(area));
+  }
+}
+
+/// Pairs (a < b) of different areas that share a linked cell side, sorted, without repeats.
+std::vector<std::pair<int, int>> adjacent_areas(const RegraspMap& map) {
+  const MapGrid& g = map.grid;
+  std::vector<std::pair<int, int>> adjacent;
+  auto add = [&](int a, int c) {
+    if (map.cell_area[c] != a) adjacent.emplace_back(std::min(a, map.cell_area[c]), std::max(a, map.cell_area[c]));
+  };
+  for (int c = 0; c < g.cells(); ++c) {
+    const int a = map.cell_area[c];
+    if (a < 0) continue;
+    if (map.links[c] & 1) add(a, c + 1);
+    if (map.links[c] & 2) add(a, c + g.nx);
+  }
+  std::sort(adjacent.begin(), adjacent.end());
+  adjacent.erase(std::unique(adjacent.begin(), adjacent.end()), adjacent.end());
+  return adjacent;
+}
+
+/// Step 4: nodes (area, grasp), regrasp edges inside each area, transport edges between adjacent
+/// areas for their common grasps, area neighbours.
+void build_graph(RegraspMap& map) {
+  const int K = map.grasps();
+  size_t regrasp_edges = 0, nodes = 0;
+  for (const MapArea& area : map.areas) nodes += std::popcount(area.signature);
+  map.nodes.reserve(nodes);
+  for (int a = 0; a < static_cast<int>(map.areas.size()); ++a) {
+    map.areas[a].first_node = static_cast<int>(map.nodes.size());
+    const int count = std::popcount(map.areas[a].signature);
+    regrasp_edges += static_cast<size_t>(count) * (count - 1) / 2;
+    for (int k = 0; k < K; ++k)
+      if ((map.areas[a].signature >> k) & 1u) map.nodes.push_back({a, k});
+  }
+  const std::vector<std::pair<int, int>> adjacent = adjacent_areas(map);
+  size_t transport_edges = 0;
+  for (const auto& [a, b] : adjacent)
+    transport_edges += std::popcount(map.areas[a].signature & map.areas[b].signature);
+  map.edges.reserve(regrasp_edges + transport_edges);
+  for (const MapArea& area : map.areas) {
+    const int count = std::popcount(area.signature);
+    for (int x = 0; x < count; ++x)
+      for (int y = x + 1; y < count; ++y) map.edges.push_back({area.first_node + x, area.first_node + y, true});
+  }
+  for (const auto& [a, b] : adjacent) {
+    map.areas[a].neighbours.push_back(b);
+    map.areas[b].neighbours.push_back(a);
+    const std::uint64_t common = map.areas[a].signature & map.areas[b].signature;
+    for (int k = 0; k < K; ++k)
+      if ((common >> k) & 1u) map.edges.push_back({map.node_of(a, k), map.node_of(b, k), false});
+  }
+  for (auto& area : map.areas) std::sort(area.neighbours.begin(), area.neighbours.end());
+}
+
+/// The CSR adjacency (edge ids per node) of map.edges.
+void build_adjacency(RegraspMap& map) {
+  const int N = static_cast<int>(map.nodes.size());
+  map.adjacency_offsets.assign(N + 1, 0);
+  for (const auto& e : map.edges) { ++map.adjacency_offsets[e.a + 1]; ++map.adjacency_offsets[e.b + 1]; }
+  for (int n = 0; n < N; ++n) map.adjacency_offsets[n + 1] += map.adjacency_offsets[n];
+  map.adjacency.resize(map.adjacency_offsets[N]);
+  map.adjacency_nodes.resize(map.adjacency_offsets[N]);
+  std::vector<int> fill(map.adjacency_offsets.begin(), map.adjacency_offsets.end() - 1);
+  for (int e = 0; e < static_cast<int>(map.edges.size()); ++e) {
+    const MapEdge& edge = map.edges[e];
+    map.adjacency_nodes[fill[edge.a]] = edge.b;
+    map.adjacency[fill[edge.a]++] = e;
+    map.adjacency_nodes[fill[edge.b]] = edge.a;
+    map.adjacency[fill[edge.b]++] = e;
+  }
+}
+
+/// Area of the cell containing p, else the nearest of its 8 neighbours that is in an area; -1 if none.
+int start_area_of(const RegraspMap& map, const Vec2& p) {
+  const MapGrid& g = map.grid;
+  const int start_cell = g.cell_at(p);
+  if (start_cell < 0) return -1;
+  if (map.cell_area[start_cell] >= 0) return map.cell_area[start_cell];
+  int area = -1;
+  double best = std::numeric_limits<double>::infinity();
+  const int i0 = start_cell % g.nx, j0 = start_cell / g.nx;
+  for (int dj = -1; dj <= 1; ++dj) {
+    for (int di = -1; di <= 1; ++di) {
+      const int i = i0 + di, j = j0 + dj;
+      if (i < 0 || j < 0 || i >= g.nx || j >= g.ny) continue;
+      const int c = j * g.nx + i;
+      const double d = (g.center(c) - p).squaredNorm();
+      if (map.cell_area[c] >= 0 && d < best) { best = d; area = map.cell_area[c]; }
+    }
+  }
+  return area;
+}
+
+/// Step 5: the start area and nodes, and the goal nodes.
+void find_start_and_goal(const Scene& scene, RegraspMap& map) {
+  map.start_area = start_area_of(map, scene.object.start);
+  if (map.start_area >= 0)
+    for (int k = 0; k < map.grasps(); ++k)
+      if (const int n = map.node_of(map.start_area, k); n >= 0) map.start_nodes.push_back(n);
+  for (int n = 0; n < static_cast<int>(map.nodes.size()); ++n)
+    if (map.areas[map.nodes[n].area].goal) map.goal_nodes.push_back(n);
 }
 
 }  // namespace
@@ -127,12 +283,7 @@ int RegraspMap::node_of(int area, int k) const {
 }
 
 std::vector<int> RegraspMap::neighbours(int node) const {
-  std::vector<int> out;
-  for (int i = adjacency_offsets[node]; i < adjacency_offsets[node + 1]; ++i) {
-    const MapEdge& e = edges[adjacency[i]];
-    out.push_back(e.a == node ? e.b : e.a);
-  }
-  return out;
+  return {adjacency_nodes.begin() + adjacency_offsets[node], adjacency_nodes.begin() + adjacency_offsets[node + 1]};
 }
 
 Vec2 RegraspMap::placement(int area, int ka, int kb, const Rect* in_goal) const {
@@ -182,131 +333,23 @@ RegraspMap build_regrasp_map(const CollisionWorld& world, const Esdf* esdf,
   // 1. Scores phi(q, u_k) for every cell.
   auto t0 = std::chrono::steady_clock::now();
   const FeasibilityChecker checker(world, anchors, options.feasibility, esdf);
-  int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
-  threads = std::clamp(threads, 1, std::max(1, g.ny));
+  const int threads = resolve_threads(options.threads, g.ny);
   std::vector<char> free;
   compute_scores(checker, g, threads, map.counts, free, map.stats.checks);
   map.stats.scores_s = seconds_since(t0);
 
-  // 2. Signatures and segmentation: 4-connected components of equal non-empty signatures.
+  // 2.-3. Signatures, links between cells with a grasp, and areas.
   t0 = std::chrono::steady_clock::now();
-  const int min_count = static_cast<int>(std::ceil(options.alpha * map.samples - 1e-9));
-  std::vector<std::uint64_t> sig(g.cells(), 0);
-  map.cell_area.assign(g.cells(), kCellBlocked);
-  for (int c = 0; c < g.cells(); ++c) {
-    if (!free[c]) continue;
-    ++map.stats.free_cells;
-    for (int k = 0; k < K; ++k)
-      if (map.counts[static_cast<size_t>(c) * K + k] >= min_count) sig[c] |= 1ull << k;
-    map.cell_area[c] = sig[c] ? -3 : kCellNoGrasp;  // -3: not yet labelled
-  }
+  const std::vector<std::uint64_t> sig = signatures(free, options.alpha, map);
   compute_links(checker, g, threads, sig, map.links, map.stats.checks);
-  const std::vector<std::uint8_t>& links = map.links;
-  std::vector<int> stack;
-  for (int c0 = 0; c0 < g.cells(); ++c0) {
-    if (map.cell_area[c0] != -3) continue;
-    const int id = static_cast<int>(map.areas.size());
-    MapArea area;
-    area.signature = sig[c0];
-    map.cell_area[c0] = id;
-    stack.assign(1, c0);
-    while (!stack.empty()) {
-      const int c = stack.back();
-      stack.pop_back();
-      area.cells.push_back(c);
-      const int i = c % g.nx, j = c / g.nx;
-      const int nb[4] = {i > 0 && (links[c - 1] & 1) ? c - 1 : -1, (links[c] & 1) ? c + 1 : -1,
-                         j > 0 && (links[c - g.nx] & 2) ? c - g.nx : -1, (links[c] & 2) ? c + g.nx : -1};
-      for (int n : nb) {
-        if (n >= 0 && map.cell_area[n] == -3 && sig[n] == area.signature) {
-          map.cell_area[n] = id;
-          stack.push_back(n);
-        }
-      }
-    }
-    std::sort(area.cells.begin(), area.cells.end());
-    area.phi.assign(K, 0.0);
-    for (int c : area.cells) {
-      area.centroid += g.center(c);
-      area.goal = area.goal || scene.goal.contains(g.center(c));
-      for (int k = 0; k < K; ++k)
-        if ((area.signature >> k) & 1u) area.phi[k] += map.phi(c, k);
-    }
-    const double n = static_cast<double>(area.cells.size());
-    area.centroid /= n;
-    for (double& p : area.phi) p /= n;
-    map.areas.push_back(std::move(area));
-  }
+  segment_areas(sig, scene.goal, map);
   map.stats.segment_s = seconds_since(t0);
 
-  // 3. Graph: nodes (area, grasp); regrasp edges inside an area, transport edges between adjacent
-  // areas for their common grasps.
+  // 4.-5. Graph, start and goal nodes.
   t0 = std::chrono::steady_clock::now();
-  for (int a = 0; a < static_cast<int>(map.areas.size()); ++a) {
-    map.areas[a].first_node = static_cast<int>(map.nodes.size());
-    for (int k = 0; k < K; ++k)
-      if ((map.areas[a].signature >> k) & 1u) map.nodes.push_back({a, k});
-  }
-  std::vector<std::pair<int, int>> adjacent;
-  for (int c = 0; c < g.cells(); ++c) {
-    const int a = map.cell_area[c];
-    if (a < 0) continue;
-    if ((links[c] & 1) && map.cell_area[c + 1] != a)
-      adjacent.emplace_back(std::min(a, map.cell_area[c + 1]), std::max(a, map.cell_area[c + 1]));
-    if ((links[c] & 2) && map.cell_area[c + g.nx] != a)
-      adjacent.emplace_back(std::min(a, map.cell_area[c + g.nx]), std::max(a, map.cell_area[c + g.nx]));
-  }
-  std::sort(adjacent.begin(), adjacent.end());
-  adjacent.erase(std::unique(adjacent.begin(), adjacent.end()), adjacent.end());
-  for (int a = 0; a < static_cast<int>(map.areas.size()); ++a) {  // regrasp edges
-    const int first = map.areas[a].first_node;
-    const int count = std::popcount(map.areas[a].signature);
-    for (int x = 0; x < count; ++x)
-      for (int y = x + 1; y < count; ++y) map.edges.push_back({first + x, first + y, true});
-  }
-  for (const auto& [a, b] : adjacent) {  // transport edges
-    map.areas[a].neighbours.push_back(b);
-    map.areas[b].neighbours.push_back(a);
-    const std::uint64_t common = map.areas[a].signature & map.areas[b].signature;
-    for (int k = 0; k < K; ++k)
-      if ((common >> k) & 1u) map.edges.push_back({map.node_of(a, k), map.node_of(b, k), false});
-  }
-  for (auto& area : map.areas) std::sort(area.neighbours.begin(), area.neighbours.end());
-  const int N = static_cast<int>(map.nodes.size());
-  map.adjacency_offsets.assign(N + 1, 0);
-  for (const auto& e : map.edges) { ++map.adjacency_offsets[e.a + 1]; ++map.adjacency_offsets[e.b + 1]; }
-  for (int n = 0; n < N; ++n) map.adjacency_offsets[n + 1] += map.adjacency_offsets[n];
-  map.adjacency.resize(map.adjacency_offsets[N]);
-  std::vector<int> fill(map.adjacency_offsets.begin(), map.adjacency_offsets.end() - 1);
-  for (int e = 0; e < static_cast<int>(map.edges.size()); ++e) {
-    map.adjacency[fill[map.edges[e].a]++] = e;
-    map.adjacency[fill[map.edges[e].b]++] = e;
-  }
-
-  // Start and goal nodes.
-  const int start_cell = g.cell_at(scene.object.start);
-  if (start_cell >= 0) {
-    map.start_area = map.cell_area[start_cell];
-    if (map.start_area < 0) {  // nearest of the 8 neighbours that lies in an area
-      double best = std::numeric_limits<double>::infinity();
-      const int i0 = start_cell % g.nx, j0 = start_cell / g.nx;
-      for (int dj = -1; dj <= 1; ++dj) {
-        for (int di = -1; di <= 1; ++di) {
-          const int i = i0 + di, j = j0 + dj;
-          if (i < 0 || j < 0 || i >= g.nx || j >= g.ny) continue;
-          const int c = j * g.nx + i;
-          const double d = (g.center(c) - scene.object.start).squaredNorm();
-          if (map.cell_area[c] >= 0 && d < best) { best = d; map.start_area = map.cell_area[c]; }
-        }
-      }
-      if (map.start_area < 0) map.start_area = -1;
-    }
-  }
-  if (map.start_area >= 0)
-    for (int k = 0; k < K; ++k)
-      if (const int n = map.node_of(map.start_area, k); n >= 0) map.start_nodes.push_back(n);
-  for (int n = 0; n < N; ++n)
-    if (map.areas[map.nodes[n].area].goal) map.goal_nodes.push_back(n);
+  build_graph(map);
+  build_adjacency(map);
+  find_start_and_goal(scene, map);
   map.stats.graph_s = seconds_since(t0);
   return map;
 }

@@ -7,6 +7,7 @@
 /// (area, grasp) nodes with regrasp edges (same area, different grasps) and transport edges (same
 /// grasp, adjacent areas). Immutable once built; the mutable weights and goal distances of a query
 /// live in MapState (graph_search.h), Pinocchio style: algo(map, state, ...).
+#include <bit>
 #include <cstdint>
 #include <chrono>
 #include <vector>
@@ -53,7 +54,15 @@ struct MapOptions final {
   /// area where the grasp is barely feasible (-log(0.5) = 0.7), gives the fewest regrasps on the
   /// named scenes but Maze1 (2 vs 1). Refinement attempts cost per regrasp, hence the default.
   double regrasp_weight = 1.0;
-  double esdf_voxel = 0.01;  ///< ESDF voxel (m) of the pre-filter
+  /// ESDF voxel (m) of the pre-filter, at least (see esdf_max_cells). Never changes the map (the ESDF
+  /// only decides what it can prove; the rest goes to the collision world), only the time: 0.02 was
+  /// the fastest on a 24 x 24 m maze (ESDF 0.12 s CPU + scores; 0.01: 0.47 s + scores), once the
+  /// collision world's free checks became cheap (collision_world.cpp).
+  double esdf_voxel = 0.02;
+  /// The ESDF voxel grows beyond esdf_voxel until the ESDF grid has at most this many cells (> 0):
+  /// in a 60 x 60 m scene of walls the ESDF at 0.02 m (9.2M cells) took 0.76 s CPU, at 0.05 m (1.5M
+  /// cells) 0.12 s, for 0.04 s more of scores. map_esdf_voxel() gives the voxel used.
+  double esdf_max_cells = 1.5e6;
   bool use_esdf = true;      ///< false: every check goes to Bullet (for tests)
   int threads = 0;           ///< score threads; 0 = std::thread::hardware_concurrency()
   /// find_regrasp_plans throws TimeLimitReached when a level would start after this time.
@@ -120,8 +129,11 @@ struct RegraspMap final {
   std::vector<MapArea> areas;
   std::vector<MapNode> nodes;        ///< ordered by area, then grasp
   std::vector<MapEdge> edges;
-  std::vector<int> adjacency_offsets;  ///< CSR: edges of node n are adjacency[offsets[n]..offsets[n+1])
+  /// CSR: edges of node n are adjacency[offsets[n]..offsets[n+1]), ascending. All regrasp edges come
+  /// before all transport edges in `edges`, so a node's regrasp edges come first (transport_begin()).
+  std::vector<int> adjacency_offsets;
   std::vector<int> adjacency;          ///< edge ids
+  std::vector<int> adjacency_nodes;    ///< per entry of `adjacency`: the node at the edge's other end
   int start_area = -1;               ///< area of the object start (-1 if none)
   std::vector<int> start_nodes;      ///< (start_area, u) for u in its signature
   std::vector<int> goal_nodes;       ///< nodes of goal areas
@@ -138,6 +150,10 @@ struct RegraspMap final {
   [[nodiscard]] double area_phi(int area, int k) const { return areas[area].phi[k]; }
   /// Node (area, k), or -1 if k is not in the area's signature.
   [[nodiscard]] int node_of(int area, int k) const;
+  /// Index into `adjacency` of the first transport edge of `node` (its popcount - 1 regrasp edges precede).
+  [[nodiscard]] int transport_begin(int node) const {
+    return adjacency_offsets[node] + std::popcount(areas[nodes[node].area].signature) - 1;
+  }
   /// Node ids adjacent to `node` (over regrasp and transport edges).
   [[nodiscard]] std::vector<int> neighbours(int node) const;
   /// A good place for the object in `area` to use grasps ka and kb (ka == kb: one grasp): the cell

@@ -3,8 +3,10 @@
 
 #include <chrono>
 #include <cmath>
+#include <exception>
 #include <optional>
 #include <string>
+#include <thread>
 
 #include "core/error.h"
 #include "map/grasp_cache.h"
@@ -16,7 +18,31 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+MapLevel level_of(const RegraspMap& map, double voxel, bool path) {
+  MapLevel level;
+  level.voxel = voxel;
+  level.cells = map.grid.cells();
+  level.free_cells = map.stats.free_cells;
+  level.areas = static_cast<int>(map.areas.size());
+  level.nodes = static_cast<int>(map.nodes.size());
+  level.edges = static_cast<int>(map.edges.size());
+  level.path = path;
+  level.stats = map.stats;
+  return level;
+}
+
 }  // namespace
+
+double map_esdf_voxel(const Scene& scene, const MapOptions& options) {
+  double v = options.esdf_voxel;
+  if (!(v > 0.0) || !std::isfinite(v) || !(options.esdf_max_cells > 0.0)) return v;  // check_map_options says why
+  const Vec2 size = scene.bounds.size();
+  auto cells = [&](double voxel) { return (std::ceil(size.x() / voxel) + 4) * (std::ceil(size.y() / voxel) + 4); };
+  if (cells(v) > options.esdf_max_cells)  // start near the answer, then step up
+    v = std::max(v, std::sqrt(size.x() * size.y() / options.esdf_max_cells));
+  while (cells(v) > options.esdf_max_cells && std::isfinite(v)) v *= 1.01;
+  return v;
+}
 
 void check_map_options(const Scene& scene, const MapOptions& options) {
   if (!(options.voxel > 0.0) || !std::isfinite(options.voxel))
@@ -26,7 +52,9 @@ void check_map_options(const Scene& scene, const MapOptions& options) {
                      " must be a positive length (m); pass --min-voxel 0.0125");
   check_score_options(options);
   (void)make_grid(scene, options.voxel);
-  if (options.use_esdf) (void)check_esdf_size(scene, options.esdf_voxel);
+  if (!(options.esdf_max_cells > 0.0))
+    throw InputError("map: ESDF max cells = " + std::to_string(options.esdf_max_cells) + " must be > 0");
+  if (options.use_esdf) (void)check_esdf_size(scene, map_esdf_voxel(scene, options));
 }
 
 RegraspPlans find_regrasp_plans(const CollisionWorld& world, const Esdf* esdf, const GraspSet& grasps,
@@ -42,30 +70,24 @@ RegraspPlans find_regrasp_plans(const CollisionWorld& world, const Esdf* esdf, c
                              " m; raise --time-limit or pass a larger --min-voxel");
     RegraspMap map = build_regrasp_map(world, esdf, grasps.anchors, v, options);
     const auto t1 = std::chrono::steady_clock::now();
-    MapState state = make_state(map);
-    const int start = best_start_node(map, state);
-    out.timings.search_s += seconds_since(t1);
+    // The fewest regrasps first: >= 0 iff a start node reaches a goal node, so the weighted search
+    // (make_state, the best path) runs on the final level only.
+    const int regrasps = min_regrasps(map);
+    const bool last = regrasps >= 0 || 0.5 * v < options.min_voxel * (1.0 - 1e-9);
+    out.levels.push_back(level_of(map, v, regrasps >= 0));
     out.timings.scores_s += map.stats.scores_s;
     out.timings.segment_s += map.stats.segment_s;
     out.timings.graph_s += map.stats.graph_s;
-    MapLevel level;
-    level.voxel = v;
-    level.cells = map.grid.cells();
-    level.free_cells = map.stats.free_cells;
-    level.areas = static_cast<int>(map.areas.size());
-    level.nodes = static_cast<int>(map.nodes.size());
-    level.edges = static_cast<int>(map.edges.size());
-    level.path = start >= 0;
-    level.stats = map.stats;
-    out.levels.push_back(level);
-    out.path = start >= 0 ? path_to_goal(map, state, start) : std::vector<int>{};
-    out.map = std::move(map);
-    out.state = std::move(state);
-    const auto t2 = std::chrono::steady_clock::now();
-    out.min_regrasps = min_regrasps(out.map);
-    out.timings.search_s += seconds_since(t2);
+    if (last) {
+      out.state = make_state(map);
+      const int start = best_start_node(map, out.state);
+      out.path = start >= 0 ? path_to_goal(map, out.state, start) : std::vector<int>{};
+      out.map = std::move(map);
+      out.min_regrasps = regrasps;
+    }
+    out.timings.search_s += seconds_since(t1);
     out.timings.final_level_s = seconds_since(t0);
-    if (out.found() || 0.5 * v < options.min_voxel * (1.0 - 1e-9)) break;
+    if (last) break;
   }
   out.timings.total_s = seconds_since(start_time);
   return out;
@@ -76,13 +98,40 @@ RegraspPlans find_regrasp_plans(const CollisionWorld& world, const GraspOptions&
   // Sizes first, before any expensive work: the first map level and the ESDF grid.
   check_map_options(world.scene(), options);
   const auto t0 = std::chrono::steady_clock::now();
-  GraspSet grasps = cached_grasps(world, grasp_options);
-  const double grasps_s = seconds_since(t0);
-  const auto t1 = std::chrono::steady_clock::now();
   std::optional<Esdf> esdf;
-  if (options.use_esdf) esdf.emplace(world.scene(), options.esdf_voxel);
-  const double esdf_s = seconds_since(t1);
-  RegraspPlans out = find_regrasp_plans(world, esdf ? &*esdf : nullptr, grasps, options);
+  double esdf_s = 0.0;
+  auto build_esdf = [&](int threads) {
+    const auto t1 = std::chrono::steady_clock::now();
+    if (options.use_esdf) esdf.emplace(world.scene(), map_esdf_voxel(world.scene(), options), threads);
+    esdf_s = seconds_since(t1);
+  };
+  std::optional<GraspSet> grasps = read_cached_grasps(world, grasp_options);
+  double grasps_s = seconds_since(t0);
+  if (grasps) {
+    build_esdf(options.threads);
+  } else {
+    // The ESDF does not depend on the anchors: one thread builds it while this one runs the grasp
+    // NLPs (Ipopt stays on the calling thread: it is not thread-safe).
+    std::exception_ptr esdf_error;
+    std::thread esdf_thread([&] {
+      try {
+        build_esdf(1);
+      } catch (...) {
+        esdf_error = std::current_exception();
+      }
+    });
+    try {
+      grasps = generate_grasps(world, grasp_options);
+    } catch (...) {
+      esdf_thread.join();
+      throw;
+    }
+    grasps_s = seconds_since(t0);
+    esdf_thread.join();
+    if (esdf_error) std::rethrow_exception(esdf_error);
+    (void)store_cached_grasps(world, grasp_options, *grasps);
+  }
+  RegraspPlans out = find_regrasp_plans(world, esdf ? &*esdf : nullptr, *grasps, options);
   out.timings.grasps_s = grasps_s;
   out.timings.esdf_s = esdf_s;
   out.timings.total_s = seconds_since(t0);

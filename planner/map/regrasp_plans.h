@@ -26,7 +26,7 @@ struct MapLevel final {
 /// Wall times (s). scores/segment/graph are summed over all levels; `final_*` is the last level.
 struct MapTimings final {
   double grasps_s = 0.0;
-  double esdf_s = 0.0;
+  double esdf_s = 0.0;       ///< built while the grasps are computed (not cached): total_s < the sum
   double scores_s = 0.0;
   double segment_s = 0.0;
   double graph_s = 0.0;
@@ -47,6 +47,10 @@ struct RegraspPlans final {
   [[nodiscard]] bool found() const { return !path.empty(); }
 };
 
+/// The ESDF voxel of a scene's map: options.esdf_voxel, raised (by factors of 1.01) until the ESDF
+/// grid has at most options.esdf_max_cells cells.
+[[nodiscard]] double map_esdf_voxel(const Scene& scene, const MapOptions& options);
+
 /// Checks the options and the sizes of the first map level and of the ESDF grid (cheap: no grid is
 /// built). Throws InputError naming the scene file and key, or the option, when they cannot work.
 void check_map_options(const Scene& scene, const MapOptions& options);
@@ -55,8 +59,9 @@ void check_map_options(const Scene& scene, const MapOptions& options);
 /// on bad options (voxel <= 0, alpha outside (0, 1], ...), TimeLimitReached past options.deadline.
 [[nodiscard]] RegraspPlans find_regrasp_plans(const CollisionWorld& world, const Esdf* esdf,
                                               const GraspSet& grasps, const MapOptions& options);
-/// Algorithm 1 from scratch: the anchors (cached_grasps: from the grasp cache unless
-/// grasp_options.cache is off) and (if options.use_esdf) the ESDF, timing both.
+/// Algorithm 1 from scratch: the anchors (from the grasp cache, grasp_cache.h, unless
+/// grasp_options.cache is off; else computed, while a second thread builds the ESDF) and the ESDF
+/// (if options.use_esdf), timing both.
 [[nodiscard]] RegraspPlans find_regrasp_plans(const CollisionWorld& world, const GraspOptions& grasp_options,
                                               const MapOptions& options);
 

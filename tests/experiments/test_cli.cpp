@@ -168,7 +168,7 @@ TEST_CASE("map of a mesh object finishes quickly; --time-limit is honoured", "[c
   CHECK(run("map scenes/test/mesh_object.yaml --time-limit -1").code == 2);
 }
 
-TEST_CASE("map: the grasp cache beside the scene gives the same map; --no-grasp-cache skips it", "[cli][cache]") {
+TEST_CASE("map: the grasp cache beside the scene gives the same map, --no-grasp-cache skips it", "[cli][cache]") {
   // The suite points REGRASP_GRASP_CACHE into the build tree; here it is unset to test the default place.
   regrasp::test::TempDir dir;
   std::string scene = slurp(regrasp::test::source("scenes/tunnel.yaml"));

@@ -4,7 +4,10 @@
 
 #include <bit>
 #include <cmath>
+#include <deque>
+#include <functional>
 #include <limits>
+#include <queue>
 
 #include "collision/collision_world.h"
 #include "collision/esdf.h"
@@ -296,4 +299,131 @@ TEST_CASE("bad map options are rejected with a message", "[map]") {
   o.alpha = 0.5;
   o.feasibility.samples = 300;
   CHECK_THROWS_WITH(build_regrasp_map(f.world, &f.esdf, f.grasps.anchors, 0.1, o), Catch::Contains("[1, 255]"));
+}
+
+namespace {
+
+/// The textbook versions of the sped-up searches, for bit-for-bit comparisons.
+std::vector<double> reference_weights(const RegraspMap& map, const MapState& state) {
+  std::vector<double> w(map.edges.size());
+  for (size_t e = 0; e < map.edges.size(); ++e) {
+    const MapEdge& edge = map.edges[e];
+    w[e] = !state.blocked.empty() && state.blocked[e]
+               ? std::numeric_limits<double>::infinity()
+               : -std::log(std::min(state.phi[edge.a], state.phi[edge.b]) - map.weight_epsilon) +
+                     (edge.regrasp ? map.regrasp_weight : 0.0);
+  }
+  return w;
+}
+
+/// Dijkstra with a std::priority_queue of (distance, node) and stale entries skipped.
+std::pair<std::vector<double>, std::vector<int>> reference_paths(const RegraspMap& map, const MapState& state) {
+  const size_t N = map.nodes.size();
+  std::vector<double> dist(N, std::numeric_limits<double>::infinity());
+  std::vector<int> next(N, -1);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<>> heap;
+  for (int g : map.goal_nodes) { dist[g] = 0.0; heap.emplace(0.0, g); }
+  while (!heap.empty()) {
+    const auto [d, n] = heap.top();
+    heap.pop();
+    if (d > dist[n]) continue;
+    for (int i = map.adjacency_offsets[n]; i < map.adjacency_offsets[n + 1]; ++i) {
+      const MapEdge& e = map.edges[map.adjacency[i]];
+      const int m = e.a == n ? e.b : e.a;
+      if (d + state.weight[map.adjacency[i]] < dist[m]) {
+        dist[m] = d + state.weight[map.adjacency[i]];
+        next[m] = n;
+        heap.emplace(dist[m], m);
+      }
+    }
+  }
+  return {dist, next};
+}
+
+/// 0-1 BFS over every edge (regrasp 1, transport 0).
+int reference_min_regrasps(const RegraspMap& map) {
+  std::vector<int> dist(map.nodes.size(), std::numeric_limits<int>::max());
+  std::deque<int> queue;
+  for (int s : map.start_nodes) { dist[s] = 0; queue.push_back(s); }
+  while (!queue.empty()) {
+    const int n = queue.front();
+    queue.pop_front();
+    for (int i = map.adjacency_offsets[n]; i < map.adjacency_offsets[n + 1]; ++i) {
+      const MapEdge& e = map.edges[map.adjacency[i]];
+      const int m = e.a == n ? e.b : e.a;
+      if (dist[n] + (e.regrasp ? 1 : 0) < dist[m]) {
+        dist[m] = dist[n] + (e.regrasp ? 1 : 0);
+        if (e.regrasp) queue.push_back(m); else queue.push_front(m);
+      }
+    }
+  }
+  int best = -1;
+  for (int g : map.goal_nodes)
+    if (dist[g] != std::numeric_limits<int>::max() && (best < 0 || dist[g] < best)) best = dist[g];
+  return best;
+}
+
+void check_against_reference(const RegraspMap& map, const MapState& state) {
+  const std::vector<double> w = reference_weights(map, state);
+  REQUIRE(w.size() == state.weight.size());
+  for (size_t e = 0; e < w.size(); ++e) REQUIRE(std::bit_cast<std::uint64_t>(w[e]) == std::bit_cast<std::uint64_t>(state.weight[e]));
+  const auto [dist, next] = reference_paths(map, state);
+  for (size_t n = 0; n < dist.size(); ++n) REQUIRE(std::bit_cast<std::uint64_t>(dist[n]) == std::bit_cast<std::uint64_t>(state.distance[n]));
+  CHECK(next == state.next);
+}
+
+}  // namespace
+
+TEST_CASE("the fast searches equal their textbook versions bit for bit", "[map][search]") {
+  Fixture& f = fixture();
+  for (double voxel : {0.03, 0.05, 0.1}) {
+    const RegraspMap map = build_regrasp_map(f.world, &f.esdf, f.grasps.anchors, voxel, options(2));
+    INFO("voxel " << voxel << ", " << map.nodes.size() << " nodes");
+    CHECK(min_regrasps(map) == reference_min_regrasps(map));
+    MapState state = make_state(map);
+    check_against_reference(map, state);
+    // After the refinement's changes: weight updates and blocked edges.
+    const int start = best_start_node(map, state);
+    if (start < 0) continue;  // no path at this voxel
+    const std::vector<int> path = path_to_goal(map, state, start);
+    update(map, state, path[path.size() / 2], false);
+    set_phi(map, state, start, 0.9);
+    if (path.size() >= 2) block_edges(map, state, {{path[0], path[1]}});
+    compute_weights(map, state);
+    find_paths(map, state);
+    check_against_reference(map, state);
+  }
+}
+
+TEST_CASE("adjacency: neighbour nodes beside the edge ids, regrasp edges before transport edges", "[map]") {
+  Fixture& f = fixture();
+  const RegraspMap map = build_regrasp_map(f.world, &f.esdf, f.grasps.anchors, 0.03, options(2));
+  REQUIRE(map.adjacency_nodes.size() == map.adjacency.size());
+  for (int n = 0; n < static_cast<int>(map.nodes.size()); ++n) {
+    REQUIRE(map.transport_begin(n) >= map.adjacency_offsets[n]);
+    REQUIRE(map.transport_begin(n) <= map.adjacency_offsets[n + 1]);
+    for (int i = map.adjacency_offsets[n]; i < map.adjacency_offsets[n + 1]; ++i) {
+      const MapEdge& e = map.edges[map.adjacency[i]];
+      CHECK(map.adjacency_nodes[i] == (e.a == n ? e.b : e.a));
+      CHECK(e.regrasp == (i < map.transport_begin(n)));
+    }
+  }
+}
+
+TEST_CASE("the ESDF voxel of a map grows to keep the ESDF grid small, the map stays the same", "[map][esdf]") {
+  Fixture& f = fixture();
+  MapOptions o = options(2);
+  CHECK(map_esdf_voxel(f.scene, o) == o.esdf_voxel);  // 3 x 2 m: 154 x 104 cells
+  o.esdf_max_cells = 2000.0;
+  const double v = map_esdf_voxel(f.scene, o);
+  CHECK(v > o.esdf_voxel);
+  CHECK(check_esdf_size(f.scene, v).nx * check_esdf_size(f.scene, v).ny <= 2000);
+  CHECK(check_esdf_size(f.scene, v / 1.01).nx * check_esdf_size(f.scene, v / 1.01).ny > 2000);
+  const Esdf coarse(f.scene, v);
+  const RegraspMap a = build_regrasp_map(f.world, &f.esdf, f.grasps.anchors, 0.05, o);
+  const RegraspMap b = build_regrasp_map(f.world, &coarse, f.grasps.anchors, 0.05, o);
+  CHECK(map_fingerprint(a) == map_fingerprint(b));
+  o.esdf_max_cells = 0.0;
+  CHECK_THROWS_WITH(check_map_options(f.scene, o), Catch::Contains("ESDF max cells"));
 }
