@@ -444,20 +444,28 @@ struct CollisionWorld::Impl {
 
   /// free() of the agent at every point, one broad-phase query for all of them: the pieces near the
   /// points' common rectangle include those near each point, and keeps() filters them per point.
+  /// A piece whose exact distance from the rectangle's centre c clears (or misses) the clearance by
+  /// more than the rectangle's half diagonal R (plus kTie) does so for every point (distances are
+  /// 1-Lipschitz), so only the pieces in that band are asked per point.
   void agent_free_many(std::span<const Vec2> points, double clearance, std::span<std::uint8_t> out) const {
     if (points.empty()) return;
     Rect all{points[0], points[0]};
     for (const Vec2& p : points) { all.lo = all.lo.cwiseMin(p); all.hi = all.hi.cwiseMax(p); }
-    thread_local std::vector<int> near_all;
-    near_all.clear();
-    all_near({all.lo + agent.box.lo, all.hi + agent.box.hi}, clearance, [&](int i) {
-      near_all.push_back(i);
+    const Vec2 c = all.center();
+    const double R = 0.5 * all.size().norm();
+    thread_local std::vector<int> band;
+    band.clear();
+    const bool none_free = !all_near({all.lo + agent.box.lo, all.hi + agent.box.hi}, clearance, [&](int i) {
+      const double d = signed_distance(obstacles[i].outline, c) - agent.radius;
+      if (d - R >= clearance + kTie) return true;  // kept from every point
+      if (d + R < clearance - kTie) return false;  // violated at every point
+      band.push_back(i);                           // also a NaN distance
       return true;
     });
     for (size_t k = 0; k < points.size(); ++k) {
       const Rect bb = translated(agent.box, points[k]);
-      out[k] = std::all_of(near_all.begin(), near_all.end(),
-                           [&](int i) { return keeps(agent, points[k], bb, i, clearance); }) ? 1 : 0;
+      out[k] = !none_free && std::all_of(band.begin(), band.end(),
+                                         [&](int i) { return keeps(agent, points[k], bb, i, clearance); }) ? 1 : 0;
     }
   }
 };
