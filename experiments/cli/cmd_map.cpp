@@ -203,15 +203,15 @@ void add_map_command(CLI::App& app, int& exit_code) {
                   "added to every regrasp edge weight (0: the paper's Eq. 4 weights)")
       ->capture_default_str();
   auto* esdf_voxel = cmd->add_option("--esdf-voxel", a->map.esdf_voxel,
-                                     "voxel of the ESDF pre-filter (m); default: the given one, coarser in scenes so large "
-                                     "that its grid would exceed 1.5M cells (the map is the same for any ESDF voxel)")
+                                     "voxel of the ESDF pre-filter (m), used as given; without this option 0.02, coarser where "
+                                     "the ESDF grid would exceed 1.5M cells (any ESDF voxel gives the same map)")
                          ->capture_default_str();
   cmd->add_flag("--no-esdf", a->no_esdf, "ask Bullet for every check (no ESDF pre-filter)");
   cmd->add_flag("--no-grasp-cache", a->no_grasp_cache, kNoGraspCacheHelp);
   cmd->add_option("--seed", a->seed, "seed of the grasp starts, k-means++ and the perturbations")
       ->check(non_negative_integer())
       ->capture_default_str();
-  cmd->add_option("--threads", a->map.threads, "score threads, 0 = all cores")->capture_default_str();
+  cmd->add_option("--threads", a->map.threads, "threads of the ESDF and the scores, 0 = all cores")->capture_default_str();
   cmd->add_option("--repeat", a->repeat, "build N times and report median times")->capture_default_str();
   cmd->add_option("--time-limit", a->time_limit,
                   "wall-clock limit of the map construction, grasps included (s); exit 1 when it runs out")

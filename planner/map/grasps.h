@@ -27,7 +27,7 @@ struct GraspOptions final {
   int mesh_max_iterations = 20;  ///< Ipopt iterations per grasp NLP of a mesh object (200 otherwise)
   /// generate_grasps throws TimeLimitReached when a solve would start after this time.
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
-  /// cached_grasps() (grasp_cache.h, used by find_regrasp_plans): read and store the anchors in a
+  /// The grasp cache (grasp_cache.h) that find_regrasp_plans() uses: read and store the anchors in a
   /// cache file; false: always compute. Never changes the anchors, only the time.
   bool cache = true;
   /// Cache folder; empty: $REGRASP_GRASP_CACHE if set, else `<scene dir>/.regrasp-cache`.

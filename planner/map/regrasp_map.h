@@ -64,7 +64,7 @@ struct MapOptions final {
   /// cells) 0.12 s, for 0.04 s more of scores. map_esdf_voxel() gives the voxel used.
   double esdf_max_cells = 1.5e6;
   bool use_esdf = true;      ///< false: every check goes to Bullet (for tests)
-  int threads = 0;           ///< score threads; 0 = std::thread::hardware_concurrency()
+  int threads = 0;           ///< threads of the ESDF, scores and links; 0 = std::thread::hardware_concurrency()
   /// find_regrasp_plans throws TimeLimitReached when a level would start after this time.
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };

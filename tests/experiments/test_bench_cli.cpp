@@ -84,6 +84,19 @@ TEST_CASE("bench --shard slices merge into the same tables as one bench", "[benc
   CHECK(regrasp::bench::read_results(d / "all" / "results.csv").size() == 6);
 }
 
+TEST_CASE("bench --no-grasp-cache turns the workers' grasp cache off", "[bench][cli]") {
+  // The workers inherit REGRASP_GRASP_CACHE=off; a worker script records what it sees.
+  const fs::path d = temp_dir("no_grasp_cache");
+  const fs::path w = d / "worker.sh";
+  std::ofstream(w) << "#!/bin/sh\necho \"$REGRASP_GRASP_CACHE\" >> " << (d / "seen.txt").string()
+                   << "\nexit 1\n";
+  fs::permissions(w, fs::perms::owner_all);
+  const std::string bench = std::string(REGRASP_BIN) + " bench --suite quick --methods rmp --quiet --worker " +
+                            w.string() + " --root " + REGRASP_SOURCE_DIR + " --out ";
+  CHECK(sh(bench + (d / "off").string() + " --no-grasp-cache") == 0);
+  CHECK(slurp(d / "seen.txt") == "off\noff\noff\n");  // quick: 3 scenes x rmp
+}
+
 TEST_CASE("bench: a shard with no runs (more shards than runs) is an empty, mergeable result", "[bench][cli]") {
   const std::string bin = REGRASP_BIN;
   const std::string scenes = std::string(REGRASP_SOURCE_DIR) + "/scenes/test";  // fewer than 100 scene files
