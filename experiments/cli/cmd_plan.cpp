@@ -40,6 +40,7 @@ struct PlanArgs {
   double narrow_margin = -1.0;
   std::vector<std::string> off;  ///< additions switched off by --no-NAME flags (addition_names())
   bool paper = false;            ///< --paper: every addition off
+  bool no_grasp_cache = false;
 };
 
 /// The summary of a run on stdout (unless --quiet).
@@ -104,6 +105,7 @@ int run_plan(const PlanArgs& a) {
   PlannerOptions options;
   options.seed = a.seed;
   options.grasps.count = a.grasps;
+  options.grasps.cache = !a.no_grasp_cache;
   options.lgp.max_depth = a.depth;
   options.verbose = a.verbose;
   if (a.margin >= 0.0) {
@@ -208,6 +210,7 @@ void add_plan_command(CLI::App& app, int& exit_code) {
         ->group(group);
   }
   cmd->add_flag("-v,--verbose", args->verbose, "trace every NLP attempt of the search on stderr");
+  cmd->add_flag("--no-grasp-cache", args->no_grasp_cache, kNoGraspCacheHelp);
   cmd->callback([args, &exit_code] { exit_code = run_plan(*args); });
 }
 
