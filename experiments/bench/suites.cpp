@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "bench/maze_gen.h"
 #include "bench/scene_families.h"
 #include "core/error.h"
+#include "core/rai_g.h"
 #include "planners/planner.h"
 
 namespace regrasp::bench {
@@ -55,18 +57,55 @@ std::map<std::string, ManifestEntry> family_manifest(const fs::path& dir) {
   return out;
 }
 
-/// Every *.yaml of a folder (sorted) as `suite`; group and min_regrasps from a generality MANIFEST.
+/// The `.g` files that `file` Includes (directly or through others); none if it does not parse (the
+/// run itself then reports the error).
+std::set<fs::path> included_files(const fs::path& file) {
+  std::set<fs::path> out;
+  try {
+    for (const auto& item : rai::read_g_file(file))
+      if (item.file != file) out.insert(fs::weakly_canonical(item.file));
+  } catch (const InputError&) {
+  }
+  return out;
+}
+
+/// The scene files of a folder, sorted: every *.yaml / *.yml in it, and every *.g in it or below it
+/// (rai puzzle folders keep one scene per subfolder) except those another one Includes (parts of a
+/// world, such as base-walls-min.g). Hidden folders (.regrasp-cache) are skipped.
+std::vector<fs::path> scene_files(const fs::path& dir) {
+  std::vector<fs::path> files, g_files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.path().extension() == ".yaml" || e.path().extension() == ".yml") files.push_back(e.path());
+  for (auto it = fs::recursive_directory_iterator(dir); it != fs::recursive_directory_iterator(); ++it) {
+    if (it->is_directory() && it->path().filename().string().rfind('.', 0) == 0) it.disable_recursion_pending();
+    else if (it->path().extension() == ".g" && it->is_regular_file()) g_files.push_back(it->path());
+  }
+  std::set<fs::path> parts;
+  for (const auto& g : g_files)
+    for (auto& inc : included_files(g)) parts.insert(std::move(inc));
+  for (const auto& g : g_files)
+    if (!parts.count(fs::weakly_canonical(g))) files.push_back(g);
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+/// Every scene file of a folder (scene_files()) as `suite`; group and min_regrasps from a generality
+/// MANIFEST. Throws InputError if two files share a name (their runs would share keys).
 void add_folder(std::vector<RunSpec>& out, const fs::path& dir, const std::string& suite,
                 const std::vector<std::string>& methods, int runs, std::uint64_t seed) {
   if (!fs::is_directory(dir))
     throw InputError("--scenes " + dir.string() + ": not a folder; pass a folder of scene files");
-  std::vector<fs::path> files;
-  for (const auto& e : fs::directory_iterator(dir))
-    if (e.path().extension() == ".yaml" || e.path().extension() == ".yml") files.push_back(e.path());
-  std::sort(files.begin(), files.end());
-  if (files.empty()) throw InputError("--scenes " + dir.string() + ": no *.yaml scene files in it");
+  const auto files = scene_files(dir);
+  if (files.empty())
+    throw InputError("--scenes " + dir.string() + ": no *.yaml scene files in it (nor *.g files in or below it)");
   const auto manifest = family_manifest(dir);
+  std::map<std::string, fs::path> names;
+  for (const auto& s : out) names.emplace(s.scene, s.scene_file);
   for (const auto& f : files) {
+    const auto [seen, fresh] = names.emplace(f.stem().string(), f.lexically_normal());
+    if (!fresh && seen->second != f.lexically_normal().string())
+      throw InputError(f.string() + ": a second scene named `" + f.stem().string() + "` (the first is " +
+                       seen->second.string() + "); scene names key the runs: rename one of the files");
     const auto it = manifest.find(f.stem().string());
     if (it == manifest.end())
       add_scene(out, suite, "", f, methods, runs, seed);
@@ -84,7 +123,10 @@ const std::vector<std::string>& named_scenes() {
   return s;
 }
 
-double default_time_limit(const std::string& suite) { return suite == "quick" ? 30.0 : 300.0; }
+double default_time_limit(const std::string& suite) {
+  if (suite == "quick") return 30.0;
+  return suite == "puzzles" ? 60.0 : 300.0;
+}
 
 fs::path default_root() {
   if (fs::exists("scenes/cage.yaml")) return ".";
@@ -125,6 +167,14 @@ std::vector<RunSpec> make_runs(const SuiteRequest& q) {
     add_maze(out, q, methods, q.runs < 0 ? 1 : q.runs);
   } else if (q.suite == "quick") {
     add_named(out, q, {"cage_small", "tunnel", "maze1"}, "quick", methods, q.runs < 0 ? 1 : q.runs);
+  } else if (q.suite == "puzzles") {
+    const fs::path dir = q.benchmarks.empty() ? q.root / ".." / "shared" / "benchmarks" : q.benchmarks;
+    for (const char* sub : {"puzzles", "rai-puzzles"})
+      if (!fs::is_directory(dir / sub))
+        throw InputError("--suite puzzles: " + (dir / sub).string() +
+                         " not found; pass --benchmarks DIR, the folder holding puzzles/ and rai-puzzles/");
+    add_folder(out, dir / "puzzles", "puzzles", methods, q.runs < 0 ? 10 : q.runs, q.seed);
+    add_folder(out, dir / "rai-puzzles", "puzzles", methods, q.runs < 0 ? 10 : q.runs, q.seed);
   } else if (q.suite == "generality-dev" || q.suite == "generality-test") {
     const fs::path dir = q.root / "scenes" / "generality" / q.suite.substr(11);
     if (!fs::exists(dir / "MANIFEST"))
@@ -133,7 +183,7 @@ std::vector<RunSpec> make_runs(const SuiteRequest& q) {
     add_folder(out, dir, q.suite, methods, q.runs < 0 ? 1 : q.runs, q.seed);
   } else {
     throw InputError("--suite: unknown suite `" + q.suite +
-                     "`; use paper, scenes, maze, quick, generality-dev or generality-test (or --scenes DIR)");
+                     "`; use paper, scenes, maze, quick, puzzles, generality-dev or generality-test (or --scenes DIR)");
   }
   return out;
 }

@@ -17,13 +17,18 @@ namespace regrasp::bench {
 /// What to run. Suites: `scenes` (the six named scenes x `runs`, default 10, as in the paper), `maze`
 /// (every problem of scenes/maze_sets/MANIFEST, default 1 run), `paper` (both), `quick` (cage_small,
 /// tunnel, maze1 x rmp, rnd x 1 run: a few minutes, for CI). With `scenes_dir`: every *.yaml of that
-/// folder (sorted by name) as suite <folder name>, default 1 run. `generality-dev`, `generality-test`:
-/// every scene of scenes/generality/{dev,test} (1 run). For a folder with a generality MANIFEST
-/// (`regrasp scenes`) the group is the problem's family and min_regrasps comes from the MANIFEST.
+/// folder and every rai `.g` world in or below it (not those another `.g` Includes), sorted by path,
+/// as suite <folder name>, default 1 run; each file is its own group. `generality-dev`,
+/// `generality-test`: every scene of scenes/generality/{dev,test} (1 run). For a folder with a
+/// generality MANIFEST (`regrasp scenes`) the group is the problem's family and min_regrasps comes
+/// from the MANIFEST. `puzzles`: the public puzzles, `benchmarks`/puzzles (YAML) and
+/// `benchmarks`/rai-puzzles (`.g`), 10 runs each, one group per scene.
 struct SuiteRequest final {
   std::string suite = "paper";
   std::filesystem::path scenes_dir;   ///< non-empty: run this folder instead of a named suite
   std::filesystem::path root = ".";   ///< folder holding scenes/ (the project root)
+  /// Folder holding puzzles/ and rai-puzzles/ (suite puzzles); empty: root/../shared/benchmarks.
+  std::filesystem::path benchmarks;
   /// Empty: all five (quick: rmp, rnd). A method may carry option sets (parse_method()), e.g.
   /// rmp+no-premap: its runs are keyed, reported and run (`--method rmp+no-premap`) under that name.
   std::vector<std::string> methods;
@@ -32,10 +37,12 @@ struct SuiteRequest final {
 };
 
 /// The run list, scene by scene, seed by seed, method by method. Throws InputError on an unknown
-/// suite or method, a missing scene file or MANIFEST, or an empty --scenes folder.
+/// suite or method, a missing scene file, MANIFEST or puzzle folder, an empty --scenes folder, or two
+/// scene files of one name.
 [[nodiscard]] std::vector<RunSpec> make_runs(const SuiteRequest& request);
 
-/// Default per-run time limit (s) of a suite: quick 30, otherwise 300.
+/// Default per-run time limit (s) of a suite: quick 30, puzzles 60 (the published puzzles' target),
+/// otherwise 300.
 [[nodiscard]] double default_time_limit(const std::string& suite);
 
 /// The project root: `.` if ./scenes/cage.yaml exists, else the compiled-in source folder.

@@ -78,6 +78,7 @@ struct BenchArgs {
   std::string worker;
   std::string paper;
   std::string root;
+  std::string benchmarks;
   std::vector<std::string> argv;
 };
 
@@ -86,6 +87,7 @@ int run_bench(const BenchArgs& a) {
   q.suite = a.suite;
   q.scenes_dir = a.scenes;
   q.root = a.root.empty() ? bench::default_root() : fs::path(a.root);
+  q.benchmarks = a.benchmarks;
   q.methods = a.methods;
   q.runs = a.runs;
   q.seed = a.seed;
@@ -108,8 +110,16 @@ int run_bench(const BenchArgs& a) {
       std::cout << r.suite << " " << r.group << " " << r.scene_file << " " << r.method << " " << r.seed << "\n";
     return 0;
   }
-  // The workers inherit the environment: REGRASP_GRASP_CACHE=off turns their grasp cache off.
-  if (a.no_grasp_cache) ::setenv("REGRASP_GRASP_CACHE", "off", 1);
+  // The workers inherit the environment: REGRASP_GRASP_CACHE=off turns their grasp cache off; by
+  // default they share OUT/grasp-cache, so that a result folder does not depend on caches left
+  // beside the scenes by earlier runs and nothing is written into the scene folders (the public
+  // puzzles are read where they lie).
+  if (a.no_grasp_cache) {
+    ::setenv("REGRASP_GRASP_CACHE", "off", 1);
+  } else if (const char* env = std::getenv("REGRASP_GRASP_CACHE"); env == nullptr || *env == '\0') {
+    fs::create_directories(o.out / "grasp-cache");
+    ::setenv("REGRASP_GRASP_CACHE", fs::absolute(o.out / "grasp-cache").c_str(), 1);
+  }
   bench::ReportInfo info;
   info.command = command_line(a.argv);
   info.date = now_iso();
@@ -144,18 +154,24 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       "of successful runs, map and refinement split, paper beside), OUT/fig5.png (r2-r4 times, log\n"
       "scale), OUT/ompl.log (OMPL benchmark log for ompl_benchmark_statistics.py / Planner Arena).\n"
       "Suites: paper (scenes + maze), scenes (six scenes x 10 runs), maze (r1-r4, 1 run each), quick\n"
-      "(cage_small, tunnel, maze1 x rmp, rnd x 1 run, 30 s limit). A success = solved AND validated.\n"
+      "(cage_small, tunnel, maze1 x rmp, rnd x 1 run, 30 s limit), puzzles (the public puzzles beside the\n"
+      "clone, ../shared/benchmarks/{puzzles,rai-puzzles}: YAML and rai .g, 10 runs each, 60 s limit).\n"
+      "A success = solved AND validated. The workers share the grasp cache OUT/grasp-cache (unless\n"
+      "REGRASP_GRASP_CACHE is set or --no-grasp-cache): the first run of a scene computes its grasps.\n"
       "Example: regrasp bench --suite paper --jobs 2 --out bench-out/paper\n"
       "Cluster: regrasp bench --suite paper --shard $SLURM_ARRAY_TASK_ID/8 --out out/$SLURM_ARRAY_TASK_ID,\n"
       "then regrasp bench-merge out/* --out merged");
   auto a = std::make_shared<BenchArgs>();
-  cmd->add_option("--suite", a->suite, "paper | scenes | maze | quick | generality-dev | generality-test (scenes/generality/SET, 1 run each)")->capture_default_str();
-  cmd->add_option("--scenes", a->scenes, "run every *.yaml of this folder as a suite (default 1 run each)");
+  cmd->add_option("--suite", a->suite, "paper | scenes | maze | quick | puzzles | generality-dev | generality-test\n"
+                  "(scenes/generality/SET, 1 run each)")->capture_default_str();
+  cmd->add_option("--scenes", a->scenes, "run every *.yaml of this folder and every rai .g world in or below it (not the\n"
+                  "files other .g files Include) as a suite (default 1 run each)");
   cmd->add_option("--methods", a->methods, "comma-separated: rmp,rmpfix,rmpfree,rnd,rndh (default all; quick: rmp,rnd), each with\n"
                   "optional option sets as its own method, e.g. rmp+no-premap,rmp+paper (see plan --help)")
       ->delimiter(',');
-  cmd->add_option("--runs", a->runs, "runs per scene (default: scenes 10, maze 1, quick 1, --scenes 1)");
-  cmd->add_option("--time-limit", a->time_limit, "per-run limit passed to the worker (s; default quick 30, else 300)")
+  cmd->add_option("--runs", a->runs, "runs per scene (default: scenes 10, puzzles 10, maze 1, quick 1, --scenes 1)");
+  cmd->add_option("--time-limit", a->time_limit, "per-run limit passed to the worker (s; default quick 30, puzzles 60,\n"
+                  "else 300)")
       ->check(positive_finite(limits::kMaxTimeLimit));
   cmd->add_option("--grace", a->grace, "extra seconds before the parent kills a worker")
       ->check(finite_range(0.0, limits::kMaxTimeLimit))
@@ -170,6 +186,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--quiet", a->quiet, "no progress output");
   cmd->add_option("--paper", a->paper, "paper numbers (default experiments/paper_numbers.json)");
   cmd->add_option("--root", a->root, "project folder holding scenes/ (default . or the source tree)");
+  cmd->add_option("--benchmarks", a->benchmarks, "suite puzzles: the folder holding puzzles/ and rai-puzzles/ (default\n"
+                  "ROOT/../shared/benchmarks)");
   cmd->add_option("--worker", a->worker, "worker executable (default: this regrasp)")->group("");
   cmd->callback([cmd, a, &exit_code] {
     a->argv = {"bench"};

@@ -266,3 +266,52 @@ TEST_CASE("bench --scenes runs every scene file of a folder as its own suite", "
   CHECK(runs.front().scene == "r4_01");
   CHECK(runs.front().group == "r4_01");
 }
+
+TEST_CASE("bench --scenes and suite puzzles read rai .g worlds below a folder, not their included parts",
+          "[bench][suites][rai]") {
+  // A folder laid out as the published puzzles are: one YAML scene at the top, .g worlds in subfolders
+  // sharing an included base file, and a hidden cache folder.
+  const fs::path bench = temp_dir("puzzle_folders");
+  const fs::path rai = fs::path(REGRASP_SOURCE_DIR) / "tests" / "data" / "rai";
+  fs::create_directories(bench / "puzzles");
+  fs::copy_file(fs::path(REGRASP_SOURCE_DIR) / "scenes" / "cage_small.yaml", bench / "puzzles" / "cage_small.yaml");
+  fs::create_directories(bench / "rai-puzzles" / "set" / "blocks");
+  fs::create_directories(bench / "rai-puzzles" / "set" / "lock");
+  fs::create_directories(bench / "rai-puzzles" / ".regrasp-cache");
+  fs::copy_file(rai / "base.g", bench / "rai-puzzles" / "set" / "base.g");
+  for (const std::string name : {"blocks", "lock"}) {
+    std::ifstream in(rai / (name + ".g"));
+    std::string line, text;
+    while (std::getline(in, line))  // the base file is one folder up now
+      text += (line.rfind("Include", 0) == 0 ? std::string("Include: <../base.g>") : line) + "\n";
+    std::ofstream(bench / "rai-puzzles" / "set" / name / (name + ".g")) << text;
+  }
+  std::ofstream(bench / "rai-puzzles" / ".regrasp-cache" / "hidden.g") << "x {}\n";
+
+  SuiteRequest q;
+  q.methods = {"rmp"};
+  q.scenes_dir = bench / "rai-puzzles";
+  auto runs = make_runs(q);
+  REQUIRE(runs.size() == 2);
+  CHECK(runs[0].scene == "blocks");
+  CHECK(runs[1].scene == "lock");
+  CHECK(runs[0].suite == "rai-puzzles");
+  CHECK(runs[0].group == "blocks");
+
+  q.scenes_dir.clear();
+  q.suite = "puzzles";
+  q.benchmarks = bench;
+  runs = make_runs(q);
+  CHECK(runs.size() == 3 * 10);  // three scenes, 10 runs each by default
+  std::set<std::string> scenes;
+  for (const auto& r : runs) scenes.insert(r.group);
+  CHECK(scenes == std::set<std::string>{"cage_small", "blocks", "lock"});
+  CHECK(default_time_limit("puzzles") == 60.0);
+
+  // Two worlds of one name would share run keys.
+  fs::create_directories(bench / "rai-puzzles" / "other");
+  fs::copy_file(bench / "rai-puzzles" / "set" / "lock" / "lock.g", bench / "rai-puzzles" / "other" / "lock.g");
+  REQUIRE_THROWS_WITH(make_runs(q), Catch::Contains("a second scene named `lock`") && Catch::Contains("rename"));
+  q.benchmarks = bench / "nowhere";
+  REQUIRE_THROWS_WITH(make_runs(q), Catch::Contains("--benchmarks DIR") && Catch::Contains("not found"));
+}
