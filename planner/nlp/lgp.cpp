@@ -92,6 +92,47 @@ NlpOptions options_for_seed(const Problem& problem, nlp::SkeletonSpec& spec, nlp
   return tight;
 }
 
+/// A long trajectory NLP solved piece by piece along the path: windows of NlpOptions::long_nlp_steps
+/// steps overlapping by a quarter, each an NLP over its own steps only (SkeletonSpec window mode:
+/// the other steps, the grasps and the placements stay where the guess, updated by the windows
+/// before, has them). A window that ends without converging keeps its iterate if that is feasible
+/// (a less smooth piece, not a wrong one), else the guess it started from. Feasible iff the joined
+/// trajectory passes max_violation(). On the 1,300-2,000-step seeds of tight 20 m mazes (generality
+/// dev maze 16) the whole NLP ran out of iterations in 3-10 s; its 400-step windows take 0.3-0.4 s.
+nlp::TrajectoryResult solve_in_windows(const Problem& problem, nlp::SkeletonSpec& spec,
+                                       const nlp::TrajectoryValues& guess, const NlpOptions& options,
+                                       Deadline deadline, int& nlp_solves) {
+  const int n = spec.total_steps(), width = std::max(8, options.long_nlp_steps), overlap = width / 4;
+  nlp::TrajectoryResult out;
+  out.values = guess;
+  std::string failed;  // the last window that neither converged nor ended feasible
+  for (int first = 1;; first += width - overlap) {
+    spec.window_first = first;
+    spec.window_last = std::min(n, first + width - 1);
+    auto res = nlp::solve_trajectory(problem, spec, out.values, options, deadline);
+    ++nlp_solves;
+    out.iterations += res.iterations;
+    if (res.status == "deadline") {
+      spec.window_first = spec.window_last = 0;
+      return res;
+    }
+    if (res.feasible || res.max_violation <= 1e-4) {
+      out.values = res.values;
+      out.cost = res.cost;
+    } else {
+      failed = "window " + std::to_string(first) + "-" + std::to_string(spec.window_last) + " of " +
+               std::to_string(n) + " steps: " + res.status;
+    }
+    if (spec.window_last == n) break;
+  }
+  spec.window_first = spec.window_last = 0;
+  out.max_violation = nlp::max_violation(problem, spec, out.values, options);
+  out.feasible = out.max_violation <= 1e-4;
+  if (out.feasible) out.status = "success";
+  else out.status = failed.empty() ? "windows joined with violation " + std::to_string(out.max_violation) : failed;
+  return out;
+}
+
 /// The trajectory NLP at the comfortable margin; where it fails and some phase's seed exists only
 /// below that margin (`narrow`), once more with the narrow-passage margin in those phases
 /// (options_for_seed). Returns the last result and the options it was solved with.
@@ -99,11 +140,17 @@ std::pair<nlp::TrajectoryResult, NlpOptions> solve_with_margins(
     const Problem& problem, nlp::SkeletonSpec& spec, nlp::TrajectoryValues& guess, const std::vector<bool>& narrow,
     const NlpOptions& options, double step_scale, Deadline deadline, int& nlp_solves) {
   spec.step_margins.clear();  // the comfortable margin everywhere (a spec reused from a tight solve)
+  const bool any_narrow = std::any_of(narrow.begin(), narrow.end(), [](bool b) { return b; });
+  if (spec.total_steps() > options.long_nlp_steps) {
+    // A long seed that is narrow somewhere starts far from feasible at the comfortable margin (dev
+    // maze 16: every window there failed): it keeps the narrow-passage margin in its narrow phases.
+    const NlpOptions used =
+        any_narrow ? options_for_seed(problem, spec, guess, narrow, options, step_scale, deadline) : options;
+    return {solve_in_windows(problem, spec, guess, used, deadline, nlp_solves), used};
+  }
   auto res = nlp::solve_trajectory(problem, spec, guess, options, deadline);
   ++nlp_solves;
-  if (res.feasible || res.status == "deadline" ||
-      std::none_of(narrow.begin(), narrow.end(), [](bool b) { return b; }))
-    return {res, options};
+  if (res.feasible || res.status == "deadline" || !any_narrow) return {res, options};
   const NlpOptions tight = options_for_seed(problem, spec, guess, narrow, options, step_scale, deadline);
   res = nlp::solve_trajectory(problem, spec, guess, tight, deadline);
   ++nlp_solves;
@@ -113,7 +160,11 @@ std::pair<nlp::TrajectoryResult, NlpOptions> solve_with_margins(
 /// The cause of a failed trajectory NLP from its status.
 FailureCause nlp_cause(const std::string& status) {
   if (status == "deadline") return FailureCause::kDeadline;
-  if (status == "max_iter" || status == "max_cpu_time") return FailureCause::kNlpBudget;
+  const auto ends_with = [&](const char* tail) {
+    const std::string t(tail);
+    return status.size() >= t.size() && status.compare(status.size() - t.size(), t.size(), t) == 0;
+  };
+  if (ends_with("max_iter") || ends_with("max_cpu_time")) return FailureCause::kNlpBudget;  // also a window's
   return FailureCause::kNlpInfeasible;
 }
 

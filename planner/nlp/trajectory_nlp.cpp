@@ -2,7 +2,10 @@
 #include "nlp/trajectory_nlp.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
 #include <limits>
 #include <unordered_map>
 
@@ -68,6 +71,7 @@ class TrajectoryTnlp final : public Ipopt::TNLP {
       }
     cutoff_ = options.margin_m + kBand;
     build_rows();
+    if (windowed()) drop_fixed_rows();
     if (options.hessian == NlpOptions::Hessian::kGaussNewton) build_hessian_structure();
     eval_.resize(n_steps_ + 1);
   }
@@ -104,6 +108,12 @@ class TrajectoryTnlp final : public Ipopt::TNLP {
     }
     for (Index i = 0; i < n; ++i)
       if (x_l[i] > x_u[i]) x_u[i] = x_l[i];  // empty region: infeasible, reported by the check
+    if (windowed()) {  // everything outside the window stays at the initial guess
+      std::vector<Number> x0(static_cast<size_t>(n));
+      (void)get_starting_point(n, true, x0.data(), false, nullptr, nullptr, m, false, nullptr);
+      for (Index i = 0; i < n; ++i)
+        if (!free_var(i)) x_l[i] = x_u[i] = x0[static_cast<size_t>(i)];
+    }
     for (Index i = 0; i < m; ++i) {
       g_l[i] = rows_[static_cast<size_t>(i)].lo;
       g_u[i] = rows_[static_cast<size_t>(i)].hi;
@@ -257,17 +267,7 @@ class TrajectoryTnlp final : public Ipopt::TNLP {
       result_.values.places[static_cast<size_t>(k)] = Vec2(x[pi(k)], x[pi(k) + 1]);
     }
     result_.cost = obj;
-    // Independent feasibility check at the returned point (bounds and constraints).
-    std::vector<Number> xl(static_cast<size_t>(n)), xu(static_cast<size_t>(n)),
-        gl(static_cast<size_t>(m)), gu(static_cast<size_t>(m)), g(static_cast<size_t>(m));
-    get_bounds_info(n, xl.data(), xu.data(), m, gl.data(), gu.data());
-    double viol = 0.0;
-    for (Index i = 0; i < n; ++i) viol = std::max({viol, xl[i] - x[i], x[i] - xu[i]});
-    update(x);
-    for (Index i = 0; i < m; ++i) {
-      g[i] = row_value(rows_[static_cast<size_t>(i)], x);
-      viol = std::max({viol, gl[i] - g[i], g[i] - gu[i]});
-    }
+    const double viol = violation(x);
     result_.max_violation = viol;
     const bool converged = status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT;
     result_.feasible = converged && viol <= kFeasTol;
@@ -275,7 +275,49 @@ class TrajectoryTnlp final : public Ipopt::TNLP {
     if (converged && !result_.feasible) result_.status += " (violation " + std::to_string(viol) + ")";
   }
 
+  /// Independent feasibility check at x (bounds and constraints): the largest violation.
+  double violation(const Number* x) {
+    const Index n = n_vars(), m = static_cast<Index>(rows_.size());
+    std::vector<Number> xl(static_cast<size_t>(n)), xu(static_cast<size_t>(n)), gl(static_cast<size_t>(m)),
+        gu(static_cast<size_t>(m));
+    get_bounds_info(n, xl.data(), xu.data(), m, gl.data(), gu.data());
+    double viol = 0.0;
+    for (Index i = 0; i < n; ++i) viol = std::max({viol, xl[i] - x[i], x[i] - xu[i]});
+    update(x);
+    for (Index i = 0; i < m; ++i) {
+      const double g = row_value(rows_[static_cast<size_t>(i)], x);
+      viol = std::max({viol, gl[i] - g, g - gu[i]});
+    }
+    return viol;
+  }
+
+  /// violation() at the initial guess.
+  double guess_violation() {
+    const Index n = n_vars();
+    std::vector<Number> x(static_cast<size_t>(n));
+    (void)get_starting_point(n, true, x.data(), false, nullptr, nullptr, 0, false, nullptr);
+    return violation(x.data());
+  }
+
  private:
+  [[nodiscard]] bool windowed() const { return spec_.window_last > 0; }
+  /// False for the variables window mode keeps at the guess.
+  [[nodiscard]] bool free_var(Index i) const {
+    if (!windowed()) return true;
+    if (i >= 2 * n_steps_) return false;  // grasps and placements
+    const int s = static_cast<int>(i / 2) + 1;
+    return s >= spec_.window_first && s <= spec_.window_last;
+  }
+  /// Window mode: leaves out the rows that depend on fixed variables only (constants here).
+  void drop_fixed_rows() {
+    std::vector<Row> kept;
+    for (const auto& r : rows_) {
+      const auto vars = row_vars(r);
+      if (std::any_of(vars.begin(), vars.end(), [&](int v) { return free_var(v); })) kept.push_back(r);
+    }
+    rows_ = std::move(kept);
+  }
+
   static std::string status_name(Ipopt::SolverReturn s) {
     switch (s) {
       case Ipopt::SUCCESS: return "success";
@@ -479,13 +521,25 @@ class TrajectoryTnlp final : public Ipopt::TNLP {
   }
 
   /// Sum of (c - d_i)^2 over the contacts within the cutoff, its gradient and Gauss-Newton Hessian.
-  void hinge(const std::vector<Contact>& contacts, double& h, Vec2& dh, Eigen::Matrix2d& gn) const {
+  /// One surface counts once: of contacts whose normals agree within ~8 degrees (a wall built from
+  /// abutting or overlapping boxes, such as a maze wall meeting the boundary), only the nearest
+  /// enters the sum. Counted twice, such a joint would demand sqrt 2 times the band (19 instead of
+  /// 13 mm), where the map and the checks, which use the minimum distance, see the margin kept: the
+  /// seeds of tight maze corridors then started infeasible at every joint and their long NLPs failed.
+  void hinge(std::vector<Contact> contacts, double& h, Vec2& dh, Eigen::Matrix2d& gn) const {
     h = 0.0;
     dh.setZero();
     gn.setZero();
-    for (const auto& ct : contacts) {
+    std::sort(contacts.begin(), contacts.end(),
+              [](const Contact& a, const Contact& b) { return a.distance < b.distance; });
+    for (size_t i = 0; i < contacts.size(); ++i) {
+      const Contact& ct = contacts[i];
       const double gap = cutoff_ - ct.distance;
-      if (gap <= 0.0) continue;
+      if (gap <= 0.0) break;
+      constexpr double kSameSurface = 0.99;  // cos of the largest angle between normals of one surface
+      const bool seen = std::any_of(contacts.begin(), contacts.begin() + static_cast<std::ptrdiff_t>(i),
+                                    [&](const Contact& o) { return o.normal.dot(ct.normal) > kSameSurface; });
+      if (seen) continue;
       h += gap * gap;
       dh += -2.0 * gap * ct.normal;
       gn += 2.0 * ct.normal * ct.normal.transpose();
@@ -498,7 +552,10 @@ class TrajectoryTnlp final : public Ipopt::TNLP {
     if (cached_.size() == n && std::equal(cached_.begin(), cached_.end(), x)) return;
     cached_.assign(x, x + n);
     const CollisionWorld& world = *problem_.world;
-    for (int s = 1; s <= n_steps_; ++s) {
+    // Window mode: only the steps that rows are left for (the window and the step after it).
+    const int first = windowed() ? std::max(1, spec_.window_first) : 1;
+    const int last = windowed() ? std::min(n_steps_, spec_.window_last + 1) : n_steps_;
+    for (int s = first; s <= last; ++s) {
       StepEval& e = eval_[static_cast<size_t>(s)];
       const Vec2 p = X(x, s);
       hinge(world.agent_contacts(p, cutoff_), e.h_agent, e.dh_agent, e.gn_agent);
@@ -551,6 +608,14 @@ int SkeletonSpec::total_steps() const {
   return n;
 }
 
+double max_violation(const Problem& problem, const SkeletonSpec& spec, const TrajectoryValues& values,
+                     const NlpOptions& options) {
+  SkeletonSpec full = spec;
+  full.window_first = full.window_last = 0;
+  TrajectoryTnlp tnlp(problem, full, values, options, Deadline::max());
+  return tnlp.guess_violation();
+}
+
 TrajectoryResult solve_trajectory(const Problem& problem, const SkeletonSpec& spec,
                                   const TrajectoryValues& guess, const NlpOptions& options,
                                   Deadline deadline, const SolveDebug& debug) {
@@ -588,9 +653,10 @@ TrajectoryResult solve_trajectory(const Problem& problem, const SkeletonSpec& sp
     opt.SetStringValue("hessian_approximation", "limited-memory");
   opt.SetIntegerValue("max_iter", debug.max_iterations >= 0 ? debug.max_iterations : options.max_iterations);
   // Long NLPs (the 20-30 m transfers of large mazes) get CPU time in proportion to their size.
-  const bool long_nlp = spec.total_steps() > options.long_nlp_steps;
+  const int free_steps = spec.window_last > 0 ? spec.window_last - spec.window_first + 1 : spec.total_steps();
+  const bool long_nlp = free_steps > options.long_nlp_steps;
   opt.SetNumericValue("max_cpu_time",
-                      options.max_cpu_time_s * std::max(1.0, spec.total_steps() / double(options.long_nlp_steps)));
+                      options.max_cpu_time_s * std::max(1.0, free_steps / double(options.long_nlp_steps)));
   opt.SetNumericValue("tol", 1e-4);
   opt.SetNumericValue("acceptable_tol", 1e-2);
   opt.SetIntegerValue("acceptable_iter", 5);
@@ -618,8 +684,17 @@ TrajectoryResult solve_trajectory(const Problem& problem, const SkeletonSpec& sp
     opt.SetNumericValue("derivative_test_perturbation", 1e-7);
     opt.SetNumericValue("derivative_test_tol", 1e-4);
   }
-  if (!debug.output_file.empty()) {
-    opt.SetStringValue("output_file", debug.output_file);
+  // Ipopt's own log, for a developer: SolveDebug::output_file, or with REGRASP_IPOPT_LOG=DIR one file
+  // DIR/trajectory-NNNNN-<steps>.txt per solve (numbered in the order of the solves of a process).
+  std::string log_file = debug.output_file;
+  if (const char* dir = std::getenv("REGRASP_IPOPT_LOG"); log_file.empty() && dir != nullptr && *dir != '\0') {
+    static std::atomic<int> solves{0};
+    char name[64];
+    std::snprintf(name, sizeof name, "trajectory-%05d-%d.txt", solves++, spec.total_steps());
+    log_file = (std::filesystem::path(dir) / name).string();
+  }
+  if (!log_file.empty()) {
+    opt.SetStringValue("output_file", log_file);
     opt.SetIntegerValue("file_print_level", 5);
   }
   if (app->Initialize() != Ipopt::Solve_Succeeded) {

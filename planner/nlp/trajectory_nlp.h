@@ -43,6 +43,12 @@ struct SkeletonSpec final {
   /// [0, NlpOptions::margin_m + 2 cm]; empty: NlpOptions::margin_m everywhere. Narrow passages get
   /// the small margin only where the seed needs it (options_for_seed in lgp.cpp).
   std::vector<double> step_margins;
+  /// Window mode, for solving a long trajectory piece by piece (solve_in_windows in lgp.cpp): if
+  /// window_last > 0, only the agent positions of steps window_first .. window_last (1-based,
+  /// inclusive) are variables; every other step, grasp and placement stays at the initial guess, and
+  /// the rows over fixed variables only are left out (the full check is max_violation()).
+  int window_first = 0;
+  int window_last = 0;
   [[nodiscard]] int pairs() const { return static_cast<int>(place_regions.size()); }
   [[nodiscard]] int total_steps() const;
 };
@@ -69,6 +75,11 @@ struct SolveDebug final {
   std::string output_file;        ///< if set, Ipopt's output at file_print_level 5 goes there
   int max_iterations = -1;        ///< overrides options.max_iterations when >= 0
 };
+
+/// The largest violation of any bound or constraint of the skeleton's NLP at `values` (window mode
+/// ignored: every row). Units as the rows' (m, or m^2 for the obstacle hinges); <= 1e-4 passes.
+[[nodiscard]] double max_violation(const Problem& problem, const SkeletonSpec& spec, const TrajectoryValues& values,
+                                   const NlpOptions& options);
 
 [[nodiscard]] TrajectoryResult solve_trajectory(const Problem& problem, const SkeletonSpec& spec,
                                                 const TrajectoryValues& guess,

@@ -1,0 +1,113 @@
+// The trajectory NLP's rows against the minimum distance (a wall of abutting boxes counts once),
+// window mode (only the window's steps move) and long transfers solved in windows by use_grasp.
+#include <catch2/catch.hpp>
+
+#include <chrono>
+
+#include "nlp/phases.h"
+#include "nlp/trajectory_nlp.h"
+#include "scenes.h"
+
+namespace regrasp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+/// 4 x 4 m arena, 0.15 m agent, a 0.2 m box; a wall 2 m long along y = 0 (top face y = 0.05), as
+/// one box or as two abutting 1 m boxes that meet at x = 0.
+Scene wall_scene(bool split) {
+  Scene s = test::open_scene();
+  s.object.shape = BoxShape{{0.2, 0.2, 0.1}};
+  s.object.start = {0.0, 1.0};
+  s.obstacles.clear();
+  if (split) {
+    s.obstacles.push_back({BoxShape{{1.0, 0.1, 0.3}}, Pose2{-0.5, 0.0, 0.0}});
+    s.obstacles.push_back({BoxShape{{1.0, 0.1, 0.3}}, Pose2{0.5, 0.0, 0.0}});
+  } else {
+    s.obstacles.push_back({BoxShape{{2.0, 0.1, 0.3}}, Pose2{0.0, 0.0, 0.0}});
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("trajectory NLP: a wall of two abutting boxes keeps the margin as one box does", "[nlp][trajectory]") {
+  // A keyframe skeleton whose pick puts the agent 3 mm outside the margin, right over the joint;
+  // every other row holds exactly. Counting the joint's two boxes twice would violate the hinge row.
+  const NlpOptions opt;
+  for (const bool split : {false, true}) {
+    const auto l = test::finish(wall_scene(split), false);
+    const Problem pb = l.problem();
+    const Vec2 g = nlp::touch_grasp(pb, -M_PI / 2, 0.5 * opt.touch_max_m);  // agent below the box
+    const Vec2 pick(0.0, 0.05 + pb.scene->agent.radius + opt.margin_m + 0.003);
+    REQUIRE(l.world->agent_contacts(pick, opt.margin_m + 0.02).size() == (split ? 2u : 1u));
+    nlp::SkeletonSpec spec;
+    spec.p_WA0 = {-1.0, 1.5};
+    spec.p_WO0 = pick - g;
+    spec.steps = {1, 1};
+    spec.anchors = {std::nullopt};
+    spec.keyframes = true;
+    const Vec2 place = spec.p_WO0 + Vec2(0.5, 0.5);
+    spec.place_regions = {Rect{place - Vec2(0.1, 0.1), place + Vec2(0.1, 0.1)}};
+    nlp::TrajectoryValues v;
+    v.agent = {pick, place + g};
+    v.grasps = {g};
+    v.places = {place};
+    INFO((split ? "two boxes" : "one box"));
+    CHECK(nlp::max_violation(pb, spec, v, opt) <= 1e-4);
+    // 3 mm inside the margin it is violated either way: the check can fail.
+    v.agent[0] = pick - Vec2(0.0, 0.006);
+    spec.p_WO0 = v.agent[0] - g;
+    CHECK(nlp::max_violation(pb, spec, v, opt) > 1e-4);
+  }
+}
+
+TEST_CASE("trajectory NLP window mode moves only the window's steps", "[nlp][trajectory]") {
+  const auto l = test::finish(test::open_scene());
+  const Problem pb = l.problem();
+  NlpOptions opt;
+  const Vec2 g = nlp::touch_grasp(pb, -M_PI / 2, 0.5 * opt.touch_max_m);
+  nlp::SkeletonSpec spec;
+  spec.p_WA0 = l.scene.agent_start;
+  spec.p_WO0 = l.scene.object.start;
+  spec.anchors = {std::nullopt};
+  spec.place_regions = {l.scene.goal};
+  spec.max_step = 0.05;
+  nlp::TrajectoryValues guess;
+  REQUIRE(nlp::initial_guess(pb, spec, {g}, {l.scene.goal.center()}, opt, guess, Clock::time_point::max()));
+  const int n = spec.total_steps();
+  REQUIRE(n > 40);
+  spec.window_first = 11;
+  spec.window_last = 30;
+  const auto res = nlp::solve_trajectory(pb, spec, guess, opt, Clock::now() + std::chrono::seconds(20));
+  REQUIRE(res.values.agent.size() == guess.agent.size());
+  bool moved_inside = false;
+  for (int s = 1; s <= n; ++s) {
+    const Vec2 a = res.values.agent[static_cast<size_t>(s - 1)], b = guess.agent[static_cast<size_t>(s - 1)];
+    if (s < 11 || s > 30) CHECK((a - b).norm() == 0.0);
+    else moved_inside = moved_inside || (a - b).norm() > 1e-6;
+  }
+  CHECK(moved_inside);
+  CHECK(res.values.grasps[0] == guess.grasps[0]);
+  CHECK(res.values.places[0] == guess.places[0]);
+}
+
+TEST_CASE("use_grasp solves a transfer longer than long_nlp_steps in windows", "[nlp][trajectory][use_grasp]") {
+  const auto l = test::finish(test::open_scene());
+  const Problem pb = l.problem();
+  const Config from{l.scene.agent_start, l.scene.object.start};
+  NlpOptions opt;
+  opt.long_nlp_steps = 40;  // the ~100-step transit and transfer are solved 40 steps at a time
+  const Vec2 anchor = nlp::touch_grasp(pb, -M_PI / 2, 0.001);
+  const PlaceTarget place{l.scene.goal};
+  const Segment seg = use_grasp(pb, from, anchor, place, opt, Clock::now() + std::chrono::seconds(30));
+  INFO(seg.failure);
+  REQUIRE(seg.success);
+  CHECK(seg.nlp_solves >= 3);  // several windows
+  CHECK(place.region.contains(seg.end.p_WO));
+  // The joined path keeps clear of the obstacles at every waypoint (the densified check ran too).
+  for (const Phase& ph : seg.phases)
+    for (const Waypoint& wp : ph.path) CHECK(l.world->agent_nearest(Vec2(wp.x, wp.y), 0.05).distance > 0.0);
+}
+
+}  // namespace regrasp
