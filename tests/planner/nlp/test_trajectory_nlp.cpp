@@ -62,6 +62,37 @@ TEST_CASE("trajectory NLP: a wall of two abutting boxes keeps the margin as one 
   }
 }
 
+TEST_CASE("trajectory NLP: between two walls the agent needs about the margin from each", "[nlp][trajectory]") {
+  // A corridor 7 mm wider than the agent on each side, the narrow-passage margin of 4 mm: the map
+  // and the checks (minimum distances) accept it; a plain sum of the two walls' hinges would not.
+  NlpOptions opt;
+  opt.margin_m = opt.min_margin_m;
+  Scene s = wall_scene(false);
+  const double r = s.agent.radius, side = 0.007;
+  s.obstacles.push_back({BoxShape{{2.0, 0.1, 0.3}}, Pose2{0.0, 0.1 + 2.0 * r + 2.0 * side, 0.0}});
+  const auto l = test::finish(std::move(s), false);
+  const Problem pb = l.problem();
+  const Vec2 pick(0.0, 0.05 + r + side);
+  REQUIRE(l.world->agent_contacts(pick, opt.margin_m + 0.02).size() == 2u);
+  const Vec2 g = nlp::touch_grasp(pb, M_PI, 0.5 * opt.touch_max_m);  // object to the agent's right
+  nlp::SkeletonSpec spec;
+  spec.p_WA0 = {-1.0, 1.5};
+  spec.p_WO0 = pick - g;
+  spec.steps = {1, 1};
+  spec.anchors = {std::nullopt};
+  spec.keyframes = true;
+  const Vec2 place(1.0, 1.0);
+  spec.place_regions = {Rect{place - Vec2(0.1, 0.1), place + Vec2(0.1, 0.1)}};
+  nlp::TrajectoryValues v;
+  v.agent = {pick, place + g};
+  v.grasps = {g};
+  v.places = {place};
+  CHECK(nlp::max_violation(pb, spec, v, opt) <= 1e-4);
+  v.agent[0] = pick - Vec2(0.0, side);  // touching the lower wall (rows tolerate ~2 mm at 1e-4)
+  spec.p_WO0 = v.agent[0] - g;
+  CHECK(nlp::max_violation(pb, spec, v, opt) > 1e-4);
+}
+
 TEST_CASE("trajectory NLP window mode moves only the window's steps", "[nlp][trajectory]") {
   const auto l = test::finish(test::open_scene());
   const Problem pb = l.problem();
