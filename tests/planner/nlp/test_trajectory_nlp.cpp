@@ -29,11 +29,29 @@ Scene wall_scene(bool split) {
   return s;
 }
 
+/// The largest row violation of a keyframe pick/place skeleton whose pick puts the agent at `pick`
+/// with grasp g (the object resting at pick - g) and whose place is at `place`: every row but the
+/// obstacle rows holds exactly, so the result measures those.
+double pick_violation(const Problem& pb, const Vec2& pick, const Vec2& g, const Vec2& place, const NlpOptions& opt) {
+  nlp::SkeletonSpec spec;
+  spec.p_WA0 = {-1.0, 1.5};
+  spec.p_WO0 = pick - g;
+  spec.steps = {1, 1};
+  spec.anchors = {std::nullopt};
+  spec.keyframes = true;
+  spec.place_regions = {Rect{place - Vec2(0.1, 0.1), place + Vec2(0.1, 0.1)}};
+  nlp::TrajectoryValues v;
+  v.agent = {pick, place + g};
+  v.grasps = {g};
+  v.places = {place};
+  return nlp::max_violation(pb, spec, v, opt);
+}
+
 }  // namespace
 
 TEST_CASE("trajectory NLP: a wall of two abutting boxes keeps the margin as one box does", "[nlp][trajectory]") {
-  // A keyframe skeleton whose pick puts the agent 3 mm outside the margin, right over the joint;
-  // every other row holds exactly. Counting the joint's two boxes twice would violate the hinge row.
+  // The agent 3 mm outside the margin, right over the joint. Counting the joint's two boxes twice
+  // would violate the hinge row.
   const NlpOptions opt;
   for (const bool split : {false, true}) {
     const auto l = test::finish(wall_scene(split), false);
@@ -41,24 +59,11 @@ TEST_CASE("trajectory NLP: a wall of two abutting boxes keeps the margin as one 
     const Vec2 g = nlp::touch_grasp(pb, -M_PI / 2, 0.5 * opt.touch_max_m);  // agent below the box
     const Vec2 pick(0.0, 0.05 + pb.scene->agent.radius + opt.margin_m + 0.003);
     REQUIRE(l.world->agent_contacts(pick, opt.margin_m + 0.02).size() == (split ? 2u : 1u));
-    nlp::SkeletonSpec spec;
-    spec.p_WA0 = {-1.0, 1.5};
-    spec.p_WO0 = pick - g;
-    spec.steps = {1, 1};
-    spec.anchors = {std::nullopt};
-    spec.keyframes = true;
-    const Vec2 place = spec.p_WO0 + Vec2(0.5, 0.5);
-    spec.place_regions = {Rect{place - Vec2(0.1, 0.1), place + Vec2(0.1, 0.1)}};
-    nlp::TrajectoryValues v;
-    v.agent = {pick, place + g};
-    v.grasps = {g};
-    v.places = {place};
+    const Vec2 place = pick - g + Vec2(0.5, 0.5);
     INFO((split ? "two boxes" : "one box"));
-    CHECK(nlp::max_violation(pb, spec, v, opt) <= 1e-4);
+    CHECK(pick_violation(pb, pick, g, place, opt) <= 1e-4);
     // 3 mm inside the margin it is violated either way: the check can fail.
-    v.agent[0] = pick - Vec2(0.0, 0.006);
-    spec.p_WO0 = v.agent[0] - g;
-    CHECK(nlp::max_violation(pb, spec, v, opt) > 1e-4);
+    CHECK(pick_violation(pb, pick - Vec2(0.0, 0.006), g, place, opt) > 1e-4);
   }
 }
 
@@ -75,22 +80,9 @@ TEST_CASE("trajectory NLP: between two walls the agent needs about the margin fr
   const Vec2 pick(0.0, 0.05 + r + side);
   REQUIRE(l.world->agent_contacts(pick, opt.margin_m + 0.02).size() == 2u);
   const Vec2 g = nlp::touch_grasp(pb, M_PI, 0.5 * opt.touch_max_m);  // object to the agent's right
-  nlp::SkeletonSpec spec;
-  spec.p_WA0 = {-1.0, 1.5};
-  spec.p_WO0 = pick - g;
-  spec.steps = {1, 1};
-  spec.anchors = {std::nullopt};
-  spec.keyframes = true;
-  const Vec2 place(1.0, 1.0);
-  spec.place_regions = {Rect{place - Vec2(0.1, 0.1), place + Vec2(0.1, 0.1)}};
-  nlp::TrajectoryValues v;
-  v.agent = {pick, place + g};
-  v.grasps = {g};
-  v.places = {place};
-  CHECK(nlp::max_violation(pb, spec, v, opt) <= 1e-4);
-  v.agent[0] = pick - Vec2(0.0, side);  // touching the lower wall (rows tolerate ~2 mm at 1e-4)
-  spec.p_WO0 = v.agent[0] - g;
-  CHECK(nlp::max_violation(pb, spec, v, opt) > 1e-4);
+  CHECK(pick_violation(pb, pick, g, Vec2(1.0, 1.0), opt) <= 1e-4);
+  // Touching the lower wall (the rows tolerate about 2 mm at 1e-4): violated.
+  CHECK(pick_violation(pb, pick - Vec2(0.0, side), g, Vec2(1.0, 1.0), opt) > 1e-4);
 }
 
 TEST_CASE("trajectory NLP window mode moves only the window's steps", "[nlp][trajectory]") {
