@@ -15,6 +15,7 @@
 #include "core/limits.h"
 #include "core/plan.h"
 #include "core/scene.h"
+#include "planners/blockers.h"
 #include "planners/plan_record.h"
 #include "planners/planner.h"
 #include "sim/replay.h"
@@ -41,6 +42,7 @@ struct PlanArgs {
   std::vector<std::string> off;  ///< additions switched off by --no-NAME flags (addition_names())
   bool paper = false;            ///< --paper: every addition off
   bool no_grasp_cache = false;
+  bool fixed_movables = false;   ///< --fixed-movables: the movables besides the target stay where they start
 };
 
 /// The summary of a run on stdout (unless --quiet).
@@ -93,11 +95,15 @@ int run_plan(const PlanArgs& a) {
   if (a.margin >= 0.0 && !apply_sets(spec, default_additions(spec.base)).comfort_margin)
     throw InputError("--margin: the comfort margin is off (--no-comfort or --paper); give one or the other");
   const Scene loaded = load_scene(a.scene);
-  // No planner moves blockers yet (issue 15): the other movables are obstacles where they start.
+  // With movables besides the target: the blocker search (planners/blockers.h) moves those in the
+  // way; with --fixed-movables they are obstacles where they start. `scene` (the target among the
+  // movables where they start) is what the picture shows.
   const Scene scene = movables_as_obstacles(loaded);
+  const bool with_blockers = !loaded.movables.empty() && !a.fixed_movables;
   if (!loaded.movables.empty() && !a.quiet)
-    std::cout << "movables: " << loaded.movables.size() << " besides the object '" << loaded.object.name
-              << "', kept fixed as obstacles where they start (no planner moves them yet)\n";
+    std::cout << "movables: " << loaded.movables.size() << " besides the object '" << loaded.object.name << "', "
+              << (with_blockers ? "moved out of the way where they block it" : "kept fixed as obstacles where they start (--fixed-movables)")
+              << "\n";
   // Leave room for the replay inside the limit: the whole command returns within it (plus ~1 s).
   const double planning_budget = limit > 4.0 ? limit - 1.0 : 0.75 * limit;
   Termination termination;
@@ -126,7 +132,8 @@ int run_plan(const PlanArgs& a) {
     timeout.status = PlanStatus::kTimeout;
     timeout.message = "time limit reached inside an NLP solve or the replay; ended by the watchdog";
     PlanFile file = plan_record(timeout, a.scene, scene, planner->name(), a.seed);
-    for (const auto& m : loaded.movables) file.fixed_movables.push_back(m.name);
+    if (!with_blockers)
+      for (const auto& m : loaded.movables) file.fixed_movables.push_back(m.name);
     file.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     try {
       if (!a.out.empty()) write_plan_file(file, a.out);
@@ -135,13 +142,28 @@ int run_plan(const PlanArgs& a) {
     }
     print_report(a, scene, file, timeout, std::nullopt);
   });
-  const CollisionWorld world(scene);
-  const Esdf esdf(scene, options.esdf_voxel_m);
-  const Problem problem{&scene, &world, &esdf};
-  const PlanResult result = planner->solve(problem, termination);
+  PlanResult result;
+  std::vector<std::string> moved;
+  if (with_blockers) {
+    BlockerPlanResult blockers = plan_with_blockers(loaded, method, options, termination);
+    result = std::move(blockers.result);
+    moved = std::move(blockers.moved);
+  } else {
+    const CollisionWorld world(scene);
+    const Esdf esdf(scene, options.esdf_voxel_m);
+    const Problem problem{&scene, &world, &esdf};
+    result = planner->solve(problem, termination);
+  }
 
   PlanFile file = plan_record(result, a.scene, scene, planner->name(), a.seed);
-  for (const auto& m : loaded.movables) file.fixed_movables.push_back(m.name);
+  for (const auto& m : loaded.movables)  // the movables the plan leaves where they start
+    if (std::find(moved.begin(), moved.end(), m.name) == moved.end()) file.fixed_movables.push_back(m.name);
+  if (!a.quiet && with_blockers) {
+    std::cout << "moved blockers:";
+    if (moved.empty()) std::cout << " none";
+    for (const auto& m : moved) std::cout << " " << m;
+    std::cout << "\n";
+  }
   std::optional<sim::Verdict> verdict;
   if (result.solved() && !a.no_replay) {
     verdict = sim::replay(loaded, result.plan);  // the movables are bodies: a push of one fails
@@ -167,8 +189,12 @@ void add_plan_command(CLI::App& app, int& exit_code) {
       "Plan the scene's task, then replay the plan in Bullet physics (unless --no-replay).\n"
       "Exit 0 only if solved and validated; 1 if not solved or the replay fails; 2 on bad input.");
   cmd->add_option("SCENE", args->scene,
-                  "scene file (YAML or rai .g); movables besides the object stay fixed as obstacles")
+                  "scene file (YAML or rai .g), with or without movables besides the object")
       ->required();
+  cmd->add_flag("--fixed-movables", args->fixed_movables,
+                "keep the movables besides the object fixed as obstacles where they start; without it\n"
+                "the planner moves those that block the object's route (or the agent's) out of the way,\n"
+                "each with its own plan by the same method, and names them in the report");
   cmd->add_option("--method", args->method,
                   "rmp: regrasp map + weight updates (Alg. 3); rmpfix: fixed map; rmpfree: no grasp\n"
                   "pose constraint; rnd: random placements; rndh: RND with the visibility heuristic.\n"

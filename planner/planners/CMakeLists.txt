@@ -7,6 +7,7 @@ add_library(regrasp_planners
   rnd.cpp
   object_reachability.cpp
   plan_record.cpp
+  blockers.cpp
 )
 add_library(regrasp::planners ALIAS regrasp_planners)
 target_include_directories(regrasp_planners PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/planner>)

@@ -1,0 +1,329 @@
+// Planning with blockers: a forward search over single-object subproblems (blockers.h).
+#include "planners/blockers.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <set>
+#include <utility>
+
+#include "collision/collision_world.h"
+#include "collision/esdf.h"
+#include "planners/planner_util.h"
+
+namespace regrasp {
+namespace {
+
+using detail::Clock;
+using detail::seconds_since;
+
+constexpr double kHoldS = 0.05;  ///< pause between two solves' plans (s), as SearchTree::plan_to
+
+bool carries(const Phase& phase, const std::string& moved) {
+  return phase.kind == PhaseKind::kTransfer && phase.grasp && (phase.object.empty() || phase.object == moved);
+}
+
+/// Calls `visit(p_WA, held, p_OA)` at points every `sample_m` (m) along the agent's waypoints; `held`
+/// says whether `moved` is carried there, with grasp p_OA (zero when not held).
+template <class Visit>
+void along_route(const Plan& plan, const std::string& moved, double sample_m, Visit&& visit) {
+  for (const Phase& phase : plan.phases) {
+    const bool held = carries(phase, moved);
+    const Vec2 grasp = held ? *phase.grasp : Vec2(0.0, 0.0);
+    for (size_t i = 0; i < phase.path.size(); ++i) {
+      const Vec2 b(phase.path[i].x, phase.path[i].y);
+      const Vec2 a = i == 0 ? b : Vec2(phase.path[i - 1].x, phase.path[i - 1].y);
+      const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / sample_m)));
+      for (int k = i == 0 ? n : 1; k <= n; ++k) visit(a + (b - a) * (static_cast<double>(k) / n), held, grasp);
+    }
+  }
+}
+
+int movable_index(const Scene& scene, const std::string& name) {
+  for (size_t i = 0; i < scene.movables.size(); ++i)
+    if (scene.movables[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+
+Vec2& place_of(const Scene& scene, Arrangement& at, const std::string& name) {
+  const int i = movable_index(scene, name);
+  return i < 0 ? at.p_WO : at.p_WM[static_cast<size_t>(i)];
+}
+
+/// The search's state: the plan so far and where everything is at its end.
+struct State final {
+  Plan plan;
+  Arrangement at;
+  Vec2 p_WA{0.0, 0.0};
+  std::vector<std::string> moved;
+};
+
+class BlockerSearch final {
+ public:
+  BlockerSearch(const Scene& scene, std::string method, const PlannerOptions& options,
+                const Termination& termination, const BlockerOptions& blockers)
+      : scene_(scene), method_(std::move(method)), options_(options), termination_(termination), opt_(blockers) {
+    state_.at = scene.start_arrangement();
+    state_.p_WA = scene.agent_start;
+  }
+
+  BlockerPlanResult run() {
+    const auto t0 = Clock::now();
+    t0_ = t0;
+    BlockerPlanResult out;
+    const bool ok = move(scene_.object.name, scene_.goal, opt_.max_depth, {});
+    PlanResult& r = out.result;
+    r.stats = stats_;
+    r.stats.min_regrasps = min_regrasps_;
+    if (ok) {
+      r.status = PlanStatus::kSolved;
+      r.plan = state_.plan;
+      r.stats.regrasps = r.plan.regrasps();
+      r.message = state_.moved.empty() ? "solved"
+                                       : "solved after moving " + std::to_string(state_.moved.size()) + " blocker(s)";
+    } else if (termination_.reached(stats_.nlp_solves)) {
+      r.status = PlanStatus::kTimeout;
+      r.message = "time limit reached while clearing blockers (last solve: " + last_message_ + ")";
+    } else {
+      r.status = target_infeasible_ ? PlanStatus::kInfeasible : PlanStatus::kExhausted;
+      r.message = target_infeasible_ ? "the target's map has no path even with every movable removed: " + last_message_
+                                     : "no order of blocker moves found: " + last_message_;
+    }
+    out.moved = ok ? state_.moved : std::vector<std::string>{};
+    out.final_arrangement = ok ? state_.at : scene_.start_arrangement();
+    out.solves = solves_;
+    r.stats.total_s = seconds_since(t0);
+    r.stats.refine_s = r.stats.total_s - r.stats.map_s;
+    return out;
+  }
+
+ private:
+  /// The single-object scene of moving `name` into `goal` from the current state; `relaxed`: the
+  /// movables not in `pinned` removed (static obstacles and pinned movables stay).
+  Scene subscene(const std::string& name, const Rect& goal, bool relaxed, const std::set<std::string>& pinned) const {
+    Scene s = single_object_scene(scene_, name, state_.at);
+    s.agent_start = state_.p_WA;
+    s.goal = goal;
+    if (relaxed)
+      s.obstacles.erase(std::remove_if(s.obstacles.begin(), s.obstacles.end(),
+                                       [&](const Obstacle& o) { return !o.movable.empty() && !pinned.count(o.movable); }),
+                        s.obstacles.end());
+    return s;
+  }
+
+  double remaining_s() const {
+    return std::chrono::duration<double>(termination_.deadline - Clock::now()).count();
+  }
+
+  /// One single-object solve of `sub` for at most `budget_s`.
+  PlanResult solve(const Scene& sub, double budget_s) {
+    Termination t = termination_;
+    t.deadline = std::min(termination_.deadline, Termination::after(std::clamp(budget_s, 1e-3, 1e6)).deadline);
+    t.max_nlp_solves = termination_.max_nlp_solves - stats_.nlp_solves;
+    ++solves_;
+    const CollisionWorld world(sub);
+    const Esdf esdf(sub, options_.esdf_voxel_m);
+    const Problem problem{&sub, &world, &esdf};
+    PlanResult r = make_planner(method_, options_)->solve(problem, t);
+    stats_.map_s += r.stats.map_s;
+    stats_.nlp_solves += r.stats.nlp_solves;
+    stats_.nodes_expanded += r.stats.nodes_expanded;
+    stats_.configurations += r.stats.configurations;
+    for (size_t c = 0; c < r.stats.failures.size(); ++c) stats_.failures[c] += r.stats.failures[c];
+    last_message_ = r.message;
+    return r;
+  }
+
+  void trace(const std::string& what, const std::string& detail) const {
+    detail::trace(options_.verbose, t0_, what, detail);
+  }
+
+  /// Appends `plan` of moving `name` (times from 0, from the current agent position) to the state.
+  void commit(const std::string& name, const Plan& plan) {
+    if (plan.phases.empty()) return;
+    const double offset = state_.plan.phases.empty() ? 0.0 : state_.plan.phases.back().path.back().t + kHoldS;
+    for (Phase phase : plan.phases) {
+      for (auto& w : phase.path) w.t += offset;
+      if (phase.kind == PhaseKind::kTransfer) {
+        phase.object = name;
+        const Waypoint& w = phase.path.back();
+        place_of(scene_, state_.at, name) = Vec2(w.x, w.y) - *phase.grasp;
+      }
+      state_.plan.phases.push_back(std::move(phase));
+    }
+    const Waypoint& last = state_.plan.phases.back().path.back();
+    state_.p_WA = Vec2(last.x, last.y);
+    if (name != scene_.object.name) state_.moved.push_back(name);
+  }
+
+  /// Moves `name` into `goal`, first clearing its blockers up to `depth` levels; `pinned` movables
+  /// (those being moved further up) stay put. On success the state has the moves appended.
+  bool move(const std::string& name, const Rect& goal, int depth, const std::set<std::string>& pinned) {
+    const bool target = name == scene_.object.name;
+    const double budget = target && depth == opt_.max_depth ? std::max(opt_.subproblem_budget_s, 0.5 * remaining_s())
+                                                            : opt_.subproblem_budget_s;
+    if (depth <= 0 || scene_.movables.empty()) {
+      const PlanResult r = solve(subscene(name, goal, false, pinned), target ? remaining_s() : budget);
+      if (r.solved()) commit(name, r.plan);
+      return r.solved();
+    }
+    // The easier subproblem: the other movables removed.
+    const PlanResult relaxed = solve(subscene(name, goal, true, pinned), budget);
+    if (target && pinned.empty()) {
+      min_regrasps_ = relaxed.stats.min_regrasps;
+      target_infeasible_ = relaxed.status == PlanStatus::kInfeasible;
+    }
+    if (!relaxed.solved()) {
+      trace("blockers", name + ": unsolved with the other movables removed (" + relaxed.message + ")");
+      return false;
+    }
+    std::set<std::string> keep = pinned;
+    keep.insert(name);
+    auto blockers = route_blockers(name, relaxed.plan, keep);
+    if (blockers.empty()) {  // the route touches no movable: it is a plan among them
+      commit(name, relaxed.plan);
+      return true;
+    }
+    trace("blockers", name + ": route blocked by " + names(blockers));
+    for (int round = 0; round < opt_.max_rounds && !blockers.empty(); ++round) {
+      if (!clear(blockers, relaxed.plan, name, depth - 1, keep)) return false;
+      if (termination_.reached(stats_.nlp_solves)) return false;
+      const PlanResult r = solve(subscene(name, goal, false, pinned), target ? remaining_s() : budget);
+      if (r.solved()) {
+        commit(name, r.plan);
+        return true;
+      }
+      blockers = route_blockers(name, relaxed.plan, keep);
+      trace("blockers", name + ": still unsolved (" + r.message + "); route now blocked by " + names(blockers));
+    }
+    return false;
+  }
+
+  /// Parks every one of `blockers` off `route` (of `moved`); one that fails is retried after the
+  /// others moved (a search over orders). True iff at least one moved.
+  bool clear(std::vector<int> pending, const Plan& route, const std::string& moved, int depth,
+             const std::set<std::string>& pinned) {
+    bool any = false;
+    for (bool progress = true; progress && !pending.empty();) {
+      progress = false;
+      for (auto it = pending.begin(); it != pending.end();) {
+        if (termination_.reached(stats_.nlp_solves)) return any;
+        if (park(*it, route, moved, depth, pinned)) {
+          it = pending.erase(it);
+          progress = any = true;
+        } else {
+          ++it;
+        }
+      }
+    }
+    return any;
+  }
+
+  /// Moves movable `b` to one of its parking places off `route`, nearest first.
+  bool park(int b, const Plan& route, const std::string& moved, int depth, const std::set<std::string>& pinned) {
+    const MovableObject& m = scene_.movables[static_cast<size_t>(b)];
+    const std::vector<Vec2> places = parking_places(b, route, moved);
+    if (places.empty()) trace("park", m.name + ": no parking place off the route");
+    const double h = 0.5 * opt_.parking_goal_m;
+    for (const Vec2& p : places) {
+      char line[160];
+      std::snprintf(line, sizeof line, "%s from (%.2f, %.2f) to (%.2f, %.2f)", m.name.c_str(),
+                    state_.at.p_WM[static_cast<size_t>(b)].x(), state_.at.p_WM[static_cast<size_t>(b)].y(), p.x(), p.y());
+      const bool ok = move(m.name, Rect{p - Vec2(h, h), p + Vec2(h, h)}, depth, pinned);
+      trace("park", std::string(line) + (ok ? ": moved" : ": failed (" + last_message_ + ")"));
+      if (ok) return true;
+      if (termination_.reached(stats_.nlp_solves)) break;
+    }
+    return false;
+  }
+
+  /// Candidate centres for movable `b`: free of the walls and every other movable where it rests by
+  /// parking_clearance_m, and as far from `route`'s swept footprint (agent disc, `moved` when held)
+  /// plus half the parking square; nearest to `b` first, parking_spacing_m apart.
+  std::vector<Vec2> parking_places(int b, const Plan& route, const std::string& moved) const {
+    const MovableObject& m = scene_.movables[static_cast<size_t>(b)];
+    const CollisionWorld resting = resting_world(scene_, m.name, state_.at);
+    Scene swept = single_object_scene(scene_, m.name, state_.at);
+    swept.obstacles.clear();
+    const MovableObject* carried = scene_.find_movable(moved);
+    const Shape disc = CylinderShape{scene_.agent.radius, std::max(scene_.agent.height, 0.05)};
+    along_route(route, moved, 2.0 * opt_.route_sample_m, [&](const Vec2& p_WA, bool held, const Vec2& grasp) {
+      swept.obstacles.emplace_back(disc, Pose2{p_WA.x(), p_WA.y(), 0.0});
+      if (held) swept.obstacles.emplace_back(carried->shape, Pose2{p_WA.x() - grasp.x(), p_WA.y() - grasp.y(), 0.0});
+    });
+    const CollisionWorld keep_out(swept);
+    const double off_route = opt_.parking_clearance_m + std::sqrt(2.0) * 0.5 * opt_.parking_goal_m;
+    const Rect bounds = scene_.movable_center_bounds(m).shrunk(0.5 * opt_.parking_goal_m);
+    const Vec2 from = state_.at.p_WM[static_cast<size_t>(b)];
+    std::vector<std::pair<double, Vec2>> free;
+    for (double y = bounds.lo.y(); y <= bounds.hi.y(); y += opt_.parking_step_m)
+      for (double x = bounds.lo.x(); x <= bounds.hi.x(); x += opt_.parking_step_m) {
+        const Vec2 p(x, y);
+        if (resting.object_free(p, opt_.parking_clearance_m) && keep_out.object_free(p, off_route))
+          free.emplace_back((p - from).norm(), p);
+      }
+    std::stable_sort(free.begin(), free.end(), [](const auto& a, const auto& c) { return a.first < c.first; });
+    std::vector<Vec2> out;
+    for (const auto& [d, p] : free) {
+      if (static_cast<int>(out.size()) >= opt_.parking_candidates) break;
+      if (std::all_of(out.begin(), out.end(), [&](const Vec2& q) { return (q - p).norm() >= opt_.parking_spacing_m; }))
+        out.push_back(p);
+    }
+    return out;
+  }
+
+  std::vector<int> route_blockers(const std::string& name, const Plan& route, const std::set<std::string>& keep) const {
+    std::vector<int> out;
+    for (int i : blockers_of(scene_, name, state_.at, route, opt_.contact_margin_m, opt_.route_sample_m))
+      if (!keep.count(scene_.movables[static_cast<size_t>(i)].name)) out.push_back(i);
+    return out;
+  }
+
+  std::string names(const std::vector<int>& indices) const {
+    std::string s;
+    for (int i : indices) s += (s.empty() ? "" : ", ") + scene_.movables[static_cast<size_t>(i)].name;
+    return s.empty() ? "nothing" : s;
+  }
+
+  const Scene& scene_;
+  std::string method_;
+  PlannerOptions options_;
+  Termination termination_;
+  BlockerOptions opt_;
+  State state_;
+  PlanStats stats_;
+  int solves_ = 0;
+  int min_regrasps_ = -1;
+  bool target_infeasible_ = false;
+  std::string last_message_;
+  Clock::time_point t0_ = Clock::now();
+};
+
+}  // namespace
+
+std::vector<int> blockers_of(const Scene& scene, const std::string& moved, const Arrangement& at, const Plan& plan,
+                             double margin_m, double sample_m) {
+  const CollisionWorld world = resting_world(scene, moved, at);
+  const auto& obstacles = world.scene().obstacles;
+  std::vector<int> out;
+  auto note = [&](const std::vector<Contact>& contacts) {
+    for (const Contact& c : contacts) {
+      if (c.obstacle < 0) continue;
+      const int i = movable_index(scene, obstacles[static_cast<size_t>(c.obstacle)].movable);
+      if (i >= 0 && std::find(out.begin(), out.end(), i) == out.end()) out.push_back(i);
+    }
+  };
+  along_route(plan, moved, sample_m, [&](const Vec2& p_WA, bool held, const Vec2& grasp) {
+    note(world.agent_contacts(p_WA, margin_m));
+    if (held) note(world.object_contacts(p_WA - grasp, margin_m));
+  });
+  return out;
+}
+
+BlockerPlanResult plan_with_blockers(const Scene& scene, const std::string& method, const PlannerOptions& options,
+                                     const Termination& termination, const BlockerOptions& blockers) {
+  (void)parse_method(method);  // an unknown method throws before any work
+  return BlockerSearch(scene, method, options, termination, blockers).run();
+}
+
+}  // namespace regrasp

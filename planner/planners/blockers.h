@@ -1,0 +1,67 @@
+#pragma once
+/// \file Planning with blockers (issue 15): the target among further movables (Scene::movables).
+///
+/// A forward search over easier subproblems, after Levit et al. (ICRA 2024): plan the moved object
+/// with the other movables removed; the movables that this plan's swept footprint (the agent disc
+/// along every phase, the object along its transfers) touches are its blockers, in order of first
+/// contact. Each blocker is moved to a parking place (free cells away from that route and from the
+/// other movables, nearest first) by the same single-object planner, clearing its own blockers the
+/// same way up to a depth; a blocker that cannot be moved yet is retried after the others (a search
+/// over orders). Then the moved object is planned again among the movables where they now rest.
+/// Every movable is an obstacle to every motion it is not part of (single_object_scene()).
+#include <string>
+#include <vector>
+
+#include "core/plan.h"
+#include "core/scene.h"
+#include "planners/planner.h"
+
+namespace regrasp {
+
+/// Options of the blocker search. Lengths in metres, times in seconds.
+struct BlockerOptions final {
+  /// Nesting of clearing (>= 0): 0 plans the target among the movables as they rest (no blocker is
+  /// moved); 1 moves the target's blockers; 2 also a blocker's own blockers; and so on.
+  int max_depth = 2;
+  /// Rounds per moved object (>= 1): after its blockers are parked and it still fails, they are
+  /// recomputed against the new arrangement (a parked blocker may block another part of the route).
+  int max_rounds = 2;
+  int parking_candidates = 3;        ///< parking places tried per blocker, nearest first (>= 1)
+  double parking_step_m = 0.05;      ///< grid step of candidate parking centres (> 0)
+  /// A parked blocker keeps this from the walls, the other movables and the route's swept footprint.
+  double parking_clearance_m = 0.08;
+  double parking_spacing_m = 0.3;    ///< candidates of one blocker lie at least this far apart
+  double parking_goal_m = 0.08;      ///< side of the square a parked blocker's centre must end in (> 0)
+  double contact_margin_m = 0.02;    ///< a movable nearer than this to the swept footprint blocks it
+  double route_sample_m = 0.02;      ///< spacing of the samples along a route's waypoints (> 0)
+  /// Longest single-object solve except the target's last one, which gets all the time left.
+  double subproblem_budget_s = 20.0;
+};
+
+/// A plan for a scene with movables and what it did with them.
+struct BlockerPlanResult final {
+  /// The combined plan (every transfer names its object), status, stats summed over the solves
+  /// (total_s: the whole search). Not solved: the plan is empty.
+  PlanResult result;
+  std::vector<std::string> moved;   ///< movables moved out of the way, in plan order (repeats kept)
+  Arrangement final_arrangement;    ///< where every movable rests after the plan
+  int solves = 0;                   ///< single-object solves run
+};
+
+/// Plans `scene`'s task (the target into Scene::goal) with the single-object planner `method`
+/// (make_planner(); `options` as given to it, seed included) moving blockers out of the way as the
+/// file comment says. Deterministic for a seed up to the deadline. A scene without movables is one
+/// solve. Throws InputError for an unknown method; never throws for an unsolved problem.
+[[nodiscard]] BlockerPlanResult plan_with_blockers(const Scene& scene, const std::string& method,
+                                                   const PlannerOptions& options, const Termination& termination,
+                                                   const BlockerOptions& blockers = {});
+
+/// Indices into Scene::movables of the movables that `plan` of moving `moved` (times from 0, the
+/// agent from `at`'s configuration) comes nearer than `margin_m` to, resting where `at` puts them:
+/// the agent disc along every phase and, in a transfer, `moved` at agent - grasp, sampled every
+/// `sample_m` (m) along the waypoints; in order of first contact, each once. `moved` itself (when a
+/// blocker) is never listed. Throws std::invalid_argument as single_object_scene() does.
+[[nodiscard]] std::vector<int> blockers_of(const Scene& scene, const std::string& moved, const Arrangement& at,
+                                           const Plan& plan, double margin_m, double sample_m);
+
+}  // namespace regrasp
