@@ -44,6 +44,13 @@ std::string shape_key(const Shape& shape) {
     return "object box " + exact(box->size.x()) + " " + exact(box->size.y()) + " " + exact(box->size.z()) + "\n";
   if (const auto* cyl = std::get_if<CylinderShape>(&shape))
     return "object cylinder " + exact(cyl->radius) + " " + exact(cyl->height) + "\n";
+  if (const auto* compound = std::get_if<CompoundShape>(&shape)) {  // each part's key at its pose
+    std::string key = "object compound " + std::to_string(compound->parts.size()) + "\n";
+    for (const auto& part : compound->parts)
+      key += " part at " + exact(part.pose.x) + " " + exact(part.pose.y) + " " + exact(part.pose.yaw) + " " +
+             shape_key(part_shape(part));
+    return key;
+  }
   // A mesh: what the grasps see is its loaded vertices (already scaled): their count and bit patterns.
   const auto& mesh = std::get<MeshShape>(shape);
   Fnv1a h;

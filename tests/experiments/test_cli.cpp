@@ -273,7 +273,7 @@ TEST_CASE("info and render read rai .g files and show the movables", "[cli][rai]
   CHECK(slurp(png).substr(1, 3) == "PNG");
 }
 
-TEST_CASE("map and plan keep the movables fixed and say so", "[cli][movables]") {
+TEST_CASE("map and plan --fixed-movables keep the movables fixed and say so", "[cli][movables]") {
   regrasp::test::TempDir dir;
   const auto json = dir.path() / "m.json";
   Run r = run("map tests/data/rai/blocks.g --json '" + json.string() + "'");
@@ -281,7 +281,7 @@ TEST_CASE("map and plan keep the movables fixed and say so", "[cli][movables]") 
   CHECK_THAT(r.out, Contains("blocks: 2 movables besides the object 'obj' are fixed obstacles in this map"));
   CHECK_THAT(slurp(json), Contains("\"fixed_movables\": [\n    \"obj1\",\n    \"obj2\"\n  ]"));
   const auto plan = dir.path() / "p.json";
-  r = run("plan scenes/test/movables.yaml --time-limit 30 -o '" + plan.string() + "'");
+  r = run("plan scenes/test/movables.yaml --fixed-movables --time-limit 30 -o '" + plan.string() + "'");
   CHECK(r.code == 0);
   CHECK_THAT(r.out, Contains("movables: 2 besides the object 'ell', kept fixed as obstacles where they start"));
   CHECK_THAT(r.out, Contains("validated: true"));
@@ -290,6 +290,24 @@ TEST_CASE("map and plan keep the movables fixed and say so", "[cli][movables]") 
   CHECK_THAT(p, Contains("\"object\": \"ell\""));  // each transfer names what it carries
   r = run("replay '" + plan.string() + "'");
   CHECK(r.code == 0);
+}
+
+TEST_CASE("plan moves a blocker out of the way, names it, and the replay validates the plan", "[cli][movables][blockers]") {
+  regrasp::test::TempDir dir;
+  const auto plan = dir.path() / "p.json";
+  Run r = run("plan scenes/test/blocked_corridor.yaml --time-limit 60 -o '" + plan.string() + "'");
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Contains("moved out of the way where they block it"));
+  CHECK_THAT(r.out, Contains("moved blockers: block"));
+  CHECK_THAT(r.out, Contains("validated: true"));
+  const std::string p = slurp(plan);
+  CHECK_THAT(p, Contains("\"object\": \"block\""));
+  CHECK_THAT(p, Contains("\"object\": \"target\""));
+  CHECK_THAT(p, !Contains("fixed_movables"));
+  r = run("replay '" + plan.string() + "'");
+  CHECK(r.code == 0);
+  r = run("plan scenes/test/blocked_corridor.yaml --fixed-movables --time-limit 10 --no-replay");
+  CHECK(r.code == 1);
 }
 
 TEST_CASE("a bad .g file exits 2 with one message naming the file, line and key", "[cli][rai]") {

@@ -166,3 +166,17 @@ TEST_CASE("the grasp cache key changes with what the anchors depend on", "[grasp
   const Scene b = test::map_scene({}, ell2, {0.0, 0.0}, {{1.0, 1.0}, {1.5, 1.5}});
   CHECK(grasp_cache_key(CollisionWorld(a), opt) != grasp_cache_key(CollisionWorld(b), opt));
 }
+
+TEST_CASE("the cache key of a compound object names its parts (it threw bad_variant_access)", "[grasps][cache]") {
+  const fs::path dir = fs::temp_directory_path();
+  CompoundShape ell;
+  ell.parts.push_back({BoxShape{{0.3, 0.1, 0.1}}, Pose2{0.0, 0.0, 0.0}});
+  ell.parts.push_back({BoxShape{{0.1, 0.3, 0.1}}, Pose2{0.1, 0.1, 0.0}});
+  const Scene a = test::map_scene({}, ell, {0.0, 0.0}, {{1.0, 1.0}, {1.5, 1.5}}, {{-2.0, -2.0}, {2.0, 2.0}}, 0.15);
+  ell.parts[1].pose.x = 0.12;
+  const Scene b = test::map_scene({}, ell, {0.0, 0.0}, {{1.0, 1.0}, {1.5, 1.5}}, {{-2.0, -2.0}, {2.0, 2.0}}, 0.15);
+  const CollisionWorld wa(a), wb(b);
+  const std::string key = grasp_cache_key(wa, small_options(dir));
+  CHECK(key.find("object compound 2") != std::string::npos);
+  CHECK(key != grasp_cache_key(wb, small_options(dir)));
+}

@@ -6,3 +6,4 @@ regrasp_add_test(test_rmp_variants SOURCES test_rmp_variants.cpp LIBS regrasp::p
 # Tight time-limit figures (not a ctest; the tests assert only generous margins): build bench_planners
 # and run it by hand on an idle machine.
 regrasp_add_benchmark(bench_planners SOURCES bench_planners.cpp LIBS regrasp::planners)
+regrasp_add_test(test_blockers SOURCES test_blockers.cpp LIBS regrasp::planners regrasp::sim)

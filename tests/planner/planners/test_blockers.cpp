@@ -1,0 +1,138 @@
+// Planning with blockers (issue 15 item 3): movables in the target's way are parked by the same
+// single-object planner, the combined plan validates in the physics replay with every movable a body.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+
+#include "collision/collision_world.h"
+#include "collision/esdf.h"
+#include "core/error.h"
+#include "core/scene.h"
+#include "planners/blockers.h"
+#include "planners/planner.h"
+#include "sim/replay.h"
+
+using namespace regrasp;
+
+namespace {
+
+Scene test_scene(const std::string& name) {
+  return load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes" / "test" / (name + ".yaml"));
+}
+
+BlockerPlanResult with_blockers(const Scene& scene, std::uint64_t seed = 1, double limit = 60.0) {
+  PlannerOptions options;
+  options.seed = seed;
+  return plan_with_blockers(scene, "rmp", options, Termination::after(limit));
+}
+
+/// The transfers' objects in plan order, repeats of consecutive transfers of one object merged.
+std::vector<std::string> carried(const Plan& plan) {
+  std::vector<std::string> out;
+  for (const auto& ph : plan.phases)
+    if (ph.kind == PhaseKind::kTransfer && (out.empty() || out.back() != ph.object)) out.push_back(ph.object);
+  return out;
+}
+
+Vec2 final_target(const Scene& scene, const Plan& plan) {
+  for (auto it = plan.phases.rbegin(); it != plan.phases.rend(); ++it)
+    if (it->kind == PhaseKind::kTransfer && it->object == scene.object.name)
+      return Vec2(it->path.back().x, it->path.back().y) - *it->grasp;
+  return scene.object.start;
+}
+
+}  // namespace
+
+TEST_CASE("one blocker in a corridor: fixed it blocks, the blocker planner parks it first", "[blockers]") {
+  const Scene scene = test_scene("blocked_corridor");
+  {  // the movable fixed where it starts: no way through
+    const Scene fixed = movables_as_obstacles(scene);
+    const CollisionWorld world(fixed);
+    const Esdf esdf(fixed, 0.02);
+    PlannerOptions options;
+    const PlanResult r = make_planner("rmp", options)->solve({&fixed, &world, &esdf}, Termination::after(10.0));
+    CHECK_FALSE(r.solved());
+  }
+  const BlockerPlanResult b = with_blockers(scene);
+  INFO(b.result.message);
+  REQUIRE(b.result.solved());
+  CHECK(b.moved == std::vector<std::string>{"block"});
+  const std::vector<std::string> order = carried(b.result.plan);
+  REQUIRE(order.size() >= 2);
+  CHECK(order.front() == "block");
+  CHECK(order.back() == "target");
+  CHECK(scene.goal.contains(final_target(scene, b.result.plan)));
+  CHECK(scene.goal.contains(b.final_arrangement.p_WO));
+  // The parked blocker is off the corridor (|x| <= 0.5 m, |y| <= 0.3 m).
+  const Vec2 parked = b.final_arrangement.p_WM.at(0);
+  CHECK((std::abs(parked.x()) > 0.55 || std::abs(parked.y()) > 0.35));
+  CHECK(b.result.plan.phases.front().path.front().x == Approx(scene.agent_start.x()));
+  const sim::Verdict v = sim::replay(scene, b.result.plan);
+  INFO(sim::describe(v));
+  CHECK(v.validated);
+}
+
+TEST_CASE("two blockers in a corridor are both parked and the plan validates", "[blockers]") {
+  const Scene scene = test_scene("blocked_corridor_two");
+  const BlockerPlanResult b = with_blockers(scene);
+  INFO(b.result.message);
+  REQUIRE(b.result.solved());
+  CHECK(std::count(b.moved.begin(), b.moved.end(), "block") >= 1);
+  CHECK(std::count(b.moved.begin(), b.moved.end(), "block2") >= 1);
+  CHECK(carried(b.result.plan).back() == "target");
+  CHECK(scene.goal.contains(final_target(scene, b.result.plan)));
+  const sim::Verdict v = sim::replay(scene, b.result.plan);
+  INFO(sim::describe(v));
+  CHECK(v.validated);
+}
+
+TEST_CASE("the blocker planner is deterministic for a seed", "[blockers][determinism]") {
+  const Scene scene = test_scene("blocked_corridor_two");
+  const BlockerPlanResult a = with_blockers(scene, 3), b = with_blockers(scene, 3);
+  REQUIRE(a.result.solved());
+  REQUIRE(b.result.solved());
+  CHECK(a.moved == b.moved);
+  REQUIRE(a.result.plan.phases.size() == b.result.plan.phases.size());
+  for (size_t i = 0; i < a.result.plan.phases.size(); ++i) {
+    const auto &p = a.result.plan.phases[i].path, &q = b.result.plan.phases[i].path;
+    REQUIRE(p.size() == q.size());
+    for (size_t k = 0; k < p.size(); ++k) {
+      CHECK(p[k].t == q[k].t);
+      CHECK(p[k].x == q[k].x);
+      CHECK(p[k].y == q[k].y);
+    }
+  }
+}
+
+TEST_CASE("blockers_of lists the movables a route touches, in order of first contact", "[blockers]") {
+  const Scene scene = test_scene("blocked_corridor_two");
+  // Carry the target with the agent on its left straight through the corridor along y = 0.
+  const Vec2 grasp(-0.2, 0.0);
+  Plan plan;
+  plan.phases.emplace_back(PhaseKind::kTransit, std::nullopt,
+                           std::vector<Waypoint>{{0.0, -1.6, 0.0}, {1.0, -1.4, 0.0}});
+  plan.phases.emplace_back(PhaseKind::kTransfer, grasp, std::vector<Waypoint>{{1.1, -1.4, 0.0}, {3.0, 1.2, 0.0}},
+                           "target");
+  CHECK(blockers_of(scene, "target", scene.start_arrangement(), plan, 0.02, 0.02) == std::vector<int>{0, 1});
+  // Backwards: block2 first.
+  Plan back;
+  back.phases.emplace_back(PhaseKind::kTransit, std::nullopt, std::vector<Waypoint>{{0.0, 1.2, 0.0}, {1.0, -1.4, 0.0}});
+  CHECK(blockers_of(scene, "target", scene.start_arrangement(), back, 0.02, 0.02) == std::vector<int>{1, 0});
+  // A route that stays left of the corridor touches nothing.
+  Plan left;
+  left.phases.emplace_back(PhaseKind::kTransit, std::nullopt, std::vector<Waypoint>{{0.0, -1.6, 0.0}, {1.0, -1.6, 0.6}});
+  CHECK(blockers_of(scene, "target", scene.start_arrangement(), left, 0.02, 0.02).empty());
+}
+
+TEST_CASE("the blocker planner refuses an unknown method and plans a scene without movables", "[blockers]") {
+  const Scene scene = test_scene("blocked_corridor");
+  CHECK_THROWS_AS(plan_with_blockers(scene, "nope", PlannerOptions{}, Termination::after(1.0)), InputError);
+  Scene plain = scene;
+  plain.movables.clear();
+  const BlockerPlanResult b = with_blockers(plain);
+  REQUIRE(b.result.solved());
+  CHECK(b.moved.empty());
+  CHECK(b.solves == 1);
+}
