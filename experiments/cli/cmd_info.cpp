@@ -40,8 +40,8 @@ void print_parts(const Shape& shape, std::ostream& out) {
 /// The movables beside the target, one line each.
 void print_movables(const Scene& s, std::ostream& out) {
   if (s.movables.empty()) return;
-  out << "movables       " << s.movables.size() << " besides the object (blockers; the planners so far keep them "
-      << "fixed)\n";
+  out << "movables       " << s.movables.size() << " besides the object (blockers: plan moves those in the "
+      << "object's way, plan --fixed-movables and map keep them fixed)\n";
   for (const auto& m : s.movables) {
     out << "  '" << m.name << "'" << std::string(m.name.size() < 10 ? 10 - m.name.size() : 1, ' ') << describe(m.shape)
         << " at " << point(m.start) << "\n";

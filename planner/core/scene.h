@@ -96,7 +96,8 @@ struct Scene final {
 /// differs from Scene::movables.
 [[nodiscard]] Scene single_object_scene(const Scene& scene, const std::string& moved, const Arrangement& at);
 /// The target moving, every other movable a fixed obstacle where it starts: what the single-object
-/// planners solve on a scene with movables until blocker planning exists. The scene itself if it has
+/// planners solve on a scene with movables when no blocker is moved (`regrasp map`, `plan
+/// --fixed-movables`; planners/blockers.h moves them). The scene itself if it has
 /// no movables.
 [[nodiscard]] Scene movables_as_obstacles(const Scene& scene);
 

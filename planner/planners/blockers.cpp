@@ -175,7 +175,13 @@ class BlockerSearch final {
     }
     if (!relaxed.solved()) {
       trace("blockers", name + ": unsolved with the other movables removed (" + relaxed.message + ")");
-      return false;
+      // Not a proof for the scene among the movables (the planner is incomplete): the target gets
+      // the plain solve among them with the time left, so that no scene fails that it solves.
+      if (!target || relaxed.status == PlanStatus::kInfeasible || termination_.reached(stats_.nlp_solves))
+        return false;
+      const PlanResult r = solve(subscene(name, goal, false, pinned), remaining_s());
+      if (r.solved()) commit(name, r.plan);
+      return r.solved();
     }
     std::set<std::string> keep = pinned;
     keep.insert(name);
