@@ -3,6 +3,7 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
@@ -14,6 +15,7 @@
 #include "collision/esdf.h"
 #include "core/error.h"
 #include "core/plan.h"
+#include "planners/blockers.h"
 #include "planners/plan_record.h"
 #include "planners/planner.h"
 #include "sim/replay.h"
@@ -54,13 +56,24 @@ PlanOutcome plan(const std::shared_ptr<Scene>& scene, const std::string& method,
         Termination termination = Termination::after(std::min(time_limit, 1e7));
         if (max_nlp_solves) termination.max_nlp_solves = *max_nlp_solves;
         termination.cancel = &cancel;
-        const CollisionWorld world(*scene);
-        const Esdf esdf(*scene, options.esdf_voxel_m);
-        const PlanResult result = planner->solve(Problem{scene.get(), &world, &esdf}, termination);
+        // With movables besides the target: the blocker search, as `regrasp plan` (planners/blockers.h).
+        PlanResult result;
+        std::vector<std::string> moved;
+        if (!scene->movables.empty()) {
+          BlockerPlanResult b = plan_with_blockers(*scene, method, options, termination);
+          result = std::move(b.result);
+          moved = std::move(b.moved);
+        } else {
+          const CollisionWorld world(*scene);
+          const Esdf esdf(*scene, options.esdf_voxel_m);
+          result = planner->solve(Problem{scene.get(), &world, &esdf}, termination);
+        }
         out.status = result.status;
         out.message = result.message;
         out.stats = result.stats;
         out.plan = plan_record(result, scene->file.string(), *scene, planner->name(), seed);
+        for (const auto& m : scene->movables)  // the movables the plan leaves where they start
+          if (std::find(moved.begin(), moved.end(), m.name) == moved.end()) out.plan.fixed_movables.push_back(m.name);
       },
       /*solver_lock=*/true);
   return out;
@@ -101,6 +114,8 @@ void bind_phase(py::module_& m) {
       .def_property_readonly("kind",
                              [](const Phase& p) { return p.kind == PhaseKind::kTransfer ? "transfer" : "transit"; })
       .def_property_readonly("grasp", &phase_grasp, "p_OA (x, y) (m) of a transfer, None in a transit")
+      .def_readonly("object", &Phase::object,
+                    "name of the movable a transfer carries ('' in a transit; '' in an old plan: the target)")
       .def_property_readonly(
           "path",
           [](py::object self) {
@@ -160,6 +175,8 @@ void bind_plan_file(py::module_& m) {
       .def_readwrite("nlp_solves", &PlanFile::nlp_solves)
       .def_readwrite("regrasps", &PlanFile::regrasps)
       .def_readwrite("failures", &PlanFile::failures, "failed refinement calls by cause")
+      .def_readwrite("fixed_movables", &PlanFile::fixed_movables,
+                     "movables besides the target that the plan leaves where they start")
       .def_property_readonly(
           "phases",
           [](py::object self) {
@@ -262,8 +279,9 @@ void bind_plan(py::module_& m) {
         "Plans the scene's task with one of regrasp.methods(), optionally with option sets such as "
         "'rmp+no-premap' or 'rmp+paper' (see `regrasp plan --help`), as `regrasp plan --no-replay`, within "
         "time_limit (s). Runs with the GIL released, one plan at a time in the process (Ipopt); Ctrl-C stops "
-        "it (KeyboardInterrupt) after the refinement step under way. An unsolved problem is a result, not an "
-        "error; bad input raises InputError.");
+        "it (KeyboardInterrupt) after the refinement step under way. On a scene with movables besides the "
+        "target, the movables in its way are moved first (as `regrasp plan`; Plan.fixed_movables lists those "
+        "left where they start). An unsolved problem is a result, not an error; bad input raises InputError.");
   m.def("replay", &replay, py::arg("scene"), py::arg("plan"), py::arg("frames_dir") = py::none(),
         py::arg("strobe") = py::none(),
         "Replays the plan in Bullet physics (as `regrasp replay`) and returns the Verdict; frames_dir: PNG "

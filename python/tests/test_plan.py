@@ -105,3 +105,14 @@ def test_unsolved_is_a_result_and_bad_input_an_error(scenes):
     with pytest.raises(regrasp.InputError, match="time_limit"):
         regrasp.plan(scenes["cage"], time_limit=0)
     assert regrasp.methods() == ["rmp", "rmpfix", "rmpfree", "rnd", "rndh"]
+
+
+def test_plan_moves_a_blocker_out_of_the_way():
+    """A scene with a movable in the target's corridor: plan() parks it first, as `regrasp plan`."""
+    scene = regrasp.Scene.load(scene_path("test/blocked_corridor"))
+    result = regrasp.plan(scene, time_limit=30)
+    assert result.status == "solved"
+    carried = [ph.object for ph in result.plan.phases if ph.kind == "transfer"]
+    assert carried[0] == "block" and carried[-1] == "target"
+    assert result.plan.fixed_movables == []
+    assert regrasp.replay(scene, result.plan).validated
