@@ -43,6 +43,7 @@ struct PlanArgs {
   bool paper = false;            ///< --paper: every addition off
   bool no_grasp_cache = false;
   bool fixed_movables = false;   ///< --fixed-movables: the movables besides the target stay where they start
+  int blocker_depth = BlockerOptions{}.max_depth;  ///< --blocker-depth
 };
 
 /// The summary of a run on stdout (unless --quiet).
@@ -145,7 +146,9 @@ int run_plan(const PlanArgs& a) {
   PlanResult result;
   std::vector<std::string> moved;
   if (with_blockers) {
-    BlockerPlanResult blockers = plan_with_blockers(loaded, method, options, termination);
+    BlockerOptions blocker_options;
+    blocker_options.max_depth = a.blocker_depth;
+    BlockerPlanResult blockers = plan_with_blockers(loaded, method, options, termination, blocker_options);
     result = std::move(blockers.result);
     moved = std::move(blockers.moved);
   } else {
@@ -195,6 +198,10 @@ void add_plan_command(CLI::App& app, int& exit_code) {
                 "keep the movables besides the object fixed as obstacles where they start; without it\n"
                 "the planner moves those that block the object's route (or the agent's) out of the way,\n"
                 "each with its own plan by the same method, and names them in the report");
+  cmd->add_option("--blocker-depth", args->blocker_depth,
+                  "nesting of blocker moves: 1 moves the object's blockers, 2 also theirs, ...; 0 moves none")
+      ->check(CLI::Range(0, 8))
+      ->capture_default_str();
   cmd->add_option("--method", args->method,
                   "rmp: regrasp map + weight updates (Alg. 3); rmpfix: fixed map; rmpfree: no grasp\n"
                   "pose constraint; rnd: random placements; rndh: RND with the visibility heuristic.\n"

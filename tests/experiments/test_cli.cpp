@@ -308,6 +308,11 @@ TEST_CASE("plan moves a blocker out of the way, names it, and the replay validat
   CHECK(r.code == 0);
   r = run("plan scenes/test/blocked_corridor.yaml --fixed-movables --time-limit 10 --no-replay");
   CHECK(r.code == 1);
+  r = run("plan scenes/test/blocked_corridor.yaml --blocker-depth 0 --time-limit 10 --no-replay");
+  CHECK(r.code == 1);  // no blocker may move: the same as fixed
+  r = run("plan scenes/test/blocked_corridor.yaml --blocker-depth 9");
+  CHECK(r.code == 2);
+  CHECK_THAT(r.err, Contains("--blocker-depth"));
 }
 
 TEST_CASE("a bad .g file exits 2 with one message naming the file, line and key", "[cli][rai]") {
