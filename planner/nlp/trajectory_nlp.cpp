@@ -255,8 +255,8 @@ class TrajectoryTnlp final : public Ipopt::TNLP {
     return true;
   }
 
-  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
-                         const Number*, Index m, const Number*, const Number*, Number obj,
+  void finalize_solution(Ipopt::SolverReturn status, Index, const Number* x, const Number*,
+                         const Number*, Index, const Number*, const Number*, Number obj,
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     result_.values.agent.resize(static_cast<size_t>(n_steps_));
     for (int s = 1; s <= n_steps_; ++s) result_.values.agent[static_cast<size_t>(s - 1)] = X(x, s);
