@@ -78,9 +78,14 @@ struct NlpOptions final {
 /// Options of solve_lgp.
 struct LgpOptions final {
   NlpOptions nlp;
-  int max_depth = 2;           ///< skeletons of 1 .. max_depth pick/place pairs
-  int pose_samples = 48;       ///< grasp directions sampled by the pose bound
-  int keyframe_restarts = 4;   ///< keyframe NLP attempts per skeleton
+  int max_depth = 2;           ///< skeletons of 1 .. max_depth pick/place pairs (>= 1)
+  int pose_samples = 48;       ///< touching grasp directions sampled by the pose bound (>= 1)
+  /// Grasp sides per pick/place pair, in [1, pose_samples]: the pose_samples directions split into this
+  /// many equal sectors (90 degrees each by default), and a skeleton chooses one sector per pair.
+  int sectors = 4;
+  /// Keyframe bounds per depth (>= 1), shared best first by that depth's skeletons: a skeleton whose
+  /// keyframe or path bound failed is retried (fresh initialisation) after the others.
+  int keyframe_restarts = 4;
 };
 
 /// Every solve stops by this time point (checked in Ipopt's intermediate callback and between solves).
@@ -134,16 +139,30 @@ struct Segment final {
 [[nodiscard]] Vec2 anchored_grasp(const Problem& problem, const Vec2& p_WO, const Vec2& anchor,
                                   const NlpOptions& options);
 
-/// Multi-bound tree search (MBTS, Toussaint & Lopes 2017) over skeletons of 1 .. max_depth pick/place
-/// pairs ending with the object centre in `goal` (intermediate places anywhere in the object bounds).
-/// Bounds, cheapest first, shallowest skeleton first; a skeleton is pruned as soon as one fails:
-///  1. pose bound: some touching grasp (pose_samples directions) has a free final configuration with
-///     the object in the goal (one pair: the same grasp must also be free at the pick) - sampled;
-///  2. keyframe bound: the NLP over one configuration per mode switch (picks and places), jointly,
-///     initialised from the pose bound's samples (keyframe_restarts attempts);
-///  3. path bound: the full trajectory NLP initialised from grid paths between the keyframes, then the
-///     densified check (re-solved once with 0.6 times the step on a corner cut).
-/// Returns the first full path found. On failure `failure` says which bound failed last.
+/// Multi-bound tree search (MBTS: Toussaint & Lopes ICRA 2017, Toussaint et al. ICRA 2018) for a
+/// sequence of pick/place pairs from `from` that ends with the object centre in `goal`.
+///
+/// The tree: a node is a skeleton, one grasp sector (LgpOptions::sectors) per pick/place pair; its depth
+/// is its number of pairs, 1 .. max_depth. The root's children are the depth-1 skeletons, one per sector;
+/// a node's children append a pair in another sector than its last (the same side twice in a row is one
+/// pair). Intermediate places may put the object anywhere in its bounds, the last one in `goal`.
+/// Every node is bounded, cheapest bound first; a failed bound prunes it:
+///  1. pose bound (no NLP, when the node is created): some touching grasp of the first pair's sector
+///     is free at the start, and some grasp of the last pair's sector has a free placement in the goal
+///     (one pair: the same grasp) - sampled, pose_samples directions. A failed first pair prunes the
+///     whole subtree, a failed last pair only the node;
+///  2. sequence (keyframe) bound: the NLP over one configuration per mode switch (picks and places),
+///     jointly, started from the pose bound's samples; its cost (squared path length) ranks the node;
+///  3. path bound: the full trajectory NLP started from grid paths between the keyframes, then the
+///     independent densified check (re-solved once with 0.6 times the step on a corner cut).
+/// Expansion, best first: fewer pairs first; at one depth every skeleton's keyframe bound (by pose-bound
+/// fitness, within keyframe_restarts per depth) before the path bounds (by keyframe cost); a skeleton
+/// whose keyframe or path bound failed is retried with a fresh initialisation after the others while
+/// its depth's budget lasts. The next depth is created once the current one has no first bound left.
+/// Returns the first path that passes. Deterministic for NlpOptions::seed (if the deadline is not
+/// reached); returns by `deadline`; never throws for an infeasible problem (InputError for invalid
+/// options). On failure `failure` and `cause` tell which bound failed last (kPoseBound: no skeleton
+/// passed the pose bound).
 [[nodiscard]] Segment solve_lgp(const Problem& problem, const Config& from, const Rect& goal,
                                 const LgpOptions& options, Deadline deadline);
 

@@ -7,61 +7,10 @@
 #include "core/error.h"
 #include "nlp/phases.h"
 #include "scenes.h"
+#include "segment_check.h"
 
 namespace regrasp {
-namespace {
-
 using Clock = std::chrono::steady_clock;
-
-/// Independent check of a segment with CollisionWorld queries along the path densified to 1 mm:
-/// penetration <= 5 mm, no transit pushing, the pick touches, times increase, speed moderate, the
-/// object ends in `goal`.
-void check_segment(const Problem& pb, const Segment& seg, const Config& from, const Rect& goal) {
-  REQUIRE(seg.success);
-  REQUIRE(!seg.phases.empty());
-  const CollisionWorld& w = *pb.world;
-  Vec2 rest = from.p_WO;
-  const auto& first = seg.phases.front().path.front();
-  CHECK(first.t == 0.0);
-  CHECK((Vec2(first.x, first.y) - from.p_WA).norm() < 1e-9);
-  double max_pen = 0.0, min_ao = 1e9, max_speed = 0.0, prev_t = -1.0;
-  Vec2 prev = from.p_WA;
-  for (const Phase& ph : seg.phases) {
-    const bool transfer = ph.kind == PhaseKind::kTransfer;
-    REQUIRE(transfer == ph.grasp.has_value());
-    if (transfer) {  // the pick touches the resting object, the object starts where it rests
-      const Vec2 a(ph.path.front().x, ph.path.front().y);
-      const double d = w.agent_object(a, rest).distance;
-      CHECK(d >= -1e-3);
-      CHECK(d <= 5e-3);
-      CHECK((a - *ph.grasp - rest).norm() < 1e-3);
-    }
-    for (const Waypoint& wp : ph.path) {
-      CHECK(wp.t > prev_t);
-      const Vec2 b(wp.x, wp.y);
-      if (prev_t >= 0.0) max_speed = std::max(max_speed, (b - prev).norm() / (wp.t - prev_t));
-      const int n = std::max(1, static_cast<int>(std::ceil((b - prev).norm() / 0.001)));
-      for (int i = 0; i <= n; ++i) {
-        const Vec2 p = prev + (b - prev) * (static_cast<double>(i) / n);
-        max_pen = std::max(max_pen, -w.agent_nearest(p, 0.05).distance);
-        if (transfer) max_pen = std::max(max_pen, -w.object_nearest(p - *ph.grasp, 0.05).distance);
-        else min_ao = std::min(min_ao, w.agent_object(p, rest).distance);
-        CHECK(pb.scene->agent_center_bounds().shrunk(-1e-6).contains(p));
-      }
-      prev = b;
-      prev_t = wp.t;
-    }
-    if (transfer) rest = prev - *ph.grasp;
-  }
-  CHECK(max_pen <= 0.005);
-  CHECK(min_ao >= -0.0005);  // transit never pushes the resting object
-  CHECK(max_speed <= 0.5 + 1e-9);
-  CHECK(goal.contains(rest));
-  CHECK((seg.end.p_WO - rest).norm() < 1e-6);
-  CHECK((seg.end.p_WA - prev).norm() < 1e-6);
-}
-
-}  // namespace
 
 TEST_CASE("use_grasp: the anchored pick lands on the anchor within tolerance", "[nlp][use_grasp]") {
   const auto l = test::finish(test::open_scene());
@@ -73,7 +22,7 @@ TEST_CASE("use_grasp: the anchored pick lands on the anchor within tolerance", "
     const PlaceTarget place{{{-1.2, 0.8}, {-0.8, 1.2}}};
     const Segment seg = use_grasp(pb, from, anchor, place, opt, Clock::now() + std::chrono::seconds(20));
     INFO("angle " << angle << ": " << seg.failure);
-    check_segment(pb, seg, from, place.region);
+    test::check_segment(pb, seg, from, place.region);
     REQUIRE(seg.phases.size() == 2);
     CHECK((*seg.phases[1].grasp - anchor).norm() <= opt.anchor_tol_m + 1e-4);
     CHECK(seg.nlp_solves >= 1);
@@ -87,7 +36,7 @@ TEST_CASE("use_grasp: free grasp (RMPfree) reaches a region behind the wall", "[
   const Segment seg = use_grasp(pb, from, std::nullopt, PlaceTarget{l.scene.goal}, NlpOptions{},
                                 Clock::now() + std::chrono::seconds(20));
   INFO(seg.failure);
-  check_segment(pb, seg, from, l.scene.goal);
+  test::check_segment(pb, seg, from, l.scene.goal);
 }
 
 TEST_CASE("use_grasp: chained from the end of a previous segment (a regrasp)", "[nlp][use_grasp]") {
@@ -98,12 +47,12 @@ TEST_CASE("use_grasp: chained from the end of a previous segment (a regrasp)", "
   const Segment a = use_grasp(pb, from, nlp::touch_grasp(pb, -M_PI / 2, 0.001), mid, NlpOptions{},
                               Clock::now() + std::chrono::seconds(20));
   INFO(a.failure);
-  check_segment(pb, a, from, mid.region);
+  test::check_segment(pb, a, from, mid.region);
   // Start touching the placed object, regrasp on its other side and carry it to the goal.
   const Segment b = use_grasp(pb, a.end, nlp::touch_grasp(pb, M_PI, 0.001), PlaceTarget{l.scene.goal},
                               NlpOptions{}, Clock::now() + std::chrono::seconds(20));
   INFO(b.failure);
-  check_segment(pb, b, a.end, l.scene.goal);
+  test::check_segment(pb, b, a.end, l.scene.goal);
 }
 
 TEST_CASE("use_grasp: a transit of ~8 m around a maze (more steps than the step rule's 60)", "[nlp][use_grasp]") {
@@ -116,7 +65,7 @@ TEST_CASE("use_grasp: a transit of ~8 m around a maze (more steps than the step 
   const NlpOptions opt;
   const Segment seg = use_grasp(pb, from, std::nullopt, place, opt, Clock::now() + std::chrono::seconds(30));
   INFO(seg.failure);
-  check_segment(pb, seg, from, place.region);
+  test::check_segment(pb, seg, from, place.region);
   REQUIRE(seg.phases.front().kind == PhaseKind::kTransit);
   const auto& transit = seg.phases.front().path;
   double length = 0.0, longest = 0.0;
@@ -213,7 +162,7 @@ TEST_CASE("use_grasp: a transfer of 28 m, more steps than the old bound of 200 p
   const Segment seg = use_grasp(pb, from, nlp::touch_grasp(pb, M_PI, 0.001), PlaceTarget{l.scene.goal}, opt,
                                 Clock::now() + std::chrono::seconds(60));
   INFO(seg.failure);
-  check_segment(pb, seg, from, l.scene.goal);
+  test::check_segment(pb, seg, from, l.scene.goal);
   REQUIRE(seg.phases.size() == 2);
   CHECK(seg.phases.back().path.size() > 200);
 }
@@ -227,16 +176,7 @@ TEST_CASE("use_grasp: deterministic for a seed", "[nlp][use_grasp]") {
                      Clock::now() + std::chrono::seconds(20));
   };
   const Segment a = run(), b = run();
-  REQUIRE(a.success == b.success);
-  REQUIRE(a.phases.size() == b.phases.size());
-  for (size_t j = 0; j < a.phases.size(); ++j) {
-    REQUIRE(a.phases[j].path.size() == b.phases[j].path.size());
-    for (size_t i = 0; i < a.phases[j].path.size(); ++i) {
-      CHECK(a.phases[j].path[i].x == b.phases[j].path[i].x);
-      CHECK(a.phases[j].path[i].y == b.phases[j].path[i].y);
-      CHECK(a.phases[j].path[i].t == b.phases[j].path[i].t);
-    }
-  }
+  test::check_same_phases(a, b);
 }
 
 TEST_CASE("solve_lgp solves the open scene in one pick/place pair", "[nlp][lgp]") {
@@ -245,7 +185,7 @@ TEST_CASE("solve_lgp solves the open scene in one pick/place pair", "[nlp][lgp]"
   const Config from{l.scene.agent_start, l.scene.object.start};
   const Segment seg = solve_lgp(pb, from, l.scene.goal, LgpOptions{}, Clock::now() + std::chrono::seconds(30));
   INFO(seg.failure);
-  check_segment(pb, seg, from, l.scene.goal);
+  test::check_segment(pb, seg, from, l.scene.goal);
   CHECK(seg.phases.size() == 2);
 }
 
@@ -255,7 +195,7 @@ TEST_CASE("solve_lgp solves Cage-Small from the start", "[nlp][lgp][cage_small]"
   const Config from{l.scene.agent_start, l.scene.object.start};
   const Segment seg = solve_lgp(pb, from, l.scene.goal, LgpOptions{}, Clock::now() + std::chrono::seconds(60));
   INFO(seg.failure);
-  check_segment(pb, seg, from, l.scene.goal);
+  test::check_segment(pb, seg, from, l.scene.goal);
 }
 
 TEST_CASE("solve_lgp: a walled-off goal fails within its time limit, without exception", "[nlp][lgp]") {
