@@ -364,6 +364,7 @@ class SkeletonSearch final {
     double keyframe_cost = 0.0;
     nlp::SkeletonSpec spec;    ///< the keyframe NLP's spec and solution (after kKeyframe)
     nlp::TrajectoryValues keyframes;
+    std::vector<Vec2> sampled_grasps, sampled_places;  ///< the pose-bound samples it started from
   };
   /// Touching grasps in evenly spaced directions (seeded phase), the ones free at the start, and the
   /// free final configurations in the goal: everything the pose bound reads.
@@ -507,11 +508,15 @@ class SkeletonSearch final {
     node.level = Level::kKeyframe;
     node.keyframe_cost = key.cost;
     node.keyframes = key.values;
+    node.sampled_grasps = std::move(g0);
+    node.sampled_places = std::move(p0);
     return true;
   }
 
-  /// The path bound: the full trajectory NLP initialised from grid paths between the keyframes,
-  /// then the densified check (re-solved once with 0.6 times the step on a corner cut).
+  /// The path bound: the full trajectory NLP initialised from grid paths between the keyframes (or,
+  /// where those have no grid path, e.g. a grasp the keyframe NLP moved out of the agent's reach,
+  /// between the pose-bound samples the keyframe NLP started from), then the densified check
+  /// (re-solved once with 0.6 times the step on a corner cut).
   Segment path_bound(const Node& node) {
     nlp::SkeletonSpec spec = node.spec;
     spec.keyframes = false;
@@ -522,6 +527,8 @@ class SkeletonSearch final {
       nlp::TrajectoryValues guess;
       std::vector<bool> narrow;
       if (!nlp::initial_guess(problem_, spec, node.keyframes.grasps, node.keyframes.places, nopt_, guess, deadline_,
+                              &narrow) &&
+          !nlp::initial_guess(problem_, spec, node.sampled_grasps, node.sampled_places, nopt_, guess, deadline_,
                               &narrow)) {
         out_.failure = "path bound (" + label(node) + "): no seed path between the keyframes";
         out_.cause = FailureCause::kNoPathSeed;
