@@ -153,12 +153,14 @@ struct Segment final {
 ///     whole subtree, a failed last pair only the node;
 ///  2. sequence (keyframe) bound: the NLP over one configuration per mode switch (picks and places),
 ///     jointly, started from the pose bound's samples; its cost (squared path length) ranks the node;
-///  3. path bound: the full trajectory NLP started from grid paths between the keyframes, then the
-///     independent densified check (re-solved once with 0.6 times the step on a corner cut).
+///  3. path bound: the full trajectory NLP started from grid paths between the keyframes (between the
+///     pose-bound samples where the keyframes have none), then the independent densified check
+///     (re-solved once with 0.6 times the step on a corner cut).
 /// Expansion, best first: fewer pairs first; at one depth every skeleton's keyframe bound (by pose-bound
 /// fitness, within keyframe_restarts per depth) before the path bounds (by keyframe cost); a skeleton
 /// whose keyframe or path bound failed is retried with a fresh initialisation after the others while
-/// its depth's budget lasts. The next depth is created once the current one has no first bound left.
+/// its depth's budget lasts. The next depth's skeletons (at most 256) are created once nothing of
+/// the current depth ranks before them.
 /// Returns the first path that passes. Deterministic for NlpOptions::seed (if the deadline is not
 /// reached); returns by `deadline`; never throws for an infeasible problem (InputError for invalid
 /// options). On failure `failure` and `cause` tell which bound failed last (kPoseBound: no skeleton

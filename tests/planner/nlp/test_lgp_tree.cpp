@@ -73,7 +73,9 @@ TEST_CASE("solve_lgp tree: deterministic for a seed, and a short deadline is hon
   const auto l = test::finish(two_pockets_scene());
   const Problem pb = l.problem();
   const Config from{l.scene.agent_start, l.scene.object.start};
-  auto run = [&] { return solve_lgp(pb, from, l.scene.goal, options_with_depth(3), Clock::now() + std::chrono::seconds(60)); };
+  auto run = [&] {
+    return solve_lgp(pb, from, l.scene.goal, options_with_depth(3), Clock::now() + std::chrono::seconds(60));
+  };
   const Segment a = run(), b = run();
   CHECK(a.nlp_solves == b.nlp_solves);
   test::check_same_phases(a, b);
