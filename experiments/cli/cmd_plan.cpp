@@ -187,9 +187,8 @@ void add_plan_command(CLI::App& app, int& exit_code) {
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
   cmd->add_option("--max-depth", args->depth,
-                  "deepest skeleton (pick/place pairs) of solve_lgp's tree search towards the goal; "
-                  "0: the method's own (1, rndh 2)")
-      ->check(CLI::Range(0, 64))
+                  "deepest skeleton (pick/place pairs) of solve_lgp's tree search towards the goal")
+      ->check(CLI::Range(1, 64))
       ->capture_default_str();
   cmd->add_flag("-q,--quiet", args->quiet, "print nothing");
   char margin_help[96];

@@ -161,15 +161,8 @@ PlannerAdditions apply_sets(const MethodSpec& spec, PlannerAdditions additions) 
   return additions;
 }
 
-int method_lgp_depth(const std::string& base_method) {
-  if (base_method == "rndh") return 2;
-  if (base_method == "rnd" || base_method == "rmp" || base_method == "rmpfix" || base_method == "rmpfree") return 1;
-  throw InputError("unknown method '" + base_method + "'; expected one of " + join(planner_methods()));
-}
-
 PlannerOptions resolve_options(const std::string& base_method, PlannerOptions options) {
   if (!options.additions) options.additions = default_additions(base_method);
-  if (options.lgp.max_depth == 0) options.lgp.max_depth = method_lgp_depth(base_method);
   if (!options.additions->comfort_margin) {
     const double plain = NlpOptions{}.margin_m;
     for (NlpOptions* o : {&options.nlp, &options.lgp.nlp}) {

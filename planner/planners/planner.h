@@ -80,24 +80,19 @@ struct PlanResult final {
   return o;
 }
 
-/// solve_lgp options of the planners. max_depth 0 stands for the method's own depth, which
-/// resolve_options() fills in (method_lgp_depth()); any other value is used as given.
+/// solve_lgp options of the planners: skeletons of one pick/place pair towards the goal (LgpOptions'
+/// own default is 2). The map (RMP) or the sampled placements (RND, RNDh) supply the regrasps.
+/// Measured on the six named scenes, seeds 1-3, 60 s (issue 13): at depth 2 RMP ran 1.4-2x the NLP
+/// solves and one more regrasp on Maze1 and Maze2 for no solve gained; RND solved every run at
+/// either depth, with ~1.7x the NLP solves on Cage, Tunnel and Maze2; RNDh, which times out on
+/// Cage, Tunnel and Maze3 at either depth, solved 3 of 6 of their seed 2-3 runs at both depths,
+/// with up to twice the NLP solves and more regrasps at depth 2.
 [[nodiscard]] inline LgpOptions planner_lgp_defaults() {
   LgpOptions o;
   o.nlp = planner_nlp_defaults();
-  o.max_depth = 0;
+  o.max_depth = 1;
   return o;
 }
-
-/// The deepest skeleton (pick/place pairs) of a method's solve_lgp towards the goal: 1 for the RMP
-/// family and RND, 2 for RNDh. Measured on the six named scenes, seeds 1-3 (issue 13): in RMP the
-/// map supplies the regrasps, and depth 2 cost 1.4-2x the NLP solves and an extra regrasp on Maze1
-/// and Maze2 for no solve gained; RND solved every run at either depth, with 1.7x the NLP solves on
-/// Cage, Tunnel and Maze2 at depth 2 (fewer on Maze1 and Maze3, the latter with 2 more regrasps);
-/// RNDh solved 6 of the 12 Cage, Tunnel, Maze2 and Maze3 runs at depth 2 against 2 at depth 1 (60 s,
-/// on a loaded machine; seeds 4-6 of Cage and Tunnel timed out at either depth).
-/// Throws InputError for another name.
-[[nodiscard]] int method_lgp_depth(const std::string& base_method);
 
 /// The planners' mechanisms beyond the paper. Each is an option so that a comparison can switch it
 /// off; default_additions() gives each method's set, paper_additions() none. The variants share
@@ -189,8 +184,7 @@ struct UseGraspStep final {
 /// Options shared by all planners. Field comments give units; defaults are the tuned values.
 struct PlannerOptions final {
   std::uint64_t seed = 1;
-  /// solve_lgp towards the goal (depth, NLP options); max_depth 0: method_lgp_depth()
-  LgpOptions lgp = planner_lgp_defaults();
+  LgpOptions lgp = planner_lgp_defaults();  ///< solve_lgp towards the goal (depth, NLP options)
   NlpOptions nlp = planner_nlp_defaults();  ///< use_grasp subproblems
   GraspOptions grasps;           ///< RMP family: anchors
   MapOptions map;                ///< RMP family: Algorithm 1 and 2
@@ -209,9 +203,8 @@ struct PlannerOptions final {
   bool verbose = false;          ///< one line per NLP attempt on stderr (what, where, result, time)
 };
 
-/// `options` as the planners of `base_method` run them: additions filled in (default_additions()),
-/// comfort_margin folded into the NLP margins, and lgp.max_depth 0 replaced by method_lgp_depth().
-/// Idempotent.
+/// `options` as the planners of `base_method` run them: additions filled in (default_additions())
+/// and comfort_margin folded into the NLP margins. Idempotent.
 [[nodiscard]] PlannerOptions resolve_options(const std::string& base_method, PlannerOptions options);
 
 /// A planner. solve() may be called several times; each call is independent and deterministic for

@@ -245,7 +245,7 @@ TEST_CASE("numeric options: seeds are integers >= 0, limits and margins finite a
   refused("plan scenes/test/basic.yaml --margin nan --no-replay", "--margin: Value nan is not a finite number in [0, 1]");
   refused("plan scenes/test/basic.yaml --narrow-margin nan --no-replay", "--narrow-margin: Value nan is not a finite");
   refused("plan scenes/test/basic.yaml --grasps 0 --no-replay", "--grasps: Value 0 not in range 1 to 64");
-  refused("plan scenes/test/basic.yaml --max-depth -1 --no-replay", "--max-depth: Value -1 not in range 0 to 64");
+  refused("plan scenes/test/basic.yaml --max-depth 0 --no-replay", "--max-depth: Value 0 not in range 1 to 64");
   refused("bench --time-limit nan --dry-run", "--time-limit: Value nan is not a finite number in (0, 1e+07]");
   refused("bench --time-limit 0 --dry-run", "--time-limit: Value 0 is not a finite number");
   refused("bench --grace inf --dry-run", "--grace: Value inf is not a finite number");

@@ -146,20 +146,6 @@ TEST_CASE("each method's additions: RMP all, RMPfix no failure feedback, the pap
   for (const auto& name : addition_names()) CHECK_FALSE(addition_summary(name).empty());
 }
 
-TEST_CASE("solve_lgp depth: 0 resolves to the method's own, an explicit depth is kept", "[planners][options]") {
-  CHECK(PlannerOptions{}.lgp.max_depth == 0);
-  for (const std::string& base : planner_methods()) {
-    const PlannerOptions r = resolve_options(base, PlannerOptions{});
-    CHECK(r.lgp.max_depth == method_lgp_depth(base));
-    CHECK(r.lgp.max_depth == (base == "rndh" ? 2 : 1));
-    CHECK(resolve_options(base, r).lgp.max_depth == r.lgp.max_depth);  // idempotent
-    PlannerOptions three;
-    three.lgp.max_depth = 3;
-    CHECK(resolve_options(base, three).lgp.max_depth == 3);
-  }
-  REQUIRE_THROWS_WITH(method_lgp_depth("rrt"), Catch::Contains("unknown method 'rrt'"));
-}
-
 TEST_CASE("comfort off: every planner's NLPs keep at most NlpOptions' own 10 mm", "[planners][options]") {
   for (const std::string base : {"rmp", "rnd"}) {
     PlannerOptions o;
