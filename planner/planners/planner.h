@@ -81,8 +81,12 @@ struct PlanResult final {
 }
 
 /// solve_lgp options of the planners: skeletons of one pick/place pair towards the goal (LgpOptions'
-/// own default is 2). The map (RMP) or the sampled placements (RND, RNDh) supply the regrasps; a
-/// second pair mostly spends the time of failing two-pair NLPs where no short regrasp exists.
+/// own default is 2). The map (RMP) or the sampled placements (RND, RNDh) supply the regrasps.
+/// Measured on the six named scenes, seeds 1-3, 60 s (issue 13): at depth 2 RMP ran 1.4-2x the NLP
+/// solves and one more regrasp on Maze1 and Maze2 for no solve gained; RND solved every run at
+/// either depth, with ~1.7x the NLP solves on Cage, Tunnel and Maze2; RNDh, which times out on
+/// Cage, Tunnel and Maze3 at either depth, solved 3 of 6 of their seed 2-3 runs at both depths,
+/// with up to twice the NLP solves and more regrasps at depth 2.
 [[nodiscard]] inline LgpOptions planner_lgp_defaults() {
   LgpOptions o;
   o.nlp = planner_nlp_defaults();
