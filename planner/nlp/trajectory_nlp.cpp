@@ -520,21 +520,21 @@ class TrajectoryTnlp final : public Ipopt::TNLP {
       }
   }
 
-  /// The obstacle hinge of one body: h = (sum_i g_i^q)^(1/q) with g_i = (c - d_i)^2 over the
-  /// contacts within the cutoff c (q = kHingeNorm), its gradient and a Gauss-Newton Hessian. For one
-  /// contact h = (c - d)^2; for several it approaches their maximum, so that a point between two
-  /// walls needs about the margin from each (with the plain sum, q = 1, it needed m + 0.29 (c - m):
-  /// 10 mm per side where the map and the checks accept 4 mm; q = 4 leaves 1.7 mm of that). One
-  /// surface counts once: of contacts whose normals agree within ~8 degrees (a wall of abutting or
-  /// overlapping boxes, such as a maze wall meeting the boundary), only the nearest enters.
+  /// Sum of (c - d_i)^2 over the contacts within the cutoff c, its gradient and Gauss-Newton Hessian.
+  /// One surface counts once: of contacts whose normals agree within ~8 degrees (a wall built from
+  /// abutting or overlapping boxes, such as a maze wall meeting the boundary), only the nearest
+  /// enters the sum. Counted twice, such a joint demanded sqrt 2 times the band where the map and the
+  /// checks, which use the minimum distance, see the margin kept: the seeds of tight maze corridors
+  /// started infeasible at every joint. Between two different walls (a corridor, a corner) the sum
+  /// still asks for m + 0.29 (c - m) from each, room that the replay's tracking error uses: a 4-norm
+  /// (close to the maximum) there let the maze sets' r2_12 and r3_13 carry the object 5.1-5.4 mm into
+  /// a wall in the replay, even when used only at the narrow-passage margin.
   void hinge(std::vector<Contact> contacts, double& h, Vec2& dh, Eigen::Matrix2d& gn) const {
-    constexpr int kHingeNorm = 4;
     h = 0.0;
     dh.setZero();
     gn.setZero();
     std::sort(contacts.begin(), contacts.end(),
               [](const Contact& a, const Contact& b) { return a.distance < b.distance; });
-    std::vector<std::pair<double, Vec2>> kept;  // (gap, normal) of the surfaces that count
     for (size_t i = 0; i < contacts.size(); ++i) {
       const Contact& ct = contacts[i];
       const double gap = cutoff_ - ct.distance;
@@ -542,17 +542,10 @@ class TrajectoryTnlp final : public Ipopt::TNLP {
       constexpr double kSameSurface = 0.99;  // cos of the largest angle between normals of one surface
       const bool seen = std::any_of(contacts.begin(), contacts.begin() + static_cast<std::ptrdiff_t>(i),
                                     [&](const Contact& o) { return o.normal.dot(ct.normal) > kSameSurface; });
-      if (!seen) kept.emplace_back(gap, ct.normal);
-    }
-    if (kept.empty()) return;
-    const double top = kept.front().first * kept.front().first;  // scale: the nearest (largest g_i)
-    double sum = 0.0;
-    for (const auto& [gap, n] : kept) sum += std::pow(gap * gap / top, kHingeNorm);
-    h = top * std::pow(sum, 1.0 / kHingeNorm);
-    for (const auto& [gap, n] : kept) {
-      const double w = std::pow(gap * gap / h, kHingeNorm - 1);  // dh / dg_i
-      dh += w * (-2.0 * gap * n);
-      gn += w * 2.0 * n * n.transpose();
+      if (seen) continue;
+      h += gap * gap;
+      dh += -2.0 * gap * ct.normal;
+      gn += 2.0 * ct.normal * ct.normal.transpose();
     }
   }
 

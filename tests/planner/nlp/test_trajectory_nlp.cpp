@@ -67,24 +67,6 @@ TEST_CASE("trajectory NLP: a wall of two abutting boxes keeps the margin as one 
   }
 }
 
-TEST_CASE("trajectory NLP: between two walls the agent needs about the margin from each", "[nlp][trajectory]") {
-  // A corridor 7 mm wider than the agent on each side, the narrow-passage margin of 4 mm: the map
-  // and the checks (minimum distances) accept it; a plain sum of the two walls' hinges would not.
-  NlpOptions opt;
-  opt.margin_m = opt.min_margin_m;
-  Scene s = wall_scene(false);
-  const double r = s.agent.radius, side = 0.007;
-  s.obstacles.push_back({BoxShape{{2.0, 0.1, 0.3}}, Pose2{0.0, 0.1 + 2.0 * r + 2.0 * side, 0.0}});
-  const auto l = test::finish(std::move(s), false);
-  const Problem pb = l.problem();
-  const Vec2 pick(0.0, 0.05 + r + side);
-  REQUIRE(l.world->agent_contacts(pick, opt.margin_m + 0.02).size() == 2u);
-  const Vec2 g = nlp::touch_grasp(pb, M_PI, 0.5 * opt.touch_max_m);  // object to the agent's right
-  CHECK(pick_violation(pb, pick, g, Vec2(1.0, 1.0), opt) <= 1e-4);
-  // Touching the lower wall (the rows tolerate about 2 mm at 1e-4): violated.
-  CHECK(pick_violation(pb, pick - Vec2(0.0, side), g, Vec2(1.0, 1.0), opt) > 1e-4);
-}
-
 TEST_CASE("trajectory NLP window mode moves only the window's steps", "[nlp][trajectory]") {
   const auto l = test::finish(test::open_scene());
   const Problem pb = l.problem();
