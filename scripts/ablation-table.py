@@ -1,10 +1,12 @@
 #!/usr/bin/env python3
 """Ablation table from `regrasp bench` results: one row per method (option set, e.g. rmp+no-premap),
 one column per column key, each cell `successes/runs, median s` (a success = solved and validated;
-median over the successful runs, total time including the map). Columns: `--by suite` (default),
-`group` (Table I rows) or `family` (groups of the paper suite folded: the six scenes, the maze sets).
+median over the successful runs of `--time`: time_s, the total including the map, by default, or
+refine_time_s, the refinement alone, which a shared grasp cache does not bias). Columns: `--by suite`
+(default), `group` (Table I rows) or `family` (groups of the paper suite folded: the six scenes, the
+maze sets).
 
-Usage: scripts/ablation-table.py [--by suite|group|family] RESULTS.csv [RESULTS.csv ...]
+Usage: scripts/ablation-table.py [--by suite|group|family] [--time time_s|refine_time_s] RESULTS.csv...
 """
 import argparse
 import csv
@@ -26,6 +28,7 @@ def column(row, by):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--by", choices=["suite", "group", "family"], default="suite")
+    ap.add_argument("--time", choices=["time_s", "refine_time_s"], default="time_s")
     ap.add_argument("csv", nargs="+")
     a = ap.parse_args()
     cells = OrderedDict()  # method -> column -> [runs, times of successes]
@@ -39,7 +42,7 @@ def main():
                 cell = cells.setdefault(r["method"], {}).setdefault(col, [0, []])
                 cell[0] += 1
                 if r["solved"] == "true" and r["validated"] == "true":
-                    cell[1].append(float(r["time_s"]))
+                    cell[1].append(float(r[a.time]))
     if not cells:
         sys.exit("no runs in " + ", ".join(a.csv))
     print("| method | " + " | ".join(columns) + " | all |")
