@@ -211,9 +211,7 @@ TEST_CASE("solve_lgp: a walled-off goal fails within its time limit, without exc
   const auto took = Clock::now() - t0;
   CHECK_FALSE(seg.success);
   INFO(seg.failure);
-  // The goal region itself is free: the pose bound passes; the keyframe NLP (no walls between its
-  // keyframes) or the path NLP finds the enclosure.
-  CHECK((seg.failure.find("path bound") != std::string::npos || seg.failure.find("keyframe bound") != std::string::npos));
+  CHECK(seg.failure.find("path bound") != std::string::npos);  // pose and keyframe bounds pass
   CHECK(took < limit + std::chrono::seconds(10));  // returns by its own deadline, with a generous margin
 }
 
