@@ -145,6 +145,12 @@ class Replayer {
         const Vec2 target = interpolate(seg, t, v);
         step(target, v, t, phase);
       }
+      if (opt_.stop_at_first_failure && !v_.failures.empty()) {  // the poses where it stopped
+        v_.final_object_pose = world_.object_pose();
+        v_.final_agent_position = world_.agent_position();
+        conclude(t, phase);
+        return v_;
+      }
     }
     const int last = static_cast<int>(n) - 1;
     const Waypoint& end = plan_.phases.back().path.back();
@@ -339,6 +345,11 @@ class Replayer {
              fmt("object still moving at %.4f m/s %.1f s after the plan > %.4f m/s", v_.final_object_speed_mps,
                  opt_.settle_s, opt_.rest_speed_mps),
              t, phase);
+    conclude(t, phase);
+  }
+
+  /// The verdict's summary from the failures recorded so far, the state hash, the strobe picture.
+  void conclude(double t, int phase) {
     std::stable_sort(v_.failures.begin(), v_.failures.end(),
                      [](const Failure& a, const Failure& b) { return a.time_s < b.time_s; });
     v_.validated = v_.failures.empty();
@@ -382,6 +393,23 @@ Verdict replay(const Scene& scene, const Plan& plan, const ReplayOptions& option
                        "'; replay the plan with the scene it was planned for");
   }
   return Replayer(scene, plan, options).run();
+}
+
+PlanCheck to_check(const Verdict& v) {
+  if (v.validated) return {};
+  return {false, v.failure_phase, v.failure_reason};
+}
+
+PlanValidator plan_validator(ReplayOptions options) {
+  options.stop_at_first_failure = true;
+  check_options(options);
+  return [options](const Scene& scene, const Plan& plan) -> PlanCheck {
+    try {
+      return to_check(replay(scene, plan, options));
+    } catch (const InputError& e) {
+      return {false, -1, e.what()};
+    }
+  };
 }
 
 }  // namespace regrasp::sim

@@ -48,6 +48,10 @@ struct ReplayOptions final {
   double settle_error_m = 0.002;         ///< boundary settling: agent within this of the boundary point
   double boundary_settle_s = 0.5;        ///< max pause at a phase boundary (s)
   double settle_s = 0.5;                 ///< world time after the last phase before the final checks (s)
+  /// End the replay at the end of the first phase in which a check failed (the verdict then holds
+  /// that phase's failures only; the final checks do not run). For a planner that only needs to know
+  /// whether, and in which phase, a candidate plan fails: a rejection costs the phases up to it.
+  bool stop_at_first_failure = false;
   PhysicsParams physics;
   /// PNG frames: written into frames_dir every frame_interval_s of simulated time (pauses included)
   /// when frames_dir is non-empty; the folder is created. Names frame_00000.png, ...
@@ -103,6 +107,14 @@ struct Verdict final {
 /// have) or the scene's agent URDF cannot be built,
 /// or the frames cannot be written. Deterministic: the same inputs give the same state_hash.
 [[nodiscard]] Verdict replay(const Scene& scene, const Plan& plan, const ReplayOptions& options = {});
+
+/// The verdict as a PlanCheck: accepted iff validated; the first failure's phase and reason.
+[[nodiscard]] PlanCheck to_check(const Verdict& v);
+
+/// A PlanValidator for PlannerOptions::validate: replays the plan in the scene the planner was given
+/// with `options` and stop_at_first_failure set. A plan the replay refuses as ill-formed (InputError)
+/// is rejected (phase -1) with the error as the reason.
+[[nodiscard]] PlanValidator plan_validator(ReplayOptions options = {});
 
 /// JSON of the verdict: validated, goal_reached, max_penetration_m, max_object_drift_m,
 /// max_tracking_error_m, failure_reason, failure_time_s, failure_phase (null when validated), failures,

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <iomanip>
 #include <iostream>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -125,6 +127,27 @@ int run_plan(const PlanArgs& a) {
     for (NlpOptions* o : {&options.nlp, &options.lgp.nlp}) o->min_margin_m = std::min(a.narrow_margin, o->margin_m);
     options.map.feasibility.clearance_m = a.narrow_margin;
   }
+  // The physics replay checks every plan the search completes (PlannerOptions::validate). The plan
+  // it accepts last is kept with its verdict: when that is the plan returned, in the scene replayed
+  // below, the final replay would repeat it step for step (deterministic), so its verdict is reused.
+  struct Accepted {
+    Plan plan;
+    sim::Verdict verdict;
+  };
+  auto accepted = std::make_shared<std::optional<Accepted>>();
+  if (!a.no_replay) {
+    options.validate = [accepted](const Scene& s, const Plan& p) -> PlanCheck {
+      sim::ReplayOptions replay_options;
+      replay_options.stop_at_first_failure = true;
+      try {
+        sim::Verdict v = sim::replay(s, p, replay_options);
+        if (v.validated) *accepted = Accepted{p, v};
+        return sim::to_check(v);
+      } catch (const InputError& e) {  // a plan the replay refuses: rejected, as by sim::plan_validator()
+        return {false, -1, e.what()};
+      }
+    };
+  }
   auto planner = make_planner(method, options);
   // The planner stops between two NLP iterations; the watchdog ends the command 1 s after the limit
   // when one iteration (or the replay) runs on.
@@ -169,9 +192,12 @@ int run_plan(const PlanArgs& a) {
   }
   std::optional<sim::Verdict> verdict;
   if (result.solved() && !a.no_replay) {
-    verdict = sim::replay(loaded, result.plan);  // the movables are bodies: a push of one fails
+    if (!with_blockers && loaded.movables.empty() && *accepted && (*accepted)->plan == result.plan)
+      verdict = (*accepted)->verdict;  // replayed in this very scene during the search
+    else
+      verdict = sim::replay(loaded, result.plan);  // the movables are bodies: a push of one fails
     file.validated = verdict->validated;
-    if (!verdict->validated) file.failures["replay_rejected"] = 1;
+    if (!verdict->validated) ++file.failures["replay_rejected"];
   }
   watchdog.finish();
   file.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -27,6 +27,38 @@ double Plan::duration() const {
   return 0.0;
 }
 
+bool operator==(const Plan& a, const Plan& b) {
+  if (a.phases.size() != b.phases.size()) return false;
+  for (std::size_t k = 0; k < a.phases.size(); ++k) {
+    const Phase& p = a.phases[k];
+    const Phase& q = b.phases[k];
+    if (p.kind != q.kind || p.object != q.object || p.grasp.has_value() != q.grasp.has_value() ||
+        (p.grasp && *p.grasp != *q.grasp) || p.path.size() != q.path.size())
+      return false;
+    for (std::size_t i = 0; i < p.path.size(); ++i)
+      if (p.path[i].t != q.path[i].t || p.path[i].x != q.path[i].x || p.path[i].y != q.path[i].y) return false;
+  }
+  return true;
+}
+
+Plan slowed(const Plan& plan, std::size_t phase, double factor) {
+  if (phase >= plan.phases.size())
+    throw InputError("slowed: phase " + std::to_string(phase) + " of a plan of " +
+                     std::to_string(plan.phases.size()) + " phases");
+  if (!(factor >= 1.0) || !std::isfinite(factor)) throw InputError("slowed: factor must be a finite number >= 1");
+  Plan out = plan;
+  double added = 0.0;  // time inserted so far (s)
+  for (std::size_t k = phase; k < out.phases.size(); ++k) {
+    auto& path = out.phases[k].path;
+    for (std::size_t i = 0; i < path.size(); ++i) {
+      const double original = plan.phases[k].path[i].t;
+      if (k == phase && i > 0) added += (factor - 1.0) * (original - plan.phases[k].path[i - 1].t);
+      path[i].t = original + added;
+    }
+  }
+  return out;
+}
+
 json to_json(const PlanFile& f) {
   json phases = json::array();
   for (const auto& ph : f.plan.phases) {

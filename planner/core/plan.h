@@ -1,6 +1,7 @@
 #pragma once
 /// \file A manipulation plan and its JSON file (DESIGN.md section 3, PLAN.json).
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <optional>
 #include <string>
@@ -44,6 +45,26 @@ struct Plan final {
   [[nodiscard]] int regrasps() const;  ///< number of transfer phases minus one (0 if none)
   [[nodiscard]] double duration() const;
 };
+
+/// What a PlanValidator says of a plan.
+struct PlanCheck final {
+  bool accepted = true;
+  int phase = -1;       ///< the first rejected phase (index into Plan::phases), -1 if accepted
+  std::string reason;   ///< one line, empty if accepted
+};
+/// A check of a whole plan in a scene, e.g. the physics replay (sim::plan_validator()). The planners
+/// take one in PlannerOptions::validate; they sit below sim, so the caller supplies it. Must not
+/// throw for a well-formed plan.
+using PlanValidator = std::function<PlanCheck(const Scene&, const Plan&)>;
+
+/// Exact equality of every phase (kind, grasp, object) and waypoint.
+[[nodiscard]] bool operator==(const Plan& a, const Plan& b);
+
+/// `plan` with phase `phase` executed `factor` (>= 1) times slower: the same waypoints, the time
+/// between consecutive waypoints of that phase multiplied by `factor`, every later waypoint shifted
+/// by the time added. A slower phase asks less of the agent's effort-limited motors, so it is
+/// tracked more closely (sim/replay.h). Throws InputError for a phase out of range or factor < 1.
+[[nodiscard]] Plan slowed(const Plan& plan, std::size_t phase, double factor);
 
 /// Everything in PLAN.json. Fields as in DESIGN.md section 3; extra fields are optional extensions.
 struct PlanFile final {

@@ -183,6 +183,7 @@ const char* to_string(FailureCause cause) {
     case FailureCause::kNlpBudget: return "nlp_budget";
     case FailureCause::kDensifiedCheck: return "densified_check";
     case FailureCause::kDeadline: return "deadline";
+    case FailureCause::kReplayRejected: return "replay_rejected";
   }
   return "unknown";
 }

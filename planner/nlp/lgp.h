@@ -102,10 +102,13 @@ enum class FailureCause {
   kNlpBudget,       ///< the trajectory NLP ran out of iterations or CPU time
   kDensifiedCheck,  ///< the NLP solution failed the independent check along the densified path
   kDeadline,        ///< the time limit came first
+  /// A plan the search found failed PlannerOptions::validate (the physics replay) in a phase this
+  /// step made, also when slowed down; counted by the planners, never returned by the NLP calls.
+  kReplayRejected,
 };
-inline constexpr int kFailureCauses = 9;
+inline constexpr int kFailureCauses = 10;
 /// snake_case name: none, no_placement, no_path_seed, pose_bound, keyframe_bound, nlp_infeasible,
-/// nlp_budget, densified_check, deadline.
+/// nlp_budget, densified_check, deadline, replay_rejected.
 [[nodiscard]] const char* to_string(FailureCause cause);
 
 /// A solved (or failed) piece of a plan.

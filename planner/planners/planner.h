@@ -200,6 +200,17 @@ struct PlannerOptions final {
   std::optional<PlannerAdditions> additions;
   /// RMP family: called after every use_grasp and update (null: not called). Must not throw.
   std::function<void(const UseGraspStep&)> on_use_grasp;
+  /// Every planner: checks each plan the search completes before returning it (null: none). A
+  /// rejected phase is first slowed down (slowed(), x slow_down_factor, at most max_slow_downs times
+  /// per plan, while the plan stays within kMaxPlanDuration): the replay's tracking error grows with
+  /// speed. A plan still rejected is a refinement failure (FailureCause::kReplayRejected) of the search
+  /// step that made the rejected phase: that configuration and everything reached from it are
+  /// discarded, the RMP family lowers the map state the step was attempting (Algorithm 3's update),
+  /// and the search goes on. `regrasp plan` passes the physics replay; its final check stays the
+  /// replay of the whole scene.
+  PlanValidator validate;
+  int max_slow_downs = 2;
+  double slow_down_factor = 2.0;
   bool verbose = false;          ///< one line per NLP attempt on stderr (what, where, result, time)
 };
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "core/limits.h"
+
 namespace regrasp::detail {
 
 Rect goal_target(const Scene& scene) {
@@ -43,30 +45,59 @@ void set_solved(Plan plan, PlanResult& result) {
 }
 }  // namespace
 
-bool try_lgp(const Problem& problem, SearchTree& tree, int node, const LgpOptions& options,
-             const Termination& termination, PlanResult& result, bool verbose, Clock::time_point t0) {
-  if (tree[node].lgp_tried) return false;
+Completion complete(const Problem& problem, SearchTree& tree, int node, const std::vector<Phase>& last,
+                    const PlannerOptions& options, PlanResult& result, Clock::time_point t0) {
+  Plan plan = tree.plan_to(node, last);
+  if (options.validate) {
+    PlanCheck check = options.validate(*problem.scene, plan);
+    for (int n = 0; !check.accepted && n < options.max_slow_downs; ++n) {
+      if (check.phase < 0 || check.phase >= static_cast<int>(plan.phases.size())) break;
+      Plan slower = slowed(plan, static_cast<std::size_t>(check.phase), options.slow_down_factor);
+      if (slower.duration() - slower.phases.front().path.front().t > limits::kMaxPlanDuration) break;
+      trace(options.verbose, t0, "validate",
+            "phase " + std::to_string(check.phase) + " rejected (" + check.reason + "); replayed " +
+                std::to_string(options.slow_down_factor) + "x slower");
+      check = options.validate(*problem.scene, slower);
+      plan = std::move(slower);
+    }
+    if (!check.accepted) {
+      ++result.stats.failures[static_cast<size_t>(FailureCause::kReplayRejected)];
+      const int blamed = tree.node_of_phase(node, check.phase);
+      tree.discard(blamed);
+      trace(options.verbose, t0, "validate",
+            "plan rejected in phase " + std::to_string(check.phase) + ": " + check.reason +
+                (blamed > 0 ? "; node " + std::to_string(blamed) + " and what follows it discarded" : ""));
+      return {false, blamed > 0 ? blamed : -1};
+    }
+  }
+  set_solved(std::move(plan), result);
+  return {true, -1};
+}
+
+Completion try_lgp(const Problem& problem, SearchTree& tree, int node, const LgpOptions& lgp,
+                   const Termination& termination, const PlannerOptions& options, PlanResult& result,
+                   Clock::time_point t0) {
+  if (tree[node].lgp_tried) return {};
   tree[node].lgp_tried = true;
   const auto t_call = Clock::now();
-  const Segment seg = solve_lgp(problem, tree[node].config, goal_target(*problem.scene), options,
+  const Segment seg = solve_lgp(problem, tree[node].config, goal_target(*problem.scene), lgp,
                                 termination.deadline);
   result.stats.nlp_solves += seg.nlp_solves;
   result.stats.count(seg);
   char line[200];
   std::snprintf(line, sizeof line, "from node %d: %s (%d NLPs, %.3f s)%s%s", node, seg.success ? "solved" : "failed",
                 seg.nlp_solves, seconds_since(t_call), seg.success ? "" : ": ", seg.failure.c_str());
-  trace(verbose, t0, "solve_lgp", line);
-  if (!seg.success) return false;
-  set_solved(tree.plan_to(node, seg.phases), result);
-  return true;
+  trace(options.verbose, t0, "solve_lgp", line);
+  if (!seg.success) return {};
+  return complete(problem, tree, node, seg.phases, options, result, t0);
 }
 
-bool add_and_check_goal(const Scene& scene, SearchTree& tree, int parent, const Segment& segment,
-                        PlanResult& result) {
+Completion add_and_check_goal(const Problem& problem, SearchTree& tree, int parent, const Segment& segment,
+                              int tag, const PlannerOptions& options, PlanResult& result, Clock::time_point t0) {
   const int child = tree.add(parent, segment);
-  if (!scene.goal.contains(tree[child].config.p_WO)) return false;
-  set_solved(tree.plan_to(child, {}), result);
-  return true;
+  tree[child].tag = tag;
+  if (!problem.scene->goal.contains(tree[child].config.p_WO)) return {};
+  return complete(problem, tree, child, {}, options, result, t0);
 }
 
 bool goal_already_satisfied(const Problem& problem, PlanResult& result) {

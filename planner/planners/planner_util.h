@@ -35,16 +35,28 @@ using Clock = std::chrono::steady_clock;
 /// Prints one trace line to stderr when `on`: "[t s] what: detail".
 void trace(bool on, Clock::time_point t0, const std::string& what, const std::string& detail);
 
-/// Runs solve_lgp from tree node `node` (once per node). On success fills `result` (solved, plan,
-/// regrasps) and returns true.
-bool try_lgp(const Problem& problem, SearchTree& tree, int node, const LgpOptions& options,
-             const Termination& termination, PlanResult& result, bool verbose = false,
-             Clock::time_point t0 = Clock::now());
+/// What became of a plan the search completed.
+struct Completion final {
+  bool solved = false;  ///< the plan was accepted: `result` holds it
+  int discarded = -1;   ///< the tree node discarded because the plan was rejected there, -1 if none
+  explicit operator bool() const { return solved; }
+};
 
-/// Adds the configuration reached by `segment` from tree node `parent`; if its object rests in the
-/// goal, fills `result` (solved, plan, regrasps) and returns true.
-bool add_and_check_goal(const Scene& scene, SearchTree& tree, int parent, const Segment& segment,
-                        PlanResult& result);
+/// The plan to tree node `node` followed by `last`, through PlannerOptions::validate (its slow-downs
+/// first; a rejection counts FailureCause::kReplayRejected and discards the node whose segment holds
+/// the rejected phase). Accepted: fills `result` (solved, plan, regrasps).
+Completion complete(const Problem& problem, SearchTree& tree, int node, const std::vector<Phase>& last,
+                    const PlannerOptions& options, PlanResult& result, Clock::time_point t0);
+
+/// Runs solve_lgp from tree node `node` (once per node) and complete()s a solution.
+Completion try_lgp(const Problem& problem, SearchTree& tree, int node, const LgpOptions& lgp,
+                   const Termination& termination, const PlannerOptions& options, PlanResult& result,
+                   Clock::time_point t0);
+
+/// Adds the configuration reached by `segment` from tree node `parent`, labelled `tag`
+/// (TreeNode::tag); if its object rests in the goal, complete()s the plan to it.
+Completion add_and_check_goal(const Problem& problem, SearchTree& tree, int parent, const Segment& segment,
+                              int tag, const PlannerOptions& options, PlanResult& result, Clock::time_point t0);
 
 /// Fills the result for an already satisfied goal (empty plan) if the object starts in the goal.
 bool goal_already_satisfied(const Problem& problem, PlanResult& result);

@@ -105,7 +105,7 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
   if (additions.premap_lgp && options_.root_lgp_budget_s > 0.0) {
     Termination root = termination;
     root.deadline = std::min(termination.deadline, Termination::after(options_.root_lgp_budget_s).deadline);
-    if (try_lgp(problem, tree, 0, lgp, root, result, options_.verbose, t0)) {
+    if (try_lgp(problem, tree, 0, lgp, root, options_, result, t0)) {
       result.stats.configurations = 1;
       result.stats.nodes_expanded = 1;
       result.stats.refine_s = result.stats.total_s = seconds_since(t0);
@@ -154,6 +154,11 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
   };
   bool exhausted = false;
   const std::vector<char> finish = regrasp_free_to_goal(map);
+  // A plan the validation rejected in a segment that use_grasp made: that attempt failed after all.
+  auto rejected = [&](const Completion& c) {
+    const int n = c.discarded >= 0 ? tree[c.discarded].tag : -1;
+    if (n >= 0 && variant_ != Variant::kFix) update(map, state, n, false);
+  };
 
   while (!termination.reached(result.stats.nlp_solves)) {
     // select_node: the configuration whose map states are closest to the goal.
@@ -177,7 +182,7 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     if (x < 0) {
       // The informed search ran dry: give solve_lgp its chance wherever the map had skipped it.
       for (int i = 0; i < tree.size() && !result.solved() && !termination.reached(result.stats.nlp_solves); ++i)
-        try_lgp(problem, tree, i, lgp, termination, result, options_.verbose, t0);
+        rejected(try_lgp(problem, tree, i, lgp, termination, options_, result, t0));
       exhausted = !result.solved();
       break;
     }
@@ -185,9 +190,12 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     ++tree[x].expansions;
 
     // solve_lgp towards the goal, where the map says one pick/place may finish.
-    if (lgp_promising(map, finish, tree[x].config) &&
-        try_lgp(problem, tree, x, lgp, termination, result, options_.verbose, t0))
-      break;
+    if (lgp_promising(map, finish, tree[x].config)) {
+      const Completion c = try_lgp(problem, tree, x, lgp, termination, options_, result, t0);
+      if (c) break;
+      rejected(c);
+      if (tree[x].discarded) continue;
+    }
     if (termination.reached(result.stats.nlp_solves)) break;
 
     // get_state and next: the state within one regrasp with the lowest path cost.
@@ -297,7 +305,9 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
       ++tree[x].failures;
       continue;
     }
-    if (add_and_check_goal(scene, tree, x, seg, result)) break;
+    const Completion c = add_and_check_goal(problem, tree, x, seg, target, options_, result, t0);
+    if (c) break;
+    rejected(c);
   }
   if (!result.solved()) finish_unsolved(termination, exhausted, !plans.found(), result);
   result.stats.configurations = tree.size();

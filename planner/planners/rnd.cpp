@@ -89,7 +89,8 @@ PlanResult RandomPlacementPlanner::solve(const Problem& problem, const Terminati
     const int x = open[std::uniform_int_distribution<size_t>(0, open.size() - 1)(rng)];
     ++result.stats.nodes_expanded;
     ++tree[x].expansions;
-    if (try_lgp(problem, tree, x, lgp, termination, result, options_.verbose, t0)) break;
+    if (try_lgp(problem, tree, x, lgp, termination, options_, result, t0)) break;
+    if (tree[x].discarded) continue;
     if (options_.rnd_samples <= 0) {
       tree[x].exhausted = true;
       continue;
@@ -138,7 +139,7 @@ PlanResult RandomPlacementPlanner::solve(const Problem& problem, const Terminati
                 "): " + (seg.success ? "reached" : "failed: " + seg.failure) + " (" +
                 std::to_string(seg.nlp_solves) + " NLPs)");
       if (!seg.success) continue;
-      if (add_and_check_goal(scene, tree, x, seg, result)) break;
+      if (add_and_check_goal(problem, tree, x, seg, -1, options_, result, t0) || tree[x].discarded) break;
     }
     if (result.solved()) break;
   }

@@ -17,6 +17,8 @@ struct TreeNode final {
   bool exhausted = false;        ///< nothing left to try from here
   int expansions = 0;
   int failures = 0;               ///< failed use_grasp attempts from here
+  int tag = -1;                   ///< the planner's label of the step that made it (RMP: map node)
+  bool discarded = false;         ///< a plan through it failed the validation (exhausted too)
 };
 
 class SearchTree final {
@@ -40,6 +42,12 @@ class SearchTree final {
   /// The plan from the root to `node`, followed by `last` (may be empty): segments joined in time,
   /// each shifted to start `hold_s` after the previous one ended.
   [[nodiscard]] Plan plan_to(int node, const std::vector<Phase>& last, double hold_s = 0.05) const;
+  /// The node whose segment holds phase `phase` of plan_to(node, last): an ancestor of `node` (or
+  /// `node`), or -1 if the phase is one of `last`'s (or the root's: none).
+  [[nodiscard]] int node_of_phase(int node, int phase) const;
+  /// Marks `node` and every node reached from it discarded and exhausted (solve_lgp tried), and
+  /// counts one failure at its parent.
+  void discard(int node);
 
  private:
   std::vector<TreeNode> nodes_;

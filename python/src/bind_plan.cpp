@@ -40,7 +40,8 @@ struct PlanOutcome final {
 };
 
 PlanOutcome plan(const std::shared_ptr<Scene>& scene, const std::string& method, std::uint64_t seed,
-                 double time_limit, int grasps, int max_depth, std::optional<int> max_nlp_solves, bool verbose) {
+                 double time_limit, int grasps, int max_depth, std::optional<int> max_nlp_solves, bool verbose,
+                 bool validate) {
   if (!(time_limit > 0.0) || !std::isfinite(time_limit))
     throw InputError("plan: time_limit: must be a positive number of seconds");
   if (max_nlp_solves && *max_nlp_solves < 1) throw InputError("plan: max_nlp_solves: must be >= 1");
@@ -49,6 +50,7 @@ PlanOutcome plan(const std::shared_ptr<Scene>& scene, const std::string& method,
   options.grasps.count = grasps;
   options.lgp.max_depth = max_depth;
   options.verbose = verbose;
+  if (validate) options.validate = sim::plan_validator();
   auto planner = make_planner(method, options);  // InputError for an unknown method
   PlanOutcome out;
   run_released(
@@ -275,10 +277,12 @@ void bind_plan(py::module_& m) {
   m.def("plan", &plan, py::arg("scene"), py::arg("method") = "rmp", py::arg("seed") = 1,
         py::arg("time_limit") = 60.0, py::arg("grasps") = defaults.grasps.count,
         py::arg("max_depth") = defaults.lgp.max_depth, py::arg("max_nlp_solves") = py::none(),
-        py::arg("verbose") = false,
+        py::arg("verbose") = false, py::arg("validate") = true,
         "Plans the scene's task with one of regrasp.methods(), optionally with option sets such as "
-        "'rmp+no-premap' or 'rmp+paper' (see `regrasp plan --help`), as `regrasp plan --no-replay`, within "
-        "time_limit (s). Runs with the GIL released, one plan at a time in the process (Ipopt); Ctrl-C stops "
+        "'rmp+no-premap' or 'rmp+paper' (see `regrasp plan --help`), within time_limit (s). With validate "
+        "(default), as `regrasp plan`, every plan the search completes is replayed in physics first and one the "
+        "replay rejects is a failed step the search goes on from; call replay() for the verdict. validate=False: as "
+        "`regrasp plan --no-replay`. Runs with the GIL released, one plan at a time in the process (Ipopt); Ctrl-C stops "
         "it (KeyboardInterrupt) after the refinement step under way. On a scene with movables besides the "
         "target, the movables in its way are moved first (as `regrasp plan`; Plan.fixed_movables lists those "
         "left where they start). An unsolved problem is a result, not an error; bad input raises InputError.");

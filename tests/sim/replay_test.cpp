@@ -301,3 +301,68 @@ TEST_CASE("the agent chain of a rai scene comes from the URDF built in memory", 
   CHECK(c.collider_at_zero().z() == Approx(0.1));  // cylinder bottom on the floor
   CHECK(c.links[0].lower == Approx(-1.2));          // the gripper's limits about its joint frame
 }
+
+namespace {
+
+/// make_plan() with its transfer squeezed into `seconds`: too fast for the motors below ~1 s.
+Plan rushed_plan(double seconds) {
+  const Vec2 grasp{-(kHalf + kRadius + kGap), 0.0};
+  const Vec2 touch{-(kHalf + kRadius + kGap), 0.0};
+  const Vec2 drop = touch + Vec2(1.0, 0.0);
+  Plan plan;
+  plan.phases.push_back(transit(0.0, {-1.0, 0.0}, touch, 2.5));
+  plan.phases.push_back(transfer(2.55, touch, drop, seconds, grasp));
+  plan.phases.push_back(transit(2.6 + seconds, drop, drop - Vec2(0.35, 0.0), 1.5));
+  return plan;
+}
+
+}  // namespace
+
+TEST_CASE("stop_at_first_failure ends the replay with the failing phase, as the full replay names it", "[sim][validate]") {
+  const Scene scene = make_scene(1.0);
+  const Plan plan = make_plan(1.0);  // crosses the wall in phase 0
+  const sim::Verdict full = sim::replay(scene, plan);
+  sim::ReplayOptions early;
+  early.stop_at_first_failure = true;
+  const sim::Verdict v = sim::replay(scene, plan, early);
+  INFO(sim::describe(v));
+  CHECK_FALSE(v.validated);
+  CHECK(v.failure_phase == full.failure_phase);
+  CHECK(v.failure_reason == full.failure_reason);
+  CHECK(v.steps < full.steps);
+  for (const auto& f : v.failures) CHECK(f.phase == 0);
+  // A plan that validates replays in full either way, to the same state.
+  const sim::Verdict ok = sim::replay(make_scene(), make_plan(), early);
+  CHECK(ok.validated);
+  CHECK(ok.state_hash == sim::replay(make_scene(), make_plan()).state_hash);
+}
+
+TEST_CASE("a transfer too fast for the motors fails on tracking; slowed down it validates", "[sim][validate]") {
+  const Plan fast = rushed_plan(0.25);  // 1 m in 0.25 s: peak 6 m/s, the URDF allows 2 m/s
+  const sim::Verdict v = sim::replay(make_scene(), fast);
+  INFO(sim::describe(v));
+  CHECK_FALSE(v.validated);
+  CHECK(v.failure_phase == 1);
+  CHECK(v.max_tracking_error_m > 0.02);
+  // The validator the planners take says the same, and the slowed plan passes it.
+  const PlanValidator check = sim::plan_validator();
+  const PlanCheck rejected = check(make_scene(), fast);
+  CHECK_FALSE(rejected.accepted);
+  CHECK(rejected.phase == 1);
+  CHECK(rejected.reason == v.failure_reason);
+  const Plan slower = slowed(fast, 1, 8.0);  // 2 s: peak 0.8 m/s
+  const PlanCheck accepted = check(make_scene(), slower);
+  INFO(accepted.reason);
+  CHECK(accepted.accepted);
+  CHECK(accepted.phase == -1);
+  CHECK(sim::replay(make_scene(), slower).validated);
+}
+
+TEST_CASE("the validator rejects a plan the replay refuses, with the error as its reason", "[sim][validate]") {
+  Plan plan = make_plan();
+  plan.phases[1].object = "no_such_movable";
+  const PlanCheck c = sim::plan_validator()(make_scene(), plan);
+  CHECK_FALSE(c.accepted);
+  CHECK(c.phase == -1);
+  CHECK_THAT(c.reason, Catch::Contains("no movable 'no_such_movable'"));
+}

@@ -125,3 +125,24 @@ TEST_CASE("waypoints are in range and a plan lasts at most the stated duration",
                              "plan may last at most 1000.0 s"));
   CHECK_NOTHROW(parse_plan_text(sample_text_with("[2.0,0.0,0.0]", "[999.0,0.0,0.0]"), "p.json"));
 }
+
+TEST_CASE("slowed stretches one phase's waypoint times and shifts the later ones", "[plan]") {
+  const Plan plan = sample().plan;
+  const Plan s = slowed(plan, 1, 3.0);
+  REQUIRE(s.phases.size() == plan.phases.size());
+  CHECK(s.phases[0].path[1].t == plan.phases[0].path[1].t);  // before: unchanged
+  CHECK(s.phases[1].path[0].t == Approx(0.6));               // the phase starts when it did
+  CHECK(s.phases[1].path[1].t == Approx(0.6 + 3.0 * 0.4));   // and lasts three times as long
+  CHECK(s.phases[2].path[0].t == Approx(1.1 + 0.8));         // later phases shift by the 0.8 s added
+  CHECK(s.phases[3].path[1].t == Approx(2.0 + 0.8));
+  for (std::size_t k = 0; k < s.phases.size(); ++k)
+    for (std::size_t i = 0; i < s.phases[k].path.size(); ++i) {
+      CHECK(s.phases[k].path[i].x == plan.phases[k].path[i].x);
+      CHECK(s.phases[k].path[i].y == plan.phases[k].path[i].y);
+    }
+  CHECK(slowed(plan, 2, 1.0) == plan);
+  CHECK_FALSE(s == plan);
+  REQUIRE_THROWS_AS(slowed(plan, 4, 2.0), InputError);
+  REQUIRE_THROWS_AS(slowed(plan, 0, 0.5), InputError);
+  REQUIRE_THROWS_AS(slowed(plan, 0, std::nan("")), InputError);
+}

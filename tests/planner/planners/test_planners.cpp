@@ -4,27 +4,16 @@
 #include <chrono>
 #include <filesystem>
 
-#include "collision/collision_world.h"
-#include "collision/esdf.h"
+#include "fixture.h"
 #include "core/scene.h"
 #include "planners/planner.h"
 #include "walled_goal.h"
 
 using namespace regrasp;
+using regrasp::test::Fixture;
+using regrasp::test::scene_path;
 
 namespace {
-
-std::filesystem::path scene_path(const std::string& name) {
-  return std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes" / (name + ".yaml");
-}
-
-struct Fixture {
-  explicit Fixture(const Scene& s) : scene(s), world(scene), esdf(scene, 0.02) {}
-  Scene scene;
-  CollisionWorld world;
-  Esdf esdf;
-  [[nodiscard]] Problem problem() const { return {&scene, &world, &esdf}; }
-};
 
 double elapsed(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

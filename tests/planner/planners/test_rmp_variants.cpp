@@ -13,8 +13,7 @@
 #include <utility>
 #include <vector>
 
-#include "collision/collision_world.h"
-#include "collision/esdf.h"
+#include "fixture.h"
 #include "core/scene.h"
 #include "map/graph_search.h"
 #include "map/regrasp_plans.h"
@@ -22,20 +21,10 @@
 #include "planners/planner_util.h"
 
 using namespace regrasp;
+using regrasp::test::Fixture;
 using Catch::Matchers::Contains;
 
 namespace {
-
-struct Fixture {
-  explicit Fixture(const std::string& name)
-      : scene(load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes" / (name + ".yaml"))),
-        world(scene),
-        esdf(scene, 0.02) {}
-  Scene scene;
-  CollisionWorld world;
-  Esdf esdf;
-  [[nodiscard]] Problem problem() const { return {&scene, &world, &esdf}; }
-};
 
 /// What the watched steps showed (copied: the map and its state live only during the solve).
 struct Watched {
