@@ -61,6 +61,9 @@ const std::vector<AdditionInfo>& addition_table() {
        "the NLPs keep 13 mm from obstacles; without, 10 mm"},
       {"agent-reach", &PlannerAdditions::agent_reach, {"rmp", "rmpfix"},
        "attempt only grasps and regrasps the agent can walk round the object to"},
+      {"search-replay", &PlannerAdditions::search_replay, {"rmp", "rmpfix", "rmpfree", "rnd", "rndh"},
+       "replay each plan the search completes (PlannerOptions::validate); a rejected one is slowed "
+       "down, then a failed step the search goes on from"},
   };
   return table;
 }
@@ -170,6 +173,7 @@ PlannerOptions resolve_options(const std::string& base_method, PlannerOptions op
       o->min_margin_m = std::min(o->min_margin_m, o->margin_m);
     }
   }
+  if (!options.additions->search_replay) options.validate = nullptr;
   return options;
 }
 

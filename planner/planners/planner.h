@@ -132,6 +132,10 @@ struct PlannerAdditions final {
   /// (fixed map) the state is skipped. Off: the map's states and placements as they are (the paper).
   /// RMPfree attempts no grasp: nothing to walk to.
   bool agent_reach = true;
+  /// Every planner: PlannerOptions::validate (when set) checks each plan the search completes, and
+  /// a rejection is a failed step the search goes on from (see there). Off: the first plan the
+  /// optimizer solves is returned, whatever the replay then says (the paper).
+  bool search_replay = true;
 };
 
 /// Every addition off: the paper's mechanisms only.
@@ -214,8 +218,8 @@ struct PlannerOptions final {
   bool verbose = false;          ///< one line per NLP attempt on stderr (what, where, result, time)
 };
 
-/// `options` as the planners of `base_method` run them: additions filled in (default_additions())
-/// and comfort_margin folded into the NLP margins. Idempotent.
+/// `options` as the planners of `base_method` run them: additions filled in (default_additions()),
+/// comfort_margin folded into the NLP margins, validate cleared without search_replay. Idempotent.
 [[nodiscard]] PlannerOptions resolve_options(const std::string& base_method, PlannerOptions options);
 
 /// A planner. solve() may be called several times; each call is independent and deterministic for

@@ -116,7 +116,7 @@ TEST_CASE("method names carry option sets - unknown or misapplied options name t
 TEST_CASE("each method's additions: RMP all, RMPfix no failure feedback, the paper none", "[planners][options]") {
   const PlannerAdditions rmp = default_additions("rmp");
   CHECK((rmp.premap_lgp && rmp.tried_set && rmp.failure_penalty && rmp.lower_source && rmp.regrasp_edge_cost &&
-         rmp.comfort_margin && rmp.agent_reach));
+         rmp.comfort_margin && rmp.agent_reach && rmp.search_replay));
   const PlannerAdditions fix = default_additions("rmpfix");
   CHECK_FALSE(fix.tried_set);
   CHECK_FALSE(fix.failure_penalty);
@@ -128,10 +128,11 @@ TEST_CASE("each method's additions: RMP all, RMPfix no failure feedback, the pap
   CHECK_FALSE(free.agent_reach);
   const PlannerAdditions rnd = default_additions("rnd");
   CHECK(rnd.comfort_margin);
+  CHECK(rnd.search_replay);
   CHECK_FALSE(rnd.premap_lgp);
   const PlannerAdditions paper = paper_additions();
   CHECK_FALSE((paper.premap_lgp || paper.tried_set || paper.failure_penalty || paper.lower_source ||
-               paper.regrasp_edge_cost || paper.comfort_margin || paper.agent_reach));
+               paper.regrasp_edge_cost || paper.comfort_margin || paper.agent_reach || paper.search_replay));
   for (const auto& name : addition_names()) CHECK_FALSE(addition_summary(name).empty());
 }
 

@@ -121,3 +121,21 @@ TEST_CASE("a check that rejects everything leaves the problem unsolved, within t
   CHECK(calls >= 1 + options.max_slow_downs);
   CHECK(r.stats.failures[static_cast<size_t>(FailureCause::kReplayRejected)] >= 1);
 }
+
+TEST_CASE("search-replay off (and the paper's set): the check is never called", "[planners][validate]") {
+  Fixture f("cage_small");
+  for (const std::string method : {"rmp+no-search-replay", "rnd+paper"}) {
+    DYNAMIC_SECTION(method) {
+      PlannerOptions options;
+      int calls = 0;
+      options.validate = [&](const Scene&, const Plan&) -> PlanCheck {
+        ++calls;
+        return {false, 0, "never"};
+      };
+      const PlanResult r = make_planner(method, options)->solve(f.problem(), Termination::after(60.0));
+      INFO(r.message);
+      CHECK(r.solved());
+      CHECK(calls == 0);
+    }
+  }
+}
