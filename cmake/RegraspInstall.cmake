@@ -9,7 +9,7 @@
 include(CMakePackageConfigHelpers)
 
 # Exported as regrasp::<name>. regrasp::planner is core + collision + map + nlp + planners.
-set(_regrasp_libraries core collision map nlp planners planner sim viz)
+set(_regrasp_libraries core canvas collision map nlp planners planner sim viz)
 foreach(name IN LISTS _regrasp_libraries)
   set_target_properties(regrasp_${name} PROPERTIES EXPORT_NAME ${name})
   target_include_directories(regrasp_${name} INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -23,12 +23,12 @@ install(TARGETS ${_regrasp_library_targets} regrasp EXPORT regraspTargets
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Headers. The sources include one another relative to planner/ ("core/scene.h"), the project root
-# ("sim/replay.h") and experiments/ ("viz/canvas.h"); installed they live in include/regrasp/ and
+# ("sim/replay.h") and experiments/ ("viz/plan_picture.h"; "viz/canvas.h" is in planner/); installed they live in include/regrasp/ and
 # say "regrasp/core/scene.h" (cmake/RegraspInstallHeaders.cmake rewrites the lines), so that only
 # P/include goes on a user's include path. Globbed, so that a new header cannot be forgotten;
 # core/urdf_file.h stays out: it includes urdfdom, a private dependency.
 set(_regrasp_header_folders core planner/core collision planner/collision map planner/map nlp planner/nlp
-    planners planner/planners sim sim viz experiments/viz)
+    planners planner/planners sim sim viz planner/viz viz experiments/viz)
 set(_regrasp_headers "")
 while(_regrasp_header_folders)
   list(POP_FRONT _regrasp_header_folders _sub _folder)

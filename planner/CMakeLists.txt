@@ -1,4 +1,5 @@
 add_subdirectory(core)        # regrasp::core       scene, robot, meshes, plan file
+add_subdirectory(viz)         # regrasp::canvas     the drawing surface of every picture (cairo)
 add_subdirectory(collision)   # regrasp::collision  Bullet collision world, ESDF
 add_subdirectory(map)         # regrasp::map        grasp anchors, regrasp map, graph search
 add_subdirectory(nlp)         # regrasp::nlp        trajectory NLPs (Ipopt), LGP skeleton search

@@ -12,4 +12,4 @@ target_include_directories(regrasp_sim PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE
 target_include_directories(regrasp_sim PRIVATE ${urdfdom_INCLUDE_DIRS})
 target_link_libraries(regrasp_sim
   PUBLIC regrasp::core PkgConfig::BULLET
-  PRIVATE regrasp::viz ${urdfdom_LIBRARIES} $<BUILD_INTERFACE:regrasp::warnings>)
+  PRIVATE regrasp::canvas ${urdfdom_LIBRARIES} $<BUILD_INTERFACE:regrasp::warnings>)

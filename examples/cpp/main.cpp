@@ -19,16 +19,18 @@ int main(int argc, char** argv) try {
   std::cout << scene.name << ": " << map.map.areas.size() << " areas at voxel " << map.map.grid.voxel
             << " m, min_regrasps " << map.min_regrasps << "\n";
 
-  // Plan with RMP (Algorithm 3), at most 60 s.
+  // Plan with RMP (Algorithm 3), at most 60 s; every plan the search completes is replayed in physics
+  // first, and one the replay rejects is a failed step the search goes on from.
   PlannerOptions options;
   options.seed = 1;
+  options.validate = sim::plan_validator();
   const Esdf esdf(scene, options.esdf_voxel_m);
   const PlanResult result = make_planner("rmp", options)->solve({&scene, &world, &esdf}, Termination::after(60.0));
   std::cout << "plan: " << to_string(result.status) << ", " << result.plan.phases.size() << " phases, "
             << result.stats.regrasps << " regrasps, " << result.stats.total_s << " s\n";
   if (!result.solved()) return 1;
 
-  // Replay in Bullet physics: the verdict.
+  // The verdict of the plan returned (the search accepted it: validated, with the figures behind it).
   const sim::Verdict verdict = sim::replay(scene, result.plan);
   std::cout << sim::describe(verdict);
   return verdict.validated ? 0 : 1;
