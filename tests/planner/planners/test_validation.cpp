@@ -139,3 +139,46 @@ TEST_CASE("search-replay off (and the paper's set): the check is never called", 
     }
   }
 }
+
+TEST_CASE("RMP lowers the map state whose use_grasp made a rejected phase", "[planners][validate]") {
+  Fixture f("maze1");  // one regrasp: a use_grasp from the start, then solve_lgp to the goal
+  struct Event {
+    bool rejection = false;
+    int target = -1;
+    bool success = false;
+    double phi_before = 0.0, phi_after = 0.0;  // of the target
+  };
+  std::vector<Event> events;
+  std::vector<double> phi_now;  // the map's phi after the latest use_grasp
+  PlannerOptions options;
+  options.max_slow_downs = 0;
+  options.on_use_grasp = [&](const UseGraspStep& s) {
+    const auto t = static_cast<size_t>(s.target);
+    events.push_back({false, s.target, s.success, s.before.phi[t], s.after->phi[t]});
+    phi_now = s.after->phi;
+  };
+  int checks = 0;
+  options.validate = [&](const Scene&, const Plan& plan) -> PlanCheck {
+    if (++checks > 1) return {};
+    events.push_back({true});
+    REQUIRE(plan.phases.size() >= 4);  // the use_grasp's two phases come first
+    return {false, 0, "the first transit, made by the first use_grasp"};
+  };
+  const PlanResult r = make_planner("rmp", options)->solve(f.problem(), Termination::after(90.0));
+  INFO(r.message);
+  REQUIRE(r.solved());
+  // The successful use_grasp before the rejection, and the first use_grasp after it.
+  int rejected_at = -1;
+  for (int i = 0; i < static_cast<int>(events.size()); ++i)
+    if (events[static_cast<size_t>(i)].rejection) rejected_at = i;
+  REQUIRE(rejected_at >= 1);
+  const Event& made = events[static_cast<size_t>(rejected_at - 1)];
+  REQUIRE(made.success);
+  REQUIRE(static_cast<size_t>(rejected_at + 1) < events.size());
+  // The next attempt saw that state lowered: the rejection counted as its failure.
+  const Event& next = events[static_cast<size_t>(rejected_at + 1)];
+  INFO("target " << made.target << " phi after its success " << made.phi_after);
+  if (next.target == made.target) CHECK(next.phi_before < made.phi_after);
+  CHECK(phi_now[static_cast<size_t>(made.target)] < made.phi_after);
+  CHECK(r.stats.failures[static_cast<size_t>(FailureCause::kReplayRejected)] == 1);
+}
