@@ -400,12 +400,14 @@ PlanCheck to_check(const Verdict& v) {
   return {false, v.failure_phase, v.failure_reason};
 }
 
-PlanValidator plan_validator(ReplayOptions options) {
+PlanValidator plan_validator(ReplayOptions options, std::function<void(const Plan&, const Verdict&)> on_accepted) {
   options.stop_at_first_failure = true;
   check_options(options);
-  return [options](const Scene& scene, const Plan& plan) -> PlanCheck {
+  return [options, on_accepted = std::move(on_accepted)](const Scene& scene, const Plan& plan) -> PlanCheck {
     try {
-      return to_check(replay(scene, plan, options));
+      const Verdict v = replay(scene, plan, options);
+      if (v.validated && on_accepted) on_accepted(plan, v);
+      return to_check(v);
     } catch (const InputError& e) {
       return {false, -1, e.what()};
     }

@@ -22,6 +22,7 @@
 /// - Times in the Verdict are plan times (s); the pauses do not advance them.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -113,8 +114,10 @@ struct Verdict final {
 
 /// A PlanValidator for PlannerOptions::validate: replays the plan in the scene the planner was given
 /// with `options` and stop_at_first_failure set. A plan the replay refuses as ill-formed (InputError)
-/// is rejected (phase -1) with the error as the reason.
-[[nodiscard]] PlanValidator plan_validator(ReplayOptions options = {});
+/// is rejected (phase -1) with the error as the reason. `on_accepted`, if set, receives each accepted
+/// plan with its verdict, which is that of a full replay (no failure stopped it early).
+[[nodiscard]] PlanValidator plan_validator(
+    ReplayOptions options = {}, std::function<void(const Plan&, const Verdict&)> on_accepted = {});
 
 /// JSON of the verdict: validated, goal_reached, max_penetration_m, max_object_drift_m,
 /// max_tracking_error_m, failure_reason, failure_time_s, failure_phase (null when validated), failures,

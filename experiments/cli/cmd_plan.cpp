@@ -135,19 +135,8 @@ int run_plan(const PlanArgs& a) {
     sim::Verdict verdict;
   };
   auto accepted = std::make_shared<std::optional<Accepted>>();
-  if (!a.no_replay) {
-    options.validate = [accepted](const Scene& s, const Plan& p) -> PlanCheck {
-      sim::ReplayOptions replay_options;
-      replay_options.stop_at_first_failure = true;
-      try {
-        sim::Verdict v = sim::replay(s, p, replay_options);
-        if (v.validated) *accepted = Accepted{p, v};
-        return sim::to_check(v);
-      } catch (const InputError& e) {  // a plan the replay refuses: rejected, as by sim::plan_validator()
-        return {false, -1, e.what()};
-      }
-    };
-  }
+  if (!a.no_replay)
+    options.validate = sim::plan_validator({}, [accepted](const Plan& p, const sim::Verdict& v) { *accepted = Accepted{p, v}; });
   auto planner = make_planner(method, options);
   // The planner stops between two NLP iterations; the watchdog ends the command 1 s after the limit
   // when one iteration (or the replay) runs on.

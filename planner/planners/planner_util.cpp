@@ -54,9 +54,10 @@ Completion complete(const Problem& problem, SearchTree& tree, int node, const st
       if (check.phase < 0 || check.phase >= static_cast<int>(plan.phases.size())) break;
       Plan slower = slowed(plan, static_cast<std::size_t>(check.phase), options.slow_down_factor);
       if (slower.duration() - slower.phases.front().path.front().t > limits::kMaxPlanDuration) break;
+      char slower_by[32];
+      std::snprintf(slower_by, sizeof slower_by, "%gx slower", options.slow_down_factor);
       trace(options.verbose, t0, "validate",
-            "phase " + std::to_string(check.phase) + " rejected (" + check.reason + "); replayed " +
-                std::to_string(options.slow_down_factor) + "x slower");
+            "phase " + std::to_string(check.phase) + " rejected (" + check.reason + "); replayed " + slower_by);
       check = options.validate(*problem.scene, slower);
       plan = std::move(slower);
     }

@@ -45,7 +45,7 @@ void SearchTree::discard(int node) {
   // Children come after their parents: one pass marks the whole subtree.
   for (size_t i = static_cast<size_t>(node); i < nodes_.size(); ++i) {
     TreeNode& n = nodes_[i];
-    if (static_cast<int>(i) != node && (n.parent < 0 || !nodes_[static_cast<size_t>(n.parent)].discarded)) continue;
+    if (static_cast<int>(i) != node && !nodes_[static_cast<size_t>(n.parent)].discarded) continue;
     n.discarded = n.exhausted = n.lgp_tried = true;
   }
 }

@@ -351,6 +351,16 @@ TEST_CASE("a transfer too fast for the motors fails on tracking; slowed down it 
   CHECK(rejected.phase == 1);
   CHECK(rejected.reason == v.failure_reason);
   const Plan slower = slowed(fast, 1, 8.0);  // 2 s: peak 0.8 m/s
+  int seen = 0;  // plan_validator's observer sees the accepted plan only, with the full verdict
+  const PlanValidator observed = sim::plan_validator({}, [&](const Plan& p, const sim::Verdict& full) {
+    ++seen;
+    CHECK(p == slower);
+    CHECK(full.validated);
+    CHECK(full.state_hash == sim::replay(make_scene(), slower).state_hash);
+  });
+  CHECK_FALSE(observed(make_scene(), fast).accepted);
+  CHECK(observed(make_scene(), slower).accepted);
+  CHECK(seen == 1);
   const PlanCheck accepted = check(make_scene(), slower);
   INFO(accepted.reason);
   CHECK(accepted.accepted);
