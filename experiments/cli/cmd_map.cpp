@@ -101,7 +101,7 @@ nlohmann::json to_json(const MapArgs& args, const Scene& scene, const RegraspPla
   nlohmann::json levels = nlohmann::json::array();
   for (const MapLevel& l : r.levels)
     levels.push_back({{"voxel", l.voxel}, {"cells", l.cells}, {"free_cells", l.free_cells}, {"areas", l.areas},
-                      {"nodes", l.nodes}, {"edges", l.edges}, {"path", l.path}, {"scores_s", l.stats.scores_s},
+                      {"nodes", l.nodes}, {"edges", l.edges}, {"path", l.path}, {"min_regrasps", l.min_regrasps}, {"scores_s", l.stats.scores_s},
                       {"segment_s", l.stats.segment_s}, {"graph_s", l.stats.graph_s},
                       {"esdf_decided", l.stats.checks.esdf_decided}, {"bullet_calls", l.stats.checks.bullet_calls}});
   j["levels"] = levels;
@@ -203,6 +203,9 @@ void add_map_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--voxel", a->map.voxel, "first (coarsest) voxel v0 of Alg. 1 (m)")->capture_default_str();
   cmd->add_option("--min-voxel", a->map.min_voxel, "gamma: smallest voxel tried (m); >= --voxel: one level")
       ->capture_default_str();
+  cmd->add_flag("--finer-while-fewer", a->map.finer_while_fewer,
+                "after the first level with a path, halve the voxel again while the finer map needs fewer "
+                "regrasps (what the planners do; Alg. 1 stops at the first path)");
   cmd->add_option("--alpha", a->map.alpha, "feasibility threshold: grasp valid iff phi >= alpha, in (0, 1]")
       ->capture_default_str();
   cmd->add_option("--samples", a->map.feasibility.samples, "B, perturbed grasps per score (1..255)")

@@ -203,30 +203,9 @@ void build_adjacency(RegraspMap& map) {
   }
 }
 
-/// Area of the cell containing p, else the nearest of its 8 neighbours that is in an area; -1 if none.
-int start_area_of(const RegraspMap& map, const Vec2& p) {
-  const MapGrid& g = map.grid;
-  const int start_cell = g.cell_at(p);
-  if (start_cell < 0) return -1;
-  if (map.cell_area[start_cell] >= 0) return map.cell_area[start_cell];
-  int area = -1;
-  double best = std::numeric_limits<double>::infinity();
-  const int i0 = start_cell % g.nx, j0 = start_cell / g.nx;
-  for (int dj = -1; dj <= 1; ++dj) {
-    for (int di = -1; di <= 1; ++di) {
-      const int i = i0 + di, j = j0 + dj;
-      if (i < 0 || j < 0 || i >= g.nx || j >= g.ny) continue;
-      const int c = j * g.nx + i;
-      const double d = (g.center(c) - p).squaredNorm();
-      if (map.cell_area[c] >= 0 && d < best) { best = d; area = map.cell_area[c]; }
-    }
-  }
-  return area;
-}
-
 /// Step 5: the start area and nodes, and the goal nodes.
 void find_start_and_goal(const Scene& scene, RegraspMap& map) {
-  map.start_area = start_area_of(map, scene.object.start);
+  map.start_area = map.area_near(scene.object.start);
   if (map.start_area >= 0)
     for (int k = 0; k < map.grasps(); ++k)
       if (const int n = map.node_of(map.start_area, k); n >= 0) map.start_nodes.push_back(n);
@@ -273,6 +252,26 @@ MapGrid make_grid(const Scene& scene, double voxel) {
 int RegraspMap::area_at(const Vec2& p_WO) const {
   const int cell = grid.cell_at(p_WO);
   return cell < 0 ? kCellBlocked : cell_area[cell];
+}
+
+int RegraspMap::area_near(const Vec2& p) const {
+  const MapGrid& g = grid;
+  const int start_cell = g.cell_at(p);
+  if (start_cell < 0) return -1;
+  if (cell_area[start_cell] >= 0) return cell_area[start_cell];
+  int area = -1;
+  double best = std::numeric_limits<double>::infinity();
+  const int i0 = start_cell % g.nx, j0 = start_cell / g.nx;
+  for (int dj = -1; dj <= 1; ++dj) {
+    for (int di = -1; di <= 1; ++di) {
+      const int i = i0 + di, j = j0 + dj;
+      if (i < 0 || j < 0 || i >= g.nx || j >= g.ny) continue;
+      const int c = j * g.nx + i;
+      const double d = (g.center(c) - p).squaredNorm();
+      if (cell_area[c] >= 0 && d < best) { best = d; area = cell_area[c]; }
+    }
+  }
+  return area;
 }
 
 int RegraspMap::node_of(int area, int k) const {

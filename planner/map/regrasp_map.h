@@ -47,6 +47,15 @@ struct MapOptions final {
   /// oracle of the scenes says), and a 0.05 m level costs < 0.05 s.
   double voxel = 0.05;
   double min_voxel = 0.0125; ///< gamma: Algorithm 1 stops below it (m); >= voxel means one level
+  /// After the first level with a start-to-goal path, go on halving the voxel (down to min_voxel)
+  /// while the finer map needs fewer regrasps, and keep the last one that did. Off: Algorithm 1 stops
+  /// at the first level with a path (the paper). A coarse voxel can miss the turns of an object in
+  /// a corridor a few voxels wide: serpentine_dev_005 needs 28 regrasps at 0.05 m and 1 at 0.025 m.
+  bool finer_while_fewer = false;
+  /// finer_while_fewer builds a finer level only if it would have at most this many free cells
+  /// (four times the level's): the scores cost per free cell, 1e5 of them about 0.5 s on 2 cores
+  /// (52k in 0.28 s on serpentine_dev_005), so that a 20 x 20 m maze keeps its map within a second.
+  double finer_max_free_cells = 1e5;
   double weight_epsilon = 1e-3;  ///< the eps of Eq. 4, w = -log(min(phi, phi') - eps), in (0, alpha)
   /// Added to the Eq. 4 weight of every regrasp edge (>= 0). 0 is the paper's weighting, under which
   /// the shortest path often regrasps more than needed (a regrasp edge costs as little as one step of
@@ -146,6 +155,10 @@ struct RegraspMap final {
   }
   /// Area of the cell containing p_WO, or kCellBlocked / kCellNoGrasp (also outside the grid).
   [[nodiscard]] int area_at(const Vec2& p_WO) const;
+  /// area_at(p_WO) if that is an area, else the area of the nearest (by cell centre) of the cell's 8
+  /// neighbours that is in one; -1 if none. How the map places the object start (start_area): an
+  /// object resting next to a cell without grasps is less than a voxel from its area.
+  [[nodiscard]] int area_near(const Vec2& p_WO) const;
   /// Aggregated phi(a, u_k) (MapArea::phi).
   [[nodiscard]] double area_phi(int area, int k) const { return areas[area].phi[k]; }
   /// Node (area, k), or -1 if k is not in the area's signature.

@@ -18,7 +18,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
-MapLevel level_of(const RegraspMap& map, double voxel, bool path) {
+MapLevel level_of(const RegraspMap& map, double voxel, int regrasps) {
   MapLevel level;
   level.voxel = voxel;
   level.cells = map.grid.cells();
@@ -26,7 +26,8 @@ MapLevel level_of(const RegraspMap& map, double voxel, bool path) {
   level.areas = static_cast<int>(map.areas.size());
   level.nodes = static_cast<int>(map.nodes.size());
   level.edges = static_cast<int>(map.edges.size());
-  level.path = path;
+  level.path = regrasps >= 0;
+  level.min_regrasps = regrasps;
   level.stats = map.stats;
   return level;
 }
@@ -52,6 +53,8 @@ void check_map_options(const Scene& scene, const MapOptions& options) {
                      " must be a positive length (m); pass --min-voxel 0.0125");
   check_score_options(options);
   (void)make_grid(scene, options.voxel);
+  if (!(options.finer_max_free_cells >= 0.0))
+    throw InputError("map: finer_max_free_cells = " + std::to_string(options.finer_max_free_cells) + " must be >= 0");
   if (!(options.esdf_max_cells > 0.0))
     throw InputError("map: ESDF max cells = " + std::to_string(options.esdf_max_cells) + " must be > 0");
   if (options.use_esdf) (void)check_esdf_size(scene, map_esdf_voxel(scene, options));
@@ -63,32 +66,47 @@ RegraspPlans find_regrasp_plans(const CollisionWorld& world, const Esdf* esdf, c
   const auto start_time = std::chrono::steady_clock::now();
   RegraspPlans out;
   out.grasps = grasps;
+  std::optional<RegraspMap> kept;  // the level the result is made of
+  int kept_regrasps = -1;
+  double kept_level_s = 0.0;
   for (double v = options.voxel;; v *= 0.5) {
     const auto t0 = std::chrono::steady_clock::now();
-    if (t0 >= options.deadline)
+    if (t0 >= options.deadline) {
+      if (kept) break;  // a finer level was only a chance of fewer regrasps: keep the one there is
       throw TimeLimitReached("map: the time limit ran out before the level with voxel " + std::to_string(v) +
                              " m; raise --time-limit or pass a larger --min-voxel");
+    }
     RegraspMap map = build_regrasp_map(world, esdf, grasps.anchors, v, options);
     const auto t1 = std::chrono::steady_clock::now();
     // The fewest regrasps first: >= 0 iff a start node reaches a goal node, so the weighted search
     // (make_state, the best path) runs on the final level only.
     const int regrasps = min_regrasps(map);
-    const bool last = regrasps >= 0 || 0.5 * v < options.min_voxel * (1.0 - 1e-9);
-    out.levels.push_back(level_of(map, v, regrasps >= 0));
+    out.levels.push_back(level_of(map, v, regrasps));
     out.timings.scores_s += map.stats.scores_s;
     out.timings.segment_s += map.stats.segment_s;
     out.timings.graph_s += map.stats.graph_s;
-    if (last) {
-      out.state = make_state(map);
-      const int start = best_start_node(map, out.state);
-      out.path = start >= 0 ? path_to_goal(map, out.state, start) : std::vector<int>{};
-      out.map = std::move(map);
-      out.min_regrasps = regrasps;
-    }
     out.timings.search_s += seconds_since(t1);
-    out.timings.final_level_s = seconds_since(t0);
-    if (last) break;
+    const double finer_cells = 4.0 * map.stats.free_cells;  // about: the next level's free cells
+    const bool better = !kept || (regrasps >= 0 && (kept_regrasps < 0 || regrasps < kept_regrasps));
+    if (better) {
+      kept = std::move(map);
+      kept_regrasps = regrasps;
+      kept_level_s = seconds_since(t0);
+    }
+    if (0.5 * v < options.min_voxel * (1.0 - 1e-9)) break;  // gamma reached
+    if (kept_regrasps < 0) continue;                        // no path yet: Algorithm 1 goes on
+    // A path: stop (Algorithm 1), unless finer_while_fewer asks for a finer level that may need
+    // fewer regrasps: not below 0, not after a level that brought none fewer, not beyond the free cells.
+    if (!options.finer_while_fewer || !better || kept_regrasps == 0 || finer_cells > options.finer_max_free_cells) break;
   }
+  const auto t2 = std::chrono::steady_clock::now();
+  out.state = make_state(*kept);
+  const int start = best_start_node(*kept, out.state);
+  out.path = start >= 0 ? path_to_goal(*kept, out.state, start) : std::vector<int>{};
+  out.map = std::move(*kept);
+  out.min_regrasps = kept_regrasps;
+  out.timings.search_s += seconds_since(t2);
+  out.timings.final_level_s = kept_level_s + seconds_since(t2);
   out.timings.total_s = seconds_since(start_time);
   return out;
 }

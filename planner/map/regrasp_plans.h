@@ -1,6 +1,7 @@
 #pragma once
 /// \file Algorithm 1 (Find Regrasp Plans): grasp anchors once, then regrasp maps at voxel v0, v0/2,
-/// ... until a start-to-goal path exists or the voxel falls below gamma.
+/// ... until a start-to-goal path exists or the voxel falls below gamma (MapOptions::finer_while_fewer:
+/// on while the finer levels need fewer regrasps).
 #include <vector>
 
 #include "collision/collision_world.h"
@@ -20,10 +21,11 @@ struct MapLevel final {
   int nodes = 0;
   int edges = 0;
   bool path = false;    ///< a start node reaches a goal node
+  int min_regrasps = -1;  ///< min_regrasps() of the level (-1: no path)
   MapBuildStats stats;
 };
 
-/// Wall times (s). scores/segment/graph are summed over all levels; `final_*` is the last level.
+/// Wall times (s). scores/segment/graph are summed over all levels; `final_*` is the level kept.
 struct MapTimings final {
   double grasps_s = 0.0;
   double esdf_s = 0.0;       ///< built while the grasps are computed (not cached): total_s < the sum
@@ -38,7 +40,8 @@ struct MapTimings final {
 /// Result of Algorithm 1: the final map, its query state and the best regrasp sequence.
 struct RegraspPlans final {
   GraspSet grasps;
-  RegraspMap map;                 ///< the last (finest) level built
+  RegraspMap map;                 ///< the level kept: the last one built, or with
+                                  ///< MapOptions::finer_while_fewer the one of fewest regrasps
   MapState state;                 ///< make_state(map)
   int min_regrasps = -1;          ///< min_regrasps(map)
   std::vector<int> path;          ///< best start-to-goal node path (empty if none)

@@ -184,6 +184,7 @@ const char* to_string(FailureCause cause) {
     case FailureCause::kDensifiedCheck: return "densified_check";
     case FailureCause::kDeadline: return "deadline";
     case FailureCause::kReplayRejected: return "replay_rejected";
+    case FailureCause::kNoProgress: return "no_progress";
   }
   return "unknown";
 }

@@ -105,10 +105,13 @@ enum class FailureCause {
   /// A plan the search found failed PlannerOptions::validate (the physics replay) in a phase this
   /// step made, also when slowed down; counted by the planners, never returned by the NLP calls.
   kReplayRejected,
+  /// use_grasp succeeded but the object ends where it already rests in a configuration of the
+  /// search tree (same map area, within 1 cm): no progress; counted by the RMP family.
+  kNoProgress,
 };
-inline constexpr int kFailureCauses = 10;
+inline constexpr int kFailureCauses = 11;
 /// snake_case name: none, no_placement, no_path_seed, pose_bound, keyframe_bound, nlp_infeasible,
-/// nlp_budget, densified_check, deadline, replay_rejected.
+/// nlp_budget, densified_check, deadline, replay_rejected, no_progress.
 [[nodiscard]] const char* to_string(FailureCause cause);
 
 /// A solved (or failed) piece of a plan.

@@ -52,7 +52,8 @@ const std::vector<AdditionInfo>& addition_table() {
       {"tried", &PlannerAdditions::tried_set, family,
        "each (configuration, map state) attempted once; without, retries with fresh NLP seeds"},
       {"penalty", &PlannerAdditions::failure_penalty, family,
-       "select_node adds 0.25 map distance per failed attempt from a configuration"},
+       "select_node adds 0.25 map distance per failed attempt from a configuration, and per one that "
+       "brought the object no closer"},
       {"lower-source", &PlannerAdditions::lower_source, {"rmp", "rmpfree"},
        "a failed attempt lowers the source state's score as well as the target's"},
       {"regrasp-cost", &PlannerAdditions::regrasp_edge_cost, family,
@@ -64,6 +65,8 @@ const std::vector<AdditionInfo>& addition_table() {
       {"search-replay", &PlannerAdditions::search_replay, {"rmp", "rmpfix", "rmpfree", "rnd", "rndh"},
        "replay each plan the search completes (PlannerOptions::validate); a rejected one is slowed "
        "down, then a failed step the search goes on from"},
+      {"finer-map", &PlannerAdditions::finer_map, family,
+       "opt-in: finer map levels after the first with a path, while they need fewer regrasps"},
   };
   return table;
 }

@@ -107,11 +107,14 @@ struct PlannerAdditions final {
   /// already attempted. Either way the n-th repeat of a use_grasp with the same inputs
   /// (configuration, area, grasp; RMPfree: configuration and area) runs with NLP seed seed + n: a
   /// fresh sample, as the paper's randomised solver would draw (with the same seed a repeat would
-  /// fail exactly as before). With the tried set RMP never repeats one.
+  /// fail exactly as before). With the tried set RMP never repeats one, and a use_grasp that ends
+  /// where a configuration of the search tree already is (FailureCause::kNoProgress) counts as a
+  /// failed one instead of adding that configuration again.
   bool tried_set = true;
   /// RMP family: select_node adds 0.25 (map distance units) per failed use_grasp from a
-  /// configuration, so that one whose every next step fails yields to the others. Off (the paper):
-  /// the configuration whose map states are closest to the goal, by distance alone.
+  /// configuration and per successful one whose configuration is no closer to the goal by the map,
+  /// so that one whose every next step fails or leads nowhere yields to the others. Off (the
+  /// paper): the configuration whose map states are closest to the goal, by distance alone.
   bool failure_penalty = true;
   /// RMP, RMPfree: after a failed use_grasp, update() lowers the source state (the target's grasp in
   /// the object's current area: the pick may be what failed) as well as the target. Off (the
@@ -136,6 +139,11 @@ struct PlannerAdditions final {
   /// a rejection is a failed step the search goes on from (see there). Off: the first plan the
   /// optimizer solves is returned, whatever the replay then says (the paper).
   bool search_replay = true;
+  /// RMP family, opt-in (`+finer-map`): MapOptions::finer_while_fewer: after the first map level
+  /// with a path, finer levels while they need fewer regrasps. Off (default and the paper): Algorithm
+  /// 1 stops at the first level with a path. On the generality dev set it shortened 4 plans to within
+  /// min_regrasps + 2 but lost one run to the time limit and raised the median time from 2.0 to 3.0 s.
+  bool finer_map = false;
 };
 
 /// Every addition off: the paper's mechanisms only.

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <set>
@@ -20,8 +21,10 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kFailurePenalty = 0.25;  ///< select_node score per failed attempt (map distance units)
+constexpr double kSameObjectM = 0.01;     ///< object centres closer than this rest alike (m)
 
-/// Map nodes of the area holding the object of `config`, by goal distance (finite only). With
+/// Map nodes of the area holding the object of `config` (area_near(), as the map places the start), by
+/// goal distance (finite only). With
 /// `walks`, also the states the map misses because it scores grasps at cell centres: for a grasp
 /// pickable() where the object really rests but not in its area, the nearest-to-goal node of that
 /// grasp in the areas of the 8 cells around (the object is less than a voxel from them), after all
@@ -30,7 +33,7 @@ constexpr double kFailurePenalty = 0.25;  ///< select_node score per failed atte
 std::vector<int> states_of(const RegraspMap& map, const MapState& state, const Config& config,
                            const RegraspWalks* walks = nullptr) {
   std::vector<int> out, extra;  // the area's own states first, the neighbours' after them
-  const int area = map.area_at(config.p_WO);
+  const int area = map.area_near(config.p_WO);
   auto finite = [&](int n) { return n >= 0 && std::isfinite(state.distance[static_cast<size_t>(n)]); };
   for (int k = 0; k < map.grasps(); ++k) {
     const int n = area >= 0 ? map.node_of(area, k) : -1;
@@ -56,9 +59,29 @@ std::vector<int> states_of(const RegraspMap& map, const MapState& state, const C
   return out;
 }
 
+/// Goal distance of the best map state of `config` (states_of().front()), infinite if none.
+double distance_of(const RegraspMap& map, const MapState& state, const Config& config) {
+  const auto s = states_of(map, state, config);
+  return s.empty() ? kInf : state.distance[static_cast<size_t>(s.front())];
+}
+
+/// True iff a configuration of `tree` has the object of `c` resting in the same map area within
+/// kSameObjectM: a use_grasp that ends there made no progress. Where the agent stands does not
+/// matter: it ends at a grasp it walked to round an object that barely moved, so in the same free
+/// component as before. (Without this check the same NLP, re-solved from the configuration it
+/// made, loops, one tree node and one regrasp per round: 389 regrasps on serpentine_dev_006.)
+bool already_reached(const RegraspMap& map, const SearchTree& tree, const Config& c) {
+  const int area = map.area_at(c.p_WO);
+  for (int i = 0; i < tree.size(); ++i) {
+    const Config& o = tree[i].config;
+    if ((o.p_WO - c.p_WO).norm() < kSameObjectM && map.area_at(o.p_WO) == area) return true;
+  }
+  return false;
+}
+
 /// True iff some map state of `config`'s area finishes without a regrasp (regrasp_free_to_goal).
 bool lgp_promising(const RegraspMap& map, const std::vector<char>& finish, const Config& config) {
-  const int area = map.area_at(config.p_WO);
+  const int area = map.area_near(config.p_WO);
   if (area < 0) return true;  // off the map: the map has no opinion
   for (int k = 0; k < map.grasps(); ++k) {
     const int n = map.node_of(area, k);
@@ -121,6 +144,7 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
   MapOptions map_options = options_.map;
   map_options.deadline = std::min(map_options.deadline, termination.deadline);
   if (!additions.regrasp_edge_cost) map_options.regrasp_weight = 0.0;
+  map_options.finer_while_fewer = additions.finer_map;
   RegraspPlans plans;
   try {
     plans = find_regrasp_plans(*problem.world, grasp_options, map_options);
@@ -166,13 +190,14 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     double best = kInf;
     for (int i = 0; i < tree.size(); ++i) {
       if (tree[i].exhausted) continue;
-      const auto s = states_of(map, state, tree[i].config);
-      const double d = s.empty() ? kInf : state.distance[static_cast<size_t>(s.front())];
+      const double d = distance_of(map, state, tree[i].config);
       // Unexpanded configurations may still reach the goal by solve_lgp alone: keep them eligible.
-      // Each failed attempt from a configuration makes it a little less attractive, so that a
-      // configuration whose every next step fails yields to the others instead of draining the
-      // time limit (the map's own update only penalises the states it was asked about).
-      const double penalty = additions.failure_penalty ? kFailurePenalty * tree[i].failures : 0.0;
+      // Each failed attempt from a configuration, and each success that brought the object no
+      // closer to the goal, makes it a little less attractive, so that a configuration whose every
+      // next step fails (or leads nowhere) yields to the others instead of draining the time limit
+      // (the map's own update only penalises the states it was asked about).
+      const double penalty =
+          additions.failure_penalty ? kFailurePenalty * (tree[i].failures + tree[i].stalls) : 0.0;
       const double score = (std::isfinite(d) ? d : (tree[i].lgp_tried ? kInf : 1e6)) + penalty;
       if (score < best || (score == best && x >= 0 && tree[i].expansions < tree[x].expansions)) {
         best = score;
@@ -221,7 +246,7 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     }
     tried.insert({x, target});
 
-    const int from_area = map.area_at(tree[x].config.p_WO);
+    const int from_area = map.area_near(tree[x].config.p_WO);
     // use_grasp: pick with the target's grasp, place in the target's area where the next grasp on the
     // shortest path is feasible as well.
     // RMPfree: the area only, at its central cell (no grasp score read).
@@ -265,16 +290,24 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     NlpOptions call = nlp;
     call.seed += static_cast<std::uint64_t>(calls[{x, tn.area, anchor ? tn.grasp : -1}]++);
     const auto t_call = Clock::now();
-    const Segment seg = use_grasp(problem, tree[x].config, anchor, PlaceTarget{region}, call,
-                                  termination.deadline);
+    Segment seg = use_grasp(problem, tree[x].config, anchor, PlaceTarget{region}, call, termination.deadline);
+    if (seg.success && additions.tried_set && already_reached(map, tree, seg.end)) {
+      seg.success = false;
+      seg.cause = FailureCause::kNoProgress;
+      seg.failure = "the object ends where it already rests in a configuration of the search tree";
+    }
     result.stats.nlp_solves += seg.nlp_solves;
     result.stats.count(seg);
     if (options_.verbose) {
-      char line[240];
+      char line[320];
       std::snprintf(line, sizeof line,
                     "from node %d to (area %d, grasp %d) at (%.3f, %.3f), map distance %.3f: %s (%d NLPs, %.3f s)",
                     x, tn.area, tn.grasp, p.x(), p.y(), state.distance[static_cast<size_t>(target)],
                     seg.success ? "reached" : "failed", seg.nlp_solves, seconds_since(t_call));
+      if (seg.success) {
+        std::snprintf(line + std::strlen(line), sizeof line - std::strlen(line), "; object at (%.3f, %.3f), area %d",
+                      seg.end.p_WO.x(), seg.end.p_WO.y(), map.area_at(seg.end.p_WO));
+      }
       trace(true, t0, "use_grasp", seg.success ? std::string(line) : line + (": " + seg.failure));
     }
     const int source = from_area >= 0 ? map.node_of(from_area, tn.grasp) : -1;
@@ -308,6 +341,10 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     const Completion c = add_and_check_goal(problem, tree, x, seg, target, options_, result, t0);
     if (c) break;
     rejected(c);
+    const int child = tree.size() - 1;
+    if (additions.failure_penalty && !tree[child].discarded &&
+        distance_of(map, state, tree[child].config) >= distance_of(map, state, tree[x].config))
+      ++tree[x].stalls;
   }
   if (!result.solved()) finish_unsolved(termination, exhausted, !plans.found(), result);
   result.stats.configurations = tree.size();

@@ -17,6 +17,7 @@ struct TreeNode final {
   bool exhausted = false;        ///< nothing left to try from here
   int expansions = 0;
   int failures = 0;               ///< failed use_grasp attempts from here
+  int stalls = 0;                 ///< RMP: successful ones whose configuration is no closer to the goal
   int tag = -1;                   ///< the planner's label of the step that made it (RMP: map node)
   bool discarded = false;         ///< a plan through it failed the validation (exhausted too)
 };

@@ -28,7 +28,7 @@ using MapHandle = std::shared_ptr<MapResult>;
 
 MapHandle build_map(const std::shared_ptr<Scene>& scene, int grasps, double voxel, double min_voxel, double alpha,
                     int samples, double epsilon, double regrasp_weight, std::uint64_t seed, int threads, bool esdf,
-                    double time_limit) {
+                    double time_limit, bool finer_while_fewer) {
   if (!(time_limit > 0.0) || !std::isfinite(time_limit))
     throw InputError("build_map: time_limit: must be a positive number of seconds");
   if (threads < 0) throw InputError("build_map: threads: must be >= 0 (0: all cores)");
@@ -45,6 +45,7 @@ MapHandle build_map(const std::shared_ptr<Scene>& scene, int grasps, double voxe
   options.regrasp_weight = regrasp_weight;
   options.threads = threads;
   options.use_esdf = esdf;
+  options.finer_while_fewer = finer_while_fewer;
   auto result = std::make_shared<MapResult>();
   result->scene = scene;
   run_released(
@@ -263,9 +264,10 @@ void bind_map(py::module_& m) {
         py::arg("voxel") = defaults.voxel, py::arg("min_voxel") = defaults.min_voxel, py::arg("alpha") = defaults.alpha,
         py::arg("samples") = defaults.feasibility.samples, py::arg("epsilon") = defaults.feasibility.epsilon,
         py::arg("regrasp_weight") = defaults.regrasp_weight, py::arg("seed") = 1, py::arg("threads") = 0,
-        py::arg("esdf") = true, py::arg("time_limit") = 120.0,
+        py::arg("esdf") = true, py::arg("time_limit") = 120.0, py::arg("finer_while_fewer") = false,
         "Builds the regrasp map (Algorithm 1-2) as `regrasp map` does: K grasp anchors, then maps from voxel "
-        "down to min_voxel until a start-to-goal path exists. Runs with the GIL released. Raises InputError on "
+        "down to min_voxel until a start-to-goal path exists (finer_while_fewer: then on while a finer level "
+        "needs fewer regrasps, as the planners do). Runs with the GIL released. Raises InputError on "
         "bad options, TimeLimitReached when time_limit (s) runs out.");
 }
 

@@ -2,7 +2,9 @@
 // the ESDF pre-filter, Dijkstra against Bellman-Ford, min_regrasps, update and next_node.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <bit>
+#include <filesystem>
 #include <cmath>
 #include <deque>
 #include <functional>
@@ -141,6 +143,37 @@ TEST_CASE("segmentation and graph satisfy their definitions", "[map]") {
   CHECK(map.areas.size() > 3);
   CHECK(map.start_area >= 0);
   CHECK(!map.goal_nodes.empty());
+}
+
+TEST_CASE("area_near: a cell's own area, else its nearest neighbour's, as the map places the start", "[map]") {
+  Fixture& f = fixture();
+  const RegraspMap map = build_regrasp_map(f.world, &f.esdf, f.grasps.anchors, 0.05, options());
+  const MapGrid& g = map.grid;
+  CHECK(map.start_area == map.area_near(f.scene.object.start));
+  int fallbacks = 0;
+  for (int c = 0; c < g.cells(); ++c) {
+    // A point inside the cell, off its centre: the neighbours are ranked by their centres' distance.
+    const Vec2 p = g.center(c) + Vec2(0.2, 0.1) * g.voxel;
+    if (map.cell_area[c] >= 0) {
+      CHECK(map.area_near(p) == map.cell_area[c]);
+      continue;
+    }
+    int want = -1;
+    double best = std::numeric_limits<double>::infinity();
+    const int i0 = c % g.nx, j0 = c / g.nx;
+    for (int j = std::max(0, j0 - 1); j <= std::min(g.ny - 1, j0 + 1); ++j)
+      for (int i = std::max(0, i0 - 1); i <= std::min(g.nx - 1, i0 + 1); ++i) {
+        const int n = j * g.nx + i;
+        if (const double d = (g.center(n) - p).squaredNorm(); map.cell_area[n] >= 0 && d < best) {
+          best = d;
+          want = map.cell_area[n];
+        }
+      }
+    CHECK(map.area_near(p) == want);
+    fallbacks += want >= 0;
+  }
+  CHECK(fallbacks > 0);  // the room has cells without grasps beside areas
+  CHECK(map.area_near(g.origin - Vec2(1.0, 1.0)) == -1);  // off the grid
 }
 
 TEST_CASE("scores do not depend on the thread count", "[map]") {
@@ -288,6 +321,34 @@ TEST_CASE("Algorithm 1 halves the voxel until a path exists", "[map]") {
   CHECK(plans.map.grid.voxel == Approx(0.4 / std::pow(2.0, plans.levels.size() - 1)));
   CHECK(plans.min_regrasps >= 0);
   (void)f;
+}
+
+TEST_CASE("finer map levels are kept while they need fewer regrasps", "[map]") {
+  // scenes/test/serpentine_coarse.yaml: the L-shaped object turns in a corridor 0.28 m wide; at
+  // 0.05 m the map has a path with 28 regrasps, at 0.025 m with 1.
+  const Scene s = load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes/test/serpentine_coarse.yaml");
+  const CollisionWorld world(s);
+  GraspOptions g;
+  g.cache = false;
+  MapOptions o = options(2);
+  const RegraspPlans first = find_regrasp_plans(world, g, o);  // Algorithm 1: the first level with a path
+  REQUIRE(first.levels.size() == 1);
+  REQUIRE(first.found());
+  o.finer_while_fewer = true;
+  const RegraspPlans finer = find_regrasp_plans(world, g, o);
+  REQUIRE(finer.found());
+  CHECK(finer.levels.front().min_regrasps == first.min_regrasps);
+  CHECK(finer.min_regrasps < first.min_regrasps);
+  CHECK(finer.map.grid.voxel < first.map.grid.voxel);
+  // Each level kept needed fewer regrasps than the one before; the search stopped at the first that
+  // did not (or at min_voxel), and the map kept is the level of fewest regrasps, the coarsest of those.
+  int kept = 0;
+  for (size_t i = 1; i < finer.levels.size(); ++i)
+    if (finer.levels[i].min_regrasps >= 0 && finer.levels[i].min_regrasps < finer.levels[kept].min_regrasps)
+      kept = static_cast<int>(i);
+  CHECK(finer.map.grid.voxel == Approx(finer.levels[static_cast<size_t>(kept)].voxel));
+  CHECK(finer.min_regrasps == finer.levels[static_cast<size_t>(kept)].min_regrasps);
+  CHECK(finer.path.size() >= 2);
 }
 
 TEST_CASE("bad map options are rejected with a message", "[map]") {

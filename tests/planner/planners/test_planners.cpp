@@ -181,6 +181,17 @@ TEST_CASE("RMP solves a slot with agent detours of 1 cm clearance", "[planners][
   CHECK(r.plan.regrasps() <= r.stats.min_regrasps + 2);
 }
 
+TEST_CASE("RMP does not re-solve a use_grasp that leaves the object where it already rests", "[planners][generality]") {
+  // scenes/test/serpentine_loop.yaml (dev problem serpentine_dev_006): the regrasp in place the map
+  // asks for ends 1.7 cm from where the agent could walk round; from there the same state is the
+  // best one left, so without the check every round re-placed the object 1 mm away as a new
+  // configuration: 389 regrasps where the map's fewest are 6.
+  const PlanResult r = solved_seed1("scenes/test/serpentine_loop.yaml");
+  CHECK(r.stats.min_regrasps == 6);
+  CHECK(r.stats.failures[static_cast<size_t>(FailureCause::kNoProgress)] > 0);
+  CHECK(r.plan.regrasps() <= r.stats.min_regrasps + 2);
+}
+
 TEST_CASE("RMP with agent reach attempts only grasps the agent can walk to", "[planners][generality]") {
   // scenes/test/serpentine_block.yaml: the L-shaped object fills the corridor, so at every rest the
   // agent can reach the grasps on its own side only. Without the check, the map's states on the far

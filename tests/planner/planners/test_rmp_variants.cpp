@@ -117,6 +117,7 @@ TEST_CASE("each method's additions: RMP all, RMPfix no failure feedback, the pap
   const PlannerAdditions rmp = default_additions("rmp");
   CHECK((rmp.premap_lgp && rmp.tried_set && rmp.failure_penalty && rmp.lower_source && rmp.regrasp_edge_cost &&
          rmp.comfort_margin && rmp.agent_reach && rmp.search_replay));
+  CHECK_FALSE(rmp.finer_map);  // opt-in
   const PlannerAdditions fix = default_additions("rmpfix");
   CHECK_FALSE(fix.tried_set);
   CHECK_FALSE(fix.failure_penalty);
@@ -132,7 +133,8 @@ TEST_CASE("each method's additions: RMP all, RMPfix no failure feedback, the pap
   CHECK_FALSE(rnd.premap_lgp);
   const PlannerAdditions paper = paper_additions();
   CHECK_FALSE((paper.premap_lgp || paper.tried_set || paper.failure_penalty || paper.lower_source ||
-               paper.regrasp_edge_cost || paper.comfort_margin || paper.agent_reach || paper.search_replay));
+               paper.regrasp_edge_cost || paper.comfort_margin || paper.agent_reach || paper.search_replay ||
+               paper.finer_map));
   for (const auto& name : addition_names()) CHECK_FALSE(addition_summary(name).empty());
 }
 
@@ -293,6 +295,21 @@ TEST_CASE("regrasp-cost: regrasp edges weigh Eq. 4 + 1.0 - off, Eq. 4 as printed
   CHECK(on.eq4);
   CHECK(off.eq4);
   CHECK(on.steps.front().before.weight != off.steps.front().before.weight);
+}
+
+TEST_CASE("finer-map: RMP refines its map while that saves regrasps - off (default), the first level with a path",
+          "[planners][options]") {
+  // scenes/test/serpentine_coarse.yaml: 28 regrasps at the 0.05 m level, 1 at 0.025 m. A 2 s limit
+  // is enough for the map (about 0.4 s); what the search then does is not the question here.
+  Fixture f(load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes/test/serpentine_coarse.yaml"));
+  auto min_regrasps = [&](const std::string& method) {
+    PlannerOptions o;
+    o.seed = 1;
+    return make_planner(method, o)->solve(f.problem(), Termination::after(2.0)).stats.min_regrasps;
+  };
+  const int on = min_regrasps("rmp+no-premap+finer-map"), off = min_regrasps("rmp+no-premap");
+  CHECK(on >= 0);
+  CHECK(on < off);
 }
 
 TEST_CASE("penalty: select_node moves on from a configuration whose attempts failed", "[planners][options]") {
