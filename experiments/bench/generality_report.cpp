@@ -1,12 +1,15 @@
 /// \file The generality report (issue 12): success, time and plan length per scene family, and the
-/// time against the fewest regrasps (see report.h).
+/// time against the fewest regrasps and against the scene area (see report.h).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
+#include <limits>
 #include <map>
 #include <sstream>
 
 #include "bench/report.h"
+#include "core/scene.h"
 
 namespace regrasp::bench {
 namespace {
@@ -19,6 +22,21 @@ std::string fixed(double v, int digits) {
 }
 
 }  // namespace
+
+const std::vector<double>& area_bins() {
+  static const std::vector<double> edges{0.0, 10.0, 25.0, 50.0, 100.0, 200.0, 400.0, 800.0,
+                                         std::numeric_limits<double>::infinity()};
+  return edges;
+}
+
+double scene_area(const std::filesystem::path& file) {
+  try {
+    const Scene scene = load_scene(file);
+    return scene.bounds.size().x() * scene.bounds.size().y();
+  } catch (const std::exception&) {
+    return std::nan("");
+  }
+}
 
 const std::vector<RegraspBin>& regrasp_bins() {
   static const std::vector<RegraspBin> bins{{0, 0},   {1, 2},   {3, 5},   {6, 10},   {11, 15},
@@ -127,26 +145,57 @@ std::string generality_markdown(const std::vector<RunResult>& results, const Pap
     for (const auto& [status, n] : c.statuses) md << ' ' << status << ' ' << n;
     md << '\n';
   }
-  md << "\n**Median time of successful runs (s) against min_regrasps** (runs in brackets)\n\n| min_regrasps |";
-  for (const auto& m : methods) md << ' ' << paper.method_label(m) << " |";
-  md << "\n|---|";
-  for (size_t i = 0; i < methods.size(); ++i) md << "---|";
-  md << '\n';
-  for (const RegraspBin& b : regrasp_bins()) {
-    md << "| " << b.lo << (b.hi == b.lo ? "" : b.hi >= 1000 ? "+" : "-" + std::to_string(b.hi)) << " |";
-    for (const auto& m : methods) {
-      std::vector<double> t;
-      int runs = 0;
-      for (const auto& r : results)
-        if (r.spec.method == m && r.spec.min_regrasps >= b.lo && r.spec.min_regrasps <= b.hi) {
-          ++runs;
-          if (r.success()) t.push_back(r.time_s);
-        }
-      md << ' ' << (runs == 0 ? "-" : fixed(median(t), 2) + " (" + std::to_string(t.size()) + "/" + std::to_string(runs) + ")")
-         << " |";
-    }
+  // Median time per bin of a per-run value (runs whose value is unknown, NaN, left out).
+  const auto binned = [&](const std::string& title, const std::string& key, const std::vector<std::string>& labels,
+                          const std::function<int(const RunResult&)>& bin_of) {
+    md << "\n**Median time of successful runs (s) against " << title << "** (runs in brackets)\n\n| " << key << " |";
+    for (const auto& m : methods) md << ' ' << paper.method_label(m) << " |";
+    md << "\n|---|";
+    for (size_t i = 0; i < methods.size(); ++i) md << "---|";
     md << '\n';
+    for (size_t b = 0; b < labels.size(); ++b) {
+      md << "| " << labels[b] << " |";
+      for (const auto& m : methods) {
+        std::vector<double> t;
+        int runs = 0;
+        for (const auto& r : results)
+          if (r.spec.method == m && r.spec.min_regrasps >= 0 && bin_of(r) == static_cast<int>(b)) {
+            ++runs;
+            if (r.success()) t.push_back(r.time_s);
+          }
+        md << ' ' << (runs == 0 ? "-" : fixed(median(t), 2) + " (" + std::to_string(t.size()) + "/" + std::to_string(runs) + ")")
+           << " |";
+      }
+      md << '\n';
+    }
+  };
+  std::vector<std::string> regrasp_labels;
+  for (const RegraspBin& b : regrasp_bins()) {
+    std::string label = std::to_string(b.lo);
+    if (b.hi >= 1000) label += '+';
+    else if (b.hi != b.lo) label.append("-").append(std::to_string(b.hi));
+    regrasp_labels.push_back(std::move(label));
   }
+  binned("min_regrasps", "min_regrasps", regrasp_labels, [](const RunResult& r) {
+    const auto& bins = regrasp_bins();
+    for (size_t b = 0; b < bins.size(); ++b)
+      if (r.spec.min_regrasps >= bins[b].lo && r.spec.min_regrasps <= bins[b].hi) return static_cast<int>(b);
+    return -1;
+  });
+  std::map<std::string, double> areas;  // per scene file, read once
+  for (const auto& r : results)
+    if (r.spec.min_regrasps >= 0 && !areas.count(r.spec.scene_file)) areas[r.spec.scene_file] = scene_area(r.spec.scene_file);
+  std::vector<std::string> area_labels;
+  const auto& edges = area_bins();
+  for (size_t b = 0; b + 1 < edges.size(); ++b)
+    area_labels.push_back(std::isinf(edges[b + 1]) ? fixed(edges[b], 0) + "+" : fixed(edges[b], 0) + "-" + fixed(edges[b + 1], 0));
+  binned("the scene area (m², its bounds; files that cannot be read are left out)", "area (m²)", area_labels,
+         [&](const RunResult& r) {
+           const double a = areas[r.spec.scene_file];
+           for (size_t b = 0; b + 1 < edges.size(); ++b)
+             if (a >= edges[b] && a < edges[b + 1]) return static_cast<int>(b);
+           return -1;
+         });
   return md.str();
 }
 

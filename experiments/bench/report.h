@@ -80,6 +80,10 @@ struct RegraspBin final {
   int hi = 0;
 };
 [[nodiscard]] const std::vector<RegraspBin>& regrasp_bins();
+/// Edges of the scene-area bins (m²): 0, 10, 25, 50, 100, 200, 400, 800, inf; bin b is [e_b, e_b+1).
+[[nodiscard]] const std::vector<double>& area_bins();
+/// Area of a scene's bounds (m²) read from its file; NaN if the file cannot be loaded.
+[[nodiscard]] double scene_area(const std::filesystem::path& file);
 /// Median of v (NaN if empty).
 [[nodiscard]] double median(std::vector<double> v);
 /// The methods of `results` in the order they first appear.
@@ -89,7 +93,7 @@ struct RegraspBin final {
 [[nodiscard]] bool has_generality_runs(const std::vector<RunResult>& results);
 /// The generality report over runs with min_regrasps >= 0: per family (group) and method the success
 /// rate and median time, the plan length as regrasps - min_regrasps, the other outcomes, and the
-/// median time against min_regrasps.
+/// median time against min_regrasps and against the scene area (scene_area() of each run's file).
 [[nodiscard]] std::string generality_markdown(const std::vector<RunResult>& results, const PaperNumbers& paper,
                                               const ReportInfo& info);
 /// Times of successful runs against min_regrasps, one colour per method, log-scale y, with the

@@ -32,6 +32,16 @@ Rect area_place_region(const Scene& scene, const RegraspMap& map, int area, cons
   return region;
 }
 
+bool rests_in_tree(const RegraspMap& map, const SearchTree& tree, const Config& c) {
+  const int area = map.area_at(c.p_WO);
+  for (int i = 0; i < tree.size(); ++i) {
+    if (tree[i].discarded) continue;
+    const Config& o = tree[i].config;
+    if ((o.p_WO - c.p_WO).norm() < kSameRestM && map.area_at(o.p_WO) == area) return true;
+  }
+  return false;
+}
+
 void trace(bool on, Clock::time_point t0, const std::string& what, const std::string& detail) {
   if (on) std::fprintf(stderr, "[%8.3f s] %-10s %s\n", seconds_since(t0), what.c_str(), detail.c_str());
 }

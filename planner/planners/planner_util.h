@@ -58,6 +58,18 @@ Completion try_lgp(const Problem& problem, SearchTree& tree, int node, const Lgp
 Completion add_and_check_goal(const Problem& problem, SearchTree& tree, int parent, const Segment& segment,
                               int tag, const PlannerOptions& options, PlanResult& result, Clock::time_point t0);
 
+/// Object centres closer than this rest alike (m): rests_in_tree().
+inline constexpr double kSameRestM = 0.01;
+
+/// True iff a configuration of `tree` that is not discarded has the object of `c` resting in the
+/// same map area (area_at) within kSameRestM: a use_grasp that ends there made no progress (RMP's
+/// FailureCause::kNoProgress). Where the agent stands does not matter: it ends at a grasp it walked
+/// to round an object that barely moved, so in the same free component as before. A discarded
+/// configuration does not count: the replay refused the way there, so reaching it again is news.
+/// (Without the check the same NLP, re-solved from the configuration it made, looped on
+/// serpentine_dev_006, one tree node and one regrasp per round: 389 regrasps.)
+[[nodiscard]] bool rests_in_tree(const RegraspMap& map, const SearchTree& tree, const Config& c);
+
 /// Fills the result for an already satisfied goal (empty plan) if the object starts in the goal.
 bool goal_already_satisfied(const Problem& problem, PlanResult& result);
 

@@ -21,7 +21,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kFailurePenalty = 0.25;  ///< select_node score per failed attempt (map distance units)
-constexpr double kSameObjectM = 0.01;     ///< object centres closer than this rest alike (m)
 
 /// Map nodes of the area holding the object of `config` (area_near(), as the map places the start), by
 /// goal distance (finite only). With
@@ -63,20 +62,6 @@ std::vector<int> states_of(const RegraspMap& map, const MapState& state, const C
 double distance_of(const RegraspMap& map, const MapState& state, const Config& config) {
   const auto s = states_of(map, state, config);
   return s.empty() ? kInf : state.distance[static_cast<size_t>(s.front())];
-}
-
-/// True iff a configuration of `tree` has the object of `c` resting in the same map area within
-/// kSameObjectM: a use_grasp that ends there made no progress. Where the agent stands does not
-/// matter: it ends at a grasp it walked to round an object that barely moved, so in the same free
-/// component as before. (Without this check the same NLP, re-solved from the configuration it
-/// made, loops, one tree node and one regrasp per round: 389 regrasps on serpentine_dev_006.)
-bool already_reached(const RegraspMap& map, const SearchTree& tree, const Config& c) {
-  const int area = map.area_at(c.p_WO);
-  for (int i = 0; i < tree.size(); ++i) {
-    const Config& o = tree[i].config;
-    if ((o.p_WO - c.p_WO).norm() < kSameObjectM && map.area_at(o.p_WO) == area) return true;
-  }
-  return false;
 }
 
 /// True iff some map state of `config`'s area finishes without a regrasp (regrasp_free_to_goal).
@@ -291,7 +276,7 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     call.seed += static_cast<std::uint64_t>(calls[{x, tn.area, anchor ? tn.grasp : -1}]++);
     const auto t_call = Clock::now();
     Segment seg = use_grasp(problem, tree[x].config, anchor, PlaceTarget{region}, call, termination.deadline);
-    if (seg.success && additions.tried_set && already_reached(map, tree, seg.end)) {
+    if (seg.success && additions.tried_set && rests_in_tree(map, tree, seg.end)) {
       seg.success = false;
       seg.cause = FailureCause::kNoProgress;
       seg.failure = "the object ends where it already rests in a configuration of the search tree";

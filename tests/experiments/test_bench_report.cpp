@@ -1,6 +1,7 @@
 // Tables I and II, the paper numbers file, Fig. 5 and the OMPL log from given results.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <algorithm>
@@ -165,6 +166,8 @@ TEST_CASE("the generality report counts per family, plan length against min_regr
   CHECK(md.find("RMP: timeout 1") != std::string::npos);
   CHECK(row(md, "3-5").find("3.00 (2/2)") != std::string::npos);
   CHECK(row(md, "16-20").find("- (0/1)") != std::string::npos);
+  // Areas: these scene files do not exist, so no run has one and every area row is empty.
+  CHECK(row(md, "0-10").find("- |") != std::string::npos);
   const fs::path png = fs::temp_directory_path() / "regrasp_time_vs_regrasps.png";
   write_time_vs_regrasps(results, paper(), png);
   std::ifstream in(png, std::ios::binary);
@@ -180,4 +183,25 @@ TEST_CASE("load_paper_numbers names the file and the problem", "[bench][report]"
   REQUIRE_THROWS_WITH(load_paper_numbers(f), Catch::Contains(f.string()) && Catch::Contains("label"));
   std::ofstream(f) << "{";
   REQUIRE_THROWS_WITH(load_paper_numbers(f), Catch::Contains("not JSON"));
+}
+
+TEST_CASE("the generality report bins the time by the area of each run's scene file", "[bench][report]") {
+  // basic.yaml: bounds 2 x 2 m (4 m²); serpentine_loop.yaml: 8.352 x 7.888 m (65.9 m²).
+  auto gen = [](const std::string& file, bool ok, double t) {
+    RunResult r = run("f", fs::path(file).stem().string(), "rmp", 1, ok, ok, t);
+    r.spec.scene_file = (fs::path(REGRASP_SOURCE_DIR) / "scenes/test" / file).string();
+    r.spec.min_regrasps = 1;
+    r.regrasps = 1;
+    return r;
+  };
+  CHECK(scene_area(fs::path(REGRASP_SOURCE_DIR) / "scenes/test/basic.yaml") == Approx(4.0));
+  CHECK(std::isnan(scene_area("no-such-scene.yaml")));
+  const std::vector<RunResult> results{gen("basic.yaml", true, 1.0), gen("basic.yaml", true, 3.0),
+                                       gen("serpentine_loop.yaml", false, 60.0),
+                                       gen("serpentine_loop.yaml", true, 5.0)};
+  const std::string md = generality_markdown(results, paper(), ReportInfo{"regrasp bench", "today", 60.0, 1, 1.0});
+  CHECK(md.find("against the scene area") != std::string::npos);
+  CHECK(row(md, "0-10").find("2.00 (2/2)") != std::string::npos);
+  CHECK(row(md, "50-100").find("5.00 (1/2)") != std::string::npos);
+  CHECK(row(md, "800+").find("- |") != std::string::npos);
 }

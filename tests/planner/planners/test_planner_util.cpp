@@ -11,6 +11,7 @@
 using namespace regrasp;
 using regrasp::detail::area_place_region;
 using regrasp::detail::goal_target;
+using regrasp::detail::rests_in_tree;
 
 namespace {
 bool inside(const Rect& inner, const Rect& outer) {
@@ -61,4 +62,33 @@ TEST_CASE("a place into a goal area with a cell centre in the goal is clipped to
   const Rect s = area_place_region(scene, plans.map, start_area, q);
   CHECK(s.size().x() == Approx(plans.map.grid.voxel));
   CHECK(s.contains(q));
+}
+
+TEST_CASE("rests_in_tree: the object within 1 cm in the same area of a live configuration", "[planners]") {
+  const Scene scene = load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes/test/basic.yaml");
+  const CollisionWorld world(scene);
+  const RegraspPlans plans = find_regrasp_plans(world, GraspOptions{}, MapOptions{});
+  const RegraspMap& map = plans.map;
+  const Vec2 start = scene.object.start;
+  REQUIRE(map.area_at(start) >= 0);
+  SearchTree tree({scene.agent_start, start});
+  Segment moved;
+  moved.success = true;
+  Vec2 there = start;  // the cell of the start's area farthest from the start
+  for (int c : map.areas[static_cast<size_t>(map.area_at(start))].cells)
+    if ((map.grid.center(c) - start).norm() > (there - start).norm()) there = map.grid.center(c);
+  REQUIRE((there - start).norm() > 0.05);
+  moved.end = {there + Vec2(0.3, 0.0), there};
+  const int child = tree.add(0, moved);
+  auto at = [&](const Vec2& p) { return Config{scene.agent_start, p}; };
+  // 8.5 mm from the start towards the centre of its cell: the same cell, so the same area.
+  const Vec2 centre = map.grid.center(map.grid.cell_at(start));
+  const Vec2 toward = (centre - start).norm() > 1e-9 ? (centre - start).normalized() : Vec2(1.0, 0.0);
+  REQUIRE(map.area_at(start + 0.0085 * toward) == map.area_at(start));
+  CHECK(rests_in_tree(map, tree, at(start + 0.0085 * toward)));
+  CHECK_FALSE(rests_in_tree(map, tree, at(start + 0.011 * toward)));  // beyond 1 cm of both
+  CHECK(rests_in_tree(map, tree, at(there)));  // the child's, whatever the agent
+  tree.discard(child);  // the replay refused the way there: no longer a place the search has
+  CHECK_FALSE(rests_in_tree(map, tree, at(there)));
+  CHECK(rests_in_tree(map, tree, at(start)));  // the root is never discarded
 }
