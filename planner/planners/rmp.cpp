@@ -64,6 +64,46 @@ double distance_of(const RegraspMap& map, const MapState& state, const Config& c
   return s.empty() ? kInf : state.distance[static_cast<size_t>(s.front())];
 }
 
+/// select_node of Algorithm 3: the configuration of `tree` (not exhausted) whose best map state is
+/// closest to the goal, ties to the one expanded least; -1 if none. Unexpanded configurations
+/// without a finite state may still reach the goal by solve_lgp alone: they stay eligible (score
+/// 1e6) until it was tried. With `penalty`, each failed attempt from a configuration, and each
+/// success that brought the object no closer to the goal (TreeNode::stalls), adds kFailurePenalty,
+/// so that a configuration whose every next step fails (or leads nowhere) yields to the others
+/// instead of draining the time limit (the map's own update only penalises the states it was asked
+/// about).
+int select_node(const RegraspMap& map, const MapState& state, const SearchTree& tree, bool penalty) {
+  int x = -1;
+  double best = kInf;
+  for (int i = 0; i < tree.size(); ++i) {
+    if (tree[i].exhausted) continue;
+    const double d = distance_of(map, state, tree[i].config);
+    const double p = penalty ? kFailurePenalty * (tree[i].failures + tree[i].stalls) : 0.0;
+    const double score = (std::isfinite(d) ? d : (tree[i].lgp_tried ? kInf : 1e6)) + p;
+    if (score < best || (score == best && x >= 0 && tree[i].expansions < tree[x].expansions)) {
+      best = score;
+      x = i;
+    }
+  }
+  return x;
+}
+
+/// get_state and next of Algorithm 3: for the map states of a configuration (`states`, best
+/// first), next_node() of the first (if `use_next`; RMPfix has no path to follow) or else the
+/// first of its one_regrasp_candidates() that `eligible` accepts, trying the states in turn; -1 if
+/// none is.
+template <typename Eligible>
+int next_state(const RegraspMap& map, const MapState& state, const std::vector<int>& states, bool use_next,
+               const Eligible& eligible) {
+  for (int from : states) {
+    const int n = use_next ? next_node(map, state, from) : -1;
+    if (n >= 0 && eligible(n)) return n;
+    for (int c : one_regrasp_candidates(map, state, from))
+      if (eligible(c)) return c;
+  }
+  return -1;
+}
+
 /// True iff some map state of `config`'s area finishes without a regrasp (regrasp_free_to_goal).
 bool lgp_promising(const RegraspMap& map, const std::vector<char>& finish, const Config& config) {
   const int area = map.area_near(config.p_WO);
@@ -171,24 +211,7 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
 
   while (!termination.reached(result.stats.nlp_solves)) {
     // select_node: the configuration whose map states are closest to the goal.
-    int x = -1;
-    double best = kInf;
-    for (int i = 0; i < tree.size(); ++i) {
-      if (tree[i].exhausted) continue;
-      const double d = distance_of(map, state, tree[i].config);
-      // Unexpanded configurations may still reach the goal by solve_lgp alone: keep them eligible.
-      // Each failed attempt from a configuration, and each success that brought the object no
-      // closer to the goal, makes it a little less attractive, so that a configuration whose every
-      // next step fails (or leads nowhere) yields to the others instead of draining the time limit
-      // (the map's own update only penalises the states it was asked about).
-      const double penalty =
-          additions.failure_penalty ? kFailurePenalty * (tree[i].failures + tree[i].stalls) : 0.0;
-      const double score = (std::isfinite(d) ? d : (tree[i].lgp_tried ? kInf : 1e6)) + penalty;
-      if (score < best || (score == best && x >= 0 && tree[i].expansions < tree[x].expansions)) {
-        best = score;
-        x = i;
-      }
-    }
+    const int x = select_node(map, state, tree, additions.failure_penalty);
     if (x < 0) {
       // The informed search ran dry: give solve_lgp its chance wherever the map had skipped it.
       for (int i = 0; i < tree.size() && !result.solved() && !termination.reached(result.stats.nlp_solves); ++i)
@@ -210,21 +233,7 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
 
     // get_state and next: the state within one regrasp with the lowest path cost.
     const auto states = states_of(map, state, tree[x].config, additions.agent_reach && variant_ != Variant::kFree ? &walks : nullptr);
-    int target = -1;
-    for (int from : states) {
-      const int n = variant_ == Variant::kFix ? -1 : next_node(map, state, from);
-      if (n >= 0 && eligible(x, n)) {
-        target = n;
-        break;
-      }
-      for (int c : one_regrasp_candidates(map, state, from)) {
-        if (eligible(x, c)) {
-          target = c;
-          break;
-        }
-      }
-      if (target >= 0) break;
-    }
+    const int target = next_state(map, state, states, variant_ != Variant::kFix, [&](int n) { return eligible(x, n); });
     if (target < 0) {
       tree[x].exhausted = true;
       continue;
