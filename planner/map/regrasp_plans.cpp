@@ -54,7 +54,8 @@ void check_map_options(const Scene& scene, const MapOptions& options) {
   check_score_options(options);
   (void)make_grid(scene, options.voxel);
   if (!(options.finer_max_free_cells >= 0.0))
-    throw InputError("map: finer_max_free_cells = " + std::to_string(options.finer_max_free_cells) + " must be >= 0");
+    throw InputError("map: finer_max_free_cells = " + std::to_string(options.finer_max_free_cells) +
+                     " must be >= 0 (free cells of a finer level; 1e5 is the default)");
   if (!(options.esdf_max_cells > 0.0))
     throw InputError("map: ESDF max cells = " + std::to_string(options.esdf_max_cells) + " must be > 0");
   if (options.use_esdf) (void)check_esdf_size(scene, map_esdf_voxel(scene, options));

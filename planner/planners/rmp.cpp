@@ -2,7 +2,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <limits>
 #include <map>
 #include <set>
@@ -22,13 +21,12 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kFailurePenalty = 0.25;  ///< select_node score per failed attempt (map distance units)
 
-/// Map nodes of the area holding the object of `config` (area_near(), as the map places the start), by
-/// goal distance (finite only). With
-/// `walks`, also the states the map misses because it scores grasps at cell centres: for a grasp
-/// pickable() where the object really rests but not in its area, the nearest-to-goal node of that
-/// grasp in the areas of the 8 cells around (the object is less than a voxel from them), after all
-/// of the area's own states (the map's belief first: on slot_dev_006 a neighbour's state ranked
-/// first cost four failed use_grasps).
+/// Map nodes of the area holding the object of `config` (area_near(), as the map places the start),
+/// by goal distance (finite only). With `walks`, also the states the map misses because it scores
+/// grasps at cell centres: for a grasp pickable() where the object really rests but not in its
+/// area, the nearest-to-goal node of that grasp in the areas of the 8 cells around (the object is
+/// less than a voxel from them), after all of the area's own states (the map's belief first: on
+/// slot_dev_006 a neighbour's state ranked first cost four failed use_grasps).
 std::vector<int> states_of(const RegraspMap& map, const MapState& state, const Config& config,
                            const RegraspWalks* walks = nullptr) {
   std::vector<int> out, extra;  // the area's own states first, the neighbours' after them
@@ -293,16 +291,15 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     result.stats.nlp_solves += seg.nlp_solves;
     result.stats.count(seg);
     if (options_.verbose) {
-      char line[320];
+      char line[240], rest[96];
       std::snprintf(line, sizeof line,
                     "from node %d to (area %d, grasp %d) at (%.3f, %.3f), map distance %.3f: %s (%d NLPs, %.3f s)",
                     x, tn.area, tn.grasp, p.x(), p.y(), state.distance[static_cast<size_t>(target)],
                     seg.success ? "reached" : "failed", seg.nlp_solves, seconds_since(t_call));
-      if (seg.success) {
-        std::snprintf(line + std::strlen(line), sizeof line - std::strlen(line), "; object at (%.3f, %.3f), area %d",
-                      seg.end.p_WO.x(), seg.end.p_WO.y(), map.area_at(seg.end.p_WO));
-      }
-      trace(true, t0, "use_grasp", seg.success ? std::string(line) : line + (": " + seg.failure));
+      if (seg.success)
+        std::snprintf(rest, sizeof rest, "; object at (%.3f, %.3f), area %d", seg.end.p_WO.x(), seg.end.p_WO.y(),
+                      map.area_at(seg.end.p_WO));
+      trace(true, t0, "use_grasp", std::string(line) + (seg.success ? std::string(rest) : ": " + seg.failure));
     }
     const int source = from_area >= 0 ? map.node_of(from_area, tn.grasp) : -1;
     UseGraspStep step;
