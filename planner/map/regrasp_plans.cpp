@@ -73,7 +73,7 @@ RegraspPlans find_regrasp_plans(const CollisionWorld& world, const Esdf* esdf, c
   for (double v = options.voxel;; v *= 0.5) {
     const auto t0 = std::chrono::steady_clock::now();
     if (t0 >= options.deadline) {
-      if (kept) break;  // a finer level was only a chance of fewer regrasps: keep the one there is
+      if (kept_regrasps >= 0) break;  // a finer level was only a chance of fewer regrasps: keep the path
       throw TimeLimitReached("map: the time limit ran out before the level with voxel " + std::to_string(v) +
                              " m; raise --time-limit or pass a larger --min-voxel");
     }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <chrono>
 #include <filesystem>
 #include <cmath>
 #include <deque>
@@ -12,6 +13,7 @@
 #include <queue>
 
 #include "collision/collision_world.h"
+#include "core/error.h"
 #include "collision/esdf.h"
 #include "map/graph_search.h"
 #include "map/grasps.h"
@@ -321,6 +323,25 @@ TEST_CASE("Algorithm 1 halves the voxel until a path exists", "[map]") {
   CHECK(plans.map.grid.voxel == Approx(0.4 / std::pow(2.0, plans.levels.size() - 1)));
   CHECK(plans.min_regrasps >= 0);
   (void)f;
+}
+
+TEST_CASE("Algorithm 1 without a path yet stops at the time limit with TimeLimitReached", "[map]") {
+  // The goal lies inside a wall: no level has a path. A limit of 1 ms lets the first level start
+  // (it takes longer than that) and ends the search before the second: a timeout, not a map that
+  // says "no path" (the planner would report the problem infeasible).
+  Fixture& f = fixture();
+  Scene s = f.scene;
+  s.obstacles.push_back(test::wall(s.goal.center().x(), s.goal.center().y(), 0.6, 0.6));
+  const CollisionWorld world(s);
+  MapOptions o = options(2);
+  o.min_voxel = 0.0125;
+  o.deadline = std::chrono::steady_clock::now() + std::chrono::milliseconds(1);
+  CHECK_THROWS_AS(find_regrasp_plans(world, nullptr, f.grasps, o), TimeLimitReached);
+  o.deadline = std::chrono::steady_clock::time_point::max();
+  o.min_voxel = o.voxel;  // one level: no path, no timeout
+  const RegraspPlans plans = find_regrasp_plans(world, nullptr, f.grasps, o);
+  CHECK_FALSE(plans.found());
+  CHECK(plans.min_regrasps == -1);
 }
 
 TEST_CASE("finer map levels are kept while they need fewer regrasps", "[map]") {
