@@ -60,6 +60,9 @@ void print_report(const PlanArgs& a, const Scene& scene, const PlanFile& file, c
             << "regrasps: " << file.regrasps << "  phases: " << result.plan.phases.size()
             << "  nlp_solves: " << file.nlp_solves << "  nodes_expanded: " << result.stats.nodes_expanded << "\n";
   if (result.stats.min_regrasps >= 0) std::cout << "map min_regrasps: " << result.stats.min_regrasps << "\n";
+  if (result.stats.regrasps_before_shortcut >= 0)
+    std::cout << "shortcut: " << result.stats.regrasps_before_shortcut << " -> " << result.stats.regrasps
+              << " regrasps in " << result.stats.shortcut_s << " s\n";
   std::cout << "refinement failures:";
   if (file.failures.empty()) std::cout << " none";
   for (const auto& [cause, n] : file.failures) std::cout << " " << cause << " " << n;

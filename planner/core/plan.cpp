@@ -85,6 +85,7 @@ json to_json(const PlanFile& f) {
   j["regrasps"] = f.regrasps;
   if (!f.failures.empty()) j["failures"] = f.failures;
   if (!f.fixed_movables.empty()) j["fixed_movables"] = f.fixed_movables;
+  if (f.regrasps_before_shortcut) j["regrasps_before_shortcut"] = *f.regrasps_before_shortcut;
   j["phases"] = std::move(phases);
   return j;
 }
@@ -232,6 +233,8 @@ PlanFile plan_from_json(const json& j, const std::string& source) {
       f.failures[cause] = static_cast<int>(n.get<std::uint64_t>());
     }
   }
+  if (const auto it = j.find("regrasps_before_shortcut"); it != j.end())
+    f.regrasps_before_shortcut = count(*it, source, "regrasps_before_shortcut");
   if (const auto it = j.find("fixed_movables"); it != j.end()) {
     if (!it->is_array() || it->size() > limits::kMaxMovables)
       fail(source, "fixed_movables", "expected a list of at most " + std::to_string(limits::kMaxMovables) + " names");

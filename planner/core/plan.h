@@ -86,6 +86,9 @@ struct PlanFile final {
   /// Optional extension: the movables besides the target that the planner kept fixed as obstacles
   /// where they start (it planned no motion of them); left out when empty.
   std::vector<std::string> fixed_movables;
+  /// Optional extension: the regrasps of the plan the search found before the planner shortened it
+  /// (RMP's shortcut addition); left out when no shortening ran.
+  std::optional<int> regrasps_before_shortcut;
   Plan plan;
 };
 

@@ -248,6 +248,21 @@ bool transit_seed_exists(const Problem& problem, const Config& from, const Vec2&
   return !nlp::transit_seed(problem, from, from.p_WO + p_OA, box, options, deadline).empty();
 }
 
+std::vector<bool> carry_reachable(const Problem& problem, const Vec2& p_WO, const Vec2& p_OA,
+                                  const std::vector<Vec2>& targets, double clearance_m, double cell_m,
+                                  int max_cells, Deadline deadline) {
+  if (problem.scene == nullptr || problem.world == nullptr)
+    throw InputError("nlp: carry_reachable: Problem: scene and world are null; pass the loaded scene and its CollisionWorld");
+  if (!(cell_m > 0.0)) throw InputError("nlp: carry_reachable: cell_m must be > 0");
+  if (!std::isfinite(clearance_m)) throw InputError("nlp: carry_reachable: clearance_m must be finite");
+  const auto free = nlp::carried_free_fn(problem, p_OA, clearance_m);
+  const nlp::Reach reach =
+      nlp::reachable(problem.scene->object_center_bounds(), cell_m, p_WO, targets, free, max_cells, deadline);
+  std::vector<bool> out(targets.size());
+  for (size_t k = 0; k < targets.size(); ++k) out[k] = reach.reached[k] || !reach.complete;
+  return out;
+}
+
 Vec2 anchored_grasp(const Problem& problem, const Vec2& p_WO, const Vec2& anchor, const NlpOptions& options) {
   const double offset = 0.5 * options.touch_max_m;
   const double tol = 0.9 * options.anchor_tol_m;

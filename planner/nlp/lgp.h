@@ -192,6 +192,17 @@ struct Segment final {
                                        const NlpOptions& options, const Rect& window,
                                        Deadline deadline = Deadline::max());
 
+/// Which `targets` (object centres, m) the object resting at p_WO may be carried to with grasp p_OA
+/// (m): an 8-connected flood fill over object positions on cells of `cell_m` whose centre keeps the
+/// carried object and the agent at its grasp `clearance_m` from the obstacles (negative: that much
+/// penetration allowed). With clearance_m = c - cell_m / sqrt 2 an unreached target cannot be reached
+/// at clearance c (as reachable_grasps()); with c itself, it is what a grid seed path on that grid
+/// would find. A flood cut short by `max_cells` or the deadline answers true for the targets it has
+/// not reached. Cost: up to two distance queries (object, agent) per visited cell.
+[[nodiscard]] std::vector<bool> carry_reachable(const Problem& problem, const Vec2& p_WO, const Vec2& p_OA,
+                                                const std::vector<Vec2>& targets, double clearance_m,
+                                                double cell_m, int max_cells, Deadline deadline = Deadline::max());
+
 /// The step-length rule: the largest agent displacement between two waypoints (m) such that nothing
 /// tunnels through the thinnest obstacle and a straight segment between two waypoints that keep
 /// `margin_m` cannot cut a corner deeper than `penetration_tol_m` (see lgp.cpp for the derivation).

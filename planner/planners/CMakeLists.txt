@@ -8,6 +8,7 @@ add_library(regrasp_planners
   object_reachability.cpp
   plan_record.cpp
   blockers.cpp
+  shortcut.cpp
 )
 add_library(regrasp::planners ALIAS regrasp_planners)
 target_include_directories(regrasp_planners PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/planner>)

@@ -53,6 +53,10 @@ struct PlanStats final {
   int nodes_expanded = 0;    ///< configurations selected from the queue
   int configurations = 0;    ///< configurations reached (queue size at the end, start included)
   int min_regrasps = -1;     ///< the map's fewest regrasps (RMP family), -1 otherwise
+  /// Regrasps of the plan the search found, before shorten() (PlannerAdditions::shortcut); -1 if
+  /// it did not run. `regrasps` is the returned plan's.
+  int regrasps_before_shortcut = -1;
+  double shortcut_s = 0.0;   ///< time spent in shorten() (part of refine_s)
   /// Failed use_grasp and solve_lgp calls, indexed by FailureCause (index 0, kNone, stays 0).
   std::array<int, kFailureCauses> failures{};
   /// Counts a finished call: nothing if it succeeded, else one failure of its cause.
@@ -144,6 +148,17 @@ struct PlannerAdditions final {
   /// 1 stops at the first level with a path. On the generality dev set it shortened 4 plans to within
   /// min_regrasps + 2 but lost one run to the time limit and raised the median time from 2.0 to 3.0 s.
   bool finer_map = false;
+  /// RMP family: once a plan is found, shorten() carries the object on with a step's grasp where the
+  /// plan's own object path allows it and keeps the shorter plan if the validation accepts it
+  /// (planners/shortcut.h). Shortcuts are tried for at most as long as the search took (at least
+  /// 1 s), and never past the time limit. Off (the paper): the first validated plan as it is.
+  bool shortcut = true;
+  /// RMP: once the search runs dry (every configuration exhausted, solve_lgp tried everywhere),
+  /// it goes on as RMPfree would: use_grasp without the grasp pose constraint (the optimizer
+  /// chooses the grasp), placed at the area's central cell, from every configuration not discarded.
+  /// The map's 24 anchors may miss the only grasps that fit a corridor barely wider than the agent.
+  /// Off (the paper): the search ends exhausted.
+  bool free_fallback = true;
 };
 
 /// Every addition off: the paper's mechanisms only.

@@ -14,12 +14,14 @@
 #include "planners/planner_util.h"
 #include "planners/planners_impl.h"
 #include "planners/regrasp_walks.h"
+#include "planners/shortcut.h"
 
 namespace regrasp::detail {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kFailurePenalty = 0.25;  ///< select_node score per failed attempt (map distance units)
+constexpr double kMinShortcutS = 1.0;     ///< shorten() may try shortcuts for max(this, search time) (s)
 
 /// Map nodes of the area holding the object of `config` (area_near(), as the map places the start),
 /// by goal distance (finite only). With `walks`, also the states the map misses because it scores
@@ -190,8 +192,10 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
   std::set<int> unwalkable;  // RMPfix: map nodes whose regrasp the agent cannot walk round (fixed map)
   std::map<std::tuple<int, int, int>, int> calls;  // use_grasp calls per input (node, area, grasp or -1)
   RegraspWalks walks(problem, map, nlp);
+  // RMPfree from the start; the others once their anchored search ran dry (PlannerAdditions::free_fallback).
+  bool free_grasps = variant_ == Variant::kFree;
   auto accessible = [&](int node, int grasp) {
-    return !additions.agent_reach || variant_ == Variant::kFree ||
+    return !additions.agent_reach || free_grasps ||
            walks.accessible(node, tree[node].config, grasp, termination.deadline);
   };
   // A candidate map node for use_grasp from tree node `node`.
@@ -214,7 +218,17 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
       // The informed search ran dry: give solve_lgp its chance wherever the map had skipped it.
       for (int i = 0; i < tree.size() && !result.solved() && !termination.reached(result.stats.nlp_solves); ++i)
         rejected(try_lgp(problem, tree, i, lgp, termination, options_, result, t0));
-      exhausted = !result.solved();
+      if (result.solved()) break;
+      if (additions.free_fallback && !free_grasps && variant_ != Variant::kFix) {
+        // Every anchored attempt is spent: let the optimizer choose the grasp (as RMPfree), from
+        // every configuration the replay did not discard, the map states and their updates kept.
+        free_grasps = true;
+        tried.clear();
+        for (int i = 0; i < tree.size(); ++i) tree[i].exhausted = tree[i].discarded;
+        trace(options_.verbose, t0, "search", "anchored attempts exhausted: free grasps from here on");
+        continue;
+      }
+      exhausted = true;
       break;
     }
     ++result.stats.nodes_expanded;
@@ -230,7 +244,7 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     if (termination.reached(result.stats.nlp_solves)) break;
 
     // get_state and next: the state within one regrasp with the lowest path cost.
-    const auto states = states_of(map, state, tree[x].config, additions.agent_reach && variant_ != Variant::kFree ? &walks : nullptr);
+    const auto states = states_of(map, state, tree[x].config, additions.agent_reach && !free_grasps ? &walks : nullptr);
     const int target = next_state(map, state, states, variant_ != Variant::kFix, [&](int n) { return eligible(x, n); });
     if (target < 0) {
       tree[x].exhausted = true;
@@ -251,7 +265,7 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     }
     const Rect* in_goal = map.areas[static_cast<size_t>(tn.area)].goal ? &goal : nullptr;
     Vec2 p;
-    if (variant_ == Variant::kFree) {
+    if (free_grasps) {
       p = map.central_placement(tn.area, in_goal);
     } else if (!additions.agent_reach || next_grasp == tn.grasp) {
       p = map.placement(tn.area, tn.grasp, next_grasp, in_goal);
@@ -277,7 +291,7 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     }
     const Rect region = area_place_region(scene, map, tn.area, p);
     std::optional<Vec2> anchor;
-    if (variant_ != Variant::kFree) anchor = map.anchors[static_cast<size_t>(tn.grasp)];
+    if (!free_grasps) anchor = map.anchors[static_cast<size_t>(tn.grasp)];
     // A repeat of the same inputs draws a fresh NLP seed (PlannerAdditions::tried_set).
     NlpOptions call = nlp;
     call.seed += static_cast<std::uint64_t>(calls[{x, tn.area, anchor ? tn.grasp : -1}]++);
@@ -337,7 +351,14 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
         distance_of(map, state, tree[child].config) >= distance_of(map, state, tree[x].config))
       ++tree[x].stalls;
   }
-  if (!result.solved()) finish_unsolved(termination, exhausted, !plans.found(), result);
+  if (!result.solved()) {
+    finish_unsolved(termination, exhausted, !plans.found(), result);
+  } else if (additions.shortcut) {
+    const auto budget = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(std::max(kMinShortcutS, seconds_since(t0))));
+    shorten(problem, map.anchors, nlp, options_, std::min(termination.deadline, Clock::now() + budget), termination.deadline,
+            result, t0);
+  }
   result.stats.configurations = tree.size();
   result.stats.total_s = seconds_since(t0);
   result.stats.refine_s = result.stats.total_s - result.stats.map_s;

@@ -214,6 +214,9 @@ void bind_results(py::module_& m) {
       .def_readonly("nodes_expanded", &PlanStats::nodes_expanded)
       .def_readonly("configurations", &PlanStats::configurations)
       .def_readonly("min_regrasps", &PlanStats::min_regrasps, "the map's fewest regrasps (RMP family), else -1")
+      .def_readonly("regrasps_before_shortcut", &PlanStats::regrasps_before_shortcut,
+                    "regrasps of the plan the search found before the shortcut addition shortened it, else -1")
+      .def_readonly("shortcut_s", &PlanStats::shortcut_s, "time spent shortening the plan (s, part of refine_s)")
       .def_property_readonly("failures", [](const PlanStats& s) { return failures_to_py(s.failures); },
                              "failed refinement calls by cause");
 

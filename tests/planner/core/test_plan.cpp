@@ -43,6 +43,12 @@ TEST_CASE("plan file round trip", "[plan]") {
     CHECK(j.contains(k));
   CHECK(j["validated"].is_null());
   CHECK(j["phases"][0]["grasp"].is_null());
+  CHECK_FALSE(j.contains("regrasps_before_shortcut"));  // left out unless the planner shortened the plan
+  PlanFile shortened = f;
+  shortened.regrasps_before_shortcut = 7;
+  CHECK(to_json(shortened)["regrasps_before_shortcut"] == 7);
+  CHECK(plan_from_json(to_json(shortened), "mem").regrasps_before_shortcut == 7);
+  CHECK_FALSE(g.regrasps_before_shortcut.has_value());
 }
 
 TEST_CASE("malformed plan files name the field", "[plan]") {
@@ -111,6 +117,8 @@ TEST_CASE("seeds and counts are integers in range", "[plan][limits]") {
              Catch::Contains("p.json: nlp_solves: found 1e+308, expected an integer in [0, 1000000000]"));
   CHECK_THAT(error_of(sample_text_with("\"regrasps\":0", "\"regrasps\":-2")), Catch::Contains("regrasps: found -2"));
   CHECK_THAT(error_of(sample_text_with("\"time_s\":1.5", "\"time_s\":-1.5")), Catch::Contains("time_s: found -1.5"));
+  CHECK_THAT(error_of(sample_text_with("\"regrasps\":0", "\"regrasps\":0,\"regrasps_before_shortcut\":-1")),
+             Catch::Contains("regrasps_before_shortcut: found -1"));
 }
 
 TEST_CASE("waypoints are in range and a plan lasts at most the stated duration", "[plan][limits]") {

@@ -118,6 +118,10 @@ TEST_CASE("each method's additions: RMP all, RMPfix no failure feedback, the pap
   CHECK((rmp.premap_lgp && rmp.tried_set && rmp.failure_penalty && rmp.lower_source && rmp.regrasp_edge_cost &&
          rmp.comfort_margin && rmp.agent_reach && rmp.search_replay));
   CHECK_FALSE(rmp.finer_map);  // opt-in
+  CHECK((rmp.shortcut && rmp.free_fallback));
+  CHECK(default_additions("rmpfix").shortcut);
+  CHECK_FALSE(default_additions("rmpfix").free_fallback);  // RMPfix has no failure feedback to go on from
+  CHECK_FALSE(default_additions("rmpfree").free_fallback);  // it has no anchors to fall back from
   const PlannerAdditions fix = default_additions("rmpfix");
   CHECK_FALSE(fix.tried_set);
   CHECK_FALSE(fix.failure_penalty);
@@ -134,7 +138,7 @@ TEST_CASE("each method's additions: RMP all, RMPfix no failure feedback, the pap
   const PlannerAdditions paper = paper_additions();
   CHECK_FALSE((paper.premap_lgp || paper.tried_set || paper.failure_penalty || paper.lower_source ||
                paper.regrasp_edge_cost || paper.comfort_margin || paper.agent_reach || paper.search_replay ||
-               paper.finer_map));
+               paper.finer_map || paper.shortcut || paper.free_fallback));
   for (const auto& name : addition_names()) CHECK_FALSE(addition_summary(name).empty());
 }
 
@@ -209,10 +213,11 @@ TEST_CASE("RMP updates the weights of the failed state, and with lower-source of
 TEST_CASE("tried: RMP attempts each (configuration, map state) once - off, it retries", "[planners][options]") {
   // Maze1 with 8 grasps, every use_grasp failing: with the tried set the start is exhausted after
   // 39 attempts (seed 1); without it the weight updates lead back to an attempted state (at the 14th).
+  // free-fallback off: it would start the attempts afresh with free grasps once the start is exhausted.
   Fixture f("maze1");
   PlannerOptions o;
   o.grasps.count = 8;
-  const Watched once = watch(f, "rmp+no-premap", true, 300, o);
+  const Watched once = watch(f, "rmp+no-premap+no-free-fallback", true, 300, o);
   const Watched retry = watch(f, "rmp+no-premap+no-tried", true, 300, o);
   REQUIRE(failed_steps(once) >= 10);
   CHECK(most_repeats(once) == 1);
@@ -336,3 +341,20 @@ TEST_CASE("penalty: select_node moves on from a configuration whose attempts fai
   CHECK(differ);
 }
 
+
+TEST_CASE("free-fallback: once the anchored search runs dry, RMP goes on with free grasps - off, exhausted",
+          "[planners][options]") {
+  // scenes/test/corridor_free_grasp.yaml (generality maze_dev_025): none of the 24 anchored grasps of
+  // the L-shaped object gets it through the corridor, 1.16 agent diameters wide (seed 1: 65
+  // nlp_infeasible, exhausted after about 17 s).
+  Fixture f(load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes/test/corridor_free_grasp.yaml"));
+  const Watched off = watch(f, "rmp+no-shortcut+no-free-fallback", false, 100000);
+  CHECK(off.result.status == PlanStatus::kExhausted);
+  for (const auto& s : off.steps) CHECK(s.anchor_p_OA.has_value());
+  const Watched on = watch(f, "rmp+no-shortcut", false, 100000);
+  CHECK(on.result.solved());
+  REQUIRE(on.steps.size() > off.steps.size());
+  // The same search up to where the anchored one ran dry, free grasps after it.
+  for (size_t i = 0; i < off.steps.size(); ++i) CHECK(on.steps[i].anchor_p_OA.has_value());
+  CHECK_FALSE(on.steps.back().anchor_p_OA.has_value());
+}

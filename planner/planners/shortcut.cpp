@@ -1,0 +1,271 @@
+#include "planners/shortcut.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <optional>
+#include <string>
+
+#include "planners/search_tree.h"
+
+namespace regrasp::detail {
+namespace {
+
+constexpr double kPlaceSideM = 0.02;   ///< a shortcut places within this square round the plan's rest
+constexpr double kFloodCellM = 0.025;  ///< carry_reachable cells (m)
+constexpr int kFloodCells = 1000000;   ///< carry_reachable cells visited at most (a 20 x 20 m scene has 640000)
+constexpr int kTriesPerStep = 2;       ///< shortcut NLPs tried per step, farthest first
+
+Vec2 at(const Waypoint& w) { return {w.x, w.y}; }
+
+}  // namespace
+
+std::vector<PlanStep> plan_steps(const Plan& plan) {
+  std::vector<PlanStep> steps;
+  std::vector<Phase> pending;
+  for (const Phase& phase : plan.phases) {
+    pending.push_back(phase);
+    if (phase.kind != PhaseKind::kTransfer) continue;
+    PlanStep step;
+    step.grasp = *phase.grasp;
+    step.end.p_WA = at(phase.path.back());
+    step.end.p_WO = step.end.p_WA - step.grasp;
+    step.phases = std::move(pending);
+    pending.clear();
+    steps.push_back(std::move(step));
+  }
+  if (!steps.empty() && !pending.empty()) {
+    for (Phase& p : pending) steps.back().phases.push_back(std::move(p));
+    steps.back().end.p_WA = at(steps.back().phases.back().path.back());
+  }
+  for (PlanStep& step : steps) {  // times from 0, as Segment::phases
+    const double t0 = step.phases.front().path.front().t;
+    for (Phase& p : step.phases)
+      for (Waypoint& w : p.path) w.t -= t0;
+  }
+  return steps;
+}
+
+namespace {
+
+/// A shortcut to try: carry the object from the chain's end to the end of step `to` with `grasp`.
+struct Shortcut final {
+  int to = -1;
+  Vec2 grasp{0.0, 0.0};
+};
+
+/// A shortcut taken from step `from`.
+struct Key final {
+  int from = -1;
+  int to = -1;
+  Vec2 grasp{0.0, 0.0};
+  bool operator==(const Key& o) const { return from == o.from && to == o.to && grasp == o.grasp; }
+};
+
+/// The farthest later step end (index into `steps`, > i) the flood from `from` reaches with grasp
+/// p_OA at `clearance` (m), -1 if none.
+int farthest(const Problem& problem, const std::vector<PlanStep>& steps, int i, const Vec2& from, const Vec2& p_OA,
+             double clearance, Deadline deadline) {
+  const int n = static_cast<int>(steps.size());
+  std::vector<Vec2> ends;
+  for (int j = i + 1; j < n; ++j) ends.push_back(steps[static_cast<size_t>(j)].end.p_WO);
+  const auto reach = carry_reachable(problem, from, p_OA, ends, clearance, kFloodCellM, kFloodCells, deadline);
+  for (int j = n - 1; j > i; --j)
+    if (reach[static_cast<size_t>(j - i - 1)]) return j;
+  return -1;
+}
+
+/// The shortcuts from step i (object and agent at `from`), in the order to try them. Per grasp (the
+/// step's own first, then `anchors`) that the agent may walk to, the farthest later step end its
+/// flood reaches at NlpOptions::min_margin_m on 2.5 cm cells (what a grid seed path would find), by
+/// distance, farthest first (the own grasp first among equals). Before them, if a flood with the
+/// test relaxed by a cell's half diagonal (a passage the seed path's finer grids may still thread)
+/// reaches farther than any of those, its farthest: a long shot worth one try. Grasps that reach
+/// no later end are left out.
+std::vector<Shortcut> shortcuts_from(const Problem& problem, const std::vector<PlanStep>& steps, int i,
+                                     const Config& from, const std::vector<Vec2>& anchors, const NlpOptions& nlp,
+                                     double window, Deadline deadline) {
+  std::vector<Vec2> grasps{steps[static_cast<size_t>(i)].grasp};
+  for (const Vec2& a : anchors)
+    if ((a - grasps.front()).norm() > nlp.anchor_tol_m) grasps.push_back(a);
+  const Vec2 half = Vec2::Constant(0.5 * window);
+  const double relaxed = nlp.min_margin_m - kFloodCellM / std::sqrt(2.0);
+  std::vector<Shortcut> out;
+  Shortcut long_shot;
+  for (size_t g = 0; g < grasps.size(); ++g) {
+    const int loose = farthest(problem, steps, i, from.p_WO, grasps[g], relaxed, deadline);
+    if (loose < 0) continue;
+    if (g > 0 && !transit_seed_exists(problem, from, grasps[g], nlp, Rect{from.p_WO - half, from.p_WO + half}, deadline))
+      continue;
+    if (loose > long_shot.to) long_shot = {loose, grasps[g]};
+    const int strict = farthest(problem, steps, i, from.p_WO, grasps[g], nlp.min_margin_m, deadline);
+    if (strict >= 0) out.push_back({strict, grasps[g]});
+  }
+  std::stable_sort(out.begin(), out.end(), [](const Shortcut& a, const Shortcut& b) { return a.to > b.to; });
+  if (long_shot.to > (out.empty() ? -1 : out.front().to)) out.insert(out.begin(), long_shot);
+  return out;
+}
+
+}  // namespace
+
+namespace {
+
+/// shorten()'s passes: each builds a chain of segments from the start; a shortcut that the replay
+/// (or the re-solve of a later step) refused is banned and the next pass goes without it.
+class Shortener final {
+ public:
+  Shortener(const Problem& problem, const std::vector<Vec2>& anchors, const NlpOptions& nlp,
+            const PlannerOptions& options, Deadline budget_end, Deadline deadline, Clock::time_point t0,
+            std::vector<PlanStep> steps)
+      : problem_(problem), anchors_(anchors), nlp_(nlp), attempt_(nlp), options_(options), budget_end_(budget_end),
+        deadline_(deadline), t0_(t0), steps_(std::move(steps)), n_(static_cast<int>(steps_.size())),
+        goal_(goal_target(*problem.scene)),
+        window_(2.0 * (circumradius(problem.scene->object.shape) + 2.0 * problem.scene->agent.radius + 0.25)) {
+    attempt_.restarts = 2;  // the second with 0.6 times the step after a corner cut (use_grasp)
+  }
+
+  /// Passes until one yields a shorter plan that complete() accepts into `result`, or none is left.
+  void run(PlanResult& result) {
+    for (int pass = 0; pass < kPasses && Clock::now() < budget_end_; ++pass) {
+      SearchTree chain({problem_.scene->agent_start, problem_.scene->object.start});
+      tags_.assign(1, -1);
+      const int end = build(chain);
+      if (end == kNoShortcut) return;
+      if (end >= 0) {
+        PlanResult trial = result;
+        const Completion c = complete(problem_, chain, end, {}, options_, trial, t0_);
+        result.stats.failures = trial.stats.failures;
+        if (c) {
+          trace(options_.verbose, t0_, "shortcut",
+                std::to_string(result.plan.regrasps()) + " regrasps -> " + std::to_string(trial.plan.regrasps()));
+          result.plan = std::move(trial.plan);
+          result.stats.regrasps = result.plan.regrasps();
+          return;
+        }
+        failed_at_ = c.discarded >= 0 ? c.discarded : end;
+      }
+      // Ban the last shortcut at or before the failure.
+      int k = failed_at_;
+      while (k > 0 && tags_[static_cast<size_t>(k)] < 0) k = chain[k].parent;
+      if (k <= 0) return;
+      banned_.push_back(taken_[static_cast<size_t>(tags_[static_cast<size_t>(k)])]);
+    }
+  }
+
+  int nlp_solves() const { return solves_; }
+
+ private:
+  static constexpr int kPasses = 3;
+  static constexpr int kNoShortcut = -2;  ///< build(): the chain took no shortcut
+
+  /// One pass: the chain's end node, -1 if a re-solved step failed (failed_at_: the node it started
+  /// from), kNoShortcut if no shortcut was taken.
+  int build(SearchTree& chain) {
+    int node = 0;
+    bool original = true;  // the chain is the plan's own so far
+    for (int i = 0; i < n_;) {
+      if (Clock::now() >= deadline_) return kNoShortcut;
+      const PlanStep& s = steps_[static_cast<size_t>(i)];
+      if (const auto seg = try_shortcuts(i, chain[node].config)) {
+        node = add(chain, node, seg->first, static_cast<int>(taken_.size()));
+        taken_.push_back(seg->second);
+        original = false;
+        i = seg->second.to + 1;
+        continue;
+      }
+      Segment seg;
+      if (original) {
+        seg.success = true;
+        seg.phases = s.phases;
+        seg.end = s.end;
+      } else {
+        seg = use_grasp(problem_, chain[node].config, s.grasp, PlaceTarget{region_of(i)}, nlp_, deadline_);
+        solves_ += seg.nlp_solves;
+        if (!seg.success) {
+          trace(options_.verbose, t0_, "shortcut", "step " + std::to_string(i) + " re-solved: " + seg.failure);
+          failed_at_ = node;
+          return -1;
+        }
+      }
+      node = add(chain, node, seg, -1);
+      ++i;
+    }
+    return original || !problem_.scene->goal.contains(chain[node].config.p_WO) ? kNoShortcut : node;
+  }
+
+  /// The first shortcut from step i (object and agent at `from`) that use_grasp solves, with its key.
+  std::optional<std::pair<Segment, Key>> try_shortcuts(int i, const Config& from) {
+    if (Clock::now() >= budget_end_ || i + 1 >= n_) return std::nullopt;
+    int tries = 0;
+    const auto cands = shortcuts_from(problem_, steps_, i, from, anchors_, nlp_, window_, budget_end_);
+    for (const Shortcut& sc : cands) {
+      if (tries >= kTriesPerStep || Clock::now() >= budget_end_) break;
+      const Key key{i, sc.to, sc.grasp};
+      if (std::any_of(banned_.begin(), banned_.end(), [&](const Key& b) { return b == key; })) continue;
+      // The agent must walk on from the new grasp to the next one.
+      const Vec2 o = steps_[static_cast<size_t>(sc.to)].end.p_WO, half = Vec2::Constant(0.5 * window_);
+      if (sc.to + 1 < n_ && !transit_seed_exists(problem_, Config{o + sc.grasp, o},
+                                                 steps_[static_cast<size_t>(sc.to + 1)].grasp, nlp_,
+                                                 Rect{o - half, o + half}, budget_end_)) {
+        trace(options_.verbose, t0_, "shortcut",
+              "step " + std::to_string(i) + " to the end of step " + std::to_string(sc.to) +
+                  ": the agent could not walk on to the next grasp there");
+        continue;
+      }
+      ++tries;
+      Segment seg = use_grasp(problem_, from, sc.grasp, PlaceTarget{region_of(sc.to)}, attempt_, budget_end_);
+      solves_ += seg.nlp_solves;
+      char line[200];
+      std::snprintf(line, sizeof line, "step %d to the end of step %d with grasp (%.3f, %.3f): %s (%d NLPs)", i, sc.to,
+                    sc.grasp.x(), sc.grasp.y(), seg.success ? "solved" : seg.failure.c_str(), seg.nlp_solves);
+      trace(options_.verbose, t0_, "shortcut", line);
+      if (seg.success) return std::make_pair(std::move(seg), key);
+    }
+    return std::nullopt;
+  }
+
+  int add(SearchTree& chain, int node, const Segment& seg, int tag) {
+    const int child = chain.add(node, seg);
+    tags_.push_back(tag);
+    return child;
+  }
+
+  Rect region_of(int j) const {
+    return j == n_ - 1 ? goal_ : place_region(*problem_.scene, steps_[static_cast<size_t>(j)].end.p_WO, kPlaceSideM);
+  }
+
+  const Problem& problem_;
+  const std::vector<Vec2>& anchors_;
+  const NlpOptions& nlp_;
+  NlpOptions attempt_;
+  const PlannerOptions& options_;
+  Deadline budget_end_, deadline_;
+  Clock::time_point t0_;
+  std::vector<PlanStep> steps_;
+  int n_;
+  Rect goal_;
+  double window_;
+  int solves_ = 0;
+  int failed_at_ = -1;
+  std::vector<int> tags_;     ///< per chain node: index into taken_ of its shortcut, -1 for a plan step
+  std::vector<Key> taken_;    ///< the shortcuts taken, over all passes
+  std::vector<Key> banned_;
+};
+
+}  // namespace
+
+void shorten(const Problem& problem, const std::vector<Vec2>& anchors, const NlpOptions& nlp,
+             const PlannerOptions& options, Deadline budget_end, Deadline deadline, PlanResult& result,
+             Clock::time_point t0) {
+  const auto t_start = Clock::now();
+  result.stats.regrasps_before_shortcut = result.plan.regrasps();
+  std::vector<PlanStep> steps = plan_steps(result.plan);
+  if (steps.size() >= 2) {
+    Shortener shortener(problem, anchors, nlp, options, budget_end, deadline, t0, std::move(steps));
+    shortener.run(result);
+    result.stats.nlp_solves += shortener.nlp_solves();
+  }
+  result.stats.shortcut_s += seconds_since(t_start);
+}
+
+}  // namespace regrasp::detail

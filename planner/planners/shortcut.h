@@ -1,0 +1,47 @@
+#pragma once
+/// \file Plan shortening after the search (the `shortcut` addition of the RMP family).
+///
+/// The first map level with a path is often coarse: its cells miss the grasps that would carry the
+/// object on round a corner, so the plan regrasps where one grasp would do (serpentine_dev_005: 28
+/// regrasps where 1 suffices). shorten() carries the object farther with each step's grasp where
+/// the plan's own object path allows it, re-solves the steps after a shortcut, and keeps the
+/// shorter plan only if it passes the validation (the physics replay) too.
+#include <vector>
+
+#include "core/plan.h"
+#include "nlp/lgp.h"
+#include "planners/planner.h"
+#include "planners/planner_util.h"
+
+namespace regrasp::detail {
+
+/// One pick/place of a plan: its phases (the transits before one transfer, then the transfer; times
+/// from 0), the transfer's grasp p_OA (m) and the configuration at its end.
+struct PlanStep final {
+  std::vector<Phase> phases;
+  Vec2 grasp{0.0, 0.0};
+  Config end;
+};
+
+/// The steps of `plan` in order; a transit after the last transfer joins the last step. Empty if
+/// the plan has no transfer.
+[[nodiscard]] std::vector<PlanStep> plan_steps(const Plan& plan);
+
+/// Shortens the solved `result` (from the scene's start), one forward pass over its steps: from
+/// step i, each grasp (the step's own, then `anchors`, the map's) that the agent may walk to is
+/// flooded over object positions (carry_reachable() at NlpOptions::min_margin_m, 2.5 cm cells) to
+/// the farthest later step end j it reaches; use_grasp then tries those shortcuts, farthest first,
+/// at most two per step: pick with that grasp as anchor and place within 1 cm of the end of step j
+/// (into the goal for the last), provided the agent may walk on from there to the grasp of step
+/// j + 1 (transit_seed_exists). A step no shortcut replaced is the plan's own until the first
+/// shortcut, re-solved by use_grasp after it (the agent stands elsewhere). The new plan replaces
+/// result.plan only if it passes PlannerOptions::validate (complete(), slow-downs included);
+/// a shortcut refused there (or followed by a step that cannot be re-solved) is banned and the pass
+/// repeated, at most three passes. Shortcuts are tried until `budget_end`, re-solves and the
+/// validation go on to `deadline`; by then `result` holds its own plan or the shorter one.
+/// Sets result.stats.regrasps_before_shortcut, adds the NLP solves, and the time to shortcut_s.
+void shorten(const Problem& problem, const std::vector<Vec2>& anchors, const NlpOptions& nlp,
+             const PlannerOptions& options, Deadline budget_end,
+             Deadline deadline, PlanResult& result, Clock::time_point t0);
+
+}  // namespace regrasp::detail

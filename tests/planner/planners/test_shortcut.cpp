@@ -1,0 +1,88 @@
+// Plan shortening after the search (planners/shortcut.h): the steps of a plan, and shorten() on a
+// scene whose first map level regrasps where one grasp carries the object on.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+
+#include "fixture.h"
+#include "planners/shortcut.h"
+#include "sim/replay.h"
+
+using namespace regrasp;
+using regrasp::detail::plan_steps;
+using regrasp::test::Fixture;
+
+namespace {
+
+Phase phase(PhaseKind kind, std::optional<Vec2> grasp, std::vector<Waypoint> path) {
+  return Phase(kind, grasp, std::move(path));
+}
+
+Fixture serpentine() {
+  // serpentine_coarse: 28 regrasps at the map's 0.05 m level (the L-shaped object's turns in its
+  // 0.28 m corridor are missed), 1 at 0.025 m.
+  return Fixture(load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes/test/serpentine_coarse.yaml"));
+}
+
+PlanResult solve(const Fixture& f, const std::string& method, PlanValidator validate) {
+  PlannerOptions o;
+  o.seed = 1;
+  o.validate = std::move(validate);
+  return make_planner(method, o)->solve(f.problem(), Termination::after(45.0));
+}
+
+}  // namespace
+
+TEST_CASE("plan_steps: each transfer with the transits before it, times from 0", "[planners][shortcut]") {
+  Plan plan;
+  plan.phases = {phase(PhaseKind::kTransit, std::nullopt, {{1.0, 0.0, 0.0}, {2.0, 1.0, 0.0}}),
+                 phase(PhaseKind::kTransfer, Vec2(0.1, 0.0), {{2.0, 1.0, 0.0}, {3.0, 2.0, 0.0}}),
+                 phase(PhaseKind::kTransit, std::nullopt, {{3.05, 2.0, 0.0}, {4.0, 2.0, 1.0}}),
+                 phase(PhaseKind::kTransfer, Vec2(0.0, 0.1), {{4.0, 2.0, 1.0}, {5.0, 2.0, 2.0}}),
+                 phase(PhaseKind::kTransit, std::nullopt, {{5.0, 2.0, 2.0}, {6.0, 3.0, 2.0}})};
+  const auto steps = plan_steps(plan);
+  REQUIRE(steps.size() == 2);
+  CHECK(steps[0].phases.size() == 2);
+  CHECK(steps[1].phases.size() == 3);  // the trailing transit joins the last step
+  CHECK(steps[0].grasp == Vec2(0.1, 0.0));
+  CHECK(steps[0].end.p_WA == Vec2(2.0, 0.0));
+  CHECK(steps[0].end.p_WO.isApprox(Vec2(1.9, 0.0)));
+  CHECK(steps[1].end.p_WO.isApprox(Vec2(2.0, 1.9)));  // where the object rests, not the agent
+  CHECK(steps[1].end.p_WA == Vec2(3.0, 2.0));
+  CHECK(steps[0].phases.front().path.front().t == 0.0);
+  CHECK(steps[1].phases.front().path.front().t == 0.0);
+  CHECK(steps[1].phases.back().path.back().t == Approx(2.95));
+  CHECK(plan_steps(Plan{{plan.phases[0]}}).empty());
+}
+
+TEST_CASE("shortcut: the plan of a coarse map level shrinks to about the fewest regrasps, and replays",
+          "[planners][shortcut]") {
+  const Fixture f = serpentine();
+  const PlanResult off = solve(f, "rmp+no-shortcut", sim::plan_validator());
+  REQUIRE(off.solved());
+  CHECK(off.stats.regrasps_before_shortcut == -1);
+  CHECK(off.stats.regrasps >= 20);
+
+  const PlanResult on = solve(f, "rmp", sim::plan_validator());
+  REQUIRE(on.solved());
+  CHECK(on.stats.regrasps_before_shortcut == off.stats.regrasps);  // the same search came first
+  CHECK(on.stats.regrasps <= 3);
+  CHECK(on.stats.regrasps == on.plan.regrasps());
+  CHECK(on.stats.shortcut_s > 0.0);
+  const sim::Verdict v = sim::replay(f.scene, on.plan);  // an independent full replay
+  CHECK(v.validated);
+}
+
+TEST_CASE("shortcut: a shorter plan the replay refuses is not returned", "[planners][shortcut]") {
+  const Fixture f = serpentine();
+  int calls = 0;
+  // Accepts the search's plan, refuses every later one (the shortened plans).
+  const PlanResult r = solve(f, "rmp", [&calls](const Scene& scene, const Plan& plan) {
+    return ++calls == 1 ? sim::plan_validator()(scene, plan) : PlanCheck{false, 0, "refused by the test"};
+  });
+  REQUIRE(r.solved());
+  CHECK(calls > 1);  // shortened plans were offered
+  CHECK(r.stats.regrasps == r.stats.regrasps_before_shortcut);
+  CHECK(r.plan.regrasps() == r.stats.regrasps);
+  CHECK(r.stats.failures[static_cast<size_t>(FailureCause::kReplayRejected)] >= 1);
+}
