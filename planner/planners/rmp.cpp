@@ -21,7 +21,7 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kFailurePenalty = 0.25;  ///< select_node score per failed attempt (map distance units)
-constexpr double kMinShortcutS = 1.0;     ///< shorten() may try shortcuts for max(this, search time) (s)
+constexpr double kMinShortcutS = 3.0;     ///< shorten() may try shortcuts for max(this, search time) (s)
 
 /// Map nodes of the area holding the object of `config` (area_near(), as the map places the start),
 /// by goal distance (finite only). With `walks`, also the states the map misses because it scores

@@ -5,13 +5,14 @@
 #include <cstdio>
 #include <optional>
 #include <string>
+#include <tuple>
 
 #include "planners/search_tree.h"
 
 namespace regrasp::detail {
 namespace {
 
-constexpr double kPlaceSideM = 0.02;   ///< a shortcut places within this square round the plan's rest
+constexpr double kPlaceSideM = 0.004;  ///< shortcuts and re-solves place within this square round the plan's rest (m)
 constexpr double kFloodCellM = 0.025;  ///< carry_reachable cells (m)
 constexpr int kFloodCells = 1000000;   ///< carry_reachable cells visited at most (a 20 x 20 m scene has 640000)
 constexpr int kTriesPerStep = 2;       ///< shortcut NLPs tried per step, farthest first
@@ -179,8 +180,7 @@ class Shortener final {
         seg.phases = s.phases;
         seg.end = s.end;
       } else {
-        seg = use_grasp(problem_, chain[node].config, s.grasp, PlaceTarget{region_of(i)}, nlp_, deadline_);
-        solves_ += seg.nlp_solves;
+        seg = solve(Key{i, i, s.grasp}, chain[node].config, s.grasp, i, nlp_, deadline_);
         if (!seg.success) {
           trace(options_.verbose, t0_, "shortcut", "step " + std::to_string(i) + " re-solved: " + seg.failure);
           failed_at_ = node;
@@ -202,6 +202,9 @@ class Shortener final {
       if (tries >= kTriesPerStep || Clock::now() >= budget_end_) break;
       const Key key{i, sc.to, sc.grasp};
       if (std::any_of(banned_.begin(), banned_.end(), [&](const Key& b) { return b == key; })) continue;
+      // A shortcut to the same end with the same grasp that failed from an earlier step fails again.
+      if (std::any_of(failed_.begin(), failed_.end(), [&](const Key& f) { return f.to == key.to && f.grasp == key.grasp; }))
+        continue;
       // The agent must walk on from the new grasp to the next one.
       const Vec2 o = steps_[static_cast<size_t>(sc.to)].end.p_WO, half = Vec2::Constant(0.5 * window_);
       if (sc.to + 1 < n_ && !transit_seed_exists(problem_, Config{o + sc.grasp, o},
@@ -213,15 +216,28 @@ class Shortener final {
         continue;
       }
       ++tries;
-      Segment seg = use_grasp(problem_, from, sc.grasp, PlaceTarget{region_of(sc.to)}, attempt_, budget_end_);
-      solves_ += seg.nlp_solves;
+      Segment seg = solve(key, from, sc.grasp, sc.to, attempt_, budget_end_);
       char line[200];
       std::snprintf(line, sizeof line, "step %d to the end of step %d with grasp (%.3f, %.3f): %s (%d NLPs)", i, sc.to,
                     sc.grasp.x(), sc.grasp.y(), seg.success ? "solved" : seg.failure.c_str(), seg.nlp_solves);
       trace(options_.verbose, t0_, "shortcut", line);
       if (seg.success) return std::make_pair(std::move(seg), key);
+      failed_.push_back(key);
     }
     return std::nullopt;
+  }
+
+  /// use_grasp from `from` with anchor `grasp` to the end of step `to`; a pass that repeats an
+  /// earlier one up to here (same key, same configuration) reuses its segment (the solves are
+  /// deterministic).
+  Segment solve(const Key& key, const Config& from, const Vec2& grasp, int to, const NlpOptions& options,
+                Deadline deadline) {
+    for (const auto& [k, c, seg] : solved_)
+      if (k == key && c.p_WA == from.p_WA && c.p_WO == from.p_WO) return seg;
+    Segment seg = use_grasp(problem_, from, grasp, PlaceTarget{region_of(to)}, options, deadline);
+    solves_ += seg.nlp_solves;
+    if (seg.success) solved_.emplace_back(key, from, seg);
+    return seg;
   }
 
   int add(SearchTree& chain, int node, const Segment& seg, int tag) {
@@ -250,6 +266,8 @@ class Shortener final {
   std::vector<int> tags_;     ///< per chain node: index into taken_ of its shortcut, -1 for a plan step
   std::vector<Key> taken_;    ///< the shortcuts taken, over all passes
   std::vector<Key> banned_;
+  std::vector<Key> failed_;   ///< shortcuts use_grasp could not solve
+  std::vector<std::tuple<Key, Config, Segment>> solved_;  ///< successful use_grasps, for later passes
 };
 
 }  // namespace
