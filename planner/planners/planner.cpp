@@ -68,8 +68,8 @@ const std::vector<AdditionInfo>& addition_table() {
       {"finer-map", &PlannerAdditions::finer_map, family,
        "opt-in: finer map levels after the first with a path, while they need fewer regrasps"},
       {"shortcut", &PlannerAdditions::shortcut, family,
-       "once a plan is found, carry the object on with a step's grasp where the plan's object path "
-       "allows it; the shorter plan is kept if the replay accepts it"},
+       "once a plan is found, carry the object on with one grasp to a later rest of the plan where a "
+       "flood of object positions says it can; the shorter plan is kept if the replay accepts it"},
       {"free-fallback", &PlannerAdditions::free_fallback, {"rmp"},
        "once the anchored search runs dry, go on with free grasps (as RMPfree) from every configuration"},
   };

@@ -148,10 +148,11 @@ struct PlannerAdditions final {
   /// 1 stops at the first level with a path. On the generality dev set it shortened 4 plans to within
   /// min_regrasps + 2 but lost one run to the time limit and raised the median time from 2.0 to 3.0 s.
   bool finer_map = false;
-  /// RMP family: once a plan is found, shorten() carries the object on with a step's grasp where the
-  /// plan's own object path allows it and keeps the shorter plan if the validation accepts it
+  /// RMP family: once a plan is found, shorten() carries the object on with one grasp (the step's
+  /// own or another anchor) to a later rest of the plan where a flood of object positions says it
+  /// can, re-solves the steps after it, and keeps the shorter plan if the validation accepts it
   /// (planners/shortcut.h). Shortcuts are tried for at most as long as the search took (at least
-  /// 1 s), and never past the time limit. Off (the paper): the first validated plan as it is.
+  /// 3 s), and never past the time limit. Off (the paper): the first validated plan as it is.
   bool shortcut = true;
   /// RMP: once the search runs dry (every configuration exhausted, solve_lgp tried everywhere),
   /// it goes on as RMPfree would: use_grasp without the grasp pose constraint (the optimizer

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <tuple>
 #include <utility>
@@ -132,6 +133,249 @@ RmpPlanner::RmpPlanner(Variant variant, const PlannerOptions& options, std::stri
       options_(resolve_options(base_name(variant), options)),
       name_(name.empty() ? base_name(variant) : std::move(name)) {}
 
+namespace {
+
+/// Algorithm 1 for the planner: anchors, then maps from coarse to fine until a start-to-goal path
+/// exists. Empty, with `result` a timeout, if the time limit ran out while the map was built.
+std::optional<RegraspPlans> build_map(const Problem& problem, const PlannerOptions& options,
+                                      const Termination& termination, PlanResult& result, Clock::time_point t0) {
+  const auto t_map = Clock::now();
+  const PlannerAdditions& additions = *options.additions;
+  GraspOptions grasp_options = options.grasps;
+  grasp_options.seed = options.seed;
+  grasp_options.deadline = std::min(grasp_options.deadline, termination.deadline);
+  MapOptions map_options = options.map;
+  map_options.deadline = std::min(map_options.deadline, termination.deadline);
+  if (!additions.regrasp_edge_cost) map_options.regrasp_weight = 0.0;
+  map_options.finer_while_fewer = additions.finer_map;
+  try {
+    RegraspPlans plans = find_regrasp_plans(*problem.world, grasp_options, map_options);
+    result.stats.map_s = seconds_since(t_map);
+    result.stats.min_regrasps = plans.min_regrasps;
+    trace(options.verbose, t0, "map", "voxel " + std::to_string(plans.map.grid.voxel) + " m, " +
+                                          std::to_string(plans.map.areas.size()) + " areas, min_regrasps " +
+                                          std::to_string(plans.min_regrasps));
+    return plans;
+  } catch (const TimeLimitReached& e) {  // the time limit ran out while the map was built
+    result.status = PlanStatus::kTimeout;
+    result.message = std::string("time limit reached while building the regrasp map: ") + e.what();
+    result.stats.map_s = result.stats.total_s = seconds_since(t0);
+    return std::nullopt;
+  }
+}
+
+/// The -v line of one use_grasp attempt from tree node `x` to map node `target`, placed at p.
+void trace_attempt(Clock::time_point t0, const RegraspMap& map, const MapState& state, int x, int target,
+                   const Vec2& p, const Segment& seg, double seconds) {
+  const MapNode& tn = map.nodes[static_cast<size_t>(target)];
+  char line[240], rest[96];
+  std::snprintf(line, sizeof line,
+                "from node %d to (area %d, grasp %d) at (%.3f, %.3f), map distance %.3f: %s (%d NLPs, %.3f s)", x,
+                tn.area, tn.grasp, p.x(), p.y(), state.distance[static_cast<size_t>(target)],
+                seg.success ? "reached" : "failed", seg.nlp_solves, seconds);
+  if (seg.success)
+    std::snprintf(rest, sizeof rest, "; object at (%.3f, %.3f), area %d", seg.end.p_WO.x(), seg.end.p_WO.y(),
+                  map.area_at(seg.end.p_WO));
+  trace(true, t0, "use_grasp", std::string(line) + (seg.success ? std::string(rest) : ": " + seg.failure));
+}
+
+/// The refinement loop of Algorithm 3 over the map RmpPlanner::solve built: select_node, solve_lgp
+/// where the map says one pick/place may finish, get_state and next, use_grasp, update. Fills the
+/// planner's result (solved, plan, stats) as it goes.
+class Refinement final {
+ public:
+  Refinement(RmpPlanner::Variant variant, const PlannerOptions& options, const Problem& problem,
+             const Termination& termination, const NlpOptions& nlp, const LgpOptions& lgp, RegraspPlans& plans,
+             SearchTree& tree, PlanResult& result, Clock::time_point t0)
+      : variant_(variant), options_(options), additions_(*options.additions), problem_(problem),
+        termination_(termination), nlp_(nlp), lgp_(lgp), map_(plans.map), state_(plans.state), tree_(tree),
+        result_(result), t0_(t0), goal_(goal_target(*problem.scene)), walks_(problem, plans.map, nlp),
+        finish_(regrasp_free_to_goal(plans.map)), free_grasps_(variant == RmpPlanner::Variant::kFree) {}
+
+  /// Runs until a plan is accepted, nothing is left to expand or the time limit; true iff the
+  /// search ended exhausted.
+  bool run() {
+    while (!termination_.reached(result_.stats.nlp_solves)) {
+      const int x = select_node(map_, state_, tree_, additions_.failure_penalty);
+      if (x < 0 ? dry() : !expand(x)) break;
+    }
+    return exhausted_;
+  }
+
+ private:
+  bool fix() const { return variant_ == RmpPlanner::Variant::kFix; }
+
+  /// The informed search ran dry: solve_lgp wherever the map had skipped it, then (free_fallback)
+  /// free grasps from every configuration not discarded. True iff the search is over.
+  bool dry() {
+    for (int i = 0; i < tree_.size() && !result_.solved() && !termination_.reached(result_.stats.nlp_solves); ++i)
+      rejected(try_lgp(problem_, tree_, i, lgp_, termination_, options_, result_, t0_));
+    if (result_.solved()) return true;
+    if (additions_.free_fallback && !free_grasps_ && !fix()) {
+      // Every anchored attempt is spent: let the optimizer choose the grasp (as RMPfree), the map
+      // states and their updates kept.
+      free_grasps_ = true;
+      tried_.clear();
+      for (int i = 0; i < tree_.size(); ++i) tree_[i].exhausted = tree_[i].discarded;
+      trace(options_.verbose, t0_, "search", "anchored attempts exhausted: free grasps from here on");
+      return false;
+    }
+    exhausted_ = true;
+    return true;
+  }
+
+  /// One expansion of tree node x; false once the search is over (a plan accepted, or the time limit).
+  bool expand(int x) {
+    ++result_.stats.nodes_expanded;
+    ++tree_[x].expansions;
+    // solve_lgp towards the goal, where the map says one pick/place may finish.
+    if (lgp_promising(map_, finish_, tree_[x].config)) {
+      const Completion c = try_lgp(problem_, tree_, x, lgp_, termination_, options_, result_, t0_);
+      if (c) return false;
+      rejected(c);
+      if (tree_[x].discarded) return true;
+    }
+    if (termination_.reached(result_.stats.nlp_solves)) return false;
+    // get_state and next: the state within one regrasp with the lowest path cost.
+    const auto states =
+        states_of(map_, state_, tree_[x].config, additions_.agent_reach && !free_grasps_ ? &walks_ : nullptr);
+    const int target = next_state(map_, state_, states, !fix(), [&](int n) { return eligible(x, n); });
+    if (target < 0) {
+      tree_[x].exhausted = true;
+      return true;
+    }
+    tried_.insert({x, target});
+    const auto p = placement(x, target);
+    return !p || attempt(x, target, *p);
+  }
+
+  /// Where use_grasp places the object for map node `target`: in the target's area where the next
+  /// grasp on the shortest path is feasible as well (RMPfree, free grasps: the area's central cell,
+  /// no grasp score read). Empty if the agent can walk round the object to that next grasp nowhere
+  /// in the area: then the map's regrasp edge is wrong and is removed with its twins in the
+  /// neighbouring areas (RMPfix, whose map stays as it is, skips the state instead).
+  std::optional<Vec2> placement(int x, int target) {
+    const MapNode& tn = map_.nodes[static_cast<size_t>(target)];
+    int next_grasp = tn.grasp;
+    if (variant_ != RmpPlanner::Variant::kFree) {
+      const auto path = path_to_goal(map_, state_, target);
+      if (path.size() >= 2 && map_.nodes[static_cast<size_t>(path[1])].area == tn.area)
+        next_grasp = map_.nodes[static_cast<size_t>(path[1])].grasp;
+    }
+    const Rect* in_goal = map_.areas[static_cast<size_t>(tn.area)].goal ? &goal_ : nullptr;
+    if (free_grasps_) return map_.central_placement(tn.area, in_goal);
+    if (!additions_.agent_reach || next_grasp == tn.grasp) return map_.placement(tn.area, tn.grasp, next_grasp, in_goal);
+    const auto q = walks_.placement(tn.area, tn.grasp, next_grasp, in_goal, true, termination_.deadline);
+    if (q) return q;
+    if (fix()) {
+      unwalkable_.insert(target);
+    } else {
+      const int blocked = walks_.refute(state_, tn.area, tn.grasp, next_grasp, termination_.deadline);
+      tried_.erase({x, target});
+      trace(options_.verbose, t0_, "regrasp",
+            "area " + std::to_string(tn.area) + ": the agent cannot walk from grasp " + std::to_string(tn.grasp) +
+                " to " + std::to_string(next_grasp) + " round the object; " + std::to_string(blocked) +
+                " regrasp edges removed");
+    }
+    return std::nullopt;
+  }
+
+  /// use_grasp from tree node x to map node `target` (pick with its grasp, place at p), then
+  /// update(M, u, a, succ) and the tree. False once a plan is accepted.
+  bool attempt(int x, int target, const Vec2& p) {
+    const MapNode& tn = map_.nodes[static_cast<size_t>(target)];
+    const int from_area = map_.area_near(tree_[x].config.p_WO);
+    const Rect region = area_place_region(*problem_.scene, map_, tn.area, p);
+    std::optional<Vec2> anchor;
+    if (!free_grasps_) anchor = map_.anchors[static_cast<size_t>(tn.grasp)];
+    // A repeat of the same inputs draws a fresh NLP seed (PlannerAdditions::tried_set).
+    NlpOptions call = nlp_;
+    call.seed += static_cast<std::uint64_t>(calls_[{x, tn.area, anchor ? tn.grasp : -1}]++);
+    const auto t_call = Clock::now();
+    Segment seg = use_grasp(problem_, tree_[x].config, anchor, PlaceTarget{region}, call, termination_.deadline);
+    if (seg.success && additions_.tried_set && rests_in_tree(map_, tree_, seg.end)) {
+      seg.success = false;
+      seg.cause = FailureCause::kNoProgress;
+      seg.failure = "the object ends where it already rests in a configuration of the search tree";
+    }
+    result_.stats.nlp_solves += seg.nlp_solves;
+    result_.stats.count(seg);
+    if (options_.verbose) trace_attempt(t0_, map_, state_, x, target, p, seg, seconds_since(t_call));
+    const int source = from_area >= 0 ? map_.node_of(from_area, tn.grasp) : -1;
+    UseGraspStep step;
+    if (options_.on_use_grasp) step.before = state_;
+    if (!fix()) {
+      // update(M, u, a, succ): the attempted connection is the pick of grasp u where the object is
+      // now and the transport to area a; a failure lowers the target (and, with lower_source, the
+      // source state as well), a success raises the target.
+      update(map_, state_, target, seg.success);
+      if (additions_.lower_source && !seg.success && source >= 0 && source != target)
+        update(map_, state_, source, false);
+    }
+    if (options_.on_use_grasp) {
+      step.node = x;
+      step.target = target;
+      step.source = source;
+      step.anchor_p_OA = anchor;
+      step.placement = p;
+      step.region = region;
+      step.nlp = call;
+      step.success = seg.success;
+      step.map = &map_;
+      step.after = &state_;
+      options_.on_use_grasp(step);
+    }
+    if (!seg.success) {
+      ++tree_[x].failures;
+      return true;
+    }
+    const Completion c = add_and_check_goal(problem_, tree_, x, seg, target, options_, result_, t0_);
+    if (c) return false;
+    rejected(c);
+    const int child = tree_.size() - 1;
+    if (additions_.failure_penalty && !tree_[child].discarded &&
+        distance_of(map_, state_, tree_[child].config) >= distance_of(map_, state_, tree_[x].config))
+      ++tree_[x].stalls;
+    return true;
+  }
+
+  /// A candidate map node n for use_grasp from tree node `node`.
+  bool eligible(int node, int n) {
+    if ((additions_.tried_set && tried_.count({node, n})) || unwalkable_.count(n)) return false;
+    return !additions_.agent_reach || free_grasps_ ||
+           walks_.accessible(node, tree_[node].config, map_.nodes[static_cast<size_t>(n)].grasp, termination_.deadline);
+  }
+
+  /// A plan the validation rejected in a segment that use_grasp made: that attempt failed after all.
+  void rejected(const Completion& c) {
+    const int n = c.discarded >= 0 ? tree_[c.discarded].tag : -1;
+    if (n >= 0 && !fix()) update(map_, state_, n, false);
+  }
+
+  RmpPlanner::Variant variant_;
+  const PlannerOptions& options_;
+  const PlannerAdditions& additions_;
+  const Problem& problem_;
+  const Termination& termination_;
+  const NlpOptions& nlp_;
+  const LgpOptions& lgp_;
+  const RegraspMap& map_;
+  MapState& state_;
+  SearchTree& tree_;
+  PlanResult& result_;
+  Clock::time_point t0_;
+  Rect goal_;
+  RegraspWalks walks_;
+  std::vector<char> finish_;  ///< per map node: regrasp_free_to_goal
+  bool free_grasps_;          ///< RMPfree from the start; RMP once its anchored search ran dry
+  bool exhausted_ = false;
+  std::set<std::pair<int, int>> tried_;  ///< (tree node, map node) attempted by use_grasp
+  std::set<int> unwalkable_;  ///< RMPfix: map nodes whose regrasp the agent cannot walk round (fixed map)
+  std::map<std::tuple<int, int, int>, int> calls_;  ///< use_grasp calls per input (node, area, grasp or -1)
+};
+
+}  // namespace
+
 PlanResult RmpPlanner::solve(const Problem& problem, const Termination& termination) {
   const auto t0 = Clock::now();
   PlanResult result;
@@ -140,7 +384,6 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
     result.stats.total_s = seconds_since(t0);
     return result;
   }
-
   NlpOptions nlp = options_.nlp;
   nlp.seed = options_.seed;
   LgpOptions lgp = options_.lgp;
@@ -160,204 +403,17 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
       return result;
     }
   }
+  std::optional<RegraspPlans> plans = build_map(problem, options_, termination, result, t0);
+  if (!plans) return result;
 
-  // Algorithm 1: anchors, then maps from coarse to fine until a start-to-goal path exists.
-  const auto t_map = Clock::now();
-  GraspOptions grasp_options = options_.grasps;
-  grasp_options.seed = options_.seed;
-  grasp_options.deadline = std::min(grasp_options.deadline, termination.deadline);
-  MapOptions map_options = options_.map;
-  map_options.deadline = std::min(map_options.deadline, termination.deadline);
-  if (!additions.regrasp_edge_cost) map_options.regrasp_weight = 0.0;
-  map_options.finer_while_fewer = additions.finer_map;
-  RegraspPlans plans;
-  try {
-    plans = find_regrasp_plans(*problem.world, grasp_options, map_options);
-  } catch (const TimeLimitReached& e) {  // the time limit ran out while the map was built
-    result.status = PlanStatus::kTimeout;
-    result.message = std::string("time limit reached while building the regrasp map: ") + e.what();
-    result.stats.map_s = result.stats.total_s = seconds_since(t0);
-    return result;
-  }
-  result.stats.map_s = seconds_since(t_map);
-  result.stats.min_regrasps = plans.min_regrasps;
-  trace(options_.verbose, t0, "map", "voxel " + std::to_string(plans.map.grid.voxel) + " m, " +
-                                         std::to_string(plans.map.areas.size()) + " areas, min_regrasps " +
-                                         std::to_string(plans.min_regrasps));
-  const RegraspMap& map = plans.map;
-  MapState& state = plans.state;
-
-  const Rect goal = goal_target(scene);
-  std::set<std::pair<int, int>> tried;  // (tree node, map node) attempted by use_grasp
-  std::set<int> unwalkable;  // RMPfix: map nodes whose regrasp the agent cannot walk round (fixed map)
-  std::map<std::tuple<int, int, int>, int> calls;  // use_grasp calls per input (node, area, grasp or -1)
-  RegraspWalks walks(problem, map, nlp);
-  // RMPfree from the start; the others once their anchored search ran dry (PlannerAdditions::free_fallback).
-  bool free_grasps = variant_ == Variant::kFree;
-  auto accessible = [&](int node, int grasp) {
-    return !additions.agent_reach || free_grasps ||
-           walks.accessible(node, tree[node].config, grasp, termination.deadline);
-  };
-  // A candidate map node for use_grasp from tree node `node`.
-  auto eligible = [&](int node, int n) {
-    return (!additions.tried_set || !tried.count({node, n})) && !unwalkable.count(n) &&
-           accessible(node, map.nodes[static_cast<size_t>(n)].grasp);
-  };
-  bool exhausted = false;
-  const std::vector<char> finish = regrasp_free_to_goal(map);
-  // A plan the validation rejected in a segment that use_grasp made: that attempt failed after all.
-  auto rejected = [&](const Completion& c) {
-    const int n = c.discarded >= 0 ? tree[c.discarded].tag : -1;
-    if (n >= 0 && variant_ != Variant::kFix) update(map, state, n, false);
-  };
-
-  while (!termination.reached(result.stats.nlp_solves)) {
-    // select_node: the configuration whose map states are closest to the goal.
-    const int x = select_node(map, state, tree, additions.failure_penalty);
-    if (x < 0) {
-      // The informed search ran dry: give solve_lgp its chance wherever the map had skipped it.
-      for (int i = 0; i < tree.size() && !result.solved() && !termination.reached(result.stats.nlp_solves); ++i)
-        rejected(try_lgp(problem, tree, i, lgp, termination, options_, result, t0));
-      if (result.solved()) break;
-      if (additions.free_fallback && !free_grasps && variant_ != Variant::kFix) {
-        // Every anchored attempt is spent: let the optimizer choose the grasp (as RMPfree), from
-        // every configuration the replay did not discard, the map states and their updates kept.
-        free_grasps = true;
-        tried.clear();
-        for (int i = 0; i < tree.size(); ++i) tree[i].exhausted = tree[i].discarded;
-        trace(options_.verbose, t0, "search", "anchored attempts exhausted: free grasps from here on");
-        continue;
-      }
-      exhausted = true;
-      break;
-    }
-    ++result.stats.nodes_expanded;
-    ++tree[x].expansions;
-
-    // solve_lgp towards the goal, where the map says one pick/place may finish.
-    if (lgp_promising(map, finish, tree[x].config)) {
-      const Completion c = try_lgp(problem, tree, x, lgp, termination, options_, result, t0);
-      if (c) break;
-      rejected(c);
-      if (tree[x].discarded) continue;
-    }
-    if (termination.reached(result.stats.nlp_solves)) break;
-
-    // get_state and next: the state within one regrasp with the lowest path cost.
-    const auto states = states_of(map, state, tree[x].config, additions.agent_reach && !free_grasps ? &walks : nullptr);
-    const int target = next_state(map, state, states, variant_ != Variant::kFix, [&](int n) { return eligible(x, n); });
-    if (target < 0) {
-      tree[x].exhausted = true;
-      continue;
-    }
-    tried.insert({x, target});
-
-    const int from_area = map.area_near(tree[x].config.p_WO);
-    // use_grasp: pick with the target's grasp, place in the target's area where the next grasp on the
-    // shortest path is feasible as well.
-    // RMPfree: the area only, at its central cell (no grasp score read).
-    const MapNode& tn = map.nodes[static_cast<size_t>(target)];
-    int next_grasp = tn.grasp;
-    if (variant_ != Variant::kFree) {
-      const auto path = path_to_goal(map, state, target);
-      if (path.size() >= 2 && map.nodes[static_cast<size_t>(path[1])].area == tn.area)
-        next_grasp = map.nodes[static_cast<size_t>(path[1])].grasp;
-    }
-    const Rect* in_goal = map.areas[static_cast<size_t>(tn.area)].goal ? &goal : nullptr;
-    Vec2 p;
-    if (free_grasps) {
-      p = map.central_placement(tn.area, in_goal);
-    } else if (!additions.agent_reach || next_grasp == tn.grasp) {
-      p = map.placement(tn.area, tn.grasp, next_grasp, in_goal);
-    } else {
-      // The regrasp after this place: where in the area can the agent walk round the object to the
-      // next grasp? Nowhere: the map's regrasp edge is wrong; remove it (and its twins in the
-      // neighbouring areas) and select again.
-      const auto q = walks.placement(tn.area, tn.grasp, next_grasp, in_goal, true, termination.deadline);
-      if (!q) {
-        if (variant_ == Variant::kFix) {
-          unwalkable.insert(target);  // the map stays as it is: skip the state instead
-        } else {
-          const int blocked = walks.refute(state, tn.area, tn.grasp, next_grasp, termination.deadline);
-          tried.erase({x, target});
-          trace(options_.verbose, t0, "regrasp",
-                "area " + std::to_string(tn.area) + ": the agent cannot walk from grasp " + std::to_string(tn.grasp) +
-                    " to " + std::to_string(next_grasp) + " round the object; " + std::to_string(blocked) +
-                    " regrasp edges removed");
-        }
-        continue;
-      }
-      p = *q;
-    }
-    const Rect region = area_place_region(scene, map, tn.area, p);
-    std::optional<Vec2> anchor;
-    if (!free_grasps) anchor = map.anchors[static_cast<size_t>(tn.grasp)];
-    // A repeat of the same inputs draws a fresh NLP seed (PlannerAdditions::tried_set).
-    NlpOptions call = nlp;
-    call.seed += static_cast<std::uint64_t>(calls[{x, tn.area, anchor ? tn.grasp : -1}]++);
-    const auto t_call = Clock::now();
-    Segment seg = use_grasp(problem, tree[x].config, anchor, PlaceTarget{region}, call, termination.deadline);
-    if (seg.success && additions.tried_set && rests_in_tree(map, tree, seg.end)) {
-      seg.success = false;
-      seg.cause = FailureCause::kNoProgress;
-      seg.failure = "the object ends where it already rests in a configuration of the search tree";
-    }
-    result.stats.nlp_solves += seg.nlp_solves;
-    result.stats.count(seg);
-    if (options_.verbose) {
-      char line[240], rest[96];
-      std::snprintf(line, sizeof line,
-                    "from node %d to (area %d, grasp %d) at (%.3f, %.3f), map distance %.3f: %s (%d NLPs, %.3f s)",
-                    x, tn.area, tn.grasp, p.x(), p.y(), state.distance[static_cast<size_t>(target)],
-                    seg.success ? "reached" : "failed", seg.nlp_solves, seconds_since(t_call));
-      if (seg.success)
-        std::snprintf(rest, sizeof rest, "; object at (%.3f, %.3f), area %d", seg.end.p_WO.x(), seg.end.p_WO.y(),
-                      map.area_at(seg.end.p_WO));
-      trace(true, t0, "use_grasp", std::string(line) + (seg.success ? std::string(rest) : ": " + seg.failure));
-    }
-    const int source = from_area >= 0 ? map.node_of(from_area, tn.grasp) : -1;
-    UseGraspStep step;
-    if (options_.on_use_grasp) step.before = state;
-    if (variant_ != Variant::kFix) {
-      // update(M, u, a, succ): the attempted connection is the pick of grasp u where the object is
-      // now and the transport to area a; a failure lowers the target (and, with lower_source, the
-      // source state as well), a success raises the target.
-      update(map, state, target, seg.success);
-      if (additions.lower_source && !seg.success && source >= 0 && source != target)
-        update(map, state, source, false);
-    }
-    if (options_.on_use_grasp) {
-      step.node = x;
-      step.target = target;
-      step.source = source;
-      step.anchor_p_OA = anchor;
-      step.placement = p;
-      step.region = region;
-      step.nlp = call;
-      step.success = seg.success;
-      step.map = &map;
-      step.after = &state;
-      options_.on_use_grasp(step);
-    }
-    if (!seg.success) {
-      ++tree[x].failures;
-      continue;
-    }
-    const Completion c = add_and_check_goal(problem, tree, x, seg, target, options_, result, t0);
-    if (c) break;
-    rejected(c);
-    const int child = tree.size() - 1;
-    if (additions.failure_penalty && !tree[child].discarded &&
-        distance_of(map, state, tree[child].config) >= distance_of(map, state, tree[x].config))
-      ++tree[x].stalls;
-  }
+  const bool exhausted = Refinement(variant_, options_, problem, termination, nlp, lgp, *plans, tree, result, t0).run();
   if (!result.solved()) {
-    finish_unsolved(termination, exhausted, !plans.found(), result);
+    finish_unsolved(termination, exhausted, !plans->found(), result);
   } else if (additions.shortcut) {
     const auto budget = std::chrono::duration_cast<Clock::duration>(
         std::chrono::duration<double>(std::max(kMinShortcutS, seconds_since(t0))));
-    shorten(problem, map.anchors, nlp, options_, std::min(termination.deadline, Clock::now() + budget), termination.deadline,
-            result, t0);
+    shorten(problem, plans->map.anchors, nlp, options_, std::min(termination.deadline, Clock::now() + budget),
+            termination.deadline, result, t0);
   }
   result.stats.configurations = tree.size();
   result.stats.total_s = seconds_since(t0);

@@ -31,14 +31,17 @@ struct PlanStep final {
 /// step i, each grasp (the step's own, then `anchors`, the map's) that the agent may walk to is
 /// flooded over object positions (carry_reachable() at NlpOptions::min_margin_m, 2.5 cm cells) to
 /// the farthest later step end j it reaches; use_grasp then tries those shortcuts, farthest first,
-/// at most two per step: pick with that grasp as anchor and place within 1 cm of the end of step j
-/// (into the goal for the last), provided the agent may walk on from there to the grasp of step
-/// j + 1 (transit_seed_exists). A step no shortcut replaced is the plan's own until the first
-/// shortcut, re-solved by use_grasp after it (the agent stands elsewhere). The new plan replaces
-/// result.plan only if it passes PlannerOptions::validate (complete(), slow-downs included);
-/// a shortcut refused there (or followed by a step that cannot be re-solved) is banned and the pass
-/// repeated, at most three passes. Shortcuts are tried until `budget_end`, re-solves and the
-/// validation go on to `deadline`; by then `result` holds its own plan or the shorter one.
+/// at most two per step (the first may be a long shot that only a relaxed flood reaches): pick with
+/// that grasp as anchor and place within 2 mm of the end of step j (into the goal for the last),
+/// provided the agent may walk on from there to the grasp of step j + 1 (transit_seed_exists). A
+/// shortcut (end, grasp) that failed is not tried again. A step no shortcut replaced is the plan's
+/// own until the first shortcut, re-solved by use_grasp after it (the agent stands elsewhere), again
+/// within 2 mm of the plan's rest so that the steps after it start where the plan's did. The new
+/// plan replaces result.plan only if it passes PlannerOptions::validate (complete(), slow-downs
+/// included); a shortcut refused there (or followed by a step that cannot be re-solved) is banned
+/// and the pass repeated, at most three passes, each reusing the segments of the one before.
+/// Shortcuts are tried until `budget_end`, re-solves and the validation go on to `deadline`; by
+/// then `result` holds its own plan or the shorter one.
 /// Sets result.stats.regrasps_before_shortcut, adds the NLP solves, and the time to shortcut_s.
 void shorten(const Problem& problem, const std::vector<Vec2>& anchors, const NlpOptions& nlp,
              const PlannerOptions& options, Deadline budget_end,
