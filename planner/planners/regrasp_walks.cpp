@@ -14,14 +14,22 @@ constexpr int kMaxRefuted = 256;    ///< areas refute() visits at most
 
 }  // namespace
 
+double walk_window(const Scene& scene) {
+  return 2.0 * (circumradius(scene.object.shape) + 2.0 * scene.agent.radius + 0.25);
+}
+
+bool walks_nearby(const Problem& problem, const Config& at, const Vec2& p_OA, const NlpOptions& nlp,
+                  Deadline deadline) {
+  const Vec2 half = Vec2::Constant(0.5 * walk_window(*problem.scene));
+  return transit_seed_exists(problem, at, p_OA, nlp, Rect{at.p_WO - half, at.p_WO + half}, deadline);
+}
+
 RegraspWalks::RegraspWalks(const Problem& problem, const RegraspMap& map, const NlpOptions& nlp)
-    : problem_(problem), map_(map), nlp_(nlp),
-      window_(2.0 * (circumradius(problem.scene->object.shape) + 2.0 * problem.scene->agent.radius + 0.25)) {}
+    : problem_(problem), map_(map), nlp_(nlp), window_(walk_window(*problem.scene)) {}
 
 bool RegraspWalks::walk(const Config& at, int k, bool global, Deadline deadline) const {
   const Vec2 g = anchored_grasp(problem_, at.p_WO, map_.anchors[static_cast<size_t>(k)], nlp_);
-  const Vec2 half = Vec2::Constant(0.5 * window_);
-  return transit_seed_exists(problem_, at, g, nlp_, Rect{at.p_WO - half, at.p_WO + half}, deadline) ||
+  return walks_nearby(problem_, at, g, nlp_, deadline) ||
          (global && transit_seed_exists(problem_, at, g, nlp_, problem_.scene->agent_center_bounds(), deadline));
 }
 

@@ -12,6 +12,15 @@
 
 namespace regrasp::detail {
 
+/// Side (m) of the square round a resting object inside which a walk round it is searched: the
+/// object, the agent on either side, room to step round.
+[[nodiscard]] double walk_window(const Scene& scene);
+
+/// True iff use_grasp's transit seed (transit_seed_exists) leads the agent from at.p_WA to the pick
+/// at.p_WO + p_OA round the object resting at at.p_WO, inside the walk_window() square round it.
+[[nodiscard]] bool walks_nearby(const Problem& problem, const Config& at, const Vec2& p_OA, const NlpOptions& nlp,
+                                Deadline deadline);
+
 /// Regrasp walks on one map: where the object may rest so that the agent can walk from the pick
 /// point of grasp u to that of grasp v round it. Remembers refuted placements per grasp pair, so
 /// that the many small areas of a corridor are refuted without new checks. `problem` and `map` must
@@ -44,7 +53,7 @@ class RegraspWalks final {
   /// grasps at cell centres, up to half a voxel from where the object really rests: in a corridor
   /// barely wider than the agent the two answers differ.
   [[nodiscard]] bool pickable(const Vec2& p_WO, int k) const;
-  /// Side of the checked square (m): the object, the agent on either side, room to step round.
+  /// Side of the checked square (m): walk_window().
   [[nodiscard]] double window() const { return window_; }
 
  private:

@@ -7,6 +7,7 @@
 #include <string>
 #include <tuple>
 
+#include "planners/regrasp_walks.h"
 #include "planners/search_tree.h"
 
 namespace regrasp::detail {
@@ -55,12 +56,13 @@ struct Shortcut final {
   Vec2 grasp{0.0, 0.0};
 };
 
-/// A shortcut taken from step `from`.
+/// A shortcut tried from step `from`.
 struct Key final {
   int from = -1;
-  int to = -1;
-  Vec2 grasp{0.0, 0.0};
-  bool operator==(const Key& o) const { return from == o.from && to == o.to && grasp == o.grasp; }
+  Shortcut shortcut;
+  bool operator==(const Key& o) const {
+    return from == o.from && shortcut.to == o.shortcut.to && shortcut.grasp == o.shortcut.grasp;
+  }
 };
 
 /// The farthest later step end (index into `steps`, > i) the flood from `from` reaches with grasp
@@ -85,19 +87,17 @@ int farthest(const Problem& problem, const std::vector<PlanStep>& steps, int i, 
 /// no later end are left out.
 std::vector<Shortcut> shortcuts_from(const Problem& problem, const std::vector<PlanStep>& steps, int i,
                                      const Config& from, const std::vector<Vec2>& anchors, const NlpOptions& nlp,
-                                     double window, Deadline deadline) {
+                                     Deadline deadline) {
   std::vector<Vec2> grasps{steps[static_cast<size_t>(i)].grasp};
   for (const Vec2& a : anchors)
     if ((a - grasps.front()).norm() > nlp.anchor_tol_m) grasps.push_back(a);
-  const Vec2 half = Vec2::Constant(0.5 * window);
   const double relaxed = nlp.min_margin_m - kFloodCellM / std::sqrt(2.0);
   std::vector<Shortcut> out;
   Shortcut long_shot;
   for (size_t g = 0; g < grasps.size(); ++g) {
     const int loose = farthest(problem, steps, i, from.p_WO, grasps[g], relaxed, deadline);
     if (loose < 0) continue;
-    if (g > 0 && !transit_seed_exists(problem, from, grasps[g], nlp, Rect{from.p_WO - half, from.p_WO + half}, deadline))
-      continue;
+    if (g > 0 && !walks_nearby(problem, from, grasps[g], nlp, deadline)) continue;
     if (loose > long_shot.to) long_shot = {loose, grasps[g]};
     const int strict = farthest(problem, steps, i, from.p_WO, grasps[g], nlp.min_margin_m, deadline);
     if (strict >= 0) out.push_back({strict, grasps[g]});
@@ -106,10 +106,6 @@ std::vector<Shortcut> shortcuts_from(const Problem& problem, const std::vector<P
   if (long_shot.to > (out.empty() ? -1 : out.front().to)) out.insert(out.begin(), long_shot);
   return out;
 }
-
-}  // namespace
-
-namespace {
 
 /// shorten()'s passes: each builds a chain of segments from the start; a shortcut that the replay
 /// (or the re-solve of a later step) refused is banned and the next pass goes without it.
@@ -120,8 +116,7 @@ class Shortener final {
             std::vector<PlanStep> steps)
       : problem_(problem), anchors_(anchors), nlp_(nlp), attempt_(nlp), options_(options), budget_end_(budget_end),
         deadline_(deadline), t0_(t0), steps_(std::move(steps)), n_(static_cast<int>(steps_.size())),
-        goal_(goal_target(*problem.scene)),
-        window_(2.0 * (circumradius(problem.scene->object.shape) + 2.0 * problem.scene->agent.radius + 0.25)) {
+        goal_(goal_target(*problem.scene)) {
     attempt_.restarts = 2;  // the second with 0.6 times the step after a corner cut (use_grasp)
   }
 
@@ -171,7 +166,7 @@ class Shortener final {
         node = add(chain, node, seg->first, static_cast<int>(taken_.size()));
         taken_.push_back(seg->second);
         original = false;
-        i = seg->second.to + 1;
+        i = seg->second.shortcut.to + 1;
         continue;
       }
       Segment seg;
@@ -180,7 +175,7 @@ class Shortener final {
         seg.phases = s.phases;
         seg.end = s.end;
       } else {
-        seg = solve(Key{i, i, s.grasp}, chain[node].config, s.grasp, i, nlp_, deadline_);
+        seg = solve(Key{i, {i, s.grasp}}, chain[node].config, nlp_, deadline_);
         if (!seg.success) {
           trace(options_.verbose, t0_, "shortcut", "step " + std::to_string(i) + " re-solved: " + seg.failure);
           failed_at_ = node;
@@ -197,26 +192,25 @@ class Shortener final {
   std::optional<std::pair<Segment, Key>> try_shortcuts(int i, const Config& from) {
     if (Clock::now() >= budget_end_ || i + 1 >= n_) return std::nullopt;
     int tries = 0;
-    const auto cands = shortcuts_from(problem_, steps_, i, from, anchors_, nlp_, window_, budget_end_);
+    const auto cands = shortcuts_from(problem_, steps_, i, from, anchors_, nlp_, budget_end_);
     for (const Shortcut& sc : cands) {
       if (tries >= kTriesPerStep || Clock::now() >= budget_end_) break;
-      const Key key{i, sc.to, sc.grasp};
+      const Key key{i, sc};
       if (std::any_of(banned_.begin(), banned_.end(), [&](const Key& b) { return b == key; })) continue;
       // A shortcut to the same end with the same grasp that failed from an earlier step fails again.
-      if (std::any_of(failed_.begin(), failed_.end(), [&](const Key& f) { return f.to == key.to && f.grasp == key.grasp; }))
+      if (std::any_of(failed_.begin(), failed_.end(), [&](const Key& f) { return f.shortcut.to == sc.to && f.shortcut.grasp == sc.grasp; }))
         continue;
       // The agent must walk on from the new grasp to the next one.
-      const Vec2 o = steps_[static_cast<size_t>(sc.to)].end.p_WO, half = Vec2::Constant(0.5 * window_);
-      if (sc.to + 1 < n_ && !transit_seed_exists(problem_, Config{o + sc.grasp, o},
-                                                 steps_[static_cast<size_t>(sc.to + 1)].grasp, nlp_,
-                                                 Rect{o - half, o + half}, budget_end_)) {
+      const Vec2 o = steps_[static_cast<size_t>(sc.to)].end.p_WO;
+      if (sc.to + 1 < n_ &&
+          !walks_nearby(problem_, Config{o + sc.grasp, o}, steps_[static_cast<size_t>(sc.to + 1)].grasp, nlp_, budget_end_)) {
         trace(options_.verbose, t0_, "shortcut",
               "step " + std::to_string(i) + " to the end of step " + std::to_string(sc.to) +
                   ": the agent could not walk on to the next grasp there");
         continue;
       }
       ++tries;
-      Segment seg = solve(key, from, sc.grasp, sc.to, attempt_, budget_end_);
+      Segment seg = solve(key, from, attempt_, budget_end_);
       char line[200];
       std::snprintf(line, sizeof line, "step %d to the end of step %d with grasp (%.3f, %.3f): %s (%d NLPs)", i, sc.to,
                     sc.grasp.x(), sc.grasp.y(), seg.success ? "solved" : seg.failure.c_str(), seg.nlp_solves);
@@ -227,14 +221,14 @@ class Shortener final {
     return std::nullopt;
   }
 
-  /// use_grasp from `from` with anchor `grasp` to the end of step `to`; a pass that repeats an
-  /// earlier one up to here (same key, same configuration) reuses its segment (the solves are
-  /// deterministic).
-  Segment solve(const Key& key, const Config& from, const Vec2& grasp, int to, const NlpOptions& options,
-                Deadline deadline) {
+  /// use_grasp from `from` with key.shortcut's grasp as anchor to the end of its step; a pass that
+  /// repeats an earlier one up to here (same key, same configuration) reuses its segment (the
+  /// solves are deterministic).
+  Segment solve(const Key& key, const Config& from, const NlpOptions& options, Deadline deadline) {
     for (const auto& [k, c, seg] : solved_)
       if (k == key && c.p_WA == from.p_WA && c.p_WO == from.p_WO) return seg;
-    Segment seg = use_grasp(problem_, from, grasp, PlaceTarget{region_of(to)}, options, deadline);
+    Segment seg =
+        use_grasp(problem_, from, key.shortcut.grasp, PlaceTarget{region_of(key.shortcut.to)}, options, deadline);
     solves_ += seg.nlp_solves;
     if (seg.success) solved_.emplace_back(key, from, seg);
     return seg;
@@ -260,7 +254,6 @@ class Shortener final {
   std::vector<PlanStep> steps_;
   int n_;
   Rect goal_;
-  double window_;
   int solves_ = 0;
   int failed_at_ = -1;
   std::vector<int> tags_;     ///< per chain node: index into taken_ of its shortcut, -1 for a plan step
