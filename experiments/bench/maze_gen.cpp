@@ -12,6 +12,7 @@
 #include "collision/esdf.h"
 #include "core/error.h"
 #include "core/scene.h"
+#include "map/grasp_cache.h"
 #include "map/random.h"
 #include "map/regrasp_plans.h"
 
@@ -243,10 +244,13 @@ std::string scene_yaml(const MazeProblem& problem, const std::string& name, cons
   return out.str();
 }
 
-int classify_scene(const std::filesystem::path& scene_file, const ClassifyOptions& options, GraspSet& cache) {
+int classify_scene(const std::filesystem::path& scene_file, const ClassifyOptions& options, GraspMemo& memo) {
   const Scene scene = load_scene(scene_file);
   const CollisionWorld world(scene);
-  if (cache.anchors.empty()) cache = generate_grasps(world, options.grasps);
+  const std::string key = grasp_cache_key(world, options.grasps);
+  auto it = memo.find(key);
+  if (it == memo.end()) it = memo.emplace(key, generate_grasps(world, options.grasps)).first;
+  const GraspSet& cache = it->second;
   MapOptions mo;
   mo.voxel = options.voxel;
   mo.min_voxel = options.voxel;
@@ -277,7 +281,7 @@ std::vector<ManifestEntry> generate_maze_sets(const std::filesystem::path& out, 
   };
   std::array<int, 4> have{0, 0, 0, 0};
   std::vector<ManifestEntry> entries;
-  GraspSet grasps;
+  GraspMemo grasps;
   const fs::path candidate = out / "r1" / "candidate.yaml";
   for (int i = 0; have != options.sizes; ++i) {
     if (i >= options.max_candidates)

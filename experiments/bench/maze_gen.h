@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -75,11 +76,15 @@ struct ClassifyOptions final {
   int threads = 0;        ///< map score threads, 0 = all cores (results do not depend on it)
 };
 
-/// Computes min_regrasps of one scene file (fine map, ClassifyOptions). Reuses `cache` for the
-/// grasp anchors if it is non-empty (they depend only on the agent radius and the object shape, the
-/// same for every maze problem), and fills it otherwise.
+/// Grasp anchors already generated, by grasp_cache_key(): scenes with the same object shape, agent
+/// radius and grasp options share them (the anchors depend on nothing else).
+using GraspMemo = std::map<std::string, GraspSet>;
+
+/// Computes min_regrasps of one scene file (fine map, ClassifyOptions), or -1 if its map has no
+/// start-to-goal path. Takes the grasp anchors from `memo` under the scene's grasp_cache_key() and
+/// generates (and adds) them if the memo has none: any mix of objects and agents may share one memo.
 [[nodiscard]] int classify_scene(const std::filesystem::path& scene_file, const ClassifyOptions& options,
-                                 GraspSet& cache);
+                                 GraspMemo& memo);
 
 /// One line of scenes/maze_sets/MANIFEST.
 struct ManifestEntry final {

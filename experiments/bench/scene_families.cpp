@@ -624,7 +624,7 @@ std::vector<FamilyEntry> generate_family_set(const fs::path& out, const FamilySe
           std::find(options.families.begin(), options.families.end(), "slot") != options.families.end())
         fs::remove(e.path());
   std::vector<FamilyEntry> entries;
-  std::map<std::string, GraspSet> grasps;  // by agent radius and object shape
+  GraspMemo grasps;
   for (const auto& f : options.families) {
     FamilyOptions fo = options.family;
     fo.family = f;
@@ -640,9 +640,8 @@ std::vector<FamilyEntry> generate_family_set(const fs::path& out, const FamilySe
       const std::string comment = std::string(name) + ": generality " + options.set + " problem of `regrasp scenes " +
                                   "--family " + f + " --set " + options.set + "`.";
       const fs::path file = write_problem(p, name, out, comment);
-      const std::string key = agent_urdf_name(p.agent_radius) + " " + p.shape + " " + f3(p.object_x) + " " + f3(p.object_y);
       const auto t0 = std::chrono::steady_clock::now();
-      const int k = classify_scene(file, options.classify, grasps[key]);
+      const int k = classify_scene(file, options.classify, grasps);
       const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       if (log)
         log(f + " seed " + std::to_string(seed) + ": min_regrasps " + std::to_string(k) + " (" + fmt("%.1f", dt) +

@@ -59,9 +59,9 @@ void add_mazes_command(CLI::App& app, int& exit_code) {
     co.voxel = a->voxel;
     co.grasps.count = a->grasps;
     if (!a->classify.empty()) {
-      GraspSet cache;
+      bench::GraspMemo memo;  // per object and agent: the files may differ in both
       for (const auto& f : a->classify) {
-        const int k = bench::classify_scene(f, co, cache);
+        const int k = bench::classify_scene(f, co, memo);
         std::cout << f << " min_regrasps " << k << "\n";
       }
       exit_code = 0;

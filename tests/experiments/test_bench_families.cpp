@@ -117,7 +117,7 @@ TEST_CASE("maze sizes span 7 to 40 cells and the largest loads", "[bench][famili
 TEST_CASE("the map needs one regrasp per staircase or serpentine corner and one per single slot wall",
           "[bench][families][classify]") {
   const fs::path d = temp_dir("classify");
-  GraspSet grasps;  // same agent and object for the grid families
+  GraspMemo grasps;
   for (const std::string family : {"staircase", "serpentine"}) {
     for (int k : {2, 3}) {
       FamilyOptions o = small(family);
@@ -139,8 +139,7 @@ TEST_CASE("the map needs one regrasp per staircase or serpentine corner and one 
     REQUIRE(p.expected_regrasps == 1);
     const fs::path file = write_problem(p, "slot" + std::to_string(seed), d, "test");
     INFO(file.string() << ": " << p.params);
-    GraspSet stick;
-    CHECK(classify_scene(file, quick_classify(), stick) == 1);
+    CHECK(classify_scene(file, quick_classify(), grasps) == 1);
   }
 }
 
@@ -254,4 +253,21 @@ TEST_CASE("regrasp scenes: bad options exit 2 naming the option", "[bench][famil
   for (const char* opt : {"--family", "--set", "--count", "--agent-radius", "--corridor", "--shape", "--aspect",
                           "--clearance", "--walls", "--corners", "--size"})
     CHECK(help.find(opt) != std::string::npos);
+}
+
+TEST_CASE("the committed generality MANIFESTs hold what the current map says", "[bench][families][classify]") {
+  // min_regrasps is the reference of the plan-length target: a map change must regenerate the sets
+  // (`regrasp scenes ... --out scenes/generality/SET`). These four changed when the map adopted the one
+  // clearance model; they differ in agent and object, so they also share one memo correctly.
+  const fs::path dev = fs::path(REGRASP_SOURCE_DIR) / "scenes/generality/dev";
+  std::map<std::string, int> manifest;
+  for (const auto& e : read_manifest(dev / "MANIFEST")) manifest[e.name] = e.min_regrasps;
+  REQUIRE(manifest.size() == 100);
+  GraspMemo memo;
+  for (const std::string name : {"maze_dev_019", "staircase_dev_020", "serpentine_dev_004", "slot_dev_005"}) {
+    INFO(name);
+    REQUIRE(manifest.count(name));
+    CHECK(classify_scene(dev / (name + ".yaml"), quick_classify(), memo) == manifest[name]);
+  }
+  CHECK(memo.size() == 4);
 }

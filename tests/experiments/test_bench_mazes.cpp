@@ -114,7 +114,7 @@ TEST_CASE("generate_maze_sets is deterministic and classifies every kept problem
 
   const auto manifest = read_manifest(a / "MANIFEST");
   REQUIRE(manifest.size() == 3);
-  GraspSet cache;
+  GraspMemo cache;
   for (const auto& e : manifest) {
     CHECK(e.set == "r" + std::to_string(e.min_regrasps));
     const fs::path file = a / e.set / (e.name + ".yaml");
