@@ -346,6 +346,28 @@ bool PhysicsWorld::attached() const { return impl_->grasp != nullptr; }
 
 int PhysicsWorld::held_body() const { return impl_->held; }
 
+double PhysicsWorld::planned_depth(const btCollisionObject& driven, const btCollisionObject& other,
+                                   const Vec2& lag) const {
+  // A copy of the driven body's collision object, moved by the lag, against the other body as it is:
+  // Bullet's closest points report only overlaps (distance threshold 0), the deepest is the depth.
+  struct Deepest final : btCollisionWorld::ContactResultCallback {
+    double depth = 0.0;
+    btScalar addSingleResult(btManifoldPoint& cp, const btCollisionObjectWrapper*, int, int,
+                             const btCollisionObjectWrapper*, int, int) override {
+      depth = std::max(depth, -static_cast<double>(cp.getDistance()));
+      return 0;
+    }
+  };
+  btCollisionObject moved;
+  moved.setCollisionShape(const_cast<btCollisionShape*>(driven.getCollisionShape()));
+  btTransform tr = driven.getWorldTransform();
+  tr.setOrigin(tr.getOrigin() + btVector3(lag.x(), lag.y(), 0.0));
+  moved.setWorldTransform(tr);
+  Deepest r;
+  impl_->world->contactPairTest(&moved, const_cast<btCollisionObject*>(&other), r);
+  return r.depth;
+}
+
 ContactSummary PhysicsWorld::contacts(const Vec2& target_WA) const {
   const Impl& m = *impl_;
   ContactSummary s;
@@ -368,14 +390,15 @@ ContactSummary PhysicsWorld::contacts(const Vec2& target_WA) const {
     const bool driven = agent || held;
     // m_normalWorldOnB points from B towards A; "into" points from the driven body into the other one.
     const bool driven_is_a = agent ? ra == kAgent : ra == kObject;
+    double planned = -1.0;  // the driven body's depth where the plan wants it; < 0: not computed yet
     for (int k = 0; k < man->getNumContacts(); ++k) {
       const btManifoldPoint& pt = man->getContactPoint(k);
       const double dist = pt.getDistance();
       if (dist > 1e-3) continue;
-      const Vec2 n{pt.m_normalWorldOnB.x(), pt.m_normalWorldOnB.y()};
-      const Vec2 into = driven_is_a ? Vec2(-n) : n;
-      const double demanded = driven ? std::max(0.0, lag.dot(into)) : 0.0;
-      const double depth = std::max(0.0, -dist) + demanded;
+      if (driven && planned < 0.0)
+        planned = driven_is_a ? planned_depth(*man->getBody0(), *man->getBody1(), lag)
+                              : planned_depth(*man->getBody1(), *man->getBody0(), lag);
+      const double depth = std::max(std::max(0.0, -dist), driven ? planned : 0.0);
       if (obstacle) {
         if (agent) s.agent_touches_obstacle = true;
         if (depth > s.static_penetration_m) {

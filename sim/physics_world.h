@@ -11,6 +11,8 @@
 #include "core/scene.h"
 #include "urdf_agent.h"
 
+class btCollisionObject;
+
 namespace regrasp::sim {
 
 /// Physical parameters. Bullet multiplies the friction coefficients of the two bodies in contact.
@@ -30,9 +32,12 @@ struct PhysicsParams final {
 };
 
 /// Contacts of the last step, from Bullet's contact manifolds (points with distance <= 1 mm). The depth
-/// of a contact is its penetration (-distance) plus, when the body is driven by the plan (the agent, or
-/// the object while grasped), how far the planned agent position lies beyond the contact along its
-/// normal: the penetration the plan demands where the physics stops the body (e.g. a plan through a wall).
+/// of a contact is its penetration (-distance) or, if deeper, for a body the plan drives (the agent, or
+/// the object while grasped), the penetration of that body moved to where the plan wants it (by the
+/// agent's tracking lag) into the other body, in the exact geometry: the penetration the plan demands
+/// where the physics stops the body (e.g. a plan through a wall). On a flat face that is the physical
+/// depth plus the lag along the normal; round a corner, a body that lags behind its target along the
+/// path may touch a wall that the target clears, and then only the physical depth counts.
 struct ContactSummary final {
   double static_penetration_m = 0.0;  ///< deepest contact of agent or object with a static obstacle (m)
   int static_obstacle = -1;           ///< index of that obstacle in Scene::obstacles, -1 if none
@@ -77,6 +82,9 @@ class PhysicsWorld final {
   [[nodiscard]] std::uint64_t state_hash() const;
 
  private:
+  /// Depth (m, >= 0) of `driven` moved by `lag` (m, in the plane) into `other` at its pose; 0 if apart.
+  [[nodiscard]] double planned_depth(const btCollisionObject& driven, const btCollisionObject& other,
+                                     const Vec2& lag) const;
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -67,7 +67,9 @@ Watched watch(const Fixture& f, const std::string& method, bool failing = true, 
     w.central.push_back(map.central_placement(t.area, in_goal));
     w.scored.push_back(map.placement(t.area, t.grasp, t.grasp, in_goal));
   };
-  Termination termination = Termination::after(60.0);
+  // These runs end by a solution, exhaustion or the NLP budget; the wall limit only backs that up
+  // (the corridor below takes about 20 s alone and passed 60 s beside two benchmark jobs).
+  Termination termination = Termination::after(300.0);
   termination.max_nlp_solves = max_nlp;
   w.result = make_planner(method, options)->solve(f.problem(), termination);
   return w;
