@@ -154,4 +154,28 @@ TEST_CASE("use_grasp solves a transfer longer than long_nlp_steps in windows", "
     for (const Waypoint& wp : ph.path) CHECK(l.world->agent_nearest(Vec2(wp.x, wp.y), 0.05).distance > 0.0);
 }
 
+TEST_CASE("windows keep the pick pose, which may sit below the comfortable margin", "[nlp][trajectory][use_grasp]") {
+  // The object rests so that the agent, touching its left face, is 8 mm above the wall: more than
+  // the narrow-passage margin, less than the comfortable one. The windows cannot move the grasp, so
+  // the pick keeps the narrow margin (it failed every window at 13 mm before).
+  Scene s = wall_scene(false);
+  s.object.start = {0.0, 0.05 + 0.008 + s.agent.radius};
+  const auto l = test::finish(s);
+  const Problem pb = l.problem();
+  NlpOptions opt;
+  opt.margin_m = 0.013;  // the planners' comfortable margin (addition `comfort`)
+  opt.long_nlp_steps = 40;
+  const Vec2 anchor = nlp::touch_grasp(pb, M_PI, 0.001);
+  const Vec2 pick = l.scene.object.start + anchor;
+  REQUIRE(l.world->agent_nearest(pick, 0.05).distance == Approx(0.008).margin(0.0015));
+  REQUIRE(anchored_grasp(pb, l.scene.object.start, anchor, opt) == anchor);
+  const Config from{l.scene.agent_start, l.scene.object.start};
+  const Segment seg = use_grasp(pb, from, anchor, PlaceTarget{l.scene.goal}, opt,
+                                Clock::now() + std::chrono::seconds(30));
+  INFO(seg.failure);
+  REQUIRE(seg.success);
+  CHECK(seg.nlp_solves >= 3);
+  CHECK((Vec2(seg.phases[0].path.back().x, seg.phases[0].path.back().y) - pick).norm() < 1e-6);
+}
+
 }  // namespace regrasp
