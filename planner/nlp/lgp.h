@@ -42,11 +42,12 @@ struct NlpOptions final {
   /// so that no step exceeds the step-length rule (see max_step()).
   int steps_per_phase = 20;
   /// Upper bound on the steps of one phase (>= steps_per_phase): a phase whose initial path needs
-  /// more steps under the step rule cannot be solved. 1500 covers ~100 m at the 4 x 4 m mazes' step
-  /// of ~6.6 cm; the NLP grows linearly with the steps. (200, the old bound, covered 13 m: every long
-  /// transfer of the 20-27 m generality mazes started from a seed that broke the step rule and
-  /// ended at max_iter.)
-  int max_steps_per_phase = 1500;
+  /// more steps under the step rule cannot be solved (its seed breaks the rule at every step). 6000
+  /// covers ~400 m at the 4 x 4 m mazes' step of ~6.6 cm; phases beyond long_nlp_steps are solved in
+  /// windows, so the work grows linearly with the steps. (200 covered 13 m: every long transfer of
+  /// the 20-27 m generality mazes ended at max_iter; 1500 covered 60-100 m: the one-grasp shortcut
+  /// of dev maze 16, a 40 x 40 maze, needed more and failed in every window after the 1500th step.)
+  int max_steps_per_phase = 6000;
   int max_iterations = 80;          ///< Ipopt max_iter per solve (successful solves take 10-40)
   double max_cpu_time_s = 2.0;      ///< Ipopt max_cpu_time per solve (s), for up to long_nlp_steps steps
   /// A trajectory NLP with more steps than this is long: its CPU time budget grows in proportion to

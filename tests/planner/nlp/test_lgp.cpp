@@ -149,6 +149,34 @@ TEST_CASE("phase_speed: full speed at the comfortable margin, slower in narrow p
   CHECK(nlp::phase_speed(0.008, o) > nlp::phase_speed(0.006, o));
 }
 
+TEST_CASE("to_phases: a narrow margin at a phase's end pose and hold does not slow the phase down",
+          "[nlp][timing]") {
+  // One pick/place pair, 10 steps per phase, 5 cm steps along x.
+  nlp::SkeletonSpec spec;
+  spec.p_WA0 = {0.0, 0.0};
+  spec.steps = {10, 10};
+  nlp::TrajectoryValues v;
+  for (int s = 1; s <= 20; ++s) {  // each phase's last step repeats the one before (the hold)
+    const int moves = std::min(s, 9) + (s > 10 ? std::min(s, 19) - 10 : 0);
+    v.agent.push_back({0.05 * moves, 0.0});
+  }
+  v.grasps = {Vec2(0.1, 0.0)};
+  v.places = {Vec2(0.5, 0.0)};
+  NlpOptions o;
+  o.margin_m = clearance::kComfortM;
+  const auto duration = [&](const std::vector<double>& margins) {
+    spec.step_margins = margins;
+    const auto phases = nlp::to_phases(spec, v, o);
+    return phases[0].path.back().t - phases[0].path.front().t;
+  };
+  std::vector<double> comfort(20, clearance::kComfortM);
+  std::vector<double> pose = comfort, moving = comfort;
+  pose[8] = pose[9] = clearance::kNarrowM;  // the transit's hold and pick
+  moving[4] = clearance::kNarrowM;          // a step on the way
+  CHECK(duration(pose) == Approx(duration(comfort)));
+  CHECK(duration(moving) > 2.0 * duration(comfort));
+}
+
 TEST_CASE("use_grasp: a transfer of 28 m, more steps than the old bound of 200 per phase",
           "[nlp][use_grasp]") {
   Scene s = corridor_scene(30.0);
