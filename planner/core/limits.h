@@ -41,9 +41,11 @@ inline constexpr std::size_t kMaxCompoundParts = 256;
 inline constexpr std::size_t kMaxObstacles = 100000;
 /// |t| of a plan waypoint (s).
 inline constexpr double kMaxTime = 1e9;
-/// Longest plan (last waypoint time minus the first) the replay accepts (s): 240,000 physics steps
-/// of 1/240 s, about a minute of replay. RMP's plan of Maze3 (10 phases) lasts 31 s, Tunnel 19 s.
-inline constexpr double kMaxPlanDuration = 1000.0;
+/// Longest plan (last waypoint time minus the first) the replay accepts (s): 864,000 physics steps
+/// of 1/240 s, about 16 s of replay (83,000 steps take 1.5 s). RMP's plan of Maze3 (10 phases) lasts
+/// 31 s, Tunnel 19 s; a one-grasp transfer of 100 m through a 40 x 40 maze's narrow corridors, at
+/// their quarter speed, 1,100 s (1000 s, the bound before, refused it).
+inline constexpr double kMaxPlanDuration = 3600.0;
 /// Longest wall-clock limit of a command (s), about 116 days: longer limits (`--time-limit 1e308`) are
 /// cut to this one, since converting them to clock ticks would overflow.
 inline constexpr double kMaxTimeLimit = 1e7;

@@ -140,7 +140,7 @@ TEST_CASE("replay refuses bad input with exit 2 and a precise message", "[sim][c
     write_case(dir, longer);
     r = replay_cmd(dir, "plan.json");
     CHECK(r.code == 2);
-    CHECK_THAT(r.err, Contains("plan.json: phases[") && Contains("a plan may last at most 1000.0 s"));
+    CHECK_THAT(r.err, Contains("plan.json: phases[") && Contains("a plan may last at most 3600.0 s"));
   }
   SECTION("two waypoints of a phase at the same time are refused at load, naming the file") {
     // The replay refused them too, but as "plan: phases[0].path[1].t: ...", without the file.

@@ -245,7 +245,7 @@ TEST_CASE("a plan longer than the replay's limit is refused before stepping", "[
   plan.phases.back().path.push_back(plan.phases.back().path.back());
   plan.phases.back().path.back().t = 1e4;
   REQUIRE_THROWS_WITH(sim::replay(make_scene(), plan),
-                      Catch::Contains("plan: phases: the plan lasts") && Catch::Contains("more than the 1000"));
+                      Catch::Contains("plan: phases: the plan lasts") && Catch::Contains("more than the 3600"));
 }
 
 namespace {

@@ -130,7 +130,7 @@ TEST_CASE("waypoints are in range and a plan lasts at most the stated duration",
                              "1000000000.0]"));
   CHECK_THAT(error_of(sample_text_with("[2.0,0.0,0.0]", "[1e4,0.0,0.0]")),
              Catch::Contains("p.json: phases[3].path[1][0]: t = 10000.0 s is 10000.0 s after the first waypoint; a "
-                             "plan may last at most 1000.0 s"));
+                             "plan may last at most 3600.0 s"));
   CHECK_NOTHROW(parse_plan_text(sample_text_with("[2.0,0.0,0.0]", "[999.0,0.0,0.0]"), "p.json"));
 }
 
