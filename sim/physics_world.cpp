@@ -388,7 +388,7 @@ ContactSummary PhysicsWorld::contacts(const Vec2& target_WA) const {
     if (agent && held) continue;  // the carried body's contact with its carrier is internal
     // The body driven by the plan: the agent, or a movable while grasped (it moves with the agent).
     const bool driven = agent || held;
-    // m_normalWorldOnB points from B towards A; "into" points from the driven body into the other one.
+    // Which of the manifold's two bodies the plan drives (if either).
     const bool driven_is_a = agent ? ra == kAgent : ra == kObject;
     double planned = -1.0;  // the driven body's depth where the plan wants it; < 0: not computed yet
     for (int k = 0; k < man->getNumContacts(); ++k) {
