@@ -111,12 +111,10 @@ nlp::TrajectoryResult solve_in_windows(const Problem& problem, nlp::SkeletonSpec
   // the margin they keep. (Generality dev maze 22: the anchored pick 6.6 mm from a wall failed every
   // window at the 13 mm margin, 20 use_grasps in a row.)
   if (spec.step_margins.empty()) spec.step_margins.assign(static_cast<size_t>(n), options.margin_m);
-  for (int end = 0, j = 0; j < static_cast<int>(spec.steps.size()); ++j) {
-    end += spec.steps[static_cast<size_t>(j)];
-    for (int s = std::max(end - 1, 1); s <= end; ++s)
+  for (int s = 1; s <= n; ++s)
+    if (spec.ends_phase(s))
       spec.step_margins[static_cast<size_t>(s - 1)] =
           std::min(spec.step_margins[static_cast<size_t>(s - 1)], options.min_margin_m);
-  }
   nlp::TrajectoryResult out;
   out.values = guess;
   std::string failed;  // the last window that neither converged nor ended feasible

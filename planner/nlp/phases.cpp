@@ -165,9 +165,9 @@ std::vector<Phase> to_phases(const SkeletonSpec& spec, const TrajectoryValues& v
     double longest = 0.0, margin = options.margin_m;
     for (int s = s0; s <= s1; ++s) {
       longest = std::max(longest, (x[static_cast<size_t>(s)] - x[static_cast<size_t>(s - 1)]).norm());
-      // The pose the phase ends at and its hold (the last two steps) are where the agent stops: a
-      // narrow margin kept there only (solve_in_windows) does not slow the whole phase down.
-      const bool moving = s < s1 - 1 || s1 - s0 < 2;
+      // The pose the phase ends at and its hold are where the agent stops: a narrow margin kept
+      // there only (solve_in_windows) does not slow the whole phase down.
+      const bool moving = !spec.ends_phase(s) || s1 - s0 < 2;
       if (!spec.step_margins.empty() && moving)
         margin = std::min(margin, spec.step_margins[static_cast<size_t>(s - 1)]);
     }

@@ -624,6 +624,15 @@ int SkeletonSpec::total_steps() const {
   return n;
 }
 
+bool SkeletonSpec::ends_phase(int s) const {
+  int end = 0;
+  for (int k : steps) {
+    end += k;
+    if (s <= end) return s >= end - 1;
+  }
+  return false;
+}
+
 double max_violation(const Problem& problem, const SkeletonSpec& spec, const TrajectoryValues& values,
                      const NlpOptions& options) {
   SkeletonSpec full = spec;

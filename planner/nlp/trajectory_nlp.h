@@ -51,6 +51,9 @@ struct SkeletonSpec final {
   int window_last = 0;
   [[nodiscard]] int pairs() const { return static_cast<int>(place_regions.size()); }
   [[nodiscard]] int total_steps() const;
+  /// True iff step s (1-based) is one of the last two of its phase: the zero-velocity hold and the
+  /// pose the phase ends at (the pick or the place), fixed by the grasp and placement.
+  [[nodiscard]] bool ends_phase(int s) const;
 };
 
 /// A point of the NLP's variable space (also the initial guess).
