@@ -16,7 +16,11 @@ namespace {
 constexpr double kPlaceSideM = 0.004;  ///< shortcuts and re-solves place within this square round the plan's rest (m)
 constexpr double kFloodCellM = 0.025;  ///< carry_reachable cells (m)
 constexpr int kFloodCells = 1000000;   ///< carry_reachable cells visited at most (a 20 x 20 m scene has 640000)
-constexpr int kTriesPerStep = 2;       ///< shortcut NLPs tried per step, farthest first
+constexpr int kTriesPerStep = 2;       ///< shortcuts tried per step that ran NLPs, farthest first
+/// shortcuts tried per step in all: those that fail before any NLP (no placement, no seed path:
+/// tenths of a second) do not count as tries, up to this many
+constexpr int kAttemptsPerStep = 8;
+constexpr int kRounds = 3;  ///< shorten() passes over the plan, each over the shorter plan of the one before
 
 Vec2 at(const Waypoint& w) { return {w.x, w.y}; }
 
@@ -50,12 +54,6 @@ std::vector<PlanStep> plan_steps(const Plan& plan) {
 
 namespace {
 
-/// A shortcut to try: carry the object from the chain's end to the end of step `to` with `grasp`.
-struct Shortcut final {
-  int to = -1;
-  Vec2 grasp{0.0, 0.0};
-};
-
 /// A shortcut tried from step `from`; `careful`: solved with careful() options.
 struct Key final {
   int from = -1;
@@ -67,30 +65,38 @@ struct Key final {
   }
 };
 
+/// A shortcut use_grasp could not solve: to the step end `end` with `grasp`, carefully or not. From
+/// an earlier step (or in an earlier round) it fails again: shorten()'s rounds share these.
+struct FailedShortcut final {
+  Vec2 end{0.0, 0.0};
+  Vec2 grasp{0.0, 0.0};
+  bool careful = false;
+};
+
+/// Two step ends of shorten()'s rounds are the same if closer than this (m): a re-solved step rests
+/// within kPlaceSideM of the plan's.
+constexpr double kSameEndM = 0.005;
+
 bool contains(const std::vector<Key>& keys, const Key& key) {
   return std::any_of(keys.begin(), keys.end(), [&](const Key& k) { return k == key; });
 }
 
-/// The farthest later step end (index into `steps`, > i) the flood from `from` reaches with grasp
-/// p_OA at `clearance` (m), -1 if none.
-int farthest(const Problem& problem, const std::vector<PlanStep>& steps, int i, const Vec2& from, const Vec2& p_OA,
-             double clearance, Deadline deadline) {
+/// The later step ends (indices into `steps`, > i) the flood from `from` reaches with grasp p_OA at
+/// `clearance` (m), farthest first; empty if none.
+std::vector<int> reached_ends(const Problem& problem, const std::vector<PlanStep>& steps, int i, const Vec2& from,
+                              const Vec2& p_OA, double clearance, Deadline deadline) {
   const int n = static_cast<int>(steps.size());
   std::vector<Vec2> ends;
   for (int j = i + 1; j < n; ++j) ends.push_back(steps[static_cast<size_t>(j)].end.p_WO);
   const auto reach = carry_reachable(problem, from, p_OA, ends, clearance, kFloodCellM, kFloodCells, deadline);
+  std::vector<int> out;
   for (int j = n - 1; j > i; --j)
-    if (reach[static_cast<size_t>(j - i - 1)]) return j;
-  return -1;
+    if (reach[static_cast<size_t>(j - i - 1)]) out.push_back(j);
+  return out;
 }
 
-/// The shortcuts from step i (object and agent at `from`), in the order to try them. Per grasp (the
-/// step's own first, then `anchors`) that the agent may walk to, the farthest later step end its
-/// flood reaches at NlpOptions::min_margin_m on 2.5 cm cells (what a grid seed path would find), by
-/// distance, farthest first (the own grasp first among equals). Before them, if a flood with the
-/// test relaxed by a cell's half diagonal (a passage the seed path's finer grids may still thread)
-/// reaches farther than any of those, its farthest: a long shot worth one try. Grasps that reach
-/// no later end are left out.
+}  // namespace
+
 std::vector<Shortcut> shortcuts_from(const Problem& problem, const std::vector<PlanStep>& steps, int i,
                                      const Config& from, const std::vector<Vec2>& anchors, const NlpOptions& nlp,
                                      Deadline deadline) {
@@ -101,17 +107,19 @@ std::vector<Shortcut> shortcuts_from(const Problem& problem, const std::vector<P
   std::vector<Shortcut> out;
   Shortcut long_shot;
   for (size_t g = 0; g < grasps.size(); ++g) {
-    const int loose = farthest(problem, steps, i, from.p_WO, grasps[g], relaxed, deadline);
-    if (loose < 0) continue;
+    const auto loose = reached_ends(problem, steps, i, from.p_WO, grasps[g], relaxed, deadline);
+    if (loose.empty()) continue;
     if (g > 0 && !walks_nearby(problem, from, grasps[g], nlp, deadline)) continue;
-    if (loose > long_shot.to) long_shot = {loose, grasps[g]};
-    const int strict = farthest(problem, steps, i, from.p_WO, grasps[g], nlp.min_margin_m, deadline);
-    if (strict >= 0) out.push_back({strict, grasps[g]});
+    if (loose.front() > long_shot.to) long_shot = {loose.front(), grasps[g]};
+    for (int j : reached_ends(problem, steps, i, from.p_WO, grasps[g], nlp.min_margin_m, deadline))
+      out.push_back({j, grasps[g]});
   }
   std::stable_sort(out.begin(), out.end(), [](const Shortcut& a, const Shortcut& b) { return a.to > b.to; });
   if (long_shot.to > (out.empty() ? -1 : out.front().to)) out.insert(out.begin(), long_shot);
   return out;
 }
+
+namespace {
 
 /// shorten()'s passes: each builds a chain of segments from the start; a shortcut that the replay
 /// refused is solved carefully in the next pass, and banned if refused again (or at once if the
@@ -120,10 +128,10 @@ class Shortener final {
  public:
   Shortener(const Problem& problem, const std::vector<Vec2>& anchors, const NlpOptions& nlp,
             const PlannerOptions& options, Deadline budget_end, Deadline deadline, Clock::time_point t0,
-            std::vector<PlanStep> steps)
+            std::vector<PlanStep> steps, std::vector<FailedShortcut>& failed)
       : problem_(problem), anchors_(anchors), nlp_(nlp), attempt_(nlp), options_(options), budget_end_(budget_end),
         deadline_(deadline), t0_(t0), steps_(std::move(steps)), n_(static_cast<int>(steps_.size())),
-        goal_(goal_target(*problem.scene)) {
+        goal_(goal_target(*problem.scene)), failed_(failed) {
     attempt_.restarts = 2;  // the second with 0.6 times the step after a corner cut (use_grasp)
     careful_ = careful(attempt_);
     // A shortcut started before budget_end may finish within as long again (a long transfer's NLP
@@ -211,36 +219,42 @@ class Shortener final {
     const bool retry = std::any_of(refused_.begin(), refused_.end(), [&](const Key& k) { return k.from == i; }) ||
                        std::any_of(solved_.begin(), solved_.end(), [&](const auto& s) { return same(std::get<1>(s), from); });
     if (i + 1 >= n_ || (late && !retry) || Clock::now() >= attempt_end_) return std::nullopt;
-    int tries = 0;
+    int tries = 0, attempts = 0;
     const auto cands = shortcuts_from(problem_, steps_, i, from, anchors_, nlp_, late ? attempt_end_ : budget_end_);
+    if (options_.verbose)
+      trace(true, t0_, "shortcut",
+            "step " + std::to_string(i) + " of " + std::to_string(n_) + ": " + std::to_string(cands.size()) +
+                " candidates" + (cands.empty() ? "" : ", the farthest to the end of step " + std::to_string(cands.front().to)));
     for (const Shortcut& sc : cands) {
-      if (tries >= kTriesPerStep || Clock::now() >= attempt_end_) break;
+      if (tries >= kTriesPerStep || attempts >= kAttemptsPerStep || Clock::now() >= attempt_end_) break;
       Key key{i, sc};
       key.careful = contains(refused_, key);
       if (contains(banned_, key) || (!key.careful && Clock::now() >= budget_end_ && !cached(key, from))) continue;
       // A shortcut to the same end with the same grasp that failed from an earlier step fails again.
-      if (std::any_of(failed_.begin(), failed_.end(), [&](const Key& f) {
-            return f.shortcut.to == sc.to && f.shortcut.grasp == sc.grasp && f.careful == key.careful;
+      const Vec2 o = steps_[static_cast<size_t>(sc.to)].end.p_WO;
+      if (std::any_of(failed_.begin(), failed_.end(), [&](const FailedShortcut& f) {
+            return (f.end - o).norm() < kSameEndM && f.grasp == sc.grasp && f.careful == key.careful;
           }))
         continue;
       // The agent must walk on from the new grasp to the next one.
-      const Vec2 o = steps_[static_cast<size_t>(sc.to)].end.p_WO;
       if (sc.to + 1 < n_ &&
           !walks_nearby(problem_, Config{o + sc.grasp, o}, steps_[static_cast<size_t>(sc.to + 1)].grasp, nlp_, budget_end_)) {
+        ++attempts;
         trace(options_.verbose, t0_, "shortcut",
               "step " + std::to_string(i) + " to the end of step " + std::to_string(sc.to) +
                   ": the agent could not walk on to the next grasp there");
         continue;
       }
-      ++tries;
+      ++attempts;
       Segment seg = solve(key, from, key.careful ? careful_ : attempt_, attempt_end_);
+      if (seg.nlp_solves > 0) ++tries;
       char line[240];
       std::snprintf(line, sizeof line, "step %d to the end of step %d with grasp (%.3f, %.3f)%s: %s (%d NLPs)", i,
                     sc.to, sc.grasp.x(), sc.grasp.y(), key.careful ? ", carefully" : "",
                     seg.success ? "solved" : seg.failure.c_str(), seg.nlp_solves);
       trace(options_.verbose, t0_, "shortcut", line);
       if (seg.success) return std::make_pair(std::move(seg), key);
-      failed_.push_back(key);
+      failed_.push_back({o, sc.grasp, key.careful});
     }
     return std::nullopt;
   }
@@ -291,7 +305,7 @@ class Shortener final {
   std::vector<Key> taken_;    ///< the shortcuts taken, over all passes
   std::vector<Key> banned_;
   std::vector<Key> refused_;  ///< refused by the replay once: solved carefully (the key without `careful`)
-  std::vector<Key> failed_;   ///< shortcuts use_grasp could not solve
+  std::vector<FailedShortcut>& failed_;  ///< shortcuts use_grasp could not solve, this round or before
   std::vector<std::tuple<Key, Config, Segment>> solved_;  ///< successful use_grasps, for later passes
 };
 
@@ -302,11 +316,17 @@ void shorten(const Problem& problem, const std::vector<Vec2>& anchors, const Nlp
              Clock::time_point t0) {
   const auto t_start = Clock::now();
   result.stats.regrasps_before_shortcut = result.plan.regrasps();
-  std::vector<PlanStep> steps = plan_steps(result.plan);
-  if (steps.size() >= 2) {
-    Shortener shortener(problem, anchors, nlp, options, budget_end, deadline, t0, std::move(steps));
+  // Rounds: a shorter plan has steps of its own (re-solved after its first shortcut, longer where a
+  // shortcut was taken), from which further shortcuts may start.
+  std::vector<FailedShortcut> failed;
+  for (int round = 0; round < kRounds; ++round) {
+    std::vector<PlanStep> steps = plan_steps(result.plan);
+    if (steps.size() < 2) break;
+    const int before = result.plan.regrasps();
+    Shortener shortener(problem, anchors, nlp, options, budget_end, deadline, t0, std::move(steps), failed);
     shortener.run(result);
     result.stats.nlp_solves += shortener.nlp_solves();
+    if (result.plan.regrasps() >= before || Clock::now() >= budget_end) break;
   }
   result.stats.shortcut_s += seconds_since(t_start);
 }

@@ -10,6 +10,8 @@
 
 using namespace regrasp;
 using regrasp::detail::plan_steps;
+using regrasp::detail::PlanStep;
+using regrasp::detail::shortcuts_from;
 using regrasp::test::Fixture;
 
 namespace {
@@ -53,6 +55,31 @@ TEST_CASE("plan_steps: each transfer with the transits before it, times from 0",
   CHECK(steps[1].phases.front().path.front().t == 0.0);
   CHECK(steps[1].phases.back().path.back().t == Approx(2.95));
   CHECK(plan_steps(Plan{{plan.phases[0]}}).empty());
+}
+
+TEST_CASE("shortcuts_from: every later step end the grasp carries the object to, farthest first",
+          "[planners][shortcut]") {
+  // basic: an open lower half; the agent (r 0.15) left of the cylinder (r 0.1) holds it at
+  // p_OA = (-0.25, 0). Step 2 ends on a post, where no object fits.
+  const Fixture f("test/basic");
+  const Vec2 grasp(-0.25, 0.0);
+  auto step = [&](const Vec2& p_WO) {
+    PlanStep s;
+    s.grasp = grasp;
+    s.end = Config{p_WO + grasp, p_WO};
+    return s;
+  };
+  const std::vector<PlanStep> steps{step({-0.1, -0.6}), step({0.1, -0.7}), step({0.5, -0.3}), step({0.3, -0.75})};
+  const Config from{Vec2(-0.25, -0.5), Vec2(0.0, -0.5)};
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  const auto c = shortcuts_from(f.problem(), steps, 0, from, {}, NlpOptions{}, deadline);
+  REQUIRE(c.size() == 2);  // the post's end is left out
+  CHECK(c[0].to == 3);     // the farthest first, then the nearer end in case it fails
+  CHECK(c[1].to == 1);
+  CHECK(c[0].grasp == grasp);
+  CHECK(c[1].grasp == grasp);
+  CHECK(shortcuts_from(f.problem(), steps, 2, Config{Vec2(0.05, -0.75), Vec2(0.3, -0.75)}, {}, NlpOptions{},
+                       deadline).size() == 1);  // from step 2: only step 3's end lies ahead
 }
 
 TEST_CASE("shortcut: the plan of a coarse map level shrinks to about the fewest regrasps, and replays",
