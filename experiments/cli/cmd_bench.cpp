@@ -1,4 +1,5 @@
 // `regrasp bench` (the experiment grid, resumable, sharded) and `regrasp bench-merge`.
+#include <algorithm>
 #include <unistd.h>
 
 #include <cstdlib>
@@ -229,8 +230,13 @@ void add_bench_merge_command(CLI::App& app, int& exit_code) {
       const auto s = read_settings(d);
       info.time_limit = std::max(info.time_limit, s.time_limit);
       info.total_s += s.total_s;
-      info.seed = s.seed;
     }
+    // The base seed (bench --seed S runs seeds S, S + 1, ...): the smallest of the merged runs, also
+    // of folders without bench.json.
+    if (!merged.empty())
+      info.seed = std::min_element(merged.begin(), merged.end(), [](const auto& a, const auto& b) {
+                    return a.spec.seed < b.spec.seed;
+                  })->spec.seed;
     info.command += " --out " + *out;
     info.date = now_iso();
     fs::create_directories(*out);

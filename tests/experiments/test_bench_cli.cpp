@@ -1,6 +1,7 @@
 // `regrasp bench` and `regrasp bench-merge` end to end, with a scripted worker (the runner's
 // behaviour, not the planners: the planners have their own tests), and `regrasp mazes` errors.
 #include <catch2/catch.hpp>
+#include <nlohmann/json.hpp>
 
 #include <cstdlib>
 #include <filesystem>
@@ -79,6 +80,12 @@ TEST_CASE("bench --shard slices merge into the same tables as one bench", "[benc
   CHECK(rows(slurp(d / "merged" / "table2.md")) == rows(slurp(d / "all" / "table2.md")));
   CHECK(slurp(d / "all" / "table1.md").find("| Maze1 (1) | **100.0** (1/1) / n/a | **0.0** (0/1) / n/a |") !=
         std::string::npos);
+  // A folder without bench.json (results.csv alone) merges too, and the base seed stays the runs'.
+  fs::create_directories(d / "bare");
+  fs::copy_file(d / "s1" / "results.csv", d / "bare" / "results.csv");
+  REQUIRE(sh(bin + " bench-merge " + (d / "s0").string() + " " + (d / "bare").string() + " --out " +
+             (d / "merged2").string() + " > /dev/null") == 0);
+  CHECK(nlohmann::json::parse(slurp(d / "merged2" / "bench.json")).value("seed", 0) == 1);
   // Resume: the same command again runs nothing new.
   REQUIRE(sh(common + (d / "all").string()) == 0);
   CHECK(regrasp::bench::read_results(d / "all" / "results.csv").size() == 6);
