@@ -245,7 +245,10 @@ class BlockerSearch final {
 
   /// Candidate centres for movable `b`: free of the walls and every other movable where it rests by
   /// parking_clearance_m, and as far from `route`'s swept footprint (agent disc, `moved` when held)
-  /// plus half the parking square; nearest to `b` first, parking_spacing_m apart.
+  /// plus half the parking square; nearest to `b` first along the grid (a 4-connected flood of the
+  /// centres where `b` fits, from where it rests: a place behind another movable is far or out of
+  /// reach, not near), parking_spacing_m apart. If the flood reaches no candidate (a passage
+  /// narrower than the grid resolves), by straight-line distance instead.
   std::vector<Vec2> parking_places(int b, const Plan& route, const std::string& moved) const {
     const MovableObject& m = scene_.movables[static_cast<size_t>(b)];
     const CollisionWorld resting = resting_world(scene_, m.name, state_.at);
@@ -261,13 +264,43 @@ class BlockerSearch final {
     const double off_route = opt_.parking_clearance_m + std::sqrt(2.0) * 0.5 * opt_.parking_goal_m;
     const Rect bounds = scene_.movable_center_bounds(m).shrunk(0.5 * opt_.parking_goal_m);
     const Vec2 from = state_.at.p_WM[static_cast<size_t>(b)];
-    std::vector<std::pair<double, Vec2>> free;
-    for (double y = bounds.lo.y(); y <= bounds.hi.y(); y += opt_.parking_step_m)
-      for (double x = bounds.lo.x(); x <= bounds.hi.x(); x += opt_.parking_step_m) {
-        const Vec2 p(x, y);
-        if (resting.object_free(p, opt_.parking_clearance_m) && keep_out.object_free(p, off_route))
-          free.emplace_back((p - from).norm(), p);
+    const double step = opt_.parking_step_m;
+    const int nx = std::max(1, static_cast<int>(std::floor((bounds.hi.x() - bounds.lo.x()) / step)) + 1);
+    const int ny = std::max(1, static_cast<int>(std::floor((bounds.hi.y() - bounds.lo.y()) / step)) + 1);
+    auto centre = [&](int i, int j) { return Vec2(bounds.lo.x() + i * step, bounds.lo.y() + j * step); };
+    std::vector<char> fits(static_cast<size_t>(nx) * ny), candidate(fits.size());
+    for (int j = 0; j < ny; ++j)
+      for (int i = 0; i < nx; ++i) {
+        const Vec2 p = centre(i, j);
+        const size_t k = static_cast<size_t>(j) * nx + i;
+        fits[k] = resting.object_free(p);
+        candidate[k] = fits[k] && resting.object_free(p, opt_.parking_clearance_m) && keep_out.object_free(p, off_route);
       }
+    // The flood: grid steps from the centre nearest to where b rests.
+    const int si = std::clamp(static_cast<int>(std::lround((from.x() - bounds.lo.x()) / step)), 0, nx - 1);
+    const int sj = std::clamp(static_cast<int>(std::lround((from.y() - bounds.lo.y()) / step)), 0, ny - 1);
+    std::vector<int> steps(fits.size(), -1);
+    std::vector<size_t> queue{static_cast<size_t>(sj) * nx + si};
+    steps[queue.front()] = 0;
+    for (size_t q = 0; q < queue.size(); ++q) {
+      const int i = static_cast<int>(queue[q] % nx), j = static_cast<int>(queue[q] / nx);
+      for (const auto& [di, dj] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
+        const int a = i + di, c = j + dj;
+        if (a < 0 || a >= nx || c < 0 || c >= ny) continue;
+        const size_t k = static_cast<size_t>(c) * nx + a;
+        if (steps[k] >= 0 || !fits[k]) continue;
+        steps[k] = steps[queue[q]] + 1;
+        queue.push_back(k);
+      }
+    }
+    std::vector<std::pair<double, Vec2>> reached, straight;
+    for (size_t k = 0; k < fits.size(); ++k) {
+      if (!candidate[k]) continue;
+      const Vec2 p = centre(static_cast<int>(k % nx), static_cast<int>(k / nx));
+      straight.emplace_back((p - from).norm(), p);
+      if (steps[k] >= 0) reached.emplace_back(steps[k] * step, p);
+    }
+    std::vector<std::pair<double, Vec2>>& free = reached.empty() ? straight : reached;
     std::stable_sort(free.begin(), free.end(), [](const auto& a, const auto& c) { return a.first < c.first; });
     std::vector<Vec2> out;
     for (const auto& [d, p] : free) {

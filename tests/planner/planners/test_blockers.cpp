@@ -88,6 +88,22 @@ TEST_CASE("two blockers in a corridor are both parked and the plan validates", "
   CHECK(v.validated);
 }
 
+TEST_CASE("a blocker is parked where it can go, not behind the target in a pocket", "[blockers]") {
+  // The straight-line nearest free places lie in the pocket past the target, which the blocker
+  // cannot pass; ranked by straight-line distance all three candidates were there (exhausted).
+  const Scene scene = test_scene("blocked_pocket");
+  const BlockerPlanResult b = with_blockers(scene);
+  INFO(b.result.message);
+  REQUIRE(b.result.solved());
+  CHECK(b.moved == std::vector<std::string>{"block"});
+  const Vec2 parked = b.final_arrangement.p_WM.at(0);
+  CHECK_FALSE((parked.x() > 0.0 && parked.x() < 0.4 && parked.y() < -0.1));  // not in the pocket
+  CHECK(scene.goal.contains(b.final_arrangement.p_WO));
+  const sim::Verdict v = sim::replay(scene, b.result.plan);
+  INFO(sim::describe(v));
+  CHECK(v.validated);
+}
+
 TEST_CASE("the blocker planner is deterministic for a seed", "[blockers][determinism]") {
   const Scene scene = test_scene("blocked_corridor_two");
   const BlockerPlanResult a = with_blockers(scene, 3), b = with_blockers(scene, 3);
