@@ -423,7 +423,7 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
         std::chrono::duration<double>(std::max({kMinShortcutS, seconds_since(t0),
                                                 kShortcutPerRegraspS * result.plan.regrasps()})));
     shorten(problem, plans->map.anchors, nlp, options_, std::min(termination.deadline, Clock::now() + budget),
-            termination.deadline, result, t0);
+            termination, result, t0);
   }
   result.stats.configurations = tree.size();
   result.stats.total_s = seconds_since(t0);

@@ -1,6 +1,7 @@
 #include "planners/shortcut.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -127,10 +128,10 @@ namespace {
 class Shortener final {
  public:
   Shortener(const Problem& problem, const std::vector<Vec2>& anchors, const NlpOptions& nlp,
-            const PlannerOptions& options, Deadline budget_end, Deadline deadline, Clock::time_point t0,
+            const PlannerOptions& options, Deadline budget_end, const Termination& termination, Clock::time_point t0,
             std::vector<PlanStep> steps, std::vector<FailedShortcut>& failed)
       : problem_(problem), anchors_(anchors), nlp_(nlp), attempt_(nlp), options_(options), budget_end_(budget_end),
-        deadline_(deadline), t0_(t0), steps_(std::move(steps)), n_(static_cast<int>(steps_.size())),
+        deadline_(termination.deadline), cancel_(termination.cancel), t0_(t0), steps_(std::move(steps)), n_(static_cast<int>(steps_.size())),
         goal_(goal_target(*problem.scene)), failed_(failed) {
     attempt_.restarts = 2;  // the second with 0.6 times the step after a corner cut (use_grasp)
     careful_ = careful(attempt_);
@@ -143,7 +144,8 @@ class Shortener final {
   /// Passes until one yields a shorter plan that complete() accepts into `result`, or none is left.
   void run(PlanResult& result) {
     // A pass after budget_end only retries a refused shortcut carefully.
-    for (int pass = 0; pass < kPasses && Clock::now() < (refused_.empty() ? budget_end_ : attempt_end_); ++pass) {
+    for (int pass = 0; pass < kPasses && Clock::now() < (refused_.empty() ? budget_end_ : attempt_end_) && !cancelled();
+         ++pass) {
       SearchTree chain({problem_.scene->agent_start, problem_.scene->object.start});
       tags_.assign(1, -1);
       const int end = build(chain);
@@ -173,6 +175,7 @@ class Shortener final {
   }
 
   int nlp_solves() const { return solves_; }
+  bool cancelled() const { return cancel_ != nullptr && cancel_->load(std::memory_order_relaxed); }
 
  private:
   static constexpr int kPasses = 3;
@@ -184,7 +187,7 @@ class Shortener final {
     int node = 0;
     bool original = true;  // the chain is the plan's own so far
     for (int i = 0; i < n_;) {
-      if (Clock::now() >= deadline_) return kNoShortcut;
+      if (Clock::now() >= deadline_ || cancelled()) return kNoShortcut;
       const PlanStep& s = steps_[static_cast<size_t>(i)];
       if (const auto seg = try_shortcuts(i, chain[node].config)) {
         node = add(chain, node, seg->first, static_cast<int>(taken_.size()));
@@ -218,7 +221,7 @@ class Shortener final {
     const bool late = Clock::now() >= budget_end_;
     const bool retry = std::any_of(refused_.begin(), refused_.end(), [&](const Key& k) { return k.from == i; }) ||
                        std::any_of(solved_.begin(), solved_.end(), [&](const auto& s) { return same(std::get<1>(s), from); });
-    if (i + 1 >= n_ || (late && !retry) || Clock::now() >= attempt_end_) return std::nullopt;
+    if (i + 1 >= n_ || (late && !retry) || Clock::now() >= attempt_end_ || cancelled()) return std::nullopt;
     int tries = 0, attempts = 0;
     const auto cands = shortcuts_from(problem_, steps_, i, from, anchors_, nlp_, late ? attempt_end_ : budget_end_);
     if (options_.verbose)
@@ -226,7 +229,7 @@ class Shortener final {
             "step " + std::to_string(i) + " of " + std::to_string(n_) + ": " + std::to_string(cands.size()) +
                 " candidates" + (cands.empty() ? "" : ", the farthest to the end of step " + std::to_string(cands.front().to)));
     for (const Shortcut& sc : cands) {
-      if (tries >= kTriesPerStep || attempts >= kAttemptsPerStep || Clock::now() >= attempt_end_) break;
+      if (tries >= kTriesPerStep || attempts >= kAttemptsPerStep || Clock::now() >= attempt_end_ || cancelled()) break;
       Key key{i, sc};
       key.careful = contains(refused_, key);
       if (contains(banned_, key) || (!key.careful && Clock::now() >= budget_end_ && !cached(key, from))) continue;
@@ -295,6 +298,7 @@ class Shortener final {
   NlpOptions attempt_, careful_;
   const PlannerOptions& options_;
   Deadline budget_end_, deadline_, attempt_end_;
+  const std::atomic<bool>* cancel_;  ///< Termination::cancel (may be null)
   Clock::time_point t0_;
   std::vector<PlanStep> steps_;
   int n_;
@@ -312,7 +316,7 @@ class Shortener final {
 }  // namespace
 
 void shorten(const Problem& problem, const std::vector<Vec2>& anchors, const NlpOptions& nlp,
-             const PlannerOptions& options, Deadline budget_end, Deadline deadline, PlanResult& result,
+             const PlannerOptions& options, Deadline budget_end, const Termination& termination, PlanResult& result,
              Clock::time_point t0) {
   const auto t_start = Clock::now();
   result.stats.regrasps_before_shortcut = result.plan.regrasps();
@@ -323,10 +327,10 @@ void shorten(const Problem& problem, const std::vector<Vec2>& anchors, const Nlp
     std::vector<PlanStep> steps = plan_steps(result.plan);
     if (steps.size() < 2) break;
     const int before = result.plan.regrasps();
-    Shortener shortener(problem, anchors, nlp, options, budget_end, deadline, t0, std::move(steps), failed);
+    Shortener shortener(problem, anchors, nlp, options, budget_end, termination, t0, std::move(steps), failed);
     shortener.run(result);
     result.stats.nlp_solves += shortener.nlp_solves();
-    if (result.plan.regrasps() >= before || Clock::now() >= budget_end) break;
+    if (result.plan.regrasps() >= before || Clock::now() >= budget_end || shortener.cancelled()) break;
   }
   result.stats.shortcut_s += seconds_since(t_start);
 }

@@ -61,11 +61,12 @@ struct Shortcut final {
 /// round, each reusing the segments of the one before. A round that shortened the plan is followed
 /// by another (at most three rounds) while `budget_end` is ahead. Shortcuts start until
 /// `budget_end` (careful retries, and those an earlier pass solved, until as long again after it)
-/// and may run as long again, never past `deadline`; re-solves and the validation go on to
-/// `deadline`. By then `result` holds its own plan or the shortest one validated.
+/// and may run as long again, never past termination.deadline; re-solves and the validation go on
+/// to it. Once termination.cancel reads true, no further shortcut, re-solve or pass starts (one under
+/// way finishes). By then `result` holds its own plan or the shortest one validated.
 /// Sets result.stats.regrasps_before_shortcut, adds the NLP solves, and the time to shortcut_s.
 void shorten(const Problem& problem, const std::vector<Vec2>& anchors, const NlpOptions& nlp,
              const PlannerOptions& options, Deadline budget_end,
-             Deadline deadline, PlanResult& result, Clock::time_point t0);
+             const Termination& termination, PlanResult& result, Clock::time_point t0);
 
 }  // namespace regrasp::detail

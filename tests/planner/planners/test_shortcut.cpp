@@ -2,6 +2,7 @@
 // scene whose first map level regrasps where one grasp carries the object on.
 #include <catch2/catch.hpp>
 
+#include <atomic>
 #include <filesystem>
 
 #include "fixture.h"
@@ -112,4 +113,24 @@ TEST_CASE("shortcut: a shorter plan the replay refuses is not returned", "[plann
   CHECK(r.stats.regrasps == r.stats.regrasps_before_shortcut);
   CHECK(r.plan.regrasps() == r.stats.regrasps);
   CHECK(r.stats.failures[static_cast<size_t>(FailureCause::kReplayRejected)] >= 1);
+}
+
+TEST_CASE("shortcut: a cancel once the search's plan is accepted starts no shortcut", "[planners][shortcut]") {
+  const Fixture f = serpentine();
+  std::atomic<bool> cancel{false};
+  int calls = 0;
+  PlannerOptions o;
+  o.seed = 1;
+  o.validate = [&](const Scene& scene, const Plan& plan) {  // the user cancels while the first plan replays
+    ++calls;
+    cancel = true;
+    return sim::plan_validator()(scene, plan);
+  };
+  Termination t = Termination::after(45.0);
+  t.cancel = &cancel;
+  const PlanResult r = make_planner("rmp", o)->solve(f.problem(), t);
+  REQUIRE(r.solved());  // the accepted plan is kept
+  CHECK(calls == 1);    // no shortened plan was offered to the validation
+  CHECK(r.stats.regrasps == r.stats.regrasps_before_shortcut);
+  CHECK(r.stats.regrasps >= 20);
 }
