@@ -228,7 +228,7 @@ class BlockerSearch final {
   /// Moves movable `b` to one of its parking places off `route`, nearest first.
   bool park(int b, const Plan& route, const std::string& moved, int depth, const std::set<std::string>& pinned) {
     const MovableObject& m = scene_.movables[static_cast<size_t>(b)];
-    const std::vector<Vec2> places = parking_places(b, route, moved);
+    const std::vector<Vec2> places = parking_places(b, route, moved, pinned);
     if (places.empty()) trace("park", m.name + ": no parking place off the route");
     const double h = 0.5 * opt_.parking_goal_m;
     for (const Vec2& p : places) {
@@ -246,12 +246,16 @@ class BlockerSearch final {
   /// Candidate centres for movable `b`: free of the walls and every other movable where it rests by
   /// parking_clearance_m, and as far from `route`'s swept footprint (agent disc, `moved` when held)
   /// plus half the parking square; nearest to `b` first along the grid (a 4-connected flood of the
-  /// centres where `b` fits, from where it rests: a place behind another movable is far or out of
-  /// reach, not near), parking_spacing_m apart. If the flood reaches no candidate (a passage
-  /// narrower than the grid resolves), by straight-line distance instead.
-  std::vector<Vec2> parking_places(int b, const Plan& route, const std::string& moved) const {
+  /// centres where `b` fits among the walls and the `pinned` movables, from where it rests: a place
+  /// behind a movable that must stay is out of reach, one behind a movable that may be moved first
+  /// is not), parking_spacing_m apart. If the flood reaches no candidate (a passage narrower than
+  /// the grid resolves), by straight-line distance instead.
+  std::vector<Vec2> parking_places(int b, const Plan& route, const std::string& moved,
+                                   const std::set<std::string>& pinned) const {
     const MovableObject& m = scene_.movables[static_cast<size_t>(b)];
     const CollisionWorld resting = resting_world(scene_, m.name, state_.at);
+    const Scene walls_scene = subscene(m.name, scene_.goal, true, pinned);  // walls and pinned movables
+    const CollisionWorld walls(walls_scene);
     Scene swept = single_object_scene(scene_, m.name, state_.at);
     swept.obstacles.clear();
     const MovableObject* carried = scene_.find_movable(moved);
@@ -273,7 +277,7 @@ class BlockerSearch final {
       for (int i = 0; i < nx; ++i) {
         const Vec2 p = centre(i, j);
         const size_t k = static_cast<size_t>(j) * nx + i;
-        fits[k] = resting.object_free(p);
+        fits[k] = walls.object_free(p);
         candidate[k] = fits[k] && resting.object_free(p, opt_.parking_clearance_m) && keep_out.object_free(p, off_route);
       }
     // The flood: grid steps from the centre nearest to where b rests.
