@@ -39,6 +39,26 @@ void along_route(const Plan& plan, const std::string& moved, double sample_m, Vi
   }
 }
 
+/// Grid steps (4-connected) from cell (si, sj) of an nx x ny grid (row-major, y rows) to every cell
+/// reachable through cells with `open` set; -1 where unreachable. The start counts as open.
+std::vector<int> flood_steps(const std::vector<char>& open, int nx, int ny, int si, int sj) {
+  std::vector<int> steps(open.size(), -1);
+  std::vector<size_t> queue{static_cast<size_t>(sj) * nx + si};
+  steps[queue.front()] = 0;
+  for (size_t q = 0; q < queue.size(); ++q) {
+    const int i = static_cast<int>(queue[q] % nx), j = static_cast<int>(queue[q] / nx);
+    for (const auto& [di, dj] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
+      const int a = i + di, c = j + dj;
+      if (a < 0 || a >= nx || c < 0 || c >= ny) continue;
+      const size_t k = static_cast<size_t>(c) * nx + a;
+      if (steps[k] >= 0 || !open[k]) continue;
+      steps[k] = steps[queue[q]] + 1;
+      queue.push_back(k);
+    }
+  }
+  return steps;
+}
+
 int movable_index(const Scene& scene, const std::string& name) {
   for (size_t i = 0; i < scene.movables.size(); ++i)
     if (scene.movables[i].name == name) return static_cast<int>(i);
@@ -280,23 +300,10 @@ class BlockerSearch final {
         fits[k] = walls.object_free(p);
         candidate[k] = fits[k] && resting.object_free(p, opt_.parking_clearance_m) && keep_out.object_free(p, off_route);
       }
-    // The flood: grid steps from the centre nearest to where b rests.
+    // The flood from the centre nearest to where b rests.
     const int si = std::clamp(static_cast<int>(std::lround((from.x() - bounds.lo.x()) / step)), 0, nx - 1);
     const int sj = std::clamp(static_cast<int>(std::lround((from.y() - bounds.lo.y()) / step)), 0, ny - 1);
-    std::vector<int> steps(fits.size(), -1);
-    std::vector<size_t> queue{static_cast<size_t>(sj) * nx + si};
-    steps[queue.front()] = 0;
-    for (size_t q = 0; q < queue.size(); ++q) {
-      const int i = static_cast<int>(queue[q] % nx), j = static_cast<int>(queue[q] / nx);
-      for (const auto& [di, dj] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
-        const int a = i + di, c = j + dj;
-        if (a < 0 || a >= nx || c < 0 || c >= ny) continue;
-        const size_t k = static_cast<size_t>(c) * nx + a;
-        if (steps[k] >= 0 || !fits[k]) continue;
-        steps[k] = steps[queue[q]] + 1;
-        queue.push_back(k);
-      }
-    }
+    const std::vector<int> steps = flood_steps(fits, nx, ny, si, sj);
     std::vector<std::pair<double, Vec2>> reached, straight;
     for (size_t k = 0; k < fits.size(); ++k) {
       if (!candidate[k]) continue;
