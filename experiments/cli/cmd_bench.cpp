@@ -1,7 +1,7 @@
 // `regrasp bench` (the experiment grid, resumable, sharded) and `regrasp bench-merge`.
-#include <algorithm>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <ctime>
 #include <fstream>

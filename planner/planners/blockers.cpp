@@ -9,6 +9,7 @@
 
 #include "collision/collision_world.h"
 #include "collision/esdf.h"
+#include "planners/object_reachability.h"
 #include "planners/planner_util.h"
 
 namespace regrasp {
@@ -37,26 +38,6 @@ void along_route(const Plan& plan, const std::string& moved, double sample_m, Vi
       for (int k = i == 0 ? n : 1; k <= n; ++k) visit(a + (b - a) * (static_cast<double>(k) / n), held, grasp);
     }
   }
-}
-
-/// Grid steps (4-connected) from cell (si, sj) of an nx x ny grid (row-major, y rows) to every cell
-/// reachable through cells with `open` set; -1 where unreachable. The start counts as open.
-std::vector<int> flood_steps(const std::vector<char>& open, int nx, int ny, int si, int sj) {
-  std::vector<int> steps(open.size(), -1);
-  std::vector<size_t> queue{static_cast<size_t>(sj) * nx + si};
-  steps[queue.front()] = 0;
-  for (size_t q = 0; q < queue.size(); ++q) {
-    const int i = static_cast<int>(queue[q] % nx), j = static_cast<int>(queue[q] / nx);
-    for (const auto& [di, dj] : {std::pair{1, 0}, std::pair{-1, 0}, std::pair{0, 1}, std::pair{0, -1}}) {
-      const int a = i + di, c = j + dj;
-      if (a < 0 || a >= nx || c < 0 || c >= ny) continue;
-      const size_t k = static_cast<size_t>(c) * nx + a;
-      if (steps[k] >= 0 || !open[k]) continue;
-      steps[k] = steps[queue[q]] + 1;
-      queue.push_back(k);
-    }
-  }
-  return steps;
 }
 
 int movable_index(const Scene& scene, const std::string& name) {
@@ -265,11 +246,11 @@ class BlockerSearch final {
 
   /// Candidate centres for movable `b`: free of the walls and every other movable where it rests by
   /// parking_clearance_m, and as far from `route`'s swept footprint (agent disc, `moved` when held)
-  /// plus half the parking square; nearest to `b` first along the grid (a 4-connected flood of the
-  /// centres where `b` fits among the walls and the `pinned` movables, from where it rests: a place
-  /// behind a movable that must stay is out of reach, one behind a movable that may be moved first
-  /// is not), parking_spacing_m apart. If the flood reaches no candidate (a passage narrower than
-  /// the grid resolves), by straight-line distance instead.
+  /// plus half the parking square; nearest to `b` first along the grid (ObjectReachability's
+  /// distance over the centres where `b` fits among the walls and the `pinned` movables, from where
+  /// it rests: a place behind a movable that must stay is out of reach, one behind a movable that
+  /// may be moved first is not), parking_spacing_m apart. If that reaches no candidate (a passage
+  /// narrower than the grid resolves), by straight-line distance instead.
   std::vector<Vec2> parking_places(int b, const Plan& route, const std::string& moved,
                                    const std::set<std::string>& pinned) const {
     const MovableObject& m = scene_.movables[static_cast<size_t>(b)];
@@ -288,29 +269,18 @@ class BlockerSearch final {
     const double off_route = opt_.parking_clearance_m + std::sqrt(2.0) * 0.5 * opt_.parking_goal_m;
     const Rect bounds = scene_.movable_center_bounds(m).shrunk(0.5 * opt_.parking_goal_m);
     const Vec2 from = state_.at.p_WM[static_cast<size_t>(b)];
+    // Grid distance from where b rests, among the walls and the pinned movables only.
     const double step = opt_.parking_step_m;
-    const int nx = std::max(1, static_cast<int>(std::floor((bounds.hi.x() - bounds.lo.x()) / step)) + 1);
-    const int ny = std::max(1, static_cast<int>(std::floor((bounds.hi.y() - bounds.lo.y()) / step)) + 1);
-    auto centre = [&](int i, int j) { return Vec2(bounds.lo.x() + i * step, bounds.lo.y() + j * step); };
-    std::vector<char> fits(static_cast<size_t>(nx) * ny), candidate(fits.size());
-    for (int j = 0; j < ny; ++j)
-      for (int i = 0; i < nx; ++i) {
-        const Vec2 p = centre(i, j);
-        const size_t k = static_cast<size_t>(j) * nx + i;
-        fits[k] = walls.object_free(p);
-        candidate[k] = fits[k] && resting.object_free(p, opt_.parking_clearance_m) && keep_out.object_free(p, off_route);
-      }
-    // The flood from the centre nearest to where b rests.
-    const int si = std::clamp(static_cast<int>(std::lround((from.x() - bounds.lo.x()) / step)), 0, nx - 1);
-    const int sj = std::clamp(static_cast<int>(std::lround((from.y() - bounds.lo.y()) / step)), 0, ny - 1);
-    const std::vector<int> steps = flood_steps(fits, nx, ny, si, sj);
+    ObjectReachability reach(walls, step);
+    reach.distances_to(Rect{from - Vec2(step, step), from + Vec2(step, step)});
     std::vector<std::pair<double, Vec2>> reached, straight;
-    for (size_t k = 0; k < fits.size(); ++k) {
-      if (!candidate[k]) continue;
-      const Vec2 p = centre(static_cast<int>(k % nx), static_cast<int>(k / nx));
-      straight.emplace_back((p - from).norm(), p);
-      if (steps[k] >= 0) reached.emplace_back(steps[k] * step, p);
-    }
+    for (double y = bounds.lo.y(); y <= bounds.hi.y(); y += step)
+      for (double x = bounds.lo.x(); x <= bounds.hi.x(); x += step) {
+        const Vec2 p(x, y);
+        if (!resting.object_free(p, opt_.parking_clearance_m) || !keep_out.object_free(p, off_route)) continue;
+        straight.emplace_back((p - from).norm(), p);
+        if (const double d = reach.distance_to_goal(p); std::isfinite(d)) reached.emplace_back(d, p);
+      }
     std::vector<std::pair<double, Vec2>>& free = reached.empty() ? straight : reached;
     std::stable_sort(free.begin(), free.end(), [](const auto& a, const auto& c) { return a.first < c.first; });
     std::vector<Vec2> out;

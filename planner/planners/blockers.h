@@ -7,8 +7,9 @@
 /// contact. Each blocker is moved to a parking place (free cells away from that route and from the
 /// other movables, nearest first along the cells where it fits) by the same single-object planner,
 /// clearing its own blockers the same way up to a depth; a blocker that cannot be moved yet is
-/// retried after the others (a search over orders). Then the moved object is planned again among the movables where they now rest.
-/// Every movable is an obstacle to every motion it is not part of (single_object_scene()).
+/// retried after the others (a search over orders). Then the moved object is planned again among
+/// the movables where they now rest. Every movable is an obstacle to every motion it is not part of
+/// (single_object_scene()).
 #include <string>
 #include <vector>
 

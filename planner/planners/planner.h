@@ -37,9 +37,10 @@ struct Termination final {
   const std::atomic<bool>* cancel = nullptr;
   /// A termination `seconds` (> 0) from now.
   [[nodiscard]] static Termination after(double seconds);
+  /// True iff `cancel` is set and reads true.
+  [[nodiscard]] bool cancelled() const { return cancel != nullptr && cancel->load(std::memory_order_relaxed); }
   [[nodiscard]] bool reached(int nlp_solves) const {
-    return nlp_solves >= max_nlp_solves || std::chrono::steady_clock::now() >= deadline ||
-           (cancel != nullptr && cancel->load(std::memory_order_relaxed));
+    return nlp_solves >= max_nlp_solves || std::chrono::steady_clock::now() >= deadline || cancelled();
   }
 };
 

@@ -1,7 +1,6 @@
 #include "planners/shortcut.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <optional>
@@ -131,20 +130,21 @@ class Shortener final {
             const PlannerOptions& options, Deadline budget_end, const Termination& termination, Clock::time_point t0,
             std::vector<PlanStep> steps, std::vector<FailedShortcut>& failed)
       : problem_(problem), anchors_(anchors), nlp_(nlp), attempt_(nlp), options_(options), budget_end_(budget_end),
-        deadline_(termination.deadline), cancel_(termination.cancel), t0_(t0), steps_(std::move(steps)), n_(static_cast<int>(steps_.size())),
-        goal_(goal_target(*problem.scene)), failed_(failed) {
+        termination_(termination), t0_(t0), steps_(std::move(steps)),
+        n_(static_cast<int>(steps_.size())), goal_(goal_target(*problem.scene)), failed_(failed) {
     attempt_.restarts = 2;  // the second with 0.6 times the step after a corner cut (use_grasp)
     careful_ = careful(attempt_);
     // A shortcut started before budget_end may finish within as long again (a long transfer's NLP
     // cut off at budget_end is wasted), never past the deadline.
     const auto now = Clock::now();
-    attempt_end_ = budget_end_ <= now ? budget_end_ : std::min(deadline_, budget_end_ + (budget_end_ - now));
+    attempt_end_ =
+        budget_end_ <= now ? budget_end_ : std::min(termination_.deadline, budget_end_ + (budget_end_ - now));
   }
 
   /// Passes until one yields a shorter plan that complete() accepts into `result`, or none is left.
   void run(PlanResult& result) {
     // A pass after budget_end only retries a refused shortcut carefully.
-    for (int pass = 0; pass < kPasses && Clock::now() < (refused_.empty() ? budget_end_ : attempt_end_) && !cancelled();
+    for (int pass = 0; pass < kPasses && !cancelled() && Clock::now() < (refused_.empty() ? budget_end_ : attempt_end_);
          ++pass) {
       SearchTree chain({problem_.scene->agent_start, problem_.scene->object.start});
       tags_.assign(1, -1);
@@ -175,7 +175,7 @@ class Shortener final {
   }
 
   int nlp_solves() const { return solves_; }
-  bool cancelled() const { return cancel_ != nullptr && cancel_->load(std::memory_order_relaxed); }
+  bool cancelled() const { return termination_.cancelled(); }
 
  private:
   static constexpr int kPasses = 3;
@@ -187,7 +187,7 @@ class Shortener final {
     int node = 0;
     bool original = true;  // the chain is the plan's own so far
     for (int i = 0; i < n_;) {
-      if (Clock::now() >= deadline_ || cancelled()) return kNoShortcut;
+      if (Clock::now() >= termination_.deadline || cancelled()) return kNoShortcut;
       const PlanStep& s = steps_[static_cast<size_t>(i)];
       if (const auto seg = try_shortcuts(i, chain[node].config)) {
         node = add(chain, node, seg->first, static_cast<int>(taken_.size()));
@@ -202,7 +202,7 @@ class Shortener final {
         seg.phases = s.phases;
         seg.end = s.end;
       } else {
-        seg = solve(Key{i, {i, s.grasp}}, chain[node].config, nlp_, deadline_);
+        seg = solve(Key{i, {i, s.grasp}}, chain[node].config, nlp_, termination_.deadline);
         if (!seg.success) {
           trace(options_.verbose, t0_, "shortcut", "step " + std::to_string(i) + " re-solved: " + seg.failure);
           failed_at_ = node;
@@ -227,7 +227,8 @@ class Shortener final {
     if (options_.verbose)
       trace(true, t0_, "shortcut",
             "step " + std::to_string(i) + " of " + std::to_string(n_) + ": " + std::to_string(cands.size()) +
-                " candidates" + (cands.empty() ? "" : ", the farthest to the end of step " + std::to_string(cands.front().to)));
+                " candidates" +
+                (cands.empty() ? "" : ", the farthest to the end of step " + std::to_string(cands.front().to)));
     for (const Shortcut& sc : cands) {
       if (tries >= kTriesPerStep || attempts >= kAttemptsPerStep || Clock::now() >= attempt_end_ || cancelled()) break;
       Key key{i, sc};
@@ -297,8 +298,8 @@ class Shortener final {
   const NlpOptions& nlp_;
   NlpOptions attempt_, careful_;
   const PlannerOptions& options_;
-  Deadline budget_end_, deadline_, attempt_end_;
-  const std::atomic<bool>* cancel_;  ///< Termination::cancel (may be null)
+  Deadline budget_end_, attempt_end_;
+  Termination termination_;  ///< its deadline ends re-solves and validations; its cancel flag, everything
   Clock::time_point t0_;
   std::vector<PlanStep> steps_;
   int n_;
