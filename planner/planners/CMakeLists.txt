@@ -8,6 +8,7 @@ add_library(regrasp_planners
   object_reachability.cpp
   plan_record.cpp
   blockers.cpp
+  escape.cpp
   shortcut.cpp
 )
 add_library(regrasp::planners ALIAS regrasp_planners)

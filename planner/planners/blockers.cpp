@@ -4,11 +4,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <set>
 #include <utility>
 
 #include "collision/collision_world.h"
 #include "collision/esdf.h"
+#include "planners/escape.h"
 #include "planners/object_reachability.h"
 #include "planners/planner_util.h"
 
@@ -19,6 +21,10 @@ using detail::Clock;
 using detail::seconds_since;
 
 constexpr double kHoldS = 0.05;  ///< pause between two solves' plans (s), as SearchTree::plan_to
+constexpr double kEscapeSearchS = 5.0;  ///< longest search for the agent's way out (s)
+/// Half the side of the square a movable's centre must end in on a move of the way out (m): the
+/// moves open gaps of a few cm, so they must land close to where the search put them.
+constexpr double kEscapePlaceM = 0.01;
 
 bool carries(const Phase& phase, const std::string& moved) {
   return phase.kind == PhaseKind::kTransfer && phase.grasp && (phase.object.empty() || phase.object == moved);
@@ -63,7 +69,8 @@ class BlockerSearch final {
  public:
   BlockerSearch(const Scene& scene, std::string method, const PlannerOptions& options,
                 const Termination& termination, const BlockerOptions& blockers)
-      : scene_(scene), method_(std::move(method)), options_(options), termination_(termination), opt_(blockers) {
+      : scene_(scene), method_(std::move(method)), options_(options), termination_(termination), opt_(blockers),
+        nlp_(resolve_options(parse_method(method_).base, options).nlp) {
     state_.at = scene.start_arrangement();
     state_.p_WA = scene.agent_start;
   }
@@ -163,6 +170,14 @@ class BlockerSearch final {
     const bool target = name == scene_.object.name;
     const double budget = target && depth == opt_.max_depth ? std::max(opt_.subproblem_budget_s, 0.5 * remaining_s())
                                                             : opt_.subproblem_budget_s;
+    if (depth > 0 && escape(name, pinned)) {
+      // The movables are where the way out left them: the route round them may be all it takes.
+      const PlanResult r = solve(subscene(name, goal, false, pinned), std::min(budget, 0.25 * remaining_s()));
+      if (r.solved()) {
+        commit(name, r.plan);
+        return true;
+      }
+    }
     if (depth <= 0 || scene_.movables.empty()) {
       const PlanResult r = solve(subscene(name, goal, false, pinned), target ? remaining_s() : budget);
       if (r.solved()) commit(name, r.plan);
@@ -204,6 +219,72 @@ class BlockerSearch final {
       trace("blockers", name + ": still unsolved (" + r.message + "); route now blocked by " + names(blockers));
     }
     return false;
+  }
+
+  /// If the agent is shut in away from `name` by movables (escape.h), carries them along a way out:
+  /// the first move of the way found, each one use_grasp at the search's grasp, validated as the
+  /// planners' plans are, then a new search from where everything now rests (a movable ends up to
+  /// kEscapePlaceM off the search's place). True iff the agent got out; if not, the state is as before.
+  bool escape(const std::string& name, const std::set<std::string>& pinned) {
+    const Deadline until = std::min(termination_.deadline, Termination::after(kEscapeSearchS).deadline);
+    std::set<std::string> fixed = pinned;
+    fixed.insert(name);
+    EscapeOptions options;
+    const State before = state_;
+    for (int step = 0; step <= 2 * options.max_moves; ++step) {
+      const EscapePlan way = escape_moves(scene_, state_.at, state_.p_WA, name, fixed, options, until);
+      if (!way.shut_in || (way.found && way.moves.empty())) return step > 0;
+      if (!way.found) {
+        trace("escape", "agent shut in away from " + name + "; no way out (" + std::to_string(way.expansions) +
+                            " states)");
+        break;
+      }
+      trace("escape", "agent shut in away from " + name + ": " + std::to_string(way.moves.size()) + " move(s) (" +
+                          std::to_string(way.expansions) + " states)");
+      if (!carry(way.moves.front())) break;
+      options.shut_in_fraction = std::numeric_limits<double>::infinity();  // once out of the start, on until out
+    }
+    state_ = before;
+    return false;
+  }
+
+  /// One move of a way out; false if its NLP or its validation fails.
+  bool carry(const EscapeMove& move) {
+    const MovableObject& m = scene_.movables[static_cast<size_t>(move.movable)];
+    Scene sub = single_object_scene(scene_, m.name, state_.at);
+    sub.agent_start = state_.p_WA;
+    const Vec2 h(kEscapePlaceM, kEscapePlaceM);
+    sub.goal = Rect{move.to - h, move.to + h};
+    const CollisionWorld world(sub);
+    const Esdf esdf(sub, options_.esdf_voxel_m);
+    const Problem problem{&sub, &world, &esdf};
+    const Config from{state_.p_WA, state_.at.p_WM[static_cast<size_t>(move.movable)]};
+    Segment seg;
+    for (const NlpOptions& nlp : {nlp_, detail::careful(nlp_)}) {
+      seg = use_grasp(problem, from, move.p_OA, PlaceTarget{sub.goal}, nlp, termination_.deadline);
+      stats_.nlp_solves += seg.nlp_solves;
+      stats_.count(seg);
+      if (seg.success) break;
+    }
+    char line[200];
+    std::snprintf(line, sizeof line, "%s from (%.3f, %.3f) to (%.3f, %.3f), grasp (%.3f, %.3f)", m.name.c_str(),
+                  from.p_WO.x(), from.p_WO.y(), move.to.x(), move.to.y(), move.p_OA.x(), move.p_OA.y());
+    if (!seg.success) {
+      trace("escape", std::string(line) + ": failed (" + seg.failure + ")");
+      return false;
+    }
+    const Plan plan{seg.phases};
+    if (options_.validate) {
+      const PlanCheck check = options_.validate(sub, plan);
+      if (!check.accepted) {
+        ++stats_.failures[static_cast<size_t>(FailureCause::kReplayRejected)];
+        trace("escape", std::string(line) + ": replay rejected (" + check.reason + ")");
+        return false;
+      }
+    }
+    trace("escape", std::string(line) + ": moved");
+    commit(m.name, plan);
+    return true;
   }
 
   /// Parks every one of `blockers` off `route` (of `moved`); one that fails is retried after the
@@ -310,6 +391,7 @@ class BlockerSearch final {
   PlannerOptions options_;
   Termination termination_;
   BlockerOptions opt_;
+  NlpOptions nlp_;  ///< the method's use_grasp options (margins resolved)
   State state_;
   PlanStats stats_;
   int solves_ = 0;

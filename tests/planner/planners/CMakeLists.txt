@@ -9,3 +9,4 @@ regrasp_add_benchmark(bench_planners SOURCES bench_planners.cpp LIBS regrasp::pl
 regrasp_add_test(test_blockers SOURCES test_blockers.cpp LIBS regrasp::planners regrasp::sim)
 regrasp_add_test(test_validation SOURCES test_validation.cpp LIBS regrasp::planners)
 regrasp_add_test(test_shortcut SOURCES test_shortcut.cpp LIBS regrasp::planners regrasp::sim)
+regrasp_add_test(test_escape SOURCES test_escape.cpp LIBS regrasp::planners regrasp::sim)

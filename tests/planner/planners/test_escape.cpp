@@ -1,0 +1,95 @@
+// The agent's way out when movables shut it in (issue 15, planners/escape.h), cross-checked against
+// use_grasp's own transit seed (an independent grid search) and the physics replay.
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <string>
+
+#include "collision/collision_world.h"
+#include "collision/esdf.h"
+#include "core/scene.h"
+#include "nlp/lgp.h"
+#include "planners/blockers.h"
+#include "planners/escape.h"
+#include "planners/planner.h"
+#include "sim/replay.h"
+
+using namespace regrasp;
+
+namespace {
+
+Scene test_scene(const std::string& name) {
+  return load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes" / "test" / (name + ".yaml"));
+}
+
+/// Whether use_grasp's transit seed reaches the target's left-side grasp from `p_WA` with the
+/// movables where `at` puts them.
+bool agent_reaches_target(const Scene& scene, const Arrangement& at, const Vec2& p_WA) {
+  const Scene sub = single_object_scene(scene, scene.object.name, at);
+  const CollisionWorld world(sub);
+  const Esdf esdf(sub, 0.02);
+  const Problem problem{&sub, &world, &esdf};
+  const Vec2 grasp(-(0.1 + scene.agent.radius), 0.0);  // touching the 0.2 m box from the left
+  return transit_seed_exists(problem, Config{p_WA, at.p_WO}, grasp, planner_nlp_defaults(), sub.bounds);
+}
+
+}  // namespace
+
+TEST_CASE("escape: a shut-in agent gets a way out of short moves, and only then reaches the target", "[escape]") {
+  const Scene scene = test_scene("shut_in");
+  const Arrangement start = scene.start_arrangement();
+  REQUIRE_FALSE(agent_reaches_target(scene, start, scene.agent_start));
+  const EscapePlan way = escape_moves(scene, start, scene.agent_start, "target", {}, EscapeOptions{},
+                                      Deadline::max());
+  REQUIRE(way.shut_in);
+  REQUIRE(way.found);
+  REQUIRE_FALSE(way.moves.empty());
+  Arrangement at = start;
+  Vec2 agent = scene.agent_start;
+  for (const EscapeMove& m : way.moves) {
+    REQUIRE(m.movable >= 0);
+    REQUIRE(m.movable < static_cast<int>(scene.movables.size()));
+    const Vec2 from = at.p_WM[static_cast<size_t>(m.movable)];
+    CHECK((m.to - from).norm() <= EscapeOptions{}.max_shift_m + 1e-9);
+    // The agent holds the movable about touching: within the clearance and a cell or two.
+    const CollisionWorld world = resting_world(scene, scene.movables[static_cast<size_t>(m.movable)].name, at);
+    CHECK(world.agent_object(from + m.p_OA, from).distance < 0.03);
+    at.p_WM[static_cast<size_t>(m.movable)] = m.to;
+    agent = m.to + m.p_OA;
+  }
+  CHECK(agent_reaches_target(scene, at, agent));
+  // From there the agent is not shut in any more.
+  const EscapePlan again = escape_moves(scene, at, agent, "target", {}, EscapeOptions{}, Deadline::max());
+  CHECK_FALSE(again.shut_in);
+}
+
+TEST_CASE("escape: a free agent, or movables it may not move, get no moves", "[escape]") {
+  const Scene pocket = test_scene("blocked_pocket");  // the agent is free; the target's pocket is blocked
+  const EscapePlan free = escape_moves(pocket, pocket.start_arrangement(), pocket.agent_start, "target", {},
+                                       EscapeOptions{}, Deadline::max());
+  CHECK_FALSE(free.shut_in);
+  CHECK(free.moves.empty());
+  const Scene scene = test_scene("shut_in");
+  const EscapePlan fixed = escape_moves(scene, scene.start_arrangement(), scene.agent_start, "target",
+                                        {"lid", "door"}, EscapeOptions{}, Deadline::max());
+  CHECK(fixed.shut_in);
+  CHECK_FALSE(fixed.found);
+  CHECK_THROWS_AS(escape_moves(scene, scene.start_arrangement(), scene.agent_start, "nobody", {}, EscapeOptions{},
+                               Deadline::max()),
+                  std::invalid_argument);
+}
+
+TEST_CASE("escape: the blocker planner opens the way out, then solves, and the replay validates", "[escape]") {
+  // Neither bar can be carried far from inside the corner, so parking alone cannot free the agent.
+  const Scene scene = test_scene("shut_in");
+  PlannerOptions options;
+  const BlockerPlanResult b = plan_with_blockers(scene, "rmp", options, Termination::after(60.0));
+  INFO(b.result.message);
+  REQUIRE(b.result.solved());
+  REQUIRE_FALSE(b.moved.empty());
+  CHECK(b.moved.front() == "door");
+  CHECK(scene.goal.contains(b.final_arrangement.p_WO));
+  const sim::Verdict v = sim::replay(scene, b.result.plan);
+  INFO(sim::describe(v));
+  CHECK(v.validated);
+}
