@@ -21,7 +21,8 @@ using detail::Clock;
 using detail::seconds_since;
 
 constexpr double kHoldS = 0.05;  ///< pause between two solves' plans (s), as SearchTree::plan_to
-constexpr double kEscapeSearchS = 5.0;  ///< longest search for the agent's way out (s)
+constexpr double kEscapeSearchS = 10.0;  ///< longest search for the agent's way out (s), all tries
+constexpr int kEscapeReplans = 3;        ///< new searches after a move of the way out failed
 /// Half the side of the square a movable's centre must end in on a move of the way out (m): the
 /// moves open gaps of a few cm, so they must land close to where the search put them.
 constexpr double kEscapePlaceM = 0.01;
@@ -221,28 +222,41 @@ class BlockerSearch final {
     return false;
   }
 
-  /// If the agent is shut in away from `name` by movables (escape.h), carries them along a way out:
-  /// the first move of the way found, each one use_grasp at the search's grasp, validated as the
-  /// planners' plans are, then a new search from where everything now rests (a movable ends up to
-  /// kEscapePlaceM off the search's place). True iff the agent got out; if not, the state is as before.
+  /// If the agent is shut in away from `name` by movables (escape.h), carries them along a way out,
+  /// each move one use_grasp at the search's grasp, validated as the planners' plans are. A movable
+  /// ends up to kEscapePlaceM off the search's place; the moves after it are carried as found, and a
+  /// search from where everything rests confirms the way out at the end. A move that fails is avoided
+  /// by a new search from there (at most kEscapeReplans times). True iff the agent got out; if not,
+  /// the state is as before.
   bool escape(const std::string& name, const std::set<std::string>& pinned) {
     const Deadline until = std::min(termination_.deadline, Termination::after(kEscapeSearchS).deadline);
     std::set<std::string> fixed = pinned;
     fixed.insert(name);
     EscapeOptions options;
     const State before = state_;
-    for (int step = 0; step <= 2 * options.max_moves; ++step) {
-      const EscapePlan way = escape_moves(scene_, state_.at, state_.p_WA, name, fixed, options, until);
-      if (!way.shut_in || (way.found && way.moves.empty())) return step > 0;
-      if (!way.found) {
-        trace("escape", "agent shut in away from " + name + "; no way out (" + std::to_string(way.expansions) +
-                            " states)");
-        break;
+    std::vector<EscapeMove> way, failed;
+    size_t next = 0;
+    for (int carried = 0; carried <= 2 * options.max_moves;) {
+      if (next == way.size()) {
+        const EscapePlan found = escape_moves(scene_, state_.at, state_.p_WA, name, fixed, options, until, failed);
+        if (!found.shut_in || (found.found && found.moves.empty())) return carried > 0;
+        trace("escape", "agent shut in away from " + name + ": " +
+                            (found.found ? std::to_string(found.moves.size()) + " move(s)" : "no way out") + " (" +
+                            std::to_string(found.expansions) + " states)");
+        if (!found.found) break;
+        way = found.moves;
+        next = 0;
+        options.shut_in_fraction = std::numeric_limits<double>::infinity();  // once moving, on until out
       }
-      trace("escape", "agent shut in away from " + name + ": " + std::to_string(way.moves.size()) + " move(s) (" +
-                          std::to_string(way.expansions) + " states)");
-      if (!carry(way.moves.front())) break;
-      options.shut_in_fraction = std::numeric_limits<double>::infinity();  // once out of the start, on until out
+      if (carry(way[next])) {
+        ++next;
+        ++carried;
+      } else {
+        if (static_cast<int>(failed.size()) >= kEscapeReplans) break;
+        failed.push_back(way[next]);
+        way.clear();
+        next = 0;
+      }
     }
     state_ = before;
     return false;

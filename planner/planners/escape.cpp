@@ -20,6 +20,7 @@ namespace {
 constexpr int kDirs[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
 constexpr int kNeighbours[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
 constexpr double kShiftStepM = 0.1;  ///< besides the longest move, shorter ones every this much (m)
+constexpr double kAvoidM = 0.01;     ///< a move ending this near an avoided one's end is avoided (m)
 
 /// Cells of agent centres over the agent's centre bounds.
 struct Grid final {
@@ -298,7 +299,8 @@ bool shut_in(const Scene& scene, const Arrangement& at, const Vec2& p_WA, const 
 }  // namespace
 
 EscapePlan escape_moves(const Scene& scene, const Arrangement& at, const Vec2& p_WA, const std::string& wanted,
-                        const std::set<std::string>& fixed, const EscapeOptions& options, Deadline deadline) {
+                        const std::set<std::string>& fixed, const EscapeOptions& options, Deadline deadline,
+                        const std::vector<EscapeMove>& avoid) {
   EscapePlan out;
   if (scene.movables.empty() || !shut_in(scene, at, p_WA, wanted, options)) return out;
   out.shut_in = true;
@@ -331,8 +333,14 @@ EscapePlan escape_moves(const Scene& scene, const Arrangement& at, const Vec2& p
     ++out.expansions;
     if (static_cast<int>(node.moves.size()) >= options.max_moves) continue;
     const std::vector<int> region = e.flood(node.agent, node.shift);
-    for (Node& child : e.children(node, region))
+    for (Node& child : e.children(node, region)) {
+      const EscapeMove& m = child.moves.back();
+      if (std::any_of(avoid.begin(), avoid.end(), [&](const EscapeMove& a) {
+            return a.movable == m.movable && (a.to - m.to).norm() < kAvoidM;
+          }))
+        continue;
       if (push(std::move(child))) return out;
+    }
   }
   return out;
 }

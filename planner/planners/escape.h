@@ -33,9 +33,9 @@ struct EscapeOptions final {
   /// A carried movable keeps this from the walls and the other movables (m): the optimizer's
   /// comfort margin, which it keeps where it can; a move that needs less is left to the optimizer.
   double object_clearance_m = 0.013;
-  double max_shift_m = 0.6;    ///< longest move (> 0)
-  int max_moves = 4;           ///< longest sequence (>= 1)
-  int max_expansions = 400;     ///< states expanded before the search gives up (>= 1)
+  double max_shift_m = 1.0;    ///< longest move (> 0)
+  int max_moves = 6;           ///< longest sequence (>= 1)
+  int max_expansions = 5000;     ///< states expanded before the search gives up (>= 1)
   /// The agent is shut in when it cannot reach the wanted object and its region (every movable an
   /// obstacle) is smaller than this fraction of its region with the movables removed.
   double shut_in_fraction = 0.25;
@@ -55,9 +55,11 @@ struct EscapePlan final {
 /// its region reaches a cell next to `wanted`: best first by the walls-only distance from the region
 /// to `wanted`, then by fewer moves. The test of being shut in relaxes the clearance by half a cell
 /// diagonal (a necessary condition for a way): a scene the planners solve today is left alone.
-/// Deterministic; stops at `deadline`. Throws std::invalid_argument for an unknown `wanted`.
+/// Moves within 1 cm of one in `avoid` (same movable, same end; e.g. one whose NLP failed) are not
+/// tried. Deterministic; stops at `deadline`. Throws std::invalid_argument for an unknown `wanted`.
 [[nodiscard]] EscapePlan escape_moves(const Scene& scene, const Arrangement& at, const Vec2& p_WA,
                                       const std::string& wanted, const std::set<std::string>& fixed,
-                                      const EscapeOptions& options, Deadline deadline);
+                                      const EscapeOptions& options, Deadline deadline,
+                                      const std::vector<EscapeMove>& avoid = {});
 
 }  // namespace regrasp
