@@ -102,8 +102,8 @@ int run_plan(const PlanArgs& a) {
     throw InputError("--margin: the comfort margin is off (--no-comfort or --paper); give one or the other");
   const Scene loaded = load_scene(a.scene);
   // With movables besides the target: the blocker search (planners/blockers.h) moves those in the
-  // way; with --fixed-movables they are obstacles where they start. `scene` (the target among the
-  // movables where they start) is what the picture shows.
+  // way; with --fixed-movables they are obstacles where they start (`scene`: the target among the
+  // movables where they start).
   const Scene scene = movables_as_obstacles(loaded);
   const bool with_blockers = !loaded.movables.empty() && !a.fixed_movables;
   if (!loaded.movables.empty() && !a.quiet)
@@ -198,7 +198,8 @@ int run_plan(const PlanArgs& a) {
   watchdog.finish();
   file.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!a.out.empty()) write_plan_file(file, a.out);
-  if (!a.picture.empty() && result.solved()) viz::write_plan_picture(scene, result.plan, a.picture);
+  // The loaded scene when movables move: a transfer of one is drawn with its own shape.
+  if (!a.picture.empty() && result.solved()) viz::write_plan_picture(with_blockers ? loaded : scene, result.plan, a.picture);
   print_report(a, scene, file, result, verdict);
   if (!result.solved()) return 1;
   if (verdict && !verdict->validated) return 1;

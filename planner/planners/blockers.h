@@ -10,6 +10,11 @@
 /// retried after the others (a search over orders). Then the moved object is planned again among
 /// the movables where they now rest. Every movable is an obstacle to every motion it is not part of
 /// (single_object_scene()).
+///
+/// Before all this, an agent shut in by movables away from the object it must move next (its region
+/// among them a small part of its region among the walls; escape.h) first carries them along a way
+/// out of short moves, each one use_grasp at the grasp the escape search chose; then the object is
+/// planned among the movables where they rest before its blockers are looked for.
 #include <string>
 #include <vector>
 
