@@ -262,17 +262,16 @@ constexpr double kStepBackM = 0.03;  ///< how far the agent may step back from w
 
 /// The free cell nearest the agent (it may rest touching the movable it just put down, inside that
 /// movable's clearance), at most kStepBackM away; -1 if none.
-int agent_cell(const Escape& e, const Vec2& p) {
+int agent_cell(const Escape& e, const Vec2& p, const std::vector<std::pair<int, int>>& shift) {
   const Grid& g = e.grid();
   const auto [i, j] = g.cell_of(p);
-  const auto zero = e.no_shift();
   const int reach = static_cast<int>(std::ceil(kStepBackM / g.cell));
   int best = -1;
   double best_d = std::numeric_limits<double>::infinity();
   for (int dj = -reach; dj <= reach; ++dj)
     for (int di = -reach; di <= reach; ++di) {
       const double d = (g.center(i + di, j + dj) - p).norm();
-      if (d < best_d && d <= kStepBackM + g.cell && e.free(i + di, j + dj, zero, -1)) {
+      if (d < best_d && d <= kStepBackM + g.cell && e.free(i + di, j + dj, shift, -1)) {
         best = g.index(i + di, j + dj);
         best_d = d;
       }
@@ -280,20 +279,27 @@ int agent_cell(const Escape& e, const Vec2& p) {
   return best;
 }
 
+/// Whether the agent near `p` reaches a cell next to the wanted object with the bodies at `shift`.
+bool reaches_wanted(Escape& e, const Vec2& p, const std::vector<std::pair<int, int>>& shift) {
+  const int start = agent_cell(e, p, shift);
+  if (start < 0) return false;
+  const int w = e.wanted();
+  for (int c : e.flood(start, shift))
+    if (e.touches(w, c % e.grid().nx, c / e.grid().nx, shift[static_cast<size_t>(w)])) return true;
+  return false;
+}
+
 /// The shut-in test: relaxed clearance (a necessary condition for a way).
 bool shut_in(const Scene& scene, const Arrangement& at, const Vec2& p_WA, const std::string& wanted,
              const EscapeOptions& options) {
   const double relaxed = options.clearance_m - 0.002 - options.cell_m * std::sqrt(0.5);
   Escape e(scene, at, wanted, {}, options, relaxed);
-  const int start = agent_cell(e, p_WA);
-  if (start < 0) return false;
   const auto zero = e.no_shift();
-  const std::vector<int> region = e.flood(start, zero);
-  const int w = e.wanted();
-  for (int c : region)
-    if (e.touches(w, c % e.grid().nx, c / e.grid().nx, zero[static_cast<size_t>(w)])) return false;
+  const int start = agent_cell(e, p_WA, zero);
+  if (start < 0 || reaches_wanted(e, p_WA, zero)) return false;
+  const size_t region = e.flood(start, zero).size();
   const size_t open = e.flood(start, zero, true).size();
-  return static_cast<double>(region.size()) < options.shut_in_fraction * static_cast<double>(open);
+  return static_cast<double>(region) < options.shut_in_fraction * static_cast<double>(open);
 }
 
 }  // namespace
@@ -306,7 +312,11 @@ EscapePlan escape_moves(const Scene& scene, const Arrangement& at, const Vec2& p
   out.shut_in = true;
   Escape e(scene, at, wanted, fixed, options, options.clearance_m);
   e.distances_to_wanted();
-  Node root{e.no_shift(), agent_cell(e, p_WA), {}, 0.0};
+  // The way out ends where the agent reaches the object at the wider clearance: through a gap that
+  // only just keeps clearance_m, the optimizer's paths (which keep their margin where they can) and
+  // its seed grids may not pass.
+  Escape wide(scene, at, wanted, fixed, options, options.out_clearance_m);
+  Node root{e.no_shift(), agent_cell(e, p_WA, e.no_shift()), {}, 0.0};
   if (root.agent < 0) return out;
   // Best first: smaller walls-only distance, then fewer moves, then order of creation.
   using Key = std::tuple<double, size_t, int>;
@@ -318,6 +328,8 @@ EscapePlan escape_moves(const Scene& scene, const Arrangement& at, const Vec2& p
     if (region.empty()) return false;
     if (!seen.insert({n.shift, *std::min_element(region.begin(), region.end())}).second) return false;
     n.h = e.distance(region);
+    if (n.h == 0.0 && !reaches_wanted(wide, e.grid().center(n.agent % e.grid().nx, n.agent / e.grid().nx), n.shift))
+      n.h = 0.5;  // through a narrow gap only: not out yet, but next to it
     if (n.h == 0.0) {
       out.found = true;
       out.moves = n.moves;

@@ -33,6 +33,8 @@ struct EscapeOptions final {
   /// A carried movable keeps this from the walls and the other movables (m): the optimizer's
   /// comfort margin, which it keeps where it can; a move that needs less is left to the optimizer.
   double object_clearance_m = 0.013;
+  /// The agent is out when its region reaches the wanted object keeping this (m): the comfort margin.
+  double out_clearance_m = 0.013;
   double max_shift_m = 1.0;    ///< longest move (> 0)
   int max_moves = 6;           ///< longest sequence (>= 1)
   int max_expansions = 5000;     ///< states expanded before the search gives up (>= 1)
