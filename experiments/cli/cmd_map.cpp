@@ -159,6 +159,14 @@ int run_map(const MapArgs& in) {
               r.found() ? (std::to_string(j["path_regrasps"].get<int>()) + " regrasp(s), " +
                            std::to_string(r.path.size()) + " nodes").c_str()
                         : "none");
+  if (!r.found()) {  // which end the map cannot hold the object at, at its finest voxel
+    const char* why = r.map.start_nodes.empty()
+                          ? "the object's start has no feasible grasp (no agent pose touching it is free)"
+                      : r.map.goal_nodes.empty()
+                          ? "no object position in the goal has a feasible grasp (the agent cannot hold it there)"
+                          : "no chain of transfers and regrasps joins the start's grasps to the goal's";
+    std::printf("why no path (at the first level, voxel %.4f m): %s\n", r.map.grid.voxel, why);
+  }
   std::printf("time %.4f s%s: grasps %.4f, esdf %.4f, scores %.4f, segment %.4f, graph %.4f, search %.4f "
               "(final level %.4f)\n",
               j["time_s"].get<double>(), args.repeat > 1 ? (" (median of " + std::to_string(args.repeat) + ")").c_str() : "",

@@ -41,7 +41,8 @@ struct MapTimings final {
 struct RegraspPlans final {
   GraspSet grasps;
   RegraspMap map;                 ///< the level kept: the last one built, or with
-                                  ///< MapOptions::finer_while_fewer the one of fewest regrasps
+                                  ///< MapOptions::finer_while_fewer the one of fewest regrasps;
+                                  ///< the first (coarsest) level if none has a path
   MapState state;                 ///< make_state(map)
   int min_regrasps = -1;          ///< min_regrasps(map)
   std::vector<int> path;          ///< best start-to-goal node path (empty if none)

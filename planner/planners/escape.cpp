@@ -20,6 +20,7 @@ namespace {
 constexpr int kDirs[8][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {1, -1}, {-1, 1}, {-1, -1}};
 constexpr int kNeighbours[4][2] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
 constexpr double kShiftStepM = 0.1;  ///< besides the longest move, shorter ones every this much (m)
+constexpr double kMaxCells = 250000.0;  ///< cells of a search's grid at most (a 5 x 5 m scene at 1 cm)
 constexpr double kAvoidM = 0.01;     ///< a move ending this near an avoided one's end is avoided (m)
 
 /// Cells of agent centres over the agent's centre bounds.
@@ -34,6 +35,13 @@ struct Grid final {
     return {static_cast<int>(std::floor((p.x() - lo.x()) / cell)), static_cast<int>(std::floor((p.y() - lo.y()) / cell))};
   }
 };
+
+/// The search's cell (m): EscapeOptions::cell_m, coarser in a large scene so that a grid holds at most
+/// kMaxCells cells (each costs one agent query).
+double grid_cell(const Scene& scene, const EscapeOptions& options) {
+  const Vec2 size = scene.agent_center_bounds().size();
+  return std::max(options.cell_m, std::sqrt(size.x() * size.y() / kMaxCells));
+}
 
 /// The cells whose agent disc comes nearer than the clearance to a movable at its base position;
 /// shifted by whole cells it is exact for the movable shifted by as much.
@@ -84,9 +92,9 @@ class Escape final {
       : scene_(scene), at_(at), opt_(options), clearance_(clearance) {
     const Rect box = scene.agent_center_bounds();
     grid_.lo = box.lo;
-    grid_.cell = options.cell_m;
-    grid_.nx = std::max(1, static_cast<int>(std::ceil(box.size().x() / options.cell_m)));
-    grid_.ny = std::max(1, static_cast<int>(std::ceil(box.size().y() / options.cell_m)));
+    grid_.cell = grid_cell(scene, options);
+    grid_.nx = std::max(1, static_cast<int>(std::ceil(box.size().x() / grid_.cell)));
+    grid_.ny = std::max(1, static_cast<int>(std::ceil(box.size().y() / grid_.cell)));
     Scene walls = single_object_scene(scene, wanted, at);
     walls.obstacles.erase(std::remove_if(walls.obstacles.begin(), walls.obstacles.end(),
                                          [](const Obstacle& o) { return !o.movable.empty(); }),
@@ -292,8 +300,8 @@ bool reaches_wanted(Escape& e, const Vec2& p, const std::vector<std::pair<int, i
 /// The shut-in test: relaxed clearance (a necessary condition for a way).
 bool shut_in(const Scene& scene, const Arrangement& at, const Vec2& p_WA, const std::string& wanted,
              const EscapeOptions& options) {
-  const double relaxed = options.clearance_m - 0.002 - options.cell_m * std::sqrt(0.5);
-  Escape e(scene, at, wanted, {}, options, relaxed);
+  const double cell = grid_cell(scene, options);
+  Escape e(scene, at, wanted, {}, options, options.clearance_m - 0.002 - cell * std::sqrt(0.5));
   const auto zero = e.no_shift();
   const int start = agent_cell(e, p_WA, zero);
   if (start < 0 || reaches_wanted(e, p_WA, zero)) return false;

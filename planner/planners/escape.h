@@ -26,7 +26,9 @@ struct EscapeMove final {
 
 /// Options of the search. Lengths in metres.
 struct EscapeOptions final {
-  double cell_m = 0.01;        ///< grid of agent centres (> 0); moves are whole cells
+  /// Grid of agent centres (> 0; coarser in scenes larger than 5 x 5 m: 250000 cells at most); moves
+  /// are whole cells.
+  double cell_m = 0.01;
   /// The agent keeps this from every obstacle, and a carried movable from every other one, along
   /// the search's moves and in its regions (the optimizer's narrow margin, 4 mm, and 2 mm slack).
   double clearance_m = 0.006;

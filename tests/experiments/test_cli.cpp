@@ -273,6 +273,18 @@ TEST_CASE("info and render read rai .g files and show the movables", "[cli][rai]
   CHECK(slurp(png).substr(1, 3) == "PNG");
 }
 
+TEST_CASE("map without a path exits 1 and says which end it cannot hold the object at", "[cli]") {
+  // The goal lies deep in a slot the object fits and the agent does not.
+  Run r = run("map scenes/test/goal_out_of_reach.yaml");
+  CHECK(r.code == 1);
+  CHECK_THAT(r.out, Contains("best path: none"));
+  CHECK_THAT(r.out, Contains("why no path (at the first level, voxel 0.0500 m): no object position in the goal has a "
+                             "feasible grasp"));
+  r = run("map scenes/test/basic.yaml");  // a path: no such line
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, !Contains("why no path"));
+}
+
 TEST_CASE("map and plan --fixed-movables keep the movables fixed and say so", "[cli][movables]") {
   regrasp::test::TempDir dir;
   const auto json = dir.path() / "m.json";

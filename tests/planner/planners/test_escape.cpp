@@ -93,3 +93,21 @@ TEST_CASE("escape: the blocker planner opens the way out, then solves, and the r
   INFO(sim::describe(v));
   CHECK(v.validated);
 }
+
+TEST_CASE("escape: a shut-in agent in an 11.5 m room (a coarser grid, 250000 cells) still gets out", "[escape]") {
+  // shut_in's corner in a 11.5 x 11.5 m room: the search's cells grow to about 2.3 cm (250000 cells).
+  Scene scene = test_scene("shut_in");
+  scene.bounds.hi = Vec2(10.0, 10.0);
+  scene.agent.joint_limits = Rect{Vec2(-20.0, -20.0), Vec2(20.0, 20.0)};
+  const EscapePlan way = escape_moves(scene, scene.start_arrangement(), scene.agent_start, "target", {},
+                                      EscapeOptions{}, Deadline::max());
+  REQUIRE(way.shut_in);
+  REQUIRE(way.found);
+  Arrangement at = scene.start_arrangement();
+  Vec2 agent = scene.agent_start;
+  for (const EscapeMove& m : way.moves) {
+    at.p_WM[static_cast<size_t>(m.movable)] = m.to;
+    agent = m.to + m.p_OA;
+  }
+  CHECK(agent_reaches_target(scene, at, agent));
+}
