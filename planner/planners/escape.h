@@ -37,7 +37,7 @@ struct EscapeOptions final {
   double object_clearance_m = 0.013;
   /// The agent is out when its region reaches the wanted object keeping this (m): the comfort margin.
   double out_clearance_m = 0.013;
-  double max_shift_m = 1.0;    ///< longest move (> 0)
+  double max_shift_m = 1.0;    ///< longest move along each axis (> 0; a diagonal one is up to sqrt 2 as long)
   int max_moves = 6;           ///< longest sequence (>= 1)
   int max_expansions = 5000;     ///< states expanded before the search gives up (>= 1)
   /// The agent is shut in when it cannot reach the wanted object and its region (every movable an
