@@ -227,8 +227,8 @@ class BlockerSearch final {
   /// ends up to kEscapePlaceM off the search's place; the moves after it are carried as found, and a
   /// search from where everything rests confirms the way out at the end. A move that fails is avoided
   /// by a new search from there (at most kEscapeReplans times). A way out of one move as long as a
-  /// move goes is left to parking (free_to_park()). True iff the agent got out; if not, the state is
-  /// as before.
+  /// move goes (EscapeMove::unstopped: nothing stops that movable) is left to parking, which puts it
+  /// off the route. True iff the agent got out; if not, the state is as before.
   bool escape(const std::string& name, const std::set<std::string>& pinned) {
     const Deadline until = std::min(termination_.deadline, Termination::after(kEscapeSearchS).deadline);
     std::set<std::string> fixed = pinned;
@@ -245,7 +245,7 @@ class BlockerSearch final {
                             (found.found ? std::to_string(found.moves.size()) + " move(s)" : "no way out") + " (" +
                             std::to_string(found.expansions) + " states)");
         if (!found.found) break;
-        if (carried == 0 && found.moves.size() == 1 && free_to_park(found.moves.front(), options)) {
+        if (carried == 0 && found.moves.size() == 1 && found.moves.front().unstopped) {
           trace("escape", "one move as long as a move goes: left to parking");
           return false;
         }
@@ -265,14 +265,6 @@ class BlockerSearch final {
     }
     state_ = before;
     return false;
-  }
-
-  /// True iff `move` carries its movable as far as a move of the search goes: nothing stopped it, so
-  /// the movable is free to be parked, and parking picks a place off the route (the escape's end
-  /// is just where its search stopped).
-  bool free_to_park(const EscapeMove& move, const EscapeOptions& options) const {
-    const Vec2 from = state_.at.p_WM[static_cast<size_t>(move.movable)];
-    return (move.to - from).norm() >= options.max_shift_m - options.cell_m;
   }
 
   /// One move of a way out; false if its NLP or its validation fails.

@@ -234,7 +234,8 @@ class Escape final {
           child.shift[b].second += k * d[1];
           child.agent = grasp + k * d[0] + k * d[1] * grid_.nx;
           const Vec2 g = grid_.center(grasp % grid_.nx, grasp / grid_.nx);
-          child.moves.push_back(EscapeMove{body.index, g - p, position(b, child.shift[b])});
+          const bool unstopped = k * grid_.cell * std::hypot(d[0], d[1]) >= opt_.max_shift_m - grid_.cell;
+          child.moves.push_back(EscapeMove{body.index, g - p, position(b, child.shift[b]), unstopped});
           out.push_back(std::move(child));
         }
       }

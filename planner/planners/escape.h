@@ -22,6 +22,9 @@ struct EscapeMove final {
   int movable = -1;      ///< index into Scene::movables
   Vec2 p_OA{0.0, 0.0};
   Vec2 to{0.0, 0.0};     ///< the movable's centre at the end
+  /// The move is as long as a move goes (max_shift_m, to one cell of the search's grid): nothing
+  /// stopped the movable, the agent or the bounds before.
+  bool unstopped = false;
 };
 
 /// Options of the search. Lengths in metres.

@@ -111,3 +111,31 @@ TEST_CASE("escape: a shut-in agent in an 11.5 m room (a coarser grid, 250000 cel
   }
   CHECK(agent_reaches_target(scene, at, agent));
 }
+
+TEST_CASE("escape: a move nothing stops is marked unstopped, on a coarse grid too", "[escape]") {
+  // Without the shelf the lid can be carried up as far as a move goes; the door stops at the lid.
+  for (const double room : {1.5, 10.0}) {  // 1 cm cells, then about 2.3 cm
+    Scene scene = test_scene("shut_in");
+    scene.obstacles.erase(scene.obstacles.begin());  // the shelf above the lid
+    scene.bounds.hi = Vec2(room, room);
+    scene.agent.joint_limits = Rect{Vec2(-20.0, -20.0), Vec2(20.0, 20.0)};
+    const EscapePlan way = escape_moves(scene, scene.start_arrangement(), scene.agent_start, "target", {"door"},
+                                        EscapeOptions{}, Deadline::max());
+    INFO("room up to " << room << " m");
+    REQUIRE(way.found);
+    REQUIRE(way.moves.size() == 1);
+    const EscapeMove& m = way.moves.front();
+    CHECK(scene.movables[static_cast<size_t>(m.movable)].name == "lid");
+    // As far as a move goes, to one cell (0.986 m on the coarse grid: a 1 cm tolerance missed it).
+    CHECK((m.to - scene.movables[static_cast<size_t>(m.movable)].start).norm() > 0.97);
+    CHECK(m.unstopped);
+  }
+}
+
+TEST_CASE("escape: a move the lid stops is not unstopped", "[escape]") {
+  const Scene scene = test_scene("shut_in");  // the door can go up 0.3 m, then the agent meets the lid
+  const EscapePlan way = escape_moves(scene, scene.start_arrangement(), scene.agent_start, "target", {},
+                                      EscapeOptions{}, Deadline::max());
+  REQUIRE(way.found);
+  for (const EscapeMove& m : way.moves) CHECK_FALSE(m.unstopped);
+}
