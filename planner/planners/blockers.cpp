@@ -223,7 +223,8 @@ class BlockerSearch final {
   }
 
   /// If the agent is shut in away from `name` by movables (escape.h), carries them along a way out,
-  /// each move one use_grasp at the search's grasp, validated as the planners' plans are. A movable
+  /// each move one use_grasp at the search's grasp, replayed once by PlannerOptions::validate (a
+  /// rejected move fails; it is not slowed down and replayed again as complete() does). A movable
   /// ends up to kEscapePlaceM off the search's place; the moves after it are carried as found, and a
   /// search from where everything rests confirms the way out at the end. A move that fails is avoided
   /// by a new search from there (at most kEscapeReplans times). A way out of one move as long as a

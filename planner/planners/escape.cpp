@@ -8,8 +8,9 @@
 #include <deque>
 #include <limits>
 #include <map>
-#include <queue>
+#include <set>
 #include <stdexcept>
+#include <tuple>
 #include <utility>
 
 #include "collision/collision_world.h"
