@@ -15,6 +15,9 @@ os.environ.setdefault("REGRASP_GRASP_CACHE", os.path.join(tempfile.gettempdir(),
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
 BIN = os.environ.get("REGRASP_BIN", str(ROOT / "build" / "regrasp"))
+# The wall-time safety net of plan() calls whose verdict is their result (tests/budget.h): no correct
+# run comes near it, also on a loaded machine.
+SAFETY_NET_S = 3600.0
 NAMED = ["cage_small", "cage", "tunnel", "maze1", "maze2", "maze3"]
 # The fewest regrasps of the named scenes' maps (README, Scenes).
 MIN_REGRASPS = {"cage_small": 0, "cage": 2, "tunnel": 1, "maze1": 1, "maze2": 2, "maze3": 3}

@@ -5,13 +5,13 @@ import numpy as np
 import pytest
 
 import regrasp
-from conftest import NAMED, run_cli, scene_path
+from conftest import NAMED, SAFETY_NET_S, run_cli, scene_path
 
 
 @pytest.fixture(scope="module")
 def results(scenes):
     """RMP, seed 1, on every named scene (about 0.1-1 s each)."""
-    return {name: regrasp.plan(scenes[name], method="rmp", seed=1, time_limit=60.0) for name in NAMED}
+    return {name: regrasp.plan(scenes[name], method="rmp", seed=1, time_limit=SAFETY_NET_S) for name in NAMED}
 
 
 @pytest.mark.parametrize("name", NAMED)
@@ -110,7 +110,7 @@ def test_unsolved_is_a_result_and_bad_input_an_error(scenes):
 def test_plan_moves_a_blocker_out_of_the_way():
     """A scene with a movable in the target's corridor: plan() parks it first, as `regrasp plan`."""
     scene = regrasp.Scene.load(scene_path("test/blocked_corridor"))
-    result = regrasp.plan(scene, time_limit=30)
+    result = regrasp.plan(scene, time_limit=SAFETY_NET_S)
     assert result.status == "solved"
     carried = [ph.object for ph in result.plan.phases if ph.kind == "transfer"]
     assert carried[0] == "block" and carried[-1] == "target"

@@ -97,7 +97,7 @@ TEST_CASE("run_all records statuses, kills runs past the limit with their group,
   o.out = dir / "out";
   // The limit only has to separate the hanging worker from the others: generous, so that a /bin/sh
   // worker that starts slowly on a loaded machine (or under the sanitizers) is not killed as a timeout.
-  o.time_limit = 2.5;
+  o.time_limit = 8.0;  // the other workers take milliseconds (2.5 s is what it was: too close under load)
   o.grace = 1.0;
   o.jobs = 3;
   o.quiet = true;
@@ -136,7 +136,7 @@ TEST_CASE("run_all records statuses, kills runs past the limit with their group,
   std::ifstream log(run_dir / "rmp_s1.log");
   std::string first;
   std::getline(log, first);
-  CHECK(first == "worker: scenes/s.yaml rmp 1 2.5");
+  CHECK(first == "worker: scenes/s.yaml rmp 1 8");
   pid_t child = 0;
   std::ifstream(run_dir / "child.pid") >> child;
   REQUIRE(child > 0);

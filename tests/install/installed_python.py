@@ -11,7 +11,7 @@ assert pathlib.Path(regrasp.__file__).resolve().is_relative_to(site), regrasp.__
 data = regrasp.data_dir()
 assert data.resolve() == prefix / "share" / "regrasp", data
 scene = regrasp.Scene.load(data / "scenes" / "cage_small.yaml")
-result = regrasp.plan(scene, method="rmp", seed=1, time_limit=30.0)
+result = regrasp.plan(scene, method="rmp", seed=1, time_limit=3600.0)  # a safety net: the verdict is the result
 assert result.solved, result
 verdict = regrasp.replay(scene, result.plan)
 assert verdict.validated, str(verdict)

@@ -9,6 +9,7 @@
 #include <numbers>
 #include <string>
 
+#include "budget.h"
 #include "collision/collision_world.h"
 #include "collision/esdf.h"
 #include "core/scene.h"
@@ -120,7 +121,9 @@ TEST_CASE("the geometric check and the physics replay agree on planned and pertu
     const Problem problem{&scene, &world, &esdf};
     PlannerOptions options;
     options.seed = 1;
-    const PlanResult result = make_planner("rmp", options)->solve(problem, Termination::after(60.0));
+    Termination until;  // no NLP budget: the wall deadline is only the safety net of budget.h
+    until.deadline = test::safety_deadline();
+    const PlanResult result = make_planner("rmp", options)->solve(problem, until);
     INFO("scene " << name << ": " << result.message);
     REQUIRE(result.solved());  // all six, so that the totals below cover 24 cases
     const std::pair<const char*, Plan> cases[] = {{"as planned", result.plan},

@@ -1,6 +1,8 @@
 // Ipopt's first-order derivative checker on every constraint type of the trajectory NLP.
 #include <catch2/catch.hpp>
 
+#include "budget.h"
+
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -30,7 +32,7 @@ std::string check(const Problem& pb, const nlp::SkeletonSpec& spec, const nlp::T
   dbg.output_file = file.string();
   dbg.max_iterations = 0;
   NlpOptions opt;
-  (void)nlp::solve_trajectory(pb, spec, guess, opt, std::chrono::steady_clock::now() + std::chrono::seconds(30), dbg);
+  (void)nlp::solve_trajectory(pb, spec, guess, opt, test::safety_deadline(), dbg);
   return read_all(file);
 }
 

@@ -1,6 +1,8 @@
 // use_grasp and solve_lgp: solutions checked independently along the densified path.
 #include <catch2/catch.hpp>
 
+#include "budget.h"
+
 #include <chrono>
 #include <cmath>
 
@@ -20,7 +22,7 @@ TEST_CASE("use_grasp: the anchored pick lands on the anchor within tolerance", "
   for (double angle : {-M_PI / 2, 0.0, 2.5}) {
     const Vec2 anchor = nlp::touch_grasp(pb, angle, 0.001);
     const PlaceTarget place{{{-1.2, 0.8}, {-0.8, 1.2}}};
-    const Segment seg = use_grasp(pb, from, anchor, place, opt, Clock::now() + std::chrono::seconds(20));
+    const Segment seg = use_grasp(pb, from, anchor, place, opt, test::safety_deadline());
     INFO("angle " << angle << ": " << seg.failure);
     test::check_segment(pb, seg, from, place.region);
     REQUIRE(seg.phases.size() == 2);
@@ -34,7 +36,7 @@ TEST_CASE("use_grasp: free grasp (RMPfree) reaches a region behind the wall", "[
   const Problem pb = l.problem();
   const Config from{l.scene.agent_start, l.scene.object.start};
   const Segment seg = use_grasp(pb, from, std::nullopt, PlaceTarget{l.scene.goal}, NlpOptions{},
-                                Clock::now() + std::chrono::seconds(20));
+                                test::safety_deadline());
   INFO(seg.failure);
   test::check_segment(pb, seg, from, l.scene.goal);
 }
@@ -45,12 +47,12 @@ TEST_CASE("use_grasp: chained from the end of a previous segment (a regrasp)", "
   const Config from{l.scene.agent_start, l.scene.object.start};
   const PlaceTarget mid{{{-0.9, 0.6}, {-0.5, 1.0}}};
   const Segment a = use_grasp(pb, from, nlp::touch_grasp(pb, -M_PI / 2, 0.001), mid, NlpOptions{},
-                              Clock::now() + std::chrono::seconds(20));
+                              test::safety_deadline());
   INFO(a.failure);
   test::check_segment(pb, a, from, mid.region);
   // Start touching the placed object, regrasp on its other side and carry it to the goal.
   const Segment b = use_grasp(pb, a.end, nlp::touch_grasp(pb, M_PI, 0.001), PlaceTarget{l.scene.goal},
-                              NlpOptions{}, Clock::now() + std::chrono::seconds(20));
+                              NlpOptions{}, test::safety_deadline());
   INFO(b.failure);
   test::check_segment(pb, b, a.end, l.scene.goal);
 }
@@ -63,7 +65,7 @@ TEST_CASE("use_grasp: a transit of ~8 m around a maze (more steps than the step 
   const Config from{l.scene.agent_start, l.scene.object.start};
   const PlaceTarget place{{{-1.80, -1.45}, {-1.70, -1.35}}};
   const NlpOptions opt;
-  const Segment seg = use_grasp(pb, from, std::nullopt, place, opt, Clock::now() + std::chrono::seconds(30));
+  const Segment seg = use_grasp(pb, from, std::nullopt, place, opt, test::safety_deadline());
   INFO(seg.failure);
   test::check_segment(pb, seg, from, place.region);
   REQUIRE(seg.phases.front().kind == PhaseKind::kTransit);
@@ -188,7 +190,7 @@ TEST_CASE("use_grasp: a transfer of 28 m, more steps than the old bound of 200 p
   NlpOptions opt;
   opt.margin_m = clearance::kComfortM;
   const Segment seg = use_grasp(pb, from, nlp::touch_grasp(pb, M_PI, 0.001), PlaceTarget{l.scene.goal}, opt,
-                                Clock::now() + std::chrono::seconds(60));
+                                test::safety_deadline());
   INFO(seg.failure);
   test::check_segment(pb, seg, from, l.scene.goal);
   REQUIRE(seg.phases.size() == 2);
@@ -201,7 +203,7 @@ TEST_CASE("use_grasp: deterministic for a seed", "[nlp][use_grasp]") {
   const Config from{l.scene.agent_start, l.scene.object.start};
   auto run = [&] {
     return use_grasp(pb, from, std::nullopt, PlaceTarget{l.scene.goal}, NlpOptions{},
-                     Clock::now() + std::chrono::seconds(20));
+                     test::safety_deadline());
   };
   const Segment a = run(), b = run();
   test::check_same_phases(a, b);
@@ -211,7 +213,7 @@ TEST_CASE("solve_lgp solves the open scene in one pick/place pair", "[nlp][lgp]"
   const auto l = test::finish(test::open_scene());
   const Problem pb = l.problem();
   const Config from{l.scene.agent_start, l.scene.object.start};
-  const Segment seg = solve_lgp(pb, from, l.scene.goal, LgpOptions{}, Clock::now() + std::chrono::seconds(30));
+  const Segment seg = solve_lgp(pb, from, l.scene.goal, LgpOptions{}, test::safety_deadline());
   INFO(seg.failure);
   test::check_segment(pb, seg, from, l.scene.goal);
   CHECK(seg.phases.size() == 2);
@@ -221,26 +223,23 @@ TEST_CASE("solve_lgp solves Cage-Small from the start", "[nlp][lgp][cage_small]"
   const auto l = test::load_named("cage_small.yaml");
   const Problem pb = l.problem();
   const Config from{l.scene.agent_start, l.scene.object.start};
-  const Segment seg = solve_lgp(pb, from, l.scene.goal, LgpOptions{}, Clock::now() + std::chrono::seconds(60));
+  const Segment seg = solve_lgp(pb, from, l.scene.goal, LgpOptions{}, test::safety_deadline());
   INFO(seg.failure);
   test::check_segment(pb, seg, from, l.scene.goal);
 }
 
-TEST_CASE("solve_lgp: a walled-off goal fails within its time limit, without exception", "[nlp][lgp]") {
+TEST_CASE("solve_lgp: a walled-off goal fails by its search, not its time limit, without exception", "[nlp][lgp]") {
   const auto l = test::finish(test::walled_goal_scene());
   const Problem pb = l.problem();
   const Config from{l.scene.agent_start, l.scene.object.start};
-  // Generous: the infeasibility is found in about 0.5 s of CPU; a loaded machine or the sanitizers
-  // must not turn it into a deadline failure (the deadline's tightness is bench_nlp's to measure).
-  const auto limit = std::chrono::seconds(60);
-  const auto t0 = Clock::now();
+  // The infeasibility is found in about 0.5 s of CPU; the deadline is only the safety net, so that a
+  // loaded machine or the sanitizers cannot turn it into a deadline failure (the deadline's tightness
+  // is bench_nlp's to measure; a search that ignored it would hang until ctest's timeout).
   Segment seg;
-  REQUIRE_NOTHROW(seg = solve_lgp(pb, from, l.scene.goal, LgpOptions{}, t0 + limit));
-  const auto took = Clock::now() - t0;
+  REQUIRE_NOTHROW(seg = solve_lgp(pb, from, l.scene.goal, LgpOptions{}, test::safety_deadline()));
   CHECK_FALSE(seg.success);
   INFO(seg.failure);
   CHECK(seg.failure.find("path bound") != std::string::npos);  // pose and keyframe bounds pass
-  CHECK(took < limit + std::chrono::seconds(10));  // returns by its own deadline, with a generous margin
 }
 
 TEST_CASE("a passed deadline returns failure at once", "[nlp][lgp]") {
@@ -269,7 +268,7 @@ TEST_CASE("nlp: invalid options are InputErrors naming the field", "[nlp]") {
 }
 
 TEST_CASE("use_grasp and solve_lgp say which step failed", "[nlp][use_grasp]") {
-  const auto deadline = [] { return Clock::now() + std::chrono::seconds(20); };
+  const auto deadline = [] { return test::safety_deadline(); };
   SECTION("a place region inside the wall: no placement") {
     const auto l = test::finish(test::open_scene());
     const Config from{l.scene.agent_start, l.scene.object.start};

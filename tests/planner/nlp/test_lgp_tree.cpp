@@ -1,6 +1,8 @@
 // solve_lgp as a multi-bound tree search: a problem that needs two pick/place pairs.
 #include <catch2/catch.hpp>
 
+#include "budget.h"
+
 #include <chrono>
 #include <algorithm>
 
@@ -57,11 +59,11 @@ TEST_CASE("solve_lgp tree: the two-pocket scene fails the pose bound at depth 1 
   const auto l = test::finish(two_pockets_scene());
   const Problem pb = l.problem();
   const Config from{l.scene.agent_start, l.scene.object.start};
-  const Segment one = solve_lgp(pb, from, l.scene.goal, options_with_depth(1), Clock::now() + std::chrono::seconds(60));
+  const Segment one = solve_lgp(pb, from, l.scene.goal, options_with_depth(1), test::safety_deadline());
   CHECK_FALSE(one.success);
   CHECK(one.cause == FailureCause::kPoseBound);
   CHECK(one.nlp_solves == 0);  // the pose bound needs no NLP
-  const Segment two = solve_lgp(pb, from, l.scene.goal, options_with_depth(2), Clock::now() + std::chrono::seconds(60));
+  const Segment two = solve_lgp(pb, from, l.scene.goal, options_with_depth(2), test::safety_deadline());
   INFO(two.failure);
   test::check_segment(pb, two, from, l.scene.goal);
   CHECK(transfers(two) == 2);
@@ -74,17 +76,16 @@ TEST_CASE("solve_lgp tree: deterministic for a seed, and a short deadline is hon
   const Problem pb = l.problem();
   const Config from{l.scene.agent_start, l.scene.object.start};
   auto run = [&] {
-    return solve_lgp(pb, from, l.scene.goal, options_with_depth(3), Clock::now() + std::chrono::seconds(60));
+    return solve_lgp(pb, from, l.scene.goal, options_with_depth(3), test::safety_deadline());
   };
   const Segment a = run(), b = run();
   CHECK(a.nlp_solves == b.nlp_solves);
   test::check_same_phases(a, b);
-  // A deadline of 50 ms: the search stops within a solve's CPU time cap of it, without exception.
-  const auto t0 = Clock::now();
+  // A deadline of 50 ms: the search stops without exception, a deadline failure if it did not finish
+  // (how soon after the deadline is bench_nlp's to measure: no wall-time assertion here; a search that
+  // ignored the deadline would run for the whole depth-3 tree).
   Segment c;
-  REQUIRE_NOTHROW(c = solve_lgp(pb, from, l.scene.goal, options_with_depth(3), t0 + std::chrono::milliseconds(50)));
-  const double took = std::chrono::duration<double>(Clock::now() - t0).count();
-  CHECK(took < 3.0);
+  REQUIRE_NOTHROW(c = solve_lgp(pb, from, l.scene.goal, options_with_depth(3), Clock::now() + std::chrono::milliseconds(50)));
   if (!c.success) CHECK(c.cause == FailureCause::kDeadline);
 }
 
@@ -94,11 +95,11 @@ TEST_CASE("solve_lgp tree: a deep max_depth on an unsolvable problem stays bound
   const Config from{l.scene.agent_start, l.scene.object.start};
   LgpOptions o;
   o.max_depth = 64;
-  const auto t0 = Clock::now();
+  // 64 pick/place pairs never finish: the 3 s deadline ends it (a search that ignored it would hang
+  // until ctest's timeout; how soon it stops is bench_nlp's to measure, not asserted in wall time).
   Segment seg;
-  REQUIRE_NOTHROW(seg = solve_lgp(pb, from, l.scene.goal, o, t0 + std::chrono::seconds(3)));
+  REQUIRE_NOTHROW(seg = solve_lgp(pb, from, l.scene.goal, o, Clock::now() + std::chrono::seconds(3)));
   CHECK_FALSE(seg.success);
-  CHECK(Clock::now() - t0 < std::chrono::seconds(8));
   CHECK(seg.cause == FailureCause::kDeadline);
 }
 

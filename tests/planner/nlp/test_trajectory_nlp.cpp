@@ -2,6 +2,8 @@
 // window mode (only the window's steps move) and long transfers solved in windows by use_grasp.
 #include <catch2/catch.hpp>
 
+#include "budget.h"
+
 #include <chrono>
 
 #include "nlp/phases.h"
@@ -94,7 +96,7 @@ TEST_CASE("trajectory NLP window mode moves only the window's steps", "[nlp][tra
   REQUIRE(n > 40);
   spec.window_first = 11;
   spec.window_last = 30;
-  const auto res = nlp::solve_trajectory(pb, spec, guess, opt, Clock::now() + std::chrono::seconds(20));
+  const auto res = nlp::solve_trajectory(pb, spec, guess, opt, test::safety_deadline());
   REQUIRE(res.values.agent.size() == guess.agent.size());
   bool moved_inside = false;
   for (int s = 1; s <= n; ++s) {
@@ -116,7 +118,7 @@ TEST_CASE("trajectory NLP: a solve cut short returns its seed if the seed is fea
   REQUIRE(nlp::max_violation(pb, spec, guess, opt) <= 1e-4);  // the grid seed is feasible
   nlp::SolveDebug one;
   one.max_iterations = 1;  // Ipopt stops at max_iter, far from converged
-  const auto deadline = Clock::now() + std::chrono::seconds(20);
+  const auto deadline = test::safety_deadline();
   opt.seed_fallback = false;
   const auto cut = nlp::solve_trajectory(pb, spec, guess, opt, deadline, one);
   CHECK_FALSE(cut.feasible);
@@ -144,7 +146,7 @@ TEST_CASE("use_grasp solves a transfer longer than long_nlp_steps in windows", "
   opt.long_nlp_steps = 40;  // the ~100-step transit and transfer are solved 40 steps at a time
   const Vec2 anchor = nlp::touch_grasp(pb, -M_PI / 2, 0.001);
   const PlaceTarget place{l.scene.goal};
-  const Segment seg = use_grasp(pb, from, anchor, place, opt, Clock::now() + std::chrono::seconds(30));
+  const Segment seg = use_grasp(pb, from, anchor, place, opt, test::safety_deadline());
   INFO(seg.failure);
   REQUIRE(seg.success);
   CHECK(seg.nlp_solves >= 3);  // several windows
@@ -171,7 +173,7 @@ TEST_CASE("windows keep the pick pose, which may sit below the comfortable margi
   REQUIRE(anchored_grasp(pb, l.scene.object.start, anchor, opt) == anchor);
   const Config from{l.scene.agent_start, l.scene.object.start};
   const Segment seg = use_grasp(pb, from, anchor, PlaceTarget{l.scene.goal}, opt,
-                                Clock::now() + std::chrono::seconds(30));
+                                test::safety_deadline());
   INFO(seg.failure);
   REQUIRE(seg.success);
   CHECK(seg.nlp_solves >= 3);

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <string>
 
+#include "budget.h"
 #include "collision/collision_world.h"
 #include "collision/esdf.h"
 #include "core/scene.h"
@@ -24,5 +25,14 @@ struct Fixture {
   Esdf esdf;
   [[nodiscard]] Problem problem() const { return {&scene, &world, &esdf}; }
 };
+
+/// A Termination a test's verdict may rely on: at most `max_nlp_solves` NLP solves; the wall deadline
+/// is only the safety net of budget.h.
+inline Termination budget(int max_nlp_solves = 1 << 30) {
+  Termination t;
+  t.deadline = safety_deadline();
+  t.max_nlp_solves = max_nlp_solves;
+  return t;
+}
 
 }  // namespace regrasp::test

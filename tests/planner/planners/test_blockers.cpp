@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "fixture.h"
 #include "collision/collision_world.h"
 #include "collision/esdf.h"
 #include "core/error.h"
@@ -22,10 +23,10 @@ Scene test_scene(const std::string& name) {
   return load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes" / "test" / (name + ".yaml"));
 }
 
-BlockerPlanResult with_blockers(const Scene& scene, std::uint64_t seed = 1, double limit = 60.0) {
+BlockerPlanResult with_blockers(const Scene& scene, std::uint64_t seed = 1) {
   PlannerOptions options;
   options.seed = seed;
-  return plan_with_blockers(scene, "rmp", options, Termination::after(limit));
+  return plan_with_blockers(scene, "rmp", options, test::budget());
 }
 
 /// The transfers' objects in plan order, repeats of consecutive transfers of one object merged.
@@ -52,7 +53,7 @@ TEST_CASE("one blocker in a corridor: fixed it blocks, the blocker planner parks
     const CollisionWorld world(fixed);
     const Esdf esdf(fixed, 0.02);
     PlannerOptions options;
-    const PlanResult r = make_planner("rmp", options)->solve({&fixed, &world, &esdf}, Termination::after(10.0));
+    const PlanResult r = make_planner("rmp", options)->solve({&fixed, &world, &esdf}, test::budget());
     CHECK_FALSE(r.solved());
   }
   const BlockerPlanResult b = with_blockers(scene);
@@ -144,7 +145,7 @@ TEST_CASE("blockers_of lists the movables a route touches, in order of first con
 
 TEST_CASE("the blocker planner refuses an unknown method and plans a scene without movables", "[blockers]") {
   const Scene scene = test_scene("blocked_corridor");
-  CHECK_THROWS_AS(plan_with_blockers(scene, "nope", PlannerOptions{}, Termination::after(1.0)), InputError);
+  CHECK_THROWS_AS(plan_with_blockers(scene, "nope", PlannerOptions{}, test::budget()), InputError);
   Scene plain = scene;
   plain.movables.clear();
   const BlockerPlanResult b = with_blockers(plain);

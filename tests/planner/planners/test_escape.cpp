@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "fixture.h"
 #include "collision/collision_world.h"
 #include "collision/esdf.h"
 #include "core/scene.h"
@@ -83,7 +84,7 @@ TEST_CASE("escape: the blocker planner opens the way out, then solves, and the r
   // Neither bar can be carried far from inside the corner, so parking alone cannot free the agent.
   const Scene scene = test_scene("shut_in");
   PlannerOptions options;
-  const BlockerPlanResult b = plan_with_blockers(scene, "rmp", options, Termination::after(60.0));
+  const BlockerPlanResult b = plan_with_blockers(scene, "rmp", options, test::budget());
   INFO(b.result.message);
   REQUIRE(b.result.solved());
   REQUIRE_FALSE(b.moved.empty());

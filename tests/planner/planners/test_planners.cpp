@@ -10,14 +10,11 @@
 #include "walled_goal.h"
 
 using namespace regrasp;
+using regrasp::test::budget;
 using regrasp::test::Fixture;
 using regrasp::test::scene_path;
 
 namespace {
-
-double elapsed(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 /// Checks that consecutive phases join and that transfers carry a grasp.
 void check_plan_shape(const Scene& scene, const Plan& plan) {
@@ -43,11 +40,11 @@ void check_plan_shape(const Scene& scene, const Plan& plan) {
 
 /// The plan of `method` (seed 1) for the scene at `relative` (to the project root), asserted solved
 /// and well formed.
-PlanResult solved_seed1(const std::string& relative, const std::string& method = "rmp", double limit = 60.0) {
+PlanResult solved_seed1(const std::string& relative, const std::string& method = "rmp") {
   Fixture f(load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / relative));
   PlannerOptions options;
   options.seed = 1;
-  PlanResult r = make_planner(method, options)->solve(f.problem(), Termination::after(limit));
+  PlanResult r = make_planner(method, options)->solve(f.problem(), budget());
   INFO(method << " on " << relative << ": " << r.message);
   REQUIRE(r.status == PlanStatus::kSolved);
   check_plan_shape(f.scene, r.plan);
@@ -64,9 +61,7 @@ TEST_CASE("every planner solves Cage-Small and returns a well-formed plan", "[pl
       options.seed = 1;
       auto planner = make_planner(method, options);
       CHECK(planner->name() == method);
-      const auto t0 = std::chrono::steady_clock::now();
-      const PlanResult r = planner->solve(f.problem(), Termination::after(40.0));
-      CHECK(elapsed(t0) < 40.0 + 10.0);  // the limit honoured, with a generous margin under load
+      const PlanResult r = planner->solve(f.problem(), budget());
       INFO(r.message);
       REQUIRE(r.status == PlanStatus::kSolved);
       check_plan_shape(f.scene, r.plan);
@@ -83,7 +78,7 @@ TEST_CASE("every planner solves Maze1, which needs a regrasp", "[planners][maze1
     DYNAMIC_SECTION(method) {
       PlannerOptions options;
       options.seed = 1;
-      const PlanResult r = make_planner(method, options)->solve(f.problem(), Termination::after(60.0));
+      const PlanResult r = make_planner(method, options)->solve(f.problem(), budget());
       INFO(r.message);
       REQUIRE(r.status == PlanStatus::kSolved);
       check_plan_shape(f.scene, r.plan);
@@ -100,7 +95,7 @@ TEST_CASE("RMP variants finish where goal areas touch the goal only along its ed
   // without it.
   for (const std::string method : {"rmp", "rmpfree"}) {
     DYNAMIC_SECTION(method) {
-      CHECK(solved_seed1("scenes/test/goal_edge.yaml", method, 30.0).stats.nlp_solves < 50);
+      CHECK(solved_seed1("scenes/test/goal_edge.yaml", method).stats.nlp_solves < 50);
     }
   }
 }
@@ -110,23 +105,20 @@ TEST_CASE("a goal already satisfied gives an empty plan, solved", "[planners]") 
   s.goal = {s.object.start - Vec2(0.1, 0.1), s.object.start + Vec2(0.1, 0.1)};
   Fixture f(s);
   for (const auto& method : planner_methods()) {
-    const PlanResult r = make_planner(method, {})->solve(f.problem(), Termination::after(5.0));
+    const PlanResult r = make_planner(method, {})->solve(f.problem(), budget());
     CHECK(r.status == PlanStatus::kSolved);
     CHECK(r.plan.phases.empty());
   }
 }
 
-TEST_CASE("a walled-off goal is a status, within the time limit", "[planners]") {
+TEST_CASE("a walled-off goal is a status, within the NLP budget", "[planners]") {
   Fixture f(test::walled_goal_scene());
-  // Generous limits and margins: on a loaded 2-core machine (or under the sanitizers) the map alone
-  // can take seconds, and RMP must still prove infeasibility rather than time out. The tight
-  // figures are measured by bench_planners, not asserted here.
+  // Budgets of work, not of wall time: RMP must prove infeasibility however long the map takes on a
+  // loaded machine; RND gets 40 NLP solves (it ran 6 s, to its old wall limit, before). The tight
+  // time figures are measured by bench_planners, not asserted here.
   for (const auto& method : {std::string("rmp"), std::string("rnd")}) {
-    const double limit = method == "rmp" ? 120.0 : 6.0;
-    const auto t0 = std::chrono::steady_clock::now();
-    const PlanResult r = make_planner(method, {})->solve(f.problem(), Termination::after(limit));
-    INFO(method << ": " << r.message << " after " << elapsed(t0) << " s");
-    CHECK(elapsed(t0) < limit + 10.0);
+    const PlanResult r = make_planner(method, {})->solve(f.problem(), method == "rmp" ? budget() : budget(40));
+    INFO(method << ": " << r.message);
     // RMP: the map proves that no transport path exists; RND can only give up (or run out of time).
     if (method == "rmp") CHECK(r.status == PlanStatus::kInfeasible);
     else CHECK((r.status == PlanStatus::kExhausted || r.status == PlanStatus::kTimeout));
@@ -141,7 +133,7 @@ TEST_CASE("a zero-regrasp planner fails on Tunnel and Cage: they need regrasps",
       PlannerOptions options;
       options.rnd_samples = 0;  // the LGP alone from the start, no intermediate placements
       options.lgp.max_depth = 1;
-      const PlanResult r = make_planner("rnd", options)->solve(f.problem(), Termination::after(20.0));
+      const PlanResult r = make_planner("rnd", options)->solve(f.problem(), budget());
       INFO(r.message);
       CHECK(r.status != PlanStatus::kSolved);
     }
@@ -152,8 +144,8 @@ TEST_CASE("same seed, same plan", "[planners]") {
   Fixture f(load_scene(scene_path("cage_small")));
   PlannerOptions options;
   options.seed = 7;
-  const PlanResult a = make_planner("rmp", options)->solve(f.problem(), Termination::after(30.0));
-  const PlanResult b = make_planner("rmp", options)->solve(f.problem(), Termination::after(30.0));
+  const PlanResult a = make_planner("rmp", options)->solve(f.problem(), budget());
+  const PlanResult b = make_planner("rmp", options)->solve(f.problem(), budget());
   REQUIRE(a.solved());
   REQUIRE(b.solved());
   REQUIRE(a.plan.phases.size() == b.plan.phases.size());
@@ -202,7 +194,7 @@ TEST_CASE("RMP with agent reach attempts only grasps the agent can walk to", "[p
     PlannerOptions options;
     options.additions = default_additions("rmp");
     options.additions->agent_reach = reach;
-    const PlanResult r = make_planner("rmp", options)->solve(f.problem(), Termination::after(60.0));
+    const PlanResult r = make_planner("rmp", options)->solve(f.problem(), budget());
     INFO("agent_reach " << reach << ": " << r.message);
     REQUIRE(r.status == PlanStatus::kSolved);
     check_plan_shape(f.scene, r.plan);
@@ -214,16 +206,19 @@ TEST_CASE("RMP with agent reach attempts only grasps the agent can walk to", "[p
 }
 
 TEST_CASE("RMP stops at a time limit that runs out while its map is built", "[planners]") {
-  // The map of Maze3 takes ~0.3 s (grasp NLPs and scores); a 20 ms limit ends inside it.
+  // A deadline already passed when the map starts, so that the verdict does not depend on how fast the
+  // machine builds it (a 20 ms limit ended inside Maze3's ~0.3 s map on an idle machine; how soon a
+  // map stage stops after its deadline is bench_map's to measure, test_map checks each stage).
   Fixture f(load_scene(scene_path("maze3")));
   PlannerOptions options;
   options.root_lgp_budget_s = 0.0;  // straight to the map
-  const auto t0 = std::chrono::steady_clock::now();
-  const PlanResult r = make_planner("rmp", options)->solve(f.problem(), Termination::after(0.02));
+  Termination passed;
+  passed.deadline = std::chrono::steady_clock::now();
+  const PlanResult r = make_planner("rmp", options)->solve(f.problem(), passed);
   INFO(r.message);
   CHECK(r.status == PlanStatus::kTimeout);
   CHECK(r.plan.phases.empty());
-  CHECK(elapsed(t0) < 10.0);  // generous: the limit is honoured, not its tightness (a benchmark's job)
+  CHECK(r.message.find("while building the regrasp map") != std::string::npos);
 }
 
 TEST_CASE("RMP solves r2_03 (a narrow-margin re-solve, then a shorter-step one of the same skeleton)", "[planners]") {

@@ -22,6 +22,7 @@
 
 using namespace regrasp;
 using regrasp::test::Fixture;
+using regrasp::test::budget;
 using Catch::Matchers::Contains;
 
 namespace {
@@ -67,11 +68,9 @@ Watched watch(const Fixture& f, const std::string& method, bool failing = true, 
     w.central.push_back(map.central_placement(t.area, in_goal));
     w.scored.push_back(map.placement(t.area, t.grasp, t.grasp, in_goal));
   };
-  // These runs end by a solution, exhaustion or the NLP budget; the wall limit only backs that up
-  // (the corridor below takes about 20 s alone and passed 60 s beside two benchmark jobs).
-  Termination termination = Termination::after(300.0);
-  termination.max_nlp_solves = max_nlp;
-  w.result = make_planner(method, options)->solve(f.problem(), termination);
+  // These runs end by a solution, exhaustion or the NLP budget; the wall limit is only the safety net
+  // of budget.h (the corridor below takes about 20 s alone and passed 60 s beside two benchmark jobs).
+  w.result = make_planner(method, options)->solve(f.problem(), budget(max_nlp));
   return w;
 }
 
@@ -289,7 +288,9 @@ TEST_CASE("premap: solve_lgp before the map solves Cage-Small without one - off,
   for (const bool premap : {true, false}) {
     DYNAMIC_SECTION("premap " << premap) {
       PlannerOptions o;
-      const PlanResult r = make_planner(premap ? "rmp" : "rmp+no-premap", o)->solve(f.problem(), Termination::after(60.0));
+      // The root solve_lgp ends by its own search, not by its 0.5 s wall budget (a loaded machine).
+      o.root_lgp_budget_s = test::kSafetyNetS;
+      const PlanResult r = make_planner(premap ? "rmp" : "rmp+no-premap", o)->solve(f.problem(), budget());
       INFO(r.message);
       REQUIRE(r.solved());
       if (premap) {
@@ -318,13 +319,14 @@ TEST_CASE("regrasp-cost: regrasp edges weigh Eq. 4 + 1.0 - off, Eq. 4 as printed
 
 TEST_CASE("finer-map: RMP refines its map while that saves regrasps - off (default), the first level with a path",
           "[planners][options]") {
-  // scenes/test/serpentine_coarse.yaml: 28 regrasps at the 0.05 m level, 1 at 0.025 m. A 2 s limit
-  // is enough for the map (about 0.4 s); what the search then does is not the question here.
+  // scenes/test/serpentine_coarse.yaml: 28 regrasps at the 0.05 m level, 1 at 0.025 m. A budget of
+  // no NLP solve stops the search right after the map (about 0.4 s; it had a 2 s wall limit, which a
+  // loaded machine missed: min_regrasps -1); what the search then does is not the question here.
   Fixture f(load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes/test/serpentine_coarse.yaml"));
   auto min_regrasps = [&](const std::string& method) {
     PlannerOptions o;
     o.seed = 1;
-    return make_planner(method, o)->solve(f.problem(), Termination::after(2.0)).stats.min_regrasps;
+    return make_planner(method, o)->solve(f.problem(), budget(0)).stats.min_regrasps;
   };
   const int on = min_regrasps("rmp+no-premap+finer-map"), off = min_regrasps("rmp+no-premap");
   CHECK(on >= 0);

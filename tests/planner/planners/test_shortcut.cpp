@@ -14,6 +14,7 @@ using regrasp::detail::plan_steps;
 using regrasp::detail::PlanStep;
 using regrasp::detail::shortcuts_from;
 using regrasp::test::Fixture;
+using regrasp::test::budget;
 
 namespace {
 
@@ -31,7 +32,7 @@ PlanResult solve(const Fixture& f, const std::string& method, PlanValidator vali
   PlannerOptions o;
   o.seed = 1;
   o.validate = std::move(validate);
-  return make_planner(method, o)->solve(f.problem(), Termination::after(45.0));
+  return make_planner(method, o)->solve(f.problem(), budget());
 }
 
 }  // namespace
@@ -72,7 +73,7 @@ TEST_CASE("shortcuts_from: every later step end the grasp carries the object to,
   };
   const std::vector<PlanStep> steps{step({-0.1, -0.6}), step({0.1, -0.7}), step({0.5, -0.3}), step({0.3, -0.75})};
   const Config from{Vec2(-0.25, -0.5), Vec2(0.0, -0.5)};
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+  const auto deadline = test::safety_deadline();
   const auto c = shortcuts_from(f.problem(), steps, 0, from, {}, NlpOptions{}, deadline);
   REQUIRE(c.size() == 2);  // the post's end is left out
   CHECK(c[0].to == 3);     // the farthest first, then the nearer end in case it fails
@@ -126,7 +127,7 @@ TEST_CASE("shortcut: a cancel once the search's plan is accepted starts no short
     cancel = true;
     return sim::plan_validator()(scene, plan);
   };
-  Termination t = Termination::after(45.0);
+  Termination t = budget();
   t.cancel = &cancel;
   const PlanResult r = make_planner("rmp", o)->solve(f.problem(), t);
   REQUIRE(r.solved());  // the accepted plan is kept

@@ -13,8 +13,13 @@
 
 using namespace regrasp;
 using regrasp::test::Fixture;
+using regrasp::test::budget;
 
 namespace {
+
+/// The NLP budget of the searches whose every plan the check refuses: they end by it, not by a wall
+/// limit (they ran 10 s and 5 s to their old limits); cage_small's first plan takes a few solves.
+constexpr int kRejectedNlps = 60;
 
 /// Seconds from phase k's first waypoint to its last.
 double phase_duration(const Plan& plan, std::size_t k) {
@@ -61,7 +66,7 @@ TEST_CASE("a rejected plan is slowed down where it failed, and the slower plan i
   Fixture f("cage_small");
   // Without a check: the plan and its first phase's duration.
   PlannerOptions options;
-  const PlanResult free = make_planner("rmp", options)->solve(f.problem(), Termination::after(60.0));
+  const PlanResult free = make_planner("rmp", options)->solve(f.problem(), budget());
   REQUIRE(free.solved());
   const double d0 = phase_duration(free.plan, 0);
   REQUIRE(d0 > 0.0);
@@ -72,7 +77,7 @@ TEST_CASE("a rejected plan is slowed down where it failed, and the slower plan i
     if (phase_duration(plan, 0) >= 1.99 * d0) return {};
     return {false, 0, "too fast"};
   };
-  const PlanResult r = make_planner("rmp", options)->solve(f.problem(), Termination::after(60.0));
+  const PlanResult r = make_planner("rmp", options)->solve(f.problem(), budget());
   INFO(r.message);
   REQUIRE(r.solved());
   CHECK(calls == 2);
@@ -96,7 +101,7 @@ TEST_CASE("a plan still rejected is a failed step: the search goes on to another
         if (seen.size() > 1) return {};
         return {false, static_cast<int>(plan.phases.size()) - 1, "rejected for the test"};
       };
-      const PlanResult r = make_planner(method, options)->solve(f.problem(), Termination::after(90.0));
+      const PlanResult r = make_planner(method, options)->solve(f.problem(), budget());
       INFO(r.message);
       REQUIRE(r.solved());
       REQUIRE(seen.size() == 2);
@@ -115,7 +120,7 @@ TEST_CASE("a check that rejects everything leaves the problem unsolved, within t
     ++calls;
     return {false, 0, "never"};
   };
-  const PlanResult r = make_planner("rmp", options)->solve(f.problem(), Termination::after(10.0));
+  const PlanResult r = make_planner("rmp", options)->solve(f.problem(), budget(kRejectedNlps));
   CHECK_FALSE(r.solved());
   CHECK(r.status != PlanStatus::kError);
   CHECK(calls >= 1 + options.max_slow_downs);
@@ -131,7 +136,7 @@ TEST_CASE("a check that runs out of time is no rejection: nothing is discarded, 
     ++calls;
     return {false, -1, "the time limit came during the replay", true};
   };
-  const PlanResult r = make_planner("rmp+no-premap", options)->solve(f.problem(), Termination::after(5.0));
+  const PlanResult r = make_planner("rmp+no-premap", options)->solve(f.problem(), budget(kRejectedNlps));
   CHECK_FALSE(r.solved());
   CHECK(calls >= 1);
   CHECK(r.stats.failures[static_cast<size_t>(FailureCause::kReplayRejected)] == 0);  // no slow-downs either
@@ -148,7 +153,7 @@ TEST_CASE("search-replay off (and the paper's set): the check is never called", 
         ++calls;
         return {false, 0, "never"};
       };
-      const PlanResult r = make_planner(method, options)->solve(f.problem(), Termination::after(60.0));
+      const PlanResult r = make_planner(method, options)->solve(f.problem(), budget());
       INFO(r.message);
       CHECK(r.solved());
       CHECK(calls == 0);
@@ -180,7 +185,7 @@ TEST_CASE("RMP lowers the map state whose use_grasp made a rejected phase", "[pl
     REQUIRE(plan.phases.size() >= 4);  // the use_grasp's two phases come first
     return {false, 0, "the first transit, made by the first use_grasp"};
   };
-  const PlanResult r = make_planner("rmp", options)->solve(f.problem(), Termination::after(90.0));
+  const PlanResult r = make_planner("rmp", options)->solve(f.problem(), budget());
   INFO(r.message);
   REQUIRE(r.solved());
   // The successful use_grasp before the rejection, and the first use_grasp after it.
