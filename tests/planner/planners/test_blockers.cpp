@@ -26,7 +26,11 @@ Scene test_scene(const std::string& name) {
 BlockerPlanResult with_blockers(const Scene& scene, std::uint64_t seed = 1) {
   PlannerOptions options;
   options.seed = seed;
-  return plan_with_blockers(scene, "rmp", options, test::budget());
+  // No wall budget decides: each single-object solve ends by its own search (its 20 s default budget
+  // cut a parking solve short at load 15 on 2 cores, and two runs of one seed then differed).
+  BlockerOptions blockers;
+  blockers.subproblem_budget_s = test::kSafetyNetS;
+  return plan_with_blockers(scene, "rmp", options, test::budget(), blockers);
 }
 
 /// The transfers' objects in plan order, repeats of consecutive transfers of one object merged.
