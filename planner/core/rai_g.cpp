@@ -32,10 +32,13 @@ std::string shown(char c) {
   return std::string("'") + c + "'";
 }
 
+std::vector<Item> read_file(const std::filesystem::path& file, int depth, std::size_t& count);
+
 class Parser {
  public:
-  Parser(const std::string& text, const std::filesystem::path& file, int depth)
-      : text_(text), file_(file), depth_(depth) {}
+  /// `count`: top-level items read so far by this read, over all its files (kMaxItems).
+  Parser(const std::string& text, const std::filesystem::path& file, int depth, std::size_t& count)
+      : text_(text), file_(file), depth_(depth), count_(count) {}
 
   /// Items up to the end of the text (nesting 0) or up to the `}` closing a sub-graph.
   std::vector<Item> items(int nesting) {
@@ -56,6 +59,10 @@ class Parser {
       if (nesting == 0 && it.key == "Include") {
         for (auto& inc : include(it)) out.push_back(std::move(inc));
       } else {
+        if (nesting == 0 && ++count_ > kMaxItems)
+          fail(it.line, it.key,
+               "more than " + std::to_string(kMaxItems) + " frames, counted over the file and its Includes",
+               "merge walls into fewer, larger boxes, or include a file once");
         out.push_back(std::move(it));
       }
     }
@@ -217,12 +224,13 @@ class Parser {
     if (!std::filesystem::is_regular_file(target, ec))
       fail(it.line, "Include", "file '" + it.value.text + "' not found (looked for " + target.string() + ")",
            "fix the path; it is relative to the including file");
-    return read_g_file(target, depth_ + 1);
+    return read_file(target, depth_ + 1, count_);
   }
 
   const std::string& text_;
   std::filesystem::path file_;
   int depth_ = 0;
+  std::size_t& count_;
   std::size_t pos_ = 0;
   int line_ = 1;
 };
@@ -250,13 +258,15 @@ std::string describe(const Value& v) {
   return "a value";
 }
 
-std::vector<Item> parse_g(const std::string& text, const std::filesystem::path& file, int depth) {
+namespace {
+
+std::vector<Item> parse(const std::string& text, const std::filesystem::path& file, int depth, std::size_t& count) {
   if (text.find('\0') != std::string::npos)
     throw InputError(file.string() + ": holds a NUL byte, not a text file; name a .g text file");
-  return Parser(text, file, depth).items(0);
+  return Parser(text, file, depth, count).items(0);
 }
 
-std::vector<Item> read_g_file(const std::filesystem::path& file, int depth) {
+std::vector<Item> read_file(const std::filesystem::path& file, int depth, std::size_t& count) {
   const std::string f = file.string();
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) throw InputError(f + ": file not found; check the path");
@@ -269,7 +279,19 @@ std::vector<Item> read_g_file(const std::filesystem::path& file, int depth) {
   if (!in) throw InputError(f + ": cannot read the file; check its permissions");
   std::stringstream buffer;
   buffer << in.rdbuf();
-  return parse_g(buffer.str(), file, depth);
+  return parse(buffer.str(), file, depth, count);
+}
+
+}  // namespace
+
+std::vector<Item> parse_g(const std::string& text, const std::filesystem::path& file, int depth) {
+  std::size_t count = 0;
+  return parse(text, file, depth, count);
+}
+
+std::vector<Item> read_g_file(const std::filesystem::path& file, int depth) {
+  std::size_t count = 0;
+  return read_file(file, depth, count);
 }
 
 }  // namespace regrasp::rai
