@@ -268,6 +268,12 @@ class RaiScene final {
       Frame& f = frames_[static_cast<std::size_t>(*it)];
       const Transform base = f.parent >= 0 ? frames_[static_cast<std::size_t>(f.parent)].X : Transform{};
       f.X = f.attr("Q") ? base * transform_of(f, "Q") : f.attr("X") ? transform_of(f, "X") : base;
+      // Each Q keeps to limits::kMaxCoordinate, and so must the pose they compose to.
+      if (!(std::abs(f.X.p.x()) <= limits::kMaxCoordinate && std::abs(f.X.p.y()) <= limits::kMaxCoordinate))
+        fail(f, f.attr("Q") ? "Q" : f.attr("X") ? "X" : "",
+             "its pose composed through its parents lies at (" + fmt(f.X.p.x()) + ", " + fmt(f.X.p.y()) +
+                 "), outside [-1e4, 1e4]",
+             "move it or its parents nearer the origin (positions in metres)");
       f.pose_state = 2;
     }
     return frames_[static_cast<std::size_t>(i)].X;
@@ -509,6 +515,9 @@ MovableObject RaiScene::movable(int m) const {
     else part.shape = std::get<CylinderShape>(*p.shape);
     part.pose = {X_WP.x - X_WM.x, X_WP.y - X_WM.y, std::remainder(X_WP.yaw, 2.0 * M_PI)};
     parts.parts.push_back(part);
+    if (parts.parts.size() > limits::kMaxCompoundParts)
+      fail(f, "", "more than " + std::to_string(limits::kMaxCompoundParts) + " colliding shapes move with the movable",
+           "merge them into fewer, larger boxes");
   }
   if (parts.parts.empty())
     fail(f, "", "the movable has no colliding shape", "give it (or a frame below it) a shape, a size and contact:1");

@@ -257,3 +257,41 @@ TEST_CASE("a chain of 20,000 nested frames loads (poses are found without recurs
   REQUIRE(s.obstacles.size() == 5);
   CHECK(s.obstacles[4].pose.y == Approx(0.5));
 }
+
+TEST_CASE("frames are counted as Includes are read: a file including 30,000 frames 4 times is refused",
+          "[rai][limits]") {
+  // 128 Includes of such a file were read whole (25 s, 4.4 GB) before the scene refused the frames;
+  // the reader stops within the fourth copy now, naming the line of the frame past the limit.
+  test::TempDir dir;
+  std::ostringstream many;
+  for (int i = 0; i < 30000; ++i) many << 'f' << i << " { }\n";
+  dir.write("many.g", many.str());
+  const auto main = dir.write("main.g", "Include 'many.g'\nInclude 'many.g'\nInclude 'many.g'\nInclude 'many.g'\n");
+  REQUIRE_THROWS_WITH(rai::read_g_file(main), Contains("many.g:10001: f10000: more than 100000 frames, counted over "
+                                                       "the file and its Includes; merge walls"));
+  CHECK(test::scene_error(main).find("more than 100000 frames") != std::string::npos);
+  // Three copies (90,000 frames) are read whole.
+  CHECK(rai::read_g_file(dir.write("three.g", "Include 'many.g'\nInclude 'many.g'\nInclude 'many.g'\n")).size() ==
+        90000);
+}
+
+TEST_CASE("poses composed through parent chains keep the 1e4 m coordinate limit", "[rai][limits]") {
+  // Each Q is within [-1e4, 1e4]; the chain puts the post at x = 18,000 m (a world moved to (1e6, 1e6)
+  // loaded, mapped the same and ended exhausted).
+  const std::string e = error_of(world("far (floor) { Q:[9000 0 0] }\n"
+                                       "post (far) { shape:ssCylinder, Q:[9000 0.5 0], size:[.2 .05 0], contact:1 }\n"));
+  CHECK_THAT(e, Contains("t.g:9: post.Q: its pose composed through its parents lies at (18000, 0.5), outside "
+                         "[-1e4, 1e4]; move it or its parents nearer the origin"));
+  CHECK_NOTHROW(load_text(world("near (floor) { Q:[4000 0 0] }\n"
+                                "post (near) { shape:ssCylinder, Q:[-3999.5 0.5 0], size:[.2 .05 0], contact:1 }\n")));
+}
+
+TEST_CASE("a movable of more than 256 colliding shapes is refused, as a YAML compound is", "[rai][limits]") {
+  std::ostringstream parts;
+  parts << "blk (floor) { shape:ssBox, Q:[-0.5 0.5 .1], size:[.02 .02 .1 .001], logical={ object }, joint:rigid, "
+           "contact:1 }\n";
+  for (int i = 0; i < 256; ++i)
+    parts << "blk" << i << " (blk) { shape:ssBox, Q:[0 " << 0.001 * (i + 1) << " 0], size:[.02 .02 .1 .001], contact:1 }\n";
+  const std::string e = error_of(world(parts.str()));
+  CHECK_THAT(e, Contains("blk: more than 256 colliding shapes move with the movable; merge them into fewer"));
+}
