@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <bit>
 #include <chrono>
 #include <cmath>
@@ -16,48 +17,68 @@
 namespace regrasp {
 namespace {
 
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+using Clock = std::chrono::steady_clock;
+
+double seconds_since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+
+/// The grid's cells, rows handed out to `threads` workers: cell(i, j, w) for each cell of each row
+/// until `deadline`, which is checked before every cell (a cell's checks take microseconds to
+/// milliseconds; a row of a scene with thousands of obstacles took seconds). Throws
+/// TimeLimitReached naming `stage` and the voxel once the deadline has passed (the cells left are
+/// not visited).
+template <class Cell>
+void each_cell(const MapGrid& grid, int threads, Clock::time_point deadline, const char* stage, const Cell& cell) {
+  std::atomic<bool> late{false};
+  parallel_items(grid.ny, threads, [&](int j, int w) {
+    for (int i = 0; i < grid.nx; ++i) {
+      if (late.load(std::memory_order_relaxed)) return;
+      if (Clock::now() >= deadline) {
+        late.store(true, std::memory_order_relaxed);
+        return;
+      }
+      cell(i, j, w);
+    }
+  });
+  if (late)
+    throw TimeLimitReached(std::string("map: the time limit ran out while ") + stage + " of the level with voxel " +
+                           std::to_string(grid.voxel) + " m; raise --time-limit or pass a larger --voxel");
 }
 
 /// Fills counts and the object-free flags of all cells, rows handed out to `threads` workers.
 /// Every cell is computed independently, so the result does not depend on the thread count.
-void compute_scores(const FeasibilityChecker& checker, const MapGrid& grid, int threads,
+void compute_scores(const FeasibilityChecker& checker, const MapGrid& grid, int threads, Clock::time_point deadline,
                     std::vector<std::uint8_t>& counts, std::vector<char>& free, CheckStats& stats) {
   const int K = checker.grasps();
   counts.assign(static_cast<size_t>(grid.cells()) * K, 0);
   free.assign(grid.cells(), 0);
   std::vector<CheckStats> worker_stats(threads);
-  parallel_items(grid.ny, threads, [&](int j, int w) {
-    for (int i = 0; i < grid.nx; ++i) {
-      const int cell = j * grid.nx + i;
-      const Vec2 p = grid.center(cell);
-      if (!checker.object_free(p, &worker_stats[w])) continue;
-      free[cell] = 1;
-      checker.scores(p, &counts[static_cast<size_t>(cell) * K], &worker_stats[w]);
-    }
+  each_cell(grid, threads, deadline, "scoring the cells", [&](int i, int j, int w) {
+    const int cell = j * grid.nx + i;
+    const Vec2 p = grid.center(cell);
+    if (!checker.object_free(p, &worker_stats[w])) return;
+    free[cell] = 1;
+    checker.scores(p, &counts[static_cast<size_t>(cell) * K], &worker_stats[w]);
   });
   for (const auto& s : worker_stats) stats.add(s);
 }
 
 /// links[c] bit 0: the object can move from cell c to its right neighbour, bit 1: to the one above.
 /// Only between cells that both have a grasp (the only links the graph uses).
-void compute_links(const FeasibilityChecker& checker, const MapGrid& grid, int threads,
+void compute_links(const FeasibilityChecker& checker, const MapGrid& grid, int threads, Clock::time_point deadline,
                    const std::vector<std::uint64_t>& sig, std::vector<std::uint8_t>& links,
                    CheckStats& stats) {
   links.assign(grid.cells(), 0);
   std::vector<CheckStats> worker_stats(threads);
-  parallel_items(grid.ny, threads, [&](int j, int w) {
-    for (int i = 0; i < grid.nx; ++i) {
-      const int c = j * grid.nx + i;
-      if (!sig[c]) continue;
-      const Vec2 p = grid.center(c);
-      if (i + 1 < grid.nx && sig[c + 1] && checker.object_path_free(p, grid.center(c + 1), &worker_stats[w]))
-        links[c] |= 1;
-      if (j + 1 < grid.ny && sig[c + grid.nx] &&
-          checker.object_path_free(p, grid.center(c + grid.nx), &worker_stats[w]))
-        links[c] |= 2;
-    }
+  each_cell(grid, threads, deadline, "linking the cells", [&](int i, int j, int w) {
+    const int c = j * grid.nx + i;
+    if (!sig[c]) return;
+    const Vec2 p = grid.center(c);
+    if (i + 1 < grid.nx && sig[c + 1] && checker.object_path_free(p, grid.center(c + 1), &worker_stats[w]))
+      links[c] |= 1;
+    if (j + 1 < grid.ny && sig[c + grid.nx] && checker.object_path_free(p, grid.center(c + grid.nx), &worker_stats[w]))
+      links[c] |= 2;
   });
   for (const auto& s : worker_stats) stats.add(s);
 }
@@ -348,13 +369,13 @@ RegraspMap build_regrasp_map(const CollisionWorld& world, const Esdf* esdf,
   const FeasibilityChecker checker(world, anchors, options.feasibility, esdf);
   const int threads = resolve_threads(options.threads, g.ny);
   std::vector<char> free;
-  compute_scores(checker, g, threads, map.counts, free, map.stats.checks);
+  compute_scores(checker, g, threads, options.deadline, map.counts, free, map.stats.checks);
   map.stats.scores_s = seconds_since(t0);
 
   // 2.-3. Signatures, links between cells with a grasp, and areas.
   t0 = std::chrono::steady_clock::now();
   const std::vector<std::uint64_t> sig = signatures(free, options.alpha, map);
-  compute_links(checker, g, threads, sig, map.links, map.stats.checks);
+  compute_links(checker, g, threads, options.deadline, sig, map.links, map.stats.checks);
   segment_areas(sig, scene.goal, map);
   map.stats.segment_s = seconds_since(t0);
 

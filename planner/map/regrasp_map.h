@@ -74,7 +74,8 @@ struct MapOptions final {
   double esdf_max_cells = 1.5e6;
   bool use_esdf = true;      ///< false: every check goes to Bullet (for tests)
   int threads = 0;           ///< threads of the ESDF, scores and links; 0 = std::thread::hardware_concurrency()
-  /// find_regrasp_plans throws TimeLimitReached when a level would start after this time.
+  /// find_regrasp_plans throws TimeLimitReached when a level would start after this time, and
+  /// build_regrasp_map when its scores or links are not done by it (checked before every cell).
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
 
@@ -181,6 +182,7 @@ struct RegraspMap final {
 /// Algorithm 2 at one voxel: scores (in options.threads threads, identical results for any count),
 /// segmentation and graph. `esdf` may be null (Bullet only). Start area = area of the cell containing
 /// the object start; if that cell has no grasp, the nearest of its 8 neighbours that is in an area.
+/// Throws TimeLimitReached once options.deadline passes before the scores and links are done.
 [[nodiscard]] RegraspMap build_regrasp_map(const CollisionWorld& world, const Esdf* esdf,
                                            const std::vector<Vec2>& anchors, double voxel,
                                            const MapOptions& options);

@@ -77,7 +77,14 @@ RegraspPlans find_regrasp_plans(const CollisionWorld& world, const Esdf* esdf, c
       throw TimeLimitReached("map: the time limit ran out before the level with voxel " + std::to_string(v) +
                              " m; raise --time-limit or pass a larger --min-voxel");
     }
-    RegraspMap map = build_regrasp_map(world, esdf, grasps.anchors, v, options);
+    std::optional<RegraspMap> built;
+    try {
+      built = build_regrasp_map(world, esdf, grasps.anchors, v, options);
+    } catch (const TimeLimitReached&) {
+      if (kept_regrasps >= 0) break;  // the time ran out inside a finer level: keep the path
+      throw;
+    }
+    RegraspMap& map = *built;
     const auto t1 = std::chrono::steady_clock::now();
     // The fewest regrasps first: >= 0 iff a start node reaches a goal node, so the weighted search
     // (make_state, the best path) runs on the final level only.

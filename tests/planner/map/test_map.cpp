@@ -325,6 +325,20 @@ TEST_CASE("Algorithm 1 halves the voxel until a path exists", "[map]") {
   (void)f;
 }
 
+TEST_CASE("a map level honours the deadline inside its scores and links, for any thread count", "[map][limits]") {
+  // The deadline was checked only between levels: a level of a scene listing one box 4,000 times
+  // scored its cells for 19 s past a 10 s limit. A deadline already passed now stops the scores
+  // before their first cell; one that passes while the cells are scored, before the rest of them.
+  Fixture& f = fixture();
+  for (const int threads : {1, 2}) {
+    MapOptions o = options(threads);
+    o.deadline = std::chrono::steady_clock::now();
+    REQUIRE_THROWS_AS(build_regrasp_map(f.world, &f.esdf, f.grasps.anchors, 0.05, o), TimeLimitReached);
+    REQUIRE_THROWS_WITH(build_regrasp_map(f.world, &f.esdf, f.grasps.anchors, 0.05, o),
+                        Catch::Contains("map: the time limit ran out while scoring the cells of the level with voxel 0.05"));
+  }
+}
+
 TEST_CASE("Algorithm 1 without a path yet stops at the time limit with TimeLimitReached", "[map]") {
   // The goal lies inside a wall: no level has a path. A limit of 1 ms lets the first level start
   // (it takes longer than that) and ends the search before the second: a timeout, not a map that
