@@ -1,8 +1,11 @@
 # One Catch2 executable per library, mirroring the source folders.
 # REGRASP_SOURCE_DIR lets tests find scenes/ and robots/.
-# Per-test timeout (s). The TIMEOUT property wins over `ctest --timeout`, so sanitized builds, which
+# Per-test timeout (s), the safety net of tests/budget.h: no test's verdict depends on wall time, this
+# only ends a hung one. The TIMEOUT property wins over `ctest --timeout`, so sanitized builds, which
 # run several times slower, raise it here (scripts/sanitize.sh passes -DREGRASP_TEST_TIMEOUT=3000).
-set(REGRASP_TEST_TIMEOUT 600 CACHE STRING "Timeout of each Catch2 test case under ctest (s)")
+# 1800: the slowest case (free-fallback, 34 s idle) took 388 s and once over 600 s at load average 15
+# on 2 cores (five developers' builds and suites).
+set(REGRASP_TEST_TIMEOUT 1800 CACHE STRING "Timeout of each Catch2 test case under ctest (s)")
 
 # Grasp anchor caches (planner/map/grasp_cache.h) of every test go here, never beside the scenes of
 # the source tree; tests of the cache itself use their own temporary folders.
