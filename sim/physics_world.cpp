@@ -59,7 +59,7 @@ struct PhysicsWorld::Impl {
   std::unique_ptr<btMultiBody> agent;
   std::unique_ptr<btMultiBodyLinkCollider> collider;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> ghosts;  // see build_agent
-  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // x, y
+  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;  // x, y (, yaw)
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
   std::unique_ptr<btMultiBodyFixedConstraint> grasp;
 
@@ -179,6 +179,9 @@ struct PhysicsWorld::Impl {
       if (l.prismatic) {
         agent->setupPrismatic(i, l.mass, bt(l.inertia), i - 1, btQuaternion::getIdentity(), bt(l.axis), e,
                               bt(l.p_LC), true);
+      } else if (l.revolute) {
+        agent->setupRevolute(i, l.mass, bt(l.inertia), i - 1, btQuaternion::getIdentity(), bt(l.axis), e,
+                             bt(l.p_LC), true);
       } else {
         agent->setupFixed(i, l.mass, bt(l.inertia), i - 1, btQuaternion::getIdentity(), e, bt(l.p_LC));
       }
@@ -227,13 +230,16 @@ struct PhysicsWorld::Impl {
     agent->forwardKinematics(scratch_q, scratch_m);
     agent->updateCollisionObjectWorldTransforms(scratch_q, scratch_m);
 
-    for (const int j : {chain.x_link, chain.y_link}) {
+    std::vector<int> driven{chain.x_link, chain.y_link};
+    if (chain.yaw_link >= 0) driven.push_back(chain.yaw_link);  // held at its start 0 unless the plan turns it
+    for (const int j : driven) {
       const ChainLink& l = chain.links[static_cast<std::size_t>(j)];
       auto motor = std::make_unique<btMultiBodyJointMotor>(agent.get(), j, 0.0, l.effort * dt);
       motor->setPositionTarget(agent->getJointPos(j), params.position_gain);
       motor->setVelocityTarget(0.0, 1.0);
       world->addMultiBodyConstraint(motor.get());
       motors.push_back(std::move(motor));
+      if (l.continuous) continue;
       auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(agent.get(), j, l.lower, l.upper);
       world->addMultiBodyConstraint(limit.get());
       limits.push_back(std::move(limit));
@@ -281,6 +287,18 @@ void PhysicsWorld::set_agent_target(const Vec2& p_WA, const Vec2& v_WA) {
   m.motors[0]->setVelocityTarget(v_WA.x(), 1.0);
   m.motors[1]->setPositionTarget(p_WA.y() - m.p_zero.y(), m.params.position_gain);
   m.motors[1]->setVelocityTarget(v_WA.y(), 1.0);
+}
+
+void PhysicsWorld::set_agent_yaw_target(double yaw, double rate) {
+  Impl& m = *impl_;
+  if (m.chain.yaw_link < 0) return;
+  m.motors[2]->setPositionTarget(yaw, m.params.position_gain);
+  m.motors[2]->setVelocityTarget(rate, 1.0);
+}
+
+double PhysicsWorld::agent_yaw() const {
+  const Impl& m = *impl_;
+  return m.chain.yaw_link < 0 ? 0.0 : m.agent->getJointPos(m.chain.yaw_link);
 }
 
 void PhysicsWorld::step() { impl_->world->stepSimulation(impl_->dt, 1, impl_->dt); }
@@ -434,6 +452,7 @@ std::uint64_t PhysicsWorld::state_hash() const {
   };
   mix_body(*m.bodies[0]);
   for (const int j : {m.chain.x_link, m.chain.y_link}) mix(m.agent->getJointPos(j)), mix(m.agent->getJointVel(j));
+  if (m.chain.yaw_link >= 0) mix(m.agent->getJointPos(m.chain.yaw_link)), mix(m.agent->getJointVel(m.chain.yaw_link));
   mix(m.grasp ? 1.0 : 0.0);
   for (std::size_t k = 1; k < m.bodies.size(); ++k) mix_body(*m.bodies[k]);  // single-object hashes unchanged
   return h;

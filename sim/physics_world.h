@@ -1,8 +1,9 @@
 #pragma once
 /// \file The Bullet dynamics world of one replay (double precision, btMultiBodyDynamicsWorld): floor,
 /// static obstacles, every movable (the target object and Scene::movables) as a dynamic rigid body and
-/// the agent as a multibody built from its URDF chain, its two prismatic joints driven by
-/// velocity-and-position motors. Built fresh per replay so that a replay is deterministic to the bit.
+/// the agent as a multibody built from its URDF chain, its two prismatic joints (and its yaw joint, if
+/// it has one) driven by velocity-and-position motors. Built fresh per replay so that a replay is
+/// deterministic to the bit.
 /// Bodies are numbered 0 (the target) and k (Scene::movables[k - 1]).
 #include <cstdint>
 #include <memory>
@@ -58,11 +59,14 @@ class PhysicsWorld final {
 
   /// Motor targets for the agent centre: position p_WA (m) and velocity (m/s).
   void set_agent_target(const Vec2& p_WA, const Vec2& v_WA);
+  /// Motor targets for the agent's yaw joint: angle (rad) and rate (rad/s); nothing without one.
+  void set_agent_yaw_target(double yaw, double rate);
   /// Advances by one fixed step dt.
   void step();
 
   [[nodiscard]] Vec2 agent_position() const;  ///< p_WA (m), the cylinder centre
   [[nodiscard]] Vec2 agent_velocity() const;  ///< m/s
+  [[nodiscard]] double agent_yaw() const;     ///< the yaw joint's angle (rad), 0 without one
   [[nodiscard]] Pose2 object_pose() const;    ///< centre p_WO (m) and yaw (rad) of the target (body 0)
   [[nodiscard]] std::size_t body_count() const;  ///< 1 + Scene::movables.size()
   [[nodiscard]] Pose2 body_pose(std::size_t k) const;  ///< centre (m) and yaw (rad) of body k

@@ -66,6 +66,7 @@ void check_options(const ReplayOptions& o) {
   positive(o.penetration_tolerance_m, "penetration_tolerance_m");
   positive(o.drift_tolerance_m, "drift_tolerance_m");
   positive(o.tracking_tolerance_m, "tracking_tolerance_m");
+  positive(o.yaw_tracking_tolerance_rad, "yaw_tracking_tolerance_rad");
   positive(o.touch_tolerance_m, "touch_tolerance_m");
   positive(o.grasp_offset_tolerance_m, "grasp_offset_tolerance_m");
   positive(o.rest_speed_mps, "rest_speed_mps");
@@ -77,19 +78,31 @@ void check_options(const ReplayOptions& o) {
     throw InputError("replay options: physics.position_gain must be in (0, 1]");
 }
 
+/// Where the agent's motors are told to go: centre p (m), velocity v (m/s), yaw (rad), yaw rate (rad/s).
+struct AgentTarget final {
+  Vec2 p{0.0, 0.0};
+  Vec2 v{0.0, 0.0};
+  double yaw = 0.0;
+  double yaw_rate = 0.0;
+};
+
+/// The agent at rest at waypoint w.
+AgentTarget at_rest(const Waypoint& w) { return {{w.x, w.y}, Vec2::Zero(), w.yaw, 0.0}; }
+
 /// Linear interpolation of `path` at time t (clamped), and its slope (0 outside).
-Vec2 interpolate(const std::vector<Waypoint>& path, double t, Vec2& velocity) {
-  velocity = Vec2::Zero();
-  if (t <= path.front().t) return {path.front().x, path.front().y};
-  if (t >= path.back().t) return {path.back().x, path.back().y};
+AgentTarget interpolate(const std::vector<Waypoint>& path, double t) {
+  if (t <= path.front().t) return at_rest(path.front());
+  if (t >= path.back().t) return at_rest(path.back());
   const auto it = std::upper_bound(path.begin(), path.end(), t, [](double v, const Waypoint& w) { return v < w.t; });
   const Waypoint& b = *it;
   const Waypoint& a = *(it - 1);
   const double span = b.t - a.t;
-  if (span <= 0) return {b.x, b.y};
-  velocity = Vec2(b.x - a.x, b.y - a.y) / span;
+  if (span <= 0) return at_rest(b);
   const double s = (t - a.t) / span;
-  return {a.x + s * (b.x - a.x), a.y + s * (b.y - a.y)};
+  return {{a.x + s * (b.x - a.x), a.y + s * (b.y - a.y)},
+          Vec2(b.x - a.x, b.y - a.y) / span,
+          a.yaw + s * (b.yaw - a.yaw),
+          (b.yaw - a.yaw) / span};
 }
 
 /// How far p lies outside r (m), 0 inside.
@@ -129,7 +142,7 @@ class Replayer {
       const int phase = static_cast<int>(k);
       const Phase& ph = plan_.phases[k];
       // Boundary at the phase's first waypoint: settle there, release, grasp.
-      hold({ph.path.front().x, ph.path.front().y}, t, phase, opt_.boundary_settle_s, true);
+      hold(at_rest(ph.path.front()), t, phase, opt_.boundary_settle_s, true);
       if (k > 0 && plan_.phases[k - 1].kind == PhaseKind::kTransfer) release();
       if (ph.kind == PhaseKind::kTransfer) grasp(*ph.grasp, body_of(ph), t, phase);
       // The phase's path, and the gap up to the next phase's first waypoint (the agent should stay put).
@@ -141,9 +154,7 @@ class Replayer {
       const double steps = t_end > t_start ? std::ceil((t_end - t_start) / opt_.time_step_s - 1e-9) : 0.0;
       for (long i = 1; i <= static_cast<long>(steps); ++i) {
         t = i == static_cast<long>(steps) ? t_end : std::min(t_start + static_cast<double>(i) * opt_.time_step_s, t_end);
-        Vec2 v;
-        const Vec2 target = interpolate(seg, t, v);
-        step(target, v, t, phase);
+        step(interpolate(seg, t), t, phase);
         if (v_.steps % 256 == 0 && std::chrono::steady_clock::now() >= opt_.deadline) {
           v_.failures.push_back({"deadline", "the time limit came during the replay", t, phase});
           v_.failure_reason = v_.failures.back().reason;
@@ -153,15 +164,14 @@ class Replayer {
         }
       }
       if (opt_.stop_at_first_failure && !v_.failures.empty()) {  // the poses where it stopped
-        v_.final_object_pose = world_.object_pose();
+        v_.final_object_pose = object_pose();
         v_.final_agent_position = world_.agent_position();
         conclude(t, phase);
         return v_;
       }
     }
     const int last = static_cast<int>(n) - 1;
-    const Waypoint& end = plan_.phases.back().path.back();
-    const Vec2 final_target{end.x, end.y};
+    const AgentTarget final_target = at_rest(plan_.phases.back().path.back());
     hold(final_target, t, last, opt_.boundary_settle_s, true);
     if (plan_.phases.back().kind == PhaseKind::kTransfer) release();
     hold(final_target, t, last, opt_.settle_s, false);
@@ -178,13 +188,13 @@ class Replayer {
 
   /// Holds the agent at `target` for up to `duration` s (plan clock paused), stopping early once the
   /// agent has settled if `until_settled`.
-  void hold(const Vec2& target, double t, int phase, double duration, bool until_settled) {
+  void hold(const AgentTarget& target, double t, int phase, double duration, bool until_settled) {
     const int max_steps = static_cast<int>(std::ceil(duration / opt_.time_step_s - 1e-9));
     for (int i = 0; i < max_steps; ++i) {
       if (until_settled && world_.agent_velocity().norm() <= opt_.rest_speed_mps &&
-          (world_.agent_position() - target).norm() <= opt_.settle_error_m)
+          (world_.agent_position() - target.p).norm() <= opt_.settle_error_m)
         return;
-      step(target, Vec2::Zero(), t, phase);
+      step(target, t, phase);
     }
   }
 
@@ -234,13 +244,25 @@ class Replayer {
     rest_[held] = world_.body_pose(held).position();
   }
 
-  void step(const Vec2& target, const Vec2& velocity, double t, int phase) {
-    world_.set_agent_target(target, velocity);
+  void step(const AgentTarget& at, double t, int phase) {
+    const Vec2& target = at.p;
+    world_.set_agent_target(target, at.v);
+    if (chain_.yaw_link >= 0) world_.set_agent_yaw_target(at.yaw, at.yaw_rate);
     world_.step();
     ++v_.steps;
     v_.simulated_time_s += opt_.time_step_s;
     const Vec2 p_WA = world_.agent_position();
     const ContactSummary c = world_.contacts(target);
+
+    if (chain_.yaw_link >= 0) {
+      const double yaw = world_.agent_yaw(), yaw_err = std::abs(yaw - at.yaw);
+      v_.max_yaw_tracking_error_rad = std::max(v_.max_yaw_tracking_error_rad, yaw_err);
+      if (yaw_err > opt_.yaw_tracking_tolerance_rad)
+        record("yaw_tracking",
+               fmt("agent yaw %.4f rad is %.4f rad from its planned yaw %.4f rad > %.4f rad", yaw, yaw_err, at.yaw,
+                   opt_.yaw_tracking_tolerance_rad),
+               t, phase);
+    }
 
     const double err = (p_WA - target).norm();
     v_.max_tracking_error_m = std::max(v_.max_tracking_error_m, err);
@@ -333,15 +355,32 @@ class Replayer {
              t, phase);
   }
 
+  /// The target's pose now: the body's centre, and its yaw plus the start yaw its shape was turned by.
+  Pose2 object_pose() const {
+    Pose2 X_WO = world_.object_pose();
+    if (scene_.object.yaw != 0.0) X_WO.yaw = std::remainder(X_WO.yaw + scene_.object.yaw, 2.0 * M_PI);
+    return X_WO;
+  }
+
   void finish(double t, int phase) {
-    v_.final_object_pose = world_.object_pose();
+    v_.final_object_pose = object_pose();
     v_.final_agent_position = world_.agent_position();
     const double radius = circumradius(scene_.object.shape);
     v_.final_object_speed_mps = world_.object_velocity().norm() + world_.object_angular_speed() * radius;
     v_.object_at_rest = v_.final_object_speed_mps <= opt_.rest_speed_mps;
     const Vec2 p = v_.final_object_pose.position();
     const bool in_goal = scene_.goal.contains(p);
-    v_.goal_reached = in_goal && v_.object_at_rest;
+    bool yaw_met = true;
+    if (const auto& g = scene_.goal_yaw) {
+      v_.final_yaw_error_rad = angle_between(v_.final_object_pose.yaw, g->yaw);
+      yaw_met = *v_.final_yaw_error_rad <= g->tolerance;
+      if (!yaw_met)
+        record("goal_yaw",
+               fmt("final object yaw %.4f rad is %.4f rad from the goal yaw %.4f rad > tolerance %.4f rad",
+                   v_.final_object_pose.yaw, *v_.final_yaw_error_rad, g->yaw, g->tolerance),
+               t, phase);
+    }
+    v_.goal_reached = in_goal && yaw_met && v_.object_at_rest;
     if (!in_goal)
       record("goal",
              fmt("final object centre (%.4f, %.4f) is not in the goal [%.3f, %.3f] x [%.3f, %.3f]", p.x(), p.y(),

@@ -5,7 +5,8 @@
 ///
 /// Execution semantics (documented contract):
 /// - The planned agent centre at plan time t is the linear interpolation of the waypoints [t, x, y]; its
-///   slope is the motors' velocity target. Phase k spans from its first waypoint to the first waypoint
+///   slope is the motors' velocity target. An agent with a yaw joint follows the waypoints' yaw the
+///   same way ([t, x, y, yaw]; held at 0 for a plan of [t, x, y]), its error checked as yaw_tracking. Phase k spans from its first waypoint to the first waypoint
 ///   of phase k+1 (the gap between them is interpolated too; the agent should not move in it).
 /// - At each phase boundary the plan clock pauses while the agent settles on the boundary point (speed
 ///   <= rest_speed_mps and error <= settle_error_m, at most boundary_settle_s): like a real controller,
@@ -24,6 +25,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -44,6 +46,10 @@ struct ReplayOptions final {
   /// limited (URDF), so a plan that accelerates harder than effort/mass lags; 2 cm is well below any
   /// agent radius, so a blocked agent (e.g. against a wall) exceeds it at once.
   double tracking_tolerance_m = 0.02;
+  /// Max |actual - planned| yaw of an agent with a yaw joint (rad). 0.05 rad (2.9 degrees), set by
+  /// judgement: a held yaw stays within 1e-3 rad on the test scenes, and a turn the motor cannot
+  /// follow (blocked, or beyond its effort) exceeds it at once.
+  double yaw_tracking_tolerance_rad = 0.05;
   double touch_tolerance_m = 0.005;      ///< grasp needs agent-object signed distance <= this (m)
   double grasp_offset_tolerance_m = 0.01;  ///< actual p_OA within this of the planned grasp (m)
   double rest_speed_mps = 0.01;          ///< object (and agent) count as at rest below this speed
@@ -71,7 +77,8 @@ struct ReplayOptions final {
 
 /// The first failure of one kind of check.
 struct Failure final {
-  /// penetration | pushing | drift | tracking | bounds | touch | grasp_offset | goal | rest, or
+  /// penetration | pushing | drift | tracking | yaw_tracking | bounds | touch | grasp_offset | goal |
+  /// goal_yaw | rest, or
   /// deadline (ReplayOptions::deadline came first: no verdict)
   std::string check;
   std::string reason;  ///< one line with the numbers
@@ -81,7 +88,9 @@ struct Failure final {
 
 struct Verdict final {
   bool validated = false;      ///< goal_reached and every figure within its tolerance and every grasp touched
-  bool goal_reached = false;   ///< final object centre in Scene::goal and object at rest
+  /// Final object centre in Scene::goal, its yaw within Scene::goal_yaw (if the goal has one), and
+  /// the object at rest.
+  bool goal_reached = false;
   bool object_at_rest = false; ///< final object speed <= rest_speed_mps
   bool grasps_touched = true;  ///< every transfer began with the agent touching the object
   /// Agent or object into a static obstacle, or agent into the free object (m): contact depth plus the
@@ -91,6 +100,8 @@ struct Verdict final {
   /// release) while not grasped (m).
   double max_object_drift_m = 0.0;
   double max_tracking_error_m = 0.0;
+  /// Largest |actual - planned| yaw of the agent's yaw joint (rad); 0 for an agent without one.
+  double max_yaw_tracking_error_rad = 0.0;
   /// Largest distance (m) of the agent centre outside Scene::agent_center_bounds() or of a movable's
   /// centre outside Scene::movable_center_bounds(); must stay <= penetration_tolerance_m.
   double max_bounds_violation_m = 0.0;
@@ -100,7 +111,10 @@ struct Verdict final {
   std::string failure_reason;     ///< failures.front().reason, or empty
   double failure_time_s = -1.0;   ///< failures.front().time_s, or -1
   int failure_phase = -1;         ///< failures.front().phase, or -1
-  Pose2 final_object_pose;        ///< centre (m) and yaw (rad)
+  /// Centre (m) and yaw (rad) of the target: its start yaw (MovableObject::yaw) plus the body's turn.
+  Pose2 final_object_pose;
+  /// |final yaw - goal yaw| wrapped into [0, pi] (rad); none when the goal has no yaw.
+  std::optional<double> final_yaw_error_rad;
   Vec2 final_agent_position{0, 0};
   double final_object_speed_mps = 0.0;
   double simulated_time_s = 0.0;  ///< world time including pauses and the final settling

@@ -42,8 +42,9 @@ AgentChain chain_from_model(const urdf::ModelInterfaceSharedPtr& model, const st
            " child joints; the agent must be a serial chain (one child per link)");
     const urdf::Joint& joint = *link->child_joints.front();
     const std::string where = "joint '" + joint.name + "'";
-    if (joint.type != urdf::Joint::PRISMATIC && joint.type != urdf::Joint::FIXED)
-      fail(where + ": only prismatic and fixed joints are supported (the agent translates in the plane)");
+    const bool revolute = joint.type == urdf::Joint::REVOLUTE || joint.type == urdf::Joint::CONTINUOUS;
+    if (joint.type != urdf::Joint::PRISMATIC && joint.type != urdf::Joint::FIXED && !revolute)
+      fail(where + ": only prismatic, fixed and one revolute or continuous (yaw) joint are supported");
     if (!is_identity(joint.parent_to_joint_origin_transform.rotation))
       fail(where + ": origin rpy must be 0 0 0 (rotated joint frames are not supported)");
     const auto child = model->getLink(joint.child_link_name);
@@ -53,8 +54,27 @@ AgentChain chain_from_model(const urdf::ModelInterfaceSharedPtr& model, const st
     cl.name = child->name;
     cl.joint = joint.name;
     cl.prismatic = joint.type == urdf::Joint::PRISMATIC;
+    cl.revolute = revolute;
+    cl.continuous = joint.type == urdf::Joint::CONTINUOUS;
     cl.p_PJ = to_vec(joint.parent_to_joint_origin_transform.position);
-    if (cl.prismatic) {
+    if (revolute) {
+      cl.axis = to_vec(joint.axis);
+      if (cl.axis.norm() < 1e-12 || std::abs(cl.axis.normalized().z() - 1) > 1e-9)
+        fail(where + ": a revolute or continuous joint must turn about 0 0 1 (the agent's yaw)");
+      cl.axis.normalize();
+      if (chain.y_link < 0 || chain.yaw_link >= 0)
+        fail(where + ": the yaw joint must come after the prismatic joints x and y, and only once");
+      if (!joint.limits) fail(where + ": needs <limit effort velocity> (and lower upper unless continuous)");
+      cl.lower = cl.continuous ? 0.0 : joint.limits->lower;
+      cl.upper = cl.continuous ? 0.0 : joint.limits->upper;
+      cl.effort = joint.limits->effort;
+      cl.velocity = joint.limits->velocity;
+      if (!cl.continuous && !(cl.lower <= 0.0 && 0.0 <= cl.upper && cl.lower < cl.upper))
+        fail(where + ": limit lower must be <= 0 <= upper, lower < upper (rad); the yaw starts at 0");
+      if (!(cl.effort > 0)) fail(where + ": limit effort must be > 0 (N m); the replay drives the joint with it");
+      if (!(cl.velocity > 0)) fail(where + ": limit velocity must be > 0 (rad/s)");
+      chain.yaw_link = static_cast<int>(chain.links.size());
+    } else if (cl.prismatic) {
       cl.axis = to_vec(joint.axis);
       if (cl.axis.norm() < 1e-12) fail(where + ": axis must be non-zero");
       cl.axis.normalize();
@@ -76,7 +96,10 @@ AgentChain chain_from_model(const urdf::ModelInterfaceSharedPtr& model, const st
              std::to_string(cl.axis.z()) + " unexpected; the agent needs a prismatic joint along 1 0 0, " +
              "then one along 0 1 0, and no other prismatic joint");
       }
+      if (chain.yaw_link >= 0) fail(where + ": a prismatic joint below the yaw joint; chain x -> y -> yaw");
     }
+    if (chain.yaw_link >= 0 && (std::abs(cl.p_PJ.x()) > 1e-9 || std::abs(cl.p_PJ.y()) > 1e-9))
+      fail(where + ": origin x, y must be 0 from the yaw joint on (the agent disc turns about its centre)");
     const std::string lwhere = "link '" + child->name + "'";
     if (!child->inertial || !(child->inertial->mass > 0))
       fail(lwhere + ": needs an <inertial> with mass > 0 (kg) for the physics replay");
@@ -108,6 +131,10 @@ AgentChain chain_from_model(const urdf::ModelInterfaceSharedPtr& model, const st
     fail("the agent needs two prismatic joints, along 1 0 0 then along 0 1 0");
   if (chain.collider_link < chain.y_link)
     fail("no cylinder collision on or below the link moved by the y joint; the agent disc must move in x and y");
+  if (chain.yaw_link >= 0 && chain.collider_link < chain.yaw_link)
+    fail("no cylinder collision on or below the link moved by the yaw joint; the agent disc must turn with it");
+  if (chain.yaw_link >= 0 && (std::abs(chain.p_LK.x()) > 1e-9 || std::abs(chain.p_LK.y()) > 1e-9))
+    fail("the cylinder's collision origin is offset in x or y; centre it on the yaw axis");
   return chain;
 }
 

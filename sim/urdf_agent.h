@@ -2,7 +2,8 @@
 /// \file The agent's kinematic chain read from its URDF (urdfdom), in the form the Bullet multibody needs.
 /// Supported: a serial chain from the root link through prismatic and fixed joints, exactly two prismatic
 /// joints (world x, then world y), no rotated joint, inertial or collision frames (the agent only
-/// translates), and one link with a cylinder collision element (axis z): the agent disc.
+/// translates), optionally one revolute or continuous joint about z after them (the yaw, DESIGN.md 2b),
+/// and one link with a cylinder collision element (axis z, on the yaw axis): the agent disc.
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -16,12 +17,14 @@ namespace regrasp::sim {
 struct ChainLink final {
   std::string name;
   std::string joint;       ///< name of the joint to the parent
-  bool prismatic = false;  ///< prismatic (axis along x or y of the world) or fixed
-  Vec3 axis{0, 0, 0};      ///< unit joint axis (world = parent frame; no rotations), prismatic only
-  double lower = 0.0;      ///< joint limits (m), prismatic only
+  bool prismatic = false;  ///< prismatic (axis along x or y of the world)
+  bool revolute = false;   ///< revolute or continuous about z (the yaw); neither: fixed
+  bool continuous = false; ///< a continuous yaw joint (no position limits)
+  Vec3 axis{0, 0, 0};      ///< unit joint axis (world = parent frame; no rotations), prismatic or revolute
+  double lower = 0.0;      ///< joint limits (m; rad for the yaw), not for fixed or continuous joints
   double upper = 0.0;
-  double effort = 0.0;     ///< N
-  double velocity = 0.0;   ///< m/s
+  double effort = 0.0;     ///< N (N m for the yaw)
+  double velocity = 0.0;   ///< m/s (rad/s for the yaw)
   Vec3 p_PJ{0, 0, 0};      ///< joint origin in the parent link frame (m)
   double mass = 0.0;       ///< kg, > 0
   Vec3 inertia{0, 0, 0};   ///< principal moments about the centre of mass (kg m^2), > 0
@@ -34,6 +37,7 @@ struct AgentChain final {
   std::vector<ChainLink> links;
   int x_link = -1;                ///< index of the prismatic joint along world x
   int y_link = -1;                ///< index of the prismatic joint along world y (after x_link)
+  int yaw_link = -1;              ///< index of the yaw joint (after y_link), -1 for a 2-DoF agent
   int collider_link = -1;         ///< index of the link carrying the cylinder
   Vec3 p_LK{0, 0, 0};             ///< cylinder centre in that link frame (m)
   double radius = 0.0;            ///< cylinder radius (m)

@@ -23,6 +23,7 @@ nlohmann::json to_json(const Verdict& v) {
       {"max_penetration_m", v.max_penetration_m},
       {"max_object_drift_m", v.max_object_drift_m},
       {"max_tracking_error_m", v.max_tracking_error_m},
+      {"max_yaw_tracking_error_rad", v.max_yaw_tracking_error_rad},
       {"max_bounds_violation_m", v.max_bounds_violation_m},
       {"max_grasp_distance_m", v.max_grasp_distance_m},
       {"max_grasp_offset_error_m", v.max_grasp_offset_error_m},
@@ -31,6 +32,7 @@ nlohmann::json to_json(const Verdict& v) {
       {"failure_phase", v.validated ? json(nullptr) : json(v.failure_phase)},
       {"failures", failures},
       {"final_object_pose", {v.final_object_pose.x, v.final_object_pose.y, v.final_object_pose.yaw}},
+      {"final_yaw_error_rad", v.final_yaw_error_rad ? json(*v.final_yaw_error_rad) : json(nullptr)},
       {"final_agent_position", {v.final_agent_position.x(), v.final_agent_position.y()}},
       {"final_object_speed_mps", v.final_object_speed_mps},
       {"simulated_time_s", v.simulated_time_s},
@@ -52,6 +54,10 @@ std::string describe(const Verdict& v) {
                 v.max_penetration_m, v.max_object_drift_m, v.max_tracking_error_m, v.final_object_pose.x,
                 v.final_object_pose.y, v.final_object_pose.yaw, v.simulated_time_s, v.steps);
   s << line;
+  if (v.final_yaw_error_rad) {
+    std::snprintf(line, sizeof line, "final_yaw_error_rad: %.4f\n", *v.final_yaw_error_rad);
+    s << line;
+  }
   for (const Failure& f : v.failures) {
     std::snprintf(line, sizeof line, "failed %s at t = %.3f s, phase %d: ", f.check.c_str(), f.time_s, f.phase);
     s << line << f.reason << "\n";

@@ -13,6 +13,7 @@
 
 #include "bench/rng.h"
 #include "core/error.h"
+#include "core/geometry.h"
 
 namespace regrasp::bench {
 namespace {
@@ -430,6 +431,53 @@ std::string pair_text(const std::array<double, 2>& v) {
   return buf;
 }
 
+/// The object of `p` unturned, as the scene file's shape has it (the ell mesh as its two boxes).
+Shape object_shape(const FamilyProblem& p) {
+  if (p.shape == "cylinder") return CylinderShape{0.5 * p.object_x, p.object_h};
+  if (p.shape != "ell") return BoxShape{Vec3(p.object_x, p.object_y, p.object_h)};
+  const double k = p.object_x / 0.6;  // ell_mesh_obj(): boxes 0.6 x 0.1 at (0, -0.25), 0.1 x 0.5 at (-0.25, 0.05)
+  return CompoundShape{{CompoundPart{BoxShape{Vec3(0.6 * k, 0.1 * k, p.object_h)}, Pose2{0.0, -0.25 * k, 0.0}},
+                        CompoundPart{BoxShape{Vec3(0.1 * k, 0.5 * k, p.object_h)}, Pose2{-0.25 * k, 0.05 * k, 0.0}}}};
+}
+
+/// True iff the object of `p` turned by `yaw` starts free of the walls and the agent, inside the
+/// bounds, and its centre can still reach the goal (what the scene loader checks).
+bool turned_start_fits(const FamilyProblem& p, double yaw) {
+  const Shape shape = turned(object_shape(p), yaw);
+  const Vec2 start(p.object_start[0], p.object_start[1]);
+  const Footprint object = footprint(shape, Pose2{start.x(), start.y(), 0.0});
+  Rect box{start, start};  // the turned footprint's extent about its centre
+  for (const auto& poly : object.polygons)
+    for (const Vec2& v : poly) box = {box.lo.cwiseMin(v), box.hi.cwiseMax(v)};
+  for (const auto& [c, r] : object.discs) box = {box.lo.cwiseMin(c - Vec2(r, r)), box.hi.cwiseMax(c + Vec2(r, r))};
+  const Rect centres{Vec2(p.bounds[0], p.bounds[1]) + (start - box.lo), Vec2(p.bounds[2], p.bounds[3]) - (box.hi - start)};
+  const Vec2 g(p.goal_center[0], p.goal_center[1]);
+  const double h = 0.5 * p.goal_size;
+  if (!centres.contains(start) || g.x() + h < centres.lo.x() || g.x() - h > centres.hi.x() ||
+      g.y() + h < centres.lo.y() || g.y() - h > centres.hi.y())
+    return false;
+  Footprint agent;
+  agent.discs.emplace_back(Vec2(p.agent_start[0], p.agent_start[1]), p.agent_radius);
+  if (overlaps(object, agent)) return false;
+  for (const auto* walls : {&p.walls, &p.mesh_walls})
+    for (const WallBox& w : *walls)
+      if (overlaps(object, footprint(BoxShape{Vec3(w.sx, w.sy, 0.4)}, Pose2{w.cx, w.cy, 0.0}))) return false;
+  return true;
+}
+
+/// FamilyOptions::yaw "random": the first of kYawDraws uniform yaws (3 decimals) that fits.
+void draw_start_yaw(FamilyProblem& p, Rng rng) {
+  for (int i = 0; i < kYawDraws; ++i) {
+    const double yaw = std::round(rng.uniform(-M_PI, M_PI) * 1000.0) / 1000.0;
+    if (turned_start_fits(p, yaw)) {
+      p.object_yaw = yaw;
+      p.params += " yaw=" + fmt("%.3f", yaw);
+      return;
+    }
+  }
+  p.params += " yaw=none-fits";
+}
+
 }  // namespace
 
 const std::vector<std::string>& family_names() {
@@ -446,6 +494,9 @@ void check_family_options(const FamilyOptions& o) {
   const auto& fams = family_names();
   if (std::find(fams.begin(), fams.end(), o.family) == fams.end())
     throw InputError("--family: unknown family `" + o.family + "`; use one of " + family_list());
+  if (o.yaw != "none" && o.yaw != "random")
+    throw InputError("--yaw: unknown `" + o.yaw + "`; use none (unturned objects, the committed sets) or random "
+                     "(start yaw uniform in [-pi, pi))");
   if (o.agent_radius) check_range("--agent-radius", *o.agent_radius, 0.1, 0.25, "m");
   if (o.corridor)
     check_range("--corridor", *o.corridor, 1.1, 3.0,
@@ -481,6 +532,7 @@ FamilyProblem make_problem(const FamilyOptions& o, std::uint64_t seed) {
     make_slot(o, rng, p);
   else
     make_grid_family(o, rng, p);
+  if (o.yaw == "random") draw_start_yaw(p, Rng(family_seed(o.family + "/yaw", seed)));
   return p;
 }
 
@@ -573,7 +625,10 @@ fs::path write_problem(const FamilyProblem& p, const std::string& name, const fs
     << "bounds: " << bounds << "\n"
     << "robot: " << robot << "\n"
     << "agent_start: " << pair_text(p.agent_start) << "\n"
-    << "object:\n  shape: " << shape << "\n  start: " << pair_text(p.object_start) << "\n"
+    << "object:\n  shape: " << shape << "\n  start: "
+    << (p.object_yaw == 0.0 ? pair_text(p.object_start)
+                            : "[" + f3(p.object_start[0]) + ", " + f3(p.object_start[1]) + ", " + f3(p.object_yaw) + "]")
+    << "\n"
     << "goal: {center: " << pair_text(p.goal_center) << ", size: [" << f3(p.goal_size) << ", " << f3(p.goal_size)
     << "]}\n"
     << "obstacles:\n";

@@ -42,7 +42,15 @@ struct FamilyOptions final {
   std::optional<double> clearance;
   /// Slot: write the dividing walls as STL meshes in millimetres (sets: a third of the problems).
   std::optional<bool> mesh_walls;
+  /// The object's start yaw: "none" (the committed sets, unturned) or "random" (uniform in [-pi, pi),
+  /// drawn from its own stream so the rest of the problem is that of "none"; a draw whose turned object
+  /// would start in a wall, out of the bounds, on the agent, or unable to reach the goal is drawn
+  /// again, up to kYawDraws times, then the object stays unturned and params say `yaw=none-fits`).
+  std::string yaw = "none";
 };
+
+/// Draws of a random start yaw per problem before it stays unturned (FamilyOptions::yaw).
+inline constexpr int kYawDraws = 16;
 
 /// Checks the set fields of `o` against their ranges and each other; throws InputError naming the
 /// command-line option (e.g. `--agent-radius`) and the fix.
@@ -65,6 +73,7 @@ struct FamilyProblem final {
   std::array<double, 4> bounds{};  ///< xmin ymin xmax ymax (m)
   std::array<double, 2> agent_start{};
   std::array<double, 2> object_start{};
+  double object_yaw = 0.0;         ///< start yaw (rad), written as start: [x, y, yaw] when not 0
   std::array<double, 2> goal_center{};
   double goal_size = 0.3;          ///< side of the square goal (m)
   std::vector<WallBox> walls;      ///< box obstacles

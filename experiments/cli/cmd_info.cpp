@@ -1,4 +1,5 @@
 // `regrasp info SCENE` and `regrasp render SCENE -o FILE.(png|svg)`.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -37,6 +38,21 @@ void print_parts(const Shape& shape, std::ostream& out) {
           << fmt(", yaw %.3f rad", part.pose.yaw) << "\n";
 }
 
+/// ", yaw Y rad (turned)" for a movable that starts turned, nothing otherwise.
+std::string start_yaw(const MovableObject& m) {
+  return m.yaw == 0.0 ? "" : fmt(", yaw %.3f rad (%.1f deg; its shape is held turned, the agent never turns it)", m.yaw, m.yaw * 180.0 / M_PI);
+}
+
+/// The yaw joint's line of the agent, empty for a 2-DoF agent.
+std::string yaw_joint(const AgentModel& a) {
+  if (!a.yaw) return "";
+  const YawJoint& y = *a.yaw;
+  return "  yaw joint    '" + y.name + "' " +
+         (y.continuous ? std::string("continuous") : fmt("revolute [%.3f, %.3f] rad", y.lower, y.upper)) +
+         fmt(", v_max %.2f rad/s, effort %.0f N m", y.max_velocity, y.max_effort) +
+         "; held at yaw 0: plans as the 2-DoF disc (turning what it carries is not built yet)\n";
+}
+
 /// The movables beside the target, one line each.
 void print_movables(const Scene& s, std::ostream& out) {
   if (s.movables.empty()) return;
@@ -44,7 +60,7 @@ void print_movables(const Scene& s, std::ostream& out) {
       << "object's way, plan --fixed-movables and map keep them fixed)\n";
   for (const auto& m : s.movables) {
     out << "  '" << m.name << "'" << std::string(m.name.size() < 10 ? 10 - m.name.size() : 1, ' ') << describe(m.shape)
-        << " at " << point(m.start) << "\n";
+        << " at " << point(m.start) << start_yaw(m) << "\n";
     print_parts(m.shape, out);
   }
 }
@@ -60,15 +76,20 @@ void print_summary(const Scene& s, std::ostream& out) {
       << "  URDF         " << a.urdf.string() << "  (robot '" << a.name << "'"
       << (a.urdf_text.empty() ? "" : ", a disc built in memory from the .g file") << ")\n"
       << "  joint limits " << rect(a.joint_limits) << "\n"
+      << yaw_joint(a)
       << "  start        " << point(s.agent_start) << "\n"
       << "  centre stays " << rect(s.agent_center_bounds()) << "\n"
       << "object         " << describe(s.object.shape) << fmt(", mass %.2f kg", s.object.mass)
       << (s.object.name == "object" ? "" : "  ('" + s.object.name + "')") << "\n"
-      << "  start        " << point(s.object.start) << "\n"
+      << "  start        " << point(s.object.start) << start_yaw(s.object) << "\n"
       << "  centre stays " << rect(s.object_center_bounds()) << "\n";
   print_parts(s.object.shape, out);
   out << "goal           centre " << point(s.goal.center())
-      << fmt(", size %.3f x %.3f m", s.goal.size().x(), s.goal.size().y()) << "\n";
+      << fmt(", size %.3f x %.3f m", s.goal.size().x(), s.goal.size().y())
+      << (s.goal_yaw ? fmt(", yaw %.3f rad within %.3f rad", s.goal_yaw->yaw, s.goal_yaw->tolerance)
+                     : std::string(", any yaw"))
+      << "\n";
+  if (const auto why = goal_yaw_unreachable(s)) out << "  out of reach " << *why << "\n";
   print_movables(s, out);
   std::map<std::string, int> counts{{"box", 0}, {"cylinder", 0}, {"mesh", 0}, {"compound", 0}};
   for (const auto& o : s.obstacles) ++counts[kind(o.shape)];

@@ -39,6 +39,7 @@ void add_scenes_command(CLI::App& app, int& exit_code) {
     std::string shape;
     int size = 0, corners = 0, run = 0, walls = 0, grasps = 24, max_candidates = 1000;
     bool mesh_walls = false, quiet = false;
+    std::string yaw = "none";
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("--family", a->family, "maze | staircase | serpentine | slot | all (each family in turn)")
@@ -71,6 +72,11 @@ void add_scenes_command(CLI::App& app, int& exit_code) {
                                   "uniform in [0.01, 0.05]");
   auto* o_mesh = cmd->add_flag("--mesh-walls", a->mesh_walls,
                                "slot: dividing walls as STL meshes in millimetres (default: a third of the problems)");
+  cmd->add_option("--yaw", a->yaw,
+                  "object start yaw: none (unturned, as the committed sets) | random (uniform in [-pi, pi), drawn\n"
+                  "apart from the rest of the problem; redrawn up to 16 times if the turned object would start in a\n"
+                  "wall, then unturned with params yaw=none-fits). The 2-DoF agent carries it as turned; no goal yaw")
+      ->capture_default_str();
   cmd->add_option("--voxel", a->voxel, "voxel of the classifying regrasp map (m), > 0")->capture_default_str();
   cmd->add_option("--grasps", a->grasps, "grasp anchors K of the classifying map, [1, 64]")->capture_default_str();
   cmd->add_option("--max-candidates", a->max_candidates, "give up on a family after this many candidates")
@@ -98,6 +104,7 @@ void add_scenes_command(CLI::App& app, int& exit_code) {
     if (o_walls->count()) f.walls = a->walls;
     if (o_clear->count()) f.clearance = a->clearance;
     if (o_mesh->count()) f.mesh_walls = true;
+    f.yaw = a->yaw;
     // Options of one family with another single family are mistakes, not silently ignored.
     const std::map<std::string, std::vector<std::pair<CLI::Option*, std::string>>> only{
         {"maze", {{o_size, "--size"}}},

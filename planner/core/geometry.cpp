@@ -217,6 +217,27 @@ Pose2 compose(const Pose2& X_AB, const Pose2& X_BC) {
   return {p.x(), p.y(), X_AB.yaw + X_BC.yaw};
 }
 
+Shape turned(const Shape& shape, double yaw) {
+  const double wrapped = std::remainder(yaw, 2.0 * M_PI);
+  if (std::abs(wrapped) < 1e-12 || std::holds_alternative<CylinderShape>(shape)) return shape;
+  const Pose2 X_WS{0.0, 0.0, wrapped};
+  if (const auto* box = std::get_if<BoxShape>(&shape)) return CompoundShape{{CompoundPart{*box, X_WS}}};
+  if (const auto* compound = std::get_if<CompoundShape>(&shape)) {
+    CompoundShape out = *compound;
+    for (auto& part : out.parts) {
+      part.pose = compose(X_WS, part.pose);
+      part.pose.yaw = std::remainder(part.pose.yaw, 2.0 * M_PI);
+    }
+    return out;
+  }
+  MeshShape mesh = std::get<MeshShape>(shape);
+  for (auto& part : mesh.parts)
+    for (auto& v : part) v.head<2>() = transform(X_WS, v.head<2>());
+  return mesh;
+}
+
+double angle_between(double a, double b) { return std::abs(std::remainder(a - b, 2.0 * M_PI)); }
+
 Footprint footprint(const Shape& shape, const Pose2& pose) {
   Footprint f;
   if (const auto* box = std::get_if<BoxShape>(&shape)) {

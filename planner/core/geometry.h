@@ -72,6 +72,15 @@ using Shape = std::variant<BoxShape, CylinderShape, MeshShape, CompoundShape>;
 /// Pose composition X_AC = X_AB * X_BC (planar: rotate X_BC's position by X_AB's yaw, then shift).
 [[nodiscard]] Pose2 compose(const Pose2& X_AB, const Pose2& X_BC);
 
+/// `shape` turned by `yaw` (rad) about its origin, as a shape in a frame aligned with the world: a box
+/// becomes a compound of that one box at the yaw, a compound's parts and a mesh's vertices turn, a
+/// cylinder stays as it is. The shape itself when |yaw| is a whole number of turns (within 1e-12 rad),
+/// so an unturned object keeps its exact type. How a scene's object turned at its start is held
+/// (MovableObject::shape) while the agent cannot turn it.
+[[nodiscard]] Shape turned(const Shape& shape, double yaw);
+/// |a - b| wrapped into [0, pi] (rad): how far apart two orientations are.
+[[nodiscard]] double angle_between(double a, double b);
+
 /// 2-D footprint of a shape: the union of convex polygons (counter-clockwise vertices, m) and discs.
 /// Exact for boxes, cylinders and compounds; the convex hull of each part's projection for meshes.
 struct Footprint final {

@@ -28,7 +28,7 @@ double Plan::duration() const {
 }
 
 bool operator==(const Plan& a, const Plan& b) {
-  if (a.phases.size() != b.phases.size()) return false;
+  if (a.phases.size() != b.phases.size() || a.with_yaw != b.with_yaw) return false;
   for (std::size_t k = 0; k < a.phases.size(); ++k) {
     const Phase& p = a.phases[k];
     const Phase& q = b.phases[k];
@@ -36,7 +36,9 @@ bool operator==(const Plan& a, const Plan& b) {
         (p.grasp && *p.grasp != *q.grasp) || p.path.size() != q.path.size())
       return false;
     for (std::size_t i = 0; i < p.path.size(); ++i)
-      if (p.path[i].t != q.path[i].t || p.path[i].x != q.path[i].x || p.path[i].y != q.path[i].y) return false;
+      if (p.path[i].t != q.path[i].t || p.path[i].x != q.path[i].x || p.path[i].y != q.path[i].y ||
+          p.path[i].yaw != q.path[i].yaw)
+        return false;
   }
   return true;
 }
@@ -63,7 +65,8 @@ json to_json(const PlanFile& f) {
   json phases = json::array();
   for (const auto& ph : f.plan.phases) {
     json path = json::array();
-    for (const auto& w : ph.path) path.push_back({w.t, w.x, w.y});
+    for (const auto& w : ph.path)
+      path.push_back(f.plan.with_yaw ? json::array({w.t, w.x, w.y, w.yaw}) : json::array({w.t, w.x, w.y}));
     json phase = {{"kind", ph.kind == PhaseKind::kTransit ? "transit" : "transfer"},
                   {"grasp", ph.grasp ? json::array({ph.grasp->x(), ph.grasp->y()}) : json(nullptr)}};
     if (!ph.object.empty()) phase["object"] = ph.object;
@@ -275,12 +278,21 @@ PlanFile plan_from_json(const json& j, const std::string& source) {
       ph.object = obj->get<std::string>();
     }
     const json& path = field(p, "path", source, at);
-    if (!path.is_array() || path.empty()) fail(source, at + ".path", "expected a non-empty list of [t, x, y]");
+    if (!path.is_array() || path.empty())
+      fail(source, at + ".path", "expected a non-empty list of [t, x, y] (or [t, x, y, yaw])");
     for (size_t k = 0; k < path.size(); ++k) {
       const std::string wk = at + ".path[" + std::to_string(k) + "]";
-      if (!path[k].is_array() || path[k].size() != 3) fail(source, wk, "expected [t, x, y]");
+      if (!path[k].is_array() || (path[k].size() != 3 && path[k].size() != 4))
+        fail(source, wk, "expected [t, x, y] or, for an agent with a yaw joint, [t, x, y, yaw]");
+      const bool yaw = path[k].size() == 4;
+      if (i == 0 && k == 0) f.plan.with_yaw = yaw;
+      if (yaw != f.plan.with_yaw)
+        fail(source, wk,
+             std::string("found ") + (yaw ? "[t, x, y, yaw]" : "[t, x, y]") + " but the plan's first waypoint is " +
+                 (f.plan.with_yaw ? "[t, x, y, yaw]" : "[t, x, y]") + "; give every waypoint the same form");
       Waypoint w{number(path[k][0], source, wk + "[0]", -limits::kMaxTime, limits::kMaxTime),
-                 coordinate(path[k][1], source, wk + "[1]"), coordinate(path[k][2], source, wk + "[2]")};
+                 coordinate(path[k][1], source, wk + "[1]"), coordinate(path[k][2], source, wk + "[2]"),
+                 yaw ? number(path[k][3], source, wk + "[3]", -limits::kMaxYaw, limits::kMaxYaw) : 0.0};
       // The replay's rule: times increase along the plan; only a phase's first waypoint may repeat
       // the previous phase's last time (the replay used to refuse the rest without naming the file).
       if (w.t < last_t) fail(source, wk, "time goes backwards (times must not decrease over the plan)");
@@ -329,6 +341,11 @@ PlanFile read_plan_file(const std::filesystem::path& path) {
 }
 
 namespace {
+std::string number_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4f", v);
+  return buf;
+}
 std::string point(double x, double y) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "(%.4f, %.4f)", x, y);
@@ -353,6 +370,18 @@ void check_plan_for_scene(const PlanFile& pf, const std::string& plan_source, co
                        "); replay it with the scene it was planned for (--scene)");
     }
   }
+  if (pf.plan.with_yaw && !scene.agent.yaw)
+    throw InputError(plan_source + ": phases[0].path[0]: the plan's waypoints carry a yaw [t, x, y, yaw] but " +
+                     scene_source + "'s agent (" + scene.agent.urdf.string() +
+                     ") has no yaw joint; replay it with the scene it was planned for (--scene)");
+  if (pf.plan.with_yaw)
+    for (std::size_t i = 0; i < pf.plan.phases.size(); ++i)
+      for (std::size_t k = 0; k < pf.plan.phases[i].path.size(); ++k)
+        if (const double yaw = pf.plan.phases[i].path[k].yaw; yaw < scene.agent.yaw->lower || yaw > scene.agent.yaw->upper)
+          throw InputError(plan_source + ": phases[" + std::to_string(i) + "].path[" + std::to_string(k) +
+                           "][3]: yaw " + number_text(yaw) + " rad is outside the yaw joint '" +
+                           scene.agent.yaw->name + "' limits [" + number_text(scene.agent.yaw->lower) + ", " +
+                           number_text(scene.agent.yaw->upper) + "] rad; keep the plan's yaw within them");
   const Waypoint& w0 = pf.plan.phases.front().path.front();
   if ((Vec2(w0.x, w0.y) - scene.agent_start).norm() > 1e-3)
     throw InputError(plan_source + ": phases[0].path[0]: the plan starts the agent at " + point(w0.x, w0.y) +

@@ -15,11 +15,12 @@ namespace regrasp {
 
 struct Scene;
 
-/// Agent centre at time t (s), position (m).
+/// Agent centre at time t (s), position (m), and the agent's yaw (rad) where it has a yaw joint.
 struct Waypoint final {
   double t = 0.0;
   double x = 0.0;
   double y = 0.0;
+  double yaw = 0.0;  ///< the yaw joint's value (rad); 0 for an agent without one (Plan::with_yaw false)
 };
 
 enum class PhaseKind { kTransit, kTransfer };
@@ -42,6 +43,9 @@ struct Phase final {
 /// previous one ended.
 struct Plan final {
   std::vector<Phase> phases;
+  /// The waypoints carry the agent's yaw: PLAN.json writes them [t, x, y, yaw] (an agent with a yaw
+  /// joint, AgentModel::yaw); else [t, x, y] and every yaw is 0.
+  bool with_yaw = false;
   [[nodiscard]] int regrasps() const;  ///< number of transfer phases minus one (0 if none)
   [[nodiscard]] double duration() const;
 };
@@ -58,7 +62,7 @@ struct PlanCheck final {
 /// throw for a well-formed plan.
 using PlanValidator = std::function<PlanCheck(const Scene&, const Plan&)>;
 
-/// Exact equality of every phase (kind, grasp, object) and waypoint.
+/// Exact equality of with_yaw, every phase (kind, grasp, object) and waypoint.
 [[nodiscard]] bool operator==(const Plan& a, const Plan& b);
 
 /// `plan` with phase `phase` executed `factor` (>= 1) times slower: the same waypoints, the time
@@ -104,7 +108,9 @@ void write_plan_file(const PlanFile& file, const std::filesystem::path& path);
 
 /// Checks that `file` (read from `plan_source`) is a plan for `scene` (loaded from `scene_source`):
 /// the same scene name (if the plan names one), a first phase with a waypoint, that waypoint at the
-/// scene's agent start (within 1 mm), and every transfer's object one of the scene's movables. Throws
+/// scene's agent start (within 1 mm), every transfer's object one of the scene's movables, and yaw
+/// waypoints only for an agent with a yaw joint, within its limits (3-number plans replay on any agent,
+/// a yaw joint held at 0). Throws
 /// InputError naming both, as `regrasp replay` says it.
 void check_plan_for_scene(const PlanFile& file, const std::string& plan_source, const Scene& scene,
                           const std::string& scene_source);

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <map>
 #include <set>
@@ -358,18 +359,44 @@ class YamlScene {
     MovableObject m;
     if (n["name"]) m.name = rd_.text(remember(path + ".name", n["name"]), path + ".name", "a name of [A-Za-z0-9_.-]");
     m.shape = rd_.shape(remember(path + ".shape", n["shape"]), path + ".shape", dir_);
-    m.start = rd_.point(remember(path + ".start", n["start"]), path + ".start");
+    const Pose2 start = rd_.pose(remember(path + ".start", n["start"]), path + ".start");
+    m.start = start.position();
+    m.yaw = start.yaw;
+    m.shape = turned(m.shape, start.yaw);  // a turned start is part of the rigid shape (DESIGN.md 2b)
     if (n["mass"]) m.mass = rd_.positive(n["mass"], path + ".mass", "the object mass in kg, > 0", limits::kMaxMass);
     return m;
   }
 
   void read_goal() {
     const YAML::Node goal = remember("goal", root_["goal"]);
-    rd_.check_map(goal, "goal", {"center", "size"}, {}, "{center: [x, y], size: [sx, sy]}");
+    rd_.check_map(goal, "goal", {"center", "size"}, {"yaw", "yaw_tolerance"},
+                  "{center: [x, y], size: [sx, sy]} (optional yaw: rad, yaw_tolerance: rad)");
     const Vec2 gc = rd_.point(goal["center"], "goal.center");
     const auto gs =
         rd_.numbers(goal["size"], "goal.size", {2}, "[size_x, size_y], both > 0 (m)", {Reader::Kind::kLength});
     scene_.goal = {gc - 0.5 * Vec2(gs[0], gs[1]), gc + 0.5 * Vec2(gs[0], gs[1])};
+    scene_.goal_yaw = goal_yaw(goal, "goal");
+  }
+
+  /// The optional `yaw` and `yaw_tolerance` of the goal map `goal` at `path` (DESIGN.md 2b).
+  std::optional<GoalYaw> goal_yaw(const YAML::Node& goal, const std::string& path) const {
+    const YAML::Node yaw = goal["yaw"], tolerance = goal["yaw_tolerance"];
+    if (!yaw) {
+      if (tolerance)
+        rd_.fail(tolerance, path + ".yaw_tolerance", "found a yaw tolerance but no goal yaw",
+                 "add " + path + ".yaw (rad) or remove the tolerance (without a yaw any orientation counts)");
+      return std::nullopt;
+    }
+    GoalYaw g;
+    g.yaw = rd_.value(yaw, path + ".yaw", Reader::Kind::kAngle, "the object's final yaw in radians");
+    if (tolerance) {
+      const std::string expect = "a tolerance in [0, 3.1416] rad (default " + fmt(kDefaultYawToleranceRad) + ")";
+      g.tolerance = rd_.number(tolerance, path + ".yaw_tolerance", expect);
+      if (g.tolerance < 0.0 || g.tolerance > M_PI)
+        rd_.fail(tolerance, path + ".yaw_tolerance", "found " + found(tolerance) + ", outside [0, pi] rad",
+                 "write " + expect);
+    }
+    return g;
   }
 
   /// A list under `key` (absent or null: none), at most `max` long.
@@ -464,6 +491,7 @@ Scene single_object_scene(const Scene& scene, const std::string& moved, const Ar
   if (!scene.find_movable(moved)) throw std::invalid_argument("single_object_scene: no movable '" + moved + "'");
   Scene out = scene;
   out.movables.clear();
+  if (moved != scene.object.name) out.goal_yaw.reset();  // the target's orientation, not the blocker's
   auto rest = [&out](const MovableObject& m, const Vec2& p) {
     out.obstacles.push_back(Obstacle{m.shape, Pose2{p.x(), p.y(), 0.0}, m.name, m.name});
   };
@@ -483,6 +511,22 @@ Scene single_object_scene(const Scene& scene, const std::string& moved, const Ar
 Scene movables_as_obstacles(const Scene& scene) {
   if (scene.movables.empty()) return scene;
   return single_object_scene(scene, scene.object.name, scene.start_arrangement());
+}
+
+std::optional<std::string> goal_yaw_unreachable(const Scene& scene) {
+  if (!scene.goal_yaw || scene.goal_yaw->met_by(scene.object.yaw)) return std::nullopt;
+  const GoalYaw& g = *scene.goal_yaw;
+  const double turn = std::remainder(g.yaw - scene.object.yaw, 2.0 * M_PI);
+  const double needed = std::abs(turn) - g.tolerance;
+  char line[400];
+  std::snprintf(line, sizeof line,
+                "the goal asks for yaw %.4f rad (tolerance %.4f) and the object starts at yaw %.4f rad: it needs "
+                "a turn of %.4f rad (%.1f deg, %.4f rad beyond the tolerance), and %s",
+                g.yaw, g.tolerance, scene.object.yaw, turn, turn * 180.0 / M_PI, needed,
+                scene.agent.yaw ? "the agent's yaw joint is held at its start value (turning what it carries is "
+                                  "not built yet)"
+                                : "the agent (two prismatic joints) cannot turn what it carries");
+  return std::string(line);
 }
 
 Scene load_scene(const std::filesystem::path& file) {

@@ -2,7 +2,9 @@
 /// \file The scene: one disc agent, the target object, optional further movables (blockers), static
 /// obstacles, a goal rectangle. File formats: DESIGN.md section 2 (YAML) and rai's `.g` (core/rai_g.h).
 /// Loading validates everything and throws InputError.
+#include <cmath>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,7 +13,19 @@
 
 namespace regrasp {
 
-/// The 2-DoF disc agent, read from its URDF: two prismatic joints (x, y) and a cylinder collision link.
+/// The third joint of an agent URDF (DESIGN.md 2b): `yaw`, revolute or continuous about z, after the
+/// prismatic x and y joints. The planners hold it at its start value 0 (turning is not built yet).
+struct YawJoint final {
+  std::string name;            ///< joint name in the URDF
+  bool continuous = false;     ///< a continuous joint (no position limits)
+  double lower = -M_PI;        ///< position limits (rad), lower <= 0 <= upper; +-inf if continuous
+  double upper = M_PI;
+  double max_velocity = 1.0;   ///< rad/s
+  double max_effort = 100.0;   ///< N m
+};
+
+/// The disc agent, read from its URDF: two prismatic joints (x, y), optionally a yaw joint after them,
+/// and a cylinder collision link (the last link).
 struct AgentModel final {
   std::filesystem::path urdf;  ///< resolved path of the URDF file (for a rai scene: the `.g` file)
   /// The URDF document when the agent was built in memory (a rai `.g` scene's disc); empty when it
@@ -24,6 +38,9 @@ struct AgentModel final {
   Rect joint_limits;           ///< joint limits of x and y (m), bound the agent centre
   double max_velocity = 1.0;   ///< the smaller of the two joint velocity limits (m/s)
   double max_effort = 100.0;   ///< the smaller of the two joint effort limits (N)
+  /// The yaw joint, none for a 2-DoF agent. A disc with one plans as the 2-DoF disc, its yaw held at
+  /// 0; PLAN.json waypoints then carry the yaw ([t, x, y, yaw]).
+  std::optional<YawJoint> yaw;
 };
 
 /// A static obstacle: a shape at a pose.
@@ -39,12 +56,32 @@ struct Obstacle final {
   std::string movable;
 };
 
-/// A movable object. It never rotates (the agent only translates), so its pose is its centre.
+/// A movable object. It never turns (no agent turns what it carries yet), so its pose is its centre:
+/// a start yaw is part of its rigid shape, held in a frame aligned with the world.
 struct MovableObject final {
   std::string name = "object";  ///< unique among the scene's movables, [A-Za-z0-9_.-]+
+  /// The shape as it lies at the start, in a frame at its centre aligned with the world: the file's
+  /// shape turned() by `yaw`. Maps, NLPs, collision and the replay use only this.
   Shape shape;
   Vec2 start{0.0, 0.0};  ///< centre at the start (m)
+  /// Start yaw (rad, the file's third start number, 0 without it), already in `shape`: the object's
+  /// orientation for goal checks, reports and a planner that turns objects.
+  double yaw = 0.0;
   double mass = 0.5;     ///< kg, for the physics replay
+};
+
+/// Tolerance of a goal yaw given without `yaw_tolerance` (rad): 0.1 rad = 5.7 degrees. Set by
+/// judgement (a tenth of a radian reads as "at that orientation"; the replay's carried objects turn by
+/// less than 1e-3 rad), not on a benchmark.
+inline constexpr double kDefaultYawToleranceRad = 0.1;
+
+/// The orientation a goal asks of the target (DESIGN.md 2b `goal.yaw`, `goal.yaw_tolerance`): its
+/// yaw must end within `tolerance` of `yaw`. Without one any final orientation counts.
+struct GoalYaw final {
+  double yaw = 0.0;                              ///< rad
+  double tolerance = kDefaultYawToleranceRad;    ///< rad, in [0, pi]
+  /// True iff an object at yaw `object_yaw` (rad) meets it.
+  [[nodiscard]] bool met_by(double object_yaw) const { return angle_between(object_yaw, yaw) <= tolerance; }
 };
 
 /// Where a scene's movables are: the target's centre and the centre of each of Scene::movables (m).
@@ -65,6 +102,7 @@ struct Scene final {
   /// may move out of the way. Empty for a single-object scene.
   std::vector<MovableObject> movables;
   Rect goal;                     ///< the target object's centre must end inside
+  std::optional<GoalYaw> goal_yaw;  ///< the target's final orientation; none: any counts
   std::vector<Obstacle> obstacles;
 
   /// The target or the movable called `wanted`; null if there is none.
@@ -81,6 +119,11 @@ struct Scene final {
   [[nodiscard]] Rect movable_center_bounds(const MovableObject& m) const;
 };
 
+/// Why the goal's yaw cannot be reached, or nothing if it can: no agent turns what it carries yet (a
+/// yaw joint is held at its start value), so the target keeps its start yaw, and a goal yaw that it
+/// misses by more than the tolerance is out of reach. One line naming the turn the goal needs.
+[[nodiscard]] std::optional<std::string> goal_yaw_unreachable(const Scene& scene);
+
 /// Loads, validates and returns the scene in `file`: a rai scene (core/rai_g.h) if its extension is
 /// `.g`, else YAML (DESIGN.md section 2). Relative paths inside are relative to the file.
 /// Throws InputError naming the file, key path and fix for any problem (malformed YAML, unknown or
@@ -92,7 +135,7 @@ struct Scene final {
 /// every other movable resting where `at` puts it: its `object` is that movable at its place in `at`,
 /// `movables` is empty, and `obstacles` are the static ones followed by the resting movables, each
 /// named by Obstacle::movable (so every movable is an obstacle to the motions it is not part of). The
-/// goal stays the target's. Throws std::invalid_argument for an unknown name or an `at` whose size
+/// goal rectangle stays the target's; its goal_yaw only when the target is the one moved. Throws std::invalid_argument for an unknown name or an `at` whose size
 /// differs from Scene::movables.
 [[nodiscard]] Scene single_object_scene(const Scene& scene, const std::string& moved, const Arrangement& at);
 /// The target moving, every other movable a fixed obstacle where it starts: what the single-object

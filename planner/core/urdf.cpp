@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <fstream>
+#include <functional>
+#include <limits>
 #include <map>
 #include <mutex>
 #include <set>
@@ -108,6 +110,77 @@ const char* geometry_name(int type) {
   }
 }
 
+using Fail = std::function<void(const std::string& what, const std::string& fix)>;
+
+/// Checks the velocity and effort limits of joint `j` (which has a <limit>); units name them in messages.
+void check_motor_limits(const urdf::Joint& j, const std::string& velocity_unit, const std::string& effort_unit,
+                        const Fail& fail) {
+  if (!(j.limits->velocity >= kMinVelocity && j.limits->velocity <= kMaxVelocity))
+    fail("joint '" + j.name + "' velocity limit " + fmt(j.limits->velocity) + " is outside [" + fmt(kMinVelocity) +
+             ", " + fmt(kMaxVelocity) + "] " + velocity_unit,
+         "set <limit velocity=...> in that range (" + velocity_unit + ")");
+  if (!(j.limits->effort > 0 && j.limits->effort <= kMaxEffort))
+    fail("joint '" + j.name + "' effort limit " + fmt(j.limits->effort) + " is outside (0, " + fmt(kMaxEffort) +
+             "] " + effort_unit,
+         "set <limit effort=...> in that range (" + effort_unit + ")");
+}
+
+/// The link a joint hangs from, through fixed joints upwards: the joint whose child it is, or null.
+const urdf::Joint* moving_parent(const urdf::ModelInterface& model, const urdf::Joint& joint) {
+  std::string link = joint.parent_link_name;
+  for (int guard = 0; guard < 1000; ++guard) {
+    const auto l = model.getLink(link);
+    if (!l || !l->parent_joint) return nullptr;
+    if (l->parent_joint->type != urdf::Joint::FIXED) return l->parent_joint.get();
+    link = l->parent_joint->parent_link_name;
+  }
+  return nullptr;
+}
+
+/// Checks the chain x -> y -> yaw of an agent with a yaw joint: each joint the child of the one before
+/// (fixed joints between them allowed).
+void check_yaw_chain(const urdf::ModelInterface& model, const urdf::Joint& jx, const urdf::Joint& jy,
+                     const urdf::Joint& jyaw, const Fail& fail) {
+  const std::string chain = "chain the joints x (prismatic, axis 1 0 0) -> y (prismatic, axis 0 1 0) -> yaw "
+                            "(revolute or continuous, axis 0 0 1), each the child of the one before";
+  if (moving_parent(model, jx) != nullptr)
+    fail("joint '" + jx.name + "' (x) hangs below joint '" + moving_parent(model, jx)->name + "'",
+         chain + ": x comes first, below the root link");
+  if (moving_parent(model, jy) != &jx)
+    fail("joint '" + jy.name + "' (y) is not the child of joint '" + jx.name + "' (x)", chain);
+  if (moving_parent(model, jyaw) != &jy)
+    fail("joint '" + jyaw.name + "' (yaw) is not the child of joint '" + jy.name + "' (y)", chain);
+}
+
+/// The yaw joint's limits: position limits containing 0 (its start, where it is held) unless
+/// continuous, velocity (rad/s) and effort (N m) in range.
+YawJoint read_yaw_joint(const urdf::Joint& j, const Fail& fail) {
+  YawJoint yaw;
+  yaw.name = j.name;
+  yaw.continuous = j.type == urdf::Joint::CONTINUOUS;
+  if (!j.limits)
+    fail("joint '" + j.name + "' has no <limit>",
+         yaw.continuous ? "add <limit effort=... velocity=...> (N m, rad/s)"
+                        : "add <limit lower=... upper=... effort=... velocity=...> (rad, N m, rad/s)");
+  if (yaw.continuous) {
+    yaw.lower = -std::numeric_limits<double>::infinity();
+    yaw.upper = std::numeric_limits<double>::infinity();
+  } else {
+    yaw.lower = j.limits->lower;
+    yaw.upper = j.limits->upper;
+    if (!std::isfinite(yaw.lower) || !std::isfinite(yaw.upper) || !(yaw.lower < yaw.upper))
+      fail("joint '" + j.name + "' limits [" + fmt(yaw.lower) + ", " + fmt(yaw.upper) + "] are empty or not finite",
+           "set <limit lower=... upper=...> with lower < upper (rad), or make it type=\"continuous\"");
+    if (yaw.lower > 0.0 || yaw.upper < 0.0)
+      fail("joint '" + j.name + "' limits [" + fmt(yaw.lower) + ", " + fmt(yaw.upper) + "] rad do not contain 0",
+           "the agent starts at yaw 0 and the planners hold it there: set lower <= 0 <= upper");
+  }
+  check_motor_limits(j, "rad/s", "N m", fail);
+  yaw.max_velocity = j.limits->velocity;
+  yaw.max_effort = j.limits->effort;
+  return yaw;
+}
+
 }  // namespace
 
 urdf::ModelInterfaceSharedPtr parse_urdf_file(const std::filesystem::path& urdf_path) {
@@ -158,19 +231,39 @@ AgentModel agent_from_model(const urdf::ModelInterfaceSharedPtr& model, const st
   agent.urdf = urdf_path;
   agent.name = model->getName();
 
-  // Joints: exactly two prismatic ones along world x and y; fixed joints are allowed, nothing else.
+  // Joints: exactly two prismatic ones along world x and y, optionally one revolute or continuous
+  // joint about z below both (the yaw, DESIGN.md 2b); fixed joints are allowed, nothing else.
   const urdf::Joint* jx = nullptr;
   const urdf::Joint* jy = nullptr;
+  const urdf::Joint* jyaw = nullptr;
   int prismatic = 0;
   for (const auto& [name, joint] : model->joints_) {
     if (joint->type == urdf::Joint::FIXED) continue;
-    if (joint->type != urdf::Joint::PRISMATIC)
-      fail("joint '" + name + "' is " + joint_type_name(joint->type),
-           "the agent may only have two prismatic joints (x, y) and fixed joints");
-    ++prismatic;
     const urdf::Vector3 axis = root_to_joint_rotation(*model, *joint) * joint->axis;
     const double n = std::sqrt(axis.x * axis.x + axis.y * axis.y + axis.z * axis.z);
     const urdf::Vector3 a(axis.x / n, axis.y / n, axis.z / n);
+    const auto& o = joint->parent_to_joint_origin_transform.position;
+    const bool offset = std::abs(o.x) > 1e-9 || std::abs(o.y) > 1e-9;
+    if (joint->type == urdf::Joint::REVOLUTE || joint->type == urdf::Joint::CONTINUOUS) {
+      if (jyaw)
+        fail("joints '" + jyaw->name + "' and '" + name + "' both turn the agent",
+             "keep one revolute or continuous joint, the yaw (axis 0 0 1) after x and y");
+      if (!(n > 0) || !near(a, 0, 0, 1))
+        fail("joint '" + name + "' is " + joint_type_name(joint->type) + " about (" +
+                 (n > 0 ? fmt(a) : std::string("0 0 0")) + ") in the world",
+             "a revolute or continuous joint is the agent's yaw, after the prismatic x and y: use "
+             "<axis xyz=\"0 0 1\"/> (it turns the agent about the vertical)");
+      if (offset)
+        fail("joint '" + name + "' has an origin offset (" + fmt(o) + ") in x or y",
+             "set the yaw joint origin's x and y to 0 so that the agent turns about its centre");
+      jyaw = joint.get();
+      continue;
+    }
+    if (joint->type != urdf::Joint::PRISMATIC)
+      fail("joint '" + name + "' is " + joint_type_name(joint->type),
+           "the agent may only have two prismatic joints (x, y), then optionally one revolute or continuous "
+           "joint (yaw, axis 0 0 1), and fixed joints");
+    ++prismatic;
     const bool along_x = near(a, 1, 0, 0);
     if (!along_x && !near(a, 0, 1, 0))
       fail("prismatic joint '" + name + "' moves along (" + fmt(a) + ") in the world",
@@ -180,14 +273,14 @@ AgentModel agent_from_model(const urdf::ModelInterfaceSharedPtr& model, const st
       fail("joints '" + slot->name + "' and '" + name + "' both move along " + (along_x ? "x" : "y"),
            "one prismatic joint must move along x (1 0 0) and the other along y (0 1 0)");
     slot = joint.get();
-    const auto& o = joint->parent_to_joint_origin_transform.position;
-    if (std::abs(o.x) > 1e-9 || std::abs(o.y) > 1e-9)
+    if (offset)
       fail("joint '" + name + "' has an origin offset (" + fmt(o) + ") in x or y",
            "set the joint origin's x and y to 0 so that the joint values are the agent centre");
   }
   if (prismatic != 2)
     fail("found " + std::to_string(prismatic) + " prismatic joint(s), need exactly 2",
          "give the agent two prismatic joints, one with axis 1 0 0 and one with axis 0 1 0");
+  if (jyaw) check_yaw_chain(*model, *jx, *jy, *jyaw, fail);
 
   auto read_limits = [&](const urdf::Joint& j, double& lo, double& hi) {
     if (!j.limits) fail("joint '" + j.name + "' has no <limit>", "add <limit lower upper effort velocity>");
@@ -196,19 +289,13 @@ AgentModel agent_from_model(const urdf::ModelInterfaceSharedPtr& model, const st
     if (!std::isfinite(lo) || !std::isfinite(hi) || !(lo < hi))
       fail("joint '" + j.name + "' limits [" + fmt(lo) + ", " + fmt(hi) + "] are empty or not finite",
            "set <limit lower=... upper=...> with lower < upper (m)");
-    if (!(j.limits->velocity >= kMinVelocity && j.limits->velocity <= kMaxVelocity))
-      fail("joint '" + j.name + "' velocity limit " + fmt(j.limits->velocity) + " is outside [" + fmt(kMinVelocity) +
-               ", " + fmt(kMaxVelocity) + "] m/s",
-           "set <limit velocity=...> in that range (m/s)");
-    if (!(j.limits->effort > 0 && j.limits->effort <= kMaxEffort))
-      fail("joint '" + j.name + "' effort limit " + fmt(j.limits->effort) + " is outside (0, " + fmt(kMaxEffort) +
-               "] N",
-           "set <limit effort=...> in that range (N)");
+    check_motor_limits(j, "m/s", "N", fail);
   };
   read_limits(*jx, agent.joint_limits.lo.x(), agent.joint_limits.hi.x());
   read_limits(*jy, agent.joint_limits.lo.y(), agent.joint_limits.hi.y());
   agent.max_velocity = std::min(jx->limits->velocity, jy->limits->velocity);
   agent.max_effort = std::min(jx->limits->effort, jy->limits->effort);
+  if (jyaw) agent.yaw = read_yaw_joint(*jyaw, fail);
 
   // Collision geometry: exactly one, a cylinder, on a link moved by both joints, centred on them.
   std::vector<std::pair<std::string, urdf::CollisionSharedPtr>> collisions;
@@ -221,10 +308,18 @@ AgentModel agent_from_model(const urdf::ModelInterfaceSharedPtr& model, const st
   if (collisions.empty())
     fail("no link has a <collision> geometry",
          "add <collision><geometry><cylinder radius=... length=.../></geometry></collision> to the agent link");
+  if (collisions.size() > 1 && jyaw)
+    fail("found " + std::to_string(collisions.size()) + " <collision> elements on an agent with the yaw joint '" +
+             jyaw->name + "': an agent of several shapes that turns is not supported yet",
+         "keep a single cylinder <collision> on the yaw joint's child link (a disc that turns)");
   if (collisions.size() > 1)
     fail("found " + std::to_string(collisions.size()) + " <collision> elements",
          "the agent is one disc: keep a single cylinder <collision> on the agent link");
   const auto& [link_name, collision] = collisions.front();
+  if (jyaw && collision->geometry && collision->geometry->type == urdf::Geometry::BOX)
+    fail("link '" + link_name + "' has a box collision geometry below the yaw joint '" + jyaw->name +
+             "': a box agent that turns is not supported yet",
+         "use <cylinder radius=... length=.../> (a disc that turns), or wait for the SE(2) planner");
   if (!collision->geometry || collision->geometry->type != urdf::Geometry::CYLINDER)
     fail("link '" + link_name + "' has a " +
              std::string(collision->geometry ? geometry_name(collision->geometry->type) : "missing") +
@@ -249,6 +344,9 @@ AgentModel agent_from_model(const urdf::ModelInterfaceSharedPtr& model, const st
     fail("link '" + link_name + "' with the cylinder is not moved by both joints '" + jx->name + "' and '" +
              jy->name + "'",
          "make the cylinder link a descendant of both prismatic joints");
+  if (jyaw && !moved_by(*model, link_name, *jyaw))
+    fail("link '" + link_name + "' with the cylinder is not moved by the yaw joint '" + jyaw->name + "'",
+         "put the collision geometry on the yaw joint's child link (the last link of x -> y -> yaw)");
   agent.radius = cyl.radius;
   agent.height = cyl.length;
 

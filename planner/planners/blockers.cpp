@@ -445,6 +445,13 @@ std::vector<int> blockers_of(const Scene& scene, const std::string& moved, const
 BlockerPlanResult plan_with_blockers(const Scene& scene, const std::string& method, const PlannerOptions& options,
                                      const Termination& termination, const BlockerOptions& blockers) {
   (void)parse_method(method);  // an unknown method throws before any work
+  if (const auto why = goal_yaw_unreachable(scene)) {  // before any map: no blocker move turns the target
+    BlockerPlanResult out;
+    out.result.status = PlanStatus::kInfeasible;
+    out.result.message = *why;
+    out.final_arrangement = scene.start_arrangement();
+    return out;
+  }
   return BlockerSearch(scene, method, options, termination, blockers).run();
 }
 

@@ -21,6 +21,7 @@ PlanFile plan_record(const PlanResult& result, const std::string& scene_path, co
       file.failures[to_string(static_cast<FailureCause>(c))] = n;
   if (result.stats.regrasps_before_shortcut >= 0) file.regrasps_before_shortcut = result.stats.regrasps_before_shortcut;
   file.plan = result.plan;
+  file.plan.with_yaw = scene.agent.yaw.has_value();  // the yaw joint held at 0: every waypoint's yaw is 0
   for (auto& ph : file.plan.phases)  // single-object planners carry the target
     if (ph.kind == PhaseKind::kTransfer && ph.object.empty()) ph.object = scene.object.name;
   return file;

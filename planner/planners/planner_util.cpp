@@ -122,7 +122,12 @@ Completion add_and_check_goal(const Problem& problem, SearchTree& tree, int pare
   return complete(problem, tree, child, {}, options, result, t0);
 }
 
-bool goal_already_satisfied(const Problem& problem, PlanResult& result) {
+bool decided_before_search(const Problem& problem, PlanResult& result) {
+  if (const auto why = goal_yaw_unreachable(*problem.scene)) {
+    result.status = PlanStatus::kInfeasible;
+    result.message = *why;
+    return true;
+  }
   if (!problem.scene->goal.contains(problem.scene->object.start)) return false;
   result.status = PlanStatus::kSolved;
   result.message = "the object starts inside the goal: nothing to do";

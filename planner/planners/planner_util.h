@@ -77,8 +77,9 @@ inline constexpr double kSameRestM = 0.01;
 /// serpentine_dev_006, one tree node and one regrasp per round: 389 regrasps.)
 [[nodiscard]] bool rests_in_tree(const RegraspMap& map, const SearchTree& tree, const Config& c);
 
-/// Fills the result for an already satisfied goal (empty plan) if the object starts in the goal.
-bool goal_already_satisfied(const Problem& problem, PlanResult& result);
+/// True iff the result is known before any map or NLP, and then fills it (empty plan): infeasible with
+/// goal_yaw_unreachable()'s line if the goal's yaw is out of reach, solved if the object starts in the goal.
+bool decided_before_search(const Problem& problem, PlanResult& result);
 
 /// Status and message for a search that stopped without a solution: timeout unless `exhausted`;
 /// then infeasible if `no_map_path` (the regrasp map found no start-to-goal path), else exhausted.

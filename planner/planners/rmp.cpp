@@ -389,7 +389,7 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
   const auto t0 = Clock::now();
   PlanResult result;
   const Scene& scene = *problem.scene;
-  if (goal_already_satisfied(problem, result)) {
+  if (decided_before_search(problem, result)) {
     result.stats.total_s = seconds_since(t0);
     return result;
   }

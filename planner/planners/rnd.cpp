@@ -50,7 +50,7 @@ PlanResult RandomPlacementPlanner::solve(const Problem& problem, const Terminati
   PlanResult result;
   const Scene& scene = *problem.scene;
   const CollisionWorld& world = *problem.world;
-  if (goal_already_satisfied(problem, result)) {
+  if (decided_before_search(problem, result)) {
     result.stats.total_s = seconds_since(t0);
     return result;
   }

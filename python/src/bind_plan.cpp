@@ -27,7 +27,9 @@ namespace regrasp::python {
 
 namespace {
 
-static_assert(sizeof(Waypoint) == 3 * sizeof(double) && offsetof(Waypoint, t) == 0 &&
+// The strides step over a whole Waypoint, so its yaw (the 4th double, 0 unless the agent has a yaw
+// joint) stays out of the (n, 3) view.
+static_assert(sizeof(Waypoint) >= 3 * sizeof(double) && offsetof(Waypoint, t) == 0 &&
                   offsetof(Waypoint, x) == sizeof(double) && offsetof(Waypoint, y) == 2 * sizeof(double),
               "Phase.path views a std::vector<Waypoint> as an (n, 3) array [t, x, y]");
 

@@ -271,3 +271,37 @@ TEST_CASE("the committed generality MANIFESTs hold what the current map says", "
   }
   CHECK(memo.size() == 4);
 }
+
+TEST_CASE("--yaw random turns the objects at their starts and leaves the rest of the problem", "[bench][families][yaw]") {
+  const fs::path d = temp_dir("yaw");
+  int turned = 0;
+  for (const auto& family : family_names()) {
+    FamilyOptions o;
+    o.family = family;
+    if (family == "maze") o.size = 13;
+    if (family != "maze") o.corners = 6;
+    FamilyOptions r = o;
+    r.yaw = "random";
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+      const FamilyProblem flat = make_problem(o, seed);
+      const FamilyProblem p = make_problem(r, seed);
+      INFO(family << " seed " << seed << ": " << p.params);
+      CHECK(flat.object_yaw == 0.0);
+      CHECK(p.walls.size() == flat.walls.size());
+      CHECK(p.object_start == flat.object_start);
+      CHECK(p.goal_center == flat.goal_center);
+      CHECK(p.params.rfind(flat.params, 0) == 0);  // the same drawn parameters, then yaw=...
+      CHECK(p.params.find(" yaw=") != std::string::npos);
+      Scene s;
+      REQUIRE_NOTHROW(s = load_scene(write_problem(p, family + "_yaw_" + std::to_string(seed), d, "test")));
+      CHECK(s.object.yaw == Approx(p.object_yaw));
+      CHECK(std::abs(p.object_yaw) <= M_PI);
+      turned += p.object_yaw != 0.0;
+      CHECK(make_problem(r, seed).object_yaw == p.object_yaw);
+    }
+  }
+  CHECK(turned >= 24);  // of 32: most draws fit
+  FamilyOptions bad;
+  bad.yaw = "45";
+  CHECK_THROWS_WITH(make_problem(bad, 1), Catch::Contains("--yaw: unknown `45`"));
+}

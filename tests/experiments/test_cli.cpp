@@ -338,3 +338,55 @@ TEST_CASE("a bad .g file exits 2 with one message naming the file, line and key"
                                           "joint:transXY"));
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
 }
+
+TEST_CASE("orientation: info shows yaws, an unmet goal yaw exits 1 with the turn named before any map",
+          "[cli][yaw]") {
+  const Run info = run("info scenes/test/turned_bar_goal_turned.yaml");
+  CHECK(info.code == 0);
+  CHECK_THAT(info.out, Contains("yaw 0.600 rad"));
+  CHECK_THAT(info.out, Contains("yaw 0.000 rad within 0.100 rad"));
+  CHECK_THAT(info.out, Contains("out of reach"));
+  regrasp::test::TempDir dir;
+  const auto plan = dir.path() / "plan.json";
+  const Run r = run("plan scenes/test/turned_bar_goal_turned.yaml --time-limit 30 -o '" + plan.string() + "'");
+  CHECK(r.code == 1);
+  CHECK_THAT(r.out, Contains("status: infeasible - the goal asks for yaw 0.0000 rad"));
+  CHECK_THAT(r.out, Contains("a turn of -0.6000 rad"));
+  CHECK_THAT(r.out, Contains("map 0.000"));  // no map was built
+  CHECK_THAT(slurp(plan), Contains("\"status\": \"infeasible\""));
+  const Run agent = run("info scenes/test/yaw_agent.yaml");
+  CHECK(agent.code == 0);
+  CHECK_THAT(agent.out, Contains("yaw joint    'yaw' revolute"));
+  CHECK_THAT(agent.out, Contains("held at yaw 0: plans as the 2-DoF disc"));
+}
+
+TEST_CASE("orientation: a turned bar plans and validates; the yaw agent writes [t, x, y, yaw]", "[cli][yaw]") {
+  regrasp::test::TempDir dir;
+  const auto plan = dir.path() / "plan.json";
+  const Run bar = run("plan scenes/test/turned_bar.yaml --time-limit 60 -q -o '" + plan.string() + "'");
+  CHECK(bar.code == 0);
+  const auto verdict = dir.path() / "verdict.json";
+  const Run replay = run("replay '" + plan.string() + "' --json '" + verdict.string() + "'");
+  CHECK(replay.code == 0);
+  CHECK_THAT(slurp(verdict), Contains("\"final_yaw_error_rad\""));
+  CHECK_THAT(slurp(verdict), Contains("\"validated\": true"));
+  const auto yaw_plan = dir.path() / "yaw.json";
+  const Run yaw = run("plan scenes/test/yaw_agent.yaml --time-limit 60 -q -o '" + yaw_plan.string() + "'");
+  CHECK(yaw.code == 0);
+  const std::string text = slurp(yaw_plan);
+  const auto at = text.find("\"path\"");
+  REQUIRE(at != std::string::npos);
+  // The first waypoint: [t, x, y, yaw] with the yaw held at 0.
+  const std::string first = text.substr(at, text.find(']', text.find('[', text.find('[', at) + 1)) - at + 1);
+  INFO(first);
+  CHECK(std::count(first.begin(), first.end(), ',') == 3);
+  CHECK(run("replay '" + yaw_plan.string() + "'").code == 0);
+  // A plan with yaw waypoints replayed on the scene with the 2-DoF agent: exit 2, the reason named.
+  std::string flat = slurp(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes/test/yaw_agent.yaml");
+  const std::string robot = "../../robots/disc_agent_yaw.urdf";
+  flat.replace(flat.find(robot), robot.size(), std::string(REGRASP_SOURCE_DIR) + "/robots/disc_agent.urdf");
+  const auto flat_scene = dir.write("yaw_agent.yaml", flat);
+  const Run wrong = run("replay '" + yaw_plan.string() + "' --scene '" + flat_scene.string() + "'");
+  CHECK(wrong.code == 2);
+  CHECK_THAT(wrong.err, Contains("has no yaw joint"));
+}
