@@ -272,7 +272,7 @@ TEST_CASE("the committed generality MANIFESTs hold what the current map says", "
   CHECK(memo.size() == 4);
 }
 
-TEST_CASE("--yaw random turns the objects at their starts and leaves the rest of the problem", "[bench][families][yaw]") {
+TEST_CASE("a random start yaw (regrasp scenes --yaw random) turns the object and leaves the rest of the problem", "[bench][families][yaw]") {
   const fs::path d = temp_dir("yaw");
   int turned = 0;
   for (const auto& family : family_names()) {
