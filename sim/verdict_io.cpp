@@ -54,6 +54,10 @@ std::string describe(const Verdict& v) {
                 v.max_penetration_m, v.max_object_drift_m, v.max_tracking_error_m, v.final_object_pose.x,
                 v.final_object_pose.y, v.final_object_pose.yaw, v.simulated_time_s, v.steps);
   s << line;
+  if (v.max_yaw_tracking_error_rad > 0.0) {  // an agent with a yaw joint
+    std::snprintf(line, sizeof line, "max_yaw_tracking_error_rad: %.4f\n", v.max_yaw_tracking_error_rad);
+    s << line;
+  }
   if (v.final_yaw_error_rad) {
     std::snprintf(line, sizeof line, "final_yaw_error_rad: %.4f\n", *v.final_yaw_error_rad);
     s << line;

@@ -71,7 +71,10 @@ void print_report(const PlanArgs& a, const Scene& scene, const PlanFile& file, c
   if (verdict) {
     std::cout << "validated: " << (verdict->validated ? "true" : "false") << "  (penetration "
               << verdict->max_penetration_m << " m, drift " << verdict->max_object_drift_m << " m, tracking "
-              << verdict->max_tracking_error_m << " m)\n";
+              << verdict->max_tracking_error_m << " m";
+    if (scene.agent.yaw) std::cout << ", yaw tracking " << verdict->max_yaw_tracking_error_rad << " rad";
+    if (verdict->final_yaw_error_rad) std::cout << ", final yaw error " << *verdict->final_yaw_error_rad << " rad";
+    std::cout << ")\n";
     if (!verdict->validated) std::cout << "replay failure: " << verdict->failure_reason << "\n";
   } else {
     std::cout << "validated: null (" << (a.no_replay ? "--no-replay" : "nothing to replay") << ")\n";

@@ -1,5 +1,5 @@
 # Command-line tests: run the built `regrasp` binary and check exit codes, stderr and outputs.
-regrasp_add_test(test_cli SOURCES test_cli.cpp LIBS)
+regrasp_add_test(test_cli SOURCES test_cli.cpp LIBS regrasp::core)
 target_compile_definitions(test_cli PRIVATE REGRASP_BIN="$<TARGET_FILE:regrasp>")
 add_dependencies(test_cli regrasp)
 # Maze sets, benchmark runner and tables (helper "bench").

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "../planner/core/test_files.h"
+#include "core/plan.h"
 
 using Catch::Matchers::Contains;
 
@@ -389,4 +390,26 @@ TEST_CASE("orientation: a turned bar plans and validates; the yaw agent writes [
   const Run wrong = run("replay '" + yaw_plan.string() + "' --scene '" + flat_scene.string() + "'");
   CHECK(wrong.code == 2);
   CHECK_THAT(wrong.err, Contains("has no yaw joint"));
+}
+
+TEST_CASE("orientation: the disc with a yaw joint plans the 2-DoF disc's waypoints, its yaw 0", "[cli][yaw]") {
+  // yaw_agent.yaml is basic.yaml with robots/disc_agent_yaw.urdf: same seed, same [t, x, y].
+  regrasp::test::TempDir dir;
+  const auto flat = dir.path() / "flat.json", yaw = dir.path() / "yaw.json";
+  REQUIRE(run("plan scenes/test/basic.yaml -q --no-replay -o '" + flat.string() + "'").code == 0);
+  REQUIRE(run("plan scenes/test/yaw_agent.yaml -q --no-replay -o '" + yaw.string() + "'").code == 0);
+  const regrasp::PlanFile a = regrasp::read_plan_file(flat), b = regrasp::read_plan_file(yaw);
+  CHECK_FALSE(a.plan.with_yaw);
+  CHECK(b.plan.with_yaw);
+  REQUIRE(a.plan.phases.size() == b.plan.phases.size());
+  for (std::size_t i = 0; i < a.plan.phases.size(); ++i) {
+    const auto &p = a.plan.phases[i].path, &q = b.plan.phases[i].path;
+    REQUIRE(p.size() == q.size());
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      CHECK(p[k].t == q[k].t);
+      CHECK(p[k].x == q[k].x);
+      CHECK(p[k].y == q[k].y);
+      CHECK(q[k].yaw == 0.0);
+    }
+  }
 }
