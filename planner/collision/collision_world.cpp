@@ -37,6 +37,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -156,6 +157,22 @@ double rect_lower_bound(const Rect& a, const Rect& b) {
 }
 
 Rect translated(const Rect& r, const Vec2& t) { return {r.lo + t, r.hi + t}; }
+
+/// Everything that decides a piece's distances: radius, rectangle, outline and placement. Two pieces
+/// with equal keys answer every query alike (the core shapes are the outline's prisms).
+std::vector<double> geometry_key(const Piece& p) {
+  std::vector<double> k{p.radius, p.box.lo.x(), p.box.lo.y(), p.box.hi.x(), p.box.hi.y()};
+  const btVector3& o = p.X.getOrigin();
+  const btMatrix3x3& b = p.X.getBasis();
+  k.insert(k.end(), {o.x(), o.y(), o.z(), b[0][0], b[0][1], b[1][0], b[1][1]});
+  for (const auto& poly : p.outline.polygons) {
+    k.push_back(static_cast<double>(poly.size()));
+    for (const Vec2& v : poly) k.insert(k.end(), {v.x(), v.y()});
+  }
+  k.push_back(-1.0);  // polygons end
+  for (const auto& [c, r] : p.outline.discs) k.insert(k.end(), {c.x(), c.y(), r});
+  return k;
+}
 
 Vec2 xy(const btVector3& v) { return {v.x(), v.y()}; }
 
@@ -361,12 +378,15 @@ struct CollisionWorld::Impl {
   Scene scene;
   double H = 10.0;
   std::vector<Piece> obstacles;  ///< world frame
+  /// also[k]: the other obstacles with a piece identical to obstacles[k] (a scene listing one box
+  /// 4,000 times): it stands for them all, so that no query sorts thousands of equal candidates.
+  std::vector<std::vector<int>> also;
   Bins bins;                     ///< broad phase over the obstacles' rectangles
   Piece agent;                   ///< point core at the origin, radius = agent radius
   std::vector<Piece> object;     ///< object frame (centre at the origin)
 
   /// Visits obstacle pieces whose lower bound (rectangle distance) is below `limit()`, nearest bound
-  /// first; `visit(piece, contact)` may lower the limit.
+  /// first; `visit(contact, piece)` may lower the limit.
   template <class Limit, class Visit>
   void sweep(std::span<const Piece> body, const Vec2& t, Limit limit, Visit visit) const {
     thread_local std::vector<std::pair<double, std::pair<int, int>>> order;
@@ -391,14 +411,14 @@ struct CollisionWorld::Impl {
       const Piece& o = obstacles[ki.second];
       Contact c = pair_distance(body[ki.first], t, o, Vec2::Zero());
       c.obstacle = o.obstacle;
-      if (!visit(c)) break;
+      if (!visit(c, ki.second)) break;
     }
   }
 
   Contact nearest(std::span<const Piece> body, const Vec2& t, double cutoff) const {
     Contact best;
     best.distance = cutoff;
-    sweep(body, t, [&] { return best.distance; }, [&](const Contact& c) {
+    sweep(body, t, [&] { return best.distance; }, [&](const Contact& c, int) {
       if (c.distance < best.distance) best = c;
       return true;
     });
@@ -408,8 +428,13 @@ struct CollisionWorld::Impl {
 
   std::vector<Contact> contacts(std::span<const Piece> body, const Vec2& t, double cutoff) const {
     std::vector<Contact> per(scene.obstacles.size());
-    sweep(body, t, [&] { return cutoff; }, [&](const Contact& c) {
+    sweep(body, t, [&] { return cutoff; }, [&](const Contact& c, int piece) {
       if (c.distance < per[c.obstacle].distance) per[c.obstacle] = c;
+      for (const int other : also[static_cast<size_t>(piece)])
+        if (c.distance < per[other].distance) {
+          per[other] = c;
+          per[other].obstacle = other;
+        }
       return true;
     });
     std::vector<Contact> out;
@@ -483,9 +508,19 @@ CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl
   // Half height of every prism: far larger than any planar distance inside the padded bounds.
   const Vec2 span = scene.bounds.size();
   m.H = 10.0 + 4.0 * (std::abs(span.x()) + std::abs(span.y()));
+  std::map<std::vector<double>, size_t> seen;  // geometry_key -> index into m.obstacles
   for (size_t i = 0; i < scene.obstacles.size(); ++i) {
     auto pieces = make_pieces(scene.obstacles[i].shape, scene.obstacles[i].pose, m.H, static_cast<int>(i));
-    for (auto& p : pieces) m.obstacles.push_back(std::move(p));
+    for (auto& p : pieces) {
+      const auto [at, fresh] = seen.emplace(geometry_key(p), m.obstacles.size());
+      if (fresh) {
+        m.obstacles.push_back(std::move(p));
+        m.also.emplace_back();
+      } else if (std::vector<int>& also = m.also[at->second];
+                 p.obstacle != m.obstacles[at->second].obstacle && (also.empty() || also.back() != p.obstacle)) {
+        also.push_back(p.obstacle);
+      }
+    }
   }
   std::vector<Rect> boxes;
   for (const Piece& p : m.obstacles) boxes.push_back(p.box);
@@ -542,5 +577,6 @@ CollisionWorld resting_world(const Scene& scene, const std::string& moved, const
   return CollisionWorld(single_object_scene(scene, moved, at));
 }
 double CollisionWorld::agent_radius() const { return impl_->agent.radius; }
+std::size_t CollisionWorld::pieces() const { return impl_->obstacles.size(); }
 
 }  // namespace regrasp

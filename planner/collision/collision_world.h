@@ -65,6 +65,9 @@ class CollisionWorld final {
 
   [[nodiscard]] const Scene& scene() const;
   [[nodiscard]] double agent_radius() const;
+  /// Convex obstacle pieces the queries visit: one per box or cylinder, one per compound part or mesh
+  /// hull, identical pieces once (a piece stands for every obstacle that has it; contacts name them all).
+  [[nodiscard]] std::size_t pieces() const;
 
  private:
   struct Impl;

@@ -1,6 +1,7 @@
 /// Tests of the Bullet collision world against analytic planar distances.
 #include <catch2/catch.hpp>
 
+#include <map>
 #include <random>
 #include <span>
 #include <stdexcept>
@@ -398,5 +399,41 @@ TEST_CASE("free checks decided from the outlines answer as GJK does, also at a h
     }
     std::vector<std::uint8_t> wrong(3);
     CHECK_THROWS_AS(world.agent_free(std::span<const Vec2>(points.data(), 2), 0.0, wrong), std::invalid_argument);
+  }
+}
+
+TEST_CASE("an obstacle listed 4,000 times is one piece: the same answers, contacts name every copy",
+          "[collision][limits]") {
+  // A scene listing one box 4,000 times took 19 s of map scores past a 10 s limit: every query near the
+  // box sorted 4,000 equal candidates (and the bins, sized for 4,000 pieces at one place, held them all
+  // in thousands of bins). Identical pieces are kept once now.
+  const Obstacle wall{BoxShape{{0.1, 0.6, 0.4}}, Pose2{0.3, 0.0, 0.2}}, post{CylinderShape{0.1, 0.4}, Pose2{-0.5, 0.5, 0.0}};
+  std::vector<Obstacle> many{wall, post};
+  for (int k = 0; k < 4000; ++k) many.push_back(wall);
+  many.push_back(post);
+  const CollisionWorld once(make_scene({wall, post})), copies(make_scene(many));
+  CHECK(once.pieces() == 2);
+  CHECK(copies.pieces() == 2);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> q(-1.5, 1.5);
+  for (int i = 0; i < 500; ++i) {
+    const Vec2 p(q(rng), q(rng));
+    INFO("p = " << p.transpose());
+    for (double cutoff : {0.0, 0.05, 0.5}) {
+      const Contact a = once.agent_nearest(p, cutoff), b = copies.agent_nearest(p, cutoff);
+      REQUIRE(a.distance == b.distance);
+      REQUIRE(a.obstacle == b.obstacle);  // the first of the copies
+      REQUIRE(once.object_free(p, cutoff) == copies.object_free(p, cutoff));
+      // copies: obstacles 0 and 2..4001 are the wall, 1 and 4002 the post.
+      std::map<int, double> distance;  // of once's contacts, by obstacle
+      size_t expected = 0;
+      for (const Contact& c : once.agent_contacts(p, cutoff)) {
+        distance[c.obstacle] = c.distance;
+        expected += c.obstacle == 0 ? 4001 : 2;
+      }
+      const auto cb = copies.agent_contacts(p, cutoff);
+      REQUIRE(cb.size() == expected);
+      for (const Contact& c : cb) REQUIRE(c.distance == distance.at(c.obstacle == 1 || c.obstacle == 4002 ? 1 : 0));
+    }
   }
 }
