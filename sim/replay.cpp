@@ -29,7 +29,7 @@ std::string fmt(const char* f, ...) {
 }
 
 void check_plan(const Plan& plan) {
-  if (plan.phases.empty()) throw InputError("plan: phases: empty; a plan needs at least one phase to replay");
+  if (plan.phases.empty()) return;  // nothing to do: the world settles, then the final checks
   double last_t = -std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < plan.phases.size(); ++k) {
     const Phase& ph = plan.phases[k];
@@ -137,6 +137,11 @@ class Replayer {
 
   Verdict run() {
     const std::size_t n = plan_.phases.size();
+    if (n == 0) {  // an empty plan (the object starts in the goal): settle, then the final checks
+      hold(AgentTarget{scene_.agent_start, Vec2::Zero(), 0.0, 0.0}, 0.0, -1, opt_.settle_s, false);
+      finish(0.0, -1);
+      return v_;
+    }
     double t = plan_.phases.front().path.front().t;
     for (std::size_t k = 0; k < n; ++k) {
       const int phase = static_cast<int>(k);

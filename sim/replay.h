@@ -15,7 +15,9 @@
 /// - While grasped the agent carries the object: the object's contacts with the floor and with the agent
 ///   are switched off (they would fight the constraint); it still collides with the obstacles and the
 ///   other movables.
-/// - After the last phase the world runs settle_s more before the final checks.
+/// - After the last phase the world runs settle_s more before the final checks. An empty plan (nothing
+///   to do: the object starts in the goal) is only that: the agent held at its start for settle_s,
+///   then the final checks (failures in phase -1).
 /// - Every movable is a dynamic body: the target and Scene::movables. A transfer carries the movable its
 ///   Phase::object names (the target when unnamed). Any movable that moves more than drift_tolerance_m
 ///   while not held fails `drift`, the agent pressing into one fails `pushing`; movables push each other
@@ -123,8 +125,7 @@ struct Verdict final {
   std::uint64_t state_hash = 0;   ///< final positions and velocities, bit for bit (determinism)
 };
 
-/// Replays `plan` in `scene` under physics. Throws InputError if the plan is ill-formed (no phase,
-/// empty path, times not increasing, transfer without grasp, a transfer of a movable the scene does not
+/// Replays `plan` in `scene` under physics. Throws InputError if the plan is ill-formed (empty path, times not increasing, transfer without grasp, a transfer of a movable the scene does not
 /// have) or the scene's agent URDF cannot be built,
 /// or the frames cannot be written. Deterministic: the same inputs give the same state_hash.
 [[nodiscard]] Verdict replay(const Scene& scene, const Plan& plan, const ReplayOptions& options = {});

@@ -358,17 +358,18 @@ void check_plan_for_scene(const PlanFile& pf, const std::string& plan_source, co
   if (!pf.scene_name.empty() && pf.scene_name != scene.name)
     throw InputError(plan_source + ": scene_name: the plan is for scene '" + pf.scene_name + "' but " + scene_source +
                      " is scene '" + scene.name + "'; replay it with the scene it was planned for (--scene)");
-  if (pf.plan.phases.empty() || pf.plan.phases.front().path.empty())
+  // A solved plan without phases: the object started in the goal, nothing to do (the replay checks that).
+  const bool nothing_to_do = pf.plan.phases.empty() && pf.solved && pf.status == "solved";
+  if (!nothing_to_do && (pf.plan.phases.empty() || pf.plan.phases.front().path.empty()))
     throw InputError(plan_source + ": phases: empty (status '" + pf.status + "'); there is no plan to replay");
+  std::string names = "'" + scene.object.name + "'";
+  for (const auto& m : scene.movables) names += ", '" + m.name + "'";
   for (std::size_t i = 0; i < pf.plan.phases.size(); ++i) {
     const std::string& name = pf.plan.phases[i].object;
-    if (!name.empty() && !scene.find_movable(name)) {
-      std::string names = "'" + scene.object.name + "'";
-      for (const auto& m : scene.movables) names += ", '" + m.name + "'";
+    if (!name.empty() && !scene.find_movable(name))
       throw InputError(plan_source + ": phases[" + std::to_string(i) + "].object: the plan carries '" + name +
                        "' but " + scene_source + " has no movable of that name (it has " + names +
                        "); replay it with the scene it was planned for (--scene)");
-    }
   }
   if (pf.plan.with_yaw && !scene.agent.yaw)
     throw InputError(plan_source + ": phases[0].path[0]: the plan's waypoints carry a yaw [t, x, y, yaw] but " +
@@ -382,6 +383,15 @@ void check_plan_for_scene(const PlanFile& pf, const std::string& plan_source, co
                            "][3]: yaw " + number_text(yaw) + " rad is outside the yaw joint '" +
                            scene.agent.yaw->name + "' limits [" + number_text(scene.agent.yaw->lower) + ", " +
                            number_text(scene.agent.yaw->upper) + "] rad; keep the plan's yaw within them");
+  for (std::size_t i = 0; i < pf.fixed_movables.size(); ++i) {
+    const std::string& name = pf.fixed_movables[i];
+    const MovableObject* m = scene.find_movable(name);
+    if (!m || m == &scene.object)
+      throw InputError(plan_source + ": fixed_movables[" + std::to_string(i) + "]: the plan keeps '" + name +
+                       "' fixed but " + scene_source + " has no movable of that name besides the target (it has " +
+                       names + "); replay it with the scene it was planned for (--scene)");
+  }
+  if (nothing_to_do) return;
   const Waypoint& w0 = pf.plan.phases.front().path.front();
   if ((Vec2(w0.x, w0.y) - scene.agent_start).norm() > 1e-3)
     throw InputError(plan_source + ": phases[0].path[0]: the plan starts the agent at " + point(w0.x, w0.y) +

@@ -107,10 +107,11 @@ void write_plan_file(const PlanFile& file, const std::filesystem::path& path);
 [[nodiscard]] PlanFile read_plan_file(const std::filesystem::path& path);
 
 /// Checks that `file` (read from `plan_source`) is a plan for `scene` (loaded from `scene_source`):
-/// the same scene name (if the plan names one), a first phase with a waypoint, that waypoint at the
-/// scene's agent start (within 1 mm), every transfer's object one of the scene's movables, and yaw
-/// waypoints only for an agent with a yaw joint, within its limits (3-number plans replay on any agent,
-/// a yaw joint held at 0). Throws
+/// the same scene name (if the plan names one), a first phase with a waypoint (none in a solved plan:
+/// the object started in the goal), that waypoint at the scene's agent start (within 1 mm), every
+/// transfer's object and every fixed_movables name one of the scene's movables, and yaw waypoints only
+/// for an agent with a yaw joint, within its limits (3-number plans replay on any agent, a yaw joint
+/// held at 0). Throws
 /// InputError naming both, as `regrasp replay` says it.
 void check_plan_for_scene(const PlanFile& file, const std::string& plan_source, const Scene& scene,
                           const std::string& scene_source);

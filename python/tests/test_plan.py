@@ -1,11 +1,12 @@
 """plan, replay, Plan.save / Plan.load on the named scenes; the command line replays Python's plans."""
+import csv
 import json
 
 import numpy as np
 import pytest
 
 import regrasp
-from conftest import NAMED, SAFETY_NET_S, run_cli, scene_path
+from conftest import NAMED, ROOT, SAFETY_NET_S, run_cli, scene_path
 
 
 @pytest.fixture(scope="module")
@@ -116,3 +117,29 @@ def test_plan_moves_a_blocker_out_of_the_way():
     assert carried[0] == "block" and carried[-1] == "target"
     assert result.plan.fixed_movables == []
     assert regrasp.replay(scene, result.plan).validated
+
+
+def test_an_object_that_starts_in_the_goal_is_solved_by_an_empty_plan(tmp_path):
+    """Nothing to do is a success: plan() and bench say solved with 0 regrasps, the replay validates."""
+    text = (ROOT / "scenes/test/basic.yaml").read_text()
+    text = text.replace("goal: {center: [0.5, 0.6], size: [0.2, 0.2]}", "goal: {center: [0.0, -0.5], size: [0.3, 0.3]}")
+    text = text.replace("../../robots/", str(ROOT / "robots") + "/")
+    folder = tmp_path / "scenes"
+    folder.mkdir()
+    path = folder / "in_goal.yaml"
+    path.write_text(text)
+    scene = regrasp.Scene.load(str(path))
+    result = regrasp.plan(scene, time_limit=SAFETY_NET_S)
+    assert result.solved and result.status == "solved", result.message
+    assert result.plan.phases == [] and result.stats.regrasps == 0
+    assert regrasp.replay(scene, result.plan).validated
+    saved = tmp_path / "plan.json"
+    result.plan.save(saved)
+    cli = run_cli("replay", saved, "--scene", path)
+    assert cli.returncode == 0 and "validated: true" in cli.stdout, cli.stdout + cli.stderr
+    out = tmp_path / "bench"
+    bench = run_cli("bench", "--scenes", folder, "--methods", "rmp", "--time-limit", SAFETY_NET_S, "--quiet",
+                    "--out", out)
+    assert bench.returncode == 0, bench.stdout + bench.stderr
+    rows = list(csv.DictReader((out / "results.csv").open()))
+    assert len(rows) == 1 and rows[0]["status"] == "solved" and rows[0]["regrasps"] == "0", rows

@@ -406,3 +406,35 @@ TEST_CASE("orientation: the disc with a yaw joint plans the 2-DoF disc's waypoin
     }
   }
 }
+
+TEST_CASE("an object that starts in the goal: plan exits 0 with an empty plan that replay validates",
+          "[cli][plan]") {
+  // It exited 2 with "plan: phases: empty" naming no file; with --no-replay it wrote a plan replay refused.
+  regrasp::test::TempDir dir;
+  const auto basic = basic_with(dir, "goal: {center: [0.5, 0.6], size: [0.2, 0.2]}",
+                                "goal: {center: [0.0, -0.5], size: [0.3, 0.3]}");
+  // The movables scene (the blocker planner's path): the target 'ell' starts at (0.2, -0.5).
+  std::string text = slurp(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes/test/movables.yaml");
+  const std::string goal = "goal: {center: [0.5, 0.6], size: [0.3, 0.3]}", robot = "../../robots/";
+  REQUIRE(text.find(goal) != std::string::npos);
+  text.replace(text.find(goal), goal.size(), "goal: {center: [0.2, -0.5], size: [0.4, 0.4]}");
+  text.replace(text.find(robot), robot.size(), std::string(REGRASP_SOURCE_DIR) + "/robots/");
+  const auto movables = dir.write("movables.yaml", text);
+  for (const auto& scene : {basic, movables}) {
+    for (const std::string flags : {"", " --no-replay"}) {
+      DYNAMIC_SECTION(scene.filename().string() << " plan" << flags) {
+        const auto plan = dir.path() / "p.json";
+        Run r = run("plan '" + scene.string() + "'" + flags + " -o '" + plan.string() + "'");
+        INFO(r.out << r.err);
+        CHECK(r.code == 0);
+        CHECK_THAT(r.out, Contains("solved: true"));
+        if (flags.empty()) CHECK_THAT(r.out, Contains("validated: true"));
+        CHECK_THAT(slurp(plan), Contains("\"phases\": []") && Contains("\"regrasps\": 0"));
+        r = run("replay '" + plan.string() + "'");
+        INFO(r.out << r.err);
+        CHECK(r.code == 0);
+        CHECK_THAT(r.out, Contains("validated: true"));
+      }
+    }
+  }
+}

@@ -153,9 +153,25 @@ TEST_CASE("replays are deterministic to the bit", "[sim]") {
   CHECK(c.state_hash != a.state_hash);
 }
 
+TEST_CASE("an empty plan replays: validated when the object starts in the goal, a goal failure if not", "[sim]") {
+  // The planners' answer when the object starts in the goal (nothing to do); the replay refused it as
+  // "plan: phases: empty" and `regrasp plan` exited 2.
+  Scene scene = make_scene();
+  scene.goal = {{-0.15, -0.15}, {0.15, 0.15}};  // around the object's start
+  const sim::Verdict v = sim::replay(scene, Plan{});
+  INFO(sim::describe(v));
+  CHECK(v.validated);
+  CHECK(v.goal_reached);
+  CHECK(v.simulated_time_s > 0.0);  // the world settled before the final checks
+  const sim::Verdict away = sim::replay(make_scene(), Plan{});
+  CHECK_FALSE(away.validated);
+  REQUIRE_FALSE(away.failures.empty());
+  CHECK(away.failures.front().check == "goal");
+  CHECK(away.failure_phase == -1);
+}
+
 TEST_CASE("ill-formed plans are refused with the field named", "[sim]") {
   const Scene scene = make_scene();
-  REQUIRE_THROWS_WITH(sim::replay(scene, Plan{}), Catch::Contains("plan: phases: empty"));
   Plan no_grasp = make_plan();
   no_grasp.phases[1].grasp.reset();
   REQUIRE_THROWS_WITH(sim::replay(scene, no_grasp), Catch::Contains("phases[1].grasp"));

@@ -200,3 +200,41 @@ TEST_CASE("PLAN.json: a transfer names its object; old files without it stay val
                     Contains("p.json: phases[1].object: the plan carries 'crate' but m.yaml has no movable of that "
                              "name (it has 'object', 'bar', 'ell')"));
 }
+
+namespace {
+/// A solved plan file for base_scene() (scene name t), without phases.
+PlanFile solved_file() {
+  PlanFile f;
+  f.scene_name = "t";
+  f.solved = true;
+  f.status = "solved";
+  return f;
+}
+}  // namespace
+
+TEST_CASE("replay refuses fixed_movables names the scene does not have, naming the file, key and fix",
+          "[plan][movables]") {
+  PlanFile f = solved_file();
+  f.plan.phases.push_back({PhaseKind::kTransit, std::nullopt, {{0.0, -0.6, -0.6}}});
+  const Scene s = load_text(base_scene());
+  f.fixed_movables = {"bar", "ell"};
+  CHECK_NOTHROW(check_plan_for_scene(f, "p.json", s, "m.yaml"));
+  f.fixed_movables = {"ell", "crate"};
+  CHECK_THROWS_WITH(check_plan_for_scene(f, "p.json", s, "m.yaml"),
+                    Contains("p.json: fixed_movables[1]: the plan keeps 'crate' fixed but m.yaml has no movable of "
+                             "that name besides the target (it has 'object', 'bar', 'ell'); replay it with the scene "
+                             "it was planned for (--scene)"));
+  f.fixed_movables = {"object"};  // the target is never kept fixed
+  CHECK_THROWS_WITH(check_plan_for_scene(f, "p.json", s, "m.yaml"), Contains("fixed_movables[0]: the plan keeps 'object'"));
+}
+
+TEST_CASE("a solved plan without phases (the object starts in the goal) is accepted for replay, an unsolved one not",
+          "[plan]") {
+  PlanFile f = solved_file();
+  const Scene s = load_text(base_scene());
+  CHECK_NOTHROW(check_plan_for_scene(plan_from_json(to_json(f), "p.json"), "p.json", s, "m.yaml"));
+  f.solved = false;
+  f.status = "timeout";
+  CHECK_THROWS_WITH(check_plan_for_scene(f, "p.json", s, "m.yaml"),
+                    Contains("p.json: phases: empty (status 'timeout'); there is no plan to replay"));
+}
