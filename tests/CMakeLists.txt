@@ -21,7 +21,15 @@ function(regrasp_add_test name)
   target_link_libraries(${name} PRIVATE regrasp_test_main regrasp::warnings ${T_LIBS})
   target_compile_definitions(${name} PRIVATE REGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # budget.h
-  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  # Sanitized builds list the test cases when ctest runs (PRE_TEST), under scripts/sanitize.sh's
+  # sanitizer options: listed after the build, an executable whose listing the sanitizers failed
+  # (a leak report at exit) failed its build step, and its cases were missing from the suite.
+  if(REGRASP_SANITIZE)
+    set(_discovery DISCOVERY_MODE PRE_TEST)
+  else()
+    set(_discovery)
+  endif()
+  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} ${_discovery}
                        PROPERTIES TIMEOUT ${REGRASP_TEST_TIMEOUT} ENVIRONMENT "${REGRASP_TEST_GRASP_CACHE}")
 endfunction()
 
