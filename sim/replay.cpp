@@ -339,14 +339,22 @@ class Replayer {
     const double radius = circumradius(scene_.object.shape);
     v_.final_object_speed_mps = world_.object_velocity().norm() + world_.object_angular_speed() * radius;
     v_.object_at_rest = v_.final_object_speed_mps <= opt_.rest_speed_mps;
-    const Vec2 p = v_.final_object_pose.position();
-    const bool in_goal = scene_.goal.contains(p);
-    v_.goal_reached = in_goal && v_.object_at_rest;
-    if (!in_goal)
+    // Every goal (Scene::targets(): the target's, and with Scene::goals each named movable's).
+    bool in_goal = true;
+    for (const Goal& g : scene_.targets()) {
+      std::size_t k = 0;
+      for (std::size_t i = 0; i < scene_.movables.size(); ++i)
+        if (scene_.movables[i].name == g.object) k = i + 1;
+      const Vec2 p = world_.body_pose(k).position();
+      if (g.region.contains(p)) continue;
+      in_goal = false;
       record("goal",
-             fmt("final object centre (%.4f, %.4f) is not in the goal [%.3f, %.3f] x [%.3f, %.3f]", p.x(), p.y(),
-                 scene_.goal.lo.x(), scene_.goal.hi.x(), scene_.goal.lo.y(), scene_.goal.hi.y()),
+             fmt("final centre of %s (%.4f, %.4f) is not in the goal [%.3f, %.3f] x [%.3f, %.3f]",
+                 k == 0 ? "the object" : ("'" + g.object + "'").c_str(), p.x(), p.y(), g.region.lo.x(),
+                 g.region.hi.x(), g.region.lo.y(), g.region.hi.y()),
              t, phase);
+    }
+    v_.goal_reached = in_goal && v_.object_at_rest;
     if (!v_.object_at_rest)
       record("rest",
              fmt("object still moving at %.4f m/s %.1f s after the plan > %.4f m/s", v_.final_object_speed_mps,

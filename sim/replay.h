@@ -81,7 +81,7 @@ struct Failure final {
 
 struct Verdict final {
   bool validated = false;      ///< goal_reached and every figure within its tolerance and every grasp touched
-  bool goal_reached = false;   ///< final object centre in Scene::goal and object at rest
+  bool goal_reached = false;   ///< every goal met (Scene::targets(): final centres in their goals), object at rest
   bool object_at_rest = false; ///< final object speed <= rest_speed_mps
   bool grasps_touched = true;  ///< every transfer began with the agent touching the object
   /// Agent or object into a static obstacle, or agent into the free object (m): contact depth plus the

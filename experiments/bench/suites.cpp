@@ -150,6 +150,9 @@ std::vector<RunSpec> make_runs(const SuiteRequest& q) {
                        ", each optionally with option sets (" + e.what() + ")");
     }
   }
+  if (q.contact)  // the contact clearance model as a method option set (planner.h, parse_method)
+    for (auto& m : methods)
+      if (clearance_model(parse_method(m)) != clearance::Model::kContact) m += "+contact";
   if (q.runs == 0 || q.runs < -1) throw InputError("--runs: must be >= 1");
   std::vector<RunSpec> out;
   if (!q.scenes_dir.empty()) {

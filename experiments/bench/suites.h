@@ -32,6 +32,8 @@ struct SuiteRequest final {
   /// Empty: all five (quick: rmp, rnd). A method may carry option sets (parse_method()), e.g.
   /// rmp+no-premap: its runs are keyed, reported and run (`--method rmp+no-premap`) under that name.
   std::vector<std::string> methods;
+  /// True: every method runs under the contact clearance model, as METHOD+contact (core/clearance.h).
+  bool contact = false;
   int runs = -1;                      ///< runs per scene; < 0: the suite's default
   std::uint64_t seed = 1;             ///< run r of a scene uses seed + r (same seeds for every method)
 };

@@ -65,6 +65,7 @@ struct BenchArgs {
   std::string suite = "quick";
   std::string scenes;
   std::vector<std::string> methods;
+  std::string clearance = "comfort";  ///< --clearance contact: every method with +contact
   int runs = -1;
   double time_limit = -1.0;
   double grace = 15.0;
@@ -90,6 +91,7 @@ int run_bench(const BenchArgs& a) {
   q.root = a.root.empty() ? bench::default_root() : fs::path(a.root);
   q.benchmarks = a.benchmarks;
   q.methods = a.methods;
+  q.contact = a.clearance == "contact";
   q.runs = a.runs;
   q.seed = a.seed;
   const auto shard = bench::parse_shard(a.shard);
@@ -170,6 +172,10 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--methods", a->methods, "comma-separated: rmp,rmpfix,rmpfree,rnd,rndh (default all; quick: rmp,rnd), each with\n"
                   "optional option sets as its own method, e.g. rmp+no-premap,rmp+paper (see plan --help)")
       ->delimiter(',');
+  cmd->add_option("--clearance", a->clearance,
+                  std::string(kClearanceHelp) + ";\ncontact runs every method as METHOD+contact (so named in results.csv and the tables)")
+      ->check(CLI::IsMember({"comfort", "contact"}))
+      ->capture_default_str();
   cmd->add_option("--runs", a->runs, "runs per scene (default: scenes 10, puzzles 10, maze 1, quick 1, --scenes 1)");
   cmd->add_option("--time-limit", a->time_limit, "per-run limit passed to the worker (s; default quick 30, puzzles 60,\n"
                   "else 300)")

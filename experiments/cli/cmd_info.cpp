@@ -68,7 +68,14 @@ void print_summary(const Scene& s, std::ostream& out) {
       << "  centre stays " << rect(s.object_center_bounds()) << "\n";
   print_parts(s.object.shape, out);
   out << "goal           centre " << point(s.goal.center())
-      << fmt(", size %.3f x %.3f m", s.goal.size().x(), s.goal.size().y()) << "\n";
+      << fmt(", size %.3f x %.3f m", s.goal.size().x(), s.goal.size().y())
+      << (s.goals.empty() ? "" : " (the first of the goals, '" + s.object.name + "')") << "\n";
+  if (!s.goals.empty()) {
+    out << "goals          " << s.goals.size() << " (each object's centre must end in its rectangle; planned in an order the search chooses)\n";
+    for (const Goal& g : s.goals)
+      out << fmt("  %-10s", ("'" + g.object + "'").c_str()) << "centre " << point(g.region.center())
+          << fmt(", size %.3f x %.3f m", g.region.size().x(), g.region.size().y()) << "\n";
+  }
   print_movables(s, out);
   std::map<std::string, int> counts{{"box", 0}, {"cylinder", 0}, {"mesh", 0}, {"compound", 0}};
   for (const auto& o : s.obstacles) ++counts[kind(o.shape)];
@@ -87,7 +94,7 @@ void add_info_command(CLI::App& app, int& exit_code) {
   auto* cmd = app.add_subcommand(
       "info",
       "Load and validate a scene, then print a summary: name, bounds, the agent (radius, joint limits and\n"
-      "URDF), the object (shape, start), the other movables, the goal, the obstacles by shape, and the\n"
+      "URDF), the object (shape, start), the other movables, the goal (every goal), the obstacles by shape, and the\n"
       "rectangles the agent and object centres must stay in. Exit 0 if the scene is valid, 2 (with the\n"
       "reason) if not.");
   auto scene = std::make_shared<std::string>();

@@ -37,6 +37,7 @@ struct MapArgs {
   std::string json, picture, esdf_picture, graph_picture, grasps_picture;
   bool no_esdf = false;
   bool no_grasp_cache = false;
+  std::string clearance = "comfort";  ///< --clearance: comfort | contact (core/clearance.h)
 };
 
 double median(std::vector<double> v) {
@@ -120,6 +121,7 @@ int run_map(const MapArgs& in) {
   args.grasps.seed = args.seed;
   args.map.feasibility.seed = args.seed;
   args.map.use_esdf = !args.no_esdf;
+  if (args.clearance == "contact") args.map.feasibility.clearance_m = 0.0;  // clearance.h, the contact model
   args.grasps.cache = !args.no_grasp_cache;
   if (args.repeat < 1) throw InputError("map: --repeat " + std::to_string(args.repeat) + " must be >= 1");
   if (args.map.threads < 0) throw InputError("map: --threads must be >= 0 (0: all cores)");
@@ -133,6 +135,9 @@ int run_map(const MapArgs& in) {
   if (!loaded.movables.empty())
     std::printf("%s: %zu movables besides the object '%s' are fixed obstacles in this map\n", loaded.name.c_str(),
                 loaded.movables.size(), loaded.object.name.c_str());
+  if (loaded.goals.size() > 1)
+    std::printf("%s: %zu goals; this map is the first goal's: '%s' into its goal (regrasp plan plans every goal)\n",
+                loaded.name.c_str(), loaded.goals.size(), loaded.object.name.c_str());
   const CollisionWorld world(scene);
   std::optional<RegraspPlans> result;
   std::vector<MapTimings> runs;
@@ -147,6 +152,7 @@ int run_map(const MapArgs& in) {
   }
   const RegraspPlans& r = *result;
   nlohmann::json j = to_json(args, scene, r, runs);
+  if (loaded.goals.size() > 1) j["target"] = loaded.object.name;  // optional extension: whose map this is
   if (!loaded.movables.empty()) {  // optional extension: which movables stood still as obstacles
     j["fixed_movables"] = nlohmann::json::array();
     for (const auto& m : loaded.movables) j["fixed_movables"].push_back(m.name);
@@ -227,6 +233,10 @@ void add_map_command(CLI::App& app, int& exit_code) {
                                      "voxel of the ESDF pre-filter (m), used as given; without this option 0.02, coarser where "
                                      "the ESDF grid would exceed 1.5M cells (any ESDF voxel gives the same map)")
                          ->capture_default_str();
+  cmd->add_option("--clearance", a->clearance,
+                  "clearance model of the map's feasibility: comfort (4 mm, the default) or contact (0 mm)")
+      ->check(CLI::IsMember({"comfort", "contact"}))
+      ->capture_default_str();
   cmd->add_flag("--no-esdf", a->no_esdf, "ask Bullet for every check (no ESDF pre-filter)");
   cmd->add_flag("--no-grasp-cache", a->no_grasp_cache, kNoGraspCacheHelp);
   cmd->add_option("--seed", a->seed, "seed of the grasp starts, k-means++ and the perturbations")

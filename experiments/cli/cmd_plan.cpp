@@ -18,6 +18,7 @@
 #include "core/plan.h"
 #include "core/scene.h"
 #include "planners/blockers.h"
+#include "planners/goals.h"
 #include "planners/plan_record.h"
 #include "planners/planner.h"
 #include "sim/replay.h"
@@ -41,6 +42,7 @@ struct PlanArgs {
   bool verbose = false;
   double margin = -1.0;
   double narrow_margin = -1.0;
+  std::string clearance = "comfort";  ///< --clearance: comfort | contact (core/clearance.h)
   std::vector<std::string> off;  ///< additions switched off by --no-NAME flags (addition_names())
   bool paper = false;            ///< --paper: every addition off
   bool no_grasp_cache = false;
@@ -85,6 +87,7 @@ std::string method_with_flags(const PlanArgs& a) {
   std::string method = a.method;
   if (a.paper) method += "+paper";
   for (const auto& name : a.off) method += "+no-" + name;
+  if (a.clearance == "contact" && method.find("+contact") == std::string::npos) method += "+contact";
   return method;
 }
 
@@ -100,12 +103,25 @@ int run_plan(const PlanArgs& a) {
   const MethodSpec spec = parse_method(method);  // bad names: exit 2 before the scene is loaded
   if (a.margin >= 0.0 && !apply_sets(spec, default_additions(spec.base)).comfort_margin)
     throw InputError("--margin: the comfort margin is off (--no-comfort or --paper); give one or the other");
+  const clearance::Model model = clearance_model(spec);
+  if (model == clearance::Model::kContact && (a.margin >= 0.0 || a.narrow_margin >= 0.0))
+    throw InputError("--margin/--narrow-margin: the contact clearance model sets the margins (to touching); "
+                     "give either --clearance contact or the margins");
   const Scene loaded = load_scene(a.scene);
   // With movables besides the target: the blocker search (planners/blockers.h) moves those in the
   // way; with --fixed-movables they are obstacles where they start (`scene`: the target among the
   // movables where they start).
   const Scene scene = movables_as_obstacles(loaded);
   const bool with_blockers = !loaded.movables.empty() && !a.fixed_movables;
+  const std::size_t goals = loaded.targets().size();
+  if (goals > 1 && a.fixed_movables)
+    throw InputError(a.scene + ": --fixed-movables: the scene has " + std::to_string(goals) +
+                     " goals, whose objects must move; drop --fixed-movables");
+  if (goals > 1 && !a.quiet) {
+    std::cout << "goals: " << goals << " (";
+    for (const Goal& g : loaded.goals) std::cout << (&g == &loaded.goals.front() ? "" : ", ") << g.object;
+    std::cout << "), planned one after another in an order the search chooses\n";
+  }
   if (!loaded.movables.empty() && !a.quiet)
     std::cout << "movables: " << loaded.movables.size() << " besides the object '" << loaded.object.name << "', "
               << (with_blockers ? "moved out of the way where they block it" : "kept fixed as obstacles where they start (--fixed-movables)")
@@ -120,6 +136,7 @@ int run_plan(const PlanArgs& a) {
   options.grasps.cache = !a.no_grasp_cache;
   options.lgp.max_depth = a.depth;
   options.verbose = a.verbose;
+  options.clearance = model;
   if (a.margin >= 0.0) {
     for (NlpOptions* o : {&options.nlp, &options.lgp.nlp}) {
       o->margin_m = a.margin;
@@ -151,7 +168,7 @@ int run_plan(const PlanArgs& a) {
     PlanResult timeout;
     timeout.status = PlanStatus::kTimeout;
     timeout.message = "time limit reached inside an NLP solve or the replay; ended by the watchdog";
-    PlanFile file = plan_record(timeout, a.scene, scene, planner->name(), a.seed);
+    PlanFile file = plan_record(timeout, a.scene, loaded.goals.size() > 1 ? loaded : scene, planner->name(), a.seed);
     if (!with_blockers)
       for (const auto& m : loaded.movables) file.fixed_movables.push_back(m.name);
     file.time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -167,9 +184,14 @@ int run_plan(const PlanArgs& a) {
   if (with_blockers) {
     BlockerOptions blocker_options;
     blocker_options.max_depth = a.blocker_depth;
-    BlockerPlanResult blockers = plan_with_blockers(loaded, method, options, termination, blocker_options);
-    result = std::move(blockers.result);
-    moved = std::move(blockers.moved);
+    GoalsPlanResult planned = plan_goals(loaded, method, options, termination, blocker_options);
+    result = std::move(planned.result);
+    moved = std::move(planned.moved);
+    if (goals > 1 && !a.quiet && result.solved()) {
+      std::cout << "goal order:";
+      for (const auto& t : planned.order) std::cout << " " << t;
+      std::cout << "\n";
+    }
   } else {
     const CollisionWorld world(scene);
     const Esdf esdf(scene, options.esdf_voxel_m);
@@ -177,7 +199,8 @@ int run_plan(const PlanArgs& a) {
     result = planner->solve(problem, termination);
   }
 
-  PlanFile file = plan_record(result, a.scene, scene, planner->name(), a.seed);
+  // The loaded scene names every goal (Scene::goals) when there are several.
+  PlanFile file = plan_record(result, a.scene, loaded.goals.size() > 1 ? loaded : scene, planner->name(), a.seed);
   for (const auto& m : loaded.movables)  // the movables the plan leaves where they start
     if (std::find(moved.begin(), moved.end(), m.name) == moved.end()) file.fixed_movables.push_back(m.name);
   if (!a.quiet && with_blockers) {
@@ -257,6 +280,9 @@ void add_plan_command(CLI::App& app, int& exit_code) {
                 "optimizer's margin where no seed path keeps --margin (at most --margin)",
                 clearance::kNarrowM);
   cmd->add_option("--narrow-margin", args->narrow_margin, narrow_help)->check(finite_range(0.0, 0.1));
+  cmd->add_option("--clearance", args->clearance, kClearanceHelp)
+      ->check(CLI::IsMember({"comfort", "contact"}))
+      ->capture_default_str();
   // Additions beyond the paper (PlannerAdditions), each on by default where it applies.
   const std::string group =
       "Additions beyond the paper (--no-NAME = --method METHOD+no-NAME; METHOD+NAME switches one on)";

@@ -27,6 +27,12 @@ void add_bench_merge_command(CLI::App& app, int& exit_code);
 inline constexpr const char* kNoGraspCacheHelp =
     "compute the grasp anchors instead of reading them from SCENE_DIR/.regrasp-cache (same anchors, slower)";
 
+/// Help of --clearance (map, plan, bench).
+inline constexpr const char* kClearanceHelp =
+    "clearance model: comfort (default: the map and narrow passages keep 4 mm, the optimizer 13 mm where it\n"
+    "can) or contact (touching allowed as in rai and SeGMan: 0 mm in the map, the optimizer's margins -0.1 mm,\n"
+    "seed paths may cut 4 mm; the replay's 5 mm tolerance as always); `contact` = METHOD+contact";
+
 /// Option checks that CLI11's own miss: CLI::Range lets NaN through (every comparison with NaN is
 /// false), and an unsigned option reads "-1" as 2^64 - 1.
 /// A finite number in [lo, hi].

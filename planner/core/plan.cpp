@@ -85,6 +85,7 @@ json to_json(const PlanFile& f) {
   j["regrasps"] = f.regrasps;
   if (!f.failures.empty()) j["failures"] = f.failures;
   if (!f.fixed_movables.empty()) j["fixed_movables"] = f.fixed_movables;
+  if (!f.goals.empty()) j["goals"] = f.goals;
   if (f.regrasps_before_shortcut) j["regrasps_before_shortcut"] = *f.regrasps_before_shortcut;
   j["phases"] = std::move(phases);
   return j;
@@ -241,6 +242,14 @@ PlanFile plan_from_json(const json& j, const std::string& source) {
     for (const auto& n : *it) {
       if (!n.is_string()) fail(source, "fixed_movables", "expected a list of names (strings)");
       f.fixed_movables.push_back(n.get<std::string>());
+    }
+  }
+  if (const auto it = j.find("goals"); it != j.end()) {
+    if (!it->is_array() || it->size() > limits::kMaxMovables + 1)
+      fail(source, "goals", "expected a list of at most " + std::to_string(limits::kMaxMovables + 1) + " names");
+    for (const auto& n : *it) {
+      if (!n.is_string()) fail(source, "goals", "expected a list of names (strings)");
+      f.goals.push_back(n.get<std::string>());
     }
   }
   const json& phases = field(j, "phases", source, "");

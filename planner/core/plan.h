@@ -90,6 +90,9 @@ struct PlanFile final {
   /// Optional extension: the regrasps of the plan the search found before the planner shortened it
   /// (RMP's shortcut addition); left out when no shortening ran.
   std::optional<int> regrasps_before_shortcut;
+  /// Optional extension: with several goals (Scene::goals), the objects that must end in theirs, in
+  /// the scene's order; left out with one goal.
+  std::vector<std::string> goals;
   Plan plan;
 };
 

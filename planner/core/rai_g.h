@@ -25,7 +25,7 @@
 ///   only on frames without contact.
 /// - `contact:` non-zero makes a shape collide; without it (rai's default 0) a frame is a picture only
 ///   (goal markers, cameras) and is skipped, roles aside.
-/// - Roles (`logical:{ ... }`): `gripper` is the agent: a frame with `joint:transXY` and a cylinder,
+/// - Roles (`logical:{ ... }`; rai's older puzzles): `gripper` is the agent: a frame with `joint:transXY` and a cylinder,
 ///   its limits `[xlo xhi ylo yhi]` relative to its parent (without them the bounds limit it); it
 ///   becomes a 2-DoF disc URDF built in memory (AgentModel::urdf_text) like robots/disc_agent.urdf
 ///   (velocity 2 m/s, effort 100 N, 1.5 kg). `object` with `joint:rigid` is a movable: its own shape
@@ -33,11 +33,22 @@
 ///   the movable named `obj` (or the only movable) is the target, the others are Scene::movables.
 ///   `table` frames are placement regions, not walls: the colliding one is the floor and gives the
 ///   bounds (the rectangle around its footprint).
-/// - The goal is the frame named `goal`: the rectangle around its shape's footprint.
+/// - The 23-lgp-benchmarks dialect (github.com/MarcToussaint/23-lgp-benchmarks, a file with any
+///   is_* role): `is_gripper` is the agent (its `limits` are [xlo ylo xhi yhi], lower then upper, where
+///   the files above write [xlo xhi ylo yhi]); `is_object`, and a `joint:rigid` frame whose parent is
+///   an `is_place` (its fol/pnp-byTouch.fol: objects rest on places), are movables; a colliding
+///   `is_place` is the floor as `table` is; `is_place` and `is_pose` frames without contact are goal
+///   places. `joint:transXYPhi` (an agent that turns) is refused as not supported yet.
+/// - The goal is the frame named `goal`: the rectangle around its shape's footprint. When a `.lgp`
+///   file of the same name lies beside the `.g`, its `terminal: "(on PLACE OBJ) (poseEq POSE OBJ)
+///   ..."` gives the goals instead (Scene::goals, the first term's object the target): `on`, OBJ's
+///   centre in the rectangle around PLACE's footprint; `poseEq`, OBJ's centre within 1 cm (each
+///   axis) of POSE's origin. Another predicate, an unknown frame or movable, or two goals for one
+///   object are errors naming the `.lgp` line. Nothing else of the `.lgp` is read.
 /// - Every other colliding shape is a static obstacle named by its frame (also one with
 ///   `joint:rigid` but no `object` role, as two walls of SeGMan's wall-easy.g are).
 /// - Keys read but without meaning here: color, friction, mass, inertia, nomass, sampleUniform, width,
-///   height. Masses of movables are the scene default (0.5 kg).
+///   height, focalLength, zRange (cameras). Masses of movables are the scene default (0.5 kg).
 /// Frames may share a name (SeGMan's files define camera_gl in the included base file and again), but
 /// not a name that a parent, the goal or the target refers to.
 /// The scene name is the file name without `.g`, lower-cased, other characters than [a-z0-9_-] as `_`.

@@ -5,8 +5,10 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <map>
 #include <optional>
+#include <regex>
 #include <set>
 #include <sstream>
 
@@ -30,11 +32,15 @@ struct Transform final {
   Transform operator*(const Transform& b) const { return {p + q * b.p, (q * b.q).normalized()}; }
 };
 
+/// Half the side of the goal square of a (poseEq POSE OBJ) term (m): rai's poseEq is an equality;
+/// the planners place into a rectangle, and 1 cm is within the NLP's grasp anchor tolerance (2 cm).
+constexpr double kPoseEqTolM = 0.01;
+
 /// Keys whose values shape the scene, and keys read but without meaning for a planar scene.
 const std::set<std::string> kUsedKeys = {"shape", "type", "size", "Q", "X", "joint", "limits", "contact", "logical"};
-const std::set<std::string> kIgnoredKeys = {"color",  "friction",      "mass",  "inertia",
-                                            "nomass", "sampleUniform", "width", "height"};
-const std::set<std::string> kRoles = {"gripper", "object", "table"};
+const std::set<std::string> kIgnoredKeys = {"color",         "friction", "mass",  "inertia", "nomass",
+                                            "sampleUniform", "width",    "height", "focalLength", "zRange"};
+const std::set<std::string> kRoles = {"gripper", "object", "table", "is_gripper", "is_object", "is_place", "is_pose"};
 
 /// One frame of the world with what the scene needs of it.
 struct Frame final {
@@ -103,6 +109,11 @@ class RaiScene final {
     items_ = rai::read_g_file(file_);
     collect();
     for (Frame& f : frames_) read_attributes(f);
+    lgp_dialect_ = std::any_of(frames_.begin(), frames_.end(), [](const Frame& f) {
+      return f.roles.count("is_gripper") || f.roles.count("is_object") || f.roles.count("is_place") ||
+             f.roles.count("is_pose");
+    });
+    read_terminal();
     for (std::size_t i = 0; i < frames_.size(); ++i) (void)world(static_cast<int>(i));
     find_owners();
     Scene s;
@@ -176,11 +187,14 @@ class RaiScene final {
         throw InputError(a.file.string() + ":" + std::to_string(a.line) + ": " + f.name() + "." + a.key +
                          ": unsupported key '" + a.key +
                          "'; supported: shape (or type), size, Q, X, joint, limits, contact, logical (color, "
-                         "friction, mass, inertia, nomass, sampleUniform, width, height are read and ignored)");
+                         "friction, mass, inertia, nomass, sampleUniform, width, height, focalLength, zRange are read and ignored)");
       if (!f.attrs.emplace(a.key, &a).second) fail(f, a.key, "the key appears twice in this frame", "keep one");
     }
     if (f.attr("shape") && f.attr("type")) fail(f, "type", "the frame has both shape and type", "keep shape");
     if (const Item* j = f.attr("joint")) {
+      if (j->value.kind == Value::Kind::kWord && j->value.text == "transXYPhi")
+        fail(f, "joint", "joint:transXYPhi (an agent that turns) is not supported yet",
+             "use joint:transXY (the agent translates only); turning agents are planned for a later version");
       if (j->value.kind != Value::Kind::kWord || (j->value.text != "rigid" && j->value.text != "transXY"))
         fail(f, "joint", "found " + rai::describe(j->value) + ", an unsupported joint",
              "use joint:transXY for the agent (it translates) or joint:rigid for a movable");
@@ -199,9 +213,14 @@ class RaiScene final {
       for (const Item& r : l->value.items) {
         if (r.value.kind != Value::Kind::kFlag || !kRoles.count(r.key))
           fail(f, "logical", "unsupported role '" + r.key + "'",
-               "use gripper (the agent), object (a movable) or table");
+               "use gripper (the agent), object (a movable) or table, or the 23-lgp-benchmarks roles is_gripper, "
+               "is_object, is_place, is_pose");
         f.roles.insert(r.key);
       }
+      // The 23-lgp-benchmarks dialect (rai_g.h): its roles as the ones above.
+      if (f.roles.count("is_gripper")) f.roles.insert("gripper");
+      if (f.roles.count("is_object")) f.roles.insert("object");
+      if (f.roles.count("is_place") && f.collides) f.roles.insert("table");
     }
     f.shape = read_shape(f);
   }
@@ -321,10 +340,12 @@ class RaiScene final {
   }
 
   Rect floor_bounds();
+  void read_terminal();
   void read_agent(Scene& s);
   void read_movables(Scene& s);
   MovableObject movable(int m) const;
   void read_goal(Scene& s);
+  void read_goals(Scene& s);
   void read_obstacles(Scene& s);
   detail::SceneSource source() const;
 
@@ -334,6 +355,16 @@ class RaiScene final {
   std::map<std::string, int> index_;           ///< the first frame of each name
   std::map<std::string, std::size_t> second_;  ///< the second frame of a name given twice
   int agent_ = -1, target_ = -1, goal_ = -1, floor_ = -1;
+  bool lgp_dialect_ = false;  ///< some frame has an is_* role (23-lgp-benchmarks)
+  /// The terms of the `.lgp` beside the file (empty without one): predicate, place, object, line.
+  struct Term final {
+    std::string predicate, place, object;
+    int line = 0;
+  };
+  std::vector<Term> terms_;
+  std::filesystem::path lgp_file_;
+  std::vector<int> goal_frames_;  ///< the place or pose frame of each of Scene::goals
+  std::vector<int> all_movables_;  ///< the target's frame and those of Scene::movables
   std::vector<int> movables_;   ///< frames of Scene::movables, in order
   std::vector<int> obstacles_;  ///< frames of Scene::obstacles, in order
   std::vector<int> owner_;      ///< see find_owners()
@@ -469,12 +500,20 @@ void RaiScene::read_agent(Scene& s) {
   Rect centre_limits = s.bounds;
   if (const Item* l = f.attr("limits")) {
     const auto& v = l->value.numbers;
-    if (l->value.kind != Value::Kind::kNumbers || v.size() != 4 || !(v[0] < v[1]) || !(v[2] < v[3]) ||
+    if (l->value.kind != Value::Kind::kNumbers || v.size() != 4 ||
         std::abs(v[0]) > limits::kMaxCoordinate || std::abs(v[1]) > limits::kMaxCoordinate ||
         std::abs(v[2]) > limits::kMaxCoordinate || std::abs(v[3]) > limits::kMaxCoordinate)
-      fail(f, "limits", "found " + rai::describe(l->value) + ", expected [xlo xhi ylo yhi] with lo < hi",
-           "write limits:[-4 4 -4 4] (m, relative to the joint's parent frame)");
-    centre_limits = {base.position() + Vec2(v[0], v[2]), base.position() + Vec2(v[1], v[3])};
+      fail(f, "limits", "found " + rai::describe(l->value) + ", expected 4 numbers",
+           lgp_dialect_ ? "write limits:[-4 -4 4 4] (xlo ylo xhi yhi, m, relative to the joint's parent frame)"
+                        : "write limits:[-4 4 -4 4] (xlo xhi ylo yhi, m, relative to the joint's parent frame)");
+    // rai's older files write [xlo xhi ylo yhi]; 23-lgp-benchmarks [xlo ylo xhi yhi] (lower, upper).
+    const Vec2 lo = lgp_dialect_ ? Vec2(v[0], v[1]) : Vec2(v[0], v[2]);
+    const Vec2 hi = lgp_dialect_ ? Vec2(v[2], v[3]) : Vec2(v[1], v[3]);
+    if (!(lo.x() < hi.x()) || !(lo.y() < hi.y()))
+      fail(f, "limits", "found " + rai::describe(l->value) + ", an empty range of the agent's centre",
+           lgp_dialect_ ? "write limits:[xlo ylo xhi yhi] with lo < hi (m, relative to the joint's parent frame)"
+                        : "write limits:[xlo xhi ylo yhi] with lo < hi (m, relative to the joint's parent frame)");
+    centre_limits = {base.position() + lo, base.position() + hi};
   }
   const std::string where = f.item->file.string() + ":" + std::to_string(f.item->line) + ": " + f.name();
   try {
@@ -526,12 +565,21 @@ MovableObject RaiScene::movable(int m) const {
 /// Movables: frames with joint:rigid and the object role; the one named obj (or the only one) is the target.
 void RaiScene::read_movables(Scene& s) {
   std::vector<int> all;
-  for (std::size_t i = 0; i < frames_.size(); ++i)
-    if (frames_[i].joint == "rigid" && frames_[i].roles.count("object")) all.push_back(static_cast<int>(i));
+  for (std::size_t i = 0; i < frames_.size(); ++i) {
+    const Frame& f = frames_[i];
+    // 23-lgp-benchmarks (fol/pnp-byTouch.fol): an object is a rigid frame resting on a place.
+    const bool on_place = lgp_dialect_ && f.parent >= 0 && frames_[static_cast<std::size_t>(f.parent)].roles.count("is_place");
+    if (f.joint == "rigid" && (f.roles.count("object") || on_place)) all.push_back(static_cast<int>(i));
+  }
   if (all.empty())
     fail_file("object", "no movable (a frame with joint:rigid and logical:{ object })", "mark the target object so");
+  if (!terms_.empty()) {  // the first goal's object is the target
+    const Term& t = terms_.front();
+    for (int m : all)
+      if (frames_[static_cast<std::size_t>(m)].name() == t.object) target_ = unique(t.object, "object of a goal");
+  }
   for (int m : all)
-    if (frames_[static_cast<std::size_t>(m)].name() == "obj") target_ = unique("obj", "target object");
+    if (target_ < 0 && frames_[static_cast<std::size_t>(m)].name() == "obj") target_ = unique("obj", "target object");
   if (target_ < 0 && all.size() == 1) target_ = all.front();
   if (target_ < 0)
     fail_file("obj", "no movable is named 'obj' (the target) among " + std::to_string(all.size()) + " movables",
@@ -541,6 +589,7 @@ void RaiScene::read_movables(Scene& s) {
          "more movables than the limit " + std::to_string(limits::kMaxMovables),
          "fix some of them (remove joint:rigid)");
   s.object = movable(target_);
+  all_movables_ = all;
   for (int m : all) {
     for (int i : owned_by(m)) used_.insert(i);
     if (m == target_) continue;
@@ -549,8 +598,13 @@ void RaiScene::read_movables(Scene& s) {
   }
 }
 
-/// The goal: the rectangle around the footprint of the frame named goal.
+/// The goal: the rectangle around the footprint of the frame named goal; with a `.lgp` beside the
+/// file, one goal per term of its terminal (rai_g.h).
 void RaiScene::read_goal(Scene& s) {
+  if (!terms_.empty()) {
+    read_goals(s);
+    return;
+  }
   goal_ = unique("goal", "goal");
   if (goal_ < 0)
     fail_file("goal", "no frame is named 'goal'",
@@ -559,6 +613,86 @@ void RaiScene::read_goal(Scene& s) {
   if (!f.shape) fail(f, "", "the goal frame has no shape", "give it shape:ssBox and a size (the goal rectangle)");
   s.goal = detail::bounding_box(footprint(*f.shape, planar(f)));
   used_.insert(goal_);
+}
+
+/// Scene::goals from the `.lgp` terms: (on PLACE OBJ) the rectangle around PLACE's footprint,
+/// (poseEq POSE OBJ) the square of side 2 kPoseEqTolM round POSE's origin.
+void RaiScene::read_goals(Scene& s) {
+  auto at = [this](const Term& t) { return lgp_file_.string() + ":" + std::to_string(t.line) + ": terminal: "; };
+  for (const Term& t : terms_) {
+    const std::string term = "(" + t.predicate + " " + t.place + " " + t.object + ")";
+    const int place = unique(t.place, "place of a goal");
+    if (place < 0)
+      throw InputError(at(t) + term + ": no frame is named '" + t.place + "' in " + file_.string() +
+                       "; name a place (logical:{ is_place }) or pose (logical:{ is_pose }) frame");
+    const Frame& f = frames_[static_cast<std::size_t>(place)];
+    const auto m = std::find_if(all_movables_.begin(), all_movables_.end(),
+                                [&](int i) { return frames_[static_cast<std::size_t>(i)].name() == t.object; });
+    if (m == all_movables_.end())
+      throw InputError(at(t) + term + ": '" + t.object + "' is not a movable of " + file_.string() +
+                       "; name a frame with joint:rigid on a place (or logical:{ is_object })");
+    for (const Goal& g : s.goals)
+      if (g.object == t.object)
+        throw InputError(at(t) + term + ": a second goal for '" + t.object + "'; give each object one goal");
+    Goal g;
+    g.object = t.object;
+    if (t.predicate == "on") {
+      if (!f.shape) fail(f, "", "the place of " + term + " has no shape", "give it shape:ssBox and a size");
+      g.region = detail::bounding_box(footprint(*f.shape, planar(f)));
+    } else {
+      const Vec2 c = planar(f).position();
+      g.region = {c - Vec2(kPoseEqTolM, kPoseEqTolM), c + Vec2(kPoseEqTolM, kPoseEqTolM)};
+    }
+    s.goals.push_back(g);
+    goal_frames_.push_back(place);
+    used_.insert(place);
+  }
+  detail::make_first_goal_the_target(s);
+  goal_ = goal_frames_.front();
+}
+
+/// The terminal of the `.lgp` file beside this one (same name), if there is one: `terminal:
+/// "(on PLACE OBJ) (poseEq POSE OBJ) ..."`. Other keys of the `.lgp` are not read.
+void RaiScene::read_terminal() {
+  std::filesystem::path lgp = file_;
+  lgp.replace_extension(".lgp");
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(lgp, ec)) return;
+  lgp_file_ = lgp;
+  std::ifstream in(lgp);
+  if (!in) throw InputError(lgp.string() + ": cannot read the .lgp file beside " + file_.string() + "; check its permissions");
+  const std::regex key(R"(^\s*terminal\s*[:=]\s*(["'<])(.*)$)");
+  const std::regex term(R"(^\s*\(\s*([A-Za-z_][A-Za-z0-9_]*)\s+([^\s()]+)\s+([^\s()]+)\s*\))");
+  std::string line;
+  for (int n = 1; std::getline(in, line); ++n) {
+    std::smatch k;
+    if (!std::regex_match(line, k, key)) continue;
+    const char close = k[1].str() == "<" ? '>' : k[1].str()[0];
+    std::string text = k[2].str();
+    const auto end = text.find(close);
+    if (end == std::string::npos)
+      throw InputError(lgp.string() + ":" + std::to_string(n) + ": terminal: the text is not closed by " + close +
+                       "; write terminal: \"(on goal obj)\" on one line");
+    text = text.substr(0, end);
+    std::smatch m;
+    while (std::regex_search(text, m, term)) {
+      const std::string predicate = m[1].str();
+      if (predicate != "on" && predicate != "poseEq")
+        throw InputError(lgp.string() + ":" + std::to_string(n) + ": terminal: the term " + m[0].str() +
+                         " is not supported; use (on PLACE OBJ) or (poseEq POSE OBJ)");
+      terms_.push_back({predicate, m[2].str(), m[3].str(), n});
+      text = m.suffix().str();
+    }
+    if (text.find_first_not_of(" \t\r") != std::string::npos)
+      throw InputError(lgp.string() + ":" + std::to_string(n) + ": terminal: cannot read '" + text +
+                       "'; write terms (on PLACE OBJ) or (poseEq POSE OBJ) separated by spaces");
+    if (terms_.empty())
+      throw InputError(lgp.string() + ":" + std::to_string(n) +
+                       ": terminal: no term; write terminal: \"(on goal obj)\"");
+    return;
+  }
+  throw InputError(lgp.string() + ": no terminal: key, so no goal for " + file_.string() +
+                   "; write terminal: \"(on goal obj)\" (or remove the .lgp file and name the goal frame goal)");
 }
 
 /// Every other colliding shape: a static obstacle named by its frame.
@@ -587,6 +721,7 @@ detail::SceneSource RaiScene::source() const {
     if (key == "bounds") return {floor_, "size"};
     if (key == "agent_start") return {agent_, "Q"};
     if (key.rfind("object.", 0) == 0) return {target_, attr};
+    if (key.rfind("goals[", 0) == 0) return {goal_frames_.at(index("goals[")), ""};
     if (key.rfind("goal", 0) == 0) return {goal_, key == "goal" ? "" : attr};
     if (key.rfind("movables[", 0) == 0) return {movables_.at(index("movables[")), attr};
     if (key.rfind("obstacles[", 0) == 0) return {obstacles_.at(index("obstacles[")), ""};

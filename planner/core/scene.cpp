@@ -304,14 +304,19 @@ class YamlScene {
 
   Scene read() {
     const std::string top_example =
-        "name, bounds, robot, agent_start, object, goal (and optional obstacles, movables)";
-    rd_.check_map(root_, "", {"name", "bounds", "robot", "agent_start", "object", "goal"}, {"obstacles", "movables"},
-                  "a map with keys " + top_example);
+        "name, bounds, robot, agent_start, object, goal or goals (and optional obstacles, movables)";
+    const bool several = root_.IsMap() && root_["goals"];
+    if (several && root_["goal"])
+      rd_.fail(root_["goals"], "goals", "found both goal and goals", "give one target as goal: or several as goals:");
+    using Keys = std::vector<std::string>;
+    rd_.check_map(root_, "", Keys{"name", "bounds", "robot", "agent_start", "object", several ? "goals" : "goal"},
+                  {"obstacles", "movables"}, "a map with keys " + top_example);
     read_header();
     scene_.object = movable(root_["object"], "object", false);
-    read_goal();
+    if (!several) read_goal();
     read_obstacles();
     read_movables();
+    if (several) read_goals();
     detail::check_scene(scene_, source());
     return scene_;
   }
@@ -370,6 +375,41 @@ class YamlScene {
     const auto gs =
         rd_.numbers(goal["size"], "goal.size", {2}, "[size_x, size_y], both > 0 (m)", {Reader::Kind::kLength});
     scene_.goal = {gc - 0.5 * Vec2(gs[0], gs[1]), gc + 0.5 * Vec2(gs[0], gs[1])};
+  }
+
+  /// `goals: [{object: NAME, center: [x, y], size: [sx, sy]}, ...]` (DESIGN.md 2b): one entry per
+  /// movable that must end in its rectangle, each movable once. The first goal's object becomes
+  /// Scene::object (the file's `object`, if another, takes its place among the movables).
+  void read_goals() {
+    const YAML::Node n = list("goals", limits::kMaxMovables + 1, "{object: NAME, center: [x, y], size: [sx, sy]}",
+                              "give at most one goal per movable");
+    if (n.size() == 0)
+      rd_.fail(root_["goals"], "goals", "found an empty list", "give at least one {object: NAME, center, size}");
+    std::vector<std::string> names{scene_.object.name};
+    for (const auto& m : scene_.movables) names.push_back(m.name);
+    for (std::size_t i = 0; i < n.size(); ++i) {
+      const std::string p = "goals[" + std::to_string(i) + "]";
+      const YAML::Node g = remember(p, n[i]);
+      rd_.check_map(g, p, {"object", "center", "size"}, {}, "{object: NAME, center: [x, y], size: [sx, sy]}");
+      Goal goal;
+      goal.object = rd_.text(remember(p + ".object", g["object"]), p + ".object", "the name of a movable");
+      if (std::find(names.begin(), names.end(), goal.object) == names.end()) {
+        std::string known;
+        for (const auto& name : names) known += (known.empty() ? "'" : ", '") + name + "'";
+        rd_.fail(g["object"], p + ".object", "no movable is named '" + goal.object + "'",
+                 "name one of " + known + " (object.name, movables[i].name)");
+      }
+      for (const auto& other : scene_.goals)
+        if (other.object == goal.object)
+          rd_.fail(g["object"], p + ".object", "a second goal for '" + goal.object + "'",
+                   "give each movable at most one goal");
+      const Vec2 c = rd_.point(remember(p + ".center", g["center"]), p + ".center");
+      const auto sz = rd_.numbers(remember(p + ".size", g["size"]), p + ".size", {2}, "[size_x, size_y], both > 0 (m)",
+                                  {Reader::Kind::kLength});
+      goal.region = {c - 0.5 * Vec2(sz[0], sz[1]), c + 0.5 * Vec2(sz[0], sz[1])};
+      scene_.goals.push_back(goal);
+    }
+    detail::make_first_goal_the_target(scene_);
   }
 
   /// A list under `key` (absent or null: none), at most `max` long.
@@ -450,6 +490,11 @@ const MovableObject* Scene::find_movable(const std::string& wanted) const {
   return nullptr;
 }
 
+std::vector<Goal> Scene::targets() const {
+  if (!goals.empty()) return goals;
+  return {Goal{object.name, goal}};
+}
+
 Arrangement Scene::start_arrangement() const {
   Arrangement a;
   a.p_WO = object.start;
@@ -464,6 +509,7 @@ Scene single_object_scene(const Scene& scene, const std::string& moved, const Ar
   if (!scene.find_movable(moved)) throw std::invalid_argument("single_object_scene: no movable '" + moved + "'");
   Scene out = scene;
   out.movables.clear();
+  out.goals.clear();
   auto rest = [&out](const MovableObject& m, const Vec2& p) {
     out.obstacles.push_back(Obstacle{m.shape, Pose2{p.x(), p.y(), 0.0}, m.name, m.name});
   };

@@ -53,6 +53,13 @@ struct Arrangement final {
   std::vector<Vec2> p_WM;  ///< Scene::movables[i], same order and size
 };
 
+/// One target of a scene with several (DESIGN.md 2b `goals:`; a rai `.lgp` terminal): the movable
+/// called `object` must end with its centre inside `region` (m).
+struct Goal final {
+  std::string object;
+  Rect region;
+};
+
 /// A loaded and validated scene. Immutable value type.
 struct Scene final {
   std::string name;              ///< [a-z0-9_-]+
@@ -66,6 +73,13 @@ struct Scene final {
   std::vector<MovableObject> movables;
   Rect goal;                     ///< the target object's centre must end inside
   std::vector<Obstacle> obstacles;
+  /// Every target with its goal when there are several: goals[0] is {object.name, goal}, the others
+  /// name movables of Scene::movables, each once. Empty: the one target `object` into `goal`.
+  /// Movables in no goal may end anywhere.
+  std::vector<Goal> goals;
+
+  /// Every goal: `goals`, or {object.name, goal} when it is empty.
+  [[nodiscard]] std::vector<Goal> targets() const;
 
   /// The target or the movable called `wanted`; null if there is none.
   [[nodiscard]] const MovableObject* find_movable(const std::string& wanted) const;
@@ -92,7 +106,7 @@ struct Scene final {
 /// every other movable resting where `at` puts it: its `object` is that movable at its place in `at`,
 /// `movables` is empty, and `obstacles` are the static ones followed by the resting movables, each
 /// named by Obstacle::movable (so every movable is an obstacle to the motions it is not part of). The
-/// goal stays the target's. Throws std::invalid_argument for an unknown name or an `at` whose size
+/// goal stays the target's (Scene::goals: cleared, one target). Throws std::invalid_argument for an unknown name or an `at` whose size
 /// differs from Scene::movables.
 [[nodiscard]] Scene single_object_scene(const Scene& scene, const std::string& moved, const Arrangement& at);
 /// The target moving, every other movable a fixed obstacle where it starts: what the single-object

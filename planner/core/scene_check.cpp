@@ -82,17 +82,25 @@ void check_bounds(const Scene& s, const SceneSource& src) {
          "the object centre " + fmt(s.object.start) + " is outside " + fmt(object_box) +
              " (bounds shrunk by the object's half extents)",
          "move " + src.name("object.start") + " inside that rectangle");
-  const Rect goal_in = intersect(s.goal, s.bounds);
-  if (goal_in.lo != s.goal.lo || goal_in.hi != s.goal.hi)
-    fail(src, "goal", "the goal rectangle " + fmt(s.goal) + " reaches outside bounds " + fmt(s.bounds),
-         "move " + src.name("goal.center") + " or shrink " + src.name("goal.size") +
-             " so that the goal lies inside the bounds");
-  if (intersect(s.goal, object_box).empty())
-    fail(src, "goal",
-         "no object centre in the goal " + fmt(s.goal) +
-             " keeps the object inside the bounds (object centres must stay in " + fmt(object_box) + ")",
-         "move the goal away from the boundary");
+  const std::vector<Goal> targets = s.targets();
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const Goal& g = targets[i];
+    const std::string key = s.goals.empty() ? "goal" : "goals[" + std::to_string(i) + "]";
+    const MovableObject* m = s.find_movable(g.object);
+    const Rect box = m ? s.movable_center_bounds(*m) : object_box;
+    const Rect goal_in = intersect(g.region, s.bounds);
+    if (goal_in.lo != g.region.lo || goal_in.hi != g.region.hi)
+      fail(src, key, "the goal rectangle " + fmt(g.region) + " reaches outside bounds " + fmt(s.bounds),
+           "move " + src.name(key + ".center") + " or shrink " + src.name(key + ".size") +
+               " so that the goal lies inside the bounds");
+    if (intersect(g.region, box).empty())
+      fail(src, key,
+           "no centre of '" + g.object + "' in the goal " + fmt(g.region) +
+               " keeps it inside the bounds (its centre must stay in " + fmt(box) + ")",
+           "move the goal away from the boundary");
+  }
 }
+
 
 /// Throws unless `name` (of `key`) is a valid movable name.
 void check_name(const SceneSource& src, const std::string& key, const std::string& name) {
@@ -193,6 +201,14 @@ void check_scene(const Scene& scene, const SceneSource& source) {
   for (const auto& ob : scene.obstacles) obstacles.push_back(footprint(ob.shape, ob.pose));
   check_overlaps(scene, source, obstacles);
   check_movable_overlaps(scene, source, obstacles);
+}
+
+void make_first_goal_the_target(Scene& s) {
+  if (s.goals.empty()) return;
+  const std::string first = s.goals.front().object;
+  for (auto& m : s.movables)
+    if (m.name == first) std::swap(m, s.object);
+  s.goal = s.goals.front().region;
 }
 
 }  // namespace regrasp::detail

@@ -10,7 +10,7 @@ namespace regrasp::detail {
 
 /// Where the pieces of a scene come from, for error messages. Keys are those of the YAML contract
 /// (DESIGN.md section 2): `bounds`, `agent_start`, `object.shape`, `object.start`, `goal`,
-/// `goal.center`, `goal.size`, `obstacles[i]`, `movables[i].name`, `movables[i].shape`,
+/// `goal.center`, `goal.size`, `goals[i]`, `goals[i].center`, `goals[i].size`, `obstacles[i]`, `movables[i].name`, `movables[i].shape`,
 /// `movables[i].start`.
 struct SceneSource final {
   /// Message prefix locating `key` in the file, e.g. "scene.yaml:7: object.start" or
@@ -36,5 +36,9 @@ struct SceneSource final {
 /// the target's centre, no two of agent, target, movables and static obstacles overlapping (touching
 /// is allowed), movable names valid and distinct. Throws InputError "<at(key)>: <what>; <fix>".
 void check_scene(const Scene& scene, const SceneSource& source);
+
+/// With Scene::goals: the first goal's object becomes Scene::object (swapped with it in place if it
+/// was among Scene::movables) and Scene::goal its region. Without goals: nothing.
+void make_first_goal_the_target(Scene& scene);
 
 }  // namespace regrasp::detail

@@ -31,10 +31,12 @@ void validate(const Problem& problem, const NlpOptions& o) {
   if (o.max_iterations < 1) bad("max_iterations", "must be >= 1");
   if (!(o.max_cpu_time_s > 0.0)) bad("max_cpu_time_s", "must be > 0");
   if (o.long_nlp_steps < 1) bad("long_nlp_steps", "must be >= 1");
-  if (!(o.margin_m >= 0.0)) bad("margin_m", "must be >= 0");
-  if (!(o.min_margin_m >= 0.0 && o.min_margin_m <= o.margin_m)) bad("min_margin_m", "must be in [0, margin_m]");
+  if (!(o.margin_m >= -1e-3)) bad("margin_m", "must be >= -1e-3");
+  if (!(o.min_margin_m >= -1e-3 && o.min_margin_m <= o.margin_m)) bad("min_margin_m", "must be in [-1e-3, margin_m]");
   if (!(o.touch_max_m > 0.0)) bad("touch_max_m", "must be > 0");
-  if (!(o.object_clearance_m >= 0.0)) bad("object_clearance_m", "must be >= 0");
+  if (!(o.object_clearance_m >= -1e-3)) bad("object_clearance_m", "must be >= -1e-3");
+  if (!(o.seed_min_clearance_m >= -0.05 && o.seed_min_clearance_m < 0.05))
+    bad("seed_min_clearance_m", "must be in [-0.05, 0.05)");
   if (!(o.anchor_tol_m > 0.0)) bad("anchor_tol_m", "must be > 0");
   if (!(o.penetration_tol_m > 0.0)) bad("penetration_tol_m", "must be > 0");
   if (!(o.max_speed_mps > 0.0)) bad("max_speed_mps", "must be > 0");

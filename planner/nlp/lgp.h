@@ -54,13 +54,19 @@ struct NlpOptions final {
   /// its steps, and Ipopt uses the monotone barrier from mu = 0.01 instead of the adaptive probing
   /// oracle, which is faster on short warm-started NLPs but wanders off long seeds.
   int long_nlp_steps = 400;
-  double margin_m = 0.01;           ///< required clearance from static obstacles (m), >= 0
-  /// The clearance of narrow passages (m), in [0, margin_m]: where the seed path cannot keep
+  /// Required clearance from static obstacles (m), >= -1e-3 (negative: that much penetration
+  /// accepted; the contact model's -clearance::kContactTolM).
+  double margin_m = 0.01;
+  /// The clearance of narrow passages (m), in [-1e-3, margin_m]: where the seed path cannot keep
   /// margin_m (a detour or slot with less room), the NLP requires only this; placements and picks
   /// fall back to it too (the clearance model, core/clearance.h).
   double min_margin_m = clearance::kNarrowM;
   double touch_max_m = 0.002;       ///< the pick touch: agent-object distance in [0, touch_max_m] (m)
-  double object_clearance_m = 0.005;///< transit waypoints keep this from the resting object (m)
+  double object_clearance_m = 0.005;///< transit waypoints keep this from the resting object (m), >= -1e-3
+  /// The seed paths' floor (m): >= 0, their smallest clearance is max(min_margin_m, this) (the
+  /// comfort model's 1 mm); < 0, a seed, an initial guess only, may cut this deep into an obstacle and
+  /// the NLP pulls it out (the contact model's -clearance::kContactSeedM).
+  double seed_min_clearance_m = 1e-3;
   double anchor_tol_m = 0.02;       ///< grasp pose constraint |p_OA - anchor| <= anchor_tol_m (m)
   /// Tolerated penetration between waypoints (densified check, m); the physics replay adds about
   /// 1.5 mm of tracking error and allows 5 mm.

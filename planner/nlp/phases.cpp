@@ -87,7 +87,8 @@ int steps_for(double length, const SkeletonSpec& spec, const NlpOptions& options
 SeedClearances seed_clearances(const NlpOptions& options) {
   SeedClearances c;
   c.clearance = options.margin_m + 0.01;
-  c.min_clearance = std::min(0.25 * c.clearance, std::max(options.min_margin_m, 1e-3));
+  const double floor = options.seed_min_clearance_m;
+  c.min_clearance = std::min(0.25 * c.clearance, floor >= 0.0 ? std::max(options.min_margin_m, floor) : floor);
   c.comfort = std::max(options.margin_m, c.min_clearance);
   return c;
 }

@@ -10,6 +10,7 @@ add_library(regrasp_planners
   blockers.cpp
   escape.cpp
   shortcut.cpp
+  goals.cpp
 )
 add_library(regrasp::planners ALIAS regrasp_planners)
 target_include_directories(regrasp_planners PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/planner>)

@@ -20,6 +20,8 @@ PlanFile plan_record(const PlanResult& result, const std::string& scene_path, co
     if (const int n = result.stats.failures[static_cast<size_t>(c)]; n > 0)
       file.failures[to_string(static_cast<FailureCause>(c))] = n;
   if (result.stats.regrasps_before_shortcut >= 0) file.regrasps_before_shortcut = result.stats.regrasps_before_shortcut;
+  if (scene.goals.size() > 1)
+    for (const Goal& g : scene.goals) file.goals.push_back(g.object);
   file.plan = result.plan;
   for (auto& ph : file.plan.phases)  // single-object planners carry the target
     if (ph.kind == PhaseKind::kTransfer && ph.object.empty()) ph.object = scene.object.name;

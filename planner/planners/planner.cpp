@@ -146,10 +146,14 @@ MethodSpec parse_method(const std::string& text) {
     at = next;
     const std::vector<std::string> valid = names_for(spec.base);
     const auto usage = [&] {
-      return "; " + spec.base + " takes paper, NAME or no-NAME with NAME one of " + join(valid);
+      return "; " + spec.base + " takes paper, contact, NAME or no-NAME with NAME one of " + join(valid);
     };
     if (token == "paper") {
       spec.sets.emplace_back("paper", false);
+      continue;
+    }
+    if (token == "contact") {  // the clearance model, not an addition (clearance_model())
+      spec.sets.emplace_back("contact", true);
       continue;
     }
     const bool on = token.rfind("no-", 0) != 0;
@@ -163,8 +167,15 @@ MethodSpec parse_method(const std::string& text) {
   return spec;
 }
 
+clearance::Model clearance_model(const MethodSpec& spec) {
+  for (const auto& set : spec.sets)
+    if (set.first == "contact") return clearance::Model::kContact;
+  return clearance::Model::kComfort;
+}
+
 PlannerAdditions apply_sets(const MethodSpec& spec, PlannerAdditions additions) {
   for (const auto& [name, on] : spec.sets) {
+    if (name == "contact") continue;
     if (name == "paper") {
       additions = paper_additions();
       continue;
@@ -175,8 +186,18 @@ PlannerAdditions apply_sets(const MethodSpec& spec, PlannerAdditions additions) 
   return additions;
 }
 
+void apply_clearance(clearance::Model model, PlannerOptions& options) {
+  if (model != clearance::Model::kContact) return;
+  options.map.feasibility.clearance_m = 0.0;
+  for (NlpOptions* o : {&options.nlp, &options.lgp.nlp}) {
+    o->margin_m = o->min_margin_m = o->object_clearance_m = -clearance::kContactTolM;
+    o->seed_min_clearance_m = -clearance::kContactSeedM;
+  }
+}
+
 PlannerOptions resolve_options(const std::string& base_method, PlannerOptions options) {
   if (!options.additions) options.additions = default_additions(base_method);
+  apply_clearance(options.clearance, options);
   if (!options.additions->comfort_margin) {
     const double plain = NlpOptions{}.margin_m;
     for (NlpOptions* o : {&options.nlp, &options.lgp.nlp}) {
@@ -195,6 +216,7 @@ std::unique_ptr<Planner> make_planner(const std::string& method, const PlannerOp
   const MethodSpec spec = parse_method(method);
   PlannerOptions o = options;
   if (!spec.sets.empty()) o.additions = apply_sets(spec, o.additions.value_or(default_additions(spec.base)));
+  if (clearance_model(spec) == clearance::Model::kContact) o.clearance = clearance::Model::kContact;
   o = resolve_options(spec.base, std::move(o));
   if (spec.base == "rmp") return std::make_unique<RmpPlanner>(RmpPlanner::Variant::kRmp, o, spec.name);
   if (spec.base == "rmpfix") return std::make_unique<RmpPlanner>(RmpPlanner::Variant::kFix, o, spec.name);

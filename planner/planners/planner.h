@@ -182,7 +182,9 @@ struct PlannerAdditions final {
 
 /// A method with option sets, `BASE[+SET]...`: BASE one of planner_methods(); each SET is `paper`
 /// (every addition off), NAME (on) or `no-NAME` (off) with NAME one of addition_names(), applied
-/// left to right over the base's additions. E.g. rmp+no-premap, rmp+paper, rmpfix+tried.
+/// left to right over the base's additions, or `contact`: the contact clearance model
+/// (core/clearance.h; PlannerOptions::clearance). E.g. rmp+no-premap, rmp+paper, rmpfix+tried,
+/// rmp+contact.
 struct MethodSpec final {
   std::string name;  ///< the text parsed, e.g. "rmp+no-premap"
   std::string base;  ///< e.g. "rmp"
@@ -197,7 +199,9 @@ struct MethodSpec final {
 /// One line on what addition `name` does, the methods it applies to and those that have it off by
 /// default (for --help); throws InputError for an unknown name.
 [[nodiscard]] std::string addition_summary(const std::string& name);
-/// `additions` with the spec's sets applied in order.
+/// kContact iff the spec has the set `contact` (make_planner() then plans under that model).
+[[nodiscard]] clearance::Model clearance_model(const MethodSpec& spec);
+/// `additions` with the spec's sets applied in order (`contact` is not an addition: skipped).
 [[nodiscard]] PlannerAdditions apply_sets(const MethodSpec& spec, PlannerAdditions additions);
 
 /// One use_grasp step of the RMP family, reported to PlannerOptions::on_use_grasp after the map's
@@ -247,10 +251,19 @@ struct PlannerOptions final {
   int max_slow_downs = 2;
   double slow_down_factor = 2.0;
   bool verbose = false;          ///< one line per NLP attempt on stderr (what, where, result, time)
+  /// The clearance model (core/clearance.h). kComfort: the margins as set in `nlp`, `lgp.nlp` and
+  /// `map`. kContact: resolve_options() sets them to touching (apply_clearance()).
+  clearance::Model clearance = clearance::Model::kComfort;
 };
 
+/// `options` under the contact model when `model` is kContact (core/clearance.h): the map's
+/// feasibility clearance 0; margin_m, min_margin_m and object_clearance_m of both NLP option sets
+/// -clearance::kContactTolM; their seed paths' floor -clearance::kContactSeedM. kComfort: unchanged.
+void apply_clearance(clearance::Model model, PlannerOptions& options);
+
 /// `options` as the planners of `base_method` run them: additions filled in (default_additions()),
-/// comfort_margin folded into the NLP margins, validate cleared without search_replay. Idempotent.
+/// comfort_margin folded into the NLP margins, the clearance model applied (apply_clearance()),
+/// validate cleared without search_replay. Idempotent.
 [[nodiscard]] PlannerOptions resolve_options(const std::string& base_method, PlannerOptions options);
 
 /// A planner. solve() may be called several times; each call is independent and deterministic for

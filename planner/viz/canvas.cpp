@@ -177,8 +177,16 @@ void draw_scene(Canvas& cv, const Scene& scene, bool draw_object, bool draw_agen
   }
   if (draw_movables)
     for (const auto& mv : scene.movables) resting(mv.shape, {mv.start.x(), mv.start.y(), 0}, mv.name);
-  cv.fill_rect(scene.goal, {0.90, 0.10, 0.10, 0.35});
-  cv.stroke_rect(scene.goal, {0.85, 0.05, 0.05}, 0.008);
+  const std::vector<Goal> goals = scene.targets();
+  for (std::size_t i = 0; i < goals.size(); ++i) {  // every goal; with several, each labelled by its object
+    const Goal& g = goals[i];
+    cv.fill_rect(g.region, {0.90, 0.10, 0.10, 0.35 / static_cast<double>(std::max<std::size_t>(1, scene.goals.size()))});
+    cv.stroke_rect(g.region, {0.85, 0.05, 0.05}, 0.008);
+    if (!scene.goals.empty())
+      cv.text(Vec2(g.region.lo.x(), g.region.hi.y()) + Vec2(0.2 * font, -(1.1 + 0.9 * static_cast<double>(i)) * font) / ppm,
+              "goal " + g.object,
+              {0.6, 0.0, 0.0}, 0.8 * font);
+  }
   if (draw_object)
     cv.fill_footprint(footprint(scene.object.shape, {scene.object.start.x(), scene.object.start.y(), 0}),
                       {0.15, 0.35, 0.85});

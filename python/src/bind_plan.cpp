@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "core/plan.h"
 #include "planners/blockers.h"
+#include "planners/goals.h"
 #include "planners/plan_record.h"
 #include "planners/planner.h"
 #include "sim/replay.h"
@@ -41,12 +42,20 @@ struct PlanOutcome final {
 
 PlanOutcome plan(const std::shared_ptr<Scene>& scene, const std::string& method, std::uint64_t seed,
                  double time_limit, int grasps, int max_depth, std::optional<int> max_nlp_solves, bool verbose,
-                 bool validate) {
+                 bool validate, const std::string& clearance) {
   if (!(time_limit > 0.0) || !std::isfinite(time_limit))
     throw InputError("plan: time_limit: must be a positive number of seconds");
   if (max_nlp_solves && *max_nlp_solves < 1) throw InputError("plan: max_nlp_solves: must be >= 1");
+  clearance::Model model = clearance::Model::kComfort;
+  if (!clearance::parse(clearance, model))
+    throw InputError("plan: clearance: unknown model '" + clearance + "'; use 'comfort' or 'contact'");
+  // The contact model as a method option set (METHOD+contact), named so in the Plan's method.
+  const std::string named =
+      model == clearance::Model::kContact && clearance_model(parse_method(method)) != model ? method + "+contact"
+                                                                                              : method;
   PlannerOptions options;
   options.seed = seed;
+  options.clearance = clearance_model(parse_method(named));
   options.grasps.count = grasps;
   options.lgp.max_depth = max_depth;
   options.verbose = verbose;
@@ -55,18 +64,19 @@ PlanOutcome plan(const std::shared_ptr<Scene>& scene, const std::string& method,
     during.deadline = Termination::after(std::min(time_limit, 1e7)).deadline;
     options.validate = sim::plan_validator(during);
   }
-  auto planner = make_planner(method, options);  // InputError for an unknown method
+  auto planner = make_planner(named, options);  // InputError for an unknown method
   PlanOutcome out;
   run_released(
       [&](const std::atomic<bool>& cancel) {
         Termination termination = Termination::after(std::min(time_limit, 1e7));
         if (max_nlp_solves) termination.max_nlp_solves = *max_nlp_solves;
         termination.cancel = &cancel;
-        // With movables besides the target: the blocker search, as `regrasp plan` (planners/blockers.h).
+        // With movables besides the target: the blocker search and every goal, as `regrasp plan`
+        // (planners/goals.h, planners/blockers.h).
         PlanResult result;
         std::vector<std::string> moved;
         if (!scene->movables.empty()) {
-          BlockerPlanResult b = plan_with_blockers(*scene, method, options, termination);
+          GoalsPlanResult b = plan_goals(*scene, named, options, termination);
           result = std::move(b.result);
           moved = std::move(b.moved);
         } else {
@@ -284,7 +294,7 @@ void bind_plan(py::module_& m) {
   m.def("plan", &plan, py::arg("scene"), py::arg("method") = "rmp", py::arg("seed") = 1,
         py::arg("time_limit") = 60.0, py::arg("grasps") = defaults.grasps.count,
         py::arg("max_depth") = defaults.lgp.max_depth, py::arg("max_nlp_solves") = py::none(),
-        py::arg("verbose") = false, py::arg("validate") = true,
+        py::arg("verbose") = false, py::arg("validate") = true, py::arg("clearance") = "comfort",
         "Plans the scene's task with one of regrasp.methods(), optionally with option sets such as "
         "'rmp+no-premap' or 'rmp+paper' (see `regrasp plan --help`), within time_limit (s). With validate "
         "(default), as `regrasp plan`, every plan the search completes is replayed in physics first and one the "
@@ -292,7 +302,9 @@ void bind_plan(py::module_& m) {
         "`regrasp plan --no-replay`. Runs with the GIL released, one plan at a time in the process (Ipopt); Ctrl-C stops "
         "it (KeyboardInterrupt) after the refinement step under way. On a scene with movables besides the "
         "target, the movables in its way are moved first (as `regrasp plan`; Plan.fixed_movables lists those "
-        "left where they start). An unsolved problem is a result, not an error; bad input raises InputError.");
+        "left where they start); with several goals (Scene.goals) each is planned in an order the search chooses. "
+        "clearance: 'comfort' (default) or 'contact' (touching allowed, as rai and SeGMan plan; as `regrasp plan "
+        "--clearance contact`, the method then named METHOD+contact). An unsolved problem is a result, not an error; bad input raises InputError.");
   m.def("replay", &replay, py::arg("scene"), py::arg("plan"), py::arg("frames_dir") = py::none(),
         py::arg("strobe") = py::none(),
         "Replays the plan in Bullet physics (as `regrasp replay`) and returns the Verdict; frames_dir: PNG "

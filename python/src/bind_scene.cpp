@@ -56,6 +56,19 @@ void bind_scene(py::module_& m) {
       .def_property_readonly(
           "goal_rect", [](const Scene& s) { return rect_to_py(s.goal); }, "the goal as (xmin, ymin, xmax, ymax) (m)")
       .def_property_readonly(
+          "goals",
+          [](const Scene& s) {
+            py::list l;
+            for (const Goal& g : s.targets()) {
+              py::dict d = goal_to_py(g.region);
+              d["object"] = g.object;
+              l.append(d);
+            }
+            return l;
+          },
+          "every goal, [{'object': NAME, 'center': (x, y), 'size': (w, h)}, ...]; the first is `goal` (the "
+          "target's); several from a YAML `goals:` list or a rai .lgp terminal")
+      .def_property_readonly(
           "obstacles",
           [](const Scene& s) {
             py::list l;

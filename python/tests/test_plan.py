@@ -116,3 +116,25 @@ def test_plan_moves_a_blocker_out_of_the_way():
     assert carried[0] == "block" and carried[-1] == "target"
     assert result.plan.fixed_movables == []
     assert regrasp.replay(scene, result.plan).validated
+
+
+def test_plan_takes_the_clearance_model(scenes):
+    """clearance='contact' plans touching (`regrasp plan --clearance contact`); the method says so."""
+    r = regrasp.plan(scenes["cage"], method="rmp", seed=1, time_limit=60, clearance="contact")
+    assert r.solved, r.message
+    assert r.plan.method == "rmp+contact"
+    assert regrasp.replay(scenes["cage"], r.plan).validated
+    with pytest.raises(regrasp.InputError, match="clearance: unknown model 'touch'"):
+        regrasp.plan(scenes["cage"], clearance="touch")
+
+
+def test_plan_reaches_every_goal():
+    """A YAML scene with two goals into one pocket: both objects end in it, the replay checks both."""
+    scene = regrasp.Scene.load(scene_path("test/two_goals"))
+    assert [g["object"] for g in scene.goals] == ["a", "b"]
+    result = regrasp.plan(scene, time_limit=120)
+    assert result.status == "solved", result.message
+    carried = {ph.object for ph in result.plan.phases if ph.kind == "transfer"}
+    assert carried == {"a", "b"}
+    verdict = regrasp.replay(scene, result.plan)
+    assert verdict.validated and verdict.goal_reached, str(verdict)

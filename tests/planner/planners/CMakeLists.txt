@@ -10,3 +10,4 @@ regrasp_add_test(test_blockers SOURCES test_blockers.cpp LIBS regrasp::planners 
 regrasp_add_test(test_validation SOURCES test_validation.cpp LIBS regrasp::planners)
 regrasp_add_test(test_shortcut SOURCES test_shortcut.cpp LIBS regrasp::planners regrasp::sim)
 regrasp_add_test(test_escape SOURCES test_escape.cpp LIBS regrasp::planners regrasp::sim)
+regrasp_add_test(test_goals SOURCES test_goals.cpp LIBS regrasp::planners regrasp::sim)

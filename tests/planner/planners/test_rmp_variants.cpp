@@ -372,3 +372,36 @@ TEST_CASE("free-fallback: once the anchored search runs dry, RMP goes on with fr
   for (size_t i = 0; i < off.steps.size(); ++i) CHECK(on.steps[i].anchor_p_OA.has_value());
   CHECK_FALSE(on.steps.back().anchor_p_OA.has_value());
 }
+
+TEST_CASE("the contact clearance model: a method option set, touching margins, the default unchanged",
+          "[planners][options][clearance]") {
+  const MethodSpec spec = parse_method("rmp+no-premap+contact");
+  CHECK(clearance_model(spec) == clearance::Model::kContact);
+  CHECK(clearance_model(parse_method("rmp+no-premap")) == clearance::Model::kComfort);
+  CHECK_FALSE(apply_sets(spec, default_additions("rmp")).premap_lgp);  // contact is no addition
+  PlannerOptions comfort;
+  const PlannerOptions d = resolve_options("rmp", comfort);
+  CHECK(d.nlp.margin_m == clearance::kComfortM);
+  CHECK(d.nlp.min_margin_m == clearance::kNarrowM);
+  CHECK(d.map.feasibility.clearance_m == clearance::kNarrowM);
+  CHECK(d.nlp.seed_min_clearance_m == 1e-3);
+  PlannerOptions contact;
+  contact.clearance = clearance::Model::kContact;
+  const PlannerOptions c = resolve_options("rmp", contact);
+  for (const NlpOptions* o : {&c.nlp, &c.lgp.nlp}) {
+    CHECK(o->margin_m == -clearance::kContactTolM);
+    CHECK(o->min_margin_m == -clearance::kContactTolM);
+    CHECK(o->object_clearance_m == -clearance::kContactTolM);
+    CHECK(o->seed_min_clearance_m == -clearance::kContactSeedM);
+  }
+  CHECK(c.map.feasibility.clearance_m == 0.0);
+  CHECK(resolve_options("rmp", c).nlp.margin_m == c.nlp.margin_m);  // idempotent
+  // Under contact, a use_grasp runs with the touching margins.
+  Fixture f("maze1");
+  PlannerOptions o;
+  o.additions = default_additions("rmp");
+  o.additions->premap_lgp = false;
+  const Watched w = watch(f, "rmp+contact", true, 2, o);
+  REQUIRE(!w.steps.empty());
+  CHECK(w.steps.front().nlp.margin_m == -clearance::kContactTolM);
+}
