@@ -577,6 +577,10 @@ void RaiScene::read_movables(Scene& s) {
     const Term& t = terms_.front();
     for (int m : all)
       if (frames_[static_cast<std::size_t>(m)].name() == t.object) target_ = unique(t.object, "object of a goal");
+    if (target_ < 0)
+      throw InputError(lgp_file_.string() + ":" + std::to_string(t.line) + ": terminal: (" + t.predicate + " " +
+                       t.place + " " + t.object + "): '" + t.object + "' is not a movable of " + file_.string() +
+                       "; name a frame with joint:rigid on a place (or logical:{ is_object })");
   }
   for (int m : all)
     if (target_ < 0 && frames_[static_cast<std::size_t>(m)].name() == "obj") target_ = unique("obj", "target object");
@@ -678,7 +682,8 @@ void RaiScene::read_terminal() {
     while (std::regex_search(text, m, term)) {
       const std::string predicate = m[1].str();
       if (predicate != "on" && predicate != "poseEq")
-        throw InputError(lgp.string() + ":" + std::to_string(n) + ": terminal: the term " + m[0].str() +
+        throw InputError(lgp.string() + ":" + std::to_string(n) + ": terminal: the term (" + predicate + " " +
+                         m[2].str() + " " + m[3].str() + ")" +
                          " is not supported; use (on PLACE OBJ) or (poseEq POSE OBJ)");
       terms_.push_back({predicate, m[2].str(), m[3].str(), n});
       text = m.suffix().str();

@@ -78,8 +78,9 @@ TEST_CASE("bad YAML goals name the key and the fix", "[scene][goals][errors]") {
   }
   CHECK_THAT(yaml_error(two_goals() + "goal: {center: [0.5, 0.6], size: [0.2, 0.2]}\n"),
              Contains("goals: found both goal and goals; give one target as goal: or several as goals:"));
-  CHECK_THAT(yaml_error(test::replaced(two_goals(), "goals:\n", "goals: []\nx:\n")),
-             Contains("goals: found an empty list"));
+  const std::string g = two_goals();
+  const std::string empty = g.substr(0, g.find("goals:")) + "goals: []\n" + g.substr(g.find("movables:"));
+  CHECK_THAT(yaml_error(empty), Contains("goals: found an empty list"));
 }
 
 TEST_CASE("a rai .g in the 23-lgp-benchmarks dialect takes its goals from the .lgp", "[rai][goals]") {
@@ -111,9 +112,9 @@ TEST_CASE("rai .lgp terms: poseEq, order, and the target", "[rai][goals]") {
   CHECK(s.goal.center().x() == Approx(0.5));
   CHECK(s.goal.size().x() == Approx(0.02));  // 1 cm each way: rai's poseEq as a square
   CHECK(s.movables.at(0).name == "a");
-  // Without the .lgp, the frame named goal as before: this file has none.
+  // Without the .lgp, the target named obj and the frame named goal as before: this file has neither.
   test::TempDir bare;
-  CHECK_THAT(test::scene_error(pocket(bare, "")), Contains("goal: no frame is named 'goal'"));
+  CHECK_THAT(test::scene_error(pocket(bare, "")), Contains("obj: no movable is named 'obj' (the target)"));
 }
 
 TEST_CASE("bad rai .lgp terminals and unsupported agents are clear errors", "[rai][goals][errors]") {
