@@ -4,6 +4,9 @@
 #include <cmath>
 #include <regex>
 
+#include <nlohmann/json.hpp>
+
+#include "core/plan.h"
 #include "core/scene.h"
 #include "input_errors.h"
 #include "test_files.h"
@@ -208,4 +211,36 @@ TEST_CASE("yaw joint: every wrong chain is an error naming the joint and the fix
   CHECK_THAT(urdf_error(yaw_urdf("<parent link=\"slider_y\"/><child link=\"agent\"/>",
                                  "<parent link=\"slider_y\"/><child link=\"agent\"/><origin xyz=\"0.1 0 0\"/>")),
              Contains("joint 'yaw' has an origin offset"));
+}
+
+TEST_CASE("PLAN.json: [t, x, y, yaw] waypoints round-trip; mixed forms and yaws beyond the joint are refused",
+          "[plan][yaw]") {
+  PlanFile f;
+  f.scene = "scenes/test/yaw_agent.yaml";
+  f.scene_name = "yaw_agent";
+  f.plan.with_yaw = true;
+  f.plan.phases.push_back(Phase(PhaseKind::kTransit, std::nullopt, {{0.0, -0.6, -0.6, 0.0}, {1.0, -0.4, -0.6, 0.25}}));
+  const nlohmann::json j = to_json(f);
+  CHECK(j.at("phases")[0].at("path")[1].size() == 4);
+  const PlanFile g = plan_from_json(j, "p.json");
+  CHECK(g.plan.with_yaw);
+  CHECK(g.plan == f.plan);
+  PlanFile flat = f;
+  flat.plan.with_yaw = false;
+  CHECK(to_json(flat).at("phases")[0].at("path")[1].size() == 3);
+  CHECK_FALSE(plan_from_json(to_json(flat), "p.json").plan.with_yaw);
+  nlohmann::json mixed = j;
+  mixed["phases"][0]["path"][1] = {1.0, -0.4, -0.6};
+  CHECK_THROWS_WITH(plan_from_json(mixed, "p.json"),
+                    Contains("phases[0].path[1]") && Contains("give every waypoint the same form"));
+  const Scene yaw_scene = load_scene(test::source("scenes/test/yaw_agent.yaml"));
+  CHECK_NOTHROW(check_plan_for_scene(g, "p.json", yaw_scene, "yaw_agent.yaml"));
+  PlanFile far = g;
+  far.plan.phases[0].path[1].yaw = 4.0;  // beyond the joint's +-3.14159
+  CHECK_THROWS_WITH(check_plan_for_scene(far, "p.json", yaw_scene, "yaw_agent.yaml"),
+                    Contains("phases[0].path[1][3]: yaw 4.0000 rad is outside the yaw joint 'yaw' limits"));
+  Scene disc = yaw_scene;
+  disc.agent.yaw.reset();
+  CHECK_THROWS_WITH(check_plan_for_scene(g, "p.json", disc, "basic.yaml"), Contains("has no yaw joint"));
+  CHECK_NOTHROW(check_plan_for_scene(plan_from_json(to_json(flat), "p.json"), "p.json", disc, "basic.yaml"));
 }
