@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "bench/maze_gen.h"
+#include "bench/movable_families.h"
 #include "bench/scene_families.h"
 #include "core/error.h"
 #include "core/rai_g.h"
@@ -46,12 +47,18 @@ void add_maze(std::vector<RunSpec>& out, const SuiteRequest& q, const std::vecto
     add_scene(out, "maze", e.set, dir / e.set / (e.name + ".yaml"), methods, runs, q.seed, e.min_regrasps);
 }
 
-/// MANIFEST entries by scene name if `dir` holds a generality MANIFEST (`regrasp scenes`), else none.
+/// MANIFEST entries by scene name if `dir` holds a generality or movables MANIFEST (`regrasp scenes`;
+/// movables: set = family, `-infeasible` appended for an infeasible problem), else none.
 std::map<std::string, ManifestEntry> family_manifest(const fs::path& dir) {
   std::map<std::string, ManifestEntry> out;
   std::ifstream in(dir / "MANIFEST");
   std::stringstream text;
   text << in.rdbuf();
+  if (text.str().find(kMovableManifestColumns) != std::string::npos) {  // movables: group = family (and label)
+    for (const auto& e : read_movable_manifest(dir / "MANIFEST"))
+      out[e.name] = ManifestEntry{e.name, e.family + (e.feasible ? "" : "-infeasible"), -1, e.seed};
+    return out;
+  }
   if (text.str().find(kFamilyManifestColumns) == std::string::npos) return out;
   for (const auto& e : read_manifest(dir / "MANIFEST")) out[e.name] = e;
   return out;
@@ -125,7 +132,7 @@ const std::vector<std::string>& named_scenes() {
 
 double default_time_limit(const std::string& suite) {
   if (suite == "quick") return 30.0;
-  return suite == "puzzles" ? 60.0 : 300.0;
+  return suite == "puzzles" || suite.rfind("movables-", 0) == 0 ? 60.0 : 300.0;
 }
 
 fs::path default_root() {
@@ -181,9 +188,16 @@ std::vector<RunSpec> make_runs(const SuiteRequest& q) {
       throw InputError(dir.string() + "/MANIFEST: not found; pass --root PROJECT_DIR or generate the set with "
                        "`regrasp scenes --family all --set " + q.suite.substr(11) + " --out " + dir.string() + "`");
     add_folder(out, dir, q.suite, methods, q.runs < 0 ? 1 : q.runs, q.seed);
+  } else if (q.suite == "movables-dev" || q.suite == "movables-test") {
+    const fs::path dir = q.root / "scenes" / "movables" / q.suite.substr(9);
+    if (!fs::exists(dir / "MANIFEST"))
+      throw InputError(dir.string() + "/MANIFEST: not found; pass --root PROJECT_DIR or generate the set with "
+                       "`regrasp scenes --family movables --set " + q.suite.substr(9) + " --out " + dir.string() + "`");
+    add_folder(out, dir, q.suite, methods, q.runs < 0 ? 1 : q.runs, q.seed);
   } else {
     throw InputError("--suite: unknown suite `" + q.suite +
-                     "`; use paper, scenes, maze, quick, puzzles, generality-dev or generality-test (or --scenes DIR)");
+                     "`; use paper, scenes, maze, quick, puzzles, generality-dev, generality-test, movables-dev or "
+                     "movables-test (or --scenes DIR)");
   }
   return out;
 }

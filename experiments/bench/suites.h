@@ -22,7 +22,9 @@ namespace regrasp::bench {
 /// `generality-test`: every scene of scenes/generality/{dev,test} (1 run). For a folder with a
 /// generality MANIFEST (`regrasp scenes`) the group is the problem's family and min_regrasps comes
 /// from the MANIFEST. `puzzles`: the public puzzles, `benchmarks`/puzzles (YAML) and
-/// `benchmarks`/rai-puzzles (`.g`), 10 runs each, one group per scene.
+/// `benchmarks`/rai-puzzles (`.g`), 10 runs each, one group per scene. `movables-dev`, `movables-test`:
+/// every scene of scenes/movables/{dev,test} (1 run, 60 s), grouped by family, `FAMILY-infeasible`
+/// for the problems their MANIFEST labels infeasible (movable_families.h).
 struct SuiteRequest final {
   std::string suite = "paper";
   std::filesystem::path scenes_dir;   ///< non-empty: run this folder instead of a named suite

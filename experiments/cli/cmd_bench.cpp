@@ -164,15 +164,16 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       "then regrasp bench-merge out/* --out merged");
   auto a = std::make_shared<BenchArgs>();
   cmd->add_option("--suite", a->suite, "paper | scenes | maze | quick | puzzles | generality-dev | generality-test\n"
-                  "(scenes/generality/SET, 1 run each)")->capture_default_str();
+                  "(scenes/generality/SET, 1 run each) | movables-dev | movables-test (scenes/movables/SET, 1 run\n"
+                  "each, 60 s; groups: the family, FAMILY-infeasible for the problems labelled infeasible)")->capture_default_str();
   cmd->add_option("--scenes", a->scenes, "run every *.yaml of this folder and every rai .g world in or below it (not the\n"
                   "files other .g files Include) as a suite (default 1 run each)");
   cmd->add_option("--methods", a->methods, "comma-separated: rmp,rmpfix,rmpfree,rnd,rndh (default all; quick: rmp,rnd), each with\n"
                   "optional option sets as its own method, e.g. rmp+no-premap,rmp+paper (see plan --help)")
       ->delimiter(',');
   cmd->add_option("--runs", a->runs, "runs per scene (default: scenes 10, puzzles 10, maze 1, quick 1, --scenes 1)");
-  cmd->add_option("--time-limit", a->time_limit, "per-run limit passed to the worker (s; default quick 30, puzzles 60,\n"
-                  "else 300)")
+  cmd->add_option("--time-limit", a->time_limit, "per-run limit passed to the worker (s; default quick 30, puzzles and\n"
+                  "movables-* 60, else 300)")
       ->check(positive_finite(limits::kMaxTimeLimit));
   cmd->add_option("--grace", a->grace, "extra seconds before the parent kills a worker")
       ->check(finite_range(0.0, limits::kMaxTimeLimit))

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "bench/movable_families.h"
 #include "bench/scene_families.h"
 #include "cli/commands.h"
 #include "core/error.h"
@@ -26,6 +27,17 @@ void add_scenes_command(CLI::App& app, int& exit_code) {
       "  serpentine  long corridors along +x and -x joined northwards, a room at each of K corners\n"
       "  slot        M walls with a slot the stick passes and the agent does not; the agent detours\n"
       "              through gaps of 2r + 2c above the chambers (c down to 0.01 m)\n"
+      "Families with movables (issue 29; MANIFEST: name family label movables seed label_by params,\n"
+      "label feasible|infeasible by construction or by a reference search without the planner):\n"
+      "  doorways    rooms in a row, 1-6 doorways each plugged by a bar (in it or in front of it)\n"
+      "  corridor    two rooms and a narrow corridor holding 1-6 boxes one behind the other\n"
+      "  shutin      the agent in a closet (a plugged door), a corner behind two bars, or behind a lid\n"
+      "              and a door\n"
+      "  clutter     an open room with 5-20 movables (bars, boxes, cylinders, L compounds)\n"
+      "  nested      a plugged doorway whose nearest parking places hold further movables\n"
+      "  movables    all five in turn\n"
+      "  doorways and corridor are infeasible by construction for one seed in five (a plug trapped in\n"
+      "  a chamber of its passage); the planner must report those unsolved.\n"
       "Sets: dev draws candidate seeds 1, 2, ... (tune on it), test 1000001, 1000002, ... (only report\n"
       "it); the two never share a seed. Unset parameters are drawn per problem from the seed.\n"
       "Deterministic: the same options write the same files.\n"
@@ -38,10 +50,13 @@ void add_scenes_command(CLI::App& app, int& exit_code) {
     double agent_radius = 0, corridor = 0, aspect = 0, object_size = 0, clearance = 0, voxel = 0.025;
     std::string shape;
     int size = 0, corners = 0, run = 0, walls = 0, grasps = 24, max_candidates = 1000;
-    bool mesh_walls = false, quiet = false;
+    bool mesh_walls = false, quiet = false, infeasible = false;
+    int movables = 0;
   };
   auto a = std::make_shared<Args>();
-  cmd->add_option("--family", a->family, "maze | staircase | serpentine | slot | all (each family in turn)")
+  cmd->add_option("--family", a->family,
+                  "maze | staircase | serpentine | slot | all (each family in turn) | doorways | corridor | "
+                  "shutin | clutter | nested | movables (the five movable families)")
       ->capture_default_str();
   cmd->add_option("--set", a->set, "dev (seeds from 1) | test (seeds from 1000001)")->capture_default_str();
   cmd->add_option("--count", a->count, "problems kept per family, >= 1")->capture_default_str();
@@ -76,7 +91,36 @@ void add_scenes_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--max-candidates", a->max_candidates, "give up on a family after this many candidates")
       ->capture_default_str();
   cmd->add_flag("--quiet", a->quiet, "no per-candidate lines on stderr");
+  auto* o_movables = cmd->add_option("--movables", a->movables,
+                                     "doorways: doors [1, 6]; corridor: boxes [1, 6]; clutter: movables [5, 20]; "
+                                     "default: at random in those ranges");
+  auto* o_infeasible = cmd->add_option("--infeasible", a->infeasible,
+                                       "doorways, corridor: true = every problem has a trapped plug (infeasible), "
+                                       "false = none; default: one seed in five");
   cmd->callback([=, &exit_code] {
+    if (bench::is_movable_family(a->family) || a->family == "movables") {
+      for (const auto& [opt, name] : {std::pair(o_corridor, "--corridor"), std::pair(o_shape, "--shape"),
+                                      std::pair(o_aspect, "--aspect"), std::pair(o_object, "--object-size"),
+                                      std::pair(o_size, "--size"), std::pair(o_corners, "--corners"),
+                                      std::pair(o_run, "--run"), std::pair(o_walls, "--walls"),
+                                      std::pair(o_clear, "--clearance"), std::pair(o_mesh, "--mesh-walls")})
+        if (opt->count())
+          throw InputError(std::string(name) + ": applies to the generality families, not --family " + a->family +
+                           "; drop it");
+      bench::MovableFamilyOptions mo;
+      if (o_radius->count()) mo.agent_radius = a->agent_radius;
+      if (o_movables->count()) mo.count = a->movables;
+      if (o_infeasible->count()) mo.infeasible = a->infeasible;
+      const auto families = a->family == "movables" ? bench::movable_family_names() : std::vector<std::string>{a->family};
+      const auto entries = bench::generate_movable_set(a->out, families, a->set, a->count, mo, elapsed_log(a->quiet));
+      std::cout << "wrote " << entries.size() << " problems to " << a->out << " (MANIFEST beside)\n";
+      exit_code = 0;
+      return;
+    }
+    for (const auto& [opt, name] : {std::pair(o_movables, "--movables"), std::pair(o_infeasible, "--infeasible")})
+      if (opt->count())
+        throw InputError(std::string(name) + ": applies to the movable families (doorways, corridor, clutter), not " +
+                         a->family + "; drop it");
     bench::FamilySetOptions o;
     o.set = a->set;
     o.count = a->count;
@@ -106,7 +150,7 @@ void add_scenes_command(CLI::App& app, int& exit_code) {
     if (a->family != "all") {
       const auto& names = bench::family_names();
       if (std::find(names.begin(), names.end(), a->family) == names.end())
-        throw InputError("--family: unknown family `" + a->family + "`; use maze, staircase, serpentine, slot or all");
+        throw InputError("--family: unknown family `" + a->family + "`; use maze, staircase, serpentine, slot, all, doorways, corridor, shutin, clutter, nested or movables");
       for (const auto& [fam, opts] : only)
         for (const auto& [opt, name] : opts) {
           const bool shared = fam == "staircase" && a->family == "serpentine";
