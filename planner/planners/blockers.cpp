@@ -10,6 +10,7 @@
 
 #include "collision/collision_world.h"
 #include "collision/esdf.h"
+#include "core/scene_check.h"
 #include "planners/escape.h"
 #include "planners/object_reachability.h"
 #include "planners/planner_util.h"
@@ -184,6 +185,22 @@ class BlockerSearch final {
       if (r.solved()) commit(name, r.plan);
       return r.solved();
     }
+    // A blocker the agent reaches on the grid is first moved among the movables as they rest (its
+    // place was chosen within its reach): the relaxed route would run through the blockers parked
+    // before it and move them again.
+    if (!target && opt_.grid_reasoning) {
+      const int i = movable_index(scene_, name);
+      const std::vector<double> d = agent_reach(scene_, state_.at, state_.p_WA, reach_options());
+      if (std::isfinite(d[static_cast<size_t>(1 + i)])) {
+        const PlanResult r = solve(subscene(name, goal, false, pinned), budget);
+        if (r.solved()) {
+          commit(name, r.plan);
+          return true;
+        }
+        trace("grid", name + ": reached, but not moved among the movables (" + r.message + ")");
+        if (termination_.reached(stats_.nlp_solves)) return false;
+      }
+    }
     // The easier subproblem: the other movables removed.
     const PlanResult relaxed = solve(subscene(name, goal, true, pinned), budget);
     if (target && pinned.empty()) {
@@ -308,21 +325,68 @@ class BlockerSearch final {
   }
 
   /// Parks every one of `blockers` off `route` (of `moved`); one that fails is retried after the
-  /// others moved (a search over orders). True iff at least one moved.
+  /// others moved (a search over orders). With grid_reasoning the next one tried is the one the
+  /// agent reaches first on its grid (escape.h agent_reach; unreached ones last), so that boxes in a
+  /// row come out nearest first. True iff at least one moved.
   bool clear(std::vector<int> pending, const Plan& route, const std::string& moved, int depth,
              const std::set<std::string>& pinned) {
     bool any = false;
-    for (bool progress = true; progress && !pending.empty();) {
-      progress = false;
-      for (auto it = pending.begin(); it != pending.end();) {
-        if (termination_.reached(stats_.nlp_solves)) return any;
-        if (park(*it, route, moved, depth, pinned)) {
-          it = pending.erase(it);
-          progress = any = true;
-        } else {
-          ++it;
-        }
+    std::set<int> failed;  // tried since the last blocker moved
+    while (!pending.empty()) {
+      if (termination_.reached(stats_.nlp_solves)) return any;
+      std::vector<int> order;
+      for (int b : pending)
+        if (!failed.count(b)) order.push_back(b);
+      if (order.empty()) break;
+      if (opt_.grid_reasoning) {
+        const std::vector<double> d = agent_reach(scene_, state_.at, state_.p_WA, reach_options());
+        std::stable_sort(order.begin(), order.end(), [&](int a, int c) { return d[1 + a] < d[1 + c]; });
+        trace("grid", "next blocker " + scene_.movables[static_cast<size_t>(order.front())].name +
+                          (std::isfinite(d[1 + order.front()]) ? " (" + std::to_string(d[1 + order.front()]).substr(0, 4) + " m walk)"
+                                                               : " (not reached on the grid)"));
       }
+      const int b = order.front();
+      pending_extent_m_ = 0.0;
+      for (int o : pending)
+        if (o != b)
+          pending_extent_m_ = std::max(pending_extent_m_, circumradius(scene_.movables[static_cast<size_t>(o)].shape));
+      if (park(b, route, moved, depth, pinned)) {
+        pending.erase(std::find(pending.begin(), pending.end(), b));
+        failed.clear();
+        any = true;
+      } else {
+        failed.insert(b);
+      }
+    }
+    return any;
+  }
+
+  EscapeOptions reach_options() const {
+    EscapeOptions o;
+    o.cell_m = opt_.reach_cell_m;
+    o.clearance_m = opt_.reach_clearance_m;
+    return o;
+  }
+
+  /// With grid_reasoning: whether the agent, next to movable `b` resting at `p` (where a carry
+  /// would leave it), still reaches `moved` on the grid (agent_reach) from each of the four sides
+  /// where it is free. A place none of whose sides has a free agent position cuts it off.
+  bool keeps_way(int b, const Vec2& p, const std::string& moved) const {
+    Arrangement at = state_.at;
+    at.p_WM[static_cast<size_t>(b)] = p;
+    const MovableObject& m = scene_.movables[static_cast<size_t>(b)];
+    const int target = moved == scene_.object.name ? 0 : 1 + movable_index(scene_, moved);
+    const CollisionWorld world = resting_world(scene_, moved, at);
+    const Rect half = detail::bounding_box(footprint(m.shape, Pose2{}));
+    const double reach = scene_.agent.radius + 0.02;
+    bool any = false;
+    for (const Vec2& side : {Vec2(half.hi.x() + reach, 0.0), Vec2(half.lo.x() - reach, 0.0), Vec2(0.0, half.hi.y() + reach),
+                             Vec2(0.0, half.lo.y() - reach)}) {
+      const Vec2 a = p + side;
+      if (!scene_.agent_center_bounds().contains(a) || !world.agent_free(a, 0.005)) continue;
+      // The carry may end on any free side (the grasp is the planner's): each must lead out.
+      if (!std::isfinite(agent_reach(scene_, at, a, reach_options())[static_cast<size_t>(target)])) return false;
+      any = true;
     }
     return any;
   }
@@ -374,28 +438,42 @@ class BlockerSearch final {
     const double step = opt_.parking_step_m;
     ObjectReachability reach(walls, step);
     reach.distances_to(Rect{from - Vec2(step, step), from + Vec2(step, step)});
+    // With grid reasoning, places as far off the route as the widest other pending blocker reaches
+    // come first: those blockers are carried out along the route after this one.
+    const double wide = off_route + (opt_.grid_reasoning ? pending_extent_m_ : 0.0);
     std::vector<std::pair<double, Vec2>> reached, straight;
     for (double y = bounds.lo.y(); y <= bounds.hi.y(); y += step)
       for (double x = bounds.lo.x(); x <= bounds.hi.x(); x += step) {
         const Vec2 p(x, y);
         if (!resting.object_free(p, opt_.parking_clearance_m) || !keep_out.object_free(p, off_route)) continue;
-        straight.emplace_back((p - from).norm(), p);
-        if (const double d = reach.distance_to_goal(p); std::isfinite(d)) reached.emplace_back(d, p);
+        const double rank = wide > off_route && !keep_out.object_free(p, wide) ? 1e6 : 0.0;  // narrow ones after
+        straight.emplace_back(rank + (p - from).norm(), p);
+        if (const double d = reach.distance_to_goal(p); std::isfinite(d)) reached.emplace_back(rank + d, p);
       }
     std::vector<std::pair<double, Vec2>>& free = reached.empty() ? straight : reached;
     std::stable_sort(free.begin(), free.end(), [](const auto& a, const auto& c) { return a.first < c.first; });
-    std::vector<Vec2> out;
+    std::vector<Vec2> out, cut_off;
+    const int examined = opt_.grid_reasoning ? std::max(opt_.parking_examined, opt_.parking_candidates)
+                                             : opt_.parking_candidates;
     for (const auto& [d, p] : free) {
-      if (static_cast<int>(out.size()) >= opt_.parking_candidates) break;
-      if (std::all_of(out.begin(), out.end(), [&](const Vec2& q) { return (q - p).norm() >= opt_.parking_spacing_m; }))
-        out.push_back(p);
+      if (static_cast<int>(out.size()) >= opt_.parking_candidates ||
+          static_cast<int>(out.size() + cut_off.size()) >= examined)
+        break;
+      auto apart = [&](const Vec2& q) { return (q - p).norm() >= opt_.parking_spacing_m; };
+      if (!std::all_of(out.begin(), out.end(), apart) || !std::all_of(cut_off.begin(), cut_off.end(), apart)) continue;
+      (!opt_.grid_reasoning || keeps_way(b, p, moved) ? out : cut_off).push_back(p);
     }
+    if (!cut_off.empty())
+      trace("grid", m.name + ": " + std::to_string(cut_off.size()) + " parking place(s) cut the agent off from " + moved +
+                        (out.empty() ? "; trying them anyway (no other)" : ""));
+    if (out.empty()) out = cut_off;  // no proof (a grid), so not a reason to give up
     return out;
   }
 
   std::vector<int> route_blockers(const std::string& name, const Plan& route, const std::set<std::string>& keep) const {
     std::vector<int> out;
-    for (int i : blockers_of(scene_, name, state_.at, route, opt_.contact_margin_m, opt_.route_sample_m))
+    for (int i : blockers_of(scene_, name, state_.at, route, opt_.contact_margin_m, opt_.route_sample_m,
+                             opt_.grid_reasoning))
       if (!keep.count(scene_.movables[static_cast<size_t>(i)].name)) out.push_back(i);
     return out;
   }
@@ -417,6 +495,8 @@ class BlockerSearch final {
   int solves_ = 0;
   int min_regrasps_ = -1;
   bool target_infeasible_ = false;
+  /// Largest circumradius of the blockers still to be parked besides the one being parked (m).
+  double pending_extent_m_ = 0.0;
   std::string last_message_;
   Clock::time_point t0_ = Clock::now();
 };
@@ -424,20 +504,32 @@ class BlockerSearch final {
 }  // namespace
 
 std::vector<int> blockers_of(const Scene& scene, const std::string& moved, const Arrangement& at, const Plan& plan,
-                             double margin_m, double sample_m) {
+                             double margin_m, double sample_m, bool skip_start_touch) {
   const CollisionWorld world = resting_world(scene, moved, at);
   const auto& obstacles = world.scene().obstacles;
   std::vector<int> out;
-  auto note = [&](const std::vector<Contact>& contacts) {
+  // Movables the agent touches (not penetrating) at every sample since the route's start: the one
+  // it has just put down, which it walks away from.
+  std::set<int> touching;
+  bool first = true;
+  auto note = [&](const std::vector<Contact>& contacts, bool agent) {
+    std::set<int> now;
     for (const Contact& c : contacts) {
       if (c.obstacle < 0) continue;
       const int i = movable_index(scene, obstacles[static_cast<size_t>(c.obstacle)].movable);
-      if (i >= 0 && std::find(out.begin(), out.end(), i) == out.end()) out.push_back(i);
+      if (i < 0) continue;
+      if (skip_start_touch && agent && c.distance >= 0.0 && (first || touching.count(i))) {
+        now.insert(i);
+        continue;
+      }
+      if (std::find(out.begin(), out.end(), i) == out.end()) out.push_back(i);
     }
+    if (agent) touching = std::move(now);
   };
   along_route(plan, moved, sample_m, [&](const Vec2& p_WA, bool held, const Vec2& grasp) {
-    note(world.agent_contacts(p_WA, margin_m));
-    if (held) note(world.object_contacts(p_WA - grasp, margin_m));
+    note(world.agent_contacts(p_WA, margin_m), true);
+    if (held) note(world.object_contacts(p_WA - grasp, margin_m), false);
+    first = false;
   });
   return out;
 }

@@ -42,6 +42,18 @@ struct BlockerOptions final {
   double route_sample_m = 0.02;      ///< spacing of the samples along a route's waypoints (> 0)
   /// Longest single-object solve except the target's last one, which gets all the time left.
   double subproblem_budget_s = 20.0;
+  /// Grid reasoning before any solve (issue 29; escape.h agent_reach): the blockers are cleared
+  /// nearest first along the agent's grid region (one it does not reach waits for the others), and
+  /// a parking place whose flood shows the agent cut off from the object it is clearing for is not
+  /// tried. false: the order of first contact and the places as found (the search before issue 29).
+  bool grid_reasoning = true;
+  /// Grid cell of that reasoning (m, > 0): coarser than the escape's 1 cm, since it only orders.
+  double reach_cell_m = 0.02;
+  /// Clearance the agent keeps on that grid (m, >= 0): the optimizer's comfort margin (13 mm), so
+  /// that a way the grid sees is one the optimizer's paths take.
+  double reach_clearance_m = 0.013;
+  /// Parking places examined per blocker for the cut-off check, nearest first (>= parking_candidates).
+  int parking_examined = 12;
 };
 
 /// A plan for a scene with movables and what it did with them.
@@ -66,8 +78,11 @@ struct BlockerPlanResult final {
 /// agent from `at`'s configuration) comes nearer than `margin_m` to, resting where `at` puts them:
 /// the agent disc along every phase and, in a transfer, `moved` at agent - grasp, sampled every
 /// `sample_m` (m) along the waypoints; in order of first contact, each once. `moved` itself (when a
-/// blocker) is never listed. Throws std::invalid_argument as single_object_scene() does.
+/// blocker) is never listed. With `skip_start_touch`, a movable the agent touches without
+/// penetrating at every sample from the route's start (the one it has just put down and walks away
+/// from) is not listed for those samples. Throws std::invalid_argument as single_object_scene() does.
 [[nodiscard]] std::vector<int> blockers_of(const Scene& scene, const std::string& moved, const Arrangement& at,
-                                           const Plan& plan, double margin_m, double sample_m);
+                                           const Plan& plan, double margin_m, double sample_m,
+                                           bool skip_start_touch = false);
 
 }  // namespace regrasp

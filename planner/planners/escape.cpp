@@ -131,9 +131,12 @@ class Escape final {
     return true;
   }
 
-  /// The agent's region from cell `start` (4-connected), every body an obstacle (none: `walls_only`).
-  std::vector<int> flood(int start, const std::vector<std::pair<int, int>>& shift, bool walls_only = false) {
+  /// The agent's region from cell `start` (4-connected), every body an obstacle (none: `walls_only`),
+  /// in breadth-first order; `steps` (if given) gets each cell's grid distance from `start`.
+  std::vector<int> flood(int start, const std::vector<std::pair<int, int>>& shift, bool walls_only = false,
+                         std::vector<int>* steps = nullptr) {
     std::vector<int> region;
+    if (steps) steps->clear();
     ++stamp_;
     const int si = start % grid_.nx, sj = start / grid_.nx;
     auto ok = [&](int i, int j) {
@@ -142,6 +145,7 @@ class Escape final {
     if (!ok(si, sj)) return region;
     mark_[static_cast<size_t>(start)] = stamp_;
     region.push_back(start);
+    if (steps) steps->push_back(0);
     for (size_t q = 0; q < region.size(); ++q) {
       const int i = region[q] % grid_.nx, j = region[q] / grid_.nx;
       for (const auto& d : kNeighbours) {
@@ -151,6 +155,7 @@ class Escape final {
         if (mark_[static_cast<size_t>(n)] == stamp_ || !ok(a, b)) continue;
         mark_[static_cast<size_t>(n)] = stamp_;
         region.push_back(n);
+        if (steps) steps->push_back((*steps)[q] + 1);
       }
     }
     return region;
@@ -245,6 +250,7 @@ class Escape final {
   }
 
   [[nodiscard]] int wanted() const { return wanted_; }
+  [[nodiscard]] size_t bodies() const { return bodies_.size(); }
 
  private:
   [[nodiscard]] Vec2 position(size_t b, const std::pair<int, int>& s) const {
@@ -313,6 +319,26 @@ bool shut_in(const Scene& scene, const Arrangement& at, const Vec2& p_WA, const 
 }
 
 }  // namespace
+
+std::vector<double> agent_reach(const Scene& scene, const Arrangement& at, const Vec2& p_WA,
+                                const EscapeOptions& options) {
+  Escape e(scene, at, scene.object.name, {}, options, options.clearance_m);
+  std::vector<double> out(e.bodies(), std::numeric_limits<double>::infinity());
+  const auto zero = e.no_shift();
+  const int start = agent_cell(e, p_WA, zero);
+  if (start < 0) return out;
+  std::vector<int> steps;
+  const std::vector<int> region = e.flood(start, zero, false, &steps);
+  const Grid& g = e.grid();
+  size_t left = out.size();
+  for (size_t k = 0; k < region.size() && left > 0; ++k)
+    for (size_t b = 0; b < out.size(); ++b)
+      if (!std::isfinite(out[b]) && e.touches(static_cast<int>(b), region[k] % g.nx, region[k] / g.nx, zero[b])) {
+        out[b] = steps[k] * g.cell;
+        --left;
+      }
+  return out;
+}
 
 EscapePlan escape_moves(const Scene& scene, const Arrangement& at, const Vec2& p_WA, const std::string& wanted,
                         const std::set<std::string>& fixed, const EscapeOptions& options, Deadline deadline,

@@ -56,6 +56,14 @@ struct EscapePlan final {
   int expansions = 0;      ///< states expanded
 };
 
+/// How far the agent at `p_WA` walks (m, 4-connected grid path on the search's grid, every movable
+/// an obstacle where `at` puts it, clearance_m kept) to a cell next to each body: element 0 the
+/// target, element 1 + i Scene::movables[i]; infinite where its region does not reach that body.
+/// The grid reasoning of the blocker search (blockers.h): which blocker the agent can clear next,
+/// and whether a parking place cuts it off. Deterministic.
+[[nodiscard]] std::vector<double> agent_reach(const Scene& scene, const Arrangement& at, const Vec2& p_WA,
+                                              const EscapeOptions& options);
+
 /// Whether the agent at `p_WA` is shut in away from the movable `wanted` (the target's or a
 /// movable's name) among the static obstacles and every movable where `at` puts them, and if so a
 /// sequence of at most max_moves moves of the movables not in `fixed` (and not `wanted`) after which

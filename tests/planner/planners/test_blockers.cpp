@@ -28,6 +28,13 @@ BlockerPlanResult with_blockers(const Scene& scene, std::uint64_t seed = 1, doub
   return plan_with_blockers(scene, "rmp", options, Termination::after(limit));
 }
 
+/// The blocker planner (rmp, seed 1) stopped by an NLP-solve budget, not by the clock (600 s).
+BlockerPlanResult within_nlp_budget(const Scene& scene, int nlp_solves) {
+  Termination t = Termination::after(600.0);
+  t.max_nlp_solves = nlp_solves;
+  return plan_with_blockers(scene, "rmp", PlannerOptions{}, t);
+}
+
 /// The transfers' objects in plan order, repeats of consecutive transfers of one object merged.
 std::vector<std::string> carried(const Plan& plan) {
   std::vector<std::string> out;
@@ -151,4 +158,45 @@ TEST_CASE("the blocker planner refuses an unknown method and plans a scene witho
   REQUIRE(b.result.solved());
   CHECK(b.moved.empty());
   CHECK(b.solves == 1);
+}
+
+TEST_CASE("boxes in a row come out nearest first, each once, within an NLP budget", "[blockers][grid]") {
+  // Issue 29: the corridor with boxes one behind the other. Without the grid reasoning the parking
+  // subproblems of the far boxes fail one after the other (60 s timeout on this scene, seeds 1-2).
+  const Scene scene = test_scene("boxes_in_row");
+  const BlockerPlanResult b = within_nlp_budget(scene, 300);
+  INFO(b.result.message);
+  REQUIRE(b.result.solved());
+  CHECK(b.moved == std::vector<std::string>{"box1", "box2", "box3"});
+  CHECK(scene.goal.contains(b.final_arrangement.p_WO));
+  const sim::Verdict v = sim::replay(scene, b.result.plan);
+  INFO(sim::describe(v));
+  CHECK(v.validated);
+}
+
+TEST_CASE("a plug trapped in its doorway: no plan, a reason", "[blockers][grid]") {
+  const Scene scene = test_scene("trapped_plug");
+  const BlockerPlanResult b = within_nlp_budget(scene, 150);
+  INFO(b.result.message);
+  CHECK_FALSE(b.result.solved());
+  CHECK(b.result.plan.phases.empty());
+  CHECK_FALSE(b.result.message.empty());
+}
+
+TEST_CASE("blockers_of skips the movable the agent starts touching and walks away from", "[blockers][grid]") {
+  // A route that starts with the agent touching box1 (as after putting it down) and walks off: with
+  // skip_start_touch box1 is not a blocker; the same route ending against box1 again lists it.
+  const Scene scene = test_scene("boxes_in_row");
+  const Arrangement at = scene.start_arrangement();
+  const double x0 = -0.55 - 0.17 - 0.15 - 0.005;  // agent touching box1's left face
+  Phase away(PhaseKind::kTransit, std::nullopt, {{0.0, x0, 0.0}, {1.0, -1.5, 0.0}});
+  Plan leave;
+  leave.phases = {away};
+  CHECK(blockers_of(scene, "target", at, leave, 0.02, 0.02) == std::vector<int>{0});
+  CHECK(blockers_of(scene, "target", at, leave, 0.02, 0.02, true).empty());
+  Phase back = away;
+  back.path = {{0.0, x0, 0.0}, {1.0, -1.5, 0.0}, {2.0, x0, 0.0}};
+  Plan returns;
+  returns.phases = {back};
+  CHECK(blockers_of(scene, "target", at, returns, 0.02, 0.02, true) == std::vector<int>{0});
 }

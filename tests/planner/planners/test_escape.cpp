@@ -139,3 +139,24 @@ TEST_CASE("escape: a move the lid stops is not unstopped", "[escape]") {
   REQUIRE(way.found);
   for (const EscapeMove& m : way.moves) CHECK_FALSE(m.unstopped);
 }
+
+TEST_CASE("agent_reach: the near box of a row is reached, the ones behind it are not until it moves",
+          "[escape][grid]") {
+  const Scene scene = load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes" / "test" / "boxes_in_row.yaml");
+  EscapeOptions o;
+  o.cell_m = 0.02;
+  Arrangement at = scene.start_arrangement();
+  std::vector<double> d = agent_reach(scene, at, scene.agent_start, o);
+  REQUIRE(d.size() == 4);
+  CHECK(std::isfinite(d[0]));  // the target
+  REQUIRE(std::isfinite(d[1]));  // box1, at the corridor's mouth
+  CHECK_FALSE(std::isfinite(d[2]));
+  CHECK_FALSE(std::isfinite(d[3]));
+  // A grid path is no shorter than the straight gap from the agent to box1's face (less a cell).
+  CHECK(d[1] >= (Vec2(-0.55 - 0.17, 0.0) - scene.agent_start).norm() - 0.15 - 0.05);
+  at.p_WM[0] = Vec2(-1.2, -1.0);  // box1 out, down in the left room
+  d = agent_reach(scene, at, Vec2(-1.9, 0.0), o);
+  CHECK(std::isfinite(d[1]));
+  CHECK(std::isfinite(d[2]));
+  CHECK_FALSE(std::isfinite(d[3]));
+}
