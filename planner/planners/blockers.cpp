@@ -346,10 +346,6 @@ class BlockerSearch final {
                                                                : " (not reached on the grid)"));
       }
       const int b = order.front();
-      pending_extent_m_ = 0.0;
-      for (int o : pending)
-        if (o != b)
-          pending_extent_m_ = std::max(pending_extent_m_, circumradius(scene_.movables[static_cast<size_t>(o)].shape));
       if (park(b, route, moved, depth, pinned)) {
         pending.erase(std::find(pending.begin(), pending.end(), b));
         failed.clear();
@@ -438,17 +434,14 @@ class BlockerSearch final {
     const double step = opt_.parking_step_m;
     ObjectReachability reach(walls, step);
     reach.distances_to(Rect{from - Vec2(step, step), from + Vec2(step, step)});
-    // With grid reasoning, places as far off the route as the widest other pending blocker reaches
-    // come first: those blockers are carried out along the route after this one.
-    const double wide = off_route + (opt_.grid_reasoning ? pending_extent_m_ : 0.0);
+
     std::vector<std::pair<double, Vec2>> reached, straight;
     for (double y = bounds.lo.y(); y <= bounds.hi.y(); y += step)
       for (double x = bounds.lo.x(); x <= bounds.hi.x(); x += step) {
         const Vec2 p(x, y);
         if (!resting.object_free(p, opt_.parking_clearance_m) || !keep_out.object_free(p, off_route)) continue;
-        const double rank = wide > off_route && !keep_out.object_free(p, wide) ? 1e6 : 0.0;  // narrow ones after
-        straight.emplace_back(rank + (p - from).norm(), p);
-        if (const double d = reach.distance_to_goal(p); std::isfinite(d)) reached.emplace_back(rank + d, p);
+        straight.emplace_back((p - from).norm(), p);
+        if (const double d = reach.distance_to_goal(p); std::isfinite(d)) reached.emplace_back(d, p);
       }
     std::vector<std::pair<double, Vec2>>& free = reached.empty() ? straight : reached;
     std::stable_sort(free.begin(), free.end(), [](const auto& a, const auto& c) { return a.first < c.first; });
@@ -495,8 +488,6 @@ class BlockerSearch final {
   int solves_ = 0;
   int min_regrasps_ = -1;
   bool target_infeasible_ = false;
-  /// Largest circumradius of the blockers still to be parked besides the one being parked (m).
-  double pending_extent_m_ = 0.0;
   std::string last_message_;
   Clock::time_point t0_ = Clock::now();
 };
