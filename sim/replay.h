@@ -90,8 +90,8 @@ struct Failure final {
 
 struct Verdict final {
   bool validated = false;      ///< goal_reached and every figure within its tolerance and every grasp touched
-  /// Final object centre in Scene::goal, its yaw within Scene::goal_yaw (if the goal has one), and
-  /// the object at rest.
+  /// Every goal met (Scene::targets(): final centres in their goals), the target's yaw within
+  /// Scene::goal_yaw (if the goal has one), and the object at rest.
   bool goal_reached = false;
   bool object_at_rest = false; ///< final object speed <= rest_speed_mps
   bool grasps_touched = true;  ///< every transfer began with the agent touching the object
