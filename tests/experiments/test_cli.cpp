@@ -389,8 +389,12 @@ TEST_CASE("orientation: the disc with a yaw joint plans the 2-DoF disc's waypoin
   // yaw_agent.yaml is basic.yaml with robots/disc_agent_yaw.urdf: same seed, same [t, x, y].
   regrasp::test::TempDir dir;
   const auto flat = dir.path() / "flat.json", yaw = dir.path() / "yaw.json";
-  REQUIRE(run("plan scenes/test/basic.yaml -q --no-replay -o '" + flat.string() + "'").code == 0);
-  REQUIRE(run("plan scenes/test/yaw_agent.yaml -q --no-replay -o '" + yaw.string() + "'").code == 0);
+  // Without the wall budgets that a loaded machine hits at different points of the two runs (premap's
+  // 0.5 s root solve_lgp, the shortcut's time share, the 60 s limit): the plans differed by ~1e-4 m
+  // at load average 10-15 on 2 cores, and were equal on a rerun.
+  const std::string budget = " --no-premap --no-shortcut --time-limit 3600";
+  REQUIRE(run("plan scenes/test/basic.yaml -q --no-replay" + budget + " -o '" + flat.string() + "'").code == 0);
+  REQUIRE(run("plan scenes/test/yaw_agent.yaml -q --no-replay" + budget + " -o '" + yaw.string() + "'").code == 0);
   const regrasp::PlanFile a = regrasp::read_plan_file(flat), b = regrasp::read_plan_file(yaw);
   CHECK_FALSE(a.plan.with_yaw);
   CHECK(b.plan.with_yaw);
