@@ -40,12 +40,14 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(Threads REQUIRED)
 if(REGRASP_PYTHON)
-  # Debian's python3: the one python3-numpy and python3-pytest (scripts/deps.sh) install for, also where
-  # another python3 comes first on PATH (override with -DPython_EXECUTABLE=...).
-  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
-    set(Python_EXECUTABLE /usr/bin/python3)
+  # The Python 3 that CMake finds (FindPython: the first python3 on PATH, e.g. a venv's or pyenv's), or
+  # the one given with -DPython_EXECUTABLE=... (or -DPython3_EXECUTABLE=...). scripts/build.sh passes
+  # Debian's /usr/bin/python3, for which scripts/deps.sh installs NumPy and pytest.
+  if(NOT DEFINED Python_EXECUTABLE AND DEFINED Python3_EXECUTABLE)
+    set(Python_EXECUTABLE ${Python3_EXECUTABLE})
   endif()
   find_package(Python 3 REQUIRED COMPONENTS Interpreter Development.Module)
+  message(STATUS "regrasp: the Python module is built for ${Python_EXECUTABLE} (Python ${Python_VERSION})")
   find_package(pybind11 2.10 CONFIG REQUIRED)
 endif()
 

@@ -70,7 +70,7 @@ void check_options(const ReplayOptions& o) {
   positive(o.grasp_offset_tolerance_m, "grasp_offset_tolerance_m");
   positive(o.rest_speed_mps, "rest_speed_mps");
   positive(o.settle_error_m, "settle_error_m");
-  if (!o.frames_dir.empty()) positive(o.frame_interval_s, "frame_interval_s");
+  if (!o.frames_dir.empty() || o.on_frame) positive(o.frame_interval_s, "frame_interval_s");
   if (!o.strobe_file.empty()) positive(o.strobe_interval_s, "strobe_interval_s");
   if (!o.frames_dir.empty() || !o.strobe_file.empty()) positive(o.frame_width_px, "frame_width_px");
   if (!(o.physics.position_gain > 0 && o.physics.position_gain <= 1))
@@ -271,7 +271,7 @@ class Replayer {
              t, phase);
     check_bodies(p_WA, t, phase);
 
-    const bool frame = !opt_.frames_dir.empty() && v_.simulated_time_s + 1e-9 >= next_frame_s_;
+    const bool frame = (!opt_.frames_dir.empty() || opt_.on_frame) && v_.simulated_time_s + 1e-9 >= next_frame_s_;
     const bool strobe = !opt_.strobe_file.empty() && v_.simulated_time_s + 1e-9 >= next_strobe_s_;
     if (frame || strobe) {
       const FrameState state = frame_state(t, phase, p_WA, target);
@@ -281,10 +281,13 @@ class Replayer {
       }
       if (frame) {
         next_frame_s_ += opt_.frame_interval_s;
-        char name[32];
-        std::snprintf(name, sizeof name, "frame_%05d.png", v_.frames_written);
-        write_frame(scene_, chain_.radius, state, opt_.frames_dir / name, opt_.frame_width_px);
-        ++v_.frames_written;
+        if (opt_.on_frame) opt_.on_frame(state);
+        if (!opt_.frames_dir.empty()) {
+          char name[32];
+          std::snprintf(name, sizeof name, "frame_%05d.png", v_.frames_written);
+          write_frame(scene_, chain_.radius, state, opt_.frames_dir / name, opt_.frame_width_px);
+          ++v_.frames_written;
+        }
       }
     }
   }

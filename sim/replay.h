@@ -32,6 +32,7 @@
 #include "core/geometry.h"
 #include "core/plan.h"
 #include "core/scene.h"
+#include "frames.h"
 #include "physics_world.h"
 
 namespace regrasp::sim {
@@ -63,6 +64,9 @@ struct ReplayOptions final {
   std::filesystem::path frames_dir;
   double frame_interval_s = 0.04;
   int frame_width_px = 640;
+  /// Called with the state every frame_interval_s of simulated time (pauses included) when set, with or
+  /// without frames_dir: e.g. a viewer recording the replay (experiments/view). Must not throw.
+  std::function<void(const FrameState&)> on_frame;
   /// One overlaid picture of the whole replay (see write_strobe) when non-empty: a state every
   /// strobe_interval_s of simulated time. .png or .svg.
   std::filesystem::path strobe_file;

@@ -33,8 +33,9 @@ std::string num(double v) {
   return buf;
 }
 
-/// Splits one CSV line (RFC 4180 quoting); false if a quote is left open.
-bool split(const std::string& line, std::vector<std::string>& out) {
+}  // namespace
+
+bool split_csv_line(const std::string& line, std::vector<std::string>& out) {
   out.clear();
   std::string cur;
   bool quoted = false;
@@ -61,8 +62,6 @@ bool split(const std::string& line, std::vector<std::string>& out) {
   out.push_back(cur);
   return !quoted;
 }
-
-}  // namespace
 
 std::string RunSpec::key() const { return suite + "|" + scene + "|" + method + "|" + std::to_string(seed); }
 
@@ -94,7 +93,7 @@ std::vector<RunResult> read_results(const std::filesystem::path& file) {
   std::vector<RunResult> out;
   if (lines.empty()) return out;
   std::vector<std::string> f;
-  split(lines[0], f);
+  split_csv_line(lines[0], f);
   // Files of earlier versions lack the last column (min_regrasps).
   const size_t columns = f.size() >= static_cast<size_t>(kColumnCount) ? kColumnCount : kColumnCount - 1;
   if (f.size() < columns || f[0] != "suite")
@@ -104,7 +103,7 @@ std::vector<RunResult> read_results(const std::filesystem::path& file) {
     if (lines[i].empty()) continue;
     const std::string where = file.string() + ": line " + std::to_string(i + 1);
     const bool last = i + 1 == lines.size();
-    if (!split(lines[i], f) || f.size() != columns) {
+    if (!split_csv_line(lines[i], f) || f.size() != columns) {
       if (last) break;  // truncated by an interrupted bench
       throw InputError(where + ": expected " + std::to_string(columns) + " fields, found " +
                        std::to_string(f.size()) + "; remove the line to rerun that run");

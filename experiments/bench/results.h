@@ -49,6 +49,8 @@ struct RunResult final {
 [[nodiscard]] std::string csv_header();
 /// One CSV line (no newline) of a result. Strings are quoted if they contain ',' or '"'.
 [[nodiscard]] std::string csv_row(const RunResult& r);
+/// Splits one CSV line (RFC 4180 quoting) into `out`; false if a quote is left open.
+[[nodiscard]] bool split_csv_line(const std::string& line, std::vector<std::string>& out);
 /// Reads a results.csv. Throws InputError naming the file and line on a malformed row (a truncated
 /// last line, as left by a killed bench, is ignored).
 [[nodiscard]] std::vector<RunResult> read_results(const std::filesystem::path& file);

@@ -21,6 +21,8 @@
 #include "planners/plan_record.h"
 #include "planners/planner.h"
 #include "sim/replay.h"
+#include "view/view_page.h"
+#include "view/views.h"
 #include "viz/plan_picture.h"
 
 namespace regrasp::cli {
@@ -34,6 +36,8 @@ struct PlanArgs {
   double time_limit = 60.0;
   std::string out;
   std::string picture;
+  std::string view;  ///< --view: the viewer page (experiments/view)
+  int max_nlp_solves = Termination{}.max_nlp_solves;  ///< --max-nlp-solves
   bool no_replay = false;
   int grasps = 24;
   int depth = PlannerOptions{}.lgp.max_depth;
@@ -78,6 +82,7 @@ void print_report(const PlanArgs& a, const Scene& scene, const PlanFile& file, c
   }
   if (!a.out.empty()) std::cout << "plan: " << a.out << "\n";
   if (!a.picture.empty() && result.solved()) std::cout << "picture: " << a.picture << "\n";
+  if (!a.view.empty()) std::cout << "view: " << a.view << "\n";
 }
 
 /// The method name with the addition flags appended as option sets: rmp --no-premap -> rmp+no-premap.
@@ -114,6 +119,7 @@ int run_plan(const PlanArgs& a) {
   const double planning_budget = limit > 4.0 ? limit - 1.0 : 0.75 * limit;
   Termination termination;
   termination.deadline = after(planning_budget);
+  termination.max_nlp_solves = a.max_nlp_solves;
   PlannerOptions options;
   options.seed = a.seed;
   options.grasps.count = a.grasps;
@@ -200,6 +206,12 @@ int run_plan(const PlanArgs& a) {
   if (!a.out.empty()) write_plan_file(file, a.out);
   // The loaded scene when movables move: a transfer of one is drawn with its own shape.
   if (!a.picture.empty() && result.solved()) viz::write_plan_picture(with_blockers ? loaded : scene, result.plan, a.picture);
+  if (!a.view.empty()) {  // the page replays the plan again, recording frames (a solved plan only)
+    view::ViewOptions vo;
+    vo.replay = !a.no_replay && result.solved();
+    vo.grasps.count = a.grasps;
+    view::write_page(view::plan_view(loaded, file, &result.stats.attempts, vo), a.view);
+  }
   print_report(a, scene, file, result, verdict);
   if (!result.solved()) return 1;
   if (verdict && !verdict->validated) return 1;
@@ -236,9 +248,15 @@ void add_plan_command(CLI::App& app, int& exit_code) {
       ->capture_default_str();
   cmd->add_option("--time-limit", args->time_limit, "wall-clock limit of the whole command (s)")
       ->capture_default_str();
+  cmd->add_option("--max-nlp-solves", args->max_nlp_solves,
+                  "stop (status timeout) after this many NLP solves: a budget that does not depend on wall time")
+      ->check(CLI::Range(1, 1 << 30));
   cmd->add_option("-o,--out", args->out, "write PLAN.json here");
   cmd->add_option("--picture", args->picture, "write a picture of the plan (.png or .svg)");
   cmd->add_flag("--no-replay", args->no_replay, "skip the physics replay (validated: null)");
+  cmd->add_option("--view", args->view,
+                  "write the viewer page (.html, as `regrasp view`) with the map, the plan beside its replay\n"
+                  "and every refinement attempt of the search (node, grasp, cause)");
   cmd->add_option("--grasps", args->grasps, "K, grasp anchors of the regrasp map")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();

@@ -26,21 +26,9 @@ struct ReplayArgs {
   double fps = 25.0;
 };
 
-/// The scene the plan names: as given (relative to the current folder), else relative to the plan's folder.
-std::filesystem::path scene_of(const PlanFile& pf, const std::string& plan_path) {
-  if (pf.scene.empty())
-    throw InputError(plan_path + ": scene: empty; pass the scene with --scene SCENE");
-  const std::filesystem::path given = pf.scene;
-  if (std::filesystem::exists(given)) return given;
-  const std::filesystem::path beside = std::filesystem::path(plan_path).parent_path() / given;
-  if (given.is_relative() && std::filesystem::exists(beside)) return beside;
-  throw InputError(plan_path + ": scene: '" + pf.scene +
-                   "' not found (neither from the current folder nor beside the plan); pass --scene SCENE");
-}
-
 void run_replay(const ReplayArgs& a, int& exit_code) {
   const PlanFile pf = read_plan_file(a.plan);
-  const std::filesystem::path scene_path = a.scene.empty() ? scene_of(pf, a.plan) : std::filesystem::path(a.scene);
+  const std::filesystem::path scene_path = a.scene.empty() ? plan_scene_path(pf, a.plan) : std::filesystem::path(a.scene);
   const Scene scene = load_scene(scene_path);
   check_plan_for_scene(pf, a.plan, scene, scene_path.string());
 
@@ -71,6 +59,17 @@ void run_replay(const ReplayArgs& a, int& exit_code) {
 }
 
 }  // namespace
+
+std::filesystem::path plan_scene_path(const PlanFile& pf, const std::string& plan_path) {
+  if (pf.scene.empty())
+    throw InputError(plan_path + ": scene: empty; pass the scene with --scene SCENE");
+  const std::filesystem::path given = pf.scene;
+  if (std::filesystem::exists(given)) return given;
+  const std::filesystem::path beside = std::filesystem::path(plan_path).parent_path() / given;
+  if (given.is_relative() && std::filesystem::exists(beside)) return beside;
+  throw InputError(plan_path + ": scene: '" + pf.scene +
+                   "' not found (neither from the current folder nor beside the plan); pass --scene SCENE");
+}
 
 void add_replay_command(CLI::App& app, int& exit_code) {
   auto args = std::make_shared<ReplayArgs>();

@@ -6,10 +6,12 @@
 #include <CLI/CLI.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <string>
 
 #include "core/format.h"
+#include "core/plan.h"
 
 namespace regrasp::cli {
 
@@ -22,6 +24,11 @@ void add_mazes_command(CLI::App& app, int& exit_code);
 void add_scenes_command(CLI::App& app, int& exit_code);
 void add_bench_command(CLI::App& app, int& exit_code);
 void add_bench_merge_command(CLI::App& app, int& exit_code);
+void add_view_command(CLI::App& app, int& exit_code);
+
+/// The scene a plan names (PlanFile::scene): as given (relative to the current folder), else relative
+/// to the plan's folder. Throws InputError naming `plan_path` and the fix (--scene SCENE) otherwise.
+[[nodiscard]] std::filesystem::path plan_scene_path(const PlanFile& pf, const std::string& plan_path);
 
 /// Help of --no-grasp-cache (map, plan, bench).
 inline constexpr const char* kNoGraspCacheHelp =

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   regrasp::cli::add_scenes_command(app, exit_code);
   regrasp::cli::add_bench_command(app, exit_code);
   regrasp::cli::add_bench_merge_command(app, exit_code);
+  regrasp::cli::add_view_command(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

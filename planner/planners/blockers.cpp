@@ -139,6 +139,11 @@ class BlockerSearch final {
     stats_.nodes_expanded += r.stats.nodes_expanded;
     stats_.configurations += r.stats.configurations;
     for (size_t c = 0; c < r.stats.failures.size(); ++c) stats_.failures[c] += r.stats.failures[c];
+    const double began_s = seconds_since(t0_) - r.stats.total_s;  // the sub-solve's own clock
+    for (RefinementAttempt a : r.stats.attempts) {
+      a.time_s += began_s;
+      stats_.attempts.push_back(std::move(a));
+    }
     last_message_ = r.message;
     return r;
   }
@@ -284,6 +289,8 @@ class BlockerSearch final {
       seg = use_grasp(problem, from, move.p_OA, PlaceTarget{sub.goal}, nlp, termination_.deadline);
       stats_.nlp_solves += seg.nlp_solves;
       stats_.count(seg);
+      stats_.attempts.push_back({"use_grasp", m.name, -1, from.p_WO, move.to, -1, -1, seg.cause, seg.nlp_solves,
+                                 seconds_since(t0_)});
       if (seg.success) break;
     }
     char line[200];
@@ -298,6 +305,8 @@ class BlockerSearch final {
       const PlanCheck check = options_.validate(sub, plan);
       if (!check.accepted) {
         ++stats_.failures[static_cast<size_t>(FailureCause::kReplayRejected)];
+        stats_.attempts.push_back({"validate", m.name, -1, from.p_WO, move.to, -1, -1, FailureCause::kReplayRejected,
+                                   0, seconds_since(t0_)});
         trace("escape", std::string(line) + ": replay rejected (" + check.reason + ")");
         return false;
       }

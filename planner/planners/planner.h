@@ -44,6 +44,21 @@ struct Termination final {
   }
 };
 
+/// One refinement call of a search, as `regrasp plan -v` traces it, for viewers (`regrasp view`): a
+/// use_grasp or solve_lgp call, or a completed plan the validation rejected (call "validate").
+struct RefinementAttempt final {
+  std::string call;              ///< use_grasp | solve_lgp | validate
+  std::string object;            ///< the movable moved (Scene::object.name of the problem solved)
+  int node = -1;                 ///< search tree node the call started from
+  Vec2 from{0.0, 0.0};           ///< object centre where the call started (m)
+  Vec2 to{0.0, 0.0};             ///< place region centre (use_grasp), goal centre (solve_lgp) (m)
+  int area = -1;                 ///< map area of the target state (RMP family), -1 otherwise
+  int grasp = -1;                ///< anchor index of the target state (RMP family), -1 otherwise
+  FailureCause cause = FailureCause::kNone;  ///< kNone: the call succeeded
+  int nlp_solves = 0;            ///< Ipopt solves of the call
+  double time_s = 0.0;           ///< when the call ended, since the solve began (s)
+};
+
 /// Counters and wall times (s) of one solve.
 struct PlanStats final {
   double total_s = 0.0;
@@ -64,6 +79,8 @@ struct PlanStats final {
   void count(const Segment& segment) {
     if (!segment.success) ++failures[static_cast<size_t>(segment.cause)];
   }
+  /// Every refinement call in order (successes too), with where it went and why it failed.
+  std::vector<RefinementAttempt> attempts;
 };
 
 struct PlanResult final {

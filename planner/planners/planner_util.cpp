@@ -79,12 +79,17 @@ Completion complete(const Problem& problem, SearchTree& tree, int node, const st
     }
     if (check.timed_out) {  // the time limit came first: nothing learnt about the plan
       ++result.stats.failures[static_cast<size_t>(FailureCause::kDeadline)];
+      result.stats.attempts.push_back({"validate", problem.scene->object.name, node, tree[node].config.p_WO,
+                                       tree[node].config.p_WO, -1, -1, FailureCause::kDeadline, 0, seconds_since(t0)});
       trace(options.verbose, t0, "validate", check.reason);
       return {false, -1};
     }
     if (!check.accepted) {
       ++result.stats.failures[static_cast<size_t>(FailureCause::kReplayRejected)];
       const int blamed = tree.node_of_phase(node, check.phase);
+      result.stats.attempts.push_back({"validate", problem.scene->object.name, blamed, tree[node].config.p_WO,
+                                       tree[node].config.p_WO, -1, -1, FailureCause::kReplayRejected, 0,
+                                       seconds_since(t0)});
       tree.discard(blamed);
       trace(options.verbose, t0, "validate",
             "plan rejected in phase " + std::to_string(check.phase) + ": " + check.reason +
@@ -106,6 +111,9 @@ Completion try_lgp(const Problem& problem, SearchTree& tree, int node, const Lgp
                                 termination.deadline);
   result.stats.nlp_solves += seg.nlp_solves;
   result.stats.count(seg);
+  result.stats.attempts.push_back({"solve_lgp", problem.scene->object.name, node, tree[node].config.p_WO,
+                                   problem.scene->goal.center(), -1, -1, seg.cause, seg.nlp_solves,
+                                   seconds_since(t0)});
   char line[200];
   std::snprintf(line, sizeof line, "from node %d: %s (%d NLPs, %.3f s)%s%s", node, seg.success ? "solved" : "failed",
                 seg.nlp_solves, seconds_since(t_call), seg.success ? "" : ": ", seg.failure.c_str());

@@ -305,6 +305,8 @@ class Refinement final {
     }
     result_.stats.nlp_solves += seg.nlp_solves;
     result_.stats.count(seg);
+    result_.stats.attempts.push_back({"use_grasp", problem_.scene->object.name, x, tree_[x].config.p_WO, p, tn.area,
+                                      anchor ? tn.grasp : -1, seg.cause, seg.nlp_solves, seconds_since(t0_)});
     if (options_.verbose) trace_attempt(t0_, map_, state_, x, target, p, seg, seconds_since(t_call));
     const int source = from_area >= 0 ? map_.node_of(from_area, tn.grasp) : -1;
     UseGraspStep step;

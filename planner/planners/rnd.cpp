@@ -134,6 +134,8 @@ PlanResult RandomPlacementPlanner::solve(const Problem& problem, const Terminati
                                     nlp, termination.deadline);
       result.stats.nlp_solves += seg.nlp_solves;
       result.stats.count(seg);
+      result.stats.attempts.push_back({"use_grasp", scene.object.name, x, from.p_WO, *q, -1, -1, seg.cause,
+                                       seg.nlp_solves, seconds_since(t0)});
       trace(options_.verbose, t0, "use_grasp",
             "from node " + std::to_string(x) + " to (" + std::to_string(q->x()) + ", " + std::to_string(q->y()) +
                 "): " + (seg.success ? "reached" : "failed: " + seg.failure) + " (" +

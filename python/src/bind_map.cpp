@@ -67,28 +67,26 @@ static_assert(offsetof(MapNode, area) == 0 && offsetof(MapNode, grasp) == sizeof
 
 /// (n, 2) int32 view of the two leading ints of each element (MapNode: area, grasp; MapEdge: a, b).
 template <class T>
-py::array int_pairs(const std::vector<T>& v, py::handle owner) {
+py::object int_pairs(const std::vector<T>& v, py::handle owner) {
   return readonly_view<int, 2>(reinterpret_cast<const int*>(v.data()), {static_cast<py::ssize_t>(v.size()), 2},
                                {sizeof(T), sizeof(int)}, owner);
 }
 
 /// Per cell: the signature of its area (bit k: grasp k valid), 0 where blocked or without a grasp.
-py::array cell_signatures(const RegraspMap& map) {
-  py::array_t<std::uint64_t> a({map.grid.ny, map.grid.nx});
-  auto* out = a.mutable_data();
+py::object cell_signatures(const RegraspMap& map) {
+  std::vector<std::uint64_t> out(static_cast<size_t>(map.grid.cells()));
   for (int c = 0; c < map.grid.cells(); ++c) {
     const int area = map.cell_area[static_cast<size_t>(c)];
-    out[c] = area >= 0 ? map.areas[static_cast<size_t>(area)].signature : 0;
+    out[static_cast<size_t>(c)] = area >= 0 ? map.areas[static_cast<size_t>(area)].signature : 0;
   }
-  return a;
+  return owned_array<std::uint64_t, 2>(std::move(out), {map.grid.ny, map.grid.nx});
 }
 
-py::array cell_phi(const RegraspMap& map) {
+py::object cell_phi(const RegraspMap& map) {
   const int K = map.grasps();
-  py::array_t<double> a({map.grid.ny, map.grid.nx, K});
-  auto* out = a.mutable_data();
+  std::vector<double> out(map.counts.size());
   for (size_t i = 0; i < map.counts.size(); ++i) out[i] = map.counts[i] / static_cast<double>(map.samples);
-  return a;
+  return owned_array<double, 3>(std::move(out), {map.grid.ny, map.grid.nx, K});
 }
 
 py::bytes map_png(const MapResult& r, const std::string& kind, int width_px) {
@@ -202,14 +200,13 @@ void bind_map(py::module_& m) {
       .def_property_readonly(
           "path",
           [](const MapResult& r) {
-            py::array_t<int> a({static_cast<py::ssize_t>(r.plans.path.size()), py::ssize_t{2}});
-            auto v = a.mutable_unchecked<2>();
-            for (size_t i = 0; i < r.plans.path.size(); ++i) {
-              const MapNode& n = r.map().nodes[static_cast<size_t>(r.plans.path[i])];
-              v(i, 0) = n.area;
-              v(i, 1) = n.grasp;
+            std::vector<int> v;
+            for (const int node : r.plans.path) {
+              const MapNode& n = r.map().nodes[static_cast<size_t>(node)];
+              v.push_back(n.area);
+              v.push_back(n.grasp);
             }
-            return a;
+            return owned_array<int, 2>(std::move(v), {static_cast<py::ssize_t>(r.plans.path.size()), 2});
           },
           "(n, 2) int32: the best start-to-goal path as (area, grasp) nodes (empty if none)")
       .def_property_readonly(

@@ -134,15 +134,14 @@ void bind_phase(py::module_& m) {
       .def_property_readonly(
           "object_path",
           [](const Phase& p) {
-            py::array_t<double> a({static_cast<py::ssize_t>(p.path.size()), py::ssize_t{3}});
-            auto v = a.mutable_unchecked<2>();
+            std::vector<double> v;
             const Vec2 g = p.grasp.value_or(Vec2::Zero());
-            for (size_t i = 0; i < p.path.size(); ++i) {
-              v(i, 0) = p.path[i].t;
-              v(i, 1) = p.path[i].x - g.x();
-              v(i, 2) = p.path[i].y - g.y();
+            for (const Waypoint& w : p.path) {
+              v.push_back(w.t);
+              v.push_back(w.x - g.x());
+              v.push_back(w.y - g.y());
             }
-            return a;
+            return owned_array<double, 2>(std::move(v), {static_cast<py::ssize_t>(p.path.size()), 3});
           },
           "(n, 3) float64 [t, x, y]: the object centre along a transfer (agent - grasp); in a transit the agent "
           "path, as the object rests")

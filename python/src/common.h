@@ -1,7 +1,7 @@
 #pragma once
 /// \file Shared pieces of the Python module `regrasp` (python/src): conversions to Python values,
-/// read-only NumPy views, running C++ work with the GIL released, pictures as PNG bytes.
-#include <pybind11/numpy.h>
+/// arrays (NumPy arrays when NumPy is importable, else memoryviews: the module needs no NumPy),
+/// running C++ work with the GIL released, pictures as PNG bytes.
 #include <pybind11/pybind11.h>
 
 #include <array>
@@ -11,6 +11,8 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json_fwd.hpp>
 
@@ -34,15 +36,50 @@ using SceneHandle = std::shared_ptr<const Scene>;
 /// JSON as plain Python values (dict, list, str, float, int, bool, None).
 [[nodiscard]] py::object to_py(const nlohmann::json& j);
 
-/// A read-only NumPy view of `data` (no copy) with the given shape and byte strides; `owner` is kept
+/// Memory that `owner` keeps alive, described for Python's buffer protocol (the module's class
+/// regrasp._regrasp._Buffer): what memoryview() and numpy.asarray() read without a copy.
+struct BufferView final {
+  py::object owner;
+  const void* data = nullptr;
+  py::ssize_t itemsize = 0;
+  std::string format;                ///< struct-module format of one item, e.g. "d"
+  std::vector<py::ssize_t> shape;
+  std::vector<py::ssize_t> strides;  ///< bytes
+  bool readonly = true;
+};
+
+/// `view` as an array: a NumPy array (no copy; read-only iff view.readonly) when NumPy can be
+/// imported, else a memoryview with the same shape, strides and format (indexing m[i, j], len(),
+/// .shape and .tolist() work on it).
+[[nodiscard]] py::object as_array(BufferView view);
+
+/// A read-only view of `data` (no copy) with the given shape and byte strides; `owner` is kept
 /// alive as long as the array (and views of it) live.
 template <class T, size_t N>
-[[nodiscard]] py::array readonly_view(const T* data, const std::array<py::ssize_t, N>& shape,
-                                      const std::array<py::ssize_t, N>& strides, py::handle owner) {
-  py::array a(py::dtype::of<T>(), shape, strides, data, owner);
-  a.attr("setflags")(py::arg("write") = false);
-  return a;
+[[nodiscard]] py::object readonly_view(const T* data, const std::array<py::ssize_t, N>& shape,
+                                       const std::array<py::ssize_t, N>& strides, py::handle owner) {
+  return as_array({py::reinterpret_borrow<py::object>(owner), data, static_cast<py::ssize_t>(sizeof(T)),
+                   py::format_descriptor<T>::format(), {shape.begin(), shape.end()},
+                   {strides.begin(), strides.end()}, true});
 }
+
+/// A writable C-ordered array of `shape` that owns `values` (their count is the product of shape).
+template <class T, size_t N>
+[[nodiscard]] py::object owned_array(std::vector<T> values, const std::array<py::ssize_t, N>& shape) {
+  auto* heap = new std::vector<T>(std::move(values));
+  py::capsule owner(heap, [](void* p) { delete static_cast<std::vector<T>*>(p); });
+  std::vector<py::ssize_t> strides(N);
+  py::ssize_t stride = sizeof(T);
+  for (size_t i = N; i-- > 0;) {
+    strides[i] = stride;
+    stride *= shape[i];
+  }
+  return as_array({std::move(owner), heap->data(), static_cast<py::ssize_t>(sizeof(T)),
+                   py::format_descriptor<T>::format(), {shape.begin(), shape.end()}, std::move(strides), false});
+}
+
+/// Registers regrasp._regrasp._Buffer (BufferView) and `has_numpy()`.
+void bind_arrays(py::module_& m);
 
 /// Runs `work` on a worker thread while the calling thread waits with the GIL released, so that
 /// other Python threads run meanwhile. With `solver_lock`, work holds the process-wide solver mutex

@@ -9,6 +9,7 @@ PYBIND11_MODULE(_regrasp, m) {
   // The same messages as the `regrasp` command prints after "error: " (exit code 2) or "time limit: " (1).
   py::register_exception<regrasp::InputError>(m, "InputError", PyExc_ValueError);
   py::register_exception<regrasp::TimeLimitReached>(m, "TimeLimitReached", PyExc_RuntimeError);
+  bind_arrays(m);
   bind_scene(m);
   bind_map(m);
   bind_plan(m);

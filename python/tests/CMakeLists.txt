@@ -2,9 +2,10 @@
 # the `regrasp` command of this build.
 set(_env PYTHONPATH=${PROJECT_BINARY_DIR}/python REGRASP_BIN=$<TARGET_FILE:regrasp> PYTHONDONTWRITEBYTECODE=1
     ${REGRASP_TEST_GRASP_CACHE})
-foreach(name scene map plan threads readme)
+# Skipped (exit 77, with the reason) where that interpreter has no pytest (run_pytest.py).
+foreach(name scene map plan threads readme arrays)
   add_test(NAME python_${name}
-           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)
-  set_tests_properties(python_${name} PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 300
+           COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_pytest.py ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)
+  set_tests_properties(python_${name} PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 300 SKIP_RETURN_CODE 77
                        WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()

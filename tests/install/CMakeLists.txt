@@ -1,7 +1,9 @@
 # The installed tree (issue 14): install into a temporary prefix (fixture), then
 #  - install_headers: compile every installed header from there (find_package(regrasp));
 #  - example_cpp: configure, build and run examples/cpp against it (exit 0 iff the plan validated);
-#  - install_python: import the installed Python package and plan + replay with it.
+#  - install_python: import the installed Python package and plan + replay with it;
+#  - install_pip_venv: `pip install .` into a fresh venv (the extension built against the installed tree),
+#    then the Python quickstart there.
 set(prefix ${PROJECT_BINARY_DIR}/test-install)
 add_test(NAME install_tree
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DPREFIX=${prefix}
@@ -29,5 +31,10 @@ if(REGRASP_PYTHON)
            COMMAND ${Python_EXECUTABLE} -I ${CMAKE_CURRENT_SOURCE_DIR}/installed_python.py ${prefix}
                    ${prefix}/${REGRASP_PYTHON_INSTALL_DIR})
   set_tests_properties(install_python PROPERTIES FIXTURES_REQUIRED regrasp_installed TIMEOUT 120
+                       ENVIRONMENT "${REGRASP_TEST_GRASP_CACHE}")
+  add_test(NAME install_pip_venv
+           COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/pip_venv.py ${PROJECT_SOURCE_DIR} ${prefix}
+                   ${PROJECT_BINARY_DIR}/test-pip-venv)
+  set_tests_properties(install_pip_venv PROPERTIES FIXTURES_REQUIRED regrasp_installed TIMEOUT 1200
                        ENVIRONMENT "${REGRASP_TEST_GRASP_CACHE}")
 endif()

@@ -1,0 +1,341 @@
+#!/usr/bin/env python3
+"""Browser tests of the viewer page (`regrasp view`, `regrasp plan --view`) in headless Chromium.
+
+    view_browser.py --regrasp BIN --source SRC --pages DIR make|load|slider|layers|failures|bench
+
+`make` writes the pages into DIR (a CTest fixture); the others open them in Debian's chromium through
+chromedriver (python3-selenium) and check what a user sees: the page's own state and the pixels of a
+screenshot. Exit 77 (CTest SKIP_RETURN_CODE) with a message when chromium, chromedriver or selenium
+is missing; never a silent pass.
+"""
+import argparse
+import json
+import os
+import shutil
+import struct
+import subprocess
+import sys
+import tempfile
+import zlib
+
+SKIP = 77
+AGENT_RGB = (0xF2, 0xC5, 0x00)  # view.js AGENT
+WALL_RGB = (0x7A, 0x4A, 0x22)   # view.js WALL
+
+
+def fail(message):
+    print("FAIL: " + message)
+    sys.exit(1)
+
+
+def check(condition, message):
+    if not condition:
+        fail(message)
+    print("ok: " + message)
+
+
+# ---- pages ----------------------------------------------------------------------------------------
+def run(cmd, ok_codes=(0,)):
+    print("$ " + " ".join(cmd), flush=True)
+    p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+    print(p.stdout[-3000:])
+    if p.returncode not in ok_codes:
+        fail("%s exited %d" % (cmd[1], p.returncode))
+
+
+def make_pages(a):
+    os.makedirs(a.pages, exist_ok=True)
+    scenes = os.path.join(a.source, "scenes")
+    # A multi-object plan: the block is carried out of the corridor, then the target through it.
+    run([a.regrasp, "plan", os.path.join(scenes, "test", "blocked_corridor.yaml"), "--seed", "1", "--time-limit", "120",
+         "-o", os.path.join(a.pages, "multi.json"), "--view", os.path.join(a.pages, "multi.html")])
+    # A failed run: RND on Maze3 with a budget of 40 NLP solves (deterministic, no wall-time dependence):
+    # a timeout after failures of three causes.
+    run([a.regrasp, "plan", os.path.join(scenes, "maze3.yaml"), "--method", "rnd", "--seed", "1", "--max-nlp-solves", "40",
+         "-o", os.path.join(a.pages, "failed.json"), "--view", os.path.join(a.pages, "failed.html")], ok_codes=(1,))
+    run([a.regrasp, "view", os.path.join(a.pages, "multi.json"), "-o", os.path.join(a.pages, "multi_from_json.html")])
+    run([a.regrasp, "view", os.path.join(scenes, "tunnel.yaml"), "-o", os.path.join(a.pages, "scene.html")])
+    bench = os.path.join(a.source, "experiments", "bench", "results-puzzles-2026-12-24")
+    run([a.regrasp, "view", bench, "-o", os.path.join(a.pages, "bench.html")])
+
+
+# ---- the browser ----------------------------------------------------------------------------------
+def browser():
+    chromium = shutil.which("chromium")
+    driver_bin = shutil.which("chromedriver") or ("/usr/bin/chromedriver" if os.path.exists("/usr/bin/chromedriver") else None)
+    try:
+        from selenium import webdriver
+        from selenium.webdriver.chrome.service import Service
+    except ImportError:
+        print("SKIP: python3-selenium is not installed (scripts/deps.sh installs chromium chromium-driver python3-selenium)")
+        sys.exit(SKIP)
+    if not chromium or not driver_bin:
+        print("SKIP: %s not found (scripts/deps.sh installs chromium chromium-driver python3-selenium)"
+              % ("chromium" if not chromium else "chromedriver"))
+        sys.exit(SKIP)
+    options = webdriver.ChromeOptions()
+    options.binary_location = chromium
+    profile = tempfile.mkdtemp(prefix="regrasp-chromium-")
+    for flag in ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
+                 "--disable-background-networking", "--disable-component-update", "--disable-sync",
+                 "--disable-dev-shm-usage", "--user-data-dir=" + profile, "--window-size=1280,1400",
+                 "--force-device-scale-factor=1", "--hide-scrollbars"):
+        options.add_argument(flag)
+    options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
+    driver = webdriver.Chrome(service=Service(driver_bin), options=options)
+    driver.set_page_load_timeout(60)
+    driver.regrasp_profile = profile
+    return driver
+
+
+def close(driver):
+    driver.quit()
+    shutil.rmtree(driver.regrasp_profile, ignore_errors=True)
+
+
+def open_page(driver, path):
+    driver.get("file://" + os.path.abspath(path))
+    ready = False
+    for _ in range(300):  # the page inflates its packed arrays asynchronously
+        ready = driver.execute_script("return !!(window.regraspView && window.regraspView.ready === true)")
+        if ready or console_errors_peek(driver):
+            break
+        driver.execute_script("return new Promise(r => setTimeout(r, 100))")
+    check(ready, os.path.basename(path) + ": the page's script ran to the end (regraspView.ready; console: %s)"
+          % ("" if ready else console_errors(driver)))
+
+
+def console_errors_peek(driver):
+    """Whether the viewer's script has stopped on an error (view.js sets window.regraspViewError)."""
+    return driver.execute_script("return !!window.regraspViewError")
+
+
+def console_errors(driver):
+    return [e for e in driver.get_log("browser") if e.get("level") == "SEVERE"]
+
+
+def png_pixels(data, last_row=None):
+    """Width, height and a pixel(x, y) -> (r, g, b) of an 8-bit RGB or RGBA PNG (as Chromium writes), rows
+    decoded up to last_row (all by default)."""
+    assert data[:8] == b"\x89PNG\r\n\x1a\n", "not a PNG"
+    pos, idat, width = 8, b"", 0
+    while pos < len(data):
+        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        if kind == b"IHDR":
+            width, height, depth, colour, _, _, interlace = struct.unpack(">IIBBBBB", body)
+            assert depth == 8 and colour in (2, 6) and interlace == 0, "unsupported PNG"
+            bpp = 3 if colour == 2 else 4
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + length
+    raw, stride = zlib.decompress(idat), width * bpp
+    rows, prev, i = [], bytearray(stride), 0
+    for _ in range(height if last_row is None else min(height, last_row + 1)):
+        f, line = raw[i], bytearray(raw[i + 1:i + 1 + stride])
+        i += 1 + stride
+        for x in range(stride):
+            a = line[x - bpp] if x >= bpp else 0
+            b, c = prev[x], (prev[x - bpp] if x >= bpp else 0)
+            if f == 1:
+                line[x] = (line[x] + a) & 255
+            elif f == 2:
+                line[x] = (line[x] + b) & 255
+            elif f == 3:
+                line[x] = (line[x] + (a + b) // 2) & 255
+            elif f == 4:
+                p = a + b - c
+                pa, pb, pc = abs(p - a), abs(p - b), abs(p - c)
+                line[x] = (line[x] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append(line)
+        prev = line
+    return width, height, lambda x, y: tuple(rows[y][x * bpp:x * bpp + 3])
+
+
+def pixel_at(driver, px):
+    x, y = int(round(px[0])), int(round(px[1]))
+    _, _, pixel = png_pixels(driver.get_screenshot_as_png(), y)
+    return pixel(x, y)
+
+
+def near(rgb, want, tol=40):
+    return all(abs(int(p) - int(q)) <= tol for p, q in zip(rgb, want))
+
+
+# ---- an independent reading of PLAN.json ------------------------------------------------------------
+def planned_agent(plan, t):
+    w = [p for ph in plan["phases"] for p in ph["path"]]
+    if t <= w[0][0]:
+        return w[0][1:3]
+    for a, b in zip(w, w[1:]):
+        if a[0] <= t <= b[0]:
+            f = (t - a[0]) / (b[0] - a[0])
+            return [a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2])]
+    return w[-1][1:3]
+
+
+# ---- the checks -----------------------------------------------------------------------------------
+def check_load(a, driver):
+    for name in ("multi.html", "failed.html", "multi_from_json.html", "scene.html", "bench.html"):
+        path = os.path.join(a.pages, name)
+        open_page(driver, path)
+        errors = console_errors(driver)
+        check(not errors, name + ": no console error (%s)" % errors)
+        loads = driver.execute_script("return performance.getEntriesByType('resource').map(e => e.name)")
+        check(loads == [], name + ": loads nothing from anywhere (%s)" % loads)
+        print("   %s: %d bytes" % (name, os.path.getsize(path)))
+
+
+def check_slider(a, driver):
+    plan = json.load(open(os.path.join(a.pages, "multi.json")))
+    open_page(driver, os.path.join(a.pages, "multi.html"))
+    st0 = driver.execute_script("return regraspView.state()")
+    t0, t1 = driver.execute_script("return [regraspView.t0, regraspView.t1]")
+    # A time in the first transfer phase (the block carried): the held object and the grasp show.
+    transfer = next(ph for ph in plan["phases"] if ph["kind"] == "transfer")
+    t = 0.5 * (transfer["path"][0][0] + transfer["path"][-1][0])
+    slider = driver.find_element("id", "slider")
+    value = round(1000 * (t - t0) / (t1 - t0))
+    t = t0 + (t1 - t0) * value / 1000  # the slider's own step
+    # Move the slider as a user does: focus it, then the keyboard (Home, then Right value times).
+    from selenium.webdriver.common.keys import Keys
+    slider.click()
+    slider.send_keys(Keys.HOME)
+    driver.execute_script("arguments[0].value = arguments[1]; arguments[0].dispatchEvent(new Event('input'))",
+                          slider, value - 1)
+    slider.send_keys(Keys.ARROW_RIGHT)
+    st = driver.execute_script("return regraspView.state()")
+    check(abs(st["t"] - t) < 1e-9, "slider at %d/1000 sets t = %.4f s (page %.4f)" % (value, t, st["t"]))
+    want = planned_agent(plan, t)
+    got = st["plan"]["agent"]
+    check(max(abs(got[0] - want[0]), abs(got[1] - want[1])) < 1e-9,
+          "page's agent %s is the planned position %s at t" % (got, want))
+    check(st["plan"]["held"] == transfer["object"], "the object carried then is %s" % transfer["object"])
+    check(st["replay"] is not None and abs(st["replay"]["plan_t"] - t) < 0.2,
+          "the replay beside it is at plan time %.3f" % (st["replay"] or {}).get("plan_t", -1))
+    px = driver.execute_script("return regraspView.toPixel(arguments[0], arguments[1])", *want)
+    check(near(pixel_at(driver, px), AGENT_RGB), "screenshot: the agent's colour at its planned position %s" % px)
+    start = st0["plan"]["agent"]
+    if (start[0] - want[0]) ** 2 + (start[1] - want[1]) ** 2 > (2.2 * 0.15) ** 2:
+        px0 = driver.execute_script("return regraspView.toPixel(arguments[0], arguments[1])", *start)
+        check(not near(pixel_at(driver, px0), AGENT_RGB), "screenshot: no agent left at the start %s" % px0)
+    # Play and pause: time advances, then stays.
+    driver.find_element("id", "play").click()
+    driver.execute_script("return new Promise(r => setTimeout(r, 400))")
+    driver.find_element("id", "play").click()
+    tp = driver.execute_script("return regraspView.time")
+    check(tp > t, "play advances the time (%.3f -> %.3f s)" % (t, tp))
+    driver.execute_script("return new Promise(r => setTimeout(r, 300))")
+    check(driver.execute_script("return regraspView.time") == tp, "pause stops it")
+    driver.find_element("id", "step-forward").click()
+    check(driver.execute_script("return regraspView.time") > tp, "step forward")
+
+
+def check_layers(a, driver):
+    open_page(driver, os.path.join(a.pages, "multi.html"))
+    scene = driver.execute_script("return regraspView.data.scene")
+    wall = scene["obstacles"][0]["shape"]["polygons"][0]
+    cx = sum(p[0] for p in wall) / len(wall)
+    cy = sum(p[1] for p in wall) / len(wall)
+    px = driver.execute_script("return regraspView.toPixel(arguments[0], arguments[1])", cx, cy)
+    check(near(pixel_at(driver, px), WALL_RGB), "screenshot: a wall at %s" % px)
+    driver.find_element("id", "layer-walls").click()
+    check(driver.execute_script("return regraspView.layers.walls") is False, "the walls layer is off")
+    check(not near(pixel_at(driver, px), WALL_RGB), "screenshot: no wall there with the layer off")
+    driver.find_element("id", "layer-walls").click()
+    check(near(pixel_at(driver, px), WALL_RGB), "screenshot: the wall is back")
+    # The map's areas: a free cell of an area is coloured with the layer on, white without.
+    m = driver.execute_script("const m = regraspView.data.map; return {nx: m.nx, ny: m.ny, origin: m.origin, "
+                              "voxel: m.voxel, grasps: m.grasps, cell_area: Array.from(m.cell_area)}")
+    check(len(m["cell_area"]) == m["nx"] * m["ny"], "the page inflated the map's %d cells" % (m["nx"] * m["ny"]))
+    cell = next(i for i, v in enumerate(m["cell_area"]) if v >= 0 and i % m["nx"] > 2)
+    x = m["origin"][0] + m["voxel"] * (cell % m["nx"] + 0.5)
+    y = m["origin"][1] + m["voxel"] * (cell // m["nx"] + 0.5)
+    driver.execute_script("regraspView.setLayer('path', false); regraspView.setLayer('movables', false);"
+                          "regraspView.setTime(regraspView.t1)")
+    pxa = driver.execute_script("return regraspView.toPixel(arguments[0], arguments[1])", x, y)
+    on = pixel_at(driver, pxa)
+    driver.find_element("id", "layer-areas").click()
+    off = pixel_at(driver, pxa)
+    check(on != (255, 255, 255) and near(off, (255, 255, 255), 3),
+          "screenshot: map area colour %s with the layer on, white %s with it off" % (on, off))
+    # phi of one grasp: choosing grasp k (the one of highest phi in that cell) colours the cell by phi,
+    # a saturated colour of the heat scale (phi = 0 would be grey).
+    phi = driver.execute_script("const m = regraspView.data.map;"
+                                "return Array.from(m.phi.subarray(arguments[0] * m.grasps, (arguments[0] + 1) * m.grasps))",
+                                cell)
+    phi = [0] * (cell * m["grasps"]) + phi
+    k = max(range(m["grasps"]), key=lambda g: phi[cell * m["grasps"] + g])
+    check(phi[cell * m["grasps"] + k] > 128, "grasp %d has phi %.2f in that cell" % (k, phi[cell * m["grasps"] + k] / 255))
+    driver.find_element("id", "layer-phi").click()
+    from selenium.webdriver.support.ui import Select
+    Select(driver.find_element("id", "grasp-select")).select_by_value(str(k))
+    check(driver.execute_script("return regraspView.grasp") == k, "grasp %d chosen for phi" % k)
+    rgb = pixel_at(driver, pxa)
+    check(max(rgb) - min(rgb) > 60, "screenshot: phi of grasp %d drawn in the heat colours (%s)" % (k, rgb))
+    driver.find_element("id", "layer-phi").click()
+    check(near(pixel_at(driver, pxa), (255, 255, 255), 3), "screenshot: white again with the phi layer off")
+
+
+def check_failures(a, driver):
+    plan = json.load(open(os.path.join(a.pages, "failed.json")))
+    check(not plan["solved"] and plan.get("failures"), "the run failed (%s) with failures %s"
+          % (plan["status"], plan.get("failures")))
+    open_page(driver, os.path.join(a.pages, "failed.html"))
+    labels = driver.execute_script(
+        "return Array.from(document.querySelectorAll('#cause-filter label.cause'))"
+        ".map(l => [l.dataset.cause, Number(l.dataset.count), l.offsetParent !== null])")
+    shown = {c: n for c, n, visible in labels if visible}
+    want = {c: n for c, n in plan["failures"].items()}
+    check(all(shown.get(c) == n for c, n in want.items()),
+          "the page lists every cause of PLAN.json with its count: page %s, PLAN.json %s" % (shown, want))
+    text = driver.find_element("id", "failure-counts").text
+    check(all(c in text for c in want), "the failure counts are printed: " + text)
+    rows = driver.execute_script("return regraspView.visibleAttempts().length")
+    total = driver.execute_script("return regraspView.data.attempts.length")
+    check(rows == total and total >= sum(want.values()), "the table lists all %d attempts" % total)
+    cause = max(want, key=want.get)
+    for c, _, _ in labels:  # filter: only `cause`, by clicking the other boxes off
+        if c != cause:
+            driver.find_element("id", "cause-" + c).click()
+    visible = driver.execute_script(
+        "return Array.from(document.querySelectorAll('#attempts-table tbody tr')).map(r => r.dataset.cause)")
+    check(visible and set(visible) == {cause} and len(visible) == shown[cause],
+          "filtered by %s: %d rows, all of that cause" % (cause, len(visible)))
+
+
+def check_bench(a, driver):
+    open_page(driver, os.path.join(a.pages, "bench.html"))
+    column = lambda: driver.execute_script(
+        "const i = Array.from(document.querySelectorAll('#bench-table thead th')).findIndex(t => t.dataset.column === 'time_s');"
+        "return Array.from(document.querySelectorAll('#bench-table tbody tr')).map(r => Number(r.children[i].textContent))")
+    header = driver.find_element("css selector", "#bench-table th[data-column='time_s']")
+    header.click()
+    up = column()
+    check(len(up) > 10 and up == sorted(up), "sorted by time_s ascending (%d rows)" % len(up))
+    header.click()
+    down = column()
+    check(down == sorted(up, reverse=True), "a second click sorts descending")
+    dots = driver.execute_script("return document.querySelectorAll('#bench-plot circle').length")
+    check(dots > 10, "the time-vs-regrasps plot has %d points" % dots)
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--regrasp", required=True)
+    p.add_argument("--source", required=True)
+    p.add_argument("--pages", required=True)
+    p.add_argument("what", choices=["make", "load", "slider", "layers", "failures", "bench"])
+    a = p.parse_args()
+    if a.what == "make":
+        make_pages(a)
+        return
+    driver = browser()
+    try:
+        globals()["check_" + a.what](a, driver)
+    finally:
+        close(driver)
+
+
+if __name__ == "__main__":
+    main()
