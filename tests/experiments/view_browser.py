@@ -55,6 +55,8 @@ def make_pages(a):
          "-o", os.path.join(a.pages, "failed.json"), "--view", os.path.join(a.pages, "failed.html")], ok_codes=(1,))
     run([a.regrasp, "view", os.path.join(a.pages, "multi.json"), "-o", os.path.join(a.pages, "multi_from_json.html")])
     run([a.regrasp, "view", os.path.join(scenes, "tunnel.yaml"), "-o", os.path.join(a.pages, "scene.html")])
+    run([a.regrasp, "map", os.path.join(scenes, "maze1.yaml"), "--json", os.path.join(a.pages, "map.json")])
+    run([a.regrasp, "view", os.path.join(a.pages, "map.json"), "-o", os.path.join(a.pages, "map.html")])
     bench = os.path.join(a.source, "experiments", "bench", "results-puzzles-2026-12-24")
     run([a.regrasp, "view", bench, "-o", os.path.join(a.pages, "bench.html")])
 
@@ -176,7 +178,7 @@ def planned_agent(plan, t):
 
 # ---- the checks -----------------------------------------------------------------------------------
 def check_load(a, driver):
-    for name in ("multi.html", "failed.html", "multi_from_json.html", "scene.html", "bench.html"):
+    for name in ("multi.html", "failed.html", "multi_from_json.html", "scene.html", "map.html", "bench.html"):
         path = os.path.join(a.pages, name)
         open_page(driver, path)
         errors = console_errors(driver)
@@ -184,6 +186,12 @@ def check_load(a, driver):
         loads = driver.execute_script("return performance.getEntriesByType('resource').map(e => e.name)")
         check(loads == [], name + ": loads nothing from anywhere (%s)" % loads)
         print("   %s: %d bytes" % (name, os.path.getsize(path)))
+    # The page of MAP.json rebuilt the map the file describes.
+    m = json.load(open(os.path.join(a.pages, "map.json")))
+    open_page(driver, os.path.join(a.pages, "map.html"))
+    page = driver.execute_script("const m = regraspView.data.map; return [m.areas, m.voxel, m.min_regrasps, m.grasps]")
+    check(page == [m["areas"], m["voxel"], m["min_regrasps"], m["grasps"]],
+          "map.html: areas, voxel, min_regrasps, grasps %s as MAP.json says" % page)
 
 
 def check_slider(a, driver):
@@ -221,8 +229,12 @@ def check_slider(a, driver):
         check(not near(pixel_at(driver, px0), AGENT_RGB), "screenshot: no agent left at the start %s" % px0)
     # Play and pause: time advances, then stays.
     driver.find_element("id", "play").click()
-    driver.execute_script("return new Promise(r => setTimeout(r, 400))")
+    for _ in range(100):  # animation frames come later on a loaded machine: wait up to 10 s
+        driver.execute_script("return new Promise(r => setTimeout(r, 100))")
+        if driver.execute_script("return regraspView.time") > t + 0.05:
+            break
     driver.find_element("id", "play").click()
+    check(driver.execute_script("return regraspView.playing") is False, "the play button pauses again")
     tp = driver.execute_script("return regraspView.time")
     check(tp > t, "play advances the time (%.3f -> %.3f s)" % (t, tp))
     driver.execute_script("return new Promise(r => setTimeout(r, 300))")
