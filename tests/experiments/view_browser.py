@@ -287,6 +287,28 @@ def check_layers(a, driver):
     check(max(rgb) - min(rgb) > 60, "screenshot: phi of grasp %d drawn in the heat colours (%s)" % (k, rgb))
     driver.find_element("id", "layer-phi").click()
     check(near(pixel_at(driver, pxa), (255, 255, 255), 3), "screenshot: white again with the phi layer off")
+    # Zoom: the wheel over a wall corner magnifies about the pointer (the point under it stays), a double
+    # click shows the whole scene again.
+    corner = wall[0]
+    at = driver.execute_script("return regraspView.toPixel(arguments[0], arguments[1])", *corner)
+    far = driver.execute_script("return regraspView.toPixel(arguments[0], arguments[1])", cx, cy)
+    driver.execute_script("document.getElementById('plan-canvas').dispatchEvent(new WheelEvent('wheel', "
+                          "{clientX: arguments[0], clientY: arguments[1], deltaY: -500, bubbles: true, cancelable: true}))",
+                          *at)
+    z = driver.execute_script("return regraspView.zoom.z")
+    after = driver.execute_script("return regraspView.toPixel(arguments[0], arguments[1])", *corner)
+    far2 = driver.execute_script("return regraspView.toPixel(arguments[0], arguments[1])", cx, cy)
+    check(abs(z - 2.718) < 0.01 and abs(after[0] - at[0]) < 1e-6 and abs(after[1] - at[1]) < 1e-6,
+          "the wheel zooms x%.2f about the pointer (corner stays at %s)" % (z, after))
+    d0, d1 = (far[0] - at[0], far[1] - at[1]), (far2[0] - at[0], far2[1] - at[1])
+    check(abs(d1[0] - z * d0[0]) < 1e-6 and abs(d1[1] - z * d0[1]) < 1e-6, "distances from it grow x%.2f" % z)
+    px2 = driver.execute_script("return regraspView.toPixel(arguments[0], arguments[1])", cx, cy)
+    r = driver.execute_script("const r = document.getElementById('plan-canvas').getBoundingClientRect();"
+                              "return [r.left, r.top, r.right, r.bottom]")
+    if r[0] + 2 < px2[0] < r[2] - 2 and r[1] + 2 < px2[1] < r[3] - 2:
+        check(near(pixel_at(driver, px2), WALL_RGB), "screenshot: the wall's centre drawn where it is now %s" % px2)
+    driver.execute_script("document.getElementById('plan-canvas').dispatchEvent(new MouseEvent('dblclick', {bubbles: true}))")
+    check(driver.execute_script("return regraspView.zoom") == {"z": 1, "x": 0, "y": 0}, "a double click resets the zoom")
 
 
 def check_failures(a, driver):

@@ -48,7 +48,7 @@
   const attempts = data.attempts || [];
   const view = {
     data: data, time: 0, t0: 0, t1: 0, playing: false,
-    layers: {}, causes: null, grasp: -1, selected: -1,
+    layers: {}, causes: null, grasp: -1, selected: -1, zoom: { z: 1, x: 0, y: 0 },
   };
   window.regraspView = view;
 
@@ -115,8 +115,38 @@
     canvas.height = Math.round(Math.max(canvas.width / 3, Math.min(canvas.width, canvas.width * (b[3] - b[1]) / (b[2] - b[0]))));
     const s = Math.min((canvas.width - 2 * pad) / (b[2] - b[0]), (canvas.height - 2 * pad) / (b[3] - b[1]));
     const ox = (canvas.width - s * (b[2] - b[0])) / 2, oy = (canvas.height - s * (b[3] - b[1])) / 2;
-    return { canvas: canvas, ctx: canvas.getContext('2d'), s: s,
-             px: (x, y) => [ox + s * (x - b[0]), canvas.height - oy - s * (y - b[1])] };
+    const cx = canvas.width / 2, cy = canvas.height / 2, z = view.zoom;  // zoom and pan shared by both views
+    return { canvas: canvas, ctx: canvas.getContext('2d'),
+             get s() { return s * z.z; },
+             px: (x, y) => [cx + (ox + s * (x - b[0]) - cx) * z.z + z.x,
+                            cy + (canvas.height - oy - s * (y - b[1]) - cy) * z.z + z.y] };
+  }
+  // Zoom with the mouse wheel about the pointer, pan by dragging, double-click for the whole scene.
+  function zoomable(canvas) {
+    const z = view.zoom, at = (e) => {
+      const r = canvas.getBoundingClientRect();
+      return [(e.clientX - r.left) * canvas.width / r.width, (e.clientY - r.top) * canvas.height / r.height];
+    };
+    canvas.addEventListener('wheel', (e) => {
+      e.preventDefault();
+      const [mx, my] = at(e), f = Math.exp(-e.deltaY / 500), nz = Math.max(1, Math.min(64, z.z * f));
+      const cx = canvas.width / 2, cy = canvas.height / 2;
+      z.x = mx - cx - (mx - cx - z.x) * nz / z.z;
+      z.y = my - cy - (my - cy - z.y) * nz / z.z;
+      z.z = nz;
+      if (nz === 1) { z.x = 0; z.y = 0; }
+      draw();
+    }, { passive: false });
+    let drag = null;
+    canvas.addEventListener('mousedown', (e) => { drag = at(e); });
+    window.addEventListener('mouseup', () => { drag = null; });
+    canvas.addEventListener('mousemove', (e) => {
+      if (!drag || z.z === 1) return;
+      const p = at(e);
+      z.x += p[0] - drag[0]; z.y += p[1] - drag[1]; drag = p;
+      draw();
+    });
+    canvas.addEventListener('dblclick', () => { z.z = 1; z.x = 0; z.y = 0; draw(); });
   }
   function pathOf(v, pts, close) {
     const c = v.ctx;
@@ -241,6 +271,7 @@
     }
   }
   const planView = scene ? makeView($('plan-canvas')) : null, replayView = scene ? makeView($('replay-canvas')) : null;
+  if (scene) { zoomable(planView.canvas); zoomable(replayView.canvas); }
   function graspLabel(st) {
     if (!st.held) return '';
     return st.grasp_index >= 0 ? 'grasp ' + st.grasp_index : 'grasp (' + fmt(st.grasp[0], 2) + ', ' + fmt(st.grasp[1], 2) + ')';
