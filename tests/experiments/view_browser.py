@@ -298,10 +298,12 @@ def check_layers(a, driver):
     z = driver.execute_script("return regraspView.zoom.z")
     after = driver.execute_script("return regraspView.toPixel(arguments[0], arguments[1])", *corner)
     far2 = driver.execute_script("return regraspView.toPixel(arguments[0], arguments[1])", cx, cy)
-    check(abs(z - 2.718) < 0.01 and abs(after[0] - at[0]) < 1e-6 and abs(after[1] - at[1]) < 1e-6,
-          "the wheel zooms x%.2f about the pointer (corner stays at %s)" % (z, after))
+    # (a MouseEvent's clientX, clientY are whole pixels: the point under the pointer is within half a pixel)
+    check(abs(z - 2.718) < 0.01 and abs(after[0] - at[0]) <= 0.5 * z and abs(after[1] - at[1]) <= 0.5 * z,
+          "the wheel zooms x%.2f about the pointer (corner at %s, then %s)" % (z, at, after))
     d0, d1 = (far[0] - at[0], far[1] - at[1]), (far2[0] - at[0], far2[1] - at[1])
-    check(abs(d1[0] - z * d0[0]) < 1e-6 and abs(d1[1] - z * d0[1]) < 1e-6, "distances from it grow x%.2f" % z)
+    check(abs(d1[0] - z * d0[0]) <= 0.5 * z and abs(d1[1] - z * d0[1]) <= 0.5 * z and abs(d0[0]) + abs(d0[1]) > 20,
+          "distances from it grow x%.2f" % z)
     px2 = driver.execute_script("return regraspView.toPixel(arguments[0], arguments[1])", cx, cy)
     r = driver.execute_script("const r = document.getElementById('plan-canvas').getBoundingClientRect();"
                               "return [r.left, r.top, r.right, r.bottom]")

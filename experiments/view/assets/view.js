@@ -123,9 +123,10 @@
   }
   // Zoom with the mouse wheel about the pointer, pan by dragging, double-click for the whole scene.
   function zoomable(canvas) {
-    const z = view.zoom, at = (e) => {
+    const z = view.zoom, at = (e) => {  // canvas pixel under the pointer (inside the border)
       const r = canvas.getBoundingClientRect();
-      return [(e.clientX - r.left) * canvas.width / r.width, (e.clientY - r.top) * canvas.height / r.height];
+      return [(e.clientX - r.left - canvas.clientLeft) * canvas.width / canvas.clientWidth,
+              (e.clientY - r.top - canvas.clientTop) * canvas.height / canvas.clientHeight];
     };
     canvas.addEventListener('wheel', (e) => {
       e.preventDefault();
@@ -318,8 +319,8 @@
       (ph.kind === 'transfer' ? ' of ' + (ph.object || scene.movables[0].name) + ', ' + graspLabel(st) : '') : '';
   }
   view.toPixel = function (x, y) {  // viewport pixel (CSS px) of a world point on the plan canvas
-    const r = planView.canvas.getBoundingClientRect(), q = planView.px(x, y);
-    return [r.left + q[0] * r.width / planView.canvas.width, r.top + q[1] * r.height / planView.canvas.height];
+    const c = planView.canvas, r = c.getBoundingClientRect(), q = planView.px(x, y);
+    return [r.left + c.clientLeft + q[0] * c.clientWidth / c.width, r.top + c.clientTop + q[1] * c.clientHeight / c.height];
   };
 
   // ---- controls ----------------------------------------------------------------------------------
