@@ -335,8 +335,8 @@ TEST_CASE("a bad .g file exits 2 with one message naming the file, line and key"
   const Run r = run("info '" + g.string() + "'");
   CHECK(r.code == 2);
   CHECK(r.out.empty());
-  CHECK_THAT(r.err, Contains(g.string() + ":2: ego.joint: found the word 'transXYPhi', an unsupported joint; use "
-                                          "joint:transXY"));
+  CHECK_THAT(r.err, Contains(g.string() + ":2: ego.joint: joint:transXYPhi (an agent that turns) is not supported "
+                                          "yet; use joint:transXY"));
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
 }
 

@@ -213,7 +213,7 @@ TEST_CASE("a .g world without a role or with a bad one says what is missing", "[
   CHECK_THAT(error_of(two), Contains("t.g: obj: no movable is named 'obj' (the target) among 2 movables"));
   std::string rotating = world("");
   rotating.replace(rotating.find("transXY"), 7, "transXYPhi");
-  CHECK_THAT(error_of(rotating), Contains("t.g:4: ego.joint: found the word 'transXYPhi', an unsupported joint"));
+  CHECK_THAT(error_of(rotating), Contains("t.g:4: ego.joint: joint:transXYPhi (an agent that turns) is not supported yet"));
   CHECK_THAT(error_of(world("goal (floor){ shape:ssBox, size:[0.2 0.2 .1 .005] }\n")),
              Contains("a second frame of this name (the first is at"));
 }
