@@ -12,10 +12,13 @@ import argparse
 import json
 import os
 import shutil
+import socket
 import struct
 import subprocess
 import sys
 import tempfile
+import time
+import urllib.request
 import zlib
 
 SKIP = 77
@@ -67,7 +70,6 @@ def browser():
     driver_bin = shutil.which("chromedriver") or ("/usr/bin/chromedriver" if os.path.exists("/usr/bin/chromedriver") else None)
     try:
         from selenium import webdriver
-        from selenium.webdriver.chrome.service import Service
     except ImportError:
         print("SKIP: python3-selenium is not installed (scripts/deps.sh installs chromium chromium-driver python3-selenium)")
         sys.exit(SKIP)
@@ -75,24 +77,88 @@ def browser():
         print("SKIP: %s not found (scripts/deps.sh installs chromium chromium-driver python3-selenium)"
               % ("chromium" if not chromium else "chromedriver"))
         sys.exit(SKIP)
-    options = webdriver.ChromeOptions()
-    options.binary_location = chromium
+    # Chromium and chromedriver are started here and reached on 127.0.0.1 only. Selenium's Service and
+    # chromedriver's own launch of Chromium connect through the name "localhost", which does not
+    # resolve on a bare Debian (a debootstrap chroot has no /etc/hosts).
     profile = tempfile.mkdtemp(prefix="regrasp-chromium-")
-    for flag in ("--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-first-run",
-                 "--disable-background-networking", "--disable-component-update", "--disable-sync",
-                 "--disable-dev-shm-usage", "--user-data-dir=" + profile, "--window-size=1280,1400",
-                 "--force-device-scale-factor=1", "--hide-scrollbars"):
-        options.add_argument(flag)
+    logs = tempfile.mkdtemp(prefix="regrasp-browser-logs-")
+    procs = []
+
+    def give_up(message):
+        for p in procs:
+            p.kill()
+        tails = "".join("\n--- %s:\n%s" % (f, open(os.path.join(logs, f), errors="replace").read()[-2000:])
+                        for f in sorted(os.listdir(logs)))
+        fail(message + tails)
+
+    def start(name, cmd):
+        procs.append(subprocess.Popen(cmd, stdout=open(os.path.join(logs, name), "wb"), stderr=subprocess.STDOUT))
+        return procs[-1]
+
+    chrome = start("chromium.log", [chromium, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+                                    "--no-first-run", "--disable-background-networking", "--disable-component-update",
+                                    "--disable-sync", "--disable-dev-shm-usage", "--user-data-dir=" + profile,
+                                    "--window-size=1280,1400", "--force-device-scale-factor=1", "--hide-scrollbars",
+                                    "--remote-debugging-address=127.0.0.1", "--remote-debugging-port=0",
+                                    "about:blank"])
+    active_port = os.path.join(profile, "DevToolsActivePort")
+    for _ in range(600):  # Chromium writes the port it listens on into the profile
+        if chrome.poll() is not None or (os.path.exists(active_port) and open(active_port).read().strip()):
+            break
+        time.sleep(0.1)
+    if chrome.poll() is not None or not os.path.exists(active_port):
+        give_up("chromium did not start its DevTools server (exit %s)" % chrome.poll())
+    devtools_port = int(open(active_port).read().split()[0])
+
+    port = free_port()
+    server = start("chromedriver.log", [driver_bin, "--port=%d" % port])
+    url = "http://127.0.0.1:%d" % port
+    for _ in range(300):
+        if server.poll() is not None or reachable(url + "/status"):
+            break
+        time.sleep(0.1)
+    if server.poll() is not None or not reachable(url + "/status"):
+        give_up("chromedriver did not answer on " + url)
+    options = webdriver.ChromeOptions()
+    options.debugger_address = "127.0.0.1:%d" % devtools_port
     options.set_capability("goog:loggingPrefs", {"browser": "ALL"})
-    driver = webdriver.Chrome(service=Service(driver_bin), options=options)
+    try:
+        driver = webdriver.Remote(command_executor=url, options=options)
+    except Exception as e:  # selenium's errors carry chromedriver's message
+        give_up("chromedriver could not attach to chromium on 127.0.0.1:%d: %s" % (devtools_port, e))
     driver.set_page_load_timeout(60)
-    driver.regrasp_profile = profile
+    driver.regrasp_profile, driver.regrasp_logs, driver.regrasp_procs = profile, logs, procs
     return driver
 
 
+def free_port():
+    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def reachable(url):
+    try:
+        with urllib.request.build_opener(urllib.request.ProxyHandler({})).open(url, timeout=2) as r:
+            return r.status == 200
+    except (OSError, ValueError):
+        return False
+
+
 def close(driver):
+    try:  # Chromium was started here, so chromedriver's quit leaves it running: close it over CDP
+        driver.execute_cdp_cmd("Browser.close", {})
+    except Exception:
+        pass
     driver.quit()
+    for p in reversed(driver.regrasp_procs):
+        p.terminate()
+        try:
+            p.wait(timeout=10)
+        except subprocess.TimeoutExpired:
+            p.kill()
     shutil.rmtree(driver.regrasp_profile, ignore_errors=True)
+    shutil.rmtree(driver.regrasp_logs, ignore_errors=True)
 
 
 def open_page(driver, path):
