@@ -236,7 +236,7 @@ int run_plan(const PlanArgs& a) {
     view::ViewOptions vo;
     vo.replay = !a.no_replay && result.solved();
     vo.grasps.count = a.grasps;
-    view::write_page(view::plan_view(loaded, file, &result.stats.attempts, vo), a.view);
+    view::write_page(view::plan_view(loaded, file, vo), a.view);
   }
   print_report(a, scene, file, result, verdict);
   if (!result.solved()) return 1;

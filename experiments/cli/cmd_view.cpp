@@ -79,7 +79,7 @@ nlohmann::json plan_file_view(const ViewArgs& a, const view::ViewOptions& option
   const std::filesystem::path scene_path = a.scene.empty() ? plan_scene_path(pf, a.input) : std::filesystem::path(a.scene);
   const Scene loaded = load_scene(scene_path);
   check_plan_for_scene(pf, a.input, loaded, scene_path.string());
-  return view::plan_view(loaded, pf, nullptr, options);
+  return view::plan_view(loaded, pf, options);
 }
 
 int run_view(const ViewArgs& a) {

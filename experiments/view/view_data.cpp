@@ -142,7 +142,11 @@ json map_data(const RegraspPlans& plans) {
           {"path", std::move(path)}};
 }
 
-json plan_data(const PlanFile& file) { return to_json(file); }
+json plan_data(const PlanFile& file) {
+  json j = to_json(file);
+  j.erase("attempts");  // the page holds them once, beside the plan (views.h plan_view)
+  return j;
+}
 
 json replay_data(const std::vector<sim::FrameState>& frames, const sim::Verdict& verdict) {
   json rows = json::array();
@@ -175,15 +179,6 @@ json recorded_replay(const Scene& scene, const Plan& plan, int max_frames) {
   options.on_frame = [&frames](const sim::FrameState& f) { frames.push_back(f); };
   const sim::Verdict verdict = sim::replay(scene, plan, options);
   return replay_data(frames, verdict);
-}
-
-json attempts_data(const std::vector<RefinementAttempt>& attempts) {
-  json out = json::array();
-  for (const RefinementAttempt& a : attempts)
-    out.push_back({{"call", a.call}, {"object", a.object}, {"node", a.node}, {"from", xy(a.from)}, {"to", xy(a.to)},
-                   {"area", a.area}, {"grasp", a.grasp}, {"cause", to_string(a.cause)}, {"nlp_solves", a.nlp_solves},
-                   {"time_s", round_to(a.time_s, 1e-4)}});
-  return out;
 }
 
 json bench_data(const std::filesystem::path& dir) {

@@ -27,16 +27,12 @@ namespace regrasp::view {
 /// each area's signature (uint32 pairs, low word first) and goal flag (uint8).
 [[nodiscard]] nlohmann::json map_data(const RegraspPlans& plans);
 
-/// PLAN.json's fields (to_json(PlanFile)), as the page reads them.
+/// PLAN.json's fields (to_json(PlanFile)) but `attempts`, as the page reads them.
 [[nodiscard]] nlohmann::json plan_data(const PlanFile& file);
 
 /// The replay: every recorded frame as [plan_time, sim_time, phase, agent x, y, planned x, y, then x, y
 /// of each movable in scene_data's order], the tracking error per frame, and the verdict (sim::to_json).
 [[nodiscard]] nlohmann::json replay_data(const std::vector<sim::FrameState>& frames, const sim::Verdict& verdict);
-
-/// The refinement attempts (PlanStats::attempts), each {call, object, node, from, to, area, grasp,
-/// cause, nlp_solves, time_s}; cause "none" for a success.
-[[nodiscard]] nlohmann::json attempts_data(const std::vector<RefinementAttempt>& attempts);
 
 /// A bench folder (`regrasp bench --out DIR`): the rows of DIR/results.csv (numbers as numbers,
 /// true/false as booleans) and the text of every DIR/*.md. Throws InputError naming the file when

@@ -25,15 +25,14 @@ nlohmann::json scene_view(const Scene& loaded, const ViewOptions& options) {
   return j;
 }
 
-nlohmann::json plan_view(const Scene& loaded, const PlanFile& file, const std::vector<RefinementAttempt>* attempts,
-                         const ViewOptions& options) {
+nlohmann::json plan_view(const Scene& loaded, const PlanFile& file, const ViewOptions& options) {
   nlohmann::json j = {{"kind", "plan"},
                       {"title", "regrasp view: " + loaded.name + " (" + file.method + ", " + file.status + ")"},
                       {"scene", scene_data(loaded)},
                       {"plan", plan_data(file)}};
   if (options.map) j["map"] = map_of(loaded, options, file.seed);
   if (options.replay && !file.plan.phases.empty()) j["replay"] = recorded_replay(loaded, file.plan, options.max_frames);
-  if (attempts) j["attempts"] = attempts_data(*attempts);
+  if (!file.attempts.empty()) j["attempts"] = attempts_json(file.attempts);
   return j;
 }
 

@@ -27,10 +27,9 @@ struct ViewOptions final {
 [[nodiscard]] nlohmann::json scene_view(const Scene& loaded, const ViewOptions& options);
 
 /// {kind: "plan", title, scene, map?, plan, replay?, attempts?}: `file` planned in `loaded` (with its
-/// movables); `attempts` (may be null) are the search's refinement calls. The map uses the plan's
-/// seed; the replay runs only if the plan has phases.
-[[nodiscard]] nlohmann::json plan_view(const Scene& loaded, const PlanFile& file,
-                                       const std::vector<RefinementAttempt>* attempts, const ViewOptions& options);
+/// movables); `attempts` are the search's refinement calls (PlanFile::attempts; left out if it has
+/// none). The map uses the plan's seed; the replay runs only if the plan has phases.
+[[nodiscard]] nlohmann::json plan_view(const Scene& loaded, const PlanFile& file, const ViewOptions& options);
 
 /// {kind: "bench", title, bench} of a folder written by `regrasp bench --out DIR` (bench_data()).
 [[nodiscard]] nlohmann::json bench_view(const std::filesystem::path& dir);

@@ -61,6 +61,15 @@ Plan slowed(const Plan& plan, std::size_t phase, double factor) {
   return out;
 }
 
+json attempts_json(const std::vector<PlanAttempt>& attempts) {
+  json out = json::array();
+  for (const PlanAttempt& a : attempts)
+    out.push_back({{"call", a.call}, {"object", a.object}, {"node", a.node}, {"from", {a.from.x(), a.from.y()}},
+                   {"to", {a.to.x(), a.to.y()}}, {"area", a.area}, {"grasp", a.grasp}, {"cause", a.cause},
+                   {"nlp_solves", a.nlp_solves}, {"time_s", a.time_s}});
+  return out;
+}
+
 json to_json(const PlanFile& f) {
   json phases = json::array();
   for (const auto& ph : f.plan.phases) {
@@ -90,6 +99,7 @@ json to_json(const PlanFile& f) {
   if (!f.fixed_movables.empty()) j["fixed_movables"] = f.fixed_movables;
   if (!f.goals.empty()) j["goals"] = f.goals;
   if (f.regrasps_before_shortcut) j["regrasps_before_shortcut"] = *f.regrasps_before_shortcut;
+  if (!f.attempts.empty()) j["attempts"] = attempts_json(f.attempts);
   j["phases"] = std::move(phases);
   return j;
 }
@@ -130,6 +140,51 @@ int count(const json& j, const std::string& source, const std::string& key) {
   if (!j.is_number_integer() || j.get<long long>() < 0 || j.get<long long>() > limits::kMaxCount)
     fail(source, key, "found " + j.dump() + ", expected an integer in [0, " + std::to_string(limits::kMaxCount) + "]");
   return static_cast<int>(j.get<long long>());
+}
+
+/// An index: an integer in [-1, limits::kMaxCount] (-1: none).
+int index_or_none(const json& j, const std::string& source, const std::string& key) {
+  if (!j.is_number_integer() || j.get<long long>() < -1 || j.get<long long>() > limits::kMaxCount)
+    fail(source, key, "found " + j.dump() + ", expected an integer in [-1, " + std::to_string(limits::kMaxCount) + "]");
+  return static_cast<int>(j.get<long long>());
+}
+
+/// A string of at most limits::kMaxNameLength characters.
+std::string name_field(const json& j, const std::string& source, const std::string& key) {
+  if (!j.is_string() || j.get_ref<const std::string&>().size() > limits::kMaxNameLength)
+    fail(source, key, "expected a name (a string of at most " + std::to_string(limits::kMaxNameLength) + " characters)");
+  return j.get<std::string>();
+}
+
+/// PLAN.json's optional `attempts` list (attempts_json()).
+std::vector<PlanAttempt> parse_attempts(const json& list, const std::string& source) {
+  if (!list.is_array() || list.size() > static_cast<std::size_t>(limits::kMaxCount))
+    fail(source, "attempts", "expected a list of attempts (as `regrasp plan -o` writes it)");
+  std::vector<PlanAttempt> out;
+  out.reserve(list.size());
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const json& e = list[i];
+    const std::string where = "attempts[" + std::to_string(i) + "]";
+    if (!e.is_object()) fail(source, where, "expected an object {call, object, node, from, to, area, grasp, cause, ...}");
+    const auto point = [&](const char* k) {
+      const json& v = field(e, k, source, where);
+      if (!v.is_array() || v.size() != 2) fail(source, where + "." + k, "expected [x, y] (m)");
+      return Vec2{coordinate(v[0], source, where + "." + k + "[0]"), coordinate(v[1], source, where + "." + k + "[1]")};
+    };
+    PlanAttempt a;
+    a.call = name_field(field(e, "call", source, where), source, where + ".call");
+    a.object = name_field(field(e, "object", source, where), source, where + ".object");
+    a.node = index_or_none(field(e, "node", source, where), source, where + ".node");
+    a.from = point("from");
+    a.to = point("to");
+    a.area = index_or_none(field(e, "area", source, where), source, where + ".area");
+    a.grasp = index_or_none(field(e, "grasp", source, where), source, where + ".grasp");
+    a.cause = name_field(field(e, "cause", source, where), source, where + ".cause");
+    a.nlp_solves = count(field(e, "nlp_solves", source, where), source, where + ".nlp_solves");
+    a.time_s = number(field(e, "time_s", source, where), source, where + ".time_s", 0.0, limits::kMaxTime);
+    out.push_back(std::move(a));
+  }
+  return out;
 }
 
 /// The key path of the first number out of range (parse error 406) in JSON text: a SAX pass that
@@ -255,6 +310,7 @@ PlanFile plan_from_json(const json& j, const std::string& source) {
       f.goals.push_back(n.get<std::string>());
     }
   }
+  if (const auto it = j.find("attempts"); it != j.end()) f.attempts = parse_attempts(*it, source);
   const json& phases = field(j, "phases", source, "");
   if (!phases.is_array()) fail(source, "phases", "expected a list of phases");
   double first_t = std::numeric_limits<double>::quiet_NaN();

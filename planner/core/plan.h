@@ -71,6 +71,27 @@ using PlanValidator = std::function<PlanCheck(const Scene&, const Plan&)>;
 /// tracked more closely (sim/replay.h). Throws InputError for a phase out of range or factor < 1.
 [[nodiscard]] Plan slowed(const Plan& plan, std::size_t phase, double factor);
 
+/// One refinement call of the search as PLAN.json records it (optional extension `attempts`), so that
+/// `regrasp view PLAN.json` lists the attempts of a failed or slow run: the planner's RefinementAttempt
+/// (planners/planner.h) with its cause by name.
+struct PlanAttempt final {
+  std::string call;            ///< use_grasp | solve_lgp | validate
+  std::string object;          ///< the movable moved
+  int node = -1;               ///< search tree node the call started from
+  Vec2 from{0.0, 0.0};         ///< object centre where the call started (m)
+  Vec2 to{0.0, 0.0};           ///< place region centre (use_grasp), goal centre (solve_lgp) (m)
+  int area = -1;               ///< map area of the target state (RMP family), -1 otherwise
+  int grasp = -1;              ///< anchor index of the target state (RMP family), -1 otherwise
+  std::string cause = "none";  ///< FailureCause name (nlp/lgp.h); "none": the call succeeded
+  int nlp_solves = 0;          ///< Ipopt solves of the call
+  double time_s = 0.0;         ///< when the call ended, since the solve began (s)
+  friend bool operator==(const PlanAttempt&, const PlanAttempt&) = default;
+};
+
+/// PLAN.json's `attempts` list: one {call, object, node, from: [x, y], to: [x, y], area, grasp, cause,
+/// nlp_solves, time_s} per attempt, in order (the viewer reads the same list).
+[[nodiscard]] nlohmann::json attempts_json(const std::vector<PlanAttempt>& attempts);
+
 /// Everything in PLAN.json. Fields as in DESIGN.md section 3; extra fields are optional extensions.
 struct PlanFile final {
   std::string scene;                ///< scene path as given on the command line
@@ -97,6 +118,9 @@ struct PlanFile final {
   /// Optional extension: with several goals (Scene::goals), the objects that must end in theirs, in
   /// the scene's order; left out with one goal.
   std::vector<std::string> goals;
+  /// Optional extension: every refinement call of the search, in order (successes too); left out
+  /// when the planner made none (e.g. the object started in the goal).
+  std::vector<PlanAttempt> attempts;
   Plan plan;
 };
 

@@ -22,6 +22,9 @@ PlanFile plan_record(const PlanResult& result, const std::string& scene_path, co
   if (result.stats.regrasps_before_shortcut >= 0) file.regrasps_before_shortcut = result.stats.regrasps_before_shortcut;
   if (scene.goals.size() > 1)
     for (const Goal& g : scene.goals) file.goals.push_back(g.object);
+  for (const RefinementAttempt& a : result.stats.attempts)
+    file.attempts.push_back({a.call, a.object, a.node, a.from, a.to, a.area, a.grasp, to_string(a.cause), a.nlp_solves,
+                             a.time_s});
   file.plan = result.plan;
   file.plan.with_yaw = scene.agent.yaw.has_value();  // the yaw joint held at 0: every waypoint's yaw is 0
   for (auto& ph : file.plan.phases)  // single-object planners carry the target

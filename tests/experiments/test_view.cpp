@@ -13,9 +13,12 @@
 #include "collision/esdf.h"
 #include "core/error.h"
 #include "core/scene.h"
+#include "core/plan.h"
+#include "planners/plan_record.h"
 #include "planners/planner.h"
 #include "view/view_data.h"
 #include "view/view_page.h"
+#include "view/views.h"
 
 using namespace regrasp;
 namespace fs = std::filesystem;
@@ -143,7 +146,16 @@ TEST_CASE("the search's attempts: one per refinement call, causes as the failure
   for (int c = 1; c < kFailureCauses; ++c)
     CHECK(causes[static_cast<FailureCause>(c)] == r.stats.failures[static_cast<size_t>(c)]);
   CHECK(nlp <= r.stats.nlp_solves);  // the map's grasp NLPs are not refinement calls
-  const nlohmann::json j = view::attempts_data(r.stats.attempts);
-  CHECK(j.size() == r.stats.attempts.size());
-  CHECK(j[0].contains("cause"));
+  // PLAN.json keeps them (plan_record), so `regrasp view PLAN.json` lists what `plan --view` lists.
+  const PlanFile file = plan_record(r, "cage.yaml", scene, "rmp", 1);
+  REQUIRE(file.attempts.size() == r.stats.attempts.size());
+  for (size_t i = 0; i < file.attempts.size(); ++i) {
+    CHECK(file.attempts[i].cause == to_string(r.stats.attempts[i].cause));
+    CHECK(file.attempts[i].grasp == r.stats.attempts[i].grasp);
+  }
+  CHECK(parse_plan_text(to_json(file).dump(), "plan.json").attempts == file.attempts);
+  const nlohmann::json page = view::plan_view(scene, file, [] { view::ViewOptions o; o.map = o.replay = false; return o; }());
+  REQUIRE(page["attempts"].size() == r.stats.attempts.size());
+  CHECK(page["attempts"][0].contains("cause"));
+  CHECK_FALSE(page["plan"].contains("attempts"));  // held once
 }

@@ -57,6 +57,8 @@ def make_pages(a):
     run([a.regrasp, "plan", os.path.join(scenes, "maze3.yaml"), "--method", "rnd", "--seed", "1", "--max-nlp-solves", "40",
          "-o", os.path.join(a.pages, "failed.json"), "--view", os.path.join(a.pages, "failed.html")], ok_codes=(1,))
     run([a.regrasp, "view", os.path.join(a.pages, "multi.json"), "-o", os.path.join(a.pages, "multi_from_json.html")])
+    # The same failed run from its PLAN.json alone (which keeps the attempts).
+    run([a.regrasp, "view", os.path.join(a.pages, "failed.json"), "-o", os.path.join(a.pages, "failed_from_json.html")])
     run([a.regrasp, "view", os.path.join(scenes, "tunnel.yaml"), "-o", os.path.join(a.pages, "scene.html")])
     run([a.regrasp, "map", os.path.join(scenes, "maze1.yaml"), "--json", os.path.join(a.pages, "map.json")])
     run([a.regrasp, "view", os.path.join(a.pages, "map.json"), "-o", os.path.join(a.pages, "map.html")])
@@ -244,7 +246,8 @@ def planned_agent(plan, t):
 
 # ---- the checks -----------------------------------------------------------------------------------
 def check_load(a, driver):
-    for name in ("multi.html", "failed.html", "multi_from_json.html", "scene.html", "map.html", "bench.html"):
+    for name in ("multi.html", "failed.html", "multi_from_json.html", "failed_from_json.html", "scene.html", "map.html",
+                 "bench.html"):
         path = os.path.join(a.pages, name)
         open_page(driver, path)
         errors = console_errors(driver)
@@ -383,19 +386,28 @@ def check_failures(a, driver):
     plan = json.load(open(os.path.join(a.pages, "failed.json")))
     check(not plan["solved"] and plan.get("failures"), "the run failed (%s) with failures %s"
           % (plan["status"], plan.get("failures")))
-    open_page(driver, os.path.join(a.pages, "failed.html"))
+    check(len(plan.get("attempts", [])) >= sum(plan["failures"].values()),
+          "PLAN.json keeps the search's %d attempts" % len(plan.get("attempts", [])))
+    # The page `plan --view` wrote and the one `regrasp view PLAN.json` wrote list the same attempts.
+    for page in ("failed.html", "failed_from_json.html"):
+        check_failure_page(driver, os.path.join(a.pages, page), plan)
+
+
+def check_failure_page(driver, path, plan):
+    name = os.path.basename(path)
+    open_page(driver, path)
     labels = driver.execute_script(
         "return Array.from(document.querySelectorAll('#cause-filter label.cause'))"
         ".map(l => [l.dataset.cause, Number(l.dataset.count), l.offsetParent !== null])")
     shown = {c: n for c, n, visible in labels if visible}
     want = {c: n for c, n in plan["failures"].items()}
     check(all(shown.get(c) == n for c, n in want.items()),
-          "the page lists every cause of PLAN.json with its count: page %s, PLAN.json %s" % (shown, want))
+          "%s lists every cause of PLAN.json with its count: page %s, PLAN.json %s" % (name, shown, want))
     text = driver.find_element("id", "failure-counts").text
-    check(all(c in text for c in want), "the failure counts are printed: " + text)
+    check(all(c in text for c in want), name + ": the failure counts are printed: " + text)
     rows = driver.execute_script("return regraspView.visibleAttempts().length")
     total = driver.execute_script("return regraspView.data.attempts.length")
-    check(rows == total and total >= sum(want.values()), "the table lists all %d attempts" % total)
+    check(rows == total == len(plan["attempts"]), "%s: the table lists all %d attempts" % (name, total))
     cause = max(want, key=want.get)
     for c, _, _ in labels:  # filter: only `cause`, by clicking the other boxes off
         if c != cause:
@@ -403,7 +415,7 @@ def check_failures(a, driver):
     visible = driver.execute_script(
         "return Array.from(document.querySelectorAll('#attempts-table tbody tr')).map(r => r.dataset.cause)")
     check(visible and set(visible) == {cause} and len(visible) == shown[cause],
-          "filtered by %s: %d rows, all of that cause" % (cause, len(visible)))
+          "%s filtered by %s: %d rows, all of that cause" % (name, cause, len(visible)))
 
 
 def check_bench(a, driver):

@@ -434,7 +434,7 @@
     const head = el('tr');
     ['#', 'call', 'object', 'node', 'area', 'grasp', 'cause', 'from', 'to', 'NLPs', 't (s)'].forEach((h) => head.append(el('th', {}, h)));
     $('attempts-table').tHead.append(head);
-    if (!attempts.length) $('cause-filter').textContent = 'No attempts recorded (write the page with `regrasp plan --view` to record them).';
+    if (!attempts.length) $('cause-filter').textContent = 'No attempts recorded: this plan file was written before PLAN.json kept them; run `regrasp plan -o` again.';
     fillAttempts();
   }
 

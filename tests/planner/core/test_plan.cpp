@@ -77,6 +77,30 @@ TEST_CASE("malformed plan files name the field", "[plan]") {
   CHECK_THROWS_AS(read_plan_file("/nonexistent/plan.json"), InputError);
 }
 
+TEST_CASE("the search's attempts round-trip and malformed ones name the entry and field", "[plan]") {
+  PlanFile f = sample();
+  CHECK_FALSE(to_json(f).contains("attempts"));  // left out when the planner made none
+  f.attempts.push_back({"use_grasp", "stick", 0, {1.0, 2.0}, {1.5, 2.0}, 3, 7, "none", 2, 0.25});
+  f.attempts.push_back({"solve_lgp", "stick", 1, {1.5, 2.0}, {4.0, 0.5}, -1, -1, "nlp_infeasible", 5, 1.5});
+  const nlohmann::json j = to_json(f);
+  REQUIRE(j["attempts"].size() == 2);
+  CHECK(j["attempts"][1]["cause"] == "nlp_infeasible");
+  CHECK(j["attempts"][0]["from"] == nlohmann::json::array({1.0, 2.0}));
+  CHECK(plan_from_json(j, "mem").attempts == f.attempts);
+  nlohmann::json bad = j;
+  bad["attempts"][1]["grasp"] = -2;
+  CHECK_THROWS_WITH(plan_from_json(bad, "p.json"), Catch::StartsWith("p.json: attempts[1].grasp: "));
+  bad = j;
+  bad["attempts"][0].erase("cause");
+  CHECK_THROWS_WITH(plan_from_json(bad, "p.json"), Catch::Contains("attempts[0].cause") && Catch::Contains("missing"));
+  bad = j;
+  bad["attempts"][0]["to"] = {1.0};
+  CHECK_THROWS_WITH(plan_from_json(bad, "p.json"), Catch::Contains("attempts[0].to"));
+  bad = j;
+  bad["attempts"] = "many";
+  CHECK_THROWS_WITH(plan_from_json(bad, "p.json"), Catch::StartsWith("p.json: attempts: "));
+}
+
 namespace {
 /// The sample plan as JSON text with the first occurrence of `from` replaced by `to`.
 std::string sample_text_with(const std::string& from, const std::string& to) {
