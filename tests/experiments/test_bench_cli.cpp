@@ -8,18 +8,14 @@
 #include <fstream>
 #include <sstream>
 
+#include "planner/core/test_files.h"
 #include "bench/results.h"
 
 namespace fs = std::filesystem;
 
 namespace {
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("regrasp_test_bench_cli_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir(const std::string& name) { return regrasp::test::named_temp_dir("bench_cli_" + name); }
 
 int sh(const std::string& command) {
   const int s = std::system(command.c_str());

@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "planner/core/test_files.h"
 #include "bench/results.h"
 #include "bench/scene_families.h"
 #include "bench/suites.h"
@@ -22,12 +23,7 @@ using namespace regrasp::bench;
 
 namespace {
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("regrasp_test_families_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir(const std::string& name) { return regrasp::test::named_temp_dir("families_" + name); }
 
 using testing::sh;
 using testing::slurp;

@@ -7,6 +7,7 @@
 #include <map>
 #include <sstream>
 
+#include "planner/core/test_files.h"
 #include "bench/maze_gen.h"
 #include "bench_test_util.h"
 #include "core/scene.h"
@@ -41,12 +42,7 @@ int connected_free_cells(const MazeLayout& l) {
   return count;
 }
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("regrasp_test_bench_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir(const std::string& name) { return regrasp::test::named_temp_dir("bench_" + name); }
 
 }  // namespace
 

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <set>
 
+#include "planner/core/test_files.h"
 #include "bench/movable_families.h"
 #include "bench/movable_reference.h"
 #include "bench/suites.h"
@@ -18,12 +19,7 @@ using namespace regrasp::bench;
 
 namespace {
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("regrasp_test_movables_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir(const std::string& name) { return regrasp::test::named_temp_dir("movables_" + name); }
 
 }  // namespace
 

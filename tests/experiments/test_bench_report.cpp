@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "planner/core/test_files.h"
 #include "bench/report.h"
 
 namespace fs = std::filesystem;
@@ -101,9 +102,7 @@ TEST_CASE("methods with option sets are their own columns in both tables", "[ben
 }
 
 TEST_CASE("Fig. 5 is written as a PNG and the OMPL log lists every run with typed properties", "[bench][report]") {
-  const fs::path dir = fs::temp_directory_path() / "regrasp_test_bench_report";
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const fs::path dir = regrasp::test::named_temp_dir("bench_report");
   std::vector<RunResult> rs;
   for (int i = 0; i < 6; ++i) {
     rs.push_back(run("r2", "r2_0" + std::to_string(i), "rmp", 1, true, true, 3.0 + i));
@@ -168,7 +167,7 @@ TEST_CASE("the generality report counts per family, plan length against min_regr
   CHECK(row(md, "16-20").find("- (0/1)") != std::string::npos);
   // Areas: these scene files do not exist, so no run has one and every area row is empty.
   CHECK(row(md, "0-10").find("- |") != std::string::npos);
-  const fs::path png = fs::temp_directory_path() / "regrasp_time_vs_regrasps.png";
+  const fs::path png = regrasp::test::named_temp_dir("time_vs_regrasps") / "time_vs_regrasps.png";
   write_time_vs_regrasps(results, paper(), png);
   std::ifstream in(png, std::ios::binary);
   char magic[4] = {};
@@ -178,7 +177,7 @@ TEST_CASE("the generality report counts per family, plan length against min_regr
 }
 
 TEST_CASE("load_paper_numbers names the file and the problem", "[bench][report]") {
-  const fs::path f = fs::temp_directory_path() / "regrasp_test_paper_numbers.json";
+  const fs::path f = regrasp::test::named_temp_dir("paper_numbers") / "paper_numbers.json";
   std::ofstream(f) << R"({"methods": [{"id": "rmp"}], "rows": [], "table1": {}, "table2": {}})";
   REQUIRE_THROWS_WITH(load_paper_numbers(f), Catch::Contains(f.string()) && Catch::Contains("label"));
   std::ofstream(f) << "{";

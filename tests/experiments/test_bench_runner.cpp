@@ -14,6 +14,7 @@
 #include <sstream>
 #include <thread>
 
+#include "planner/core/test_files.h"
 #include "bench/results.h"
 #include "bench/runner.h"
 #include "bench/suites.h"
@@ -23,12 +24,7 @@ using namespace regrasp::bench;
 
 namespace {
 
-fs::path temp_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("regrasp_test_bench_runner_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+fs::path temp_dir(const std::string& name) { return regrasp::test::named_temp_dir("bench_runner_" + name); }
 
 /// A worker speaking the `regrasp plan` command line: $1 = plan, $2 = scene, then --method M --seed S
 /// --time-limit T -o FILE. Behaviour by method: rmp solves and validates, rnd does not solve, rndh

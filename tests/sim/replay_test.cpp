@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "planner/core/test_files.h"
 #include "core/error.h"
 #include "sim/replay.h"
 #include "sim/urdf_agent.h"
@@ -41,7 +42,7 @@ TEST_CASE("the agent chain is read from the URDF", "[sim]") {
 }
 
 TEST_CASE("a URDF that is not a 2-DoF prismatic disc is refused with the joint named", "[sim]") {
-  const auto file = std::filesystem::temp_directory_path() / "regrasp_sim_bad_agent.urdf";
+  const auto file = regrasp::test::named_temp_dir("sim_bad_agent") / "bad_agent.urdf";
   {
     std::ofstream out(file);
     out << R"(<robot name="bad"><link name="world"/>
@@ -184,8 +185,7 @@ TEST_CASE("ill-formed plans are refused with the field named", "[sim]") {
 }
 
 TEST_CASE("frames are written as PNG files, the strobe picture as SVG", "[sim]") {
-  const auto dir = std::filesystem::temp_directory_path() / "regrasp_sim_frames_test";
-  std::filesystem::remove_all(dir);
+  const auto dir = regrasp::test::named_temp_dir("sim_frames");
   sim::ReplayOptions opt;
   opt.frames_dir = dir;
   opt.frame_interval_s = 1.0;

@@ -8,6 +8,16 @@
 
 namespace regrasp::test {
 
+/// An empty folder `regrasp-test-NAME-PID` under the system temp dir (emptied if it exists), kept after
+/// the test for inspection. The process id keeps suites that run at once (several build trees, CTest
+/// -j) out of each other's folders.
+inline std::filesystem::path named_temp_dir(const std::string& name) {
+  const auto d = std::filesystem::temp_directory_path() / ("regrasp-test-" + name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(d);
+  std::filesystem::create_directories(d);
+  return d;
+}
+
 /// A new empty folder under the system temp dir, removed when the object goes out of scope.
 class TempDir final {
  public:

@@ -1,6 +1,7 @@
 // Ipopt's first-order derivative checker on every constraint type of the trajectory NLP.
 #include <catch2/catch.hpp>
 
+#include "planner/core/test_files.h"
 #include "budget.h"
 
 #include <filesystem>
@@ -25,8 +26,7 @@ std::string read_all(const std::filesystem::path& p) {
 /// Runs the derivative checker at `guess` and returns Ipopt's output.
 std::string check(const Problem& pb, const nlp::SkeletonSpec& spec, const nlp::TrajectoryValues& guess,
                   const std::string& tag) {
-  const auto file = std::filesystem::temp_directory_path() / ("regrasp_nlp_deriv_" + tag + ".txt");
-  std::filesystem::remove(file);
+  const auto file = regrasp::test::named_temp_dir("nlp_deriv_" + tag) / "ipopt.txt";
   nlp::SolveDebug dbg;
   dbg.derivative_test = true;
   dbg.output_file = file.string();
