@@ -385,6 +385,35 @@ struct CollisionWorld::Impl {
   Piece agent;                   ///< point core at the origin, radius = agent radius
   std::vector<Piece> object;     ///< object frame (centre at the origin)
 
+  /// The object's pieces turned by `yaw` (rad) about its centre: `object` itself at yaw 0, else built
+  /// per call (a few microseconds; the NLPs ask one per step and iteration) and kept while the same
+  /// thread asks for the same yaw of the same world.
+  std::span<const Piece> turned_object(double yaw) const {
+    if (yaw == 0.0) return object;
+    struct Cache {
+      const Impl* owner = nullptr;
+      double yaw = 0.0;
+      std::vector<Piece> pieces;
+    };
+    thread_local Cache cache;
+    if (cache.owner != this || cache.yaw != yaw) {
+      cache.pieces = make_pieces(scene.object.shape, Pose2{0.0, 0.0, yaw}, H, -1);
+      cache.owner = this;
+      cache.yaw = yaw;
+    }
+    return cache.pieces;
+  }
+
+  Contact body_object(const Piece& body, const Vec2& p_WA, std::span<const Piece> pieces, const Vec2& p_WO) const {
+    Contact best;
+    for (const Piece& o : pieces) {
+      const Contact c = pair_distance(body, p_WA, o, p_WO);
+      if (c.distance < best.distance) best = c;
+    }
+    best.obstacle = -1;
+    return best;
+  }
+
   /// Visits obstacle pieces whose lower bound (rectangle distance) is below `limit()`, nearest bound
   /// first; `visit(contact, piece)` may lower the limit.
   template <class Limit, class Visit>
@@ -562,13 +591,25 @@ bool CollisionWorld::object_free(const Vec2& p_WO, double clearance) const {
 }
 
 Contact CollisionWorld::agent_object(const Vec2& p_WA, const Vec2& p_WO) const {
-  Contact best;
-  for (const Piece& o : impl_->object) {
-    const Contact c = pair_distance(impl_->agent, p_WA, o, p_WO);
-    if (c.distance < best.distance) best = c;
-  }
-  best.obstacle = -1;
-  return best;
+  return impl_->body_object(impl_->agent, p_WA, impl_->object, p_WO);
+}
+
+Contact CollisionWorld::object_nearest(const Pose2& X_WO, double cutoff) const {
+  return impl_->nearest(impl_->turned_object(X_WO.yaw), X_WO.position(), cutoff);
+}
+std::vector<Contact> CollisionWorld::object_contacts(const Pose2& X_WO, double cutoff) const {
+  return impl_->contacts(impl_->turned_object(X_WO.yaw), X_WO.position(), cutoff);
+}
+bool CollisionWorld::object_free(const Pose2& X_WO, double clearance) const {
+  return impl_->free(impl_->turned_object(X_WO.yaw), X_WO.position(), clearance);
+}
+Contact CollisionWorld::agent_object(const Vec2& p_WA, const Pose2& X_WO) const {
+  return impl_->body_object(impl_->agent, p_WA, impl_->turned_object(X_WO.yaw), X_WO.position());
+}
+
+double turn_rate(const Contact& contact, const Vec2& pivot) {
+  const Vec2 r = contact.point - pivot;
+  return contact.normal.dot(Vec2(-r.y(), r.x()));
 }
 
 const Scene& CollisionWorld::scene() const { return impl_->scene; }

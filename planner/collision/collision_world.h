@@ -2,8 +2,10 @@
 /// \file Collision queries against the static scene in Bullet (double precision, margin 0).
 ///
 /// All bodies are vertical prisms resting on the floor, so every query is planar: distances are
-/// horizontal distances between footprints. The agent is its URDF's collision disc, the object its
-/// shape; both translate only. Bounds are not obstacles: callers check Scene::agent_center_bounds().
+/// horizontal distances between footprints. The agent is its URDF's collision disc (round: its yaw
+/// never matters), the object its shape; the object queries taking a Pose2 also turn it (issue 30:
+/// an agent with a yaw joint turns what it carries). Bounds are not obstacles: callers check
+/// Scene::agent_center_bounds().
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -63,6 +65,18 @@ class CollisionWorld final {
   /// with respect to p_WA, `point` the witness on the object, `obstacle` = -1.
   [[nodiscard]] Contact agent_object(const Vec2& p_WA, const Vec2& p_WO) const;
 
+  /// The same queries for the object turned: centre X_WO.position(), turned by X_WO.yaw (rad) about
+  /// its centre relative to the shape it starts with (Scene::object.shape, which holds the start yaw).
+  /// Exact Bullet distances of the turned pieces, as the unturned queries (a yaw of exactly 0 gives
+  /// their answers bit for bit). `normal` is the gradient with respect to the centre; the gradient
+  /// with respect to the yaw is turn_rate(contact, centre) (object queries) or
+  /// -turn_rate(contact, centre) (agent_object: the object turns, the agent is the queried body).
+  [[nodiscard]] Contact object_nearest(const Pose2& X_WO,
+                                       double cutoff = std::numeric_limits<double>::infinity()) const;
+  [[nodiscard]] std::vector<Contact> object_contacts(const Pose2& X_WO, double cutoff) const;
+  [[nodiscard]] bool object_free(const Pose2& X_WO, double clearance = 0.0) const;
+  [[nodiscard]] Contact agent_object(const Vec2& p_WA, const Pose2& X_WO) const;
+
   [[nodiscard]] const Scene& scene() const;
   [[nodiscard]] double agent_radius() const;
   /// Convex obstacle pieces the queries visit: one per box or cylinder, one per compound part or mesh
@@ -73,6 +87,12 @@ class CollisionWorld final {
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
+
+/// How fast a contact's signed distance changes when the queried body turns about `pivot` (m, world
+/// frame) at unit angular speed (m/rad): normal . (z x (point - pivot)). The witness `point` lies on the
+/// obstacle, the body's own witness on the same normal line, so either gives this value (the
+/// envelope theorem: the distance's derivative is that of the witness pair's separation).
+[[nodiscard]] double turn_rate(const Contact& contact, const Vec2& pivot);
 
 /// The collision world of moving the movable `moved` (the target's or a blocker's name) among the
 /// scene's static obstacles and every other movable resting where `at` puts it: the world of

@@ -1,9 +1,11 @@
 # regrasp::nlp  trajectory NLPs (Ipopt TNLP), grid-path initialisation, LGP skeleton search (MBTS).
 add_library(regrasp_nlp
   trajectory_nlp.cpp
+  trajectory_nlp_yaw.cpp
   grid_path.cpp
   phases.cpp
   lgp.cpp
+  turning.cpp
 )
 add_library(regrasp::nlp ALIAS regrasp_nlp)
 target_include_directories(regrasp_nlp PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/planner>)

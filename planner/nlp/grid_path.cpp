@@ -1,6 +1,8 @@
 /// \file A* grid paths for the NLP initialisation (see grid_path.h).
 #include "nlp/grid_path.h"
 
+#include "nlp/astar.h"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -81,12 +83,6 @@ long long snap(const Grid& g, CellCache& cells, const Vec2& p, int radius) {
   return best;
 }
 
-struct Node {
-  double cost = 1e300;
-  long long parent = -1;
-  bool closed = false;
-};
-
 }  // namespace
 
 std::vector<Vec2> grid_path(const Rect& box, double cell, const Vec2& start, const Vec2& goal,
@@ -98,28 +94,12 @@ std::vector<Vec2> grid_path(const Rect& box, double cell, const Vec2& start, con
   const int radius = std::max(2, static_cast<int>(std::ceil(options.snap_radius_m / cell)));
   const long long s = snap(g, cells, start, radius), t = snap(g, cells, goal, radius);
   if (s < 0 || t < 0) return {};
-  std::unordered_map<long long, Node> nodes;
   const int ti = static_cast<int>(t % g.nx), tj = static_cast<int>(t / g.nx);
-  auto heuristic = [&](int i, int j) {  // octile distance in cells, inflated by the weight
-    const double dx = std::abs(i - ti), dy = std::abs(j - tj);
+  auto heuristic = [&](long long v) {  // octile distance in cells, inflated by the weight
+    const double dx = std::abs(static_cast<int>(v % g.nx) - ti), dy = std::abs(static_cast<int>(v / g.nx) - tj);
     return options.heuristic_weight * (std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy));
   };
-  using Item = std::pair<double, long long>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
-  nodes[s].cost = 0.0;
-  open.emplace(heuristic(static_cast<int>(s % g.nx), static_cast<int>(s / g.nx)), s);
-  int expansions = 0;
-  bool found = false;
-  while (!open.empty()) {
-    const long long u = open.top().second;
-    open.pop();
-    Node& nu = nodes[u];
-    if (nu.closed) continue;
-    nu.closed = true;
-    if (u == t) { found = true; break; }
-    if (++expansions > options.max_expansions) break;
-    if (expansions % 512 == 0 && std::chrono::steady_clock::now() >= options.deadline) break;
-    const double cu = nu.cost;
+  auto expand = [&](long long u, auto&& relax) {
     const int ui = static_cast<int>(u % g.nx), uj = static_cast<int>(u / g.nx);
     for (int dj = -1; dj <= 1; ++dj)
       for (int di = -1; di <= 1; ++di) {
@@ -128,21 +108,13 @@ std::vector<Vec2> grid_path(const Rect& box, double cell, const Vec2& start, con
         if (!cells(vi, vj)) continue;
         // Diagonal moves must not cut a blocked corner.
         if (di != 0 && dj != 0 && (!cells(ui + di, uj) || !cells(ui, uj + dj))) continue;
-        const long long v = g.index(vi, vj);
-        const double c = cu + ((di != 0 && dj != 0) ? std::sqrt(2.0) : 1.0);
-        Node& nv = nodes[v];
-        if (c < nv.cost) {
-          nv.cost = c;
-          nv.parent = u;
-          open.emplace(c + heuristic(vi, vj), v);
-        }
+        relax(g.index(vi, vj), (di != 0 && dj != 0) ? std::sqrt(2.0) : 1.0);
       }
-  }
-  if (!found) return {};
+  };
+  const std::vector<long long> keys = astar(s, t, expand, heuristic, options.max_expansions, options.deadline);
+  if (keys.empty()) return {};
   std::vector<Vec2> cellpath;
-  for (long long v = t; v >= 0; v = nodes[v].parent)
-    cellpath.push_back(g.center(static_cast<int>(v % g.nx), static_cast<int>(v / g.nx)));
-  std::reverse(cellpath.begin(), cellpath.end());
+  for (long long v : keys) cellpath.push_back(g.center(static_cast<int>(v % g.nx), static_cast<int>(v / g.nx)));
   // Line-of-sight shortening over the free cells (greedy, farthest visible point first).
   std::vector<Vec2> path{start, cellpath.front()};
   size_t i = 0;
@@ -298,11 +270,11 @@ FreeFn agent_free_fn(const Problem& problem, const Vec2& p_WO, double clearance)
   };
 }
 
-FreeFn carried_free_fn(const Problem& problem, const Vec2& p_OA, double clearance) {
+FreeFn carried_free_fn(const Problem& problem, const Vec2& p_OA, double clearance, double yaw) {
   const double r = problem.scene->agent.radius;
   const double rc = circumradius(problem.scene->object.shape);
   const Problem pb = problem;
-  return [pb, p_OA, clearance, r, rc](const Vec2& q) {
+  return [pb, p_OA, clearance, r, rc, yaw](const Vec2& q) {
     const Vec2 a = q + p_OA;
     if (!pb.scene->agent_center_bounds().contains(a) || !pb.scene->object_center_bounds().contains(q))
       return false;
@@ -315,7 +287,8 @@ FreeFn carried_free_fn(const Problem& problem, const Vec2& p_OA, double clearanc
       object_known = pb.esdf->distance(q) - err >= rc + clearance;
     }
     if (!agent_known && !pb.world->agent_free(a, clearance)) return false;
-    return object_known || pb.world->object_free(q, clearance);
+    if (object_known) return true;
+    return yaw == 0.0 ? pb.world->object_free(q, clearance) : pb.world->object_free(Pose2{q.x(), q.y(), yaw}, clearance);
   };
 }
 

@@ -64,7 +64,9 @@ struct Reach final {
 /// decides far from obstacles; Bullet decides near them.
 [[nodiscard]] FreeFn agent_free_fn(const Problem& problem, const Vec2& p_WO, double clearance);
 /// Object centre free while carried with grasp p_OA: the object and the agent at p_WO + p_OA keep
-/// `clearance` (m) from obstacles, and the agent centre stays in its bounds.
-[[nodiscard]] FreeFn carried_free_fn(const Problem& problem, const Vec2& p_OA, double clearance);
+/// `clearance` (m) from obstacles, and the agent centre stays in its bounds. `yaw` (rad): the object
+/// turned by it (relative to Scene::object.shape), p_OA then in world axes; the ESDF pre-filter of
+/// the object is its bounding circle, exact for every yaw; Bullet decides the rest.
+[[nodiscard]] FreeFn carried_free_fn(const Problem& problem, const Vec2& p_OA, double clearance, double yaw = 0.0);
 
 }  // namespace regrasp::nlp

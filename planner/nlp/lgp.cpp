@@ -43,6 +43,8 @@ void validate(const Problem& problem, const NlpOptions& o) {
   if (!(o.min_step_time_s > 0.0)) bad("min_step_time_s", "must be > 0");
   if (!(o.grid_m > 0.0)) bad("grid_m", "must be > 0");
   if (o.restarts < 1) bad("restarts", "must be >= 1");
+  if (!(o.yaw_weight_m2 >= 0.0)) bad("yaw_weight_m2", "must be >= 0");
+  if (!(o.yaw_rate_fraction > 0.0 && o.yaw_rate_fraction <= 1.0)) bad("yaw_rate_fraction", "must be in (0, 1]");
 }
 
 double angle_of(const Vec2& v) { return std::atan2(v.y(), v.x()); }

@@ -29,6 +29,11 @@ struct Problem final {
 struct Config final {
   Vec2 p_WA{0.0, 0.0};
   Vec2 p_WO{0.0, 0.0};
+  /// An agent with a yaw joint (issue 30): the joint's value (rad) and the resting object's yaw
+  /// relative to Scene::object.shape (rad). Both 0 for a 2-DoF agent and for every plan that does
+  /// not turn what it carries.
+  double psi_A = 0.0;
+  double theta_O = 0.0;
 };
 
 /// Where a place may put the object: its centre must end inside `region` (m, world frame).
@@ -84,6 +89,15 @@ struct NlpOptions final {
   /// seed path is feasible, Ipopt wandered off it (TrajectoryResult::status "seed (max_iter)").
   /// The densified check and the replay still judge it. Off: such a solve fails.
   bool seed_fallback = true;
+  /// Yaw mode of the trajectory NLP (an agent with a yaw joint turning what it carries): weight of
+  /// the yaw's squared accelerations and steps in the cost relative to the position's (m^2/rad^2, >= 0:
+  /// a radian of turn costs what sqrt(yaw_weight_m2) m of travel does). 0.25: half a metre per
+  /// radian, about the reach of the 1 m bar the agent turns (set by that scale, not tuned).
+  double yaw_weight_m2 = 0.25;
+  /// Peak yaw rate of the returned time parameterization, as a fraction of the yaw joint's
+  /// YawJoint::max_velocity, in (0, 1]. 0.25: the ratio of max_speed_mps (0.5 m/s) to the disc's
+  /// 2 m/s prismatic joints, so that the yaw is tracked as closely as the position (not tuned).
+  double yaw_rate_fraction = 0.25;
   std::uint64_t seed = 1;
 };
 

@@ -32,13 +32,15 @@ bool object_ok(const Problem& problem, const Vec2& p_WO, double clearance) {
 }
 
 std::optional<Vec2> find_placement(const Problem& problem, const Rect& region, const Vec2& p_OA,
-                                   double clearance, bool centre_first, std::mt19937_64& rng) {
+                                   double clearance, bool centre_first, std::mt19937_64& rng, double yaw) {
   const Rect o = problem.scene->object_center_bounds();
   const Rect a = problem.scene->agent_center_bounds();
   Rect box{region.lo.cwiseMax(o.lo).cwiseMax(a.lo - p_OA), region.hi.cwiseMin(o.hi).cwiseMin(a.hi - p_OA)};
   if (box.empty()) return std::nullopt;
   auto ok = [&](const Vec2& q) {
-    return object_ok(problem, q, clearance) && agent_ok(problem, q + p_OA, clearance);
+    const bool object = yaw == 0.0 ? object_ok(problem, q, clearance)
+                                   : o.contains(q) && problem.world->object_free(Pose2{q.x(), q.y(), yaw}, clearance);
+    return object && agent_ok(problem, q + p_OA, clearance);
   };
   std::vector<Vec2> candidates;
   if (centre_first) {
@@ -77,12 +79,12 @@ std::vector<Vec2> phase_path(const Rect& box, double cell, const Vec2& from, con
   return {from, to};
 }
 
+}  // namespace
+
 int steps_for(double length, const SkeletonSpec& spec, const NlpOptions& options) {
   const int moves = static_cast<int>(std::ceil(length / (0.7 * spec.max_step)));
   return std::clamp(moves + 1, options.steps_per_phase, options.max_steps_per_phase);
 }
-
-}  // namespace
 
 SeedClearances seed_clearances(const NlpOptions& options) {
   SeedClearances c;
@@ -161,6 +163,15 @@ std::vector<Phase> to_phases(const SkeletonSpec& spec, const TrajectoryValues& v
   double t = 0.0;
   bool first = true;
   int s0 = 1;  // first step of the phase
+  // Yaw mode: the yaw at step s (s = 0: the start), and the time a phase's largest turn needs.
+  const bool turning = !values.yaws.empty();
+  auto yaw = [&](int s) { return s == 0 ? spec.psi0 : values.yaws[static_cast<size_t>(s - 1)]; };
+  auto turn_time = [&](int from, int to) {
+    double largest = 0.0;
+    for (int s = from; s <= to; ++s) largest = std::max(largest, std::abs(yaw(s) - yaw(s - 1)));
+    const double rate = options.yaw_rate_fraction * spec.yaw_max_velocity;
+    return rate > 0.0 ? largest / rate : 0.0;
+  };
   for (size_t j = 0; j < spec.steps.size(); ++j) {
     const int s1 = s0 + spec.steps[j] - 1;  // last step
     double longest = 0.0, margin = options.margin_m;
@@ -172,10 +183,16 @@ std::vector<Phase> to_phases(const SkeletonSpec& spec, const TrajectoryValues& v
       if (!spec.step_margins.empty() && moving)
         margin = std::min(margin, spec.step_margins[static_cast<size_t>(s - 1)]);
     }
-    const double tau = std::max(options.min_step_time_s, longest / phase_speed(margin, options));
+    double tau = std::max(options.min_step_time_s, longest / phase_speed(margin, options));
+    if (turning) tau = std::max(tau, turn_time(s0, s1));
     Phase phase;
     phase.kind = j % 2 == 0 ? PhaseKind::kTransit : PhaseKind::kTransfer;
     if (j % 2 == 1) phase.grasp = values.grasps[j / 2];
+    if (j % 2 == 1 && turning && j >= 3) {  // the grasp in the object's frame at the pick
+      const double th = -values.place_yaws[j / 2 - 1], c = std::cos(th), sn = std::sin(th);
+      const Vec2 g = values.grasps[j / 2];
+      phase.grasp = Vec2(c * g.x() - sn * g.y(), sn * g.x() + c * g.y());
+    }
     // Waypoints x_{s0-1} .. x_{s1-1} (x_{s1} repeats x_{s1-1}: the zero-velocity hold); the first
     // phase starts at t = 0, later ones one step after the previous phase's last waypoint.
     const bool last_phase = j + 1 == spec.steps.size();
@@ -183,7 +200,7 @@ std::vector<Phase> to_phases(const SkeletonSpec& spec, const TrajectoryValues& v
       if (!first) t += tau;
       first = false;
       const Vec2& p = x[static_cast<size_t>(s)];
-      phase.path.push_back({t, p.x(), p.y()});
+      phase.path.push_back({t, p.x(), p.y(), turning ? yaw(s) : 0.0});
     }
     phases.push_back(std::move(phase));
     s0 = s1 + 1;
@@ -192,20 +209,42 @@ std::vector<Phase> to_phases(const SkeletonSpec& spec, const TrajectoryValues& v
 }
 
 std::string check_phases(const Problem& problem, const std::vector<Phase>& phases, const Vec2& p_WO0,
-                         const Rect& goal, const NlpOptions& options) {
+                         const Rect& goal, const NlpOptions& options, double theta_O0) {
   const CollisionWorld& world = *problem.world;
   const double tol = options.penetration_tol_m;
+  const bool turning = theta_O0 != 0.0 || std::any_of(phases.begin(), phases.end(), [](const Phase& ph) {
+    return std::any_of(ph.path.begin(), ph.path.end(), [](const Waypoint& w) { return w.yaw != 0.0; });
+  });
+  // The farthest a carried point can be from the agent centre: a turn of d rad moves it by at most
+  // this times d (turning plans only).
+  const double reach = 2.0 * circumradius(problem.scene->object.shape) + problem.scene->agent.radius + 0.05;
+  auto turned = [](double a, const Vec2& v) {
+    const double c = std::cos(a), s = std::sin(a);
+    return Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
+  };
   char buf[200];
   Vec2 rest = p_WO0;
+  double rest_yaw = theta_O0;  // the resting object's yaw (turning plans)
   std::optional<Waypoint> prev;
   for (size_t j = 0; j < phases.size(); ++j) {
     const Phase& ph = phases[j];
     const bool transfer = ph.kind == PhaseKind::kTransfer;
+    const double pick_yaw = ph.path.front().yaw;
+    // The carried object's pose with the agent at p, yaw psi.
+    auto object_at = [&](const Vec2& p, double psi) -> Pose2 {
+      if (!turning) { const Vec2 c = p - *ph.grasp; return {c.x(), c.y(), 0.0}; }
+      const double th = rest_yaw + psi - pick_yaw;
+      const Vec2 c = p - turned(th, *ph.grasp);
+      return {c.x(), c.y(), th};
+    };
+    auto resting = [&](const Vec2& p) {
+      return turning ? world.agent_object(p, Pose2{rest.x(), rest.y(), rest_yaw}) : world.agent_object(p, rest);
+    };
     if (transfer) {
-      const Vec2 g = *ph.grasp;
       const Vec2 a0(ph.path.front().x, ph.path.front().y);
-      const double d = world.agent_object(a0, rest).distance;
-      if ((a0 - g - rest).norm() > 1e-3 || d > options.touch_max_m + 1e-3 || d < -1e-3) {
+      const Pose2 o0 = object_at(a0, pick_yaw);
+      const double d = resting(a0).distance;
+      if ((o0.position() - rest).norm() > 1e-3 || d > options.touch_max_m + 1e-3 || d < -1e-3) {
         std::snprintf(buf, sizeof buf, "phase %zu: the pick does not touch the resting object (distance %.4f m)", j, d);
         return buf;
       }
@@ -213,22 +252,27 @@ std::string check_phases(const Problem& problem, const std::vector<Phase>& phase
     for (const Waypoint& w : ph.path) {
       const Vec2 b(w.x, w.y);
       const Vec2 a = prev ? Vec2(prev->x, prev->y) : b;
-      const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.002)));
+      const double ya = prev ? prev->yaw : w.yaw;
+      const double arc = turning && transfer ? reach * std::abs(w.yaw - ya) : 0.0;
+      const int n = std::max(1, static_cast<int>(std::ceil(std::max((b - a).norm(), arc) / 0.002)));
       for (int i = prev ? 1 : 0; i <= n; ++i) {
-        const Vec2 p = a + (b - a) * (static_cast<double>(i) / n);
+        const double u = static_cast<double>(i) / n;
+        const Vec2 p = a + (b - a) * u;
         const double da = world.agent_nearest(p, 0.05).distance;
         if (da < -tol) {
           std::snprintf(buf, sizeof buf, "phase %zu: agent penetrates an obstacle by %.4f m at (%.3f, %.3f)", j, -da, p.x(), p.y());
           return buf;
         }
         if (transfer) {
-          const double dobj = world.object_nearest(p - *ph.grasp, 0.05).distance;
+          const Pose2 o = object_at(p, ya + (w.yaw - ya) * u);
+          const double dobj = turning ? world.object_nearest(o, 0.05).distance
+                                      : world.object_nearest(o.position(), 0.05).distance;
           if (dobj < -tol) {
             std::snprintf(buf, sizeof buf, "phase %zu: carried object penetrates an obstacle by %.4f m", j, -dobj);
             return buf;
           }
         } else {
-          const double dao = world.agent_object(p, rest).distance;
+          const double dao = resting(p).distance;
           if (dao < -5e-4) {
             std::snprintf(buf, sizeof buf, "phase %zu: transit pushes the resting object (distance %.4f m)", j, dao);
             return buf;
@@ -237,7 +281,11 @@ std::string check_phases(const Problem& problem, const std::vector<Phase>& phase
       }
       prev = w;
     }
-    if (transfer) rest = Vec2(ph.path.back().x, ph.path.back().y) - *ph.grasp;
+    if (transfer) {
+      const Pose2 o = object_at(Vec2(ph.path.back().x, ph.path.back().y), ph.path.back().yaw);
+      rest = o.position();
+      rest_yaw = o.yaw;
+    }
   }
   if (!goal.contains(rest)) {
     std::snprintf(buf, sizeof buf, "the object ends at (%.3f, %.3f), outside the goal", rest.x(), rest.y());

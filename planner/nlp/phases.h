@@ -23,9 +23,14 @@ namespace regrasp::nlp {
 /// A placement q in `region` (intersected with the object bounds) with the object and the agent at
 /// q + p_OA free (`clearance`). `centre_first`: try the region centre and a grid around it before
 /// random samples. Empty if none of the samples is free.
+/// `yaw` (rad): the object turned by it (relative to Scene::object.shape), p_OA then in world axes.
 [[nodiscard]] std::optional<Vec2> find_placement(const Problem& problem, const Rect& region,
                                                  const Vec2& p_OA, double clearance,
-                                                 bool centre_first, std::mt19937_64& rng);
+                                                 bool centre_first, std::mt19937_64& rng, double yaw = 0.0);
+
+/// Steps of a phase whose seed path is `length` (m) long: one per 0.7 spec.max_step and the hold,
+/// within [steps_per_phase, max_steps_per_phase].
+[[nodiscard]] int steps_for(double length, const SkeletonSpec& spec, const NlpOptions& options);
 
 /// The clearances of the seed paths (seed_path): 1 cm more than the NLP's margin where they can, the
 /// margin, then the narrow-passage one (at most a quarter of the first).
@@ -61,14 +66,22 @@ bool initial_guess(const Problem& problem, SkeletonSpec& spec, const std::vector
 /// The plan phases of a solved skeleton, with times: per phase a constant step time chosen so that no
 /// step is faster than phase_speed() at the phase's smallest step margin (the squared-acceleration
 /// cost makes the profile start and stop smoothly; every pick and place has a zero-velocity hold).
+/// Yaw mode (values.yaws set): waypoints carry the yaws, no step turns faster than
+/// NlpOptions::yaw_rate_fraction of the joint's max_velocity, and a transfer's grasp is p_OA in the
+/// object's frame, R(-Theta_{k-1}) g_k (what the replay measures at the pick).
 [[nodiscard]] std::vector<Phase> to_phases(const SkeletonSpec& spec, const TrajectoryValues& values,
                                            const NlpOptions& options);
 
 /// Independent check of phases along the densified path (straight segments between waypoints, 2 mm
 /// steps): agent and carried object penetration <= penetration_tol, the agent never closer than
 /// -0.5 mm to the resting object in transit, grasps touch (distance <= touch_max + 1 mm), the object
-/// ends in `goal`. Returns an empty string if all hold, else what failed first.
+/// ends in `goal`. Returns an empty string if all hold, else what failed first. Waypoints with yaws
+/// (a yaw agent's turning plan): a transfer turns the object with the agent about the grasp (object
+/// yaw = its yaw at the pick + the agent's turn since), the densified steps also keep the farthest
+/// object point's arc under 2 mm, and `theta_O0` is the object's start yaw (rad, relative to
+/// Scene::object.shape).
 [[nodiscard]] std::string check_phases(const Problem& problem, const std::vector<Phase>& phases,
-                                       const Vec2& p_WO0, const Rect& goal, const NlpOptions& options);
+                                       const Vec2& p_WO0, const Rect& goal, const NlpOptions& options,
+                                       double theta_O0 = 0.0);
 
 }  // namespace regrasp::nlp

@@ -14,6 +14,7 @@
 #include <coin/IpTNLP.hpp>
 
 #include "core/error.h"
+#include "nlp/tnlp_base.h"
 
 namespace regrasp::nlp {
 namespace {
@@ -21,11 +22,7 @@ namespace {
 using Ipopt::Index;
 using Ipopt::Number;
 
-constexpr double kInf = 2e19;          // Ipopt's "no bound"
-constexpr double kFeasTol = 1e-4;      // accepted constraint violation at the solution (m or m^2)
-constexpr double kCostScale = 100.0;   // objective weight of the squared accelerations
-constexpr double kLengthWeight = 0.1;  // relative weight of the squared step lengths
-constexpr double kBand = 0.02;         // obstacle band: hinge cutoff c = margin + band (m)
+using namespace tnlp;  // kInf, kFeasTol, kCostScale, kLengthWeight, kBand (shared with the yaw mode)
 
 enum class RowType { kObsAgent, kObsObject, kObsObjectMid, kAgentObject, kTouch, kPickEq, kZeroVel, kPlaceEq,
                      kObjBound, kStep, kAnchor };
@@ -54,11 +51,11 @@ struct StepEval {
   Eigen::Matrix2d gn_mid = Eigen::Matrix2d::Zero();
 };
 
-class TrajectoryTnlp final : public Ipopt::TNLP {
+class TrajectoryTnlp final : public TnlpBase {
  public:
   TrajectoryTnlp(const Problem& problem, const SkeletonSpec& spec, const TrajectoryValues& guess,
                  const NlpOptions& options, Deadline deadline)
-      : problem_(problem), spec_(spec), guess_(guess), options_(options), deadline_(deadline) {
+      : TnlpBase(deadline), problem_(problem), spec_(spec), guess_(guess), options_(options) {
     n_steps_ = spec.total_steps();
     pairs_ = spec.pairs();
     phase_of_.assign(n_steps_ + 1, 0);
@@ -76,8 +73,6 @@ class TrajectoryTnlp final : public Ipopt::TNLP {
     eval_.resize(n_steps_ + 1);
   }
 
-  [[nodiscard]] const TrajectoryResult& result() const { return result_; }
-  [[nodiscard]] bool timed_out() const { return timed_out_; }
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h, IndexStyleEnum& style) override {
     n = n_vars();
@@ -90,22 +85,7 @@ class TrajectoryTnlp final : public Ipopt::TNLP {
   }
 
   bool get_bounds_info(Index n, Number* x_l, Number* x_u, Index m, Number* g_l, Number* g_u) override {
-    // Rectangles shrunk a little so that Ipopt's bound relaxation cannot leave them.
-    const Rect a = problem_.scene->agent_center_bounds().shrunk(1e-5);
-    for (int s = 1; s <= n_steps_; ++s) {
-      x_l[xi(s)] = a.lo.x(); x_u[xi(s)] = a.hi.x();
-      x_l[xi(s) + 1] = a.lo.y(); x_u[xi(s) + 1] = a.hi.y();
-    }
-    const Rect o = problem_.scene->object_center_bounds().shrunk(1e-5);
-    for (int k = 0; k < pairs_; ++k) {
-      for (int d = 0; d < 2; ++d) { x_l[gi(k) + d] = -grasp_reach_; x_u[gi(k) + d] = grasp_reach_; }
-      // Placements keep a little inside their region (up to 2 cm, a quarter of its size), so that
-      // settling in the physics replay cannot leave it.
-      const Rect& full = spec_.place_regions[static_cast<size_t>(k)];
-      const Rect r = full.shrunk(std::max(1e-4, std::min(0.02, 0.25 * full.size().minCoeff())));
-      x_l[pi(k)] = std::max(r.lo.x(), o.lo.x()); x_u[pi(k)] = std::min(r.hi.x(), o.hi.x());
-      x_l[pi(k) + 1] = std::max(r.lo.y(), o.lo.y()); x_u[pi(k) + 1] = std::min(r.hi.y(), o.hi.y());
-    }
+    position_bounds(*problem_.scene, spec_, grasp_reach_, x_l, x_u);
     for (Index i = 0; i < n; ++i)
       if (x_l[i] > x_u[i]) x_u[i] = x_l[i];  // empty region: infeasible, reported by the check
     if (windowed()) {  // everything outside the window stays at the initial guess
@@ -248,68 +228,19 @@ class TrajectoryTnlp final : public Ipopt::TNLP {
     return true;
   }
 
-  bool intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number,
-                             Number, Number, Number, Index, const Ipopt::IpoptData*,
-                             Ipopt::IpoptCalculatedQuantities*) override {
-    if (std::chrono::steady_clock::now() >= deadline_) { timed_out_ = true; return false; }
-    return true;
-  }
-
   void finalize_solution(Ipopt::SolverReturn status, Index, const Number* x, const Number*,
                          const Number*, Index, const Number*, const Number*, Number obj,
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
-    result_.values.agent.resize(static_cast<size_t>(n_steps_));
-    for (int s = 1; s <= n_steps_; ++s) result_.values.agent[static_cast<size_t>(s - 1)] = X(x, s);
-    result_.values.grasps.resize(static_cast<size_t>(pairs_));
-    result_.values.places.resize(static_cast<size_t>(pairs_));
+    TrajectoryValues v;
+    v.agent.resize(static_cast<size_t>(n_steps_));
+    for (int s = 1; s <= n_steps_; ++s) v.agent[static_cast<size_t>(s - 1)] = X(x, s);
+    v.grasps.resize(static_cast<size_t>(pairs_));
+    v.places.resize(static_cast<size_t>(pairs_));
     for (int k = 0; k < pairs_; ++k) {
-      result_.values.grasps[static_cast<size_t>(k)] = Vec2(x[gi(k)], x[gi(k) + 1]);
-      result_.values.places[static_cast<size_t>(k)] = Vec2(x[pi(k)], x[pi(k) + 1]);
+      v.grasps[static_cast<size_t>(k)] = Vec2(x[gi(k)], x[gi(k) + 1]);
+      v.places[static_cast<size_t>(k)] = Vec2(x[pi(k)], x[pi(k) + 1]);
     }
-    result_.cost = obj;
-    const double viol = violation(x);
-    result_.max_violation = viol;
-    const bool converged = status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT;
-    result_.feasible = converged && viol <= kFeasTol;
-    result_.status = timed_out_ ? "deadline" : status_name(status);
-    if (converged && !result_.feasible) result_.status += " (violation " + std::to_string(viol) + ")";
-  }
-
-  /// Independent feasibility check at x (bounds and constraints): the largest violation.
-  double violation(const Number* x) {
-    const Index n = n_vars(), m = static_cast<Index>(rows_.size());
-    std::vector<Number> xl(static_cast<size_t>(n)), xu(static_cast<size_t>(n)), gl(static_cast<size_t>(m)),
-        gu(static_cast<size_t>(m));
-    get_bounds_info(n, xl.data(), xu.data(), m, gl.data(), gu.data());
-    double viol = 0.0;
-    for (Index i = 0; i < n; ++i) viol = std::max({viol, xl[i] - x[i], x[i] - xu[i]});
-    update(x);
-    for (Index i = 0; i < m; ++i) {
-      const double g = row_value(rows_[static_cast<size_t>(i)], x);
-      viol = std::max({viol, gl[i] - g, g - gu[i]});
-    }
-    return viol;
-  }
-
-  /// The initial guess as Ipopt's variable vector.
-  std::vector<Number> starting_point() {
-    std::vector<Number> x(static_cast<size_t>(n_vars()));
-    (void)get_starting_point(n_vars(), true, x.data(), false, nullptr, nullptr, 0, false, nullptr);
-    return x;
-  }
-
-  /// The objective at the initial guess.
-  double guess_cost() {
-    std::vector<Number> x = starting_point();
-    Number f = 0.0;
-    (void)eval_f(n_vars(), x.data(), true, f);
-    return f;
-  }
-
-  /// violation() at the initial guess.
-  double guess_violation() {
-    std::vector<Number> x = starting_point();
-    return violation(x.data());
+    finish(status, x, obj, std::move(v));
   }
 
  private:
@@ -331,19 +262,8 @@ class TrajectoryTnlp final : public Ipopt::TNLP {
     rows_ = std::move(kept);
   }
 
-  static std::string status_name(Ipopt::SolverReturn s) {
-    switch (s) {
-      case Ipopt::SUCCESS: return "success";
-      case Ipopt::STOP_AT_ACCEPTABLE_POINT: return "acceptable";
-      case Ipopt::MAXITER_EXCEEDED: return "max_iter";
-      case Ipopt::CPUTIME_EXCEEDED: return "max_cpu_time";
-      case Ipopt::LOCAL_INFEASIBILITY: return "locally_infeasible";
-      case Ipopt::USER_REQUESTED_STOP: return "stopped";
-      case Ipopt::RESTORATION_FAILURE: return "restoration_failure";
-      default: return "ipopt_status_" + std::to_string(static_cast<int>(s));
-    }
-  }
-
+  [[nodiscard]] Index variables() const override { return n_vars(); }
+  [[nodiscard]] Index rows() const override { return static_cast<Index>(rows_.size()); }
   [[nodiscard]] Index n_vars() const { return static_cast<Index>(2 * n_steps_ + 4 * pairs_); }
   [[nodiscard]] static Index xi(int s) { return static_cast<Index>(2 * (s - 1)); }
   [[nodiscard]] Index gi(int k) const { return static_cast<Index>(2 * n_steps_ + 2 * k); }
@@ -552,7 +472,6 @@ class TrajectoryTnlp final : public Ipopt::TNLP {
       const Contact& ct = contacts[i];
       const double gap = cutoff_ - ct.distance;
       if (gap <= 0.0) break;
-      constexpr double kSameSurface = 0.99;  // cos of the largest angle between normals of one surface
       const bool seen = std::any_of(contacts.begin(), contacts.begin() + static_cast<std::ptrdiff_t>(i),
                                     [&](const Contact& o) { return o.normal.dot(ct.normal) > kSameSurface; });
       if (seen) continue;
@@ -599,7 +518,6 @@ class TrajectoryTnlp final : public Ipopt::TNLP {
   const SkeletonSpec& spec_;
   const TrajectoryValues& guess_;
   const NlpOptions& options_;
-  Deadline deadline_;
   int n_steps_ = 0;
   int pairs_ = 0;
   double cutoff_ = 0.0;
@@ -612,8 +530,6 @@ class TrajectoryTnlp final : public Ipopt::TNLP {
   std::vector<std::pair<Index, Index>> h_entries_;
   std::unordered_map<long long, int> h_index_;
   Number* h_values_ = nullptr;
-  TrajectoryResult result_;
-  bool timed_out_ = false;
 };
 
 }  // namespace
@@ -633,41 +549,8 @@ bool SkeletonSpec::ends_phase(int s) const {
   return false;
 }
 
-double max_violation(const Problem& problem, const SkeletonSpec& spec, const TrajectoryValues& values,
-                     const NlpOptions& options) {
-  SkeletonSpec full = spec;
-  full.window_first = full.window_last = 0;
-  TrajectoryTnlp tnlp(problem, full, values, options, Deadline::max());
-  return tnlp.guess_violation();
-}
-
-TrajectoryResult solve_trajectory(const Problem& problem, const SkeletonSpec& spec,
-                                  const TrajectoryValues& guess, const NlpOptions& options,
-                                  Deadline deadline, const SolveDebug& debug) {
-  if (problem.scene == nullptr || problem.world == nullptr)
-    throw InputError("nlp: Problem: scene and world must be set; pass the loaded scene and its world");
-  if (spec.pairs() < 1 || spec.steps.size() != static_cast<size_t>(2 * spec.pairs()) ||
-      spec.anchors.size() != spec.place_regions.size())
-    throw InputError("nlp: skeleton: need 2 phases and one anchor entry per pick/place pair");
-  for (int s : spec.steps)
-    if (s < (spec.keyframes ? 1 : 2))
-      throw InputError("nlp: skeleton: steps per phase must be >= 2 (>= 1 for keyframes)");
-  if (!spec.step_margins.empty() && spec.step_margins.size() != static_cast<size_t>(spec.total_steps()))
-    throw InputError("nlp: skeleton: step_margins needs one entry per step (or none)");
-  if (guess.agent.size() != static_cast<size_t>(spec.total_steps()) ||
-      guess.grasps.size() != static_cast<size_t>(spec.pairs()) ||
-      guess.places.size() != static_cast<size_t>(spec.pairs()))
-    throw InputError("nlp: initial guess: sizes do not match the skeleton");
-
-  TrajectoryResult fail;
-  if (std::chrono::steady_clock::now() >= deadline) {
-    fail.status = "deadline";
-    fail.values = guess;
-    return fail;
-  }
-  Ipopt::SmartPtr<TrajectoryTnlp> tnlp = new TrajectoryTnlp(problem, spec, guess, options, deadline);
-  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
-  auto& opt = *app->Options();
+void set_ipopt_options(Ipopt::OptionsList& opt, const SkeletonSpec& spec, const NlpOptions& options,
+                       const SolveDebug& debug) {
   opt.SetIntegerValue("print_level", 0);
   opt.SetStringValue("sb", "yes");
   // Hessian: Gauss-Newton by default (exact for the quadratic cost, step and anchor rows; J^T J for
@@ -708,6 +591,9 @@ TrajectoryResult solve_trajectory(const Problem& problem, const SkeletonSpec& sp
     opt.SetStringValue("derivative_test", "first-order");
     opt.SetNumericValue("derivative_test_perturbation", 1e-7);
     opt.SetNumericValue("derivative_test_tol", 1e-4);
+    // At the given point: Ipopt perturbs it at random by up to 10 (default), which leaves the
+    // obstacle bands the tests put their points in.
+    opt.SetNumericValue("point_perturbation_radius", 0.0);
   }
   // Ipopt's own log, for a developer: SolveDebug::output_file, or with REGRASP_IPOPT_LOG=DIR one file
   // DIR/trajectory-NNNNN-<steps>.txt per solve (numbered in the order of the solves of a process).
@@ -722,7 +608,100 @@ TrajectoryResult solve_trajectory(const Problem& problem, const SkeletonSpec& sp
     opt.SetStringValue("output_file", log_file);
     opt.SetIntegerValue("file_print_level", 5);
   }
+}
+
+namespace {
+
+std::string status_name(Ipopt::SolverReturn s) {
+  switch (s) {
+    case Ipopt::SUCCESS: return "success";
+    case Ipopt::STOP_AT_ACCEPTABLE_POINT: return "acceptable";
+    case Ipopt::MAXITER_EXCEEDED: return "max_iter";
+    case Ipopt::CPUTIME_EXCEEDED: return "max_cpu_time";
+    case Ipopt::LOCAL_INFEASIBILITY: return "locally_infeasible";
+    case Ipopt::USER_REQUESTED_STOP: return "stopped";
+    case Ipopt::RESTORATION_FAILURE: return "restoration_failure";
+    default: return "ipopt_status_" + std::to_string(static_cast<int>(s));
+  }
+}
+
+}  // namespace
+
+void position_bounds(const Scene& scene, const SkeletonSpec& spec, double grasp_reach, Number* x_l, Number* x_u) {
+  const int n_steps = spec.total_steps(), pairs = spec.pairs();
+  // Rectangles shrunk a little so that Ipopt's bound relaxation cannot leave them.
+  const Rect a = scene.agent_center_bounds().shrunk(1e-5);
+  for (int s = 0; s < n_steps; ++s) {
+    x_l[2 * s] = a.lo.x(); x_u[2 * s] = a.hi.x();
+    x_l[2 * s + 1] = a.lo.y(); x_u[2 * s + 1] = a.hi.y();
+  }
+  const Rect o = scene.object_center_bounds().shrunk(1e-5);
+  for (int k = 0; k < pairs; ++k) {
+    const int g = 2 * n_steps + 2 * k, p = 2 * n_steps + 2 * pairs + 2 * k;
+    for (int d = 0; d < 2; ++d) { x_l[g + d] = -grasp_reach; x_u[g + d] = grasp_reach; }
+    // Placements keep a little inside their region (up to 2 cm, a quarter of its size), so that
+    // settling in the physics replay cannot leave it.
+    const Rect& full = spec.place_regions[static_cast<size_t>(k)];
+    const Rect r = full.shrunk(std::max(1e-4, std::min(0.02, 0.25 * full.size().minCoeff())));
+    x_l[p] = std::max(r.lo.x(), o.lo.x()); x_u[p] = std::min(r.hi.x(), o.hi.x());
+    x_l[p + 1] = std::max(r.lo.y(), o.lo.y()); x_u[p + 1] = std::min(r.hi.y(), o.hi.y());
+  }
+}
+
+double TnlpBase::violation(const Number* x) {
+  const Index n = variables(), m = rows();
+  std::vector<Number> xl(static_cast<size_t>(n)), xu(static_cast<size_t>(n)), gl(static_cast<size_t>(m)),
+      gu(static_cast<size_t>(m)), g(static_cast<size_t>(m));
+  get_bounds_info(n, xl.data(), xu.data(), m, gl.data(), gu.data());
+  double viol = 0.0;
+  for (Index i = 0; i < n; ++i) viol = std::max({viol, xl[i] - x[i], x[i] - xu[i]});
+  (void)eval_g(n, x, true, m, g.data());
+  for (Index i = 0; i < m; ++i) viol = std::max({viol, gl[i] - g[i], g[i] - gu[i]});
+  return viol;
+}
+
+std::vector<Number> TnlpBase::starting_point() {
+  std::vector<Number> x(static_cast<size_t>(variables()));
+  (void)get_starting_point(variables(), true, x.data(), false, nullptr, nullptr, 0, false, nullptr);
+  return x;
+}
+
+double TnlpBase::guess_violation() {
+  const std::vector<Number> x = starting_point();
+  return violation(x.data());
+}
+
+double TnlpBase::guess_cost() {
+  const std::vector<Number> x = starting_point();
+  Number f = 0.0;
+  (void)eval_f(variables(), x.data(), true, f);
+  return f;
+}
+
+bool TnlpBase::intermediate_callback(Ipopt::AlgorithmMode, Index, Number, Number, Number, Number, Number, Number,
+                                     Number, Number, Index, const Ipopt::IpoptData*,
+                                     Ipopt::IpoptCalculatedQuantities*) {
+  if (std::chrono::steady_clock::now() >= deadline_) { timed_out_ = true; return false; }
+  return true;
+}
+
+void TnlpBase::finish(Ipopt::SolverReturn status, const Number* x, Number obj, TrajectoryValues values) {
+  result_.values = std::move(values);
+  result_.cost = obj;
+  const double viol = violation(x);
+  result_.max_violation = viol;
+  const bool converged = status == Ipopt::SUCCESS || status == Ipopt::STOP_AT_ACCEPTABLE_POINT;
+  result_.feasible = converged && viol <= kFeasTol;
+  result_.status = timed_out_ ? "deadline" : status_name(status);
+  if (converged && !result_.feasible) result_.status += " (violation " + std::to_string(viol) + ")";
+}
+
+TrajectoryResult run_tnlp(const Ipopt::SmartPtr<TnlpBase>& tnlp, const SkeletonSpec& spec,
+                          const TrajectoryValues& guess, const NlpOptions& options, const SolveDebug& debug) {
+  Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
+  set_ipopt_options(*app->Options(), spec, options, debug);
   if (app->Initialize() != Ipopt::Solve_Succeeded) {
+    TrajectoryResult fail;
     fail.status = "ipopt initialisation failed";
     fail.values = guess;
     return fail;
@@ -746,6 +725,43 @@ TrajectoryResult solve_trajectory(const Problem& problem, const SkeletonSpec& sp
     }
   }
   return result;
+}
+
+double max_violation(const Problem& problem, const SkeletonSpec& spec, const TrajectoryValues& values,
+                     const NlpOptions& options) {
+  if (!values.yaws.empty()) return yaw_max_violation(problem, spec, values, options);
+  SkeletonSpec full = spec;
+  full.window_first = full.window_last = 0;
+  TrajectoryTnlp tnlp(problem, full, values, options, Deadline::max());
+  return tnlp.guess_violation();
+}
+
+TrajectoryResult solve_trajectory(const Problem& problem, const SkeletonSpec& spec,
+                                  const TrajectoryValues& guess, const NlpOptions& options,
+                                  Deadline deadline, const SolveDebug& debug) {
+  if (problem.scene == nullptr || problem.world == nullptr)
+    throw InputError("nlp: Problem: scene and world must be set; pass the loaded scene and its world");
+  if (spec.pairs() < 1 || spec.steps.size() != static_cast<size_t>(2 * spec.pairs()) ||
+      spec.anchors.size() != spec.place_regions.size())
+    throw InputError("nlp: skeleton: need 2 phases and one anchor entry per pick/place pair");
+  for (int s : spec.steps)
+    if (s < (spec.keyframes ? 1 : 2))
+      throw InputError("nlp: skeleton: steps per phase must be >= 2 (>= 1 for keyframes)");
+  if (!spec.step_margins.empty() && spec.step_margins.size() != static_cast<size_t>(spec.total_steps()))
+    throw InputError("nlp: skeleton: step_margins needs one entry per step (or none)");
+  if (guess.agent.size() != static_cast<size_t>(spec.total_steps()) ||
+      guess.grasps.size() != static_cast<size_t>(spec.pairs()) ||
+      guess.places.size() != static_cast<size_t>(spec.pairs()))
+    throw InputError("nlp: initial guess: sizes do not match the skeleton");
+
+  if (!guess.yaws.empty()) return solve_yaw_trajectory(problem, spec, guess, options, deadline, debug);
+  TrajectoryResult fail;
+  if (std::chrono::steady_clock::now() >= deadline) {
+    fail.status = "deadline";
+    fail.values = guess;
+    return fail;
+  }
+  return run_tnlp(new TrajectoryTnlp(problem, spec, guess, options, deadline), spec, guess, options, debug);
 }
 
 }  // namespace regrasp::nlp

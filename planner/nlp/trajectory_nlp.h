@@ -20,6 +20,23 @@
 ///   step        |x_s - x_{s-1}|^2 <= L^2 (the step-length rule).
 /// In keyframe mode (one step per phase) the velocity and step constraints are dropped and the cost is
 /// the squared path length: this is the keyframe bound of MBTS.
+///
+/// Yaw mode (issue 30; an agent with a yaw joint, a guess with TrajectoryValues::yaws; not with
+/// keyframes or windows): also a yaw psi_s per step (the joint's value, psi_0 = SkeletonSpec::psi0
+/// fixed) and the object's yaw Theta_k after every place (relative to Scene::object.shape, Theta_0 =
+/// SkeletonSpec::theta0 fixed). Convention: g_k = x_pick - P_{k-1}, the grasp in world axes at the
+/// pick (the object frame at the pick for the first pick; Phase::grasp is R(-Theta_{k-1}) g_k, the
+/// object frame's). In a transfer the object turns with the agent about the grasp: at step s its yaw
+/// is Theta_{k-1} + psi_s - psi_pick and its centre x_s - R(psi_s - psi_pick) g_k. Rows as above with
+/// the turned object (obstacle hinges, midpoints, centre bounds, place equalities; transit and touch
+/// against the resting object at yaw Theta_{k-1}), plus Theta_k = Theta_{k-1} + psi_place - psi_pick,
+/// psi_s - psi_{s-1} = 0 where x holds, (psi_s - psi_{s-1})^2 <= (L / r)^2 with r the farthest a
+/// carried point can be from the agent centre (no point moves more than L per step by the turn),
+/// psi_s within the joint's limits, Theta_k within SkeletonSpec::place_yaws. The cost adds
+/// NlpOptions::yaw_weight_m2 times the same acceleration and step terms of psi. Jacobians analytic
+/// (yaw gradients from turn_rate()); Hessian Gauss-Newton for the hinges and quadratic rows, the
+/// curvature of the turned rows (R(psi) g) dropped.
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,6 +66,18 @@ struct SkeletonSpec final {
   /// the rows over fixed variables only are left out (the full check is max_violation()).
   int window_first = 0;
   int window_last = 0;
+  /// Yaw mode only (see above): the agent's yaw (rad, the joint's value) and the object's yaw
+  /// relative to its shape (rad) at the start, both fixed.
+  double psi0 = 0.0;
+  double theta0 = 0.0;
+  double yaw_max_velocity = 0.0;  ///< yaw mode: the joint's YawJoint::max_velocity (rad/s), for to_phases()
+  /// Yaw mode only: per pair, the range of the object's yaw Theta_k after the place (rad, relative to
+  /// Scene::object.shape; lo <= hi, no wrap: give the branch the search should use); empty: free.
+  struct YawRange {
+    double lo = -std::numeric_limits<double>::infinity();
+    double hi = std::numeric_limits<double>::infinity();
+  };
+  std::vector<YawRange> place_yaws;
   [[nodiscard]] int pairs() const { return static_cast<int>(place_regions.size()); }
   [[nodiscard]] int total_steps() const;
   /// True iff step s (1-based) is one of the last two of its phase: the zero-velocity hold and the
@@ -61,6 +90,10 @@ struct TrajectoryValues final {
   std::vector<Vec2> agent;   ///< x_1 .. x_N
   std::vector<Vec2> grasps;  ///< g_1 .. g_pairs
   std::vector<Vec2> places;  ///< P_1 .. P_pairs
+  /// Yaw mode iff non-empty: psi_1 .. psi_N (rad, the agent's yaw joint) and Theta_1 .. Theta_pairs
+  /// (rad, the object's yaw after each place, relative to Scene::object.shape).
+  std::vector<double> yaws;
+  std::vector<double> place_yaws;
 };
 
 struct TrajectoryResult final {
@@ -84,9 +117,24 @@ struct SolveDebug final {
 [[nodiscard]] double max_violation(const Problem& problem, const SkeletonSpec& spec, const TrajectoryValues& values,
                                    const NlpOptions& options);
 
+/// The trajectory NLP: the yaw mode's (trajectory_nlp_yaw.cpp) when guess.yaws is set, else the 2-D one.
 [[nodiscard]] TrajectoryResult solve_trajectory(const Problem& problem, const SkeletonSpec& spec,
                                                 const TrajectoryValues& guess,
                                                 const NlpOptions& options, Deadline deadline,
                                                 const SolveDebug& debug = {});
+
+/// The yaw mode's largest turn per step (rad): max_step over the farthest a carried point can be from
+/// the agent centre (the grasp's reach plus the object's circumradius), so that no point of the
+/// carried object moves more than max_step by the turn alone.
+[[nodiscard]] double max_yaw_step(const Problem& problem, double max_step);
+
+/// The yaw mode's NLP and its max_violation() (trajectory_nlp_yaw.cpp); solve_trajectory() and
+/// max_violation() call them for a guess with yaws. Throws InputError if the scene's agent has no yaw
+/// joint or the spec asks for keyframes or windows.
+[[nodiscard]] TrajectoryResult solve_yaw_trajectory(const Problem& problem, const SkeletonSpec& spec,
+                                                    const TrajectoryValues& guess, const NlpOptions& options,
+                                                    Deadline deadline, const SolveDebug& debug);
+[[nodiscard]] double yaw_max_violation(const Problem& problem, const SkeletonSpec& spec,
+                                       const TrajectoryValues& values, const NlpOptions& options);
 
 }  // namespace regrasp::nlp

@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/limits.h"
+#include "nlp/turning.h"
 
 namespace regrasp::detail {
 
@@ -101,6 +102,26 @@ Completion complete(const Problem& problem, SearchTree& tree, int node, const st
   return {true, -1};
 }
 
+namespace {
+
+/// Counts a call to the goal from tree node `node` that started at t_call: NLP solves, failure cause,
+/// the attempt (`call`), and its trace line.
+void count_goal_call(const char* call, const Problem& problem, const SearchTree& tree, int node, const Segment& seg,
+                     Clock::time_point t_call, const PlannerOptions& options, PlanResult& result,
+                     Clock::time_point t0) {
+  result.stats.nlp_solves += seg.nlp_solves;
+  result.stats.count(seg);
+  result.stats.attempts.push_back({call, problem.scene->object.name, node, tree[node].config.p_WO,
+                                   problem.scene->goal.center(), -1, -1, seg.cause, seg.nlp_solves,
+                                   seconds_since(t0)});
+  char line[200];
+  std::snprintf(line, sizeof line, "from node %d: %s (%d NLPs, %.3f s)%s%s", node, seg.success ? "solved" : "failed",
+                seg.nlp_solves, seconds_since(t_call), seg.success ? "" : ": ", seg.failure.c_str());
+  trace(options.verbose, t0, call, line);
+}
+
+}  // namespace
+
 Completion try_lgp(const Problem& problem, SearchTree& tree, int node, const LgpOptions& lgp,
                    const Termination& termination, const PlannerOptions& options, PlanResult& result,
                    Clock::time_point t0) {
@@ -109,17 +130,22 @@ Completion try_lgp(const Problem& problem, SearchTree& tree, int node, const Lgp
   const auto t_call = Clock::now();
   const Segment seg = solve_lgp(problem, tree[node].config, goal_target(*problem.scene), lgp,
                                 termination.deadline);
-  result.stats.nlp_solves += seg.nlp_solves;
-  result.stats.count(seg);
-  result.stats.attempts.push_back({"solve_lgp", problem.scene->object.name, node, tree[node].config.p_WO,
-                                   problem.scene->goal.center(), -1, -1, seg.cause, seg.nlp_solves,
-                                   seconds_since(t0)});
-  char line[200];
-  std::snprintf(line, sizeof line, "from node %d: %s (%d NLPs, %.3f s)%s%s", node, seg.success ? "solved" : "failed",
-                seg.nlp_solves, seconds_since(t_call), seg.success ? "" : ": ", seg.failure.c_str());
-  trace(options.verbose, t0, "solve_lgp", line);
+  count_goal_call("solve_lgp", problem, tree, node, seg, t_call, options, result, t0);
   if (!seg.success) return {};
   return complete(problem, tree, node, seg.phases, options, result, t0);
+}
+
+Completion try_turning(const Problem& problem, SearchTree& tree, int node, const NlpOptions& nlp,
+                       const Termination& termination, const PlannerOptions& options, PlanResult& result,
+                       Clock::time_point t0) {
+  if (!problem.scene->agent.yaw || tree[node].turning_tried || termination.reached(result.stats.nlp_solves)) return {};
+  tree[node].turning_tried = true;
+  const auto t_call = Clock::now();
+  const Segment seg = turning_use_grasp(problem, tree[node].config, std::nullopt, {goal_target(*problem.scene)}, nlp,
+                                        termination.deadline);
+  count_goal_call("turning", problem, tree, node, seg, t_call, options, result, t0);
+  if (!seg.success) return {};
+  return add_and_check_goal(problem, tree, node, seg, -1, options, result, t0);
 }
 
 Completion add_and_check_goal(const Problem& problem, SearchTree& tree, int parent, const Segment& segment,

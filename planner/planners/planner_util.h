@@ -60,6 +60,14 @@ Completion try_lgp(const Problem& problem, SearchTree& tree, int node, const Lgp
                    const Termination& termination, const PlannerOptions& options, PlanResult& result,
                    Clock::time_point t0);
 
+/// For an agent with a yaw joint only (else no call): turning_use_grasp (nlp/turning.h) from tree
+/// node `node` to goal_target() with a free grasp, once per node, and complete()s a solution. The
+/// planners call it where their unturned search ended without a plan (the 2-D map and solve_lgp
+/// hold the yaw at 0): a counted, traced attempt ("turning" in PlanStats::attempts).
+Completion try_turning(const Problem& problem, SearchTree& tree, int node, const NlpOptions& nlp,
+                       const Termination& termination, const PlannerOptions& options, PlanResult& result,
+                       Clock::time_point t0);
+
 /// Adds the configuration reached by `segment` from tree node `parent`, labelled `tag`
 /// (TreeNode::tag); if its object rests in the goal, complete()s the plan to it.
 Completion add_and_check_goal(const Problem& problem, SearchTree& tree, int parent, const Segment& segment,

@@ -14,6 +14,7 @@ struct TreeNode final {
   int parent = -1;               ///< -1 for the root
   std::vector<Phase> phases;     ///< the segment from the parent (times from 0)
   bool lgp_tried = false;        ///< solve_lgp to the goal was run from here
+  bool turning_tried = false;    ///< turning_use_grasp to the goal was run from here (yaw agents)
   bool exhausted = false;        ///< nothing left to try from here
   int expansions = 0;
   int failures = 0;               ///< failed use_grasp attempts from here

@@ -1,0 +1,274 @@
+/// \file Turning what it carries: the one-turn seed and the yaw-mode pick/place (see turning.h).
+#include "nlp/turning.h"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <unordered_map>
+
+#include "core/error.h"
+#include "nlp/astar.h"
+#include "nlp/grid_path.h"
+#include "nlp/phases.h"
+#include "nlp/trajectory_nlp.h"
+
+namespace regrasp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+Vec2 turned(double a, const Vec2& v) {
+  const double c = std::cos(a), s = std::sin(a);
+  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
+}
+
+/// The (agent cell, turn) grid of turning_seed(): cells of `cell` over the agent's bounds, turns
+/// t * step for t in [t_lo, t_hi]; node key ((t - t_lo) * ny + j) * nx + i.
+struct YawGrid {
+  Vec2 origin;  // centre of cell (0, 0)
+  double cell = 0.05, step = 0.1;
+  int nx = 0, ny = 0, t_lo = 0, t_hi = 0;
+  [[nodiscard]] long long key(int i, int j, int t) const {
+    return (static_cast<long long>(t - t_lo) * ny + j) * nx + i;
+  }
+  [[nodiscard]] int i_of(long long k) const { return static_cast<int>(k % nx); }
+  [[nodiscard]] int j_of(long long k) const { return static_cast<int>((k / nx) % ny); }
+  [[nodiscard]] int t_of(long long k) const { return static_cast<int>(k / (static_cast<long long>(nx) * ny)) + t_lo; }
+  [[nodiscard]] Vec2 center(long long k) const { return origin + cell * Vec2(i_of(k), j_of(k)); }
+  [[nodiscard]] bool inside(int i, int j, int t) const { return i >= 0 && j >= 0 && i < nx && j < ny && t >= t_lo && t <= t_hi; }
+};
+
+/// Appends `moves` evenly spaced points of the segment (a, ya) - (b, yb), a left out.
+void append_segment(const Vec2& a, double ya, const Vec2& b, double yb, int moves, std::vector<Vec2>& agent,
+                    std::vector<double>& yaws) {
+  for (int i = 1; i <= moves; ++i) {
+    const double u = static_cast<double>(i) / moves;
+    agent.push_back(a + u * (b - a));
+    yaws.push_back(ya + u * (yb - ya));
+  }
+}
+
+}  // namespace
+
+std::optional<TurnSeed> turning_seed(const Problem& problem, const Config& from, const Vec2& p_OA, const Rect& region,
+                                     const std::optional<std::pair<double, double>>& final_yaw,
+                                     const NlpOptions& options, const TurnSeedOptions& seed_options,
+                                     Deadline deadline) {
+  const Scene& scene = *problem.scene;
+  if (!scene.agent.yaw) return std::nullopt;
+  const YawJoint& joint = *scene.agent.yaw;
+  const double clearance = nlp::seed_clearances(options).min_clearance;
+  YawGrid grid;
+  grid.cell = seed_options.cell_m;
+  grid.step = 2.0 * M_PI / seed_options.bins;
+  const Rect abox = scene.agent_center_bounds();
+  grid.nx = std::max(1, static_cast<int>(std::floor(abox.size().x() / grid.cell)));
+  grid.ny = std::max(1, static_cast<int>(std::floor(abox.size().y() / grid.cell)));
+  grid.origin = abox.center() - 0.5 * grid.cell * Vec2(grid.nx - 1, grid.ny - 1);
+  grid.t_lo = joint.continuous ? -seed_options.bins : static_cast<int>(std::ceil((joint.lower - from.psi_A) / grid.step));
+  grid.t_hi = joint.continuous ? seed_options.bins : static_cast<int>(std::floor((joint.upper - from.psi_A) / grid.step));
+  // Free nodes: the agent and the object it carries turned by t * step keep the clearance.
+  std::vector<nlp::FreeFn> free_t;
+  for (int t = grid.t_lo; t <= grid.t_hi; ++t) {
+    const double turn = t * grid.step;
+    free_t.push_back(nlp::carried_free_fn(problem, turned(turn, p_OA), clearance, from.theta_O + turn));
+  }
+  std::unordered_map<long long, bool> cache;
+  auto free = [&](int i, int j, int t) {
+    if (!grid.inside(i, j, t)) return false;
+    const long long k = grid.key(i, j, t);
+    const auto [it, fresh] = cache.try_emplace(k, false);
+    if (fresh) it->second = free_t[static_cast<size_t>(t - grid.t_lo)](grid.center(k) - turned(t * grid.step, p_OA));
+    return it->second;
+  };
+  const double reach = p_OA.norm() + circumradius(scene.object.shape);
+  const double turn_cost = reach * grid.step / grid.cell;  // the farthest point's arc, in cells
+  auto nearest_free = [&](const Vec2& p, int t) -> long long {  // within 2 cells
+    const Vec2 q = (p - grid.origin) / grid.cell;
+    const int ci = static_cast<int>(std::lround(q.x())), cj = static_cast<int>(std::lround(q.y()));
+    long long best = -1;
+    double best_d = 1e300;
+    for (int dj = -2; dj <= 2; ++dj)
+      for (int di = -2; di <= 2; ++di)
+        if (free(ci + di, cj + dj, t)) {
+          const double d = (grid.center(grid.key(ci + di, cj + dj, t)) - p).squaredNorm();
+          if (d < best_d) { best_d = d; best = grid.key(ci + di, cj + dj, t); }
+        }
+    return best;
+  };
+  std::mt19937_64 rng(options.seed);
+  const Vec2 pick = from.p_WO + p_OA;
+  const long long start = nearest_free(pick, 0);
+  if (start < 0) return std::nullopt;
+  for (int t_goal = 1, tries = 0; std::abs(t_goal) <= seed_options.bins / 2 && tries < 2 * seed_options.bins;
+       t_goal = t_goal > 0 ? -t_goal : 1 - t_goal, ++tries) {
+    if (Clock::now() >= deadline) return std::nullopt;
+    if (t_goal < grid.t_lo || t_goal > grid.t_hi) continue;
+    const double turn = t_goal * grid.step;
+    if (final_yaw && angle_between(from.theta_O + turn, 0.5 * (final_yaw->first + final_yaw->second)) >
+                         0.5 * (final_yaw->second - final_yaw->first))
+      continue;
+    const Vec2 g = turned(turn, p_OA);
+    std::optional<Vec2> q;
+    for (const double margin : {options.margin_m, options.min_margin_m})
+      if (!q) q = nlp::find_placement(problem, region, g, margin, true, rng, from.theta_O + turn);
+    if (!q) continue;
+    const long long goal = nearest_free(*q + g, t_goal);
+    if (goal < 0) continue;
+    auto heuristic = [&](long long v) {
+      const double dx = std::abs(grid.i_of(v) - grid.i_of(goal)), dy = std::abs(grid.j_of(v) - grid.j_of(goal));
+      return std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy) + turn_cost * std::abs(grid.t_of(v) - t_goal);
+    };
+    auto expand = [&](long long u, auto&& relax) {
+      const int ui = grid.i_of(u), uj = grid.j_of(u), ut = grid.t_of(u);
+      for (int dj = -1; dj <= 1; ++dj)
+        for (int di = -1; di <= 1; ++di) {
+          if ((di == 0 && dj == 0) || !free(ui + di, uj + dj, ut)) continue;
+          if (di != 0 && dj != 0 && (!free(ui + di, uj, ut) || !free(ui, uj + dj, ut))) continue;
+          relax(grid.key(ui + di, uj + dj, ut), (di != 0 && dj != 0) ? std::sqrt(2.0) : 1.0);
+        }
+      for (int dt : {-1, 1})
+        if (free(ui, uj, ut + dt)) relax(grid.key(ui, uj, ut + dt), turn_cost);
+    };
+    const auto keys = nlp::astar(start, goal, expand, heuristic, seed_options.max_expansions, deadline);
+    if (keys.empty()) continue;
+    TurnSeed seed;
+    seed.agent.push_back(pick);
+    seed.turn.push_back(0.0);
+    for (long long k : keys) {
+      seed.agent.push_back(grid.center(k));
+      seed.turn.push_back(grid.t_of(k) * grid.step);
+    }
+    seed.agent.push_back(*q + g);
+    seed.turn.push_back(turn);
+    seed.place = *q;
+    seed.place_turn = turn;
+    return seed;
+  }
+  return std::nullopt;
+}
+
+Segment turning_use_grasp(const Problem& problem, const Config& from, std::optional<Vec2> anchor_p_OA,
+                          const PlaceTarget& place, const NlpOptions& options, Deadline deadline) {
+  if (problem.scene == nullptr || problem.world == nullptr)
+    throw InputError("nlp: Problem: scene and world must be set; pass the loaded scene and its world");
+  const Scene& scene = *problem.scene;
+  if (!scene.agent.yaw)
+    throw InputError(scene.file.string() + ": robot: turning needs an agent with a yaw joint; use a URDF with one");
+  Segment out;
+  out.failure = "no turning seed (transit, turn point or placement) for any grasp";
+  out.cause = FailureCause::kNoPathSeed;
+  // The goal's yaw relative to the shape the object starts with, where the region is the goal.
+  std::optional<std::pair<double, double>> final_yaw;
+  if (scene.goal_yaw && place.region.lo == scene.goal.lo && place.region.hi == scene.goal.hi) {
+    const double mid = scene.goal_yaw->yaw - scene.object.yaw, tol = scene.goal_yaw->tolerance;
+    final_yaw = std::make_pair(mid - tol, mid + tol);
+  }
+  // Grasps in world axes: the anchor's, or touching ones at 16 directions (the first towards the
+  // agent) whose pick keeps the narrow-passage margin, freest first, at most 4.
+  const double offset = 0.5 * options.touch_max_m;
+  std::vector<Vec2> grasps;
+  if (anchor_p_OA && from.theta_O == 0.0) {
+    grasps.push_back(anchored_grasp(problem, from.p_WO, *anchor_p_OA, options));
+  } else {
+    std::vector<std::pair<double, Vec2>> cands;
+    const Vec2 to_agent = from.p_WA - from.p_WO;
+    for (int i = 0; i < 17; ++i) {
+      const double angle = i == 0 ? std::atan2(to_agent.y(), to_agent.x()) : M_PI / 8.0 * (i - 1);
+      const Vec2 g = turned(from.theta_O, nlp::touch_grasp(problem, angle - from.theta_O, offset));
+      if (!nlp::agent_ok(problem, from.p_WO + g, options.min_margin_m)) continue;
+      cands.emplace_back(std::min(0.05, problem.world->agent_nearest(from.p_WO + g, 0.05).distance), g);
+    }
+    std::stable_sort(cands.begin(), cands.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+    for (size_t i = 0; i < cands.size() && i < 4; ++i) grasps.push_back(cands[i].second);
+  }
+  nlp::SkeletonSpec spec;
+  spec.p_WA0 = from.p_WA;
+  spec.p_WO0 = from.p_WO;
+  spec.psi0 = from.psi_A;
+  spec.theta0 = from.theta_O;
+  spec.yaw_max_velocity = scene.agent.yaw->max_velocity;
+  spec.anchors = {anchor_p_OA && from.theta_O == 0.0 ? anchor_p_OA : std::nullopt};
+  spec.place_regions = {place.region};
+  spec.max_step = max_step(problem, options);
+  spec.object_midpoints = !std::holds_alternative<CylinderShape>(scene.object.shape);
+  const double yaw_step = nlp::max_yaw_step(problem, spec.max_step);
+  for (const Vec2& g : grasps) {
+    if (Clock::now() >= deadline) {
+      out.cause = FailureCause::kDeadline;
+      out.failure = "time limit during the turning seeds";
+      break;
+    }
+    const Vec2 pick = from.p_WO + g;
+    const auto transit = nlp::transit_seed(problem, from, pick, scene.agent_center_bounds(), options, deadline);
+    if (transit.empty()) continue;
+    const auto seed = turning_seed(problem, from, g, place.region, final_yaw, options, {}, deadline);
+    if (!seed) continue;
+    nlp::TrajectoryValues guess;
+    // The transit: as use_grasp's seed, the yaw held.
+    spec.steps = {nlp::steps_for(nlp::path_length(transit), spec, options)};
+    const auto pts = nlp::resample(transit, spec.steps[0] - 1);
+    for (size_t i = 1; i < pts.size(); ++i) {
+      guess.agent.push_back(pts[i]);
+      guess.yaws.push_back(from.psi_A);
+    }
+    guess.agent.push_back(pick);  // the hold before the pick
+    guess.yaws.push_back(from.psi_A);
+    // The transfer: each segment of the (cell, turn) path in moves of at most 0.7 max_step and 0.7
+    // max_yaw_step (at least steps_per_phase - 1 moves in all: the extra ones at the longest
+    // segment), then the hold.
+    const size_t n_seg = seed->agent.size() - 1;
+    std::vector<int> moves(n_seg);
+    int total = 0;
+    size_t longest = 0;
+    for (size_t i = 0; i < n_seg; ++i) {
+      const double dp = (seed->agent[i + 1] - seed->agent[i]).norm(), dt = std::abs(seed->turn[i + 1] - seed->turn[i]);
+      moves[i] = static_cast<int>(std::ceil(std::max(dp / (0.7 * spec.max_step), dt / (0.7 * yaw_step))));
+      if (dp + dt > (seed->agent[longest + 1] - seed->agent[longest]).norm() +
+                        std::abs(seed->turn[longest + 1] - seed->turn[longest]))
+        longest = i;
+      total += moves[i];
+    }
+    moves[longest] += std::max(0, options.steps_per_phase - 1 - total);
+    total = std::max(total, options.steps_per_phase - 1);
+    spec.steps.push_back(total + 1);
+    for (size_t i = 0; i < n_seg; ++i)
+      append_segment(seed->agent[i], from.psi_A + seed->turn[i], seed->agent[i + 1], from.psi_A + seed->turn[i + 1],
+                     moves[i], guess.agent, guess.yaws);
+    guess.agent.push_back(seed->agent.back());
+    guess.yaws.push_back(from.psi_A + seed->place_turn);
+    guess.grasps = {g};
+    guess.places = {seed->place};
+    guess.place_yaws = {from.theta_O + seed->place_turn};
+    spec.place_yaws.clear();
+    if (final_yaw) {  // the goal's range on the branch of the seed's final yaw
+      const double mid = 0.5 * (final_yaw->first + final_yaw->second);
+      const double shift = 2.0 * M_PI * std::round((guess.place_yaws[0] - mid) / (2.0 * M_PI));
+      spec.place_yaws = {{final_yaw->first + shift, final_yaw->second + shift}};
+    }
+    const nlp::TrajectoryResult res = nlp::solve_trajectory(problem, spec, guess, options, deadline);
+    ++out.nlp_solves;
+    if (!res.feasible) {
+      out.failure = "trajectory NLP (yaw mode): " + res.status;
+      out.cause = res.status == "deadline" ? FailureCause::kDeadline
+                  : res.status == "max_iter" || res.status == "max_cpu_time" ? FailureCause::kNlpBudget
+                                                                             : FailureCause::kNlpInfeasible;
+      continue;
+    }
+    Segment seg;
+    seg.phases = nlp::to_phases(spec, res.values, options);
+    const std::string failure = nlp::check_phases(problem, seg.phases, from.p_WO, place.region, options, from.theta_O);
+    if (!failure.empty()) {
+      out.failure = "densified check (yaw mode): " + failure;
+      out.cause = FailureCause::kDensifiedCheck;
+      continue;
+    }
+    seg.success = true;
+    seg.nlp_solves = out.nlp_solves;
+    seg.end = {res.values.agent.back(), res.values.places.back(), res.values.yaws.back(), res.values.place_yaws.back()};
+    return seg;
+  }
+  return out;
+}
+
+}  // namespace regrasp

@@ -1,0 +1,99 @@
+// Turning what it carries (issue 30, item 3): the yaw disc turns a 1.0 m bar round the corner of a
+// 0.5 m corridor (scenes/test/bar_corner.yaml), the plan carries the yaws and the physics replay
+// validates it; the 2-DoF disc on the same corridor is infeasible.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "fixture.h"
+#include "collision/collision_world.h"
+#include "collision/esdf.h"
+#include "core/scene.h"
+#include "nlp/turning.h"
+#include "planners/planner.h"
+#include "sim/replay.h"
+
+using namespace regrasp;
+
+namespace {
+
+Scene test_scene(const std::string& name) {
+  return load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes" / "test" / (name + ".yaml"));
+}
+
+/// The object's yaw (relative to its start shape) and centre after the last transfer of `plan`.
+Pose2 final_object(const Plan& plan) {
+  for (auto it = plan.phases.rbegin(); it != plan.phases.rend(); ++it)
+    if (it->kind == PhaseKind::kTransfer) {
+      const Waypoint& a = it->path.front();
+      const Waypoint& b = it->path.back();
+      const double th = b.yaw - a.yaw;  // one pick from the start: the object turned by the agent's turn
+      const Vec2 g = *it->grasp;
+      const Vec2 c = Vec2(b.x, b.y) - Vec2(std::cos(th) * g.x() - std::sin(th) * g.y(), std::sin(th) * g.x() + std::cos(th) * g.y());
+      return {c.x(), c.y(), th};
+    }
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("turning_use_grasp turns the bar round the corner; the replay validates it", "[planners][yaw]") {
+  const Scene scene = test_scene("bar_corner");
+  const CollisionWorld world(scene);
+  const Esdf esdf(scene, 0.02);
+  const Problem problem{&scene, &world, &esdf};
+  const Config from{scene.agent_start, scene.object.start};
+  const Segment seg = turning_use_grasp(problem, from, std::nullopt, {scene.goal}, NlpOptions{}, test::safety_deadline());
+  INFO(seg.failure);
+  REQUIRE(seg.success);
+  CHECK(seg.nlp_solves <= 4);
+  // It turned: the bar ends at least 60 degrees from its start yaw, in the goal.
+  CHECK(std::abs(seg.end.theta_O) > M_PI / 3);
+  CHECK(scene.goal.contains(seg.end.p_WO));
+  Plan plan;
+  plan.phases = seg.phases;
+  plan.with_yaw = true;
+  const Pose2 end = final_object(plan);
+  CHECK(end.yaw == Approx(seg.end.theta_O).margin(1e-9));
+  CHECK((end.position() - seg.end.p_WO).norm() < 1e-6);
+  // Every step keeps the joint's rate limit at the planned times.
+  const double rate = NlpOptions{}.yaw_rate_fraction * scene.agent.yaw->max_velocity;
+  for (const Phase& ph : plan.phases)
+    for (size_t i = 1; i < ph.path.size(); ++i)
+      CHECK(std::abs(ph.path[i].yaw - ph.path[i - 1].yaw) <= rate * (ph.path[i].t - ph.path[i - 1].t) + 1e-9);
+  const sim::Verdict v = sim::replay(scene, plan);
+  INFO(sim::describe(v));
+  CHECK(v.validated);
+  CHECK(v.max_yaw_tracking_error_rad < 0.05);
+  // The replay's bar ends where the plan put it (its yaw: the start yaw 0 plus the turn).
+  CHECK(angle_between(v.final_object_pose.yaw, end.yaw) < 0.05);
+  CHECK((Vec2(v.final_object_pose.x, v.final_object_pose.y) - end.position()).norm() < 0.02);
+}
+
+TEST_CASE("the planner turns the bar with the yaw disc; the 2-DoF disc reports it infeasible", "[planners][yaw]") {
+  PlannerOptions options;
+  options.validate = sim::plan_validator();
+  {
+    const Scene scene = test_scene("bar_corner");
+    const CollisionWorld world(scene);
+    const Esdf esdf(scene, 0.02);
+    const PlanResult r = make_planner("rmp", options)->solve({&scene, &world, &esdf}, test::budget(40));
+    INFO(r.message);
+    REQUIRE(r.solved());
+    CHECK(std::any_of(r.stats.attempts.begin(), r.stats.attempts.end(),
+                      [](const RefinementAttempt& a) { return a.call == "turning" && a.cause == FailureCause::kNone; }));
+    CHECK(std::abs(final_object(r.plan).yaw) > M_PI / 3);
+  }
+  {
+    const Scene scene = test_scene("bar_corner_2dof");
+    const CollisionWorld world(scene);
+    const Esdf esdf(scene, 0.02);
+    const PlanResult r = make_planner("rmp", options)->solve({&scene, &world, &esdf}, test::budget(40));
+    CHECK(r.status == PlanStatus::kInfeasible);
+    CHECK_FALSE(r.message.empty());
+    CHECK(std::none_of(r.stats.attempts.begin(), r.stats.attempts.end(),
+                       [](const RefinementAttempt& a) { return a.call == "turning"; }));
+  }
+}
