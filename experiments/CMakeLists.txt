@@ -44,6 +44,6 @@ add_executable(regrasp
   ${REGRASP_BENCH_CLI_SOURCES}
 )
 target_include_directories(regrasp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(regrasp PRIVATE regrasp::view regrasp::bench regrasp::planners regrasp::sim regrasp::viz regrasp::core CLI11::CLI11 regrasp::warnings)
+target_link_libraries(regrasp PRIVATE regrasp::view regrasp::bench regrasp::planners regrasp::sim regrasp::viz regrasp::se2map regrasp::core CLI11::CLI11 regrasp::warnings)
 # `build/regrasp`: the command sits at the top of the build folder, as the README and scripts use it.
 set_target_properties(regrasp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -21,7 +21,9 @@
 #include "core/limits.h"
 #include "core/scene.h"
 #include "map/graph_search.h"
+#include "map/hash.h"
 #include "map/regrasp_plans.h"
+#include "map/se2/se2_map.h"
 #include "viz/map_pictures.h"
 
 namespace regrasp::cli {
@@ -38,6 +40,7 @@ struct MapArgs {
   bool no_esdf = false;
   bool no_grasp_cache = false;
   std::string clearance = "comfort";  ///< --clearance: comfort | contact (core/clearance.h)
+  Se2MapOptions se2;                  ///< --yaw-bins, --turn-checks, --turn-weight (agents with a yaw joint)
 };
 
 double median(std::vector<double> v) {
@@ -110,6 +113,148 @@ nlohmann::json to_json(const MapArgs& args, const Scene& scene, const RegraspPla
   return j;
 }
 
+const char* kind_name(Se2EdgeKind k) {
+  return k == Se2EdgeKind::regrasp ? "regrasp" : k == Se2EdgeKind::turn ? "turn" : "transport";
+}
+
+/// FNV-1a over the bins' map fingerprints and every edge of the SE(2) graph (kind, ends, cells).
+std::uint64_t se2_fingerprint(const Se2Map& m) {
+  Fnv1a h;
+  for (const RegraspMap& b : m.bins) h.value(map_fingerprint(b));
+  for (const Se2Edge& e : m.edges) {
+    h.value(e.a);
+    h.value(e.b);
+    h.value(static_cast<int>(e.kind));
+    h.value(e.cell_a);
+    h.value(e.cell_b);
+  }
+  return h.digest();
+}
+
+nlohmann::json se2_json(const MapArgs& args, const Se2Map& m, const std::vector<double>& times) {
+  nlohmann::json j;
+  long long cells = 0, free_cells = 0, areas = 0;
+  for (const RegraspMap& b : m.bins) {
+    cells += b.grid.cells();
+    free_cells += b.stats.free_cells;
+    areas += static_cast<long long>(b.areas.size());
+  }
+  j["scene"] = args.scene;
+  j["grasps"] = m.grasps.anchors.size();
+  j["voxel"] = m.voxel();
+  j["cells"] = cells;            // summed over the yaw bins
+  j["free_cells"] = free_cells;
+  j["areas"] = areas;
+  j["nodes"] = m.nodes.size();
+  j["edges"] = m.edges.size();  // regrasp, transport and turn
+  j["min_regrasps"] = m.min_regrasps;
+  char hash[17];
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(se2_fingerprint(m)));
+  j["map_hash"] = hash;
+  j["time_s"] = median(times);
+  j["grasps_s"] = m.grasps_s;
+  j["esdf_s"] = m.esdf_s;
+  j["repeat"] = times.size();
+  j["threads"] = args.map.threads;
+  j["seed"] = args.seed;
+  j["alpha"] = args.map.alpha;
+  j["found"] = m.found();
+  j["yaw_bins"] = m.bins.size();
+  j["turn_checks"] = args.se2.turn_checks;
+  j["turn_weight"] = args.se2.turn_weight;
+  j["turn_links"] = m.turn_links;
+  j["bin_yaws"] = m.bin_yaw;
+  std::vector<int> turns_up(m.bins.size(), 0);  // turn links from bin b to b + 1
+  for (const Se2Edge& e : m.edges)
+    if (e.kind == Se2EdgeKind::turn) ++turns_up[m.nodes[e.a].bin];
+  nlohmann::json per_bin = nlohmann::json::array();  // what each yaw bin holds
+  for (size_t i = 0; i < m.bins.size(); ++i) {
+    const RegraspMap& b = m.bins[i];
+    per_bin.push_back({{"cells", b.grid.cells()}, {"free_cells", b.stats.free_cells}, {"areas", b.areas.size()},
+                       {"nodes", b.nodes.size()}, {"goal_nodes", b.goal_nodes.size()}, {"turn_links_up", turns_up[i]}});
+  }
+  j["bins"] = per_bin;
+  nlohmann::json goal_bins = nlohmann::json::array();
+  for (size_t b = 0; b < m.goal_bin.size(); ++b)
+    if (m.goal_bin[b]) goal_bins.push_back(b);
+  j["goal_bins"] = goal_bins;
+  j["path_regrasps"] = m.found() ? m.path_count(Se2EdgeKind::regrasp) : -1;
+  j["path_turns"] = m.found() ? m.path_count(Se2EdgeKind::turn) : -1;
+  j["path_cost"] = m.found() ? m.distance[m.path.front()] : -1.0;
+  nlohmann::json anchors = nlohmann::json::array();
+  for (const Vec2& u : m.grasps.anchors) anchors.push_back(vec(u));
+  j["anchors"] = anchors;
+  nlohmann::json path = nlohmann::json::array();
+  for (int n : m.path) path.push_back({{"bin", m.nodes[n].bin}, {"area", m.nodes[n].area}, {"grasp", m.nodes[n].grasp}});
+  j["path"] = path;
+  nlohmann::json steps = nlohmann::json::array();
+  for (const Se2Step& s : m.steps) {
+    nlohmann::json poses = nlohmann::json::array();
+    for (const Pose2& p : s.object) poses.push_back({p.x, p.y, p.yaw});
+    steps.push_back({{"kind", kind_name(s.kind)}, {"grasp", s.grasp}, {"from_bin", m.nodes[s.from].bin},
+                     {"to_bin", m.nodes[s.to].bin}, {"object", poses}});
+  }
+  j["steps"] = steps;
+  nlohmann::json levels = nlohmann::json::array();
+  for (const Se2Level& l : m.levels)
+    levels.push_back({{"voxel", l.voxel}, {"yaw_bins", l.bins}, {"nodes", l.nodes}, {"edges", l.edges}, {"turn_links", l.turn_links},
+                      {"path", l.path}, {"bins_s", l.bins_s}, {"turns_s", l.turns_s}});
+  j["levels"] = levels;
+  return j;
+}
+
+/// `regrasp map` for an agent with a yaw joint: the SE(2) map (map/se2/se2_map.h).
+int run_se2_map(const MapArgs& args, const Scene& scene, const CollisionWorld& world) {
+  std::optional<Se2Map> result;
+  std::vector<double> times;
+  Se2MapOptions options = args.se2;
+  options.map = args.map;
+  try {
+    for (int i = 0; i < args.repeat; ++i) {
+      result = build_se2_map(world, args.grasps, options);
+      times.push_back(result->total_s);
+    }
+  } catch (const TimeLimitReached& e) {
+    std::fprintf(stderr, "%s: %s (--time-limit %g s)\n", args.scene.c_str(), e.what(), args.time_limit);
+    return 1;
+  }
+  const Se2Map& m = *result;
+  const nlohmann::json j = se2_json(args, m, times);
+  std::printf("%s: SE(2) map, %zu yaw bins of %.1f deg, K %zu, voxel %.4f m (%zu level%s), %lld cells, %lld free, "
+              "%lld areas, %zu nodes, %zu edges, %d turn links\n",
+              scene.name.c_str(), m.bins.size(), 360.0 / static_cast<double>(m.bins.size()), m.grasps.anchors.size(),
+              m.voxel(), m.levels.size(), m.levels.size() == 1 ? "" : "s", j["cells"].get<long long>(),
+              j["free_cells"].get<long long>(), j["areas"].get<long long>(), m.nodes.size(), m.edges.size(),
+              m.turn_links);
+  if (m.found())
+    std::printf("min_regrasps %d; best path: %d regrasp(s), %d turn(s) (%+.1f deg in all), %zu nodes\n", m.min_regrasps,
+                j["path_regrasps"].get<int>(), j["path_turns"].get<int>(),
+                (m.steps.back().object.back().yaw - m.start_yaw) * 180.0 / M_PI, m.path.size());
+  else
+    std::printf("min_regrasps -1; best path: none\nwhy no path (at the first level, voxel %.4f m): %s\n", m.voxel(),
+                m.start_nodes.empty()  ? "the object's start has no feasible grasp (no agent pose touching it is free)"
+                : m.goal_nodes.empty() ? "no object position in the goal has a feasible grasp at a goal yaw"
+                                       : "no chain of transfers, turns and regrasps joins the start's grasps to the goal's");
+  std::printf("time %.4f s%s: grasps %.4f, esdf %.4f, bins %.4f, turn links %.4f (last level)\n", j["time_s"].get<double>(),
+              args.repeat > 1 ? (" (median of " + std::to_string(args.repeat) + ")").c_str() : "", m.grasps_s, m.esdf_s,
+              m.levels.back().bins_s, m.levels.back().turns_s);
+  if (!args.json.empty()) {
+    std::ofstream out(args.json);
+    if (!out) throw InputError(args.json + ": cannot write the JSON file (is the folder writable?)");
+    out << j.dump(2) << "\n";
+  }
+  if (!args.picture.empty() || !args.graph_picture.empty())
+    std::printf("pictures: bin 0 (the start yaw) only; the path's other bins are not drawn\n");
+  if (!args.picture.empty()) viz::write_segmentation_picture(scene, m.bins[0], args.picture);
+  if (!args.graph_picture.empty()) viz::write_graph_picture(scene, m.bins[0], {}, args.graph_picture);
+  if (!args.grasps_picture.empty()) viz::write_grasps_picture(scene, m.grasps, args.grasps_picture);
+  if (!args.esdf_picture.empty()) {
+    const Esdf esdf(scene, map_esdf_voxel(scene, args.map));
+    viz::write_esdf_picture(scene, esdf, args.esdf_picture);
+  }
+  return m.found() ? 0 : 1;
+}
+
 int run_map(const MapArgs& in) {
   const auto t0 = std::chrono::steady_clock::now();
   MapArgs args = in;
@@ -139,6 +284,7 @@ int run_map(const MapArgs& in) {
     std::printf("%s: %zu goals; this map is the first goal's: '%s' into its goal (regrasp plan plans every goal)\n",
                 loaded.name.c_str(), loaded.goals.size(), loaded.object.name.c_str());
   const CollisionWorld world(scene);
+  if (scene.agent.yaw) return run_se2_map(args, scene, world);
   std::optional<RegraspPlans> result;
   std::vector<MapTimings> runs;
   try {
@@ -206,6 +352,10 @@ void add_map_command(CLI::App& app, int& exit_code) {
       "Prints a summary; --json writes grasps, voxel, cells, free_cells, areas, nodes, edges, min_regrasps,\n"
       "time_s and the per-stage times, the path and the regrasp sequence. Exit 0 if a path exists, 1 if not\n"
       "(or if --time-limit runs out).\n"
+      "An agent with a yaw joint (DESIGN.md 2b) gets the SE(2) map: one such map per yaw bin (--yaw-bins,\n"
+      "16, doubled with each finer voxel up to --max-yaw-bins), the object turned with the agent about its centre, turn links between neighbouring bins (a\n"
+      "conservative swept check), Dijkstra over (bin, area, grasp); the summary and --json add yaw_bins,\n"
+      "turn_links, path_regrasps, path_turns and the path's steps (object x, y, yaw). Pictures: bin 0.\n"
       "Example: regrasp map scenes/tunnel.yaml --json m.json -o m.png --graph-picture g.png");
   auto a = std::make_shared<MapArgs>();
   cmd->add_option("SCENE", a->scene,
@@ -246,6 +396,17 @@ void add_map_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--repeat", a->repeat, "build N times and report median times")->capture_default_str();
   cmd->add_option("--time-limit", a->time_limit,
                   "wall-clock limit of the map construction, grasps included (s); exit 1 when it runs out")
+      ->capture_default_str();
+  cmd->add_option("--yaw-bins", a->se2.bins,
+                  "an agent with a yaw joint: yaw bins of the SE(2) map (1..1024; 1: no turns); ignored without one")
+      ->capture_default_str();
+  cmd->add_option("--max-yaw-bins", a->se2.max_bins,
+                  "each voxel level without a path doubles the yaw bins up to this many (0: twice --yaw-bins)")
+      ->capture_default_str();
+  cmd->add_option("--turn-checks", a->se2.turn_checks,
+                  "yaws checked per turn of one bin besides its start (1..64), each widened by the arc between two")
+      ->capture_default_str();
+  cmd->add_option("--turn-weight", a->se2.turn_weight, "added to the Eq. 4 weight of every turn link (>= 0)")
       ->capture_default_str();
   cmd->add_option("--json", a->json, "write the map summary as JSON");
   cmd->add_option("-o,--picture", a->picture, "segmentation picture (.png or .svg)");

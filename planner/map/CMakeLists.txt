@@ -12,3 +12,4 @@ target_include_directories(regrasp_map PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE
 target_link_libraries(regrasp_map
   PUBLIC regrasp::collision PkgConfig::IPOPT Threads::Threads
   PRIVATE $<BUILD_INTERFACE:regrasp::warnings>)
+add_subdirectory(se2)

@@ -109,28 +109,34 @@ class NodeHeap final {
   std::vector<int> heap_;
 };
 
-void find_paths(const RegraspMap& map, MapState& state) {
-  const int N = static_cast<int>(map.nodes.size());
-  state.distance.assign(N, kInf);
-  state.next.assign(N, -1);
-  NodeHeap heap(state.distance, N);
-  for (int g : map.goal_nodes) {
-    state.distance[g] = 0.0;
+void dijkstra(const CsrGraph& graph, std::span<const double> weight, std::span<const int> sources,
+              std::vector<double>& distance, std::vector<int>& next) {
+  const int N = static_cast<int>(graph.offsets.size()) - 1;
+  distance.assign(N, kInf);
+  next.assign(N, -1);
+  NodeHeap heap(distance, N);
+  for (int g : sources) {
+    distance[g] = 0.0;
     heap.push_or_decrease(g);
   }
   while (!heap.empty()) {
     const int n = heap.pop();
-    const double d = state.distance[n];
-    for (int i = map.adjacency_offsets[n]; i < map.adjacency_offsets[n + 1]; ++i) {
-      const int m = map.adjacency_nodes[i];
-      const double dm = d + state.weight[map.adjacency[i]];
-      if (dm < state.distance[m]) {
-        state.distance[m] = dm;
-        state.next[m] = n;
+    const double d = distance[n];
+    for (int i = graph.offsets[n]; i < graph.offsets[n + 1]; ++i) {
+      const int m = graph.nodes[i];
+      const double dm = d + weight[graph.edges[i]];
+      if (dm < distance[m]) {
+        distance[m] = dm;
+        next[m] = n;
         heap.push_or_decrease(m);
       }
     }
   }
+}
+
+void find_paths(const RegraspMap& map, MapState& state) {
+  dijkstra({map.adjacency_offsets, map.adjacency, map.adjacency_nodes}, state.weight, map.goal_nodes, state.distance,
+           state.next);
 }
 
 void set_phi(const RegraspMap& map, MapState& state, int node, double phi, const UpdateRule& rule) {

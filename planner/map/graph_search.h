@@ -3,6 +3,7 @@
 /// (`find_paths`), path extraction, the fewest regrasps (0-1 BFS), the refinement's `next` and
 /// `update`. The map is immutable; everything a query changes lives in MapState.
 #include <limits>
+#include <span>
 #include <utility>
 #include <vector>
 
@@ -33,6 +34,38 @@ struct UpdateRule final {
 void compute_weights(const RegraspMap& map, MapState& state);
 /// Dijkstra from all goal nodes at once: fills state.distance and state.next from state.weight.
 void find_paths(const RegraspMap& map, MapState& state);
+
+/// An undirected graph in compressed rows (as RegraspMap keeps its own): the entries of node n are
+/// [offsets[n], offsets[n + 1]); entry i names the edge edges[i] and its other end nodes[i].
+struct CsrGraph final {
+  std::span<const int> offsets;  ///< size nodes + 1
+  std::span<const int> edges;    ///< edge id per entry
+  std::span<const int> nodes;    ///< the neighbour per entry
+};
+/// The compressed rows of an undirected edge list (any Edge with int members a and b, both < nodes):
+/// per node its edge ids in ascending order, and the other end of each.
+template <class Edge>
+void build_csr(int nodes, const std::vector<Edge>& edge_list, std::vector<int>& offsets, std::vector<int>& edges,
+               std::vector<int>& others) {
+  offsets.assign(static_cast<size_t>(nodes) + 1, 0);
+  for (const auto& e : edge_list) { ++offsets[e.a + 1]; ++offsets[e.b + 1]; }
+  for (int n = 0; n < nodes; ++n) offsets[n + 1] += offsets[n];
+  edges.resize(offsets[nodes]);
+  others.resize(offsets[nodes]);
+  std::vector<int> fill(offsets.begin(), offsets.end() - 1);
+  for (int e = 0; e < static_cast<int>(edge_list.size()); ++e) {
+    const Edge& edge = edge_list[e];
+    others[fill[edge.a]] = edge.b;
+    edges[fill[edge.a]++] = e;
+    others[fill[edge.b]] = edge.a;
+    edges[fill[edge.b]++] = e;
+  }
+}
+/// Multi-source Dijkstra with edge weights `weight` (>= 0, +inf: no edge): distance[n] the smallest
+/// sum of weights from n to a source, next[n] the neighbour on that path (-1 at a source or if none).
+/// Ties pop by node id, so the result is deterministic. find_paths() is this on a map's graph.
+void dijkstra(const CsrGraph& graph, std::span<const double> weight, std::span<const int> sources,
+              std::vector<double>& distance, std::vector<int>& next);
 /// Adjusts the phi of `node` (raise on success, lower on failure), recomputes the weights of its
 /// edges and reruns find_paths().
 void update(const RegraspMap& map, MapState& state, int node, bool succeeded, const UpdateRule& rule = {});

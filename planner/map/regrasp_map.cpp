@@ -12,6 +12,7 @@
 
 #include "collision/parallel.h"
 #include "core/error.h"
+#include "map/graph_search.h"
 #include "map/hash.h"
 
 namespace regrasp {
@@ -208,20 +209,7 @@ void build_graph(RegraspMap& map) {
 
 /// The CSR adjacency (edge ids per node) of map.edges.
 void build_adjacency(RegraspMap& map) {
-  const int N = static_cast<int>(map.nodes.size());
-  map.adjacency_offsets.assign(N + 1, 0);
-  for (const auto& e : map.edges) { ++map.adjacency_offsets[e.a + 1]; ++map.adjacency_offsets[e.b + 1]; }
-  for (int n = 0; n < N; ++n) map.adjacency_offsets[n + 1] += map.adjacency_offsets[n];
-  map.adjacency.resize(map.adjacency_offsets[N]);
-  map.adjacency_nodes.resize(map.adjacency_offsets[N]);
-  std::vector<int> fill(map.adjacency_offsets.begin(), map.adjacency_offsets.end() - 1);
-  for (int e = 0; e < static_cast<int>(map.edges.size()); ++e) {
-    const MapEdge& edge = map.edges[e];
-    map.adjacency_nodes[fill[edge.a]] = edge.b;
-    map.adjacency[fill[edge.a]++] = e;
-    map.adjacency_nodes[fill[edge.b]] = edge.a;
-    map.adjacency[fill[edge.b]++] = e;
-  }
+  build_csr(static_cast<int>(map.nodes.size()), map.edges, map.adjacency_offsets, map.adjacency, map.adjacency_nodes);
 }
 
 /// Step 5: the start area and nodes, and the goal nodes.

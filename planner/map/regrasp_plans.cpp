@@ -119,20 +119,18 @@ RegraspPlans find_regrasp_plans(const CollisionWorld& world, const Esdf* esdf, c
   return out;
 }
 
-RegraspPlans find_regrasp_plans(const CollisionWorld& world, const GraspOptions& grasp_options,
-                                const MapOptions& options) {
+MapInputs map_inputs(const CollisionWorld& world, const GraspOptions& grasp_options, const MapOptions& options) {
   // Sizes first, before any expensive work: the first map level and the ESDF grid.
   check_map_options(world.scene(), options);
   const auto t0 = std::chrono::steady_clock::now();
-  std::optional<Esdf> esdf;
-  double esdf_s = 0.0;
+  MapInputs in;
   auto build_esdf = [&](int threads) {
     const auto t1 = std::chrono::steady_clock::now();
-    if (options.use_esdf) esdf.emplace(world.scene(), map_esdf_voxel(world.scene(), options), threads);
-    esdf_s = seconds_since(t1);
+    if (options.use_esdf) in.esdf.emplace(world.scene(), map_esdf_voxel(world.scene(), options), threads);
+    in.esdf_s = seconds_since(t1);
   };
   std::optional<GraspSet> grasps = read_cached_grasps(world, grasp_options);
-  double grasps_s = seconds_since(t0);
+  in.grasps_s = seconds_since(t0);
   if (grasps) {
     build_esdf(options.threads);
   } else {
@@ -152,14 +150,22 @@ RegraspPlans find_regrasp_plans(const CollisionWorld& world, const GraspOptions&
       esdf_thread.join();
       throw;
     }
-    grasps_s = seconds_since(t0);
+    in.grasps_s = seconds_since(t0);
     esdf_thread.join();
     if (esdf_error) std::rethrow_exception(esdf_error);
     (void)store_cached_grasps(world, grasp_options, *grasps);
   }
-  RegraspPlans out = find_regrasp_plans(world, esdf ? &*esdf : nullptr, *grasps, options);
-  out.timings.grasps_s = grasps_s;
-  out.timings.esdf_s = esdf_s;
+  in.grasps = std::move(*grasps);
+  return in;
+}
+
+RegraspPlans find_regrasp_plans(const CollisionWorld& world, const GraspOptions& grasp_options,
+                                const MapOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const MapInputs in = map_inputs(world, grasp_options, options);
+  RegraspPlans out = find_regrasp_plans(world, in.esdf ? &*in.esdf : nullptr, in.grasps, options);
+  out.timings.grasps_s = in.grasps_s;
+  out.timings.esdf_s = in.esdf_s;
   out.timings.total_s = seconds_since(t0);
   return out;
 }

@@ -2,6 +2,7 @@
 /// \file Algorithm 1 (Find Regrasp Plans): grasp anchors once, then regrasp maps at voxel v0, v0/2,
 /// ... until a start-to-goal path exists or the voxel falls below gamma (MapOptions::finer_while_fewer:
 /// on while the finer levels need fewer regrasps).
+#include <optional>
 #include <vector>
 
 #include "collision/collision_world.h"
@@ -63,6 +64,17 @@ void check_map_options(const Scene& scene, const MapOptions& options);
 /// on bad options (voxel <= 0, alpha outside (0, 1], ...), TimeLimitReached past options.deadline.
 [[nodiscard]] RegraspPlans find_regrasp_plans(const CollisionWorld& world, const Esdf* esdf,
                                               const GraspSet& grasps, const MapOptions& options);
+/// What every map of a scene starts from: the anchors (from the grasp cache, grasp_cache.h, unless
+/// grasp_options.cache is off; else computed, while a second thread builds the ESDF) and the ESDF
+/// (if options.use_esdf), with their wall times (s). Checks the options first (check_map_options).
+struct MapInputs final {
+  GraspSet grasps;
+  std::optional<Esdf> esdf;
+  double grasps_s = 0.0;
+  double esdf_s = 0.0;
+};
+[[nodiscard]] MapInputs map_inputs(const CollisionWorld& world, const GraspOptions& grasp_options,
+                                   const MapOptions& options);
 /// Algorithm 1 from scratch: the anchors (from the grasp cache, grasp_cache.h, unless
 /// grasp_options.cache is off; else computed, while a second thread builds the ESDF) and the ESDF
 /// (if options.use_esdf), timing both.

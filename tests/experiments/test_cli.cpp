@@ -442,3 +442,27 @@ TEST_CASE("an object that starts in the goal: plan exits 0 with an empty plan th
     }
   }
 }
+
+TEST_CASE("SE(2) map: the yaw disc turns the bar round the corner, the 2-DoF disc has no way", "[cli][yaw][se2]") {
+  regrasp::test::TempDir dir;
+  const auto json = dir.path() / "m.json";
+  const Run yaw = run("map scenes/test/bar_corner.yaml --json '" + json.string() + "'");
+  INFO(yaw.out << yaw.err);
+  CHECK(yaw.code == 0);
+  CHECK_THAT(yaw.out, Contains("SE(2) map, 32 yaw bins of 11.2 deg"));
+  CHECK_THAT(yaw.out, Contains("turn(s) (+90.0 deg in all)"));
+  const std::string j = slurp(json);
+  for (const char* key : {"\"yaw_bins\": 32", "\"turn_links\"", "\"path_turns\"", "\"path_regrasps\"", "\"steps\"",
+                          "\"map_hash\"", "\"min_regrasps\": 1", "\"kind\": \"turn\""})
+    CHECK_THAT(j, Contains(key));
+  const Run flat_map = run("map scenes/test/bar_corner_2dof.yaml");
+  CHECK(flat_map.code == 1);
+  CHECK_THAT(flat_map.out, Contains("min_regrasps -1") && Contains("why no path"));
+  const Run flat = run("plan scenes/test/bar_corner_2dof.yaml --no-replay --time-limit 60 -o '" +
+                       (dir.path() / "p.json").string() + "'");
+  CHECK(flat.code == 1);
+  CHECK_THAT(flat.out, Contains("status: infeasible - the regrasp map has no start-to-goal path"));
+  const Run bad = run("map scenes/test/bar_corner.yaml --yaw-bins 0");
+  CHECK(bad.code == 2);
+  CHECK_THAT(bad.err, Contains("yaw bins = 0 must be in [1, 1024]; pass --yaw-bins 16"));
+}

@@ -5,3 +5,4 @@ regrasp_add_test(test_map
 
 # Benchmark of map construction per named scene (not a ctest): build bench_map and run it by hand.
 regrasp_add_benchmark(bench_map SOURCES bench_map.cpp LIBS regrasp::map)
+add_subdirectory(se2)
