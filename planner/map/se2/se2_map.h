@@ -26,12 +26,12 @@
 ///   alone and no turn links: its bin 0 map has the same map_fingerprint as find_regrasp_plans() with
 ///   finer_while_fewer off (tests/planner/map/se2 checks it on several scenes).
 ///
-/// Measured cost (the input for the 10x target), see README "SE(2) map" for the numbers of this
-/// module. Before it was built: tunnel (scenes/tunnel.yaml, the 0.9 m stick), cold (--no-grasp-cache),
-/// median of 3, 2 shared cores at load 13-15, 2026-12-24: the 2-D map 0.75 s, of which the grasp NLPs
-/// 0.63 s; the same map of the stick turned to each of 16 bins, one `regrasp map` per bin, 12.5 s in
-/// all (16.6x), of which the grasp NLPs 10.3 s: with the grasps computed once (they are
-/// yaw-invariant) 16 bins cost 0.63 + 2.15 s, 3.7x the 2-D map, before the turn links.
+/// Measured cost (9f7e43f, cold: --no-grasp-cache, median of 3, 2 shared cores at load 10, README
+/// "SE(2) map"): tunnel with the yaw disc, 16 bins, path at the first level: 0.98 s vs 0.41 s for the
+/// 2-D map (2.4x); bar_corner 16 bins 0.85 s (no path), the default 16 -> 32 bins 1.27 s (path at
+/// 0.0125 m) vs 0.43 s for bar_corner_2dof's 2-D map (2.0x, 2.9x). The target was <= 10x. Before this
+/// module: the 2-D map of the stick turned to each of 16 bins, one `regrasp map` per bin, cost 16.6x,
+/// mostly the grasp NLPs, which are yaw-invariant and now computed once.
 #include <cstdint>
 #include <optional>
 #include <vector>
