@@ -1,5 +1,5 @@
 // Turning what it carries (issue 30, item 3): the yaw disc turns a 1.0 m bar round the corner of a
-// 0.5 m corridor (scenes/test/bar_corner.yaml), the plan carries the yaws and the physics replay
+// 0.5 m corridor (scenes/test/bar_corner_side.yaml), the plan carries the yaws and the physics replay
 // validates it; the 2-DoF disc on the same corridor is infeasible.
 #include <catch2/catch.hpp>
 
@@ -40,7 +40,7 @@ Pose2 final_object(const Plan& plan) {
 }  // namespace
 
 TEST_CASE("turning_use_grasp turns the bar round the corner; the replay validates it", "[planners][yaw]") {
-  const Scene scene = test_scene("bar_corner");
+  const Scene scene = test_scene("bar_corner_side");
   const CollisionWorld world(scene);
   const Esdf esdf(scene, 0.02);
   const Problem problem{&scene, &world, &esdf};
@@ -76,7 +76,7 @@ TEST_CASE("the planner turns the bar with the yaw disc; the 2-DoF disc reports i
   PlannerOptions options;
   options.validate = sim::plan_validator();
   {
-    const Scene scene = test_scene("bar_corner");
+    const Scene scene = test_scene("bar_corner_side");
     const CollisionWorld world(scene);
     const Esdf esdf(scene, 0.02);
     const PlanResult r = make_planner("rmp", options)->solve({&scene, &world, &esdf}, test::budget(40));
@@ -87,7 +87,7 @@ TEST_CASE("the planner turns the bar with the yaw disc; the 2-DoF disc reports i
     CHECK(std::abs(final_object(r.plan).yaw) > M_PI / 3);
   }
   {
-    const Scene scene = test_scene("bar_corner_2dof");
+    const Scene scene = test_scene("bar_corner_side_2dof");
     const CollisionWorld world(scene);
     const Esdf esdf(scene, 0.02);
     const PlanResult r = make_planner("rmp", options)->solve({&scene, &world, &esdf}, test::budget(40));
