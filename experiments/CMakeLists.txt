@@ -2,10 +2,11 @@
 add_library(regrasp_viz
   viz/plan_picture.cpp
   viz/map_pictures.cpp
+  viz/se2_picture.cpp
 )
 add_library(regrasp::viz ALIAS regrasp_viz)
 target_include_directories(regrasp_viz PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
-target_link_libraries(regrasp_viz PUBLIC regrasp::canvas regrasp::core regrasp::map PRIVATE $<BUILD_INTERFACE:regrasp::warnings>)
+target_link_libraries(regrasp_viz PUBLIC regrasp::canvas regrasp::core regrasp::map regrasp::se2map PRIVATE $<BUILD_INTERFACE:regrasp::warnings>)
 
 # Experiments (helper "bench"): maze sets, benchmark runner, tables and plots.
 include(bench/sources.cmake)

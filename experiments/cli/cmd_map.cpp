@@ -25,6 +25,7 @@
 #include "map/regrasp_plans.h"
 #include "map/se2/se2_map.h"
 #include "viz/map_pictures.h"
+#include "viz/se2_picture.h"
 
 namespace regrasp::cli {
 namespace {
@@ -37,6 +38,7 @@ struct MapArgs {
   int repeat = 1;
   double time_limit = 120.0;
   std::string json, picture, esdf_picture, graph_picture, grasps_picture;
+  std::string path_picture;  ///< --path-picture: the SE(2) map's path (agents with a yaw joint)
   bool no_esdf = false;
   bool no_grasp_cache = false;
   std::string clearance = "comfort";  ///< --clearance: comfort | contact (core/clearance.h)
@@ -245,6 +247,7 @@ int run_se2_map(const MapArgs& args, const Scene& scene, const CollisionWorld& w
   }
   if (!args.picture.empty() || !args.graph_picture.empty())
     std::printf("pictures: bin 0 (the start yaw) only; the path's other bins are not drawn\n");
+  if (!args.path_picture.empty()) viz::write_se2_path_picture(scene, m, args.path_picture);
   if (!args.picture.empty()) viz::write_segmentation_picture(scene, m.bins[0], args.picture);
   if (!args.graph_picture.empty()) viz::write_graph_picture(scene, m.bins[0], {}, args.graph_picture);
   if (!args.grasps_picture.empty()) viz::write_grasps_picture(scene, m.grasps, args.grasps_picture);
@@ -270,7 +273,8 @@ int run_map(const MapArgs& in) {
   args.grasps.cache = !args.no_grasp_cache;
   if (args.repeat < 1) throw InputError("map: --repeat " + std::to_string(args.repeat) + " must be >= 1");
   if (args.map.threads < 0) throw InputError("map: --threads must be >= 0 (0: all cores)");
-  for (const std::string* picture : {&args.picture, &args.esdf_picture, &args.graph_picture, &args.grasps_picture}) {
+  for (const std::string* picture :
+       {&args.picture, &args.esdf_picture, &args.graph_picture, &args.grasps_picture, &args.path_picture}) {
     const std::string ext = std::filesystem::path(*picture).extension().string();
     if (!picture->empty() && ext != ".png" && ext != ".svg")
       throw InputError(*picture + ": picture must end in .png or .svg (got '" + ext + "')");
@@ -285,6 +289,9 @@ int run_map(const MapArgs& in) {
                 loaded.name.c_str(), loaded.goals.size(), loaded.object.name.c_str());
   const CollisionWorld world(scene);
   if (scene.agent.yaw) return run_se2_map(args, scene, world);
+  if (!args.path_picture.empty())
+    throw InputError(args.scene + ": robot: --path-picture draws an SE(2) map, and this agent has no yaw joint; "
+                     "drop the option or use --graph-picture");
   std::optional<RegraspPlans> result;
   std::vector<MapTimings> runs;
   try {
@@ -355,7 +362,8 @@ void add_map_command(CLI::App& app, int& exit_code) {
       "An agent with a yaw joint (DESIGN.md 2b) gets the SE(2) map: one such map per yaw bin (--yaw-bins,\n"
       "16, doubled with each finer voxel up to --max-yaw-bins), the object turned with the agent about its centre, turn links between neighbouring bins (a\n"
       "conservative swept check), Dijkstra over (bin, area, grasp); the summary and --json add yaw_bins,\n"
-      "turn_links, path_regrasps, path_turns and the path's steps (object x, y, yaw). Pictures: bin 0.\n"
+      "turn_links, path_regrasps, path_turns and the path's steps (object x, y, yaw). --path-picture draws\n"
+      "that path; the other pictures show bin 0 (the start yaw).\n"
       "Example: regrasp map scenes/tunnel.yaml --json m.json -o m.png --graph-picture g.png");
   auto a = std::make_shared<MapArgs>();
   cmd->add_option("SCENE", a->scene,
@@ -413,6 +421,8 @@ void add_map_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--esdf-picture", a->esdf_picture, "ESDF heat map picture (.png or .svg)");
   cmd->add_option("--graph-picture", a->graph_picture, "regrasp sequence over the scene (.png or .svg)");
   cmd->add_option("--grasps-picture", a->grasps_picture, "grasp NLP solutions and anchors (.png or .svg)");
+  cmd->add_option("--path-picture", a->path_picture,
+                  "an agent with a yaw joint: the SE(2) path, the object outlined along it as it turns (.png or .svg)");
   cmd->callback([a, esdf_voxel, &exit_code] {
     if (esdf_voxel->count() > 0) a->map.esdf_max_cells = std::numeric_limits<double>::infinity();  // exactly that voxel
     exit_code = run_map(*a);

@@ -446,7 +446,9 @@ TEST_CASE("an object that starts in the goal: plan exits 0 with an empty plan th
 TEST_CASE("SE(2) map: the yaw disc turns the bar round the corner, the 2-DoF disc has no way", "[cli][yaw][se2]") {
   regrasp::test::TempDir dir;
   const auto json = dir.path() / "m.json";
-  const Run yaw = run("map scenes/test/bar_corner.yaml --json '" + json.string() + "'");
+  const auto picture = dir.path() / "path.png";
+  const Run yaw = run("map scenes/test/bar_corner.yaml --json '" + json.string() + "' --path-picture '" +
+                      picture.string() + "'");
   INFO(yaw.out << yaw.err);
   CHECK(yaw.code == 0);
   CHECK_THAT(yaw.out, Contains("SE(2) map, 32 yaw bins of 11.2 deg"));
@@ -455,8 +457,12 @@ TEST_CASE("SE(2) map: the yaw disc turns the bar round the corner, the 2-DoF dis
   for (const char* key : {"\"yaw_bins\": 32", "\"turn_links\"", "\"path_turns\"", "\"path_regrasps\"", "\"steps\"",
                           "\"map_hash\"", "\"min_regrasps\": 1", "\"kind\": \"turn\""})
     CHECK_THAT(j, Contains(key));
+  CHECK(std::filesystem::file_size(picture) > 1000);
   const Run flat_map = run("map scenes/test/bar_corner_2dof.yaml");
   CHECK(flat_map.code == 1);
+  const Run flat_picture = run("map scenes/test/bar_corner_2dof.yaml --path-picture '" + picture.string() + "'");
+  CHECK(flat_picture.code == 2);
+  CHECK_THAT(flat_picture.err, Contains("this agent has no yaw joint; drop the option or use --graph-picture"));
   CHECK_THAT(flat_map.out, Contains("min_regrasps -1") && Contains("why no path"));
   const Run flat = run("plan scenes/test/bar_corner_2dof.yaml --no-replay --time-limit 60 -o '" +
                        (dir.path() / "p.json").string() + "'");

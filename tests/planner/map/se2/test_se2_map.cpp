@@ -197,3 +197,23 @@ TEST_CASE("bad SE(2) options name the option and the fix", "[se2]") {
   o.turn_weight = -1.0;
   CHECK_THROWS_WITH(build_se2_map(world, GraspOptions{}, o), Catch::Contains("--turn-weight"));
 }
+
+TEST_CASE("a goal yaw picks the goal bins: the bar ends within its tolerance, or there is no way", "[se2][bar]") {
+  Scene scene = scene_file("scenes/test/bar_corner.yaml");
+  scene.goal_yaw = GoalYaw{M_PI / 2, 0.2};  // up the upper leg, as the corner turns it
+  {
+    const CollisionWorld world(scene);
+    const Se2Map map = build_se2_map(world, GraspOptions{}, Se2MapOptions{});
+    REQUIRE(map.found());
+    CHECK(std::count(map.goal_bin.begin(), map.goal_bin.end(), 1) == 3);  // 78.75, 90, 101.25 degrees
+    CHECK(scene.goal_yaw->met_by(map.steps.back().object.back().yaw));
+    CHECK(map.goal_bin[map.nodes[map.path.back()].bin]);
+  }
+  // The same footprint turned the other way: the bar would have to turn by -90 degrees (or 270) in
+  // corridors narrower than it is long.
+  scene.goal_yaw = GoalYaw{-M_PI / 2, 0.2};
+  const CollisionWorld world(scene);
+  const Se2Map map = build_se2_map(world, GraspOptions{}, Se2MapOptions{});
+  CHECK_FALSE(map.found());
+  CHECK(map.min_regrasps == -1);
+}
