@@ -1,5 +1,5 @@
 # `cmake --install build --prefix P` (issue 14) puts
-#   P/include/regrasp/{core,collision,map,nlp,planners,sim,viz}/*.h   the public headers
+#   P/include/regrasp/{core,collision,map,map/se2,nlp,planners,sim,viz}/*.h   the public headers
 #   P/lib/libregrasp_*.a                                              the libraries (static, PIC)
 #   P/bin/regrasp                                                     the command
 #   P/share/regrasp/{robots,scenes}                                   data (scenes name ../robots/...)
@@ -9,7 +9,7 @@
 include(CMakePackageConfigHelpers)
 
 # Exported as regrasp::<name>. regrasp::planner is core + collision + map + nlp + planners.
-set(_regrasp_libraries core canvas collision map nlp planners planner sim viz)
+set(_regrasp_libraries core canvas collision map se2map nlp planners planner sim viz)
 foreach(name IN LISTS _regrasp_libraries)
   set_target_properties(regrasp_${name} PROPERTIES EXPORT_NAME ${name})
   target_include_directories(regrasp_${name} INTERFACE $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -27,7 +27,7 @@ install(TARGETS ${_regrasp_library_targets} regrasp EXPORT regraspTargets
 # say "regrasp/core/scene.h" (cmake/RegraspInstallHeaders.cmake rewrites the lines), so that only
 # P/include goes on a user's include path. Globbed, so that a new header cannot be forgotten;
 # core/urdf_file.h stays out: it includes urdfdom, a private dependency.
-set(_regrasp_header_folders core planner/core collision planner/collision map planner/map nlp planner/nlp
+set(_regrasp_header_folders core planner/core collision planner/collision map planner/map map/se2 planner/map/se2 nlp planner/nlp
     planners planner/planners sim sim viz planner/viz viz experiments/viz)
 set(_regrasp_headers "")
 while(_regrasp_header_folders)

@@ -360,8 +360,9 @@ void add_map_command(CLI::App& app, int& exit_code) {
       "time_s and the per-stage times, the path and the regrasp sequence. Exit 0 if a path exists, 1 if not\n"
       "(or if --time-limit runs out).\n"
       "An agent with a yaw joint (DESIGN.md 2b) gets the SE(2) map: one such map per yaw bin (--yaw-bins,\n"
-      "16, doubled with each finer voxel up to --max-yaw-bins), the object turned with the agent about its centre, turn links between neighbouring bins (a\n"
-      "conservative swept check), Dijkstra over (bin, area, grasp); the summary and --json add yaw_bins,\n"
+      "16, doubled with each finer voxel up to --max-yaw-bins), the object turned with the agent about its\n"
+      "centre, turn links between neighbouring bins (a conservative swept check), Dijkstra over (bin, area,\n"
+      "grasp); the summary and --json add yaw_bins,\n"
       "turn_links, path_regrasps, path_turns and the path's steps (object x, y, yaw). --path-picture draws\n"
       "that path; the other pictures show bin 0 (the start yaw).\n"
       "Example: regrasp map scenes/tunnel.yaml --json m.json -o m.png --graph-picture g.png");
