@@ -254,13 +254,17 @@ std::vector<Vec2> resample(const std::vector<Vec2>& path, int n) {
   return out;
 }
 
-FreeFn agent_free_fn(const Problem& problem, const Vec2& p_WO, double clearance) {
+FreeFn agent_free_fn(const Problem& problem, const Vec2& p_WO, double clearance, double yaw) {
   const double r = problem.scene->agent.radius;
   const double reach = circumradius(problem.scene->object.shape) + r + clearance;
   const Problem pb = problem;
-  return [pb, p_WO, clearance, r, reach](const Vec2& p) {
+  return [pb, p_WO, clearance, r, reach, yaw](const Vec2& p) {
     if (!pb.scene->agent_center_bounds().contains(p)) return false;
-    if ((p - p_WO).norm() < reach && pb.world->agent_object(p, p_WO).distance < clearance) return false;
+    if ((p - p_WO).norm() < reach) {
+      const double d = yaw == 0.0 ? pb.world->agent_object(p, p_WO).distance
+                                  : pb.world->agent_object(p, Pose2{p_WO.x(), p_WO.y(), yaw}).distance;
+      if (d < clearance) return false;
+    }
     if (pb.esdf != nullptr) {
       const double d = pb.esdf->distance(p), err = pb.esdf->error_bound();
       if (d - err >= r + clearance) return true;

@@ -62,7 +62,8 @@ struct Reach final {
 
 /// Agent centre free: `clearance` (m) from obstacles and from the object resting at p_WO. The ESDF
 /// decides far from obstacles; Bullet decides near them.
-[[nodiscard]] FreeFn agent_free_fn(const Problem& problem, const Vec2& p_WO, double clearance);
+/// `yaw` (rad): the resting object turned by it (relative to Scene::object.shape).
+[[nodiscard]] FreeFn agent_free_fn(const Problem& problem, const Vec2& p_WO, double clearance, double yaw = 0.0);
 /// Object centre free while carried with grasp p_OA: the object and the agent at p_WO + p_OA keep
 /// `clearance` (m) from obstacles, and the agent centre stays in its bounds. `yaw` (rad): the object
 /// turned by it (relative to Scene::object.shape), p_OA then in world axes; the ESDF pre-filter of

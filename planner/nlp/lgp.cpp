@@ -247,7 +247,7 @@ std::vector<bool> reachable_grasps(const Problem& problem, const Config& from, c
   std::vector<Vec2> targets;
   targets.reserve(grasps.size());
   for (const Vec2& g : grasps) targets.push_back(from.p_WO + g);
-  const auto free = nlp::agent_free_fn(problem, from.p_WO, options.min_margin_m - cell_m / std::sqrt(2.0));
+  const auto free = nlp::agent_free_fn(problem, from.p_WO, options.min_margin_m - cell_m / std::sqrt(2.0), from.theta_O);
   const nlp::Reach reach = nlp::reachable(box, cell_m, from.p_WA, targets, free, max_cells, deadline);
   std::vector<bool> out(grasps.size());
   for (size_t k = 0; k < grasps.size(); ++k) out[k] = reach.reached[k] || !reach.complete;

@@ -201,7 +201,8 @@ struct Segment final {
                                 const LgpOptions& options, Deadline deadline);
 
 /// Which of `grasps` (p_OA, m) the agent may reach from `from`: false only if the agent surely cannot
-/// get from from.p_WA to from.p_WO + p_OA round the resting object and the obstacles keeping
+/// get from from.p_WA to from.p_WO + p_OA round the resting object (turned by from.theta_O) and the
+/// obstacles keeping
 /// NlpOptions::min_margin_m, inside `window` (intersected with the agent's bounds). A flood fill over
 /// cells of `cell_m` with the free test relaxed by cell_m / sqrt 2 (a necessary condition: a complete
 /// flood that misses a grasp proves it unreachable); a flood cut short by `max_cells` or the deadline

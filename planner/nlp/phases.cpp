@@ -99,7 +99,7 @@ std::vector<Vec2> transit_seed(const Problem& problem, const Config& from, const
                                const NlpOptions& options, Deadline deadline) {
   const SeedClearances c = seed_clearances(options);
   return seed_path(box, options.grid_m, from.p_WA, to,
-                   [&](double cl) { return agent_free_fn(problem, from.p_WO, cl); }, c.clearance, c.comfort,
+                   [&](double cl) { return agent_free_fn(problem, from.p_WO, cl, from.theta_O); }, c.clearance, c.comfort,
                    c.min_clearance, options.grid_m / 8.0, deadline);
 }
 

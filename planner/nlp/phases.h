@@ -42,7 +42,7 @@ struct SeedClearances final {
 [[nodiscard]] SeedClearances seed_clearances(const NlpOptions& options);
 
 /// The transit seed path of initial_guess() from from.p_WA to `to` round the object resting at
-/// from.p_WO, searched inside `box` only (m). Empty if none.
+/// from.p_WO (turned by from.theta_O), searched inside `box` only (m). Empty if none.
 [[nodiscard]] std::vector<Vec2> transit_seed(const Problem& problem, const Config& from, const Vec2& to,
                                              const Rect& box, const NlpOptions& options, Deadline deadline);
 

@@ -148,6 +148,103 @@ std::optional<TurnSeed> turning_seed(const Problem& problem, const Config& from,
   return std::nullopt;
 }
 
+Segment turning_segment(const Problem& problem, const Config& from, const Vec2& p_OA, const TurnSeed& seed,
+                        const Rect& region, const std::optional<std::pair<double, double>>& final_yaw,
+                        std::optional<Vec2> anchor_p_OA, const NlpOptions& options, Deadline deadline) {
+  const Scene& scene = *problem.scene;
+  if (!scene.agent.yaw)
+    throw InputError(scene.file.string() + ": robot: turning needs an agent with a yaw joint; use a URDF with one");
+  if (seed.agent.size() < 2 || seed.turn.size() != seed.agent.size())
+    throw InputError("nlp: turning seed: needs at least 2 agent positions and one turn each");
+  Segment out;
+  out.cause = FailureCause::kNoPathSeed;
+  out.failure = "no transit seed to the pick";
+  nlp::SkeletonSpec spec;
+  spec.p_WA0 = from.p_WA;
+  spec.p_WO0 = from.p_WO;
+  spec.psi0 = from.psi_A;
+  spec.theta0 = from.theta_O;
+  spec.yaw_max_velocity = scene.agent.yaw->max_velocity;
+  spec.anchors = {anchor_p_OA};
+  spec.place_regions = {region};
+  spec.max_step = max_step(problem, options);
+  spec.object_midpoints = !std::holds_alternative<CylinderShape>(scene.object.shape);
+  const double yaw_step = nlp::max_yaw_step(problem, spec.max_step);
+  const Vec2 pick = from.p_WO + p_OA;
+  const auto transit = nlp::transit_seed(problem, from, pick, scene.agent_center_bounds(), options, deadline);
+  if (transit.empty()) return out;
+  nlp::TrajectoryValues guess;
+  // The transit: as use_grasp's seed, the yaw held.
+  spec.steps = {nlp::steps_for(nlp::path_length(transit), spec, options)};
+  const auto pts = nlp::resample(transit, spec.steps[0] - 1);
+  for (size_t i = 1; i < pts.size(); ++i) {
+    guess.agent.push_back(pts[i]);
+    guess.yaws.push_back(from.psi_A);
+  }
+  guess.agent.push_back(pick);  // the hold before the pick
+  guess.yaws.push_back(from.psi_A);
+  // The transfer: each segment of the seed in moves of at most 0.7 max_step and 0.7 max_yaw_step (at
+  // least steps_per_phase - 1 moves in all: the extra ones at the longest segment), then the hold.
+  const size_t n_seg = seed.agent.size() - 1;
+  std::vector<int> moves(n_seg);
+  int total = 0;
+  size_t longest = 0;
+  auto size_of = [&](size_t i) {
+    return (seed.agent[i + 1] - seed.agent[i]).norm() + std::abs(seed.turn[i + 1] - seed.turn[i]);
+  };
+  for (size_t i = 0; i < n_seg; ++i) {
+    const double dp = (seed.agent[i + 1] - seed.agent[i]).norm(), dt = std::abs(seed.turn[i + 1] - seed.turn[i]);
+    moves[i] = static_cast<int>(std::ceil(std::max(dp / (0.7 * spec.max_step), dt / (0.7 * yaw_step))));
+    if (size_of(i) > size_of(longest)) longest = i;
+    total += moves[i];
+  }
+  moves[longest] += std::max(0, options.steps_per_phase - 1 - total);
+  total = std::max(total, options.steps_per_phase - 1);
+  spec.steps.push_back(total + 1);
+  for (size_t i = 0; i < n_seg; ++i)
+    append_segment(seed.agent[i], from.psi_A + seed.turn[i], seed.agent[i + 1], from.psi_A + seed.turn[i + 1],
+                   moves[i], guess.agent, guess.yaws);
+  guess.agent.push_back(seed.agent.back());
+  guess.yaws.push_back(from.psi_A + seed.place_turn);
+  guess.grasps = {p_OA};
+  guess.places = {seed.place};
+  guess.place_yaws = {from.theta_O + seed.place_turn};
+  if (final_yaw) {  // the range on the branch of the seed's final yaw
+    const double mid = 0.5 * (final_yaw->first + final_yaw->second);
+    const double shift = 2.0 * M_PI * std::round((guess.place_yaws[0] - mid) / (2.0 * M_PI));
+    spec.place_yaws = {{final_yaw->first + shift, final_yaw->second + shift}};
+  }
+  // At the comfortable margin, then (a seed through narrow passages) at the narrow one.
+  for (const double margin : {options.margin_m, options.min_margin_m}) {
+    if (margin < options.margin_m && options.min_margin_m >= options.margin_m) break;
+    NlpOptions used = options;
+    used.margin_m = margin;
+    const nlp::TrajectoryResult res = nlp::solve_trajectory(problem, spec, guess, used, deadline);
+    ++out.nlp_solves;
+    if (!res.feasible) {
+      out.failure = "trajectory NLP (yaw mode): " + res.status;
+      out.cause = res.status == "deadline" ? FailureCause::kDeadline
+                  : res.status == "max_iter" || res.status == "max_cpu_time" ? FailureCause::kNlpBudget
+                                                                             : FailureCause::kNlpInfeasible;
+      if (res.status == "deadline") break;
+      continue;
+    }
+    Segment seg;
+    seg.phases = nlp::to_phases(spec, res.values, used);
+    const std::string failure = nlp::check_phases(problem, seg.phases, from.p_WO, region, used, from.theta_O);
+    if (!failure.empty()) {
+      out.failure = "densified check (yaw mode): " + failure;
+      out.cause = FailureCause::kDensifiedCheck;
+      continue;
+    }
+    seg.success = true;
+    seg.nlp_solves = out.nlp_solves;
+    seg.end = {res.values.agent.back(), res.values.places.back(), res.values.yaws.back(), res.values.place_yaws.back()};
+    return seg;
+  }
+  return out;
+}
+
 Segment turning_use_grasp(const Problem& problem, const Config& from, std::optional<Vec2> anchor_p_OA,
                           const PlaceTarget& place, const NlpOptions& options, Deadline deadline) {
   if (problem.scene == nullptr || problem.world == nullptr)
@@ -158,17 +255,13 @@ Segment turning_use_grasp(const Problem& problem, const Config& from, std::optio
   Segment out;
   out.failure = "no turning seed (transit, turn point or placement) for any grasp";
   out.cause = FailureCause::kNoPathSeed;
-  // The goal's yaw relative to the shape the object starts with, where the region is the goal.
-  std::optional<std::pair<double, double>> final_yaw;
-  if (scene.goal_yaw && place.region.lo == scene.goal.lo && place.region.hi == scene.goal.hi) {
-    const double mid = scene.goal_yaw->yaw - scene.object.yaw, tol = scene.goal_yaw->tolerance;
-    final_yaw = std::make_pair(mid - tol, mid + tol);
-  }
+  const auto final_yaw = goal_yaw_range(scene, place.region);
   // Grasps in world axes: the anchor's, or touching ones at 16 directions (the first towards the
   // agent) whose pick keeps the narrow-passage margin, freest first, at most 4.
   const double offset = 0.5 * options.touch_max_m;
   std::vector<Vec2> grasps;
-  if (anchor_p_OA && from.theta_O == 0.0) {
+  const bool anchored = anchor_p_OA && from.theta_O == 0.0;
+  if (anchored) {
     grasps.push_back(anchored_grasp(problem, from.p_WO, *anchor_p_OA, options));
   } else {
     std::vector<std::pair<double, Vec2>> cands;
@@ -182,93 +275,32 @@ Segment turning_use_grasp(const Problem& problem, const Config& from, std::optio
     std::stable_sort(cands.begin(), cands.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
     for (size_t i = 0; i < cands.size() && i < 4; ++i) grasps.push_back(cands[i].second);
   }
-  nlp::SkeletonSpec spec;
-  spec.p_WA0 = from.p_WA;
-  spec.p_WO0 = from.p_WO;
-  spec.psi0 = from.psi_A;
-  spec.theta0 = from.theta_O;
-  spec.yaw_max_velocity = scene.agent.yaw->max_velocity;
-  spec.anchors = {anchor_p_OA && from.theta_O == 0.0 ? anchor_p_OA : std::nullopt};
-  spec.place_regions = {place.region};
-  spec.max_step = max_step(problem, options);
-  spec.object_midpoints = !std::holds_alternative<CylinderShape>(scene.object.shape);
-  const double yaw_step = nlp::max_yaw_step(problem, spec.max_step);
   for (const Vec2& g : grasps) {
     if (Clock::now() >= deadline) {
       out.cause = FailureCause::kDeadline;
       out.failure = "time limit during the turning seeds";
       break;
     }
-    const Vec2 pick = from.p_WO + g;
-    const auto transit = nlp::transit_seed(problem, from, pick, scene.agent_center_bounds(), options, deadline);
-    if (transit.empty()) continue;
     const auto seed = turning_seed(problem, from, g, place.region, final_yaw, options, {}, deadline);
     if (!seed) continue;
-    nlp::TrajectoryValues guess;
-    // The transit: as use_grasp's seed, the yaw held.
-    spec.steps = {nlp::steps_for(nlp::path_length(transit), spec, options)};
-    const auto pts = nlp::resample(transit, spec.steps[0] - 1);
-    for (size_t i = 1; i < pts.size(); ++i) {
-      guess.agent.push_back(pts[i]);
-      guess.yaws.push_back(from.psi_A);
-    }
-    guess.agent.push_back(pick);  // the hold before the pick
-    guess.yaws.push_back(from.psi_A);
-    // The transfer: each segment of the (cell, turn) path in moves of at most 0.7 max_step and 0.7
-    // max_yaw_step (at least steps_per_phase - 1 moves in all: the extra ones at the longest
-    // segment), then the hold.
-    const size_t n_seg = seed->agent.size() - 1;
-    std::vector<int> moves(n_seg);
-    int total = 0;
-    size_t longest = 0;
-    for (size_t i = 0; i < n_seg; ++i) {
-      const double dp = (seed->agent[i + 1] - seed->agent[i]).norm(), dt = std::abs(seed->turn[i + 1] - seed->turn[i]);
-      moves[i] = static_cast<int>(std::ceil(std::max(dp / (0.7 * spec.max_step), dt / (0.7 * yaw_step))));
-      if (dp + dt > (seed->agent[longest + 1] - seed->agent[longest]).norm() +
-                        std::abs(seed->turn[longest + 1] - seed->turn[longest]))
-        longest = i;
-      total += moves[i];
-    }
-    moves[longest] += std::max(0, options.steps_per_phase - 1 - total);
-    total = std::max(total, options.steps_per_phase - 1);
-    spec.steps.push_back(total + 1);
-    for (size_t i = 0; i < n_seg; ++i)
-      append_segment(seed->agent[i], from.psi_A + seed->turn[i], seed->agent[i + 1], from.psi_A + seed->turn[i + 1],
-                     moves[i], guess.agent, guess.yaws);
-    guess.agent.push_back(seed->agent.back());
-    guess.yaws.push_back(from.psi_A + seed->place_turn);
-    guess.grasps = {g};
-    guess.places = {seed->place};
-    guess.place_yaws = {from.theta_O + seed->place_turn};
-    spec.place_yaws.clear();
-    if (final_yaw) {  // the goal's range on the branch of the seed's final yaw
-      const double mid = 0.5 * (final_yaw->first + final_yaw->second);
-      const double shift = 2.0 * M_PI * std::round((guess.place_yaws[0] - mid) / (2.0 * M_PI));
-      spec.place_yaws = {{final_yaw->first + shift, final_yaw->second + shift}};
-    }
-    const nlp::TrajectoryResult res = nlp::solve_trajectory(problem, spec, guess, options, deadline);
-    ++out.nlp_solves;
-    if (!res.feasible) {
-      out.failure = "trajectory NLP (yaw mode): " + res.status;
-      out.cause = res.status == "deadline" ? FailureCause::kDeadline
-                  : res.status == "max_iter" || res.status == "max_cpu_time" ? FailureCause::kNlpBudget
-                                                                             : FailureCause::kNlpInfeasible;
-      continue;
-    }
-    Segment seg;
-    seg.phases = nlp::to_phases(spec, res.values, options);
-    const std::string failure = nlp::check_phases(problem, seg.phases, from.p_WO, place.region, options, from.theta_O);
-    if (!failure.empty()) {
-      out.failure = "densified check (yaw mode): " + failure;
-      out.cause = FailureCause::kDensifiedCheck;
-      continue;
-    }
-    seg.success = true;
+    Segment seg = turning_segment(problem, from, g, *seed, place.region, final_yaw,
+                                  anchored ? anchor_p_OA : std::nullopt, options, deadline);
+    out.nlp_solves += seg.nlp_solves;
     seg.nlp_solves = out.nlp_solves;
-    seg.end = {res.values.agent.back(), res.values.places.back(), res.values.yaws.back(), res.values.place_yaws.back()};
-    return seg;
+    if (seg.success) return seg;
+    out.failure = seg.failure;
+    out.cause = seg.cause;
   }
   return out;
+}
+
+std::optional<std::pair<double, double>> goal_yaw_range(const Scene& scene, const Rect& region) {
+  if (!scene.goal_yaw || !scene.goal.contains(region.lo) || !scene.goal.contains(region.hi)) return std::nullopt;
+  // Kept a little inside the tolerance (0.02 rad, at most a quarter of it), as placements keep inside
+  // their region, so that settling in the replay cannot leave it.
+  const double mid = scene.goal_yaw->yaw - scene.object.yaw;
+  const double tol = scene.goal_yaw->tolerance - std::min(0.02, 0.25 * scene.goal_yaw->tolerance);
+  return std::make_pair(mid - tol, mid + tol);
 }
 
 }  // namespace regrasp

@@ -39,11 +39,28 @@ struct TurnSeedOptions final {
                                                    const NlpOptions& options, const TurnSeedOptions& seed_options,
                                                    Deadline deadline);
 
+/// The yaw-mode pick/place with grasp p_OA (world axes at the pick) along `seed` (agent centres from
+/// the pick, the first, to the place; turns relative to the pick): the transit seed of use_grasp from
+/// `from` (round the object at its yaw from.theta_O), the transfer resampled in steps of at most 0.7
+/// of the step rule and of max_yaw_step(), the trajectory NLP in yaw mode at NlpOptions::margin_m,
+/// then at min_margin_m, and the densified check of the turning plan. The place ends in `region`,
+/// with the object's yaw (relative to Scene::object.shape) in `final_yaw` if set (on the branch of the
+/// seed's), the grasp within anchor_tol_m of `anchor_p_OA` if set. Segment::end carries the yaws.
+/// Throws InputError for an agent without a yaw joint or a seed of fewer than 2 points.
+[[nodiscard]] Segment turning_segment(const Problem& problem, const Config& from, const Vec2& p_OA,
+                                      const TurnSeed& seed, const Rect& region,
+                                      const std::optional<std::pair<double, double>>& final_yaw,
+                                      std::optional<Vec2> anchor_p_OA, const NlpOptions& options, Deadline deadline);
+
+/// The range of the object's final yaw relative to Scene::object.shape (rad, lo <= hi) that the goal
+/// asks of a place in `region`: Scene::goal_yaw +- its tolerance (less 0.02 rad, at most a quarter of
+/// it) minus the start yaw, where `region`
+/// lies inside Scene::goal and the goal has a yaw; none otherwise.
+[[nodiscard]] std::optional<std::pair<double, double>> goal_yaw_range(const Scene& scene, const Rect& region);
+
 /// use_grasp for an agent with a yaw joint (Scene::agent.yaw) that turns the object in its transfer:
-/// grasps as use_grasp (the anchored one, or up to 4 free touching grasps by pick clearance), the
-/// transit seed of use_grasp, the transfer from turning_seed(), then the trajectory NLP in yaw mode
-/// and the densified check of the turning plan. The object's final yaw meets Scene::goal_yaw when
-/// `place.region` is the scene's goal and it has one. Segment::end carries the yaws. Throws
+/// grasps as use_grasp (the anchored one, or up to 4 free touching grasps by pick clearance), each
+/// with turning_seed() and turning_segment(). The object's final yaw meets goal_yaw_range(). Segment::end carries the yaws. Throws
 /// InputError for an agent without a yaw joint.
 [[nodiscard]] Segment turning_use_grasp(const Problem& problem, const Config& from, std::optional<Vec2> anchor_p_OA,
                                         const PlaceTarget& place, const NlpOptions& options, Deadline deadline);

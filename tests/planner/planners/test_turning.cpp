@@ -97,3 +97,33 @@ TEST_CASE("the planner turns the bar with the yaw disc; the 2-DoF disc reports i
                        [](const RefinementAttempt& a) { return a.call == "turning"; }));
   }
 }
+
+TEST_CASE("a goal yaw the start misses: the yaw disc turns the bar to it, the 2-DoF disc cannot", "[planners][yaw]") {
+  PlannerOptions options;
+  options.validate = sim::plan_validator();
+  const Scene scene = test_scene("turned_bar_goal_turned_yaw");
+  const CollisionWorld world(scene);
+  const Esdf esdf(scene, 0.02);
+  const PlanResult r = make_planner("rmp", options)->solve({&scene, &world, &esdf}, test::budget(40));
+  INFO(r.message);
+  REQUIRE(r.solved());
+  REQUIRE(scene.goal_yaw);
+  // The bar starts at 0.6 rad: it ends within the goal's tolerance of 0, turned by the agent.
+  const double final_yaw = scene.object.yaw + final_object(r.plan).yaw;
+  CHECK(scene.goal_yaw->met_by(final_yaw));
+  CHECK(std::abs(final_object(r.plan).yaw) > 0.4);
+  Plan plan = r.plan;
+  plan.with_yaw = true;
+  const sim::Verdict v = sim::replay(scene, plan);
+  INFO(sim::describe(v));
+  CHECK(v.validated);
+  REQUIRE(v.final_yaw_error_rad);
+  CHECK(*v.final_yaw_error_rad <= scene.goal_yaw->tolerance);
+  // The 2-DoF disc: infeasible before any map or NLP (goal_yaw_unreachable).
+  const Scene flat = test_scene("turned_bar_goal_turned");
+  const CollisionWorld flat_world(flat);
+  const Esdf flat_esdf(flat, 0.02);
+  const PlanResult f = make_planner("rmp", options)->solve({&flat, &flat_world, &flat_esdf}, test::budget(40));
+  CHECK(f.status == PlanStatus::kInfeasible);
+  CHECK(f.stats.nlp_solves == 0);
+}
