@@ -23,7 +23,7 @@ PlanFile plan_record(const PlanResult& result, const std::string& scene_path, co
   if (scene.goals.size() > 1)
     for (const Goal& g : scene.goals) file.goals.push_back(g.object);
   file.plan = result.plan;
-  file.plan.with_yaw = scene.agent.yaw.has_value();  // the yaw joint held at 0: every waypoint's yaw is 0
+  file.plan.with_yaw = scene.agent.yaw.has_value();  // the waypoints' yaws: 0 unless the plan turns (nlp/turning.h)
   for (auto& ph : file.plan.phases)  // single-object planners carry the target
     if (ph.kind == PhaseKind::kTransfer && ph.object.empty()) ph.object = scene.object.name;
   return file;
