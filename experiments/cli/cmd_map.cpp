@@ -21,7 +21,6 @@
 #include "core/limits.h"
 #include "core/scene.h"
 #include "map/graph_search.h"
-#include "map/hash.h"
 #include "map/regrasp_plans.h"
 #include "map/se2/se2_map.h"
 #include "viz/map_pictures.h"
@@ -119,20 +118,6 @@ const char* kind_name(Se2EdgeKind k) {
   return k == Se2EdgeKind::regrasp ? "regrasp" : k == Se2EdgeKind::turn ? "turn" : "transport";
 }
 
-/// FNV-1a over the bins' map fingerprints and every edge of the SE(2) graph (kind, ends, cells).
-std::uint64_t se2_fingerprint(const Se2Map& m) {
-  Fnv1a h;
-  for (const RegraspMap& b : m.bins) h.value(map_fingerprint(b));
-  for (const Se2Edge& e : m.edges) {
-    h.value(e.a);
-    h.value(e.b);
-    h.value(static_cast<int>(e.kind));
-    h.value(e.cell_a);
-    h.value(e.cell_b);
-  }
-  return h.digest();
-}
-
 nlohmann::json se2_json(const MapArgs& args, const Se2Map& m, const std::vector<double>& times) {
   nlohmann::json j;
   long long cells = 0, free_cells = 0, areas = 0;
@@ -151,7 +136,7 @@ nlohmann::json se2_json(const MapArgs& args, const Se2Map& m, const std::vector<
   j["edges"] = m.edges.size();  // regrasp, transport and turn
   j["min_regrasps"] = m.min_regrasps;
   char hash[17];
-  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(se2_fingerprint(m)));
+  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(se2_map_fingerprint(m)));
   j["map_hash"] = hash;
   j["time_s"] = median(times);
   j["grasps_s"] = m.grasps_s;
@@ -362,9 +347,8 @@ void add_map_command(CLI::App& app, int& exit_code) {
       "An agent with a yaw joint (DESIGN.md 2b) gets the SE(2) map: one such map per yaw bin (--yaw-bins,\n"
       "16, doubled with each finer voxel up to --max-yaw-bins), the object turned with the agent about its\n"
       "centre, turn links between neighbouring bins (a conservative swept check), Dijkstra over (bin, area,\n"
-      "grasp); the summary and --json add yaw_bins,\n"
-      "turn_links, path_regrasps, path_turns and the path's steps (object x, y, yaw). --path-picture draws\n"
-      "that path; the other pictures show bin 0 (the start yaw).\n"
+      "grasp); the summary and --json add yaw_bins, turn_links, path_regrasps, path_turns and the path's\n"
+      "steps (object x, y, yaw). --path-picture draws that path; the other pictures show bin 0 (the start yaw).\n"
       "Example: regrasp map scenes/tunnel.yaml --json m.json -o m.png --graph-picture g.png");
   auto a = std::make_shared<MapArgs>();
   cmd->add_option("SCENE", a->scene,

@@ -41,9 +41,12 @@ void write_se2_path_picture(const Scene& scene, const Se2Map& map, const std::fi
     cv.save();
     return;
   }
-  const double yaw0 = map.start_yaw, yaw1 = map.steps.back().object.back().yaw;
+  const double yaw0 = map.start_yaw;
+  double span = 0.0;  // the largest turn from the start along the path (rad)
+  for (const Se2Step& s : map.steps)
+    for (const Pose2& p : s.object) span = std::max(span, std::abs(p.yaw - yaw0));
   auto colour = [&](double yaw, double alpha) {
-    Color c = heat(std::abs(yaw1 - yaw0) > 1e-9 ? (yaw - yaw0) / (yaw1 - yaw0) : 0.0);
+    Color c = heat(span > 1e-9 ? std::abs(yaw - yaw0) / span : 0.0);
     c.a = alpha;
     return c;
   };

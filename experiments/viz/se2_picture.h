@@ -9,8 +9,8 @@
 namespace regrasp::viz {
 
 /// The scene, the object's route (its centre over every step), the object outlined at the end of
-/// every transport and at every pose of every turn, coloured from the start yaw (blue) to the final
-/// yaw (yellow), the agent disc outlined at each turn's pivot, black rings where it regrasps, the
+/// every transport and at every pose of every turn, coloured by how far it is turned from its start
+/// yaw (blue: not, yellow: the largest turn along the path), the agent disc outlined at each turn's pivot, black rings where it regrasps, the
 /// object filled at the start and at the end. Without a path: the scene and a caption saying so.
 void write_se2_path_picture(const Scene& scene, const Se2Map& map, const std::filesystem::path& file,
                             int width_px = 900);

@@ -13,6 +13,7 @@
 #include "collision/parallel.h"
 #include "core/error.h"
 #include "map/graph_search.h"
+#include "map/hash.h"
 #include "map/regrasp_plans.h"
 #include "map/se2/turn_sweep.h"
 
@@ -195,6 +196,19 @@ std::vector<char> se2_goal_bins(const std::optional<GoalYaw>& goal_yaw, const st
   }
   if (!any) goal[nearest] = 1;
   return goal;
+}
+
+std::uint64_t se2_map_fingerprint(const Se2Map& m) {
+  Fnv1a h;
+  for (const RegraspMap& b : m.bins) h.value(map_fingerprint(b));
+  for (const Se2Edge& e : m.edges) {
+    h.value(e.a);
+    h.value(e.b);
+    h.value(static_cast<int>(e.kind));
+    h.value(e.cell_a);
+    h.value(e.cell_b);
+  }
+  return h.digest();
 }
 
 int Se2Map::path_count(Se2EdgeKind kind) const {

@@ -63,9 +63,13 @@ struct Se2MapOptions final {
   /// its farthest corner) by 7 mm; with 4 checks (14 mm) bar_corner has no path. Set on bar_corner,
   /// the one SE(2) scene so far, not on a development set.
   int turn_checks = 8;
-  /// Added to the Eq. 4 weight of every turn link (>= 0). 0 until it is set on a development set
-  /// (not yet: no SE(2) development set exists).
-  double turn_weight = 0.0;
+  /// Added to the Eq. 4 weight of every turn link (>= 0). 0.2, set on a development set of the map's
+  /// paths: scenes/test/bar_corner_w055/w060/w070.yaml and tunnel, cage, cage_small with the yaw disc.
+  /// At 0 a turn costs as little as a slide and paths turn back and forth (cage: 7 turns spanning 90
+  /// degrees for a net 22.5; tunnel: 2 turns where none is needed); every weight from 0.05 to 1.0 gave
+  /// the same paths there, without those turns and with the same regrasps; 0.2 is inside that range,
+  /// a fifth of the regrasp weight. Not set on bar_corner.yaml, not checked with the refiner yet.
+  double turn_weight = 0.2;
 };
 
 /// A node: the object in `area` of bin `bin` held by grasp `grasp`; `local` is its node id in the
@@ -159,6 +163,10 @@ struct Se2Map final {
 /// is off), timed.
 [[nodiscard]] Se2Map build_se2_map(const CollisionWorld& world, const GraspOptions& grasp_options,
                                    const Se2MapOptions& options);
+
+/// 64-bit FNV-1a over the bins' map_fingerprint()s and every edge (ends, kind, cells): equal maps,
+/// equal hashes (`regrasp map --json`'s map_hash for an agent with a yaw joint).
+[[nodiscard]] std::uint64_t se2_map_fingerprint(const Se2Map& map);
 
 /// The path's steps: per run of one grasp in one bin a transport step along linked cells (leg_route
 /// of graph_search.h), per turn link a turn step, per regrasp edge a regrasp step; the last transport

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -11,6 +12,7 @@
 #include <vector>
 
 #include "collision/collision_world.h"
+#include "core/error.h"
 #include "core/scene.h"
 #include "map/graph_search.h"
 #include "map/regrasp_plans.h"
@@ -216,4 +218,35 @@ TEST_CASE("a goal yaw picks the goal bins: the bar ends within its tolerance, or
   const Se2Map map = build_se2_map(world, GraspOptions{}, Se2MapOptions{});
   CHECK_FALSE(map.found());
   CHECK(map.min_regrasps == -1);
+}
+
+TEST_CASE("the SE(2) map is the same for any thread count, and honours its deadline", "[se2]") {
+  const Scene scene = scene_file("scenes/test/bar_corner.yaml");
+  const CollisionWorld world(scene);
+  Se2MapOptions one;
+  one.map.threads = 1;
+  Se2MapOptions two = one;
+  two.map.threads = 2;
+  const Se2Map a = build_se2_map(world, GraspOptions{}, one);
+  const Se2Map b = build_se2_map(world, GraspOptions{}, two);
+  CHECK(se2_map_fingerprint(a) == se2_map_fingerprint(b));
+  CHECK(a.path == b.path);
+  Se2MapOptions late;
+  late.map.deadline = std::chrono::steady_clock::now();  // already over: no level may start
+  CHECK_THROWS_AS(build_se2_map(world, GraspOptions{}, late), TimeLimitReached);
+}
+
+TEST_CASE("the turn weight keeps paths from turning back and forth", "[se2]") {
+  // bar_corner_w070 (a development scene of the weight): at weight 0 the path turns 6 times for 90
+  // degrees, with the default 3 times (67.5 degrees fit the 0.7 m leg).
+  const Scene scene = scene_file("scenes/test/bar_corner_w070.yaml");
+  const CollisionWorld world(scene);
+  Se2MapOptions free_turns;
+  free_turns.turn_weight = 0.0;
+  const Se2Map zero = build_se2_map(world, GraspOptions{}, free_turns);
+  const Se2Map weighted = build_se2_map(world, GraspOptions{}, Se2MapOptions{});
+  REQUIRE(zero.found());
+  REQUIRE(weighted.found());
+  CHECK(weighted.path_count(Se2EdgeKind::turn) < zero.path_count(Se2EdgeKind::turn));
+  CHECK(weighted.path_count(Se2EdgeKind::regrasp) <= zero.path_count(Se2EdgeKind::regrasp));
 }
