@@ -26,12 +26,12 @@
 ///   alone and no turn links: its bin 0 map has the same map_fingerprint as find_regrasp_plans() with
 ///   finer_while_fewer off (tests/planner/map/se2 checks it on several scenes).
 ///
-/// Measured cost (9f7e43f, cold: --no-grasp-cache, median of 3, 2 shared cores at load 10, README
-/// "SE(2) map"): tunnel with the yaw disc, 16 bins, path at the first level: 0.98 s vs 0.41 s for the
-/// 2-D map (2.4x); bar_corner 16 bins 0.85 s (no path), the default 16 -> 32 bins 1.27 s (path at
-/// 0.0125 m) vs 0.43 s for bar_corner_2dof's 2-D map (2.0x, 2.9x). The target was <= 10x. Before this
-/// module: the 2-D map of the stick turned to each of 16 bins, one `regrasp map` per bin, cost 16.6x,
-/// mostly the grasp NLPs, which are yaw-invariant and now computed once.
+/// Measured cost (4fe4251, cold: --no-grasp-cache, median of 3, 2 shared cores at load 9-10, three
+/// rounds, README "SE(2) map"): tunnel with the yaw disc, 16 bins, path at the first level: 2.3-2.9x
+/// the 2-D map (1.28 s vs 0.57 s); bar_corner, 16 bins (no path): 1.6-2.7x, the default 16 -> 32
+/// bins (path at 0.0125 m): 2.5-4.0x bar_corner_2dof's 2-D map. The target was <= 10x. The grasp
+/// NLPs, yaw-invariant and computed once, are most of it; with a warm grasp cache the SE(2) map of
+/// tunnel costs 42x the 2-D one (0.59 s vs 0.014 s: 0.14 s of bins, 0.33 s of turn links).
 #include <cstdint>
 #include <optional>
 #include <vector>
