@@ -117,8 +117,10 @@ Se2Map build_level(const TurnSweep& sweep, const Esdf* esdf, const GraspSet& gra
   for (int b = 0; b < B; ++b) {
     const RegraspMap& m = out.bins[b];
     const int base = out.node_offset.back();
-    for (int n = 0; n < static_cast<int>(m.nodes.size()); ++n)
+    for (int n = 0; n < static_cast<int>(m.nodes.size()); ++n) {
       out.nodes.push_back({b, m.nodes[n].area, m.nodes[n].grasp, n});
+      out.phi.push_back(m.area_phi(m.nodes[n].area, m.nodes[n].grasp));
+    }
     const MapState state = make_state(m);
     for (size_t e = 0; e < m.edges.size(); ++e)
       out.edges.push_back({base + m.edges[e].a, base + m.edges[e].b,

@@ -127,6 +127,7 @@ struct Se2Map final {
   std::vector<RegraspMap> bins;     ///< the 2-D map of each bin (anchors turned to the bin)
   std::vector<int> node_offset;     ///< per bin: id of its first node; size B + 1
   std::vector<Se2Node> nodes;
+  std::vector<double> phi;          ///< per node: phi of its area and grasp in its bin (RegraspMap::area_phi)
   std::vector<Se2Edge> edges;       ///< per bin its regrasp, then transport edges; then all turn links
   std::vector<int> adjacency_offsets, adjacency, adjacency_nodes;  ///< CSR (graph_search.h build_csr)
   std::vector<int> start_nodes;     ///< bin 0's start nodes

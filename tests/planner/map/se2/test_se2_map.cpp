@@ -129,6 +129,8 @@ TEST_CASE("a bar round a corner: the yaw disc's SE(2) map turns it, the 2-DoF di
   const Se2Map map = build_se2_map(yaw_world, GraspOptions{}, Se2MapOptions{});
   INFO("voxel " << map.voxel() << ", nodes " << map.nodes.size() << ", turn links " << map.turn_links);
   REQUIRE(map.found());
+  REQUIRE(map.phi.size() == map.nodes.size());
+  for (size_t n = 0; n < map.nodes.size(); ++n) CHECK(map.phi[n] >= MapOptions{}.alpha);
   // 16 bins at 0.05 m, then 32 at 0.025 and 0.0125 m: the path only at the last (se2_map.h max_bins).
   REQUIRE(map.levels.size() == 3);
   CHECK(map.levels[0].bins == 16);
