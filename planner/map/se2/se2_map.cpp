@@ -13,6 +13,7 @@
 #include "collision/parallel.h"
 #include "core/error.h"
 #include "map/graph_search.h"
+#include "map/hash.h"
 #include "map/regrasp_plans.h"
 #include "map/se2/turn_sweep.h"
 
@@ -116,8 +117,10 @@ Se2Map build_level(const TurnSweep& sweep, const Esdf* esdf, const GraspSet& gra
   for (int b = 0; b < B; ++b) {
     const RegraspMap& m = out.bins[b];
     const int base = out.node_offset.back();
-    for (int n = 0; n < static_cast<int>(m.nodes.size()); ++n)
+    for (int n = 0; n < static_cast<int>(m.nodes.size()); ++n) {
       out.nodes.push_back({b, m.nodes[n].area, m.nodes[n].grasp, n});
+      out.phi.push_back(m.area_phi(m.nodes[n].area, m.nodes[n].grasp));
+    }
     const MapState state = make_state(m);
     for (size_t e = 0; e < m.edges.size(); ++e)
       out.edges.push_back({base + m.edges[e].a, base + m.edges[e].b,
@@ -195,6 +198,19 @@ std::vector<char> se2_goal_bins(const std::optional<GoalYaw>& goal_yaw, const st
   }
   if (!any) goal[nearest] = 1;
   return goal;
+}
+
+std::uint64_t se2_map_fingerprint(const Se2Map& m) {
+  Fnv1a h;
+  for (const RegraspMap& b : m.bins) h.value(map_fingerprint(b));
+  for (const Se2Edge& e : m.edges) {
+    h.value(e.a);
+    h.value(e.b);
+    h.value(static_cast<int>(e.kind));
+    h.value(e.cell_a);
+    h.value(e.cell_b);
+  }
+  return h.digest();
 }
 
 int Se2Map::path_count(Se2EdgeKind kind) const {

@@ -26,12 +26,12 @@
 ///   alone and no turn links: its bin 0 map has the same map_fingerprint as find_regrasp_plans() with
 ///   finer_while_fewer off (tests/planner/map/se2 checks it on several scenes).
 ///
-/// Measured cost (9f7e43f, cold: --no-grasp-cache, median of 3, 2 shared cores at load 10, README
-/// "SE(2) map"): tunnel with the yaw disc, 16 bins, path at the first level: 0.98 s vs 0.41 s for the
-/// 2-D map (2.4x); bar_corner 16 bins 0.85 s (no path), the default 16 -> 32 bins 1.27 s (path at
-/// 0.0125 m) vs 0.43 s for bar_corner_2dof's 2-D map (2.0x, 2.9x). The target was <= 10x. Before this
-/// module: the 2-D map of the stick turned to each of 16 bins, one `regrasp map` per bin, cost 16.6x,
-/// mostly the grasp NLPs, which are yaw-invariant and now computed once.
+/// Measured cost (4fe4251, cold: --no-grasp-cache, median of 3, 2 shared cores at load 9-10, three
+/// rounds, README "SE(2) map"): tunnel with the yaw disc, 16 bins, path at the first level: 2.3-2.9x
+/// the 2-D map (1.28 s vs 0.57 s); bar_corner, 16 bins (no path): 1.6-2.7x, the default 16 -> 32
+/// bins (path at 0.0125 m): 2.5-4.0x bar_corner_2dof's 2-D map. The target was <= 10x. The grasp
+/// NLPs, yaw-invariant and computed once, are most of it; with a warm grasp cache the SE(2) map of
+/// tunnel costs 42x the 2-D one (0.59 s vs 0.014 s: 0.14 s of bins, 0.33 s of turn links).
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -63,9 +63,13 @@ struct Se2MapOptions final {
   /// its farthest corner) by 7 mm; with 4 checks (14 mm) bar_corner has no path. Set on bar_corner,
   /// the one SE(2) scene so far, not on a development set.
   int turn_checks = 8;
-  /// Added to the Eq. 4 weight of every turn link (>= 0). 0 until it is set on a development set
-  /// (not yet: no SE(2) development set exists).
-  double turn_weight = 0.0;
+  /// Added to the Eq. 4 weight of every turn link (>= 0). 0.2, set on a development set of the map's
+  /// paths: scenes/test/bar_corner_w055/w060/w070.yaml and tunnel, cage, cage_small with the yaw disc.
+  /// At 0 a turn costs as little as a slide and paths turn back and forth (cage: 7 turns spanning 90
+  /// degrees for a net 22.5; tunnel: 2 turns where none is needed); every weight from 0.05 to 1.0 gave
+  /// the same paths there, without those turns and with the same regrasps; 0.2 is inside that range,
+  /// a fifth of the regrasp weight. Not set on bar_corner.yaml, not checked with the refiner yet.
+  double turn_weight = 0.2;
 };
 
 /// A node: the object in `area` of bin `bin` held by grasp `grasp`; `local` is its node id in the
@@ -123,6 +127,7 @@ struct Se2Map final {
   std::vector<RegraspMap> bins;     ///< the 2-D map of each bin (anchors turned to the bin)
   std::vector<int> node_offset;     ///< per bin: id of its first node; size B + 1
   std::vector<Se2Node> nodes;
+  std::vector<double> phi;          ///< per node: phi of its area and grasp in its bin (RegraspMap::area_phi)
   std::vector<Se2Edge> edges;       ///< per bin its regrasp, then transport edges; then all turn links
   std::vector<int> adjacency_offsets, adjacency, adjacency_nodes;  ///< CSR (graph_search.h build_csr)
   std::vector<int> start_nodes;     ///< bin 0's start nodes
@@ -159,6 +164,10 @@ struct Se2Map final {
 /// is off), timed.
 [[nodiscard]] Se2Map build_se2_map(const CollisionWorld& world, const GraspOptions& grasp_options,
                                    const Se2MapOptions& options);
+
+/// 64-bit FNV-1a over the bins' map_fingerprint()s and every edge (ends, kind, cells): equal maps,
+/// equal hashes (`regrasp map --json`'s map_hash for an agent with a yaw joint).
+[[nodiscard]] std::uint64_t se2_map_fingerprint(const Se2Map& map);
 
 /// The path's steps: per run of one grasp in one bin a transport step along linked cells (leg_route
 /// of graph_search.h), per turn link a turn step, per regrasp edge a regrasp step; the last transport
