@@ -2,10 +2,11 @@
 add_library(regrasp_viz
   viz/plan_picture.cpp
   viz/map_pictures.cpp
+  viz/se2_picture.cpp
 )
 add_library(regrasp::viz ALIAS regrasp_viz)
 target_include_directories(regrasp_viz PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
-target_link_libraries(regrasp_viz PUBLIC regrasp::canvas regrasp::core regrasp::map PRIVATE $<BUILD_INTERFACE:regrasp::warnings>)
+target_link_libraries(regrasp_viz PUBLIC regrasp::canvas regrasp::core regrasp::map regrasp::se2map PRIVATE $<BUILD_INTERFACE:regrasp::warnings>)
 
 # Experiments (helper "bench"): maze sets, benchmark runner, tables and plots.
 include(bench/sources.cmake)
@@ -44,6 +45,6 @@ add_executable(regrasp
   ${REGRASP_BENCH_CLI_SOURCES}
 )
 target_include_directories(regrasp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(regrasp PRIVATE regrasp::view regrasp::bench regrasp::planners regrasp::sim regrasp::viz regrasp::core CLI11::CLI11 regrasp::warnings)
+target_link_libraries(regrasp PRIVATE regrasp::view regrasp::bench regrasp::planners regrasp::sim regrasp::viz regrasp::se2map regrasp::core CLI11::CLI11 regrasp::warnings)
 # `build/regrasp`: the command sits at the top of the build folder, as the README and scripts use it.
 set_target_properties(regrasp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

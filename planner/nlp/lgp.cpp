@@ -43,6 +43,8 @@ void validate(const Problem& problem, const NlpOptions& o) {
   if (!(o.min_step_time_s > 0.0)) bad("min_step_time_s", "must be > 0");
   if (!(o.grid_m > 0.0)) bad("grid_m", "must be > 0");
   if (o.restarts < 1) bad("restarts", "must be >= 1");
+  if (!(o.yaw_weight_m2 >= 0.0)) bad("yaw_weight_m2", "must be >= 0");
+  if (!(o.yaw_rate_fraction > 0.0 && o.yaw_rate_fraction <= 1.0)) bad("yaw_rate_fraction", "must be in (0, 1]");
 }
 
 double angle_of(const Vec2& v) { return std::atan2(v.y(), v.x()); }
@@ -245,7 +247,7 @@ std::vector<bool> reachable_grasps(const Problem& problem, const Config& from, c
   std::vector<Vec2> targets;
   targets.reserve(grasps.size());
   for (const Vec2& g : grasps) targets.push_back(from.p_WO + g);
-  const auto free = nlp::agent_free_fn(problem, from.p_WO, options.min_margin_m - cell_m / std::sqrt(2.0));
+  const auto free = nlp::agent_free_fn(problem, from.p_WO, options.min_margin_m - cell_m / std::sqrt(2.0), from.theta_O);
   const nlp::Reach reach = nlp::reachable(box, cell_m, from.p_WA, targets, free, max_cells, deadline);
   std::vector<bool> out(grasps.size());
   for (size_t k = 0; k < grasps.size(); ++k) out[k] = reach.reached[k] || !reach.complete;

@@ -26,7 +26,7 @@ PlanFile plan_record(const PlanResult& result, const std::string& scene_path, co
     file.attempts.push_back({a.call, a.object, a.node, a.from, a.to, a.area, a.grasp, to_string(a.cause), a.nlp_solves,
                              a.time_s});
   file.plan = result.plan;
-  file.plan.with_yaw = scene.agent.yaw.has_value();  // the yaw joint held at 0: every waypoint's yaw is 0
+  file.plan.with_yaw = scene.agent.yaw.has_value();  // the waypoints' yaws: 0 unless the plan turns (nlp/turning.h)
   for (auto& ph : file.plan.phases)  // single-object planners carry the target
     if (ph.kind == PhaseKind::kTransfer && ph.object.empty()) ph.object = scene.object.name;
   return file;
