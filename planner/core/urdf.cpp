@@ -32,6 +32,33 @@ class CaptureHandler final : public console_bridge::OutputHandler {
 };
 
 /// Parses URDF text, returning null on failure with urdfdom's own messages in `messages`.
+/// The offset of the first byte of `text` that is not part of well-formed UTF-8 (RFC 3629: no overlong
+/// forms, no surrogates, at most U+10FFFF), or npos. TinyXML 2.6 (under urdfdom) steps over a UTF-8
+/// lead byte by the length it announces, so a truncated sequence at the end of the text made it read
+/// past the terminating NUL (a heap overflow found by fuzz_urdf): such text never reaches it.
+std::size_t invalid_utf8_at(const std::string& text) {
+  const auto byte = [&](std::size_t i) { return static_cast<unsigned char>(text[i]); };
+  for (std::size_t i = 0; i < text.size();) {
+    const unsigned char c = byte(i);
+    std::size_t n = 0;                   // continuation bytes
+    unsigned char lo = 0x80, hi = 0xBF;  // range of the first continuation byte
+    if (c < 0x80) n = 0;
+    else if (c >= 0xC2 && c <= 0xDF) n = 1;
+    else if (c == 0xE0) n = 2, lo = 0xA0;
+    else if (c >= 0xE1 && c <= 0xEF) n = 2, hi = c == 0xED ? 0x9F : 0xBF;
+    else if (c == 0xF0) n = 3, lo = 0x90;
+    else if (c >= 0xF1 && c <= 0xF4) n = 3, hi = c == 0xF4 ? 0x8F : 0xBF;
+    else return i;
+    if (i + n >= text.size()) return i;  // a sequence cut off by the end of the text
+    for (std::size_t k = 1; k <= n; ++k) {
+      const unsigned char b = byte(i + k);
+      if (b < (k == 1 ? lo : 0x80) || b > (k == 1 ? hi : 0xBF)) return i;
+    }
+    i += n + 1;
+  }
+  return std::string::npos;
+}
+
 urdf::ModelInterfaceSharedPtr parse_quietly(const std::string& xml, std::vector<std::string>& messages) {
   static std::mutex mutex;  // console_bridge's output handler is process-global
   const std::lock_guard<std::mutex> lock(mutex);
@@ -206,6 +233,9 @@ urdf::ModelInterfaceSharedPtr parse_urdf_text(const std::string& xml, const std:
   if (xml.find_first_not_of(" \t\r\n") == std::string::npos)
     fail("URDF file is empty", "write a <robot> with two prismatic joints (x, y) and a cylinder collision link");
 
+  if (const std::size_t at = invalid_utf8_at(xml); at != std::string::npos)
+    fail("not UTF-8 text (byte " + std::to_string(at) + " is not part of a well-formed UTF-8 character)",
+         "save the URDF as UTF-8 (plain ASCII is UTF-8)");
   std::vector<std::string> messages;
   auto model = parse_quietly(xml, messages);
   if (!model || !model->getRoot()) {

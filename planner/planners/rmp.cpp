@@ -436,7 +436,6 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
 
   const bool exhausted = Refinement(variant_, options_, problem, termination, nlp, lgp, *plans, tree, result, t0).run();
   // An agent with a yaw joint: the unturned search found nothing, so turn what it carries.
-  // An agent with a yaw joint: the unturned search found nothing, so turn what it carries.
   if (!result.solved() && scene.agent.yaw) (void)try_turning(problem, tree, 0, nlp, termination, options_, result, t0);
   if (!result.solved()) {
     finish_unsolved(termination, exhausted, !plans->found(), result);

@@ -5,6 +5,7 @@
 #include <regex>
 
 #include "core/scene.h"
+#include "core/urdf_file.h"
 #include "test_files.h"
 
 using namespace regrasp;
@@ -91,6 +92,20 @@ TEST_CASE("URDF problems give precise errors", "[urdf][errors]") {
     CHECK_THAT(msg, Contains("see robots/disc_agent.urdf"));
   }
   SECTION("not a robot") { CHECK_THAT(error_of("<hello/>"), Contains("not a valid URDF")); }
+  SECTION("not UTF-8") {
+    // fuzz_urdf's input (robots/disc_agent_r20.urdf mutated): a UTF-8 lead byte cut off by the end of
+    // the file made TinyXML read past the text (a heap overflow under ASan); refused before parsing.
+    const std::string crash = read(test::source("tests/data/urdf/fuzz_truncated_utf8.urdf"));
+    CHECK_THAT(error_of(crash), Contains("not UTF-8 text (byte ") && Contains("save the URDF as UTF-8"));
+    const std::string at = "byte " + std::to_string(read(test::source("robots/disc_agent.urdf")).find("<robot") + 5) + " ";
+    CHECK_THAT(error_of(edited("<robot", "<!-- \xff --><robot")), Contains(at + "is not part of"));
+    CHECK_THAT(error_of(edited("<robot", "<!-- \xc3 --><robot")), Contains(at));              // cut short
+    CHECK_THAT(error_of(edited("<robot", "<!-- \xc0\xaf --><robot")), Contains(at));         // overlong '/'
+    CHECK_THAT(error_of(edited("<robot", "<!-- \xed\xa0\x80 --><robot")), Contains(at));    // a surrogate
+    CHECK_THAT(error_of(read(test::source("robots/disc_agent.urdf")) + "\xe2\x82"), Contains("not UTF-8"));
+    // Well-formed UTF-8 (2, 3 and 4 bytes) is text like any other.
+    CHECK_NOTHROW(parse_urdf_text(edited("<robot", "<!-- \xc3\xa9 \xe2\x82\xac \xf0\x9f\xa4\x96 --><robot"), "ok.urdf"));
+  }
   SECTION("only one prismatic joint") {
     const auto msg = error_of(edited("<joint name=\"y\" type=\"prismatic\">", "<joint name=\"y\" type=\"fixed\">"));
     CHECK_THAT(msg, Contains("found 1 prismatic joint(s), need exactly 2"));

@@ -23,9 +23,10 @@ Scene test_scene(const std::string& name) {
   return load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes" / "test" / (name + ".yaml"));
 }
 
-BlockerPlanResult with_blockers(const Scene& scene, std::uint64_t seed = 1) {
+BlockerPlanResult with_blockers(const Scene& scene, std::uint64_t seed = 1, bool premap = true) {
   PlannerOptions options;
   options.seed = seed;
+  if (!premap) options.root_lgp_budget_s = 0.0;  // the map first: no 0.5 s wall budget decides the path
   // No wall budget decides: each single-object solve ends by its own search (its 20 s default budget
   // cut a parking solve short at load 15 on 2 cores, and two runs of one seed then differed).
   BlockerOptions blockers;
@@ -118,7 +119,9 @@ TEST_CASE("a blocker is parked where it can go, not behind the target in a pocke
 
 TEST_CASE("the blocker planner is deterministic for a seed", "[blockers][determinism]") {
   const Scene scene = test_scene("blocked_corridor_two");
-  const BlockerPlanResult a = with_blockers(scene, 3), b = with_blockers(scene, 3);
+  // Without premap's 0.5 s solve_lgp from the start: under ASan at load 10 that wall budget ended two
+  // runs of one seed at different Ipopt iterates (waypoints 1e-6 apart).
+  const BlockerPlanResult a = with_blockers(scene, 3, false), b = with_blockers(scene, 3, false);
   REQUIRE(a.result.solved());
   REQUIRE(b.result.solved());
   CHECK(a.moved == b.moved);
