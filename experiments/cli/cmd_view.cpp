@@ -78,7 +78,11 @@ nlohmann::json plan_file_view(const ViewArgs& a, const view::ViewOptions& option
   const PlanFile pf = read_plan_file(a.input);
   const std::filesystem::path scene_path = a.scene.empty() ? plan_scene_path(pf, a.input) : std::filesystem::path(a.scene);
   const Scene loaded = load_scene(scene_path);
-  check_plan_for_scene(pf, a.input, loaded, scene_path.string());
+  // A run that found no plan has no phases: its page shows the scene, the map and the attempts.
+  if (!pf.plan.phases.empty() || pf.solved) check_plan_for_scene(pf, a.input, loaded, scene_path.string());
+  else if (!pf.scene_name.empty() && pf.scene_name != loaded.name)
+    throw InputError(a.input + ": scene_name: the plan file is for scene '" + pf.scene_name + "' but " +
+                     scene_path.string() + " is scene '" + loaded.name + "'; give the scene it was planned for (--scene)");
   return view::plan_view(loaded, pf, options);
 }
 
