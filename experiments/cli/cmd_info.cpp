@@ -41,7 +41,7 @@ void print_parts(const Shape& shape, std::ostream& out) {
 
 /// ", yaw Y rad (turned)" for a movable that starts turned, nothing otherwise.
 std::string start_yaw(const MovableObject& m) {
-  return m.yaw == 0.0 ? "" : fmt(", yaw %.3f rad (%.1f deg; its shape is held turned, the agent never turns it)", m.yaw, m.yaw * 180.0 / M_PI);
+  return m.yaw == 0.0 ? "" : fmt(", yaw %.3f rad (%.1f deg)", m.yaw, m.yaw * 180.0 / M_PI);
 }
 
 /// The yaw joint's line of the agent, empty for a 2-DoF agent.
@@ -51,7 +51,9 @@ std::string yaw_joint(const AgentModel& a) {
   return "  yaw joint    '" + y.name + "' " +
          (y.continuous ? std::string("continuous") : fmt("revolute [%.3f, %.3f] rad", y.lower, y.upper)) +
          fmt(", v_max %.2f rad/s, effort %.0f N m", y.max_velocity, y.max_effort) +
-         "; held at yaw 0: plans as the 2-DoF disc (turning what it carries is not built yet)\n";
+         "\n               plans as the 2-DoF disc (yaw held at its start); where that finds no plan, or the goal's\n"
+         "               yaw needs a turn, RMP tries one turning pick/place from the start (traced \"turning\");\n"
+         "               the SE(2) map (`regrasp map`) is not yet used by the planner\n";
 }
 
 /// The movables beside the target, one line each.
@@ -90,7 +92,13 @@ void print_summary(const Scene& s, std::ostream& out) {
       << (s.goal_yaw ? fmt(", yaw %.3f rad within %.3f rad", s.goal_yaw->yaw, s.goal_yaw->tolerance)
                      : std::string(", any yaw"))
       << (s.goals.empty() ? "" : " (the first of the goals, '" + s.object.name + "')") << "\n";
-  if (const auto why = goal_yaw_unreachable(s)) out << "  out of reach " << *why << "\n";
+  if (const auto why = goal_yaw_unreachable(s)) {
+    if (s.agent.yaw)  // RMP turns from the start (rmp.cpp); the other methods hold the yaw
+      out << "  turn needed  the goal's yaw is beyond the tolerance of the start yaw: plan --method rmp tries one "
+             "turning pick/place from the start, the other methods report it out of reach\n";
+    else
+      out << "  out of reach " << *why << "\n";
+  }
   if (!s.goals.empty()) {
     out << "goals          " << s.goals.size() << " (each object's centre must end in its rectangle; planned in an order the search chooses)\n";
     for (const Goal& g : s.goals)

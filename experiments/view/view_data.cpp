@@ -147,6 +147,11 @@ json plan_data(const PlanFile& file) { return to_json(file); }
 json replay_data(const std::vector<sim::FrameState>& frames, const sim::Verdict& verdict) {
   json rows = json::array();
   json tracking = json::array();
+  // The bodies' yaws follow their positions only where one turned (a yaw agent's plan).
+  const bool turned = std::any_of(frames.begin(), frames.end(), [](const sim::FrameState& f) {
+    return std::abs(f.object.yaw) > 1e-3 ||
+           std::any_of(f.movables.begin(), f.movables.end(), [](const Pose2& m) { return std::abs(m.yaw) > 1e-3; });
+  });
   for (const sim::FrameState& f : frames) {
     json row = {round_to(f.plan_time_s, 1e-4), round_to(f.sim_time_s, 1e-4), f.phase,
                 round_to(f.p_WA.x(), 1e-5), round_to(f.p_WA.y(), 1e-5),
@@ -156,10 +161,16 @@ json replay_data(const std::vector<sim::FrameState>& frames, const sim::Verdict&
       row.push_back(round_to(m.x, 1e-5));
       row.push_back(round_to(m.y, 1e-5));
     }
+    if (turned) {
+      row.push_back(round_to(f.object.yaw, 1e-5));
+      for (const Pose2& m : f.movables) row.push_back(round_to(m.yaw, 1e-5));
+    }
     rows.push_back(std::move(row));
     tracking.push_back(round_to((f.p_WA - f.target).norm(), 1e-6));
   }
-  return {{"columns", "plan_t, sim_t, phase, agent x, y, planned x, y, object x, y, movables x, y ..."},
+  return {{"columns", turned ? "plan_t, sim_t, phase, agent x, y, planned x, y, object x, y, movables x, y ..., "
+                               "object yaw, movables yaw ..."
+                             : "plan_t, sim_t, phase, agent x, y, planned x, y, object x, y, movables x, y ..."},
           {"frames", std::move(rows)},
           {"tracking_error_m", std::move(tracking)},
           {"verdict", sim::to_json(verdict)}};

@@ -31,7 +31,9 @@ namespace regrasp::view {
 [[nodiscard]] nlohmann::json plan_data(const PlanFile& file);
 
 /// The replay: every recorded frame as [plan_time, sim_time, phase, agent x, y, planned x, y, then x, y
-/// of each movable in scene_data's order], the tracking error per frame, and the verdict (sim::to_json).
+/// of each movable in scene_data's order; where a body turned (by more than 1e-3 rad), then the yaw of
+/// each (rad, relative to its shape at the start)], the tracking error per frame, and the verdict
+/// (sim::to_json).
 [[nodiscard]] nlohmann::json replay_data(const std::vector<sim::FrameState>& frames, const sim::Verdict& verdict);
 
 /// The refinement attempts (PlanStats::attempts), each {call, object, node, from, to, area, grasp,

@@ -1,13 +1,22 @@
 #include "viz/plan_picture.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <map>
 #include <string>
 #include <vector>
 
 #include "viz/canvas.h"
 
 namespace regrasp::viz {
+
+Pose2 carried_pose(const Phase& ph, double yaw_at_pick, const Waypoint& w) {
+  const double yaw = yaw_at_pick + (ph.path.empty() ? 0.0 : w.yaw - ph.path.front().yaw);
+  const Vec2 g = ph.grasp.value_or(Vec2::Zero());
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  return {w.x - (c * g.x() - s * g.y()), w.y - (s * g.x() + c * g.y()), yaw};
+}
 
 void write_plan_picture(const Scene& scene, const Plan& plan, const std::filesystem::path& path,
                         int width_px) {
@@ -19,11 +28,16 @@ void write_plan_picture(const Scene& scene, const Plan& plan, const std::filesys
     const MovableObject* m = ph.object.empty() ? nullptr : scene.find_movable(ph.object);
     return m ? m->shape : scene.object.shape;
   };
-  const auto object_at = [&](const Shape& shape, const Vec2& p, Color fill) {
-    cv.fill_footprint(footprint(shape, {p.x(), p.y(), 0.0}), fill);
+  const auto object_at = [&](const Shape& shape, const Pose2& X, Color fill) {
+    cv.fill_footprint(footprint(shape, X), fill);
   };
   // The object at its start, faint.
-  object_at(scene.object.shape, scene.object.start, {0.15, 0.35, 0.85, 0.35});
+  object_at(scene.object.shape, {scene.object.start.x(), scene.object.start.y(), 0.0}, {0.15, 0.35, 0.85, 0.35});
+  // Each carried object's yaw relative to its shape, as the transfers so far left it (rad).
+  std::map<std::string, double> yaw_of;
+  const auto name_of = [&](const Phase& ph) { return ph.object.empty() ? scene.object.name : ph.object; };
+  // Where each carried object ends, with its shape: the last transfer of each wins.
+  std::map<std::string, std::pair<const Shape*, Pose2>> last;
   int transfer = 0;
   for (const Phase& ph : plan.phases) {
     std::vector<Vec2> pts;
@@ -37,36 +51,28 @@ void write_plan_picture(const Scene& scene, const Plan& plan, const std::filesys
       cairo_set_dash(cr, nullptr, 0, 0);
       continue;
     }
+    if (ph.path.empty()) continue;
     const Color c = palette(transfer);
-    const Vec2 g = ph.grasp.value_or(Vec2::Zero());
+    double& yaw = yaw_of[name_of(ph)];
     std::vector<Vec2> obj;
-    for (const auto& p : pts) obj.push_back(p - g);
+    for (const auto& w : ph.path) obj.push_back(carried_pose(ph, yaw, w).position());
     // Object at the pick (translucent), its path, and the agent holding it at the pick.
-    if (!obj.empty()) {
-      object_at(shape_of(ph), obj.front(), {c.r, c.g, c.b, 0.45});
-      cv.fill_disc(pts.front(), scene.agent.radius, {c.r, c.g, c.b, 0.25});
-      cv.stroke_disc(pts.front(), scene.agent.radius, c, 0.008);
-    }
+    object_at(shape_of(ph), carried_pose(ph, yaw, ph.path.front()), {c.r, c.g, c.b, 0.45});
+    cv.fill_disc(pts.front(), scene.agent.radius, {c.r, c.g, c.b, 0.25});
+    cv.stroke_disc(pts.front(), scene.agent.radius, c, 0.008);
     cv.polyline(obj, c, 0.02);
-    if (!obj.empty()) {
-      char label[32];
-      std::snprintf(label, sizeof label, "%d", transfer + 1);
-      cv.text(obj.front() + Vec2(0.03, 0.03), label, {0, 0, 0}, 16);
-    }
+    char label[32];
+    std::snprintf(label, sizeof label, "%d", transfer + 1);
+    cv.text(obj.front() + Vec2(0.03, 0.03), label, {0, 0, 0}, 16);
+    const Pose2 end = carried_pose(ph, yaw, ph.path.back());
+    last[name_of(ph)] = {&shape_of(ph), end};
+    yaw = end.yaw;
     ++transfer;
   }
   // Where each carried object ends, solid: the target blue, a moved blocker dark grey.
-  std::vector<std::string> drawn;
-  for (auto it = plan.phases.rbegin(); it != plan.phases.rend(); ++it) {
-    if (it->kind != PhaseKind::kTransfer || it->path.empty()) continue;
-    const std::string name = it->object.empty() ? scene.object.name : it->object;
-    if (std::find(drawn.begin(), drawn.end(), name) != drawn.end()) continue;
-    drawn.push_back(name);
-    const auto& w = it->path.back();
-    const bool target = name == scene.object.name;
-    object_at(shape_of(*it), Vec2(w.x, w.y) - it->grasp.value_or(Vec2::Zero()),
-              target ? Color{0.15, 0.35, 0.85} : Color{0.30, 0.32, 0.36, 0.85});
-  }
+  for (const auto& [name, drawn] : last)
+    object_at(*drawn.first, drawn.second,
+              name == scene.object.name ? Color{0.15, 0.35, 0.85} : Color{0.30, 0.32, 0.36, 0.85});
   cv.fill_disc(scene.agent_start, scene.agent.radius, {1.0, 0.82, 0.10, 0.8});
   cv.stroke_disc(scene.agent_start, scene.agent.radius, {0.45, 0.35, 0.0}, 0.006);
   cv.text(scene_view(scene).lo + Vec2(0.02, 0.02),

@@ -14,7 +14,8 @@
 namespace regrasp {
 
 /// The third joint of an agent URDF (DESIGN.md 2b): `yaw`, revolute or continuous about z, after the
-/// prismatic x and y joints. The planners hold it at its start value 0 (turning is not built yet).
+/// prismatic x and y joints. The planners hold it at its start value 0, except RMP's turning
+/// pick/place from the start (nlp/turning.h), tried where the unturned search finds no plan.
 struct YawJoint final {
   std::string name;            ///< joint name in the URDF
   bool continuous = false;     ///< a continuous joint (no position limits)
@@ -39,7 +40,9 @@ struct AgentModel final {
   double max_velocity = 1.0;   ///< the smaller of the two joint velocity limits (m/s)
   double max_effort = 100.0;   ///< the smaller of the two joint effort limits (N)
   /// The yaw joint, none for a 2-DoF agent. A disc with one plans as the 2-DoF disc, its yaw held at
-  /// 0; PLAN.json waypoints then carry the yaw ([t, x, y, yaw]).
+  /// 0; where that finds no plan (or the goal's yaw needs a turn), RMP tries one turning pick/place
+  /// from the start (nlp/turning.h, traced "turning"); the SE(2) map (map/se2_map.h) is not yet used
+  /// by the planner. PLAN.json waypoints then carry the yaw ([t, x, y, yaw]).
   std::optional<YawJoint> yaw;
 };
 
@@ -56,8 +59,9 @@ struct Obstacle final {
   std::string movable;
 };
 
-/// A movable object. It never turns (no agent turns what it carries yet), so its pose is its centre:
-/// a start yaw is part of its rigid shape, held in a frame aligned with the world.
+/// A movable object. Its start yaw is part of its rigid shape, held in a frame aligned with the world,
+/// so its pose at the start is its centre; a yaw agent that turns it (nlp/turning.h) turns that shape
+/// by the agent's turn since the pick (object yaw relative to `shape`).
 struct MovableObject final {
   std::string name = "object";  ///< unique among the scene's movables, [A-Za-z0-9_.-]+
   /// The shape as it lies at the start, in a frame at its centre aligned with the world: the file's
@@ -133,9 +137,10 @@ struct Scene final {
   [[nodiscard]] Rect movable_center_bounds(const MovableObject& m) const;
 };
 
-/// Why the goal's yaw cannot be reached, or nothing if it can: no agent turns what it carries yet (a
-/// yaw joint is held at its start value), so the target keeps its start yaw, and a goal yaw that it
-/// misses by more than the tolerance is out of reach. One line naming the turn the goal needs.
+/// Why the goal's yaw cannot be reached with the yaw held, or nothing if it can: the target keeps its
+/// start yaw, and a goal yaw that it misses by more than the tolerance needs a turn. One line naming
+/// the turn the goal needs. A 2-DoF agent's planners report it as infeasible; for an agent with a yaw
+/// joint RMP turns from the start instead (nlp/turning.h), the other methods report it.
 [[nodiscard]] std::optional<std::string> goal_yaw_unreachable(const Scene& scene);
 
 /// Loads, validates and returns the scene in `file`: a rai scene (core/rai_g.h) if its extension is

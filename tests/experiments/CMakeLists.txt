@@ -22,7 +22,9 @@ set(_view_browser ${REGRASP_BROWSER_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/view_bro
 add_test(NAME view_pages COMMAND ${_view_browser} make)
 set_tests_properties(view_pages PROPERTIES FIXTURES_SETUP view_pages TIMEOUT 600
                      ENVIRONMENT "${REGRASP_TEST_GRASP_CACHE}")
-foreach(check load slider layers failures bench)
+foreach(check load slider layers failures bench turning)
   add_test(NAME view_browser_${check} COMMAND ${_view_browser} ${check})
   set_tests_properties(view_browser_${check} PROPERTIES FIXTURES_REQUIRED view_pages SKIP_RETURN_CODE 77 TIMEOUT 300)
 endforeach()
+# The plan and map pictures (experiments/viz).
+regrasp_add_test(test_viz SOURCES viz/test_plan_picture.cpp LIBS regrasp::viz)

@@ -351,7 +351,14 @@ TEST_CASE("orientation: info shows yaws, an unmet goal yaw exits 1 with the turn
   const Run agent = run("info scenes/test/yaw_agent.yaml");
   CHECK(agent.code == 0);
   CHECK_THAT(agent.out, Contains("yaw joint    'yaw' revolute"));
-  CHECK_THAT(agent.out, Contains("held at yaw 0: plans as the 2-DoF disc"));
+  CHECK_THAT(agent.out, Contains("plans as the 2-DoF disc (yaw held at its start)"));
+  CHECK_THAT(agent.out, Contains("RMP tries one turning pick/place from the start"));
+  CHECK_THAT(agent.out, Contains("not yet used by the planner"));
+  CHECK_THAT(agent.out, !Contains("not built yet"));
+  const Run yaw_goal = run("info scenes/test/turned_bar_goal_turned_yaw.yaml");  // the yaw disc turns to it
+  CHECK(yaw_goal.code == 0);
+  CHECK_THAT(yaw_goal.out, Contains("turn needed"));
+  CHECK_THAT(yaw_goal.out, !Contains("out of reach the goal"));
 }
 
 TEST_CASE("orientation: a turned bar plans and validates; the yaw agent writes [t, x, y, yaw]", "[cli][yaw]") {

@@ -120,6 +120,24 @@ TEST_CASE("the recorded replay: frames in plan time order, tracking error as the
   CHECK(worst > 0.0);
 }
 
+TEST_CASE("the replay's frames carry the bodies' yaws only where one turned", "[view][yaw]") {
+  sim::FrameState f;
+  f.p_WA = {1.0, 2.0};
+  f.object = {0.5, 0.6, 0.0};
+  f.movables = {{3.0, 4.0, 0.0}};
+  sim::Verdict verdict;
+  const nlohmann::json still = view::replay_data({f, f}, verdict);
+  CHECK(still["frames"][0].size() == 11);  // the target and one movable, positions only
+  sim::FrameState turned = f;
+  turned.object.yaw = 0.8;
+  const nlohmann::json j = view::replay_data({f, turned}, verdict);
+  REQUIRE(j["frames"][1].size() == 13);  // then the target's yaw and the movable's
+  CHECK(j["frames"][0][11].get<double>() == 0.0);
+  CHECK(j["frames"][1][11].get<double>() == Approx(0.8));
+  CHECK(j["frames"][1][12].get<double>() == 0.0);
+  CHECK_THAT(j["columns"].get<std::string>(), Catch::Contains("object yaw, movables yaw"));
+}
+
 TEST_CASE("the search's attempts: one per refinement call, causes as the failure counts", "[view]") {
   const Scene scene = named_scene("cage.yaml");
   const CollisionWorld world(scene);

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Browser tests of the viewer page (`regrasp view`, `regrasp plan --view`) in headless Chromium.
 
-    view_browser.py --regrasp BIN --source SRC --pages DIR make|load|slider|layers|failures|bench
+    view_browser.py --regrasp BIN --source SRC --pages DIR make|load|slider|layers|failures|bench|turning
 
 `make` writes the pages into DIR (a CTest fixture); the others open them in Debian's chromium through
 chromedriver (python3-selenium) and check what a user sees: the page's own state and the pixels of a
@@ -10,6 +10,7 @@ is missing; never a silent pass.
 """
 import argparse
 import json
+import math
 import os
 import shutil
 import socket
@@ -24,6 +25,8 @@ import zlib
 SKIP = 77
 AGENT_RGB = (0xF2, 0xC5, 0x00)  # view.js AGENT
 WALL_RGB = (0x7A, 0x4A, 0x22)   # view.js WALL
+TARGET_RGB = (0x2F, 0x6F, 0xD6)  # view.js TARGET
+HELD_RGB = (0x2F, 0xA8, 0x4F)    # view.js HELD
 
 
 def fail(message):
@@ -60,6 +63,9 @@ def make_pages(a):
     run([a.regrasp, "view", os.path.join(scenes, "tunnel.yaml"), "-o", os.path.join(a.pages, "scene.html")])
     run([a.regrasp, "map", os.path.join(scenes, "maze1.yaml"), "--json", os.path.join(a.pages, "map.json")])
     run([a.regrasp, "view", os.path.join(a.pages, "map.json"), "-o", os.path.join(a.pages, "map.html")])
+    # A yaw agent's plan that turns the bar round a corner (PLAN.json waypoints [t, x, y, yaw]).
+    run([a.regrasp, "plan", os.path.join(scenes, "test", "bar_corner_side.yaml"), "--seed", "1", "--time-limit", "120",
+         "-o", os.path.join(a.pages, "turning.json"), "--view", os.path.join(a.pages, "turning.html")])
     bench = os.path.join(a.source, "experiments", "bench", "results-puzzles-2026-12-24")
     run([a.regrasp, "view", bench, "-o", os.path.join(a.pages, "bench.html")])
 
@@ -422,12 +428,38 @@ def check_bench(a, driver):
     check(dots > 10, "the time-vs-regrasps plot has %d points" % dots)
 
 
+def check_turning(a, driver):
+    plan = json.load(open(os.path.join(a.pages, "turning.json")))
+    open_page(driver, os.path.join(a.pages, "turning.html"))
+    # An independent reading of PLAN.json: the last transfer's place, the object turned by the agent's
+    # turn since the pick (the target starts at yaw 0 relative to its shape: one turning transfer).
+    transfer = [ph for ph in plan["phases"] if ph["kind"] == "transfer"][-1]
+    first, last = transfer["path"][0], transfer["path"][-1]
+    turn = last[3] - first[3]
+    check(abs(turn) > 0.5, "the plan turns the bar (%.3f rad)" % turn)
+    c, s = math.cos(turn), math.sin(turn)
+    g = transfer["grasp"]
+    want = [last[1] - (c * g[0] - s * g[1]), last[2] - (s * g[0] + c * g[1]), turn]
+    driver.execute_script("regraspView.setLayer('path', false); regraspView.setTime(regraspView.t1)")
+    st = driver.execute_script("return regraspView.state()")
+    got = st["plan"]["objects"][transfer["object"]]
+    check(max(abs(p - q) for p, q in zip(got, want)) < 1e-9, "the page's bar %s is at the planned pose %s" % (got, want))
+    rs = st["replay"]["objects"][transfer["object"]]
+    check(abs(rs[2] - turn) < 0.05, "the replayed bar's yaw %.4f is the planned turn %.4f" % (rs[2], turn))
+    # The bar's far end (0.45 m along its length from the centre, turned) is drawn in the target's
+    # colour (the held one's while the transfer ends the plan).
+    end = [want[0] + 0.45 * c, want[1] + 0.45 * s]
+    px = driver.execute_script("return regraspView.toPixel(arguments[0], arguments[1])", *end)
+    colour = TARGET_RGB if st["plan"]["held"] is None else HELD_RGB
+    check(near(pixel_at(driver, px), colour), "screenshot: the turned bar's end %s in the bar's colour" % px)
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--regrasp", required=True)
     p.add_argument("--source", required=True)
     p.add_argument("--pages", required=True)
-    p.add_argument("what", choices=["make", "load", "slider", "layers", "failures", "bench"])
+    p.add_argument("what", choices=["make", "load", "slider", "layers", "failures", "bench", "turning"])
     a = p.parse_args()
     if a.what == "make":
         make_pages(a)

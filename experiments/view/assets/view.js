@@ -54,8 +54,8 @@
 
   // ---- the plan as functions of time --------------------------------------------------------------
   const phases = planFile ? planFile.phases : [];
-  const waypoints = [];  // [t, x, y, phase]
-  phases.forEach((ph, k) => ph.path.forEach((w) => waypoints.push([w[0], w[1], w[2], k])));
+  const waypoints = [];  // [t, x, y, phase, yaw]: the yaw (rad) of [t, x, y, yaw] waypoints, else 0
+  phases.forEach((ph, k) => ph.path.forEach((w) => waypoints.push([w[0], w[1], w[2], k, w.length > 3 ? w[3] : 0])));
   if (waypoints.length) { view.t0 = waypoints[0][0]; view.t1 = waypoints[waypoints.length - 1][0]; }
   function lastAtOrBefore(arr, t, key) {  // largest i with key(arr[i]) <= t, or 0
     let lo = 0, hi = arr.length - 1;
@@ -63,13 +63,13 @@
     while (lo < hi) { const mid = (lo + hi + 1) >> 1; if (key(arr[mid]) <= t) lo = mid; else hi = mid - 1; }
     return lo;
   }
-  function agentAt(t) {  // planned agent centre: linear interpolation of the waypoints
-    if (!waypoints.length) return scene.agent_start.slice();
-    if (t <= waypoints[0][0]) return [waypoints[0][1], waypoints[0][2]];
+  function agentAt(t) {  // planned agent centre and yaw [x, y, yaw]: linear interpolation of the waypoints
+    if (!waypoints.length) return scene.agent_start.concat([0]);
+    if (t <= waypoints[0][0]) return [waypoints[0][1], waypoints[0][2], waypoints[0][4]];
     const i = lastAtOrBefore(waypoints, t, (w) => w[0]);
-    if (i >= waypoints.length - 1) return [waypoints[i][1], waypoints[i][2]];
+    if (i >= waypoints.length - 1) return [waypoints[i][1], waypoints[i][2], waypoints[i][4]];
     const a = waypoints[i], b = waypoints[i + 1], f = (t - a[0]) / (b[0] - a[0]);
-    return [a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2])];
+    return [a[1] + f * (b[1] - a[1]), a[2] + f * (b[2] - a[2]), a[4] + f * (b[4] - a[4])];
   }
   function phaseAt(t) {
     if (!waypoints.length) return -1;
@@ -81,17 +81,21 @@
     map.anchors.forEach((a, k) => { const d = Math.hypot(a[0] - g[0], a[1] - g[1]); if (d < bestD) { bestD = d; best = k; } });
     return best;
   }
+  // Each object's pose [x, y, yaw] (yaw relative to its shape at the start, rad): a transfer carries
+  // it turned by the agent's turn since the pick, its centre at agent - R(yaw) grasp (the grasp in the
+  // object's frame, as the planner's check and the replay read PLAN.json).
   function planState(t) {
     const agent = agentAt(t), k = phaseAt(t);
     const objects = {};
-    scene.movables.forEach((m) => { objects[m.name] = m.start.slice(); });
+    scene.movables.forEach((m) => { objects[m.name] = m.start.concat([0]); });
     let held = null, grasp = null;
     phases.forEach((ph, i) => {
       if (ph.kind !== 'transfer' || i > k) return;
       const name = ph.object || scene.movables[0].name;
       const end = ph.path[ph.path.length - 1][0];
-      const a = agentAt(Math.min(t, end));
-      objects[name] = [a[0] - ph.grasp[0], a[1] - ph.grasp[1]];
+      const a = agentAt(Math.min(t, end)), pickYaw = ph.path[0].length > 3 ? ph.path[0][3] : 0;
+      const yaw = objects[name][2] + a[2] - pickYaw, c = Math.cos(yaw), s = Math.sin(yaw);
+      objects[name] = [a[0] - (c * ph.grasp[0] - s * ph.grasp[1]), a[1] - (s * ph.grasp[0] + c * ph.grasp[1]), yaw];
       if (i === k && t <= end + 1e-9) { held = name; grasp = ph.grasp; }
     });
     return { t: t, phase: k, agent: agent, objects: objects, held: held, grasp: grasp, grasp_index: nearestAnchor(grasp) };
@@ -100,7 +104,8 @@
     if (!replay || !replay.frames.length) return null;
     const i = lastAtOrBefore(replay.frames, t, (f) => f[0]), f = replay.frames[i];
     const objects = {};
-    scene.movables.forEach((m, j) => { objects[m.name] = [f[7 + 2 * j], f[8 + 2 * j]]; });
+    const n = scene.movables.length, turned = f.length >= 7 + 3 * n;  // yaws after the positions, if any turned
+    scene.movables.forEach((m, j) => { objects[m.name] = [f[7 + 2 * j], f[8 + 2 * j], turned ? f[7 + 2 * n + j] : 0]; });
     return { frame: i, plan_t: f[0], sim_t: f[1], phase: f[2], agent: [f[3], f[4]], planned: [f[5], f[6]],
              objects: objects, tracking_error_m: replay.tracking_error_m[i] };
   }
@@ -155,16 +160,17 @@
     pts.forEach((p, i) => { const q = v.px(p[0], p[1]); if (i) c.lineTo(q[0], q[1]); else c.moveTo(q[0], q[1]); });
     if (close) c.closePath();
   }
-  function fillFootprint(v, fp, at, colour, stroke) {
-    const c = v.ctx, dx = at ? at[0] : 0, dy = at ? at[1] : 0;
+  function fillFootprint(v, fp, at, colour, stroke) {  // at: [x, y] or [x, y, yaw] (the shape turned by yaw)
+    const c = v.ctx, dx = at ? at[0] : 0, dy = at ? at[1] : 0, yaw = at && at.length > 2 ? at[2] : 0;
+    const cs = Math.cos(yaw), sn = Math.sin(yaw), place = (p) => [cs * p[0] - sn * p[1] + dx, sn * p[0] + cs * p[1] + dy];
     c.fillStyle = colour;
     fp.polygons.forEach((poly) => {
-      pathOf(v, poly.map((p) => [p[0] + dx, p[1] + dy]), true);
+      pathOf(v, poly.map(place), true);
       c.fill();
       if (stroke) { c.strokeStyle = stroke; c.lineWidth = 1; c.stroke(); }
     });
     fp.discs.forEach((d) => {
-      const q = v.px(d[0] + dx, d[1] + dy);
+      const q = v.px.apply(null, place(d));
       c.beginPath(); c.arc(q[0], q[1], d[2] * v.s, 0, 2 * Math.PI); c.fill();
       if (stroke) { c.strokeStyle = stroke; c.lineWidth = 1; c.stroke(); }
     });
