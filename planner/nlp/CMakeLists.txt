@@ -2,9 +2,12 @@
 add_library(regrasp_nlp
   trajectory_nlp.cpp
   trajectory_nlp_yaw.cpp
+  tnlp_base.cpp
   grid_path.cpp
   phases.cpp
-  lgp.cpp
+  segment_solve.cpp
+  solve_lgp.cpp
+  use_grasp.cpp
   turning.cpp
 )
 add_library(regrasp::nlp ALIAS regrasp_nlp)

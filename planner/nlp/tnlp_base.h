@@ -24,6 +24,23 @@ constexpr double kBand = 0.02;         ///< obstacle band: hinge cutoff c = marg
 constexpr double kSameSurface = 0.99;
 }  // namespace tnlp
 
+/// The steps s = 1..N of a skeleton's phases in order (index 0 unused): the phase of each, and whether
+/// it is that phase's last step (the hold before a pick in an even phase, before a place in an odd one).
+struct StepLayout final {
+  explicit StepLayout(const SkeletonSpec& spec) {
+    phase_of.assign(static_cast<size_t>(spec.total_steps()) + 1, 0);
+    last_of_phase.assign(phase_of.size(), false);
+    size_t s = 1;
+    for (size_t j = 0; j < spec.steps.size(); ++j)
+      for (int i = 0; i < spec.steps[j]; ++i, ++s) {
+        phase_of[s] = static_cast<int>(j);
+        last_of_phase[s] = i + 1 == spec.steps[j];
+      }
+  }
+  std::vector<int> phase_of;
+  std::vector<bool> last_of_phase;
+};
+
 /// Print level, tolerances, barrier strategy (adaptive probing; monotone from mu = 0.01 for NLPs of
 /// more than NlpOptions::long_nlp_steps free steps), iteration and CPU budgets, MUMPS settings, and
 /// the debug switches (derivative test, log file; REGRASP_IPOPT_LOG=DIR).

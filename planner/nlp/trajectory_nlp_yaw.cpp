@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <unordered_map>
+#include <utility>
 
 #include <coin/IpTNLP.hpp>
 
@@ -51,15 +52,11 @@ class YawTnlp final : public TnlpBase {
         joint_(*problem.scene->agent.yaw) {
     n_ = spec.total_steps();
     pairs_ = spec.pairs();
-    phase_of_.assign(n_ + 1, 0);
-    last_.assign(n_ + 1, false);
-    int s = 1;
-    for (size_t j = 0; j < spec.steps.size(); ++j)
-      for (int i = 0; i < spec.steps[j]; ++i, ++s) {
-        phase_of_[s] = static_cast<int>(j);
-        last_[s] = i + 1 == spec.steps[j];
-        if (j % 2 == 0 && last_[s]) pick_.push_back(s);
-      }
+    StepLayout layout(spec);
+    phase_of_ = std::move(layout.phase_of);
+    last_ = std::move(layout.last_of_phase);
+    for (int s = 1; s <= n_; ++s)
+      if (last_[s] && phase_of_[s] % 2 == 0) pick_.push_back(s);
     cutoff_ = options.margin_m + kBand;
     const Shape& shape = problem.scene->object.shape;
     grasp_reach_ = circumradius(shape) + problem.scene->agent.radius + 0.05;
