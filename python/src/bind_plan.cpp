@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstddef>
+#include <map>
 #include <optional>
 
 #include <nlohmann/json.hpp>
@@ -33,6 +34,7 @@ namespace {
 static_assert(sizeof(Waypoint) >= 3 * sizeof(double) && offsetof(Waypoint, t) == 0 &&
                   offsetof(Waypoint, x) == sizeof(double) && offsetof(Waypoint, y) == 2 * sizeof(double),
               "Phase.path views a std::vector<Waypoint> as an (n, 3) array [t, x, y]");
+static_assert(offsetof(Waypoint, yaw) == 3 * sizeof(double), "Phase.yaw views the 4th double of every Waypoint");
 
 /// What plan() returns: how the solve ended, its PLAN.json record and its counters.
 struct PlanOutcome final {
@@ -123,6 +125,38 @@ py::dict failures_to_py(const std::array<int, kFailureCauses>& failures) {
   return d;
 }
 
+/// Per phase of `plan`: for a transfer, (n, 4) [t, x, y, yaw] of the object it carries (viz::carried_pose,
+/// the object's yaw in the world: its start yaw plus every turn of the transfers before); None for a transit.
+py::list object_poses(const PlanFile& f, const Scene& scene) {
+  std::map<std::string, double> turned;  // per movable: its yaw relative to its start shape (rad)
+  auto start_yaw = [&](const std::string& name) {
+    if (name == scene.object.name) return scene.object.yaw;
+    for (const MovableObject& m : scene.movables)
+      if (m.name == name) return m.yaw;
+    throw InputError("object_poses: the plan moves '" + name + "', which scene '" + scene.name +
+                     "' has no movable of; pass the scene the plan was made for");
+  };
+  py::list out;
+  for (const Phase& ph : f.plan.phases) {
+    if (ph.kind != PhaseKind::kTransfer) {
+      out.append(py::none());
+      continue;
+    }
+    const std::string name = ph.object.empty() ? scene.object.name : ph.object;
+    const double yaw0 = start_yaw(name);
+    double& rel = turned[name];
+    std::vector<double> v;
+    v.reserve(4 * ph.path.size());
+    for (const Waypoint& w : ph.path) {
+      const Pose2 p = viz::carried_pose(ph, rel, w);
+      v.insert(v.end(), {w.t, p.x, p.y, yaw0 + p.yaw});
+    }
+    if (!ph.path.empty()) rel = viz::carried_pose(ph, rel, ph.path.back()).yaw;
+    out.append(owned_array<double, 2>(std::move(v), {static_cast<py::ssize_t>(ph.path.size()), 4}));
+  }
+  return out;
+}
+
 py::object phase_grasp(const Phase& p) { return p.grasp ? py::object(to_py(*p.grasp)) : py::object(py::none()); }
 
 void bind_phase(py::module_& m) {
@@ -144,6 +178,14 @@ void bind_phase(py::module_& m) {
           },
           "(n, 3) float64: agent waypoints [t (s), x (m), y (m)] (a view)")
       .def_property_readonly(
+          "yaw",
+          [](py::object self) {
+            const auto& p = self.cast<const Phase&>();
+            return readonly_view<double, 1>(p.path.empty() ? nullptr : &p.path.front().yaw,
+                                            {static_cast<py::ssize_t>(p.path.size())}, {sizeof(Waypoint)}, self);
+          },
+          "(n,) float64: the agent's yaw joint at each waypoint (rad; 0 for an agent without one) (a view)")
+      .def_property_readonly(
           "object_path",
           [](const Phase& p) {
             std::vector<double> v;
@@ -156,7 +198,7 @@ void bind_phase(py::module_& m) {
             return owned_array<double, 2>(std::move(v), {static_cast<py::ssize_t>(p.path.size()), 3});
           },
           "(n, 3) float64 [t, x, y]: the object centre along a transfer (agent - grasp); in a transit the agent "
-          "path, as the object rests")
+          "path, as the object rests. For an agent that turns what it carries use Plan.object_poses(scene).")
       .def("__repr__", [](const Phase& p) {
         return std::string("<regrasp.Phase ") + (p.kind == PhaseKind::kTransfer ? "transfer" : "transit") + ", " +
                std::to_string(p.path.size()) + " waypoints>";
@@ -204,6 +246,13 @@ void bind_plan_file(py::module_& m) {
           },
           "list of Phase")
       .def_property_readonly("duration", [](const PlanFile& f) { return f.plan.duration(); }, "s")
+      .def_property_readonly(
+          "with_yaw", [](const PlanFile& f) { return f.plan.with_yaw; },
+          "True iff the agent has a yaw joint: PLAN.json waypoints are [t, x, y, yaw] (Phase.yaw)")
+      .def("object_poses", &object_poses, py::arg("scene"),
+           "Per phase: for a transfer an (n, 4) float64 array [t (s), x (m), y (m), yaw (rad)] of the object it "
+           "carries (centre = agent - R(yaw) grasp, turned as the agent turns; yaw in the world, from the object's "
+           "start yaw), None for a transit. Raises InputError if the plan moves a movable `scene` lacks.")
       .def("to_dict", [](const PlanFile& f) { return to_py(to_json(f)); }, "the PLAN.json content")
       .def(
           "picture",

@@ -19,6 +19,18 @@ py::dict agent_to_py(const AgentModel& a) {
   d["joint_limits"] = rect_to_py(a.joint_limits);
   d["max_velocity"] = a.max_velocity;
   d["max_effort"] = a.max_effort;
+  if (a.yaw) {
+    py::dict y;
+    y["name"] = a.yaw->name;
+    y["continuous"] = a.yaw->continuous;
+    y["lower"] = a.yaw->lower;
+    y["upper"] = a.yaw->upper;
+    y["max_velocity"] = a.yaw->max_velocity;
+    y["max_effort"] = a.yaw->max_effort;
+    d["yaw"] = y;
+  } else {
+    d["yaw"] = py::none();
+  }
   return d;
 }
 
@@ -26,6 +38,16 @@ py::dict goal_to_py(const Rect& goal) {
   py::dict d;
   d["center"] = to_py(goal.center());
   d["size"] = to_py(goal.size());
+  return d;
+}
+
+py::dict movable_to_py(const MovableObject& o) {
+  py::dict d;
+  d["name"] = o.name;
+  d["shape"] = to_py(o.shape);
+  d["start"] = to_py(o.start);
+  d["yaw"] = o.yaw;
+  d["mass"] = o.mass;
   return d;
 }
 
@@ -51,8 +73,18 @@ void bind_scene(py::module_& m) {
       .def_property_readonly("file", [](const Scene& s) { return s.file.string(); }, "the scene file as given")
       .def_property_readonly("bounds", [](const Scene& s) { return rect_to_py(s.bounds); },
                              "(xmin, ymin, xmax, ymax) (m)")
-      .def_property_readonly("goal", [](const Scene& s) { return goal_to_py(s.goal); },
-                             "{'center': (x, y), 'size': (w, h)} (m): the object centre must end inside")
+      .def_property_readonly(
+          "goal",
+          [](const Scene& s) {
+            py::dict d = goal_to_py(s.goal);
+            if (s.goal_yaw) {
+              d["yaw"] = s.goal_yaw->yaw;
+              d["yaw_tolerance"] = s.goal_yaw->tolerance;
+            }
+            return d;
+          },
+          "{'center': (x, y), 'size': (w, h)} (m): the object centre must end inside; with a goal yaw also "
+          "'yaw' and 'yaw_tolerance' (rad): the object's yaw must end within the tolerance of it")
       .def_property_readonly(
           "goal_rect", [](const Scene& s) { return rect_to_py(s.goal); }, "the goal as (xmin, ymin, xmax, ymax) (m)")
       .def_property_readonly(
@@ -83,17 +115,22 @@ void bind_scene(py::module_& m) {
           "list of {'shape': {...}, 'pose': (x, y, yaw)}")
       .def_property_readonly(
           "object",
+          [](const Scene& s) { return movable_to_py(s.object); },
+          "the target: {'name', 'shape': {...}, 'start': (x, y) (m), 'yaw': rad, 'mass': kg}; 'shape' is the shape "
+          "as it lies at the start, already turned by 'yaw' (the file's third start number, 0 without it)")
+      .def_property_readonly(
+          "movables",
           [](const Scene& s) {
-            py::dict d;
-            d["shape"] = to_py(s.object.shape);
-            d["start"] = to_py(s.object.start);
-            d["mass"] = s.object.mass;
-            return d;
+            py::list l;
+            for (const MovableObject& o : s.movables) l.append(movable_to_py(o));
+            return l;
           },
-          "{'shape': {...}, 'start': (x, y), 'mass': kg}")
+          "the movables besides the target (blockers), each as `object`; empty for a single-object scene")
       .def_property_readonly("agent", [](const Scene& s) { return agent_to_py(s.agent); },
                              "{'urdf', 'name', 'radius', 'height', 'mass', 'joint_limits', 'max_velocity', "
-                             "'max_effort'} of the agent's URDF")
+                             "'max_effort', 'yaw'} of the agent's URDF; 'yaw': None for a 2-DoF disc, else its yaw "
+                             "joint {'name', 'continuous', 'lower', 'upper' (rad), 'max_velocity' (rad/s), "
+                             "'max_effort' (N m)}")
       .def_property_readonly("agent_start", [](const Scene& s) { return to_py(s.agent_start); }, "(x, y) (m)")
       .def("picture", &scene_png, py::arg("width") = 900, "A picture of the scene as PNG bytes.")
       .def("_repr_png_", [](const Scene& s) { return scene_png(s, 600); })

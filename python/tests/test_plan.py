@@ -47,6 +47,14 @@ def test_phases_are_numpy_views(results):
         else:
             assert p.grasp is None
     assert plan.duration == pytest.approx(last_t)
+    # A 2-DoF agent never turns: its yaw is 0 everywhere and the object poses are the object paths.
+    assert not plan.with_yaw and all(np.all(p.yaw == 0.0) for p in plan.phases)
+    scene = regrasp.Scene.load(scene_path("tunnel"))
+    for p, poses in zip(plan.phases, plan.object_poses(scene)):
+        assert (poses is None) == (p.kind == "transit")
+        if poses is not None:
+            assert poses.shape == (len(p.path), 4) and np.allclose(poses[:, :3], p.object_path)
+            assert np.all(poses[:, 3] == scene.object["yaw"])
     assert plan.picture(regrasp.Scene.load(scene_path("tunnel")), width=300).startswith(b"\x89PNG")
 
 
@@ -117,6 +125,27 @@ def test_plan_moves_a_blocker_out_of_the_way():
     assert carried[0] == "block" and carried[-1] == "target"
     assert result.plan.fixed_movables == []
     assert regrasp.replay(scene, result.plan).validated
+    with pytest.raises(regrasp.InputError, match="'block'"):
+        result.plan.object_poses(regrasp.Scene.load(scene_path("cage")))
+
+
+def test_a_yaw_agent_plan_gives_the_yaw_and_the_turned_object_poses():
+    """bar_corner_side: the yaw disc turns the 1 m bar round the corner. Phase.yaw is the joint's path;
+    Plan.object_poses follows the turned bar to where the physics replay finds it at the end."""
+    scene = regrasp.Scene.load(scene_path("test/bar_corner_side"))
+    result = regrasp.plan(scene, seed=1, time_limit=SAFETY_NET_S)
+    assert result.solved, result.message
+    plan = result.plan
+    assert plan.with_yaw
+    transfers = [p for p in plan.phases if p.kind == "transfer"]
+    assert max(abs(p.yaw[-1] - p.yaw[0]) for p in transfers) > 0.5  # it turns what it carries
+    assert not plan.phases[0].yaw.flags.writeable and plan.phases[0].yaw.shape == (len(plan.phases[0].path),)
+    poses = [q for q in plan.object_poses(scene) if q is not None]
+    assert all(np.array_equal(q[:, 0], p.path[:, 0]) for q, p in zip(poses, transfers))
+    verdict = regrasp.replay(scene, plan)
+    assert verdict.validated, str(verdict)
+    x, y, yaw = verdict.final_object_pose
+    assert poses[-1][-1, 1:3] == pytest.approx((x, y), abs=5e-3) and poses[-1][-1, 3] == pytest.approx(yaw, abs=1e-2)
 
 
 def test_an_object_that_starts_in_the_goal_is_solved_by_an_empty_plan(tmp_path):

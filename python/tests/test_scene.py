@@ -14,7 +14,8 @@ def test_named_scenes_load_with_their_fields(scenes, name):
     assert xmin < xmax and ymin < ymax
     assert set(s.goal) == {"center", "size"} and all(v > 0 for v in s.goal["size"])
     assert len(s.agent_start) == 2 and s.agent["radius"] > 0 and s.agent["urdf"].endswith(".urdf")
-    assert set(s.object) == {"shape", "start", "mass"}
+    assert set(s.object) == {"name", "shape", "start", "yaw", "mass"} and s.object["yaw"] == 0.0
+    assert s.agent["yaw"] is None and s.movables == []
     assert s.obstacles and all(set(o) == {"shape", "pose"} and len(o["pose"]) == 3 for o in s.obstacles)
 
 
@@ -47,3 +48,23 @@ def test_missing_scene_file_is_an_input_error(tmp_path):
     with pytest.raises(regrasp.InputError, match="nothing.yaml"):
         regrasp.Scene.load(tmp_path / "nothing.yaml")
     assert issubclass(regrasp.InputError, ValueError)
+
+
+def test_turned_object_goal_yaw_and_yaw_joint_are_fields():
+    """The orientation fields of the scene contract (DESIGN.md 2b): start yaw, goal yaw, the agent's yaw joint."""
+    s = regrasp.Scene.load(scene_path("test/turned_bar_goal_turned_yaw"))
+    assert s.object["start"] == pytest.approx((-1.0, 0.5)) and s.object["yaw"] == pytest.approx(0.6)
+    assert s.goal["yaw"] == 0.0 and s.goal["yaw_tolerance"] == pytest.approx(0.1)
+    joint = s.agent["yaw"]
+    assert set(joint) == {"name", "continuous", "lower", "upper", "max_velocity", "max_effort"}
+    assert joint["lower"] < 0.0 < joint["upper"] and joint["max_velocity"] > 0.0
+    two_dof = regrasp.Scene.load(scene_path("test/turned_bar_goal_turned"))
+    assert two_dof.agent["yaw"] is None and two_dof.object["yaw"] == pytest.approx(0.6)
+
+
+def test_movables_besides_the_target_are_listed():
+    s = regrasp.Scene.load(scene_path("test/boxes_in_row"))
+    assert [m["name"] for m in s.movables] == ["box1", "box2", "box3"]
+    assert s.object["name"] not in {m["name"] for m in s.movables}
+    for m in s.movables:
+        assert set(m) == {"name", "shape", "start", "yaw", "mass"} and m["mass"] > 0 and len(m["start"]) == 2
