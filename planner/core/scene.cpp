@@ -569,8 +569,8 @@ std::optional<std::string> goal_yaw_unreachable(const Scene& scene) {
                 "the goal asks for yaw %.4f rad (tolerance %.4f) and the object starts at yaw %.4f rad: it needs "
                 "a turn of %.4f rad (%.1f deg, %.4f rad beyond the tolerance), and %s",
                 g.yaw, g.tolerance, scene.object.yaw, turn, turn * 180.0 / M_PI, needed,
-                scene.agent.yaw ? "the agent's yaw joint is held at its start value here (only the RMP methods, "
-                                  "on scenes without movables, turn what the agent carries)"
+                scene.agent.yaw ? "the agent's yaw joint is held at its start value on a scene with movables "
+                                  "besides the target (the planners turn what the agent carries only without them)"
                                 : "the agent (two prismatic joints) cannot turn what it carries");
   return std::string(line);
 }

@@ -148,6 +148,26 @@ Completion try_turning(const Problem& problem, SearchTree& tree, int node, const
   return add_and_check_goal(problem, tree, node, seg, -1, options, result, t0);
 }
 
+bool decided_by_turning(const Problem& problem, const NlpOptions& nlp, const Termination& termination,
+                        const PlannerOptions& options, PlanResult& result, Clock::time_point t0) {
+  const Scene& scene = *problem.scene;
+  if (!scene.agent.yaw || !goal_yaw_unreachable(scene)) return false;
+  SearchTree tree({scene.agent_start, scene.object.start});
+  if (!try_turning(problem, tree, 0, nlp, termination, options, result, t0)) {
+    result.status = termination.reached(result.stats.nlp_solves) ? PlanStatus::kTimeout : PlanStatus::kInfeasible;
+    char line[240];
+    std::snprintf(line, sizeof line,
+                  "the goal's yaw %.4f rad (tolerance %.4f) needs a turn from the start yaw %.4f rad, and the "
+                  "turning search (one grasp, a seed over agent cells and yaw bins) found no plan",
+                  scene.goal_yaw->yaw, scene.goal_yaw->tolerance, scene.object.yaw);
+    result.message = line;
+  }
+  result.stats.configurations = tree.size();
+  result.stats.total_s = seconds_since(t0);
+  result.stats.refine_s = result.stats.total_s - result.stats.map_s;
+  return true;
+}
+
 Completion add_and_check_goal(const Problem& problem, SearchTree& tree, int parent, const Segment& segment,
                               int tag, const PlannerOptions& options, PlanResult& result, Clock::time_point t0) {
   const int child = tree.add(parent, segment);

@@ -85,6 +85,13 @@ inline constexpr double kSameRestM = 0.01;
 /// serpentine_dev_006, one tree node and one regrasp per round: 389 regrasps.)
 [[nodiscard]] bool rests_in_tree(const RegraspMap& map, const SearchTree& tree, const Config& c);
 
+/// For an agent with a yaw joint whose goal yaw needs a turn (goal_yaw_unreachable()): the unturned
+/// searches (the 2-D map, solve_lgp, use_grasp) hold the yaw and cannot meet it, so one turning attempt
+/// from the start (try_turning) decides. Returns true and fills `result` (solved; else infeasible, or
+/// timeout if the termination came first, with a line naming the turn); false, untouched, otherwise.
+bool decided_by_turning(const Problem& problem, const NlpOptions& nlp, const Termination& termination,
+                        const PlannerOptions& options, PlanResult& result, Clock::time_point t0);
+
 /// True iff the result is known before any map or NLP, and then fills it (empty plan): infeasible with
 /// goal_yaw_unreachable()'s line if the goal's yaw is out of reach, solved if the object starts in the goal.
 bool decided_before_search(const Problem& problem, PlanResult& result);

@@ -393,23 +393,7 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
   const Scene& scene = *problem.scene;
   NlpOptions nlp = options_.nlp;
   nlp.seed = options_.seed;
-  if (scene.agent.yaw && goal_yaw_unreachable(scene)) {
-    // Only a turn meets the goal's yaw, and the unturned search holds the yaw: turn from the start.
-    SearchTree tree({scene.agent_start, scene.object.start});
-    if (!try_turning(problem, tree, 0, nlp, termination, options_, result, t0)) {
-      result.status = termination.reached(result.stats.nlp_solves) ? PlanStatus::kTimeout : PlanStatus::kInfeasible;
-      char line[240];
-      std::snprintf(line, sizeof line,
-                    "the goal's yaw %.4f rad (tolerance %.4f) needs a turn from the start yaw %.4f rad, and the "
-                    "turning search (one grasp, a seed over agent cells and yaw bins) found no plan",
-                    scene.goal_yaw->yaw, scene.goal_yaw->tolerance, scene.object.yaw);
-      result.message = line;
-    }
-    result.stats.configurations = tree.size();
-    result.stats.total_s = seconds_since(t0);
-    result.stats.refine_s = result.stats.total_s - result.stats.map_s;
-    return result;
-  }
+  if (decided_by_turning(problem, nlp, termination, options_, result, t0)) return result;
   if (decided_before_search(problem, result)) {
     result.stats.total_s = seconds_since(t0);
     return result;

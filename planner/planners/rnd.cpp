@@ -50,13 +50,14 @@ PlanResult RandomPlacementPlanner::solve(const Problem& problem, const Terminati
   PlanResult result;
   const Scene& scene = *problem.scene;
   const CollisionWorld& world = *problem.world;
+  NlpOptions nlp = options_.nlp;
+  nlp.seed = options_.seed;
+  if (decided_by_turning(problem, nlp, termination, options_, result, t0)) return result;
   if (decided_before_search(problem, result)) {
     result.stats.total_s = seconds_since(t0);
     return result;
   }
   std::mt19937_64 rng(options_.seed);
-  NlpOptions nlp = options_.nlp;
-  nlp.seed = options_.seed;
   LgpOptions lgp = options_.lgp;
   lgp.nlp.seed = options_.seed;
   const Rect bounds = scene.object_center_bounds();
@@ -90,6 +91,10 @@ PlanResult RandomPlacementPlanner::solve(const Problem& problem, const Terminati
     ++result.stats.nodes_expanded;
     ++tree[x].expansions;
     if (try_lgp(problem, tree, x, lgp, termination, options_, result, t0)) break;
+    if (tree[x].discarded) continue;
+    // An agent with a yaw joint: solve_lgp held the yaw, so also turn what it carries from here (once
+    // per configuration, traced "turning"), as RMP does where its unturned search ends.
+    if (try_turning(problem, tree, x, nlp, termination, options_, result, t0)) break;
     if (tree[x].discarded) continue;
     if (options_.rnd_samples <= 0) {
       tree[x].exhausted = true;

@@ -72,14 +72,17 @@ TEST_CASE("turning_use_grasp turns the bar round the corner; the replay validate
   CHECK((Vec2(v.final_object_pose.x, v.final_object_pose.y) - end.position()).norm() < 0.02);
 }
 
-TEST_CASE("the planner turns the bar with the yaw disc; the 2-DoF disc reports it infeasible", "[planners][yaw]") {
+TEST_CASE("the planners turn the bar with the yaw disc; the 2-DoF disc reports it infeasible", "[planners][yaw]") {
   PlannerOptions options;
   options.validate = sim::plan_validator();
   {
+    // RMP where its unturned search ends; RND and RNDh at every configuration they expand.
+    const std::string method = GENERATE(as<std::string>{}, "rmp", "rnd", "rndh");
+    INFO(method);
     const Scene scene = test_scene("bar_corner_side");
     const CollisionWorld world(scene);
     const Esdf esdf(scene, 0.02);
-    const PlanResult r = make_planner("rmp", options)->solve({&scene, &world, &esdf}, test::budget(40));
+    const PlanResult r = make_planner(method, options)->solve({&scene, &world, &esdf}, test::budget(40));
     INFO(r.message);
     REQUIRE(r.solved());
     CHECK(std::any_of(r.stats.attempts.begin(), r.stats.attempts.end(),
@@ -98,13 +101,15 @@ TEST_CASE("the planner turns the bar with the yaw disc; the 2-DoF disc reports i
   }
 }
 
-TEST_CASE("a goal yaw the start misses: the yaw disc turns the bar to it, the 2-DoF disc cannot", "[planners][yaw]") {
+TEST_CASE("a goal yaw the start misses: every method turns the bar to it with the yaw disc, none with the 2-DoF disc", "[planners][yaw]") {
   PlannerOptions options;
   options.validate = sim::plan_validator();
+  const std::string method = GENERATE(as<std::string>{}, "rmp", "rnd", "rndh");
+  INFO(method);
   const Scene scene = test_scene("turned_bar_goal_turned_yaw");
   const CollisionWorld world(scene);
   const Esdf esdf(scene, 0.02);
-  const PlanResult r = make_planner("rmp", options)->solve({&scene, &world, &esdf}, test::budget(40));
+  const PlanResult r = make_planner(method, options)->solve({&scene, &world, &esdf}, test::budget(40));
   INFO(r.message);
   REQUIRE(r.solved());
   REQUIRE(scene.goal_yaw);
@@ -123,7 +128,7 @@ TEST_CASE("a goal yaw the start misses: the yaw disc turns the bar to it, the 2-
   const Scene flat = test_scene("turned_bar_goal_turned");
   const CollisionWorld flat_world(flat);
   const Esdf flat_esdf(flat, 0.02);
-  const PlanResult f = make_planner("rmp", options)->solve({&flat, &flat_world, &flat_esdf}, test::budget(40));
+  const PlanResult f = make_planner(method, options)->solve({&flat, &flat_world, &flat_esdf}, test::budget(40));
   CHECK(f.status == PlanStatus::kInfeasible);
   CHECK(f.stats.nlp_solves == 0);
 }
