@@ -9,6 +9,7 @@
 
 #include "bench/maze_gen.h"
 #include "bench/movable_families.h"
+#include "bench/orientation_families.h"
 #include "bench/scene_families.h"
 #include "core/error.h"
 #include "core/rai_g.h"
@@ -56,6 +57,11 @@ std::map<std::string, ManifestEntry> family_manifest(const fs::path& dir) {
   text << in.rdbuf();
   if (text.str().find(kMovableManifestColumns) != std::string::npos) {  // movables: group = family (and label)
     for (const auto& e : read_movable_manifest(dir / "MANIFEST"))
+      out[e.name] = ManifestEntry{e.name, e.family + (e.feasible ? "" : "-infeasible"), -1, e.seed};
+    return out;
+  }
+  if (text.str().find(kOrientationManifestColumns) != std::string::npos) {  // orientation: as movables
+    for (const auto& e : read_orientation_manifest(dir / "MANIFEST"))
       out[e.name] = ManifestEntry{e.name, e.family + (e.feasible ? "" : "-infeasible"), -1, e.seed};
     return out;
   }
@@ -132,7 +138,7 @@ const std::vector<std::string>& named_scenes() {
 
 double default_time_limit(const std::string& suite) {
   if (suite == "quick") return 30.0;
-  return suite == "puzzles" || suite.rfind("movables-", 0) == 0 ? 60.0 : 300.0;
+  return suite == "puzzles" || suite.rfind("movables-", 0) == 0 || suite.rfind("orientation-", 0) == 0 ? 60.0 : 300.0;
 }
 
 fs::path default_root() {
@@ -197,10 +203,16 @@ std::vector<RunSpec> make_runs(const SuiteRequest& q) {
       throw InputError(dir.string() + "/MANIFEST: not found; pass --root PROJECT_DIR or generate the set with "
                        "`regrasp scenes --family movables --set " + q.suite.substr(9) + " --out " + dir.string() + "`");
     add_folder(out, dir, q.suite, methods, q.runs < 0 ? 1 : q.runs, q.seed);
+  } else if (q.suite == "orientation-dev" || q.suite == "orientation-test") {
+    const fs::path dir = q.root / "scenes" / "orientation" / q.suite.substr(12);
+    if (!fs::exists(dir / "MANIFEST"))
+      throw InputError(dir.string() + "/MANIFEST: not found; pass --root PROJECT_DIR or generate the set with "
+                       "`regrasp scenes --family orientation --set " + q.suite.substr(12) + " --out " + dir.string() + "`");
+    add_folder(out, dir, q.suite, methods, q.runs < 0 ? 1 : q.runs, q.seed);
   } else {
     throw InputError("--suite: unknown suite `" + q.suite +
-                     "`; use paper, scenes, maze, quick, puzzles, generality-dev, generality-test, movables-dev or "
-                     "movables-test (or --scenes DIR)");
+                     "`; use paper, scenes, maze, quick, puzzles, generality-dev, generality-test, movables-dev, "
+                     "movables-test, orientation-dev or orientation-test (or --scenes DIR)");
   }
   return out;
 }

@@ -24,7 +24,9 @@ namespace regrasp::bench {
 /// from the MANIFEST. `puzzles`: the public puzzles, `benchmarks`/puzzles (YAML) and
 /// `benchmarks`/rai-puzzles (`.g`), 10 runs each, one group per scene. `movables-dev`, `movables-test`:
 /// every scene of scenes/movables/{dev,test} (1 run, 60 s), grouped by family, `FAMILY-infeasible`
-/// for the problems their MANIFEST labels infeasible (movable_families.h).
+/// for the problems their MANIFEST labels infeasible (movable_families.h). `orientation-dev`,
+/// `orientation-test`: every scene of scenes/orientation/{dev,test} (1 run, 60 s), grouped the same
+/// way (orientation_families.h); their 2-DoF twins run with `--scenes scenes/orientation/SET/2dof`.
 struct SuiteRequest final {
   std::string suite = "paper";
   std::filesystem::path scenes_dir;   ///< non-empty: run this folder instead of a named suite

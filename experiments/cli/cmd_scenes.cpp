@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "bench/movable_families.h"
+#include "bench/orientation_families.h"
 #include "bench/scene_families.h"
 #include "cli/commands.h"
 #include "core/error.h"
@@ -53,11 +54,13 @@ void add_scenes_command(CLI::App& app, int& exit_code) {
     bool mesh_walls = false, quiet = false, infeasible = false;
     int movables = 0;
     std::string yaw = "none";
+    std::string kind;
   };
   auto a = std::make_shared<Args>();
   cmd->add_option("--family", a->family,
                   "maze | staircase | serpentine | slot | all (each family in turn) | doorways | corridor | "
-                  "shutin | clutter | nested | movables (the five movable families)")
+                  "shutin | clutter | nested | movables (the five movable families) | piano | orientation "
+                  "(the orientation families)")
       ->capture_default_str();
   cmd->add_option("--set", a->set, "dev (seeds from 1) | test (seeds from 1000001)")->capture_default_str();
   cmd->add_option("--count", a->count, "problems kept per family, >= 1")->capture_default_str();
@@ -103,7 +106,30 @@ void add_scenes_command(CLI::App& app, int& exit_code) {
   auto* o_infeasible = cmd->add_option("--infeasible", a->infeasible,
                                        "doorways, corridor: true = every problem has a trapped plug (infeasible), "
                                        "false = none; default: one seed in five");
+  auto* o_kind = cmd->add_option("--kind", a->kind, "piano: room (a corner room to turn in) | bend; default: room for "
+                                 "two seeds in three");
   cmd->callback([=, &exit_code] {
+    if (bench::is_orientation_family(a->family) || a->family == "orientation") {
+      for (const auto& [opt, name] : {std::pair(o_corridor, "--corridor"), std::pair(o_shape, "--shape"),
+                                      std::pair(o_aspect, "--aspect"), std::pair(o_object, "--object-size"),
+                                      std::pair(o_size, "--size"), std::pair(o_corners, "--corners"),
+                                      std::pair(o_run, "--run"), std::pair(o_walls, "--walls"),
+                                      std::pair(o_clear, "--clearance"), std::pair(o_mesh, "--mesh-walls"),
+                                      std::pair(o_yaw, "--yaw"), std::pair(o_movables, "--movables"),
+                                      std::pair(o_infeasible, "--infeasible")})
+        if (opt->count())
+          throw InputError(std::string(name) + ": does not apply to --family " + a->family + "; drop it");
+      bench::OrientationFamilyOptions oo;
+      if (o_radius->count()) oo.agent_radius = a->agent_radius;
+      if (o_kind->count()) oo.kind = a->kind;
+      const auto families =
+          a->family == "orientation" ? bench::orientation_family_names() : std::vector<std::string>{a->family};
+      const auto entries = bench::generate_orientation_set(a->out, families, a->set, a->count, oo, elapsed_log(a->quiet));
+      std::cout << "wrote " << entries.size() << " problems to " << a->out << " (MANIFEST beside)\n";
+      exit_code = 0;
+      return;
+    }
+    if (o_kind->count()) throw InputError("--kind: applies to --family piano, not " + a->family + "; drop it");
     if (bench::is_movable_family(a->family) || a->family == "movables") {
       for (const auto& [opt, name] : {std::pair(o_corridor, "--corridor"), std::pair(o_shape, "--shape"),
                                       std::pair(o_aspect, "--aspect"), std::pair(o_object, "--object-size"),

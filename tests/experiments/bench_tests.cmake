@@ -12,3 +12,7 @@ regrasp_add_test(test_bench_movable_families SOURCES ${CMAKE_CURRENT_LIST_DIR}/t
   LIBS regrasp::bench regrasp::core)
 target_compile_definitions(test_bench_movable_families PRIVATE REGRASP_BIN="$<TARGET_FILE:regrasp>")
 add_dependencies(test_bench_movable_families regrasp)
+regrasp_add_test(test_bench_orientation_families SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_bench_orientation_families.cpp
+  LIBS regrasp::bench regrasp::core)
+target_compile_definitions(test_bench_orientation_families PRIVATE REGRASP_BIN="$<TARGET_FILE:regrasp>")
+add_dependencies(test_bench_orientation_families regrasp)

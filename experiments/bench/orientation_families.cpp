@@ -1,0 +1,335 @@
+/// \file Scene families that need orientation (see orientation_families.h).
+#include "bench/orientation_families.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "bench/orientation_reference.h"
+#include "bench/rng.h"
+#include "core/error.h"
+
+namespace regrasp::bench {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr double kWall = 0.1;       ///< thickness of the generated walls (m)
+constexpr double kBarHeight = 0.1;  ///< m
+constexpr double kWallHeight = 0.3; ///< m
+
+double r3(double v) { return std::round(v * 1000.0) / 1000.0; }
+std::string f3(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.3f", v);
+  return b;
+}
+
+/// The box [x0, x1] x [y0, y1]; nothing if it is empty.
+void add_wall(std::vector<WallBox>& w, double x0, double y0, double x1, double y1) {
+  if (x1 - x0 > 1e-6 && y1 - y0 > 1e-6) w.push_back({r3(0.5 * (x0 + x1)), r3(0.5 * (y0 + y1)), r3(x1 - x0), r3(y1 - y0)});
+}
+
+std::uint64_t mix(const std::string& family, std::uint64_t seed) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (char ch : "orientation/" + family) h = (h ^ static_cast<unsigned char>(ch)) * 1099511628211ull;
+  // Consecutive seeds spread by the golden gamma and one round discarded: with `h ^ seed` alone the
+  // fourth draw of seeds 1-8 spanned only 0.36-0.61 of [0, 1).
+  SplitMix64 g(h ^ (seed * 0x9E3779B97F4A7C15ull));
+  g.next();
+  return g.next();
+}
+
+/// piano: the corner room (or bend) centred on the origin, of half side h; the horizontal leg (width w)
+/// comes in from the left, the vertical leg (width w) leaves upwards; the bar lies along the horizontal
+/// leg against one of its walls, the agent behind it, the goal deep in the vertical leg.
+void make_piano(const OrientationFamilyOptions& o, Rng& rng, OrientationProblem& p) {
+  const double r = p.agent_radius;
+  const double aspect = rng.uniform(4.0, 10.0), g = rng.uniform(0.08, 0.16);
+  const double lmin = std::max(0.6, (2 * r + g + 0.1) / (1.0 - 1.0 / aspect));
+  const double len = r3(rng.uniform(lmin, std::max(1.2, lmin + 0.1))), t = r3(len / aspect);
+  const double w = r3(2 * r + t + g);
+  p.kind = o.kind ? *o.kind : (rng.below(3) == 0 ? "bend" : "room");
+  const bool room = p.kind == "room";
+  const double pivot = std::hypot(0.5 * len, r + t);  // the farthest point of agent and bar from the agent's centre
+  const double h = room ? r3(pivot + 0.5 * rng.uniform(0.1, 0.3)) : 0.5 * w, a = 0.5 * w;
+  const double lh = r3(len + 2 * r + 0.5 + rng.uniform(0.0, 0.5)), lv = r3(len + 0.6 + rng.uniform(0.0, 0.4));
+  auto& W = p.walls;
+  add_wall(W, -h - lh - kWall, -a - kWall, -h, -a);          // the horizontal leg's lower wall
+  add_wall(W, -h - lh - kWall, a, -h, a + kWall);            // its upper wall
+  add_wall(W, -h - lh - kWall, -a, -h - lh, a);              // its end
+  add_wall(W, -h - kWall, -h - kWall, -h, -a);               // the room's left wall, below the leg
+  add_wall(W, -h - kWall, a, -h, h + kWall);                 // and above it
+  add_wall(W, -h - kWall, -h - kWall, h + kWall, -h);        // the room's floor
+  add_wall(W, h, -h - kWall, h + kWall, h + kWall);          // its right wall
+  add_wall(W, -h - kWall, h, -a, h + kWall);                 // its top, left of the vertical leg
+  add_wall(W, a, h, h + kWall, h + kWall);                   // and right of it
+  add_wall(W, -a - kWall, h, -a, h + lv);                    // the vertical leg's left wall
+  add_wall(W, a, h, a + kWall, h + lv);                      // its right wall
+  add_wall(W, -a - kWall, h + lv, a + kWall, h + lv + kWall);  // its end
+  const double side = rng.coin() ? 1.0 : -1.0;  // the bar against the upper (+1) or lower wall
+  p.bar_length = len, p.bar_width = t;
+  p.bar_start = {r3(-h - lh + 2 * r + 0.25 + 0.5 * len), r3(side * (a - 0.5 * t - 0.02)), 0.0};
+  p.agent_start = {r3(-h - lh + r + 0.08), 0.0};
+  const double gy = r3(h + 0.5 * len + 0.3);
+  p.goal = {0.0, gy, r3(w - 0.02), 0.3};
+  p.bounds = {r3(-h - lh - kWall - 0.05), r3(-h - kWall - 0.05), r3(h + kWall + 0.05), r3(h + lv + kWall + 0.05)};
+  p.params = "kind=" + p.kind + " bar=" + f3(len) + "x" + f3(t) + " aspect=" + f3(len / t) + " corridor=" + f3(w) +
+             (room ? " room=" + f3(2 * h) : std::string(" bend"));
+  p.needs_turn = true;
+  p.turn_why = "the goal's centre band lies above the corner (y >= " + f3(gy - 0.15 - h) + " m past it), where a bar at "
+               "its start yaw (along x, " + f3(len) + " m long) overlaps the walls of the " + f3(w) + " m leg: no "
+               "placement unturned is in the goal";
+  if (room) {
+    p.label_by = "construction";
+    p.why = "the agent (r) walks past the bar on its free side (2r + " + f3(g - 0.02) + " m), holds it by the middle of "
+            "that side (agent and bar 2r + t across, the corridor 2r + t + " + f3(g) + " m), carries it into the room "
+            "(half side " + f3(h) + " m >= " + f3(pivot) + " m, the reach of agent and bar about the agent's centre), "
+            "turns 90 deg there and carries it up the other leg into the goal";
+  } else {
+    p.label_by = "reference";
+  }
+}
+
+/// Mirrors the problem in x and/or y (about the origin, the corner's centre).
+void mirror(OrientationProblem& p, bool fx, bool fy) {
+  const double sx = fx ? -1.0 : 1.0, sy = fy ? -1.0 : 1.0;
+  for (WallBox& w : p.walls) w.cx = r3(sx * w.cx), w.cy = r3(sy * w.cy);
+  p.agent_start = {r3(sx * p.agent_start[0]), r3(sy * p.agent_start[1])};
+  p.bar_start = {r3(sx * p.bar_start[0]), r3(sy * p.bar_start[1]), p.bar_start[2]};
+  p.goal[0] = r3(sx * p.goal[0]), p.goal[1] = r3(sy * p.goal[1]);
+  auto lo = [](double s, double a, double b) { return s > 0 ? a : -b; };
+  p.bounds = {lo(sx, p.bounds[0], p.bounds[2]), lo(sy, p.bounds[1], p.bounds[3]), lo(sx, p.bounds[2], p.bounds[0]),
+              lo(sy, p.bounds[3], p.bounds[1])};
+}
+
+}  // namespace
+
+OrientationQuery orientation_query(const OrientationProblem& p) {
+  OrientationQuery q;
+  q.bounds = p.bounds;
+  q.walls = p.walls;
+  q.agent_radius = p.agent_radius;
+  q.agent_start = p.agent_start;
+  q.bar_length = p.bar_length, q.bar_width = p.bar_width;
+  q.bar_start = p.bar_start;
+  q.goal = p.goal;
+  return q;
+}
+
+namespace {
+
+void write_text(const fs::path& file, const std::string& text) {
+  if (!file.parent_path().empty()) fs::create_directories(file.parent_path());
+  std::ofstream f(file, std::ios::binary);
+  f << text;
+  if (!f) throw InputError(file.string() + ": cannot write; check --out and its permissions");
+}
+
+void remove_stale(const fs::path& dir, const std::vector<std::string>& families, const std::string& set) {
+  if (!fs::is_directory(dir)) return;
+  for (const auto& e : fs::directory_iterator(dir))
+    for (const auto& f : families)
+      if (e.path().filename().string().rfind(f + "_" + set + "_", 0) == 0 && e.path().extension() == ".yaml")
+        fs::remove(e.path());
+}
+
+std::string manifest_text(const std::string& set, const std::string& what, const std::vector<OrientationEntry>& es) {
+  const SeedRange range = seed_range(set);
+  std::ostringstream m;
+  m << "# Orientation " << set << " set of `regrasp scenes --family orientation --set " << set << "`" << what
+    << ": candidate seeds " << range.first << ".." << range.last << " per family, in order; label feasible|infeasible "
+    << "by construction or by the reference flood (experiments/bench/orientation_reference.h; a candidate it cannot "
+    << "decide is skipped); needs_turn yes|no (no placement at the start yaw is in the goal).\n"
+    << kOrientationManifestColumns << "\n";
+  for (const auto& e : es)
+    m << e.name << " " << e.family << " " << (e.feasible ? "feasible" : "infeasible") << " "
+      << (e.needs_turn ? "yes" : "no") << " " << e.seed << " " << e.label_by << " " << e.params << "\n";
+  return m.str();
+}
+
+}  // namespace
+
+const std::vector<std::string>& orientation_family_names() {
+  static const std::vector<std::string> f{"piano"};
+  return f;
+}
+
+bool is_orientation_family(const std::string& family) {
+  const auto& f = orientation_family_names();
+  return std::find(f.begin(), f.end(), family) != f.end();
+}
+
+void check_orientation_options(const OrientationFamilyOptions& o) {
+  if (!is_orientation_family(o.family))
+    throw InputError("--family: unknown orientation family `" + o.family + "`; use piano or orientation (all)");
+  if (o.agent_radius && !(*o.agent_radius >= 0.1 && *o.agent_radius <= 0.25))
+    throw InputError("--agent-radius " + f3(*o.agent_radius) + ": must be in [0.1, 0.25] m");
+  if (o.kind && *o.kind != "room" && *o.kind != "bend")
+    throw InputError("--kind " + *o.kind + ": piano kinds are room (a corner room to turn in) or bend; pass one");
+}
+
+OrientationProblem make_orientation_problem(const OrientationFamilyOptions& o, std::uint64_t seed) {
+  check_orientation_options(o);
+  Rng rng(mix(o.family, seed));
+  OrientationProblem p;
+  p.family = o.family;
+  p.seed = seed;
+  p.agent_radius = r3(o.agent_radius ? *o.agent_radius : 0.10 + 0.01 * rng.below(16));
+  make_piano(o, rng, p);
+  p.params = "agent_radius=" + f3(p.agent_radius) + " " + p.params;
+  mirror(p, rng.coin(), rng.coin());
+  const OrientationReferenceResult ref = orientation_reference(orientation_query(p));
+  p.reference_found = ref.found;
+  p.reference = ref.why;
+  if (p.label_by == "reference") {
+    p.feasible = ref.found;
+    p.why = "reference: " + ref.why;
+  }
+  return p;
+}
+
+std::string yaw_agent_urdf_name(double radius) {
+  char b[64];
+  std::snprintf(b, sizeof b, "robots/disc_agent_yaw_r%03d.urdf", static_cast<int>(std::lround(radius * 1000.0)));
+  return b;
+}
+
+std::string yaw_agent_urdf(double radius, double limit) {
+  // The 2-DoF disc's text (scene_families.h) with a `slider_y` link and the yaw joint inserted after y.
+  std::string u = agent_urdf(radius, limit);
+  auto replace = [&u](const std::string& from, const std::string& to) {
+    const auto at = u.find(from);
+    if (at == std::string::npos) throw std::logic_error("yaw_agent_urdf: `" + from + "` not in the disc URDF");
+    u.replace(at, from.size(), to);
+  };
+  const auto c0 = u.find("<!--"), c1 = u.find("-->");
+  if (c0 == std::string::npos || c1 == std::string::npos) throw std::logic_error("yaw_agent_urdf: no comment");
+  char head[400];
+  std::snprintf(head, sizeof head,
+                "<!-- The regrasp yaw disc agent of radius %.3f m (written by `regrasp scenes`): a cylinder on x and y\n"
+                "     prismatic joints (+-%.1f m) and a yaw joint (revolute about z, +-pi), like\n"
+                "     robots/disc_agent_yaw.urdf; what it carries turns with it. -->",
+                radius, limit);
+  u.replace(c0, c1 + 3 - c0, head);
+  replace("<robot name=\"disc_agent_r", "<robot name=\"disc_agent_yaw_r");
+  const std::string inertial =
+      "    <inertial><mass value=\"0.5\"/><inertia ixx=\"0.001\" ixy=\"0\" ixz=\"0\" iyy=\"0.001\" iyz=\"0\" izz=\"0.001\"/></inertial>\n";
+  replace("  <link name=\"agent\">", "  <link name=\"slider_y\">\n" + inertial + "  </link>\n  <link name=\"agent\">");
+  replace("<parent link=\"slider_x\"/><child link=\"agent\"/>", "<parent link=\"slider_x\"/><child link=\"slider_y\"/>");
+  replace("</robot>",
+          "  <joint name=\"yaw\" type=\"revolute\">\n"
+          "    <parent link=\"slider_y\"/><child link=\"agent\"/>\n"
+          "    <axis xyz=\"0 0 1\"/><limit lower=\"-3.14159\" upper=\"3.14159\" effort=\"50\" velocity=\"2.0\"/>\n"
+          "  </joint>\n</robot>");
+  return u;
+}
+
+fs::path write_orientation_problem(const OrientationProblem& p, const std::string& name, const fs::path& out,
+                                   const std::string& comment, bool two_dof) {
+  const std::string robot = two_dof ? agent_urdf_name(p.agent_radius) : yaw_agent_urdf_name(p.agent_radius);
+  write_text(out / robot, two_dof ? agent_urdf(p.agent_radius, kAgentJointLimit)
+                                  : yaw_agent_urdf(p.agent_radius, kAgentJointLimit));
+  std::ostringstream y;
+  std::istringstream lines(comment);
+  for (std::string line; std::getline(lines, line);) y << "# " << line << "\n";
+  y << "# " << p.family << " seed " << p.seed << ": " << p.params << "\n";
+  if (two_dof)
+    y << "# INFEASIBLE by construction for this 2-DoF disc (it cannot turn what it carries): " << p.turn_why << "\n";
+  else
+    y << "# " << (p.feasible ? "feasible" : "INFEASIBLE") << " by " << p.label_by << ": " << p.why << "\n"
+      << "# needs a turn: " << (p.needs_turn ? p.turn_why : "no") << "\n"
+      << "# reference: " << p.reference << "\n";
+  auto pair = [](double a, double b) { return "[" + f3(a) + ", " + f3(b) + "]"; };
+  y << "name: " << name << "\n"
+    << "bounds: [" << f3(p.bounds[0]) << ", " << f3(p.bounds[1]) << ", " << f3(p.bounds[2]) << ", " << f3(p.bounds[3])
+    << "]\n"
+    << "robot: " << robot << "\n"
+    << "agent_start: " << pair(p.agent_start[0], p.agent_start[1]) << "\n"
+    << "object: {name: bar, shape: {box: [" << f3(p.bar_length) << ", " << f3(p.bar_width) << ", " << f3(kBarHeight)
+    << "]}, start: " << pair(p.bar_start[0], p.bar_start[1]) << ", mass: 0.3}\n"
+    << "goal: {center: " << pair(p.goal[0], p.goal[1]) << ", size: " << pair(p.goal[2], p.goal[3]) << "}\n"
+    << "obstacles:\n";
+  for (const WallBox& w : p.walls)
+    y << "  - {shape: {box: [" << f3(w.sx) << ", " << f3(w.sy) << ", " << f3(kWallHeight) << "]}, pose: "
+      << pair(w.cx, w.cy) << "}\n";
+  const fs::path file = out / (name + ".yaml");
+  write_text(file, y.str());
+  return file;
+}
+
+std::vector<OrientationEntry> generate_orientation_set(const fs::path& out, const std::vector<std::string>& families,
+                                                       const std::string& set, int count,
+                                                       const OrientationFamilyOptions& options,
+                                                       const std::function<void(const std::string&)>& log) {
+  if (count < 1) throw InputError("--count " + std::to_string(count) + ": must be >= 1 problem per family");
+  const SeedRange range = seed_range(set);
+  for (const auto& f : families) {
+    OrientationFamilyOptions fo = options;
+    fo.family = f;
+    check_orientation_options(fo);
+  }
+  remove_stale(out, families, set);
+  remove_stale(out / "2dof", families, set);
+  std::vector<OrientationEntry> entries, twins;
+  for (const auto& f : families) {
+    OrientationFamilyOptions fo = options;
+    fo.family = f;
+    int kept = 0;
+    for (std::uint64_t seed = range.first; kept < count; ++seed) {
+      if (seed - range.first >= static_cast<std::uint64_t>(50 * count + 100))
+        throw InputError(f + ": only " + std::to_string(kept) + " decided problems after " +
+                         std::to_string(seed - range.first) + " candidates; change the family options");
+      const OrientationProblem p = make_orientation_problem(fo, seed);
+      const bool undecided = p.label_by == "reference" && !p.feasible;
+      if (log)
+        log(f + " seed " + std::to_string(seed) + ": " + (undecided ? "undecided, skipped" : "feasible") + " (" +
+            p.params + "; " + p.why + (p.label_by == "reference" ? "" : "; reference: " + p.reference) + ")");
+      if (undecided) continue;
+      char name[64];
+      std::snprintf(name, sizeof name, "%s_%s_%03d", f.c_str(), set.c_str(), kept + 1);
+      const std::string what = std::string(name) + ": orientation " + set + " problem of `regrasp scenes --family " +
+                               f + " --set " + set + "`.";
+      write_orientation_problem(p, name, out, what);
+      const std::string params = p.params + " reference=" + (p.reference_found ? "found" : "none");
+      entries.push_back({name, f, p.feasible, p.needs_turn, seed, p.label_by, params});
+      if (p.needs_turn) {
+        write_orientation_problem(p, std::string(name) + "_2dof", out / "2dof", what + " The 2-DoF twin.", true);
+        twins.push_back({std::string(name) + "_2dof", f, false, true, seed, "construction", params});
+      }
+      ++kept;
+    }
+  }
+  write_text(out / "MANIFEST", manifest_text(set, "", entries));
+  if (!twins.empty()) write_text(out / "2dof" / "MANIFEST", manifest_text(set, " (2-DoF twins)", twins));
+  return entries;
+}
+
+std::vector<OrientationEntry> read_orientation_manifest(const fs::path& file) {
+  std::ifstream in(file);
+  if (!in) throw InputError(file.string() + ": cannot read the orientation MANIFEST; generate it with `regrasp scenes`");
+  std::vector<OrientationEntry> out;
+  int n = 0;
+  for (std::string line; std::getline(in, line);) {
+    ++n;
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream ls(line);
+    OrientationEntry e;
+    std::string label, turn;
+    if (!(ls >> e.name >> e.family >> label >> turn >> e.seed >> e.label_by) ||
+        (label != "feasible" && label != "infeasible") || (turn != "yes" && turn != "no"))
+      throw InputError(file.string() + ":" + std::to_string(n) + ": expected `" +
+                       std::string(kOrientationManifestColumns + 2) +
+                       "` with label feasible or infeasible and needs_turn yes or no");
+    e.feasible = label == "feasible";
+    e.needs_turn = turn == "yes";
+    std::getline(ls >> std::ws, e.params);
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+}  // namespace regrasp::bench
