@@ -52,6 +52,7 @@ struct PlanArgs {
   bool no_grasp_cache = false;
   bool fixed_movables = false;   ///< --fixed-movables: the movables besides the target stay where they start
   int blocker_depth = BlockerOptions{}.max_depth;  ///< --blocker-depth
+  bool no_grid_reasoning = false;  ///< --no-grid-reasoning: BlockerOptions::grid_reasoning off
 };
 
 /// The summary of a run on stdout (unless --quiet).
@@ -193,6 +194,7 @@ int run_plan(const PlanArgs& a) {
   if (with_blockers) {
     BlockerOptions blocker_options;
     blocker_options.max_depth = a.blocker_depth;
+    blocker_options.grid_reasoning = !a.no_grid_reasoning;
     GoalsPlanResult planned = plan_goals(loaded, method, options, termination, blocker_options);
     result = std::move(planned.result);
     moved = std::move(planned.moved);
@@ -263,6 +265,9 @@ void add_plan_command(CLI::App& app, int& exit_code) {
                   "nesting of blocker moves: 1 moves the object's blockers, 2 also theirs, ...; 0 moves none")
       ->check(CLI::Range(0, 8))
       ->capture_default_str();
+  cmd->add_flag("--no-grid-reasoning", args->no_grid_reasoning,
+                "blocker search without its grid reasoning (README, \"Movables families\"): blockers in the\n"
+                "order the route first touches them and parking places as found, as before issue 29");
   cmd->add_option("--method", args->method,
                   "rmp: regrasp map + weight updates (Alg. 3); rmpfix: fixed map; rmpfree: no grasp\n"
                   "pose constraint; rnd: random placements; rndh: RND with the visibility heuristic.\n"

@@ -46,10 +46,11 @@ struct PlanOutcome final {
 
 PlanOutcome plan(const std::shared_ptr<Scene>& scene, const std::string& method, std::uint64_t seed,
                  double time_limit, int grasps, int max_depth, std::optional<int> max_nlp_solves, bool verbose,
-                 bool validate, const std::string& clearance) {
+                 bool validate, const std::string& clearance, int blocker_depth, bool grid_reasoning) {
   if (!(time_limit > 0.0) || !std::isfinite(time_limit))
     throw InputError("plan: time_limit: must be a positive number of seconds");
   if (max_nlp_solves && *max_nlp_solves < 1) throw InputError("plan: max_nlp_solves: must be >= 1");
+  if (blocker_depth < 0 || blocker_depth > 8) throw InputError("plan: blocker_depth: must be in [0, 8]");
   clearance::Model model = clearance::Model::kComfort;
   if (!clearance::parse(clearance, model))
     throw InputError("plan: clearance: unknown model '" + clearance + "'; use 'comfort' or 'contact'");
@@ -80,7 +81,10 @@ PlanOutcome plan(const std::shared_ptr<Scene>& scene, const std::string& method,
         PlanResult result;
         std::vector<std::string> moved;
         if (!scene->movables.empty()) {
-          GoalsPlanResult b = plan_goals(*scene, named, options, termination);
+          BlockerOptions blockers;
+          blockers.max_depth = blocker_depth;
+          blockers.grid_reasoning = grid_reasoning;
+          GoalsPlanResult b = plan_goals(*scene, named, options, termination, blockers);
           result = std::move(b.result);
           moved = std::move(b.moved);
         } else {
@@ -345,6 +349,7 @@ void bind_plan(py::module_& m) {
         py::arg("time_limit") = 60.0, py::arg("grasps") = defaults.grasps.count,
         py::arg("max_depth") = defaults.lgp.max_depth, py::arg("max_nlp_solves") = py::none(),
         py::arg("verbose") = false, py::arg("validate") = true, py::arg("clearance") = "comfort",
+        py::arg("blocker_depth") = BlockerOptions{}.max_depth, py::arg("grid_reasoning") = BlockerOptions{}.grid_reasoning,
         "Plans the scene's task with one of regrasp.methods(), optionally with option sets such as "
         "'rmp+no-premap' or 'rmp+paper' (see `regrasp plan --help`), within time_limit (s). With validate "
         "(default), as `regrasp plan`, every plan the search completes is replayed in physics first and one the "
@@ -352,7 +357,7 @@ void bind_plan(py::module_& m) {
         "`regrasp plan --no-replay`. Runs with the GIL released, one plan at a time in the process (Ipopt); Ctrl-C stops "
         "it (KeyboardInterrupt) after the refinement step under way. On a scene with movables besides the "
         "target, the movables in its way are moved first (as `regrasp plan`; Plan.fixed_movables lists those "
-        "left where they start); with several goals (Scene.goals) each is planned in an order the search chooses. "
+        "left where they start; blocker_depth and grid_reasoning=False as `regrasp plan --blocker-depth N --no-grid-reasoning`); with several goals (Scene.goals) each is planned in an order the search chooses. "
         "clearance: 'comfort' (default) or 'contact' (touching allowed, as rai and SeGMan plan; as `regrasp plan "
         "--clearance contact`, the method then named METHOD+contact). An unsolved problem is a result, not an error; bad input raises InputError.");
   m.def("replay", &replay, py::arg("scene"), py::arg("plan"), py::arg("frames_dir") = py::none(),

@@ -194,3 +194,15 @@ def test_plan_reaches_every_goal():
     assert carried == {"a", "b"}
     verdict = regrasp.replay(scene, result.plan)
     assert verdict.validated and verdict.goal_reached, str(verdict)
+
+
+def test_plan_takes_the_blocker_search_options():
+    """boxes_in_row within 40 NLP solves: the grid reasoning clears the three boxes nearest first; without it
+    (as `regrasp plan --no-grid-reasoning`) the budget runs out with nothing moved."""
+    scene = regrasp.Scene.load(scene_path("test/boxes_in_row"))
+    on = regrasp.plan(scene, seed=1, time_limit=SAFETY_NET_S, max_nlp_solves=40, validate=False)
+    assert on.solved and on.plan.fixed_movables == []
+    off = regrasp.plan(scene, seed=1, time_limit=SAFETY_NET_S, max_nlp_solves=40, validate=False, grid_reasoning=False)
+    assert not off.solved and off.plan.fixed_movables == ["box1", "box2", "box3"]
+    with pytest.raises(regrasp.InputError, match="blocker_depth"):
+        regrasp.plan(scene, blocker_depth=9)

@@ -321,6 +321,19 @@ TEST_CASE("plan moves a blocker out of the way, names it, and the replay validat
   CHECK_THAT(r.err, Contains("--blocker-depth"));
 }
 
+TEST_CASE("plan --no-grid-reasoning switches the blocker search's grid reasoning off", "[cli][movables][blockers]") {
+  // boxes_in_row (three boxes in a corridor): with the grid reasoning they come out nearest first within
+  // 40 NLP solves; without it the route's order of first contact spends them all and
+  // moves nothing (24 and 40 solves on 774ce0f; README, "Movables families and the blocker search's grid reasoning").
+  Run r = run("plan scenes/test/boxes_in_row.yaml --seed 1 --max-nlp-solves 40 --time-limit 3600");
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Contains("moved blockers: box1 box2 box3"));
+  r = run("plan scenes/test/boxes_in_row.yaml --seed 1 --max-nlp-solves 40 --time-limit 3600 --no-grid-reasoning "
+          "--no-replay");
+  CHECK(r.code == 1);
+  CHECK_THAT(r.out, Contains("moved blockers: none"));
+}
+
 TEST_CASE("a bad .g file exits 2 with one message naming the file, line and key", "[cli][rai]") {
   regrasp::test::TempDir dir;
   const auto g = dir.write("bad.g", "floor { shape:ssBox, size:[2 2 .1 .01], contact:1, logical:{table} }\n"
