@@ -52,7 +52,8 @@ std::string yaw_joint(const AgentModel& a) {
          (y.continuous ? std::string("continuous") : fmt("revolute [%.3f, %.3f] rad", y.lower, y.upper)) +
          fmt(", v_max %.2f rad/s, effort %.0f N m", y.max_velocity, y.max_effort) +
          "\n               plans as the 2-DoF disc (yaw held at its start); where that finds no plan, or the goal's\n"
-         "               yaw needs a turn, RMP tries one turning pick/place from the start (traced \"turning\");\n"
+         "               yaw needs a turn, the planners try turning pick/places (RMP from the start, RND and RNDh\n"
+         "               from every configuration they expand; traced \"turning\");\n"
          "               the SE(2) map (`regrasp map`) is not yet used by the planner\n";
 }
 
@@ -93,9 +94,9 @@ void print_summary(const Scene& s, std::ostream& out) {
                      : std::string(", any yaw"))
       << (s.goals.empty() ? "" : " (the first of the goals, '" + s.object.name + "')") << "\n";
   if (const auto why = goal_yaw_unreachable(s)) {
-    if (s.agent.yaw)  // RMP turns from the start (rmp.cpp); the other methods hold the yaw
-      out << "  turn needed  the goal's yaw is beyond the tolerance of the start yaw: plan --method rmp tries one "
-             "turning pick/place from the start, the other methods report it out of reach\n";
+    if (s.agent.yaw)  // every method turns from the start (planner_util.h decided_by_turning)
+      out << "  turn needed  the goal's yaw is beyond the tolerance of the start yaw: plan tries one turning "
+             "pick/place from the start (every method), on a scene without movables besides the target\n";
     else
       out << "  out of reach " << *why << "\n";
   }

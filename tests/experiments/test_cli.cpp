@@ -365,13 +365,17 @@ TEST_CASE("orientation: info shows yaws, an unmet goal yaw exits 1 with the turn
   CHECK(agent.code == 0);
   CHECK_THAT(agent.out, Contains("yaw joint    'yaw' revolute"));
   CHECK_THAT(agent.out, Contains("plans as the 2-DoF disc (yaw held at its start)"));
-  CHECK_THAT(agent.out, Contains("RMP tries one turning pick/place from the start"));
+  CHECK_THAT(agent.out, Contains("RMP from the start, RND and RNDh"));
   CHECK_THAT(agent.out, Contains("not yet used by the planner"));
   CHECK_THAT(agent.out, !Contains("not built yet"));
   const Run yaw_goal = run("info scenes/test/turned_bar_goal_turned_yaw.yaml");  // the yaw disc turns to it
   CHECK(yaw_goal.code == 0);
   CHECK_THAT(yaw_goal.out, Contains("turn needed"));
   CHECK_THAT(yaw_goal.out, !Contains("out of reach the goal"));
+  // The summary counts the turning fallback apart: bar_corner_side is solved by one turning attempt.
+  const Run turned = run("plan scenes/test/bar_corner_side.yaml --seed 1 --time-limit 3600 --no-replay");
+  CHECK(turned.code == 0);
+  CHECK_THAT(turned.out, Contains("turning attempts: 1 (1 reached the goal, 0 failed)"));
 }
 
 TEST_CASE("orientation: a turned bar plans and validates; the yaw agent writes [t, x, y, yaw]", "[cli][yaw]") {
