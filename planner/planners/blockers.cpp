@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -21,6 +22,7 @@ namespace {
 using detail::Clock;
 using detail::seconds_since;
 
+constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kHoldS = 0.05;  ///< pause between two solves' plans (s), as SearchTree::plan_to
 constexpr double kEscapeSearchS = 10.0;  ///< longest search for the agent's way out (s), all tries
 constexpr int kEscapeReplans = 3;        ///< new searches after a move of the way out failed
@@ -125,11 +127,11 @@ class BlockerSearch final {
     return std::chrono::duration<double>(termination_.deadline - Clock::now()).count();
   }
 
-  /// One single-object solve of `sub` for at most `budget_s`.
-  PlanResult solve(const Scene& sub, double budget_s) {
+  /// One single-object solve of `sub` for at most `budget_s` and `max_nlp_solves` NLP solves.
+  PlanResult solve(const Scene& sub, double budget_s, int max_nlp_solves = 1 << 30) {
     Termination t = termination_;
     t.deadline = std::min(termination_.deadline, Termination::after(std::clamp(budget_s, 1e-3, 1e6)).deadline);
-    t.max_nlp_solves = termination_.max_nlp_solves - stats_.nlp_solves;
+    t.max_nlp_solves = std::min(termination_.max_nlp_solves - stats_.nlp_solves, max_nlp_solves);
     ++solves_;
     const CollisionWorld world(sub);
     const Esdf esdf(sub, options_.esdf_voxel_m);
@@ -197,7 +199,7 @@ class BlockerSearch final {
       const int i = movable_index(scene_, name);
       const std::vector<double> d = agent_reach(scene_, state_.at, state_.p_WA, reach_options());
       if (std::isfinite(d[static_cast<size_t>(1 + i)])) {
-        const PlanResult r = solve(subscene(name, goal, false, pinned), budget);
+        const PlanResult r = solve(subscene(name, goal, false, pinned), budget, opt_.resting_try_nlp_solves);
         if (r.solved()) {
           commit(name, r.plan);
           return true;
@@ -230,15 +232,40 @@ class BlockerSearch final {
       return true;
     }
     trace("blockers", name + ": route blocked by " + names(blockers));
+    Plan route = relaxed.plan;
     for (int round = 0; round < opt_.max_rounds && !blockers.empty(); ++round) {
-      if (!clear(blockers, relaxed.plan, name, depth - 1, keep)) return false;
+      if (!clear(blockers, route, name, depth - 1, keep)) return false;
       if (termination_.reached(stats_.nlp_solves)) return false;
-      const PlanResult r = solve(subscene(name, goal, false, pinned), target ? remaining_s() : budget);
+      // With grid_reasoning the relaxed route again, from where the agent is now: one that touches no
+      // movable is a plan among them (cheap; the solve among them fails slowly in clutter).
+      std::vector<int> next;
+      Plan next_route;
+      if (opt_.grid_reasoning) {
+        PlanResult again = solve(subscene(name, goal, true, pinned), budget);
+        if (again.solved()) {
+          next = route_blockers(name, again.plan, keep);
+          trace("blockers", name + ": relaxed route from here blocked by " + names(next));
+          if (next.empty()) {
+            commit(name, again.plan);
+            return true;
+          }
+          next_route = std::move(again.plan);
+        }
+      }
+      // Another round will clear the new route's blockers: the solve among the movables is a short try.
+      const bool short_try = !next.empty() && round + 1 < opt_.max_rounds;
+      const PlanResult r = solve(subscene(name, goal, false, pinned), target ? remaining_s() : budget,
+                                 short_try ? opt_.resting_try_nlp_solves : 1 << 30);
       if (r.solved()) {
         commit(name, r.plan);
         return true;
       }
-      blockers = route_blockers(name, relaxed.plan, keep);
+      if (!next.empty()) {
+        blockers = std::move(next);
+        route = std::move(next_route);
+      } else {
+        blockers = route_blockers(name, route, keep);
+      }
       trace("blockers", name + ": still unsolved (" + r.message + "); route now blocked by " + names(blockers));
     }
     return false;
@@ -341,6 +368,11 @@ class BlockerSearch final {
              const std::set<std::string>& pinned) {
     bool any = false;
     std::set<int> failed;  // tried since the last blocker moved
+    routes_.emplace_back(&route, moved);
+    struct Pop {
+      std::vector<std::pair<const Plan*, std::string>>& r;
+      ~Pop() { r.pop_back(); }
+    } pop{routes_};
     while (!pending.empty()) {
       if (termination_.reached(stats_.nlp_solves)) return any;
       std::vector<int> order;
@@ -414,6 +446,23 @@ class BlockerSearch final {
     return false;
   }
 
+  /// A scene (of moving `name`, as single_object_scene()) whose obstacles are only the swept
+  /// footprints of `routes` (each a plan and the object it moves): the agent disc along every phase
+  /// and the object where held, sampled every 2 route_sample_m.
+  Scene swept_scene(const std::string& name, const std::vector<std::pair<const Plan*, std::string>>& routes) const {
+    Scene swept = single_object_scene(scene_, name, state_.at);
+    swept.obstacles.clear();
+    const Shape disc = CylinderShape{scene_.agent.radius, std::max(scene_.agent.height, 0.05)};
+    for (const auto& [route, moved] : routes) {
+      const MovableObject* carried = scene_.find_movable(moved);
+      along_route(*route, moved, 2.0 * opt_.route_sample_m, [&](const Vec2& p_WA, bool held, const Vec2& grasp) {
+        swept.obstacles.emplace_back(disc, Pose2{p_WA.x(), p_WA.y(), 0.0});
+        if (held) swept.obstacles.emplace_back(carried->shape, Pose2{p_WA.x() - grasp.x(), p_WA.y() - grasp.y(), 0.0});
+      });
+    }
+    return swept;
+  }
+
   /// Candidate centres for movable `b`: free of the walls and every other movable where it rests by
   /// parking_clearance_m, and as far from `route`'s swept footprint (agent disc, `moved` when held)
   /// plus half the parking square; nearest to `b` first along the grid (ObjectReachability's
@@ -427,15 +476,14 @@ class BlockerSearch final {
     const CollisionWorld resting = resting_world(scene_, m.name, state_.at);
     const Scene walls_scene = subscene(m.name, scene_.goal, true, pinned);  // walls and pinned movables
     const CollisionWorld walls(walls_scene);
-    Scene swept = single_object_scene(scene_, m.name, state_.at);
-    swept.obstacles.clear();
-    const MovableObject* carried = scene_.find_movable(moved);
-    const Shape disc = CylinderShape{scene_.agent.radius, std::max(scene_.agent.height, 0.05)};
-    along_route(route, moved, 2.0 * opt_.route_sample_m, [&](const Vec2& p_WA, bool held, const Vec2& grasp) {
-      swept.obstacles.emplace_back(disc, Pose2{p_WA.x(), p_WA.y(), 0.0});
-      if (held) swept.obstacles.emplace_back(carried->shape, Pose2{p_WA.x() - grasp.x(), p_WA.y() - grasp.y(), 0.0});
-    });
-    const CollisionWorld keep_out(swept);
+    const CollisionWorld keep_out(swept_scene(m.name, {{&route, moved}}));
+    // The routes being cleared further up (with grid_reasoning): a place off them comes first, so
+    // that a blocker of two routes is not parked on the outer one and moved again.
+    std::vector<std::pair<const Plan*, std::string>> outer;
+    if (opt_.grid_reasoning)
+      for (const auto& r : routes_)
+        if (r.first != &route) outer.push_back(r);
+    const CollisionWorld keep_out_outer(swept_scene(m.name, outer));
     const double off_route = opt_.parking_clearance_m + std::sqrt(2.0) * 0.5 * opt_.parking_goal_m;
     const Rect bounds = scene_.movable_center_bounds(m).shrunk(0.5 * opt_.parking_goal_m);
     const Vec2 from = state_.at.p_WM[static_cast<size_t>(b)];
@@ -444,16 +492,34 @@ class BlockerSearch final {
     ObjectReachability reach(walls, step);
     reach.distances_to(Rect{from - Vec2(step, step), from + Vec2(step, step)});
 
-    std::vector<std::pair<double, Vec2>> reached, straight;
+    // With grid_reasoning also among every movable as it rests: a place b slides to without moving
+    // another comes first (a far box of a row is parked on the side the others were cleared to,
+    // not behind the boxes still in the row, which would move the parked ones again).
+    std::optional<ObjectReachability> among;
+    if (opt_.grid_reasoning) {
+      among.emplace(resting, step);
+      among->distances_to(Rect{from - Vec2(step, step), from + Vec2(step, step)});
+    }
+    std::vector<std::pair<double, Vec2>> reached, straight, reached_among;
     for (double y = bounds.lo.y(); y <= bounds.hi.y(); y += step)
       for (double x = bounds.lo.x(); x <= bounds.hi.x(); x += step) {
         const Vec2 p(x, y);
         if (!resting.object_free(p, opt_.parking_clearance_m) || !keep_out.object_free(p, off_route)) continue;
         straight.emplace_back((p - from).norm(), p);
-        if (const double d = reach.distance_to_goal(p); std::isfinite(d)) reached.emplace_back(d, p);
+        const double d = reach.distance_to_goal(p);
+        if (!std::isfinite(d)) continue;
+        const double d_among = among ? among->distance_to_goal(p) : kInf;
+        (std::isfinite(d_among) ? reached_among : reached).emplace_back(std::isfinite(d_among) ? d_among : d, p);
       }
+    auto nearest_first = [](const auto& a, const auto& c) { return a.first < c.first; };
+    std::stable_sort(reached_among.begin(), reached_among.end(), nearest_first);
+    std::stable_sort(reached.begin(), reached.end(), nearest_first);
+    reached.insert(reached.begin(), reached_among.begin(), reached_among.end());
+    if (!outer.empty())
+      std::stable_partition(reached.begin(), reached.end(),
+                            [&](const auto& c) { return keep_out_outer.object_free(c.second, off_route); });
     std::vector<std::pair<double, Vec2>>& free = reached.empty() ? straight : reached;
-    std::stable_sort(free.begin(), free.end(), [](const auto& a, const auto& c) { return a.first < c.first; });
+    if (reached.empty()) std::stable_sort(free.begin(), free.end(), nearest_first);
     std::vector<Vec2> out, cut_off;
     const int examined = opt_.grid_reasoning ? std::max(opt_.parking_examined, opt_.parking_candidates)
                                              : opt_.parking_candidates;
@@ -493,6 +559,8 @@ class BlockerSearch final {
   BlockerOptions opt_;
   NlpOptions nlp_;  ///< the method's use_grasp options (margins resolved)
   State state_;
+  /// The routes clear() is parking blockers off, outermost first, with the object each moves.
+  std::vector<std::pair<const Plan*, std::string>> routes_;
   PlanStats stats_;
   int solves_ = 0;
   int min_regrasps_ = -1;

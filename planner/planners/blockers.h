@@ -54,6 +54,12 @@ struct BlockerOptions final {
   double reach_clearance_m = 0.013;
   /// Parking places examined per blocker for the cut-off check, nearest first (>= parking_candidates).
   int parking_examined = 12;
+  /// NLP solves (>= 1) of a short try among the movables as they rest (with grid_reasoning): the
+  /// first one of a blocker the agent reaches, before it is planned with the others removed, and
+  /// one between two rounds whose relaxed route from the agent's new place still has blockers.
+  /// Set on the development set: successful tries took 2-10; failed ones ran the whole subproblem
+  /// budget (20 s, ~180 solves on clutter_dev_001).
+  int resting_try_nlp_solves = 30;
 };
 
 /// A plan for a scene with movables and what it did with them.
