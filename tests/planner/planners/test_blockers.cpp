@@ -182,6 +182,23 @@ TEST_CASE("boxes in a row come out nearest first, each once, within an NLP budge
   CHECK(v.validated);
 }
 
+TEST_CASE("six boxes in a corridor: each parked once, on the side cleared first", "[blockers][grid]") {
+  // Issue 29, dev set corridor_dev_002 (the project's own generated scene): the far boxes' parking
+  // places by walls-only distance lay behind the boxes still in the row, so box3 (parked before) was
+  // moved again and the search timed out at 60 s. Now the places box4-box6 reach among the resting
+  // movables come first.
+  const Scene scene = load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes" / "movables" / "dev" /
+                                 "corridor_dev_002.yaml");
+  const BlockerPlanResult b = within_nlp_budget(scene, 200);
+  INFO(b.result.message);
+  REQUIRE(b.result.solved());
+  CHECK(b.moved == std::vector<std::string>{"box1", "box2", "box3", "box4", "box5", "box6"});
+  CHECK(scene.goal.contains(b.final_arrangement.p_WO));
+  const sim::Verdict v = sim::replay(scene, b.result.plan);
+  INFO(sim::describe(v));
+  CHECK(v.validated);
+}
+
 TEST_CASE("a plug trapped in its doorway: no plan, a reason", "[blockers][grid]") {
   const Scene scene = test_scene("trapped_plug");
   const BlockerPlanResult b = within_nlp_budget(scene, 150);
