@@ -62,8 +62,9 @@ Completion try_lgp(const Problem& problem, SearchTree& tree, int node, const Lgp
 
 /// For an agent with a yaw joint only (else no call): turning_use_grasp (nlp/turning.h) from tree
 /// node `node` to goal_target() with a free grasp, once per node, and complete()s a solution. The
-/// planners call it where their unturned search ended without a plan (the 2-D map and solve_lgp
-/// hold the yaw at 0): a counted, traced attempt ("turning" in PlanStats::attempts).
+/// unturned search holds the yaw at 0 (the 2-D map, solve_lgp), so RMP calls it where that search
+/// ended without a plan and RND / RNDh at every configuration they expand: a counted, traced attempt
+/// ("turning" in PlanStats::attempts; `regrasp plan` prints their count).
 Completion try_turning(const Problem& problem, SearchTree& tree, int node, const NlpOptions& nlp,
                        const Termination& termination, const PlannerOptions& options, PlanResult& result,
                        Clock::time_point t0);
