@@ -52,6 +52,7 @@ struct PlanArgs {
   bool no_grasp_cache = false;
   bool fixed_movables = false;   ///< --fixed-movables: the movables besides the target stay where they start
   int blocker_depth = BlockerOptions{}.max_depth;  ///< --blocker-depth
+  bool no_grid_reasoning = false;  ///< --no-grid-reasoning: BlockerOptions::grid_reasoning off
 };
 
 /// The summary of a run on stdout (unless --quiet).
@@ -73,6 +74,17 @@ void print_report(const PlanArgs& a, const Scene& scene, const PlanFile& file, c
   if (file.failures.empty()) std::cout << " none";
   for (const auto& [cause, n] : file.failures) std::cout << " " << cause << " " << n;
   std::cout << "\n";
+  // The turning fallback of a yaw agent (planner_util.h try_turning): its calls and how they ended,
+  // apart from the unturned search's (their failures are among the counts above).
+  int turning = 0, turned = 0;
+  for (const RefinementAttempt& t : result.stats.attempts)
+    if (t.call == "turning") {
+      ++turning;
+      turned += t.cause == FailureCause::kNone;
+    }
+  if (turning > 0)
+    std::cout << "turning attempts: " << turning << " (" << turned << " reached the goal, " << turning - turned
+              << " failed)\n";
   std::cout << "time_s: " << file.time_s << "  (map " << file.map_time_s << ", refine " << file.refine_time_s << ")\n";
   if (verdict) {
     std::cout << "validated: " << (verdict->validated ? "true" : "false") << "  (penetration "
@@ -193,6 +205,7 @@ int run_plan(const PlanArgs& a) {
   if (with_blockers) {
     BlockerOptions blocker_options;
     blocker_options.max_depth = a.blocker_depth;
+    blocker_options.grid_reasoning = !a.no_grid_reasoning;
     GoalsPlanResult planned = plan_goals(loaded, method, options, termination, blocker_options);
     result = std::move(planned.result);
     moved = std::move(planned.moved);
@@ -263,6 +276,9 @@ void add_plan_command(CLI::App& app, int& exit_code) {
                   "nesting of blocker moves: 1 moves the object's blockers, 2 also theirs, ...; 0 moves none")
       ->check(CLI::Range(0, 8))
       ->capture_default_str();
+  cmd->add_flag("--no-grid-reasoning", args->no_grid_reasoning,
+                "blocker search without its grid reasoning (README, \"Movables families\"): blockers in the\n"
+                "order the route first touches them and parking places as found, as before issue 29");
   cmd->add_option("--method", args->method,
                   "rmp: regrasp map + weight updates (Alg. 3); rmpfix: fixed map; rmpfree: no grasp\n"
                   "pose constraint; rnd: random placements; rndh: RND with the visibility heuristic.\n"

@@ -321,6 +321,19 @@ TEST_CASE("plan moves a blocker out of the way, names it, and the replay validat
   CHECK_THAT(r.err, Contains("--blocker-depth"));
 }
 
+TEST_CASE("plan --no-grid-reasoning switches the blocker search's grid reasoning off", "[cli][movables][blockers]") {
+  // boxes_in_row (three boxes in a corridor): with the grid reasoning they come out nearest first within
+  // 40 NLP solves; without it the route's order of first contact spends them all and
+  // moves nothing (24 and 40 solves on 774ce0f; README, "Movables families and the blocker search's grid reasoning").
+  Run r = run("plan scenes/test/boxes_in_row.yaml --seed 1 --max-nlp-solves 40 --time-limit 3600");
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Contains("moved blockers: box1 box2 box3"));
+  r = run("plan scenes/test/boxes_in_row.yaml --seed 1 --max-nlp-solves 40 --time-limit 3600 --no-grid-reasoning "
+          "--no-replay");
+  CHECK(r.code == 1);
+  CHECK_THAT(r.out, Contains("moved blockers: none"));
+}
+
 TEST_CASE("a bad .g file exits 2 with one message naming the file, line and key", "[cli][rai]") {
   regrasp::test::TempDir dir;
   const auto g = dir.write("bad.g", "floor { shape:ssBox, size:[2 2 .1 .01], contact:1, logical:{table} }\n"
@@ -352,13 +365,17 @@ TEST_CASE("orientation: info shows yaws, an unmet goal yaw exits 1 with the turn
   CHECK(agent.code == 0);
   CHECK_THAT(agent.out, Contains("yaw joint    'yaw' revolute"));
   CHECK_THAT(agent.out, Contains("plans as the 2-DoF disc (yaw held at its start)"));
-  CHECK_THAT(agent.out, Contains("RMP tries one turning pick/place from the start"));
+  CHECK_THAT(agent.out, Contains("RMP from the start, RND and RNDh"));
   CHECK_THAT(agent.out, Contains("not yet used by the planner"));
   CHECK_THAT(agent.out, !Contains("not built yet"));
   const Run yaw_goal = run("info scenes/test/turned_bar_goal_turned_yaw.yaml");  // the yaw disc turns to it
   CHECK(yaw_goal.code == 0);
   CHECK_THAT(yaw_goal.out, Contains("turn needed"));
   CHECK_THAT(yaw_goal.out, !Contains("out of reach the goal"));
+  // The summary counts the turning fallback apart: bar_corner_side is solved by one turning attempt.
+  const Run turned = run("plan scenes/test/bar_corner_side.yaml --seed 1 --time-limit 3600 --no-replay");
+  CHECK(turned.code == 0);
+  CHECK_THAT(turned.out, Contains("turning attempts: 1 (1 reached the goal, 0 failed)"));
 }
 
 TEST_CASE("orientation: a turned bar plans and validates; the yaw agent writes [t, x, y, yaw]", "[cli][yaw]") {
