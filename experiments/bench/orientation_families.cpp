@@ -94,12 +94,57 @@ void make_piano(const OrientationFamilyOptions& o, Rng& rng, OrientationProblem&
   }
 }
 
+/// turned-slot: a square room whose top wall holds a slot (a pocket t + 2p wide) along y; the stick
+/// starts in the room turned 0-65 deg from the wall (so at least 25 deg off the slot's axis), the goal
+/// band lies just inside the slot.
+void make_turned_slot(Rng& rng, OrientationProblem& p) {
+  constexpr double kPi = 3.14159265358979323846;
+  const double r = p.agent_radius;
+  // The play first: the second draw of consecutive seeds clusters (0.23-0.68 over seeds 1-12), see mix().
+  const double play = r3(rng.uniform(0.015, 0.03));
+  const double aspect = rng.uniform(4.0, 10.0), len = r3(rng.uniform(0.6, 1.2)), t = r3(len / aspect);
+  const double ws = r3(t + 2 * play);
+  const double hx = r3(len + r + 0.5 * t + rng.uniform(0.3, 0.6)), hy = hx;
+  const double band = r3(0.5 * t + 0.03), depth = r3(band + 0.1 + 0.5 * len + 0.05);
+  const double xs = r3(rng.uniform(-0.5 * hx, 0.5 * hx));
+  auto& W = p.walls;
+  add_wall(W, -hx - kWall, -hy - kWall, hx + kWall, -hy);                   // floor
+  add_wall(W, -hx - kWall, -hy, -hx, hy);                                   // left
+  add_wall(W, hx, -hy, hx + kWall, hy);                                     // right
+  add_wall(W, -hx - kWall, hy, xs - 0.5 * ws, hy + depth + kWall);          // the top wall, left of the slot
+  add_wall(W, xs + 0.5 * ws, hy, hx + kWall, hy + depth + kWall);           // right of it
+  add_wall(W, xs - 0.5 * ws, hy + depth, xs + 0.5 * ws, hy + depth + kWall);  // the slot's end
+  const double yaw = r3((rng.coin() ? 1.0 : -1.0) * rng.uniform(0.0, 65.0) * kPi / 180.0);
+  const double ex = 0.5 * len * std::abs(std::cos(yaw)) + 0.5 * t * std::abs(std::sin(yaw));
+  const double ey = 0.5 * len * std::abs(std::sin(yaw)) + 0.5 * t * std::abs(std::cos(yaw));
+  p.bar_length = len, p.bar_width = t;
+  p.bar_start = {r3(rng.uniform(-hx + ex + 0.1, hx - ex - 0.1)), r3(rng.uniform(-hy + ey + 0.1, hy - ey - 0.4)), yaw};
+  for (int attempt = 0;; ++attempt) {
+    if (attempt == 1000) throw InputError("turned-slot: no room for the agent (internal)");
+    const double ax = rng.uniform(-hx + r + 0.05, hx - r - 0.05), ay = rng.uniform(-hy + r + 0.05, hy - r - 0.05);
+    if (std::hypot(ax - p.bar_start[0], ay - p.bar_start[1]) < 0.5 * len + r + 0.05) continue;
+    p.agent_start = {r3(ax), r3(ay)};
+    break;
+  }
+  p.goal = {xs, r3(hy + band + 0.05), ws, 0.1};
+  p.bounds = {r3(-hx - kWall - 0.05), r3(-hy - kWall - 0.05), r3(hx + kWall + 0.05), r3(hy + depth + kWall + 0.05)};
+  p.kind = "slot";
+  p.params = "bar=" + f3(len) + "x" + f3(t) + " aspect=" + f3(len / t) + " slot=" + f3(ws) + "x" + f3(depth) +
+             " yaw=" + f3(yaw) + " room=" + f3(2 * hx);
+  p.needs_turn = true;
+  p.turn_why = "a stick whose centre is in the goal (" + f3(band) + " m or more inside the slot) has its upper half "
+               "inside the slot, which fits the slot's width t + " + f3(2 * play) + " m only near its axis (the half's "
+               "width across it, L/2 sin(phi) + t cos(phi), exceeds it for phi >= 25 deg); the stick starts " +
+               f3(std::abs(yaw) * 180.0 / kPi) + " deg from the wall, >= 25 deg off the axis";
+  p.label_by = "reference";
+}
+
 /// Mirrors the problem in x and/or y (about the origin, the corner's centre).
 void mirror(OrientationProblem& p, bool fx, bool fy) {
   const double sx = fx ? -1.0 : 1.0, sy = fy ? -1.0 : 1.0;
   for (WallBox& w : p.walls) w.cx = r3(sx * w.cx), w.cy = r3(sy * w.cy);
   p.agent_start = {r3(sx * p.agent_start[0]), r3(sy * p.agent_start[1])};
-  p.bar_start = {r3(sx * p.bar_start[0]), r3(sy * p.bar_start[1]), p.bar_start[2]};
+  p.bar_start = {r3(sx * p.bar_start[0]), r3(sy * p.bar_start[1]), sx * sy * p.bar_start[2]};
   p.goal[0] = r3(sx * p.goal[0]), p.goal[1] = r3(sy * p.goal[1]);
   auto lo = [](double s, double a, double b) { return s > 0 ? a : -b; };
   p.bounds = {lo(sx, p.bounds[0], p.bounds[2]), lo(sy, p.bounds[1], p.bounds[3]), lo(sx, p.bounds[2], p.bounds[0]),
@@ -154,7 +199,7 @@ std::string manifest_text(const std::string& set, const std::string& what, const
 }  // namespace
 
 const std::vector<std::string>& orientation_family_names() {
-  static const std::vector<std::string> f{"piano"};
+  static const std::vector<std::string> f{"piano", "turned-slot"};
   return f;
 }
 
@@ -165,9 +210,11 @@ bool is_orientation_family(const std::string& family) {
 
 void check_orientation_options(const OrientationFamilyOptions& o) {
   if (!is_orientation_family(o.family))
-    throw InputError("--family: unknown orientation family `" + o.family + "`; use piano or orientation (all)");
+    throw InputError("--family: unknown orientation family `" + o.family + "`; use piano, turned-slot or orientation (all)");
   if (o.agent_radius && !(*o.agent_radius >= 0.1 && *o.agent_radius <= 0.25))
     throw InputError("--agent-radius " + f3(*o.agent_radius) + ": must be in [0.1, 0.25] m");
+  if (o.kind && o.family != "piano")
+    throw InputError("--kind: applies to --family piano, not " + o.family + "; drop it");
   if (o.kind && *o.kind != "room" && *o.kind != "bend")
     throw InputError("--kind " + *o.kind + ": piano kinds are room (a corner room to turn in) or bend; pass one");
 }
@@ -179,7 +226,8 @@ OrientationProblem make_orientation_problem(const OrientationFamilyOptions& o, s
   p.family = o.family;
   p.seed = seed;
   p.agent_radius = r3(o.agent_radius ? *o.agent_radius : 0.10 + 0.01 * rng.below(16));
-  make_piano(o, rng, p);
+  if (o.family == "piano") make_piano(o, rng, p);
+  else make_turned_slot(rng, p);
   p.params = "agent_radius=" + f3(p.agent_radius) + " " + p.params;
   mirror(p, rng.coin(), rng.coin());
   const OrientationReferenceResult ref = orientation_reference(orientation_query(p));
@@ -250,7 +298,10 @@ fs::path write_orientation_problem(const OrientationProblem& p, const std::strin
     << "robot: " << robot << "\n"
     << "agent_start: " << pair(p.agent_start[0], p.agent_start[1]) << "\n"
     << "object: {name: bar, shape: {box: [" << f3(p.bar_length) << ", " << f3(p.bar_width) << ", " << f3(kBarHeight)
-    << "]}, start: " << pair(p.bar_start[0], p.bar_start[1]) << ", mass: 0.3}\n"
+    << "]}, start: "
+    << (p.bar_start[2] == 0.0 ? pair(p.bar_start[0], p.bar_start[1])
+                              : "[" + f3(p.bar_start[0]) + ", " + f3(p.bar_start[1]) + ", " + f3(p.bar_start[2]) + "]")
+    << ", mass: 0.3}\n"
     << "goal: {center: " << pair(p.goal[0], p.goal[1]) << ", size: " << pair(p.goal[2], p.goal[3]) << "}\n"
     << "obstacles:\n";
   for (const WallBox& w : p.walls)

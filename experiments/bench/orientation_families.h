@@ -10,6 +10,9 @@
 ///  - piano: a bar of aspect 4:1 to 10:1 in an L-shaped corridor narrower than the bar is long, the
 ///    goal deep in the other leg; two kinds: a corner room where it turns (feasible by construction)
 ///    or a plain bend (labelled by the reference).
+///  - turned-slot: a stick (aspect 4:1 to 10:1) in a square room, started turned 0-65 deg from the
+///    wall whose slot (a pocket t + 4..6 cm wide) holds the goal just inside it: the stick enters only
+///    turned to the slot's axis (labelled by the reference).
 /// Agent radii 0.10-0.25 m. Development seeds from 1, test seeds from 1000001 (scene_families.h).
 #include <array>
 #include <cstdint>
@@ -24,7 +27,7 @@
 
 namespace regrasp::bench {
 
-/// piano (the order of `--family orientation`).
+/// piano, turned-slot (the order of `--family orientation`).
 [[nodiscard]] const std::vector<std::string>& orientation_family_names();
 /// True iff `family` is one of orientation_family_names().
 [[nodiscard]] bool is_orientation_family(const std::string& family);

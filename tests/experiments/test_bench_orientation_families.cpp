@@ -86,6 +86,29 @@ TEST_CASE("the reference proves every constructed piano problem and never an unt
   }
 }
 
+TEST_CASE("turned-slot problems load, start turned, need a turn, and the reference decides them",
+          "[bench][orientation][reference]") {
+  const fs::path d = temp_dir("slot");
+  OrientationFamilyOptions o;
+  o.family = "turned-slot";
+  int found = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const OrientationProblem p = make_orientation_problem(o, seed);
+    INFO("seed " << seed << ": " << p.params << "; " << p.reference);
+    Scene s;
+    REQUIRE_NOTHROW(s = load_scene(write_orientation_problem(p, "slot_" + std::to_string(seed), d, "test")));
+    CHECK(std::abs(p.bar_start[2]) <= 65.0 * 3.14159265 / 180.0 + 1e-3);
+    CHECK(s.object.yaw == Approx(p.bar_start[2]).margin(1e-9));
+    CHECK(p.label_by == "reference");
+    CHECK(p.needs_turn);
+    found += p.reference_found;
+    OrientationQuery q = query(p);
+    q.allow_turn = false;  // unturned it never enters the slot
+    CHECK_FALSE(orientation_reference(q).found);
+  }
+  CHECK(found > 0);
+}
+
 TEST_CASE("the reference's goal yaw and turn margins", "[bench][orientation][reference]") {
   // An open 3 x 3 m room: the bar 0.8 x 0.1 m, the agent 0.15 m; a goal yaw of 90 deg needs 36 steps of 2.5 deg.
   OrientationQuery q;
