@@ -139,6 +139,47 @@ void make_turned_slot(Rng& rng, OrientationProblem& p) {
   p.label_by = "reference";
 }
 
+/// sofa: two rooms side by side, the wall between them (0.1-0.3 m thick) with a doorway narrower than
+/// the box is long; the box starts in the left room with its long side across the doorway (along y,
+/// within 0.3 rad), the goal lies in the right room: the box passes only turned.
+void make_sofa(Rng& rng, OrientationProblem& p) {
+  constexpr double kPi = 3.14159265358979323846;
+  const double r = p.agent_radius;
+  const double play = rng.uniform(0.02, 0.05), b = r3(rng.uniform(0.15, 0.35)), aspect = rng.uniform(1.5, 3.0);
+  const double w = r3(std::max(b + 2 * play, 2 * r + 0.04)), a = r3(std::max(b * aspect, w + 0.1));
+  const double thick = r3(rng.uniform(0.1, 0.3));
+  const double h = r3(std::max(std::hypot(0.5 * a, r + b) + 0.25, 0.5 * a + 0.4)), la = r3(2 * h);
+  const double lb = r3(a + 0.9), yd = r3(rng.uniform(-h + 0.5 * w + 0.1, h - 0.5 * w - 0.1));
+  auto& W = p.walls;
+  add_wall(W, -la - kWall, -h - kWall, thick + lb + kWall, -h);  // floor
+  add_wall(W, -la - kWall, h, thick + lb + kWall, h + kWall);    // ceiling
+  add_wall(W, -la - kWall, -h, -la, h);                          // left
+  add_wall(W, thick + lb, -h, thick + lb + kWall, h);            // right
+  add_wall(W, 0.0, -h, thick, yd - 0.5 * w);                     // the dividing wall below the doorway
+  add_wall(W, 0.0, yd + 0.5 * w, thick, h);                      // and above it
+  const double yaw = r3(0.5 * kPi + rng.uniform(-0.3, 0.3));
+  p.bar_length = a, p.bar_width = b;
+  const double ey = 0.5 * a * std::abs(std::sin(yaw)) + 0.5 * b * std::abs(std::cos(yaw));
+  p.bar_start = {r3(-0.5 * la), r3(rng.uniform(-h + ey + 0.05, h - ey - 0.05)), yaw};
+  for (int attempt = 0;; ++attempt) {
+    if (attempt == 1000) throw InputError("sofa: no room for the agent (internal)");
+    const double ax = rng.uniform(-la + r + 0.05, -r - 0.05), ay = rng.uniform(-h + r + 0.05, h - r - 0.05);
+    if (std::hypot(ax - p.bar_start[0], ay - p.bar_start[1]) < 0.5 * std::hypot(a, b) + r + 0.05) continue;
+    p.agent_start = {r3(ax), r3(ay)};
+    break;
+  }
+  p.goal = {r3(thick + 0.5 * a + 0.35), yd, 0.3, 0.3};
+  p.bounds = {r3(-la - kWall - 0.05), r3(-h - kWall - 0.05), r3(thick + lb + kWall + 0.05), r3(h + kWall + 0.05)};
+  p.kind = "sofa";
+  p.params = "box=" + f3(a) + "x" + f3(b) + " doorway=" + f3(w) + " wall=" + f3(thick) + " yaw=" + f3(yaw) +
+             " rooms=" + f3(la) + "+" + f3(lb) + "x" + f3(2 * h);
+  p.needs_turn = true;
+  p.turn_why = "at its start yaw the box spans a|sin| + b|cos| >= " + f3(0.955 * a) + " m along y, more than the " +
+               f3(w) + " m doorway, at every position: its x-range cannot cross the dividing wall, and the goal (box "
+               "centre >= " + f3(thick + 0.5 * a + 0.2) + " m) puts it wholly past the wall";
+  p.label_by = "reference";
+}
+
 /// Mirrors the problem in x and/or y (about the origin, the corner's centre).
 void mirror(OrientationProblem& p, bool fx, bool fy) {
   const double sx = fx ? -1.0 : 1.0, sy = fy ? -1.0 : 1.0;
@@ -182,7 +223,21 @@ void remove_stale(const fs::path& dir, const std::vector<std::string>& families,
         fs::remove(e.path());
 }
 
-std::string manifest_text(const std::string& set, const std::string& what, const std::vector<OrientationEntry>& es) {
+/// The lines of `file` (a MANIFEST) of families other than `families`, to keep when those are regenerated.
+std::vector<std::string> other_lines(const fs::path& file, const std::vector<std::string>& families) {
+  std::vector<std::string> out;
+  std::ifstream in(file);
+  for (std::string line; std::getline(in, line);) {
+    std::istringstream ls(line);
+    std::string n, f;
+    if (line.empty() || line[0] == '#' || !(ls >> n >> f)) continue;
+    if (std::find(families.begin(), families.end(), f) == families.end()) out.push_back(line);
+  }
+  return out;
+}
+
+std::string manifest_text(const std::string& set, const std::string& what, const std::vector<std::string>& others,
+                          const std::vector<OrientationEntry>& es) {
   const SeedRange range = seed_range(set);
   std::ostringstream m;
   m << "# Orientation " << set << " set of `regrasp scenes --family orientation --set " << set << "`" << what
@@ -190,6 +245,7 @@ std::string manifest_text(const std::string& set, const std::string& what, const
     << "by construction or by the reference flood (experiments/bench/orientation_reference.h; a candidate it cannot "
     << "decide is skipped); needs_turn yes|no (no placement at the start yaw is in the goal).\n"
     << kOrientationManifestColumns << "\n";
+  for (const auto& line : others) m << line << "\n";
   for (const auto& e : es)
     m << e.name << " " << e.family << " " << (e.feasible ? "feasible" : "infeasible") << " "
       << (e.needs_turn ? "yes" : "no") << " " << e.seed << " " << e.label_by << " " << e.params << "\n";
@@ -199,7 +255,7 @@ std::string manifest_text(const std::string& set, const std::string& what, const
 }  // namespace
 
 const std::vector<std::string>& orientation_family_names() {
-  static const std::vector<std::string> f{"piano", "turned-slot"};
+  static const std::vector<std::string> f{"piano", "turned-slot", "sofa"};
   return f;
 }
 
@@ -210,7 +266,7 @@ bool is_orientation_family(const std::string& family) {
 
 void check_orientation_options(const OrientationFamilyOptions& o) {
   if (!is_orientation_family(o.family))
-    throw InputError("--family: unknown orientation family `" + o.family + "`; use piano, turned-slot or orientation (all)");
+    throw InputError("--family: unknown orientation family `" + o.family + "`; use piano, turned-slot, sofa or orientation (all)");
   if (o.agent_radius && !(*o.agent_radius >= 0.1 && *o.agent_radius <= 0.25))
     throw InputError("--agent-radius " + f3(*o.agent_radius) + ": must be in [0.1, 0.25] m");
   if (o.kind && o.family != "piano")
@@ -227,7 +283,8 @@ OrientationProblem make_orientation_problem(const OrientationFamilyOptions& o, s
   p.seed = seed;
   p.agent_radius = r3(o.agent_radius ? *o.agent_radius : 0.10 + 0.01 * rng.below(16));
   if (o.family == "piano") make_piano(o, rng, p);
-  else make_turned_slot(rng, p);
+  else if (o.family == "turned-slot") make_turned_slot(rng, p);
+  else make_sofa(rng, p);
   p.params = "agent_radius=" + f3(p.agent_radius) + " " + p.params;
   mirror(p, rng.coin(), rng.coin());
   const OrientationReferenceResult ref = orientation_reference(orientation_query(p));
@@ -323,6 +380,8 @@ std::vector<OrientationEntry> generate_orientation_set(const fs::path& out, cons
     fo.family = f;
     check_orientation_options(fo);
   }
+  const auto others = other_lines(out / "MANIFEST", families);  // families not generated now
+  const auto twin_others = other_lines(out / "2dof" / "MANIFEST", families);
   remove_stale(out, families, set);
   remove_stale(out / "2dof", families, set);
   std::vector<OrientationEntry> entries, twins;
@@ -354,8 +413,9 @@ std::vector<OrientationEntry> generate_orientation_set(const fs::path& out, cons
       ++kept;
     }
   }
-  write_text(out / "MANIFEST", manifest_text(set, "", entries));
-  if (!twins.empty()) write_text(out / "2dof" / "MANIFEST", manifest_text(set, " (2-DoF twins)", twins));
+  write_text(out / "MANIFEST", manifest_text(set, "", others, entries));
+  if (!twins.empty() || !twin_others.empty())
+    write_text(out / "2dof" / "MANIFEST", manifest_text(set, " (2-DoF twins)", twin_others, twins));
   return entries;
 }
 

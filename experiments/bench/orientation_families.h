@@ -13,6 +13,9 @@
 ///  - turned-slot: a stick (aspect 4:1 to 10:1) in a square room, started turned 0-65 deg from the
 ///    wall whose slot (a pocket t + 4..6 cm wide) holds the goal just inside it: the stick enters only
 ///    turned to the slot's axis (labelled by the reference).
+///  - sofa: a box (aspect 1.5:1 to 3:1, longer where the doorway needs it) that starts with its long side across a doorway narrower than
+///    it, in a wall 0.1-0.3 m thick between two rooms; the goal lies in the other room (labelled by
+///    the reference).
 /// Agent radii 0.10-0.25 m. Development seeds from 1, test seeds from 1000001 (scene_families.h).
 #include <array>
 #include <cstdint>
@@ -27,7 +30,7 @@
 
 namespace regrasp::bench {
 
-/// piano, turned-slot (the order of `--family orientation`).
+/// piano, turned-slot, sofa (the order of `--family orientation`).
 [[nodiscard]] const std::vector<std::string>& orientation_family_names();
 /// True iff `family` is one of orientation_family_names().
 [[nodiscard]] bool is_orientation_family(const std::string& family);
@@ -94,7 +97,8 @@ struct OrientationEntry final {
 /// Generates `count` problems per family into out/ (seeds of `set` in order; a reference-labelled
 /// candidate the reference cannot decide is skipped), names them <family>_<set>_<NNN>, writes
 /// out/MANIFEST, and for each problem that needs a turn out/2dof/<name>_2dof.yaml (its MANIFEST
-/// beside: infeasible by construction). Removes stale files of these families and this set first.
+/// beside: infeasible by construction). Removes stale files of these families and this set first;
+/// MANIFEST lines of other families are kept (a family added later joins a set without touching it).
 std::vector<OrientationEntry> generate_orientation_set(const std::filesystem::path& out,
                                                        const std::vector<std::string>& families,
                                                        const std::string& set, int count,

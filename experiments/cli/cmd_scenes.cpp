@@ -59,7 +59,7 @@ void add_scenes_command(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<Args>();
   cmd->add_option("--family", a->family,
                   "maze | staircase | serpentine | slot | all (each family in turn) | doorways | corridor | "
-                  "shutin | clutter | nested | movables (the five movable families) | piano | turned-slot | orientation "
+                  "shutin | clutter | nested | movables (the five movable families) | piano | turned-slot | sofa | orientation "
                   "(the orientation families)")
       ->capture_default_str();
   cmd->add_option("--set", a->set, "dev (seeds from 1) | test (seeds from 1000001)")->capture_default_str();

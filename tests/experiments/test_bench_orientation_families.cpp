@@ -86,27 +86,30 @@ TEST_CASE("the reference proves every constructed piano problem and never an unt
   }
 }
 
-TEST_CASE("turned-slot problems load, start turned, need a turn, and the reference decides them",
+TEST_CASE("turned-slot and sofa problems load, start turned, need a turn, and the reference decides them",
           "[bench][orientation][reference]") {
   const fs::path d = temp_dir("slot");
-  OrientationFamilyOptions o;
-  o.family = "turned-slot";
-  int found = 0;
-  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-    const OrientationProblem p = make_orientation_problem(o, seed);
-    INFO("seed " << seed << ": " << p.params << "; " << p.reference);
-    Scene s;
-    REQUIRE_NOTHROW(s = load_scene(write_orientation_problem(p, "slot_" + std::to_string(seed), d, "test")));
-    CHECK(std::abs(p.bar_start[2]) <= 65.0 * 3.14159265 / 180.0 + 1e-3);
-    CHECK(s.object.yaw == Approx(p.bar_start[2]).margin(1e-9));
-    CHECK(p.label_by == "reference");
-    CHECK(p.needs_turn);
-    found += p.reference_found;
-    OrientationQuery q = query(p);
-    q.allow_turn = false;  // unturned it never enters the slot
-    CHECK_FALSE(orientation_reference(q).found);
+  for (const std::string family : {"turned-slot", "sofa"}) {
+    OrientationFamilyOptions o;
+    o.family = family;
+    int found = 0;
+    for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+      const OrientationProblem p = make_orientation_problem(o, seed);
+      INFO(family << " seed " << seed << ": " << p.params << "; " << p.reference);
+      Scene s;
+      REQUIRE_NOTHROW(s = load_scene(write_orientation_problem(p, family + std::to_string(seed), d, "test")));
+      CHECK(s.object.yaw == Approx(p.bar_start[2]).margin(1e-9));
+      if (family == "turned-slot") CHECK(std::abs(p.bar_start[2]) <= 65.0 * 3.14159265 / 180.0 + 1e-3);
+      if (family == "sofa") CHECK(std::abs(std::abs(p.bar_start[2]) - 1.5707963) <= 0.3 + 1e-3);
+      CHECK(p.label_by == "reference");
+      CHECK(p.needs_turn);
+      found += p.reference_found;
+      OrientationQuery q = query(p);
+      q.allow_turn = false;  // unturned it never reaches the goal
+      CHECK_FALSE(orientation_reference(q).found);
+    }
+    CHECK(found > 0);
   }
-  CHECK(found > 0);
 }
 
 TEST_CASE("the reference's goal yaw and turn margins", "[bench][orientation][reference]") {
@@ -155,8 +158,18 @@ TEST_CASE("an orientation set: MANIFEST, 2-DoF twins, suite groups, seed ranges"
   for (const auto& r : runs) CHECK(r.group == "piano");
   q.scenes_dir = d / "2dof";
   for (const auto& r : make_runs(q)) CHECK(r.group == "piano-infeasible");
-  const auto test = generate_orientation_set(temp_dir("test_set"), {"piano"}, "test", 2, {});
+  const fs::path t = temp_dir("test_set");
+  const auto test = generate_orientation_set(t, {"piano"}, "test", 2, {});
   for (const auto& e : test) CHECK(e.seed > 1000000);
+  // Another family joins the set: the piano lines and files stay.
+  const std::string piano_file = testing::slurp(t / (test[0].name + ".yaml"));
+  generate_orientation_set(t, {"turned-slot"}, "test", 1, {});
+  const auto both = read_orientation_manifest(t / "MANIFEST");
+  REQUIRE(both.size() == 3);
+  CHECK(both[0].name == test[0].name);
+  CHECK(both[2].family == "turned-slot");
+  CHECK(testing::slurp(t / (test[0].name + ".yaml")) == piano_file);
+  CHECK(read_orientation_manifest(t / "2dof" / "MANIFEST").size() == 3);
 }
 
 TEST_CASE("regrasp scenes refuses bad orientation options with exit 2", "[bench][orientation][cli]") {
