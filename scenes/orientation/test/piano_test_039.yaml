@@ -1,0 +1,24 @@
+# piano_test_039: orientation test problem of `regrasp scenes --family piano --set test`.
+# piano seed 1000045: agent_radius=0.100 kind=room bar=1.151x0.214 aspect=5.379 corridor=0.509 room=1.458
+# feasible by construction: the agent (r) walks past the bar on its free side (2r + 0.075 m), holds it by the middle of that side (agent and bar 2r + t across, the corridor 2r + t + 0.095 m), carries it into the room (half side 0.729 m >= 0.656 m, the reach of agent and bar about the agent's centre), turns 90 deg there and carries it up the other leg into the goal
+# needs a turn: the goal's centre band lies above the corner (y >= 0.726 m past it), where a bar at its start yaw (along x, 1.151 m long) overlaps the walls of the 0.509 m leg: no placement unturned is in the goal
+# reference: a way with grasp side- middle, 34 yaw step(s) of 2.5 deg (grid 0.020 m, 123953 nodes expanded)
+name: piano_test_039
+bounds: [-3.208, -0.879, 0.879, 2.686]
+robot: robots/disc_agent_yaw_r100.urdf
+agent_start: [-2.878, 0.000]
+object: {name: bar, shape: {box: [1.151, 0.214, 0.100]}, start: [-2.033, 0.128], mass: 0.3}
+goal: {center: [0.000, 1.605], size: [0.489, 0.300]}
+obstacles:
+  - {shape: {box: [2.429, 0.100, 0.300]}, pose: [-1.944, -0.305]}
+  - {shape: {box: [2.429, 0.100, 0.300]}, pose: [-1.944, 0.305]}
+  - {shape: {box: [0.100, 0.509, 0.300]}, pose: [-3.108, 0.000]}
+  - {shape: {box: [0.100, 0.575, 0.300]}, pose: [-0.779, -0.542]}
+  - {shape: {box: [0.100, 0.575, 0.300]}, pose: [-0.779, 0.542]}
+  - {shape: {box: [1.658, 0.100, 0.300]}, pose: [0.000, -0.779]}
+  - {shape: {box: [0.100, 1.658, 0.300]}, pose: [0.779, 0.000]}
+  - {shape: {box: [0.575, 0.100, 0.300]}, pose: [-0.542, 0.779]}
+  - {shape: {box: [0.575, 0.100, 0.300]}, pose: [0.542, 0.779]}
+  - {shape: {box: [0.100, 1.807, 0.300]}, pose: [-0.305, 1.633]}
+  - {shape: {box: [0.100, 1.807, 0.300]}, pose: [0.305, 1.633]}
+  - {shape: {box: [0.709, 0.100, 0.300]}, pose: [0.000, 2.586]}
