@@ -40,9 +40,9 @@ struct AgentModel final {
   double max_velocity = 1.0;   ///< the smaller of the two joint velocity limits (m/s)
   double max_effort = 100.0;   ///< the smaller of the two joint effort limits (N)
   /// The yaw joint, none for a 2-DoF agent. A disc with one plans as the 2-DoF disc, its yaw held at
-  /// 0; where that finds no plan (or the goal's yaw needs a turn), RMP tries one turning pick/place
-  /// from the start (nlp/turning.h, traced "turning"); the SE(2) map (map/se2_map.h) is not yet used
-  /// by the planner. PLAN.json waypoints then carry the yaw ([t, x, y, yaw]).
+  /// 0; where that finds no plan (or the goal's yaw needs a turn), the planners try turning
+  /// pick/places (nlp/turning.h, traced "turning": RMP from the start, RND and RNDh from every
+  /// configuration they expand); the SE(2) map (map/se2_map.h) is not yet used by the planner. PLAN.json waypoints then carry the yaw ([t, x, y, yaw]).
   std::optional<YawJoint> yaw;
 };
 
@@ -140,7 +140,8 @@ struct Scene final {
 /// Why the goal's yaw cannot be reached with the yaw held, or nothing if it can: the target keeps its
 /// start yaw, and a goal yaw that it misses by more than the tolerance needs a turn. One line naming
 /// the turn the goal needs. A 2-DoF agent's planners report it as infeasible; for an agent with a yaw
-/// joint RMP turns from the start instead (nlp/turning.h), the other methods report it.
+/// joint every method turns from the start instead (planners' decided_by_turning) on a scene without
+/// movables besides the target; with them the blocker search reports it.
 [[nodiscard]] std::optional<std::string> goal_yaw_unreachable(const Scene& scene);
 
 /// Loads, validates and returns the scene in `file`: a rai scene (core/rai_g.h) if its extension is

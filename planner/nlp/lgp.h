@@ -1,6 +1,9 @@
 #pragma once
 /// \file The optimization-based TAMP layer (paper section III-A, Eq. 1; section IV-C): trajectory NLPs
 /// over pick/place skeletons solved with Ipopt, and a multi-bound tree search over skeletons.
+/// Implemented along the paper's steps: segment_solve.{h,cpp} (one skeleton's NLP: margins, windows,
+/// the densified check), use_grasp.cpp (the refiner's pick-carry-place), solve_lgp.cpp (the skeleton
+/// search).
 ///
 /// Every function here runs Ipopt, which is not thread-safe: call them from one thread at a time.
 /// Results are deterministic for a given seed (and deadline that is not reached).
@@ -232,7 +235,7 @@ struct Segment final {
 
 /// The step-length rule: the largest agent displacement between two waypoints (m) such that nothing
 /// tunnels through the thinnest obstacle and a straight segment between two waypoints that keep
-/// `margin_m` cannot cut a corner deeper than `penetration_tol_m` (see lgp.cpp for the derivation).
+/// `margin_m` cannot cut a corner deeper than `penetration_tol_m` (see segment_solve.cpp for the derivation).
 [[nodiscard]] double max_step(const Problem& problem, const NlpOptions& options);
 
 }  // namespace regrasp

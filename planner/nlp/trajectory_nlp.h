@@ -58,9 +58,9 @@ struct SkeletonSpec final {
   bool object_midpoints = false;
   /// Per step 1..N (entry s - 1): the obstacle clearance that step must keep (m), in
   /// [0, NlpOptions::margin_m + 2 cm]; empty: NlpOptions::margin_m everywhere. Narrow passages get
-  /// the small margin only where the seed needs it (options_for_seed in lgp.cpp).
+  /// the small margin only where the seed needs it (options_for_seed in segment_solve.cpp).
   std::vector<double> step_margins;
-  /// Window mode, for solving a long trajectory piece by piece (solve_in_windows in lgp.cpp): if
+  /// Window mode, for solving a long trajectory piece by piece (solve_in_windows in segment_solve.cpp): if
   /// window_last > 0, only the agent positions of steps window_first .. window_last (1-based,
   /// inclusive) are variables; every other step, grasp and placement stays at the initial guess, and
   /// the rows over fixed variables only are left out (the full check is max_violation()).
