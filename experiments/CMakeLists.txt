@@ -44,7 +44,15 @@ add_executable(regrasp
   cli/cmd_view.cpp
   ${REGRASP_BENCH_CLI_SOURCES}
 )
-target_include_directories(regrasp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(regrasp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
+# regrasp_build_info.h: the version and the source tree's commit (`regrasp --version`, bench.json),
+# refreshed at every build.
+set(_regrasp_build_info ${CMAKE_CURRENT_BINARY_DIR}/generated/regrasp_build_info.h)
+add_custom_target(regrasp_build_info
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${_regrasp_build_info} -DVERSION=${PROJECT_VERSION}
+          -P ${PROJECT_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${_regrasp_build_info} VERBATIM)
+add_dependencies(regrasp regrasp_build_info)
 target_link_libraries(regrasp PRIVATE regrasp::view regrasp::bench regrasp::planners regrasp::sim regrasp::viz regrasp::se2map regrasp::core CLI11::CLI11 regrasp::warnings)
 # `build/regrasp`: the command sits at the top of the build folder, as the README and scripts use it.
 set_target_properties(regrasp PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

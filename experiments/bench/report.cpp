@@ -69,6 +69,8 @@ std::string header(const std::string& title, const ReportInfo& info) {
   o << "# " << title << "\n\n";
   if (!info.command.empty()) o << "Command: `" << info.command << "`";
   if (!info.date.empty()) o << "  \nDate: " << info.date;
+  if (!info.commit.empty()) o << "  \nCommit: " << info.commit;
+  if (!info.machine.empty()) o << "  \nMachine: " << info.machine;
   o << "  \nTime limit per run: " << f("%g", info.time_limit) << " s; base seed " << info.seed
     << "; bench wall time " << f("%.0f", info.total_s) << " s.\n\n";
   return o.str();

@@ -57,6 +57,8 @@ struct ReportInfo final {
   double time_limit = 0.0;  ///< s per run
   std::uint64_t seed = 0;
   double total_s = 0.0;     ///< wall time of the bench (s)
+  std::string commit;       ///< git commit of the build (`git describe --dirty`), empty if unknown
+  std::string machine;      ///< cores, CPU model and memory of the machine that ran it, empty if unknown
 };
 
 /// Table I: success rate (%) per row (scene or set) and method, ours / paper; a run counts only if

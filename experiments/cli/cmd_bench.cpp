@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <ctime>
 #include <fstream>
@@ -18,6 +19,7 @@
 #include "cli/commands.h"
 #include "core/error.h"
 #include "core/limits.h"
+#include "regrasp_build_info.h"
 
 namespace regrasp::cli {
 namespace {
@@ -31,6 +33,23 @@ std::string now_iso() {
   return buf;
 }
 
+/// "N cores, CPU MODEL, M GiB" of this machine from /proc (Linux); the parts it cannot read are left out.
+std::string machine_description() {
+  std::string out = std::to_string(std::max(1L, ::sysconf(_SC_NPROCESSORS_ONLN))) + " cores";
+  std::ifstream cpu("/proc/cpuinfo");
+  for (std::string line; std::getline(cpu, line);)
+    if (line.rfind("model name", 0) == 0 && line.find(':') != std::string::npos) {
+      out += ", " + line.substr(line.find(':') + 2);
+      break;
+    }
+  std::ifstream mem("/proc/meminfo");
+  std::string key;
+  long kib = 0;
+  if (mem >> key >> kib && key == "MemTotal:")
+    out += ", " + std::to_string(static_cast<int>(std::lround(kib / 1048576.0))) + " GiB";
+  return out;
+}
+
 std::string command_line(const std::vector<std::string>& args) {
   std::string s = "regrasp";
   for (const auto& a : args) s += " " + a;
@@ -39,8 +58,9 @@ std::string command_line(const std::vector<std::string>& args) {
 
 /// DIR/bench.json: the settings of the bench that wrote DIR (read back by bench-merge).
 void write_settings(const fs::path& dir, const bench::ReportInfo& info) {
-  nlohmann::json j{{"command", info.command}, {"date", info.date}, {"time_limit_s", info.time_limit},
-                   {"seed", info.seed},       {"wall_s", info.total_s}};
+  nlohmann::json j{{"command", info.command}, {"date", info.date},       {"time_limit_s", info.time_limit},
+                   {"seed", info.seed},       {"wall_s", info.total_s}, {"commit", info.commit},
+                   {"machine", info.machine}};
   std::ofstream(dir / "bench.json") << j.dump(2) << "\n";
 }
 
@@ -55,6 +75,8 @@ bench::ReportInfo read_settings(const fs::path& dir) {
     info.time_limit = j.value("time_limit_s", 0.0);
     info.seed = j.value("seed", std::uint64_t{0});
     info.total_s = j.value("wall_s", 0.0);
+    info.commit = j.value("commit", "");    // absent in folders written before 0.2
+    info.machine = j.value("machine", "");
   } catch (const std::exception& e) {
     throw InputError((dir / "bench.json").string() + ": not valid JSON (" + e.what() + "); delete it");
   }
@@ -126,6 +148,8 @@ int run_bench(const BenchArgs& a) {
   bench::ReportInfo info;
   info.command = command_line(a.argv);
   info.date = now_iso();
+  info.commit = REGRASP_COMMIT;
+  info.machine = machine_description();
   info.time_limit = o.time_limit;
   info.seed = a.seed;
   const auto summary = bench::run_all(runs, o);
@@ -238,6 +262,10 @@ void add_bench_merge_command(CLI::App& app, int& exit_code) {
       const auto s = read_settings(d);
       info.time_limit = std::max(info.time_limit, s.time_limit);
       info.total_s += s.total_s;
+      // The shards' commits and machines, each once, in order ("a, b" when they differ).
+      for (auto [all, one] : {std::pair{&info.commit, &s.commit}, std::pair{&info.machine, &s.machine}})
+        if (!one->empty() && ("; " + *all + "; ").find("; " + *one + "; ") == std::string::npos)
+          *all += (all->empty() ? "" : "; ") + *one;
     }
     // The base seed (bench --seed S runs seeds S, S + 1, ...): the smallest of the merged runs, also
     // of folders without bench.json.

@@ -6,6 +6,7 @@
 
 #include "cli/commands.h"
 #include "core/error.h"
+#include "regrasp_build_info.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -13,7 +14,7 @@ int main(int argc, char** argv) {
       "Bullet physics. Exit codes: 0 success, 1 ran but did not solve or validate, 2 bad input.\n"
       "Run `regrasp COMMAND --help` for each command."};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "regrasp 0.1.0");
+  app.set_version_flag("--version", "regrasp " REGRASP_VERSION " (commit " REGRASP_COMMIT ")");
   int exit_code = 0;
   regrasp::cli::add_info_command(app, exit_code);
   regrasp::cli::add_render_command(app, exit_code);

@@ -82,6 +82,15 @@ TEST_CASE("bench --shard slices merge into the same tables as one bench", "[benc
   REQUIRE(sh(bin + " bench-merge " + (d / "s0").string() + " " + (d / "bare").string() + " --out " +
              (d / "merged2").string() + " > /dev/null") == 0);
   CHECK(nlohmann::json::parse(slurp(d / "merged2" / "bench.json")).value("seed", 0) == 1);
+  // Every bench.json names the build's commit and the machine; a merge of one commit's shards names it once.
+  const auto settings = nlohmann::json::parse(slurp(d / "s0" / "bench.json"));
+  const std::string commit = settings.value("commit", ""), machine = settings.value("machine", "");
+  CHECK_FALSE(commit.empty());
+  CHECK(machine.find(" cores") != std::string::npos);
+  const auto merged_settings = nlohmann::json::parse(slurp(d / "merged" / "bench.json"));
+  CHECK(merged_settings.value("commit", "") == commit);
+  CHECK(merged_settings.value("machine", "") == machine);
+  CHECK(slurp(d / "merged" / "table1.md").find("Commit: " + commit) != std::string::npos);
   // Resume: the same command again runs nothing new.
   REQUIRE(sh(common + (d / "all").string()) == 0);
   CHECK(regrasp::bench::read_results(d / "all" / "results.csv").size() == 6);

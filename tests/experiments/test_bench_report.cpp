@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <algorithm>
 #include <sstream>
 
@@ -109,8 +110,14 @@ TEST_CASE("Fig. 5 is written as a PNG and the OMPL log lists every run with type
     rs.push_back(run("r4", "r4_0" + std::to_string(i), "rndh", 1, i % 2 == 0, true, 40.0 * (i + 1)));
   }
   rs.push_back(run("cage", "cage", "rmp", 1, true, true, 8.0));
-  ReportInfo info{"regrasp bench --suite x", "2026-01-01", 60.0, 7, 123.0};
+  ReportInfo info{"regrasp bench --suite x", "2026-01-01", 60.0, 7, 123.0, "0123abcd", "2 cores, Test CPU, 24 GiB"};
   write_reports(rs, paper(), info, dir);
+  {  // the tables name the commit and the machine that made them
+    std::ifstream t1(dir / "table1.md");
+    const std::string md((std::istreambuf_iterator<char>(t1)), std::istreambuf_iterator<char>());
+    CHECK(md.find("Commit: 0123abcd") != std::string::npos);
+    CHECK(md.find("Machine: 2 cores, Test CPU, 24 GiB") != std::string::npos);
+  }
   std::ifstream png(dir / "fig5.png", std::ios::binary);
   char magic[8] = {};
   png.read(magic, 8);
@@ -157,7 +164,7 @@ TEST_CASE("the generality report counts per family, plan length against min_regr
                                        gen("maze", 3, false, 0, 60.0, 20), gen("slot", 1, true, 1, 1.0, 1)};
   CHECK(has_generality_runs(results));
   CHECK_FALSE(has_generality_runs({run("Tunnel", "tunnel", "rmp", 1, true, true, 1.0)}));
-  const std::string md = generality_markdown(results, paper(), ReportInfo{"regrasp bench", "today", 60.0, 1, 1.0});
+  const std::string md = generality_markdown(results, paper(), ReportInfo{"regrasp bench", "today", 60.0, 1, 1.0, "", ""});
   // Success: 2 of 3 mazes, median of 2 s and 4 s; plan length: one +0, one +4 (3 or more).
   CHECK(row(md, "maze").find("66.7 (2/3), 3.00 s") != std::string::npos);
   CHECK(row(md, "**all**").find("75.0 (3/4)") != std::string::npos);
@@ -198,7 +205,7 @@ TEST_CASE("the generality report bins the time by the area of each run's scene f
   const std::vector<RunResult> results{gen("basic.yaml", true, 1.0), gen("basic.yaml", true, 3.0),
                                        gen("serpentine_loop.yaml", false, 60.0),
                                        gen("serpentine_loop.yaml", true, 5.0)};
-  const std::string md = generality_markdown(results, paper(), ReportInfo{"regrasp bench", "today", 60.0, 1, 1.0});
+  const std::string md = generality_markdown(results, paper(), ReportInfo{"regrasp bench", "today", 60.0, 1, 1.0, "", ""});
   CHECK(md.find("against the scene area") != std::string::npos);
   CHECK(row(md, "0-10").find("2.00 (2/2)") != std::string::npos);
   CHECK(row(md, "50-100").find("5.00 (1/2)") != std::string::npos);
