@@ -256,8 +256,11 @@ Segment turning_use_grasp(const Problem& problem, const Config& from, std::optio
   out.failure = "no turning seed (transit, turn point or placement) for any grasp";
   out.cause = FailureCause::kNoPathSeed;
   const auto final_yaw = goal_yaw_range(scene, place.region);
-  // Grasps in world axes: the anchor's, or touching ones at 16 directions (the first towards the
-  // agent) whose pick keeps the narrow-passage margin, freest first, at most 4.
+  // Grasps in world axes: the anchor's, or touching ones at 17 directions (the first towards the
+  // agent, then every 22.5 degrees) whose pick keeps the narrow-passage margin, freest first, every
+  // one of them: the freest picks are on an object's long sides, and a box turned through a doorway
+  // or a stick into a slot is carried only from an end (orientation dev set: the 4 freest solved
+  // 18 of 30 problems, all 27 of 30, the failures in 3.0 s median before and 7.5 s after).
   const double offset = 0.5 * options.touch_max_m;
   std::vector<Vec2> grasps;
   const bool anchored = anchor_p_OA && from.theta_O == 0.0;
@@ -273,7 +276,7 @@ Segment turning_use_grasp(const Problem& problem, const Config& from, std::optio
       cands.emplace_back(std::min(0.05, problem.world->agent_nearest(from.p_WO + g, 0.05).distance), g);
     }
     std::stable_sort(cands.begin(), cands.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-    for (size_t i = 0; i < cands.size() && i < 4; ++i) grasps.push_back(cands[i].second);
+    for (const auto& cand : cands) grasps.push_back(cand.second);
   }
   for (const Vec2& g : grasps) {
     if (Clock::now() >= deadline) {

@@ -59,7 +59,7 @@ struct TurnSeedOptions final {
 [[nodiscard]] std::optional<std::pair<double, double>> goal_yaw_range(const Scene& scene, const Rect& region);
 
 /// use_grasp for an agent with a yaw joint (Scene::agent.yaw) that turns the object in its transfer:
-/// grasps as use_grasp (the anchored one, or up to 4 free touching grasps by pick clearance), each
+/// grasps as use_grasp (the anchored one, or every free touching grasp of 17 directions, freest pick first), each
 /// with turning_seed() and turning_segment(). The object's final yaw meets goal_yaw_range(). Segment::end carries the yaws. Throws
 /// InputError for an agent without a yaw joint.
 [[nodiscard]] Segment turning_use_grasp(const Problem& problem, const Config& from, std::optional<Vec2> anchor_p_OA,

@@ -132,3 +132,21 @@ TEST_CASE("a goal yaw the start misses: every method turns the bar to it with th
   CHECK(f.status == PlanStatus::kInfeasible);
   CHECK(f.stats.nlp_solves == 0);
 }
+
+TEST_CASE("a box turned through a doorway is carried from an end: every free grasp is tried", "[planners][yaw]") {
+  // sofa_dev_002 (orientation dev set): the box's long side lies across a doorway narrower than the box;
+  // only a grasp at one of its ends carries it through turned. With the 4 freest grasps (all on its long
+  // sides) RMP reported it infeasible before any NLP.
+  const Scene scene =
+      load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes" / "orientation" / "dev" / "sofa_dev_002.yaml");
+  const CollisionWorld world(scene);
+  const Esdf esdf(scene, 0.02);
+  PlannerOptions options;
+  options.validate = sim::plan_validator();
+  const PlanResult r = make_planner("rmp", options)->solve({&scene, &world, &esdf}, test::budget(40));
+  INFO(r.message);
+  REQUIRE(r.solved());
+  CHECK(std::any_of(r.stats.attempts.begin(), r.stats.attempts.end(),
+                    [](const RefinementAttempt& a) { return a.call == "turning" && a.cause == FailureCause::kNone; }));
+  CHECK(scene.goal.contains(final_object(r.plan).position()));
+}
