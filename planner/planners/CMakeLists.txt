@@ -8,6 +8,7 @@ add_library(regrasp_planners
   object_reachability.cpp
   plan_record.cpp
   blockers.cpp
+  route_blockers.cpp
   escape.cpp
   shortcut.cpp
   goals.cpp

@@ -15,12 +15,15 @@
 #include "planners/escape.h"
 #include "planners/object_reachability.h"
 #include "planners/planner_util.h"
+#include "planners/route_samples.h"
 
 namespace regrasp {
 namespace {
 
 using detail::Clock;
 using detail::seconds_since;
+using detail::along_route;
+using detail::movable_index;
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kHoldS = 0.05;  ///< pause between two solves' plans (s), as SearchTree::plan_to
@@ -29,32 +32,6 @@ constexpr int kEscapeReplans = 3;        ///< new searches after a move of the w
 /// Half the side of the square a movable's centre must end in on a move of the way out (m): the
 /// moves open gaps of a few cm, so they must land close to where the search put them.
 constexpr double kEscapePlaceM = 0.01;
-
-bool carries(const Phase& phase, const std::string& moved) {
-  return phase.kind == PhaseKind::kTransfer && phase.grasp && (phase.object.empty() || phase.object == moved);
-}
-
-/// Calls `visit(p_WA, held, p_OA)` at points every `sample_m` (m) along the agent's waypoints; `held`
-/// says whether `moved` is carried there, with grasp p_OA (zero when not held).
-template <class Visit>
-void along_route(const Plan& plan, const std::string& moved, double sample_m, Visit&& visit) {
-  for (const Phase& phase : plan.phases) {
-    const bool held = carries(phase, moved);
-    const Vec2 grasp = held ? *phase.grasp : Vec2(0.0, 0.0);
-    for (size_t i = 0; i < phase.path.size(); ++i) {
-      const Vec2 b(phase.path[i].x, phase.path[i].y);
-      const Vec2 a = i == 0 ? b : Vec2(phase.path[i - 1].x, phase.path[i - 1].y);
-      const int n = std::max(1, static_cast<int>(std::ceil((b - a).norm() / sample_m)));
-      for (int k = i == 0 ? n : 1; k <= n; ++k) visit(a + (b - a) * (static_cast<double>(k) / n), held, grasp);
-    }
-  }
-}
-
-int movable_index(const Scene& scene, const std::string& name) {
-  for (size_t i = 0; i < scene.movables.size(); ++i)
-    if (scene.movables[i].name == name) return static_cast<int>(i);
-  return -1;
-}
 
 Vec2& place_of(const Scene& scene, Arrangement& at, const std::string& name) {
   const int i = movable_index(scene, name);
@@ -570,37 +547,6 @@ class BlockerSearch final {
 };
 
 }  // namespace
-
-std::vector<int> blockers_of(const Scene& scene, const std::string& moved, const Arrangement& at, const Plan& plan,
-                             double margin_m, double sample_m, bool skip_start_touch) {
-  const CollisionWorld world = resting_world(scene, moved, at);
-  const auto& obstacles = world.scene().obstacles;
-  std::vector<int> out;
-  // Movables the agent touches (not penetrating) at every sample since the route's start: the one
-  // it has just put down, which it walks away from.
-  std::set<int> touching;
-  bool first = true;
-  auto note = [&](const std::vector<Contact>& contacts, bool agent) {
-    std::set<int> now;
-    for (const Contact& c : contacts) {
-      if (c.obstacle < 0) continue;
-      const int i = movable_index(scene, obstacles[static_cast<size_t>(c.obstacle)].movable);
-      if (i < 0) continue;
-      if (skip_start_touch && agent && c.distance >= 0.0 && (first || touching.count(i))) {
-        now.insert(i);
-        continue;
-      }
-      if (std::find(out.begin(), out.end(), i) == out.end()) out.push_back(i);
-    }
-    if (agent) touching = std::move(now);
-  };
-  along_route(plan, moved, sample_m, [&](const Vec2& p_WA, bool held, const Vec2& grasp) {
-    note(world.agent_contacts(p_WA, margin_m), true);
-    if (held) note(world.object_contacts(p_WA - grasp, margin_m), false);
-    first = false;
-  });
-  return out;
-}
 
 BlockerPlanResult plan_with_blockers(const Scene& scene, const std::string& method, const PlannerOptions& options,
                                      const Termination& termination, const BlockerOptions& blockers) {
