@@ -10,6 +10,7 @@
 
 #include "bench/orientation_reference.h"
 #include "bench/rng.h"
+#include "bench/yawed_families.h"
 #include "core/error.h"
 
 namespace regrasp::bench {
@@ -221,6 +222,10 @@ void remove_stale(const fs::path& dir, const std::vector<std::string>& families,
     for (const auto& f : families)
       if (e.path().filename().string().rfind(f + "_" + set + "_", 0) == 0 && e.path().extension() == ".yaml")
         fs::remove(e.path());
+  if (fs::is_directory(dir / "meshes"))  // the slot walls of yawed-slot problems
+    for (const auto& e : fs::directory_iterator(dir / "meshes"))
+      for (const auto& f : families)
+        if (is_yawed_family(f) && e.path().filename().string().rfind(f + "_" + set + "_", 0) == 0) fs::remove(e.path());
 }
 
 /// The lines of `file` (a MANIFEST) of families other than `families`, to keep when those are regenerated.
@@ -250,6 +255,30 @@ std::string manifest_text(const std::string& set, const std::string& what, const
     m << e.name << " " << e.family << " " << (e.feasible ? "feasible" : "infeasible") << " "
       << (e.needs_turn ? "yes" : "no") << " " << e.seed << " " << e.label_by << " " << e.params << "\n";
   return m.str();
+}
+
+/// A yawed candidate (yawed_families.h): written as out/<name>.yaml (and its 2-DoF twin under 2dof/ if
+/// it needs a turn) when the reference proves it, else nothing (undecided).
+std::optional<OrientationEntry> yawed_candidate(const std::string& f, std::uint64_t seed, const std::string& name,
+                                                const std::string& set, std::optional<double> radius,
+                                                const fs::path& out, const std::function<void(const std::string&)>& log) {
+  const YawedProblem y = make_yawed_problem(f, radius, seed);
+  if (log)
+    log(f + " seed " + std::to_string(seed) + ": " + (y.feasible ? "feasible" : "undecided, skipped") + " (" +
+        y.problem.params + "; reference: " + y.reference + ")");
+  if (!y.feasible) return std::nullopt;
+  const std::string what = name + ": orientation " + set + " problem of `regrasp scenes --family " + f + " --set " +
+                           set + "` (the " + f.substr(6) + " family at random yaw, the yaw disc agent).";
+  const std::string label = "feasible by reference: " + y.reference + "\nneeds a turn: " +
+                            (y.needs_turn ? y.turn_why : "no");
+  write_problem(y.problem, name, out, what + "\n" + label);
+  if (y.needs_turn) {
+    FamilyProblem twin = y.problem;
+    twin.robot_name.clear(), twin.robot_text.clear();
+    write_problem(twin, name + "_2dof", out / "2dof",
+                  what + " The 2-DoF twin.\nINFEASIBLE by construction for this 2-DoF disc: " + y.turn_why);
+  }
+  return OrientationEntry{name, f, true, y.needs_turn, seed, "reference", y.problem.params};
 }
 
 }  // namespace
@@ -378,13 +407,15 @@ std::vector<OrientationEntry> generate_orientation_set(const fs::path& out, cons
   for (const auto& f : families) {
     OrientationFamilyOptions fo = options;
     fo.family = f;
-    check_orientation_options(fo);
+    if (!is_yawed_family(f)) check_orientation_options(fo);
+    else if (options.kind) throw InputError("--kind: applies to --family piano, not " + f + "; drop it");
   }
   const auto others = other_lines(out / "MANIFEST", families);  // families not generated now
   const auto twin_others = other_lines(out / "2dof" / "MANIFEST", families);
   remove_stale(out, families, set);
   remove_stale(out / "2dof", families, set);
   std::vector<OrientationEntry> entries, twins;
+  int skipped = 0;
   for (const auto& f : families) {
     OrientationFamilyOptions fo = options;
     fo.family = f;
@@ -393,12 +424,27 @@ std::vector<OrientationEntry> generate_orientation_set(const fs::path& out, cons
       if (seed - range.first >= static_cast<std::uint64_t>(50 * count + 100))
         throw InputError(f + ": only " + std::to_string(kept) + " decided problems after " +
                          std::to_string(seed - range.first) + " candidates; change the family options");
+      if (is_yawed_family(f)) {
+        char name[64];
+        std::snprintf(name, sizeof name, "%s_%s_%03d", f.c_str(), set.c_str(), kept + 1);
+        if (auto e = yawed_candidate(f, seed, name, set, options.agent_radius, out, log)) {
+          entries.push_back(*e);
+          if (e->needs_turn) twins.push_back({e->name + "_2dof", f, false, true, seed, "construction", e->params});
+          ++kept;
+        } else {
+          ++skipped;
+        }
+        continue;
+      }
       const OrientationProblem p = make_orientation_problem(fo, seed);
       const bool undecided = p.label_by == "reference" && !p.feasible;
       if (log)
         log(f + " seed " + std::to_string(seed) + ": " + (undecided ? "undecided, skipped" : "feasible") + " (" +
             p.params + "; " + p.why + (p.label_by == "reference" ? "" : "; reference: " + p.reference) + ")");
-      if (undecided) continue;
+      if (undecided) {
+        ++skipped;
+        continue;
+      }
       char name[64];
       std::snprintf(name, sizeof name, "%s_%s_%03d", f.c_str(), set.c_str(), kept + 1);
       const std::string what = std::string(name) + ": orientation " + set + " problem of `regrasp scenes --family " +
@@ -413,6 +459,8 @@ std::vector<OrientationEntry> generate_orientation_set(const fs::path& out, cons
       ++kept;
     }
   }
+  if (log) log("orientation " + set + ": " + std::to_string(entries.size()) + " problems kept, " +
+               std::to_string(skipped) + " candidates undecided by the reference and skipped");
   write_text(out / "MANIFEST", manifest_text(set, "", others, entries));
   if (!twins.empty() || !twin_others.empty())
     write_text(out / "2dof" / "MANIFEST", manifest_text(set, " (2-DoF twins)", twin_others, twins));

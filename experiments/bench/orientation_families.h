@@ -16,6 +16,8 @@
 ///  - sofa: a box (aspect 1.5:1 to 3:1, longer where the doorway needs it) that starts with its long side across a doorway narrower than
 ///    it, in a wall 0.1-0.3 m thick between two rooms; the goal lies in the other room (labelled by
 ///    the reference).
+///  - yawed-maze, yawed-staircase, yawed-serpentine, yawed-slot (yawed_families.h): the generality
+///    families with the object and the goal at random yaw (labelled by the reference).
 /// Agent radii 0.10-0.25 m. Development seeds from 1, test seeds from 1000001 (scene_families.h).
 #include <array>
 #include <cstdint>
@@ -94,8 +96,9 @@ struct OrientationEntry final {
   std::string label_by, params;
 };
 
-/// Generates `count` problems per family into out/ (seeds of `set` in order; a reference-labelled
-/// candidate the reference cannot decide is skipped), names them <family>_<set>_<NNN>, writes
+/// Generates `count` problems per family (orientation_family_names() or yawed_family_names()) into
+/// out/ (seeds of `set` in order; a reference-labelled candidate the reference cannot decide is skipped,
+/// and the count of skipped ones goes to `log`), names them <family>_<set>_<NNN>, writes
 /// out/MANIFEST, and for each problem that needs a turn out/2dof/<name>_2dof.yaml (its MANIFEST
 /// beside: infeasible by construction). Removes stale files of these families and this set first;
 /// MANIFEST lines of other families are kept (a family added later joins a set without touching it).

@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <deque>
+#include <tuple>
 
 #include "core/error.h"
 
@@ -38,36 +40,75 @@ double box_distance(double px, double py, double cx, double cy, double hx, doubl
   return std::hypot(std::max(std::abs(px - cx) - hx, 0.0), std::max(std::abs(py - cy) - hy, 0.0));
 }
 
-/// Distance from a point to a turned rectangle (0 inside).
-double rect_distance(double px, double py, const Rect& r) {
-  const double dx = px - r.cx, dy = py - r.cy, c = std::cos(r.yaw), s = std::sin(r.yaw);
-  return box_distance(dx * c + dy * s, -dx * s + dy * c, 0.0, 0.0, r.hx, r.hy);
-}
-
 /// One fixed grasp: the agent's centre in the bar's frame and the unit normal it approaches along.
 struct Grasp final {
   std::string name;
   double ax, ay, nx, ny;
 };
 
+/// The carried body's parts: OrientationQuery::body, or the bar.
+std::vector<BodyPart> body_parts(const OrientationQuery& q) {
+  if (!q.body.empty()) return q.body;
+  return {BodyPart{0.0, 0.0, 0.5 * q.bar_length, 0.5 * q.bar_width, false}};
+}
+
+/// Distance from the point (px, py) of the body frame to a part (0 inside).
+double part_distance(double px, double py, const BodyPart& b) {
+  if (b.disc) return std::max(std::hypot(px - b.cx, py - b.cy) - b.hx, 0.0);
+  return box_distance(px, py, b.cx, b.cy, b.hx, b.hy);
+}
+
 std::vector<Grasp> grasps(const OrientationQuery& q) {
-  const double hx = 0.5 * q.bar_length, side = 0.5 * q.bar_width + q.agent_radius;
   std::vector<Grasp> g;
-  for (const double sgn : {1.0, -1.0}) {
-    const std::string s = sgn > 0 ? "side+" : "side-";
-    g.push_back({s + " middle", 0.0, sgn * side, 0.0, sgn});
-    g.push_back({s + " +0.25L", 0.5 * hx, sgn * side, 0.0, sgn});
-    g.push_back({s + " -0.25L", -0.5 * hx, sgn * side, 0.0, sgn});
+  if (q.body.empty()) {
+    const double hx = 0.5 * q.bar_length, side = 0.5 * q.bar_width + q.agent_radius;
+    for (const double sgn : {1.0, -1.0}) {
+      const std::string s = sgn > 0 ? "side+" : "side-";
+      g.push_back({s + " middle", 0.0, sgn * side, 0.0, sgn});
+      g.push_back({s + " +0.25L", 0.5 * hx, sgn * side, 0.0, sgn});
+      g.push_back({s + " -0.25L", -0.5 * hx, sgn * side, 0.0, sgn});
+    }
+    g.push_back({"end+", hx + q.agent_radius, 0.0, 1.0, 0.0});
+    g.push_back({"end-", -hx - q.agent_radius, 0.0, -1.0, 0.0});
+    return g;
   }
-  g.push_back({"end+", hx + q.agent_radius, 0.0, 1.0, 0.0});
-  g.push_back({"end-", -hx - q.agent_radius, 0.0, -1.0, 0.0});
+  const double r = q.agent_radius;
+  std::vector<Grasp> all;
+  for (size_t k = 0; k < q.body.size(); ++k) {
+    const BodyPart& b = q.body[k];
+    const std::string part = "part" + std::to_string(k + 1) + " ";
+    if (b.disc) {
+      for (int a = 0; a < 8; ++a) {
+        const double t = a * kPi / 4.0, c = std::cos(t), s = std::sin(t);
+        all.push_back({part + std::to_string(45 * a) + "deg", b.cx + (b.hx + r) * c, b.cy + (b.hx + r) * s, c, s});
+      }
+      continue;
+    }
+    // The middles first (the likelier carries), then the quarter points, of the sides +y, -y, +x, -x.
+    for (const double f : {0.0, 0.5, -0.5})
+      for (const auto& [nx, ny, name] : {std::tuple(0.0, 1.0, "+y"), std::tuple(0.0, -1.0, "-y"),
+                                         std::tuple(1.0, 0.0, "+x"), std::tuple(-1.0, 0.0, "-x")}) {
+        const double along = f * (ny != 0.0 ? b.hx : b.hy);
+        const double ax = b.cx + nx * (b.hx + r) + (ny != 0.0 ? along : 0.0);
+        const double ay = b.cy + ny * (b.hy + r) + (nx != 0.0 ? along : 0.0);
+        char label[48];
+        std::snprintf(label, sizeof label, "side%s %+.2f", name, 0.5 * f);
+        all.push_back({part + label, ax, ay, nx, ny});
+      }
+  }
+  for (const Grasp& c : all) {  // the agent disc must touch the body, not overlap it
+    double d = 1e9;
+    for (const BodyPart& b : q.body) d = std::min(d, part_distance(c.ax, c.ay, b));
+    if (d >= r - 1e-9) g.push_back(c);
+  }
   return g;
 }
 
 /// The flood of one grasp.
 class Flood final {
  public:
-  Flood(const OrientationQuery& q, const OrientationReferenceOptions& o, const Grasp& g) : q_(q), o_(o), g_(g) {
+  Flood(const OrientationQuery& q, const OrientationReferenceOptions& o, const Grasp& g)
+      : q_(q), o_(o), g_(g), parts_(body_parts(q)) {
     const double c = std::cos(q.bar_start[2]), s = std::sin(q.bar_start[2]);
     x0_ = q.bar_start[0] + c * g.ax - s * g.ay;
     y0_ = q.bar_start[1] + s * g.ax + c * g.ay;
@@ -77,23 +118,31 @@ class Flood final {
     ny_ = static_cast<int>(std::floor((q.bounds[3] - y0_) / o.step)) - jmin_ + 1;
     nk_ = q.allow_turn ? o.yaw_bins : 1;
     dyaw_ = 2.0 * kPi / o.yaw_bins;
-    const double reach = std::hypot(std::abs(g.ax) + 0.5 * q.bar_length, std::abs(g.ay) + 0.5 * q.bar_width);
+    double reach = 0.0;  // the farthest point of the body from the agent's centre
+    for (const BodyPart& b : parts_)
+      reach = std::max(reach, b.disc ? std::hypot(g.ax - b.cx, g.ay - b.cy) + b.hx
+                                     : std::hypot(std::abs(g.ax - b.cx) + b.hx, std::abs(g.ay - b.cy) + b.hy));
     grow_t_ = 0.5 * o.step;
     grow_r_ = 0.5 * dyaw_ * reach;
   }
 
   /// Whether the agent, alone, walks from its start to this grasp of the bar at its start.
   bool agent_reaches() const {
-    const Rect bar = start_bar();
     const double r = q_.agent_radius, h = o_.step;
+    const double c0 = std::cos(q_.bar_start[2]), s0 = std::sin(q_.bar_start[2]);
+    auto body_distance = [&](double x, double y) {  // to the body at its start
+      const double dx = x - q_.bar_start[0], dy = y - q_.bar_start[1], u = c0 * dx + s0 * dy, v = -s0 * dx + c0 * dy;
+      double d = 1e9;
+      for (const BodyPart& b : parts_) d = std::min(d, part_distance(u, v, b));
+      return d;
+    };
     auto clearance = [&](double x, double y, bool with_bar) {
       double d = std::min({x - q_.bounds[0], y - q_.bounds[1], q_.bounds[2] - x, q_.bounds[3] - y});
       for (const WallBox& w : q_.walls) d = std::min(d, box_distance(x, y, w.cx, w.cy, 0.5 * w.sx, 0.5 * w.sy));
-      if (with_bar) d = std::min(d, rect_distance(x, y, bar));
+      if (with_bar) d = std::min(d, body_distance(x, y));
       return d - r;
     };
-    const double c = std::cos(q_.bar_start[2]), s = std::sin(q_.bar_start[2]);
-    const double nx = c * g_.nx - s * g_.ny, ny = s * g_.nx + c * g_.ny;
+    const double nx = c0 * g_.nx - s0 * g_.ny, ny = s0 * g_.nx + c0 * g_.ny;
     const double px = x0_ + kApproach * nx, py = y0_ + kApproach * ny;  // the approach's first point
     // The approach: the disc slides 2 cm along the normal into contact; the walls are >= 1 cm away at both ends.
     if (clearance(x0_, y0_, false) < 0.5 * kApproach || clearance(px, py, true) < 0.5 * kApproach - 1e-9) return false;
@@ -161,13 +210,10 @@ class Flood final {
   double ax_of(int i) const { return x0_ + (i + imin_) * o_.step; }
   double ay_of(int j) const { return y0_ + (j + jmin_) * o_.step; }
 
-  Rect start_bar() const {
-    return {q_.bar_start[0], q_.bar_start[1], 0.5 * q_.bar_length, 0.5 * q_.bar_width, q_.bar_start[2]};
-  }
-  Rect bar_at(int i, int j, int k) const {
+  /// The body frame's pose (x, y, yaw) at node (i, j, k).
+  std::array<double, 3> body_at(int i, int j, int k) const {
     const double t = yaw_of(k), c = std::cos(t), s = std::sin(t);
-    return {ax_of(i) - (c * g_.ax - s * g_.ay), ay_of(j) - (s * g_.ax + c * g_.ay), 0.5 * q_.bar_length,
-            0.5 * q_.bar_width, t};
+    return {ax_of(i) - (c * g_.ax - s * g_.ay), ay_of(j) - (s * g_.ax + c * g_.ay), t};
   }
 
   /// The agent and the bar at node (i, j, k) clear of the walls and the bounds by the translation or turn margin.
@@ -184,23 +230,34 @@ class Flood final {
   bool clear(int i, int j, int k, double grow, double agent_grow) const {
     const double px = ax_of(i), py = ay_of(j), r = q_.agent_radius + agent_grow;
     if (px - r < q_.bounds[0] || py - r < q_.bounds[1] || px + r > q_.bounds[2] || py + r > q_.bounds[3]) return false;
-    const Rect b = bar_at(i, j, k);
-    const double c = std::abs(std::cos(b.yaw)), s = std::abs(std::sin(b.yaw));
-    const double ex = b.hx * c + b.hy * s + grow, ey = b.hx * s + b.hy * c + grow;
-    if (b.cx - ex < q_.bounds[0] || b.cy - ey < q_.bounds[1] || b.cx + ex > q_.bounds[2] || b.cy + ey > q_.bounds[3])
-      return false;
-    for (const WallBox& w : q_.walls) {
+    for (const WallBox& w : q_.walls)
       if (box_distance(px, py, w.cx, w.cy, 0.5 * w.sx, 0.5 * w.sy) < r) return false;
-      if (overlaps(b, w, grow)) return false;
+    const auto [bx, by, t] = body_at(i, j, k);
+    const double cu = std::cos(t), su = std::sin(t), c = std::abs(cu), s = std::abs(su);
+    for (const BodyPart& part : parts_) {
+      const double x = bx + cu * part.cx - su * part.cy, y = by + su * part.cx + cu * part.cy;
+      if (part.disc) {
+        const double e = part.hx + grow;
+        if (x - e < q_.bounds[0] || y - e < q_.bounds[1] || x + e > q_.bounds[2] || y + e > q_.bounds[3]) return false;
+        for (const WallBox& w : q_.walls)
+          if (box_distance(x, y, w.cx, w.cy, 0.5 * w.sx, 0.5 * w.sy) < e) return false;
+        continue;
+      }
+      const Rect b{x, y, part.hx, part.hy, t};
+      const double ex = b.hx * c + b.hy * s + grow, ey = b.hx * s + b.hy * c + grow;
+      if (b.cx - ex < q_.bounds[0] || b.cy - ey < q_.bounds[1] || b.cx + ex > q_.bounds[2] || b.cy + ey > q_.bounds[3])
+        return false;
+      for (const WallBox& w : q_.walls)
+        if (overlaps(b, w, grow)) return false;
     }
     return true;
   }
 
   bool in_goal(int i, int j, int k) const {
-    const Rect b = bar_at(i, j, k);
-    if (std::abs(b.cx - q_.goal[0]) >= 0.5 * q_.goal[2] || std::abs(b.cy - q_.goal[1]) >= 0.5 * q_.goal[3]) return false;
+    const auto [bx, by, t] = body_at(i, j, k);
+    if (std::abs(bx - q_.goal[0]) >= 0.5 * q_.goal[2] || std::abs(by - q_.goal[1]) >= 0.5 * q_.goal[3]) return false;
     if (!q_.goal_yaw) return true;
-    const double d = std::remainder(b.yaw - *q_.goal_yaw, 2.0 * kPi);
+    const double d = std::remainder(t - *q_.goal_yaw, 2.0 * kPi);
     return std::abs(d) <= q_.goal_yaw_tolerance;
   }
 
@@ -219,6 +276,7 @@ class Flood final {
   const OrientationQuery& q_;
   const OrientationReferenceOptions& o_;
   Grasp g_;
+  std::vector<BodyPart> parts_;
   double x0_ = 0, y0_ = 0, dyaw_ = 0, grow_t_ = 0, grow_r_ = 0;
   int imin_ = 0, jmin_ = 0, nx_ = 0, ny_ = 0, nk_ = 1;
   std::vector<std::uint8_t> cells_;

@@ -22,6 +22,13 @@
 
 namespace regrasp::bench {
 
+/// One part of a carried body, in the body's frame (m): a rectangle of half sides hx, hy about (cx, cy),
+/// or a disc of radius hx about (cx, cy) when `disc`.
+struct BodyPart final {
+  double cx = 0.0, cy = 0.0, hx = 0.0, hy = 0.0;
+  bool disc = false;
+};
+
 /// A reference query: the bar, the agent, the walls and the goal (m, rad, world frame).
 struct OrientationQuery final {
   std::array<double, 4> bounds{};   ///< xmin ymin xmax ymax: the bodies stay inside
@@ -29,7 +36,11 @@ struct OrientationQuery final {
   double agent_radius = 0.15;
   std::array<double, 2> agent_start{};
   double bar_length = 1.0, bar_width = 0.1;  ///< sides along the bar's own x and y
-  std::array<double, 3> bar_start{};         ///< x, y, yaw
+  std::array<double, 3> bar_start{};         ///< x, y, yaw (of the body frame when `body` is given)
+  /// The carried body's parts; empty: the bar (bar_length x bar_width about the origin). With parts,
+  /// the grasps are the middle and quarter points of every rectangle side and 8 points round every
+  /// disc (those whose agent disc overlaps the body dropped), and the goal holds the body frame's origin.
+  std::vector<BodyPart> body;
   std::array<double, 4> goal{};              ///< centre x, y and sides sx, sy (the bar's centre inside)
   std::optional<double> goal_yaw;            ///< rad; with goal_yaw_tolerance
   double goal_yaw_tolerance = 0.1;
@@ -51,8 +62,8 @@ struct OrientationReferenceResult final {
   std::string why;        ///< one line
 };
 
-/// Searches grasps (the middle and quarter points of both long sides, both ends) in order until one
-/// carries the bar into the goal. Deterministic.
+/// Searches grasps (the bar: the middle and quarter points of both long sides, both ends; a body: see
+/// OrientationQuery::body) in order until one carries the body into the goal. Deterministic.
 [[nodiscard]] OrientationReferenceResult orientation_reference(const OrientationQuery& q,
                                                                const OrientationReferenceOptions& o = {});
 

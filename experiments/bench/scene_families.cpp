@@ -386,12 +386,6 @@ void make_slot(const FamilyOptions& o, Rng& rng, FamilyProblem& p) {
              " slot=" + f3(slot) + " wall_thickness=" + f3(thick) + (mesh ? " mesh_walls=stl_mm" : "");
 }
 
-std::uint64_t family_seed(const std::string& family, std::uint64_t seed) {
-  std::uint64_t h = 1469598103934665603ull;  // FNV-1a of the family name, mixed with the seed
-  for (char ch : family) h = (h ^ static_cast<unsigned char>(ch)) * 1099511628211ull;
-  SplitMix64 g(h ^ seed);
-  return g.next();
-}
 
 // ---------------------------------------------------------------------------------------------
 // Files
@@ -479,6 +473,13 @@ void draw_start_yaw(FamilyProblem& p, Rng rng) {
 }
 
 }  // namespace
+
+std::uint64_t family_seed(const std::string& family, std::uint64_t seed) {
+  std::uint64_t h = 1469598103934665603ull;  // FNV-1a of the family name, mixed with the seed
+  for (char ch : family) h = (h ^ static_cast<unsigned char>(ch)) * 1099511628211ull;
+  SplitMix64 g(h ^ seed);
+  return g.next();
+}
 
 const std::vector<std::string>& family_names() {
   static const std::vector<std::string> f{"maze", "staircase", "serpentine", "slot"};
@@ -595,13 +596,13 @@ std::string ell_mesh_obj() {
 }
 
 fs::path write_problem(const FamilyProblem& p, const std::string& name, const fs::path& out, const std::string& comment) {
-  const std::string robot = agent_urdf_name(p.agent_radius);
+  const std::string robot = p.robot_name.empty() ? agent_urdf_name(p.agent_radius) : p.robot_name;
   // One URDF per radius, shared by every scene of the folder: its joint limits must not depend on
   // the scene, so they are wider than any scene's bounds (which then bound the agent alone).
   if (std::max({-p.bounds[0], -p.bounds[1], p.bounds[2], p.bounds[3]}) > kAgentJointLimit)
     throw InputError("the scene is wider than the agent's joint limits (+-" + fmt("%g", kAgentJointLimit) +
                      " m); lower --size, --corners or --run");
-  write_file(out / robot, agent_urdf(p.agent_radius, kAgentJointLimit));
+  write_file(out / robot, p.robot_name.empty() ? agent_urdf(p.agent_radius, kAgentJointLimit) : p.robot_text);
   std::ostringstream y;
   std::istringstream lines(comment);
   for (std::string line; std::getline(lines, line);) y << "# " << line << "\n";
@@ -630,7 +631,7 @@ fs::path write_problem(const FamilyProblem& p, const std::string& name, const fs
                             : "[" + f3(p.object_start[0]) + ", " + f3(p.object_start[1]) + ", " + f3(p.object_yaw) + "]")
     << "\n"
     << "goal: {center: " << pair_text(p.goal_center) << ", size: [" << f3(p.goal_size) << ", " << f3(p.goal_size)
-    << "]}\n"
+    << "]" << (p.goal_yaw ? ", yaw: " + f3(*p.goal_yaw) + ", yaw_tolerance: " + f3(p.goal_yaw_tolerance) : "") << "}\n"
     << "obstacles:\n";
   for (const WallBox& w : p.walls) {
     char buf[160];

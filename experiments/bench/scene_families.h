@@ -76,6 +76,10 @@ struct FamilyProblem final {
   double object_yaw = 0.0;         ///< start yaw (rad), written as start: [x, y, yaw] when not 0
   std::array<double, 2> goal_center{};
   double goal_size = 0.3;          ///< side of the square goal (m)
+  std::optional<double> goal_yaw;  ///< rad; written as goal `yaw` with `yaw_tolerance` when set
+  double goal_yaw_tolerance = 0.0; ///< rad, with goal_yaw
+  /// The agent's URDF (name relative to the scene folder, text); empty: the 2-DoF disc of agent_urdf().
+  std::string robot_name, robot_text;
   std::vector<WallBox> walls;      ///< box obstacles
   std::vector<WallBox> mesh_walls; ///< obstacles written as STL meshes in millimetres (slot)
   std::vector<std::string> layout; ///< grid families: rows, top first ('#' wall, '.' free); for the comment
@@ -86,6 +90,10 @@ struct FamilyProblem final {
 /// The problem of `family` for `seed` (all unset options drawn from the seed). Throws InputError on
 /// bad options or if the options cannot make a valid problem (naming the option to change).
 [[nodiscard]] FamilyProblem make_problem(const FamilyOptions& options, std::uint64_t seed);
+
+/// The generator seed of `family`'s problem `seed` (FNV-1a of the name mixed by SplitMix64); a
+/// stream of its own for each name, e.g. "maze/yaw" for the start yaw of the maze problems.
+[[nodiscard]] std::uint64_t family_seed(const std::string& family, std::uint64_t seed);
 
 /// File names (relative to the scene folder) of the agent URDF and the L-shaped object mesh.
 [[nodiscard]] std::string agent_urdf_name(double radius);

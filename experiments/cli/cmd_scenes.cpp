@@ -9,6 +9,7 @@
 #include "bench/movable_families.h"
 #include "bench/orientation_families.h"
 #include "bench/scene_families.h"
+#include "bench/yawed_families.h"
 #include "cli/commands.h"
 #include "core/error.h"
 
@@ -39,6 +40,20 @@ void add_scenes_command(CLI::App& app, int& exit_code) {
       "  movables    all five in turn\n"
       "  doorways and corridor are infeasible by construction for one seed in five (a plug trapped in\n"
       "  a chamber of its passage); the planner must report those unsolved.\n"
+      "Orientation families (issue 30; the yaw disc agent, which turns what it carries; MANIFEST: name\n"
+      "family label needs_turn seed label_by params; a problem that needs a turn also gets a 2-DoF twin\n"
+      "under OUT/2dof/, infeasible by construction):\n"
+      "  piano       a bar of aspect 4:1 to 10:1 round the corner of a corridor narrower than it\n"
+      "  turned-slot a stick that enters a slot only turned to the slot's axis\n"
+      "  sofa        a box that passes a doorway narrower than it only turned\n"
+      "  yawed-maze, yawed-staircase, yawed-serpentine, yawed-slot: the generality families with the\n"
+      "              object started and the goal set at random yaw (uniform in [-pi, pi), goal\n"
+      "              yaw_tolerance 0.2 rad), sizes capped so the reference decides them in seconds\n"
+      "              (maze N <= 25, staircase K <= 16, serpentine K <= 16; runs and slot walls as\n"
+      "              in the plain families)\n"
+      "  yawed       the four yawed families in turn; orientation: all seven\n"
+      "  Labelled by a reference flood over (x, y, yaw) that carries with one grasp (no map, no\n"
+      "  regrasp); a candidate it cannot prove is skipped (counted on stderr).\n"
       "Sets: dev draws candidate seeds 1, 2, ... (tune on it), test 1000001, 1000002, ... (only report\n"
       "it); the two never share a seed. Unset parameters are drawn per problem from the seed.\n"
       "Deterministic: the same options write the same files.\n"
@@ -59,8 +74,8 @@ void add_scenes_command(CLI::App& app, int& exit_code) {
   auto a = std::make_shared<Args>();
   cmd->add_option("--family", a->family,
                   "maze | staircase | serpentine | slot | all (each family in turn) | doorways | corridor | "
-                  "shutin | clutter | nested | movables (the five movable families) | piano | turned-slot | sofa | orientation "
-                  "(the orientation families)")
+                  "shutin | clutter | nested | movables (the five movable families) | piano | turned-slot | sofa | yawed-maze | "
+                  "yawed-staircase | yawed-serpentine | yawed-slot | yawed (those four) | orientation (all seven)")
       ->capture_default_str();
   cmd->add_option("--set", a->set, "dev (seeds from 1) | test (seeds from 1000001)")->capture_default_str();
   cmd->add_option("--count", a->count, "problems kept per family, >= 1")->capture_default_str();
@@ -109,7 +124,8 @@ void add_scenes_command(CLI::App& app, int& exit_code) {
   auto* o_kind = cmd->add_option("--kind", a->kind, "piano: room (a corner room to turn in) | bend; default: room for "
                                  "two seeds in three");
   cmd->callback([=, &exit_code] {
-    if (bench::is_orientation_family(a->family) || a->family == "orientation") {
+    if (bench::is_orientation_family(a->family) || bench::is_yawed_family(a->family) || a->family == "orientation" ||
+        a->family == "yawed") {
       for (const auto& [opt, name] : {std::pair(o_corridor, "--corridor"), std::pair(o_shape, "--shape"),
                                       std::pair(o_aspect, "--aspect"), std::pair(o_object, "--object-size"),
                                       std::pair(o_size, "--size"), std::pair(o_corners, "--corners"),
@@ -122,8 +138,11 @@ void add_scenes_command(CLI::App& app, int& exit_code) {
       bench::OrientationFamilyOptions oo;
       if (o_radius->count()) oo.agent_radius = a->agent_radius;
       if (o_kind->count()) oo.kind = a->kind;
-      const auto families =
-          a->family == "orientation" ? bench::orientation_family_names() : std::vector<std::string>{a->family};
+      std::vector<std::string> families{a->family};
+      if (a->family == "orientation" || a->family == "yawed") {
+        families = a->family == "yawed" ? std::vector<std::string>{} : bench::orientation_family_names();
+        for (const auto& f : bench::yawed_family_names()) families.push_back(f);
+      }
       const auto entries = bench::generate_orientation_set(a->out, families, a->set, a->count, oo, elapsed_log(a->quiet));
       std::cout << "wrote " << entries.size() << " problems to " << a->out << " (MANIFEST beside)\n";
       exit_code = 0;
@@ -184,7 +203,7 @@ void add_scenes_command(CLI::App& app, int& exit_code) {
     if (a->family != "all") {
       const auto& names = bench::family_names();
       if (std::find(names.begin(), names.end(), a->family) == names.end())
-        throw InputError("--family: unknown family `" + a->family + "`; use maze, staircase, serpentine, slot, all, doorways, corridor, shutin, clutter, nested or movables");
+        throw InputError("--family: unknown family `" + a->family + "`; use maze, staircase, serpentine, slot, all, doorways, corridor, shutin, clutter, nested, movables, piano, turned-slot, sofa, yawed-maze, yawed-staircase, yawed-serpentine, yawed-slot, yawed or orientation");
       for (const auto& [fam, opts] : only)
         for (const auto& [opt, name] : opts) {
           const bool shared = fam == "staircase" && a->family == "serpentine";

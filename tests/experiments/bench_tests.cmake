@@ -16,3 +16,5 @@ regrasp_add_test(test_bench_orientation_families SOURCES ${CMAKE_CURRENT_LIST_DI
   LIBS regrasp::bench regrasp::core)
 target_compile_definitions(test_bench_orientation_families PRIVATE REGRASP_BIN="$<TARGET_FILE:regrasp>")
 add_dependencies(test_bench_orientation_families regrasp)
+regrasp_add_test(test_bench_yawed_families SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_bench_yawed_families.cpp
+  LIBS regrasp::bench regrasp::core)
