@@ -9,6 +9,9 @@ movables in its room (two panels, plain SVG; unsolved feasible problems drawn as
 import csv, json, os, statistics, sys
 from collections import defaultdict
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from benchplot import bucket_table, panels_svg  # noqa: E402
+
 out, scenes = sys.argv[1], sys.argv[2]
 label, count = {}, {}
 for line in open(os.path.join(scenes, "MANIFEST")):
@@ -70,49 +73,11 @@ for f in sorted(fam):
 med = f"{statistics.median(tot['times']):.2f}" if tot["times"] else "-"
 print(f"| **all** | **{tot['ok']}/{tot['n']}** | **{tot['plans']}/{tot['inf']}** | {med} | {tot['twice']}/{tot['ok']} |")
 print()
-print("| movables moved | solved | median time (s) | max time (s) |")
-print("|---|---|---|---|")
-for k in sorted(by_moved):
-    v = by_moved[k]
-    print(f"| {k if k < 10 else '10+'} | {len(v)} | {statistics.median(v):.2f} | {max(v):.2f} |")
+bucket_table("movables moved", by_moved, lambda k: k if k < 10 else "10+")
 print()
-print("| movables in the room | solved | median time (s) | max time (s) |")
-print("|---|---|---|---|")
-for k in sorted(by_room):
-    v = by_room[k]
-    print(f"| {k}-{k + 4} | {len(v)} | {statistics.median(v):.2f} | {max(v):.2f} |")
-
-
-def svg(path, points, misses, limit=60.0):
-    """Two scatter panels (time against movables moved, against movables in the room), plain SVG."""
-    W, H, L, B, T = 380, 300, 52, 42, 24  # panel size, left and bottom margins, top margin (px)
-    tmax = max([limit] + [p[2] for p in points])
-    parts = []
-    def panel(x0, title, xs, xmax, crosses):
-        sx = lambda v: x0 + L + (W - L - 12) * v / max(xmax, 1)
-        sy = lambda t: T + (H - T - B) * (1.0 - t / tmax)
-        parts.append(f'<text x="{x0 + W / 2}" y="16" text-anchor="middle" font-size="13">{title}</text>')
-        parts.append(f'<line x1="{x0 + L}" y1="{sy(0)}" x2="{x0 + W - 12}" y2="{sy(0)}" stroke="black"/>')
-        parts.append(f'<line x1="{x0 + L}" y1="{sy(0)}" x2="{x0 + L}" y2="{T}" stroke="black"/>')
-        for t in range(0, int(tmax) + 1, 10):
-            parts.append(f'<text x="{x0 + L - 6}" y="{sy(t) + 4}" text-anchor="end" font-size="11">{t}</text>')
-            parts.append(f'<line x1="{x0 + L}" y1="{sy(t)}" x2="{x0 + W - 12}" y2="{sy(t)}" stroke="#ddd"/>')
-        step = 1 if xmax <= 10 else 5
-        for v in range(0, xmax + 1, step):
-            parts.append(f'<text x="{sx(v)}" y="{sy(0) + 16}" text-anchor="middle" font-size="11">{v}</text>')
-        parts.append(f'<text x="{x0 + 14}" y="{(T + H - B) / 2}" font-size="11" transform="rotate(-90 {x0 + 14} {(T + H - B) / 2})" text-anchor="middle">time (s)</text>')
-        for x, t in xs:
-            parts.append(f'<circle cx="{sx(x):.1f}" cy="{sy(t):.1f}" r="3" fill="#1f5fbf" fill-opacity="0.55"/>')
-        for x in crosses:
-            cx, cy = sx(x), sy(limit)
-            parts.append(f'<path d="M{cx - 4},{cy - 4}L{cx + 4},{cy + 4}M{cx - 4},{cy + 4}L{cx + 4},{cy - 4}" stroke="#c0392b" stroke-width="2"/>')
-    moved_max = max([p[0] for p in points] + [1])
-    room_max = max([p[1] for p in points] + misses + [1])
-    panel(0, "time against movables moved", [(p[0], p[2]) for p in points], moved_max, [])
-    panel(W, "time against movables in the room", [(p[1], p[2]) for p in points], room_max, misses)
-    with open(path, "w") as f:
-        f.write(f'<svg xmlns="http://www.w3.org/2000/svg" width="{2 * W}" height="{H}" font-family="sans-serif">'
-                f'<rect width="100%" height="100%" fill="white"/>' + "".join(parts) + "</svg>\n")
+bucket_table("movables in the room", by_room, lambda k: f"{k}-{k + 4}")
 
 if len(sys.argv) > 3:
-    svg(sys.argv[3], points, misses)
+    panels_svg(sys.argv[3], [
+        dict(title="time against movables moved", points=[(p[0], p[2]) for p in points]),
+        dict(title="time against movables in the room", points=[(p[1], p[2]) for p in points], crosses=misses)])

@@ -5,6 +5,7 @@
 #include <functional>
 #include <queue>
 #include <unordered_map>
+#include <unordered_set>
 #include <utility>
 #include <vector>
 
@@ -14,10 +15,13 @@ namespace regrasp::nlp {
 /// `max_expansions` expanded nodes or by `deadline` (checked every 512 expansions).
 /// `expand(u, relax)` calls relax(v, cost) for every neighbour v of u (cost > 0); `heuristic(v)` is
 /// the A* estimate of the cost from v to the goal. Ties are broken by the smaller key. Memory grows
-/// with the nodes touched.
+/// with the nodes touched. If `component` is set and the search ends without the goal because no open
+/// node is left (not by the budget or the deadline), it receives every key reached from `start`: no
+/// goal outside it can be reached.
 template <class Expand, class Heuristic>
 std::vector<long long> astar(long long start, long long goal, Expand&& expand, Heuristic&& heuristic,
-                             int max_expansions, std::chrono::steady_clock::time_point deadline) {
+                             int max_expansions, std::chrono::steady_clock::time_point deadline,
+                             std::unordered_set<long long>* component = nullptr) {
   struct Node {
     double cost = 1e300;
     long long parent = -1;
@@ -50,7 +54,14 @@ std::vector<long long> astar(long long start, long long goal, Expand&& expand, H
       }
     });
   }
-  if (!found) return {};
+  if (!found) {
+    if (component != nullptr && open.empty()) {
+      component->clear();
+      for (const auto& [key, node] : nodes)
+        if (node.closed) component->insert(key);
+    }
+    return {};
+  }
   std::vector<long long> path;
   for (long long v = goal; v >= 0; v = nodes[v].parent) path.push_back(v);
   return {path.rbegin(), path.rend()};

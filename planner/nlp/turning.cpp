@@ -2,9 +2,11 @@
 #include "nlp/turning.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "core/error.h"
 #include "nlp/astar.h"
@@ -16,6 +18,12 @@ namespace regrasp {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+
+/// Seed grid shifts of turning_use_grasp() (cells): unshifted, then by half a cell diagonally, along x,
+/// along y. A 5 cm grid has a row of cells within 1.25 cm of any line in one of the four (within
+/// 2.5 cm in one grid). Orientation dev set: the three sofa failures had a doorway 4 cm wider than
+/// the agent (2 cm slack, 1.6 cm after the seed clearance) and no row of the unshifted grid within it.
+const std::array<Vec2, 4> kTurnSeedShifts = {Vec2(0.0, 0.0), Vec2(0.5, 0.5), Vec2(0.5, 0.0), Vec2(0.0, 0.5)};
 
 Vec2 turned(double a, const Vec2& v) {
   const double c = std::cos(a), s = std::sin(a);
@@ -64,7 +72,9 @@ std::optional<TurnSeed> turning_seed(const Problem& problem, const Config& from,
   const Rect abox = scene.agent_center_bounds();
   grid.nx = std::max(1, static_cast<int>(std::floor(abox.size().x() / grid.cell)));
   grid.ny = std::max(1, static_cast<int>(std::floor(abox.size().y() / grid.cell)));
-  grid.origin = abox.center() - 0.5 * grid.cell * Vec2(grid.nx - 1, grid.ny - 1);
+  // Centred, then shifted by at most half a cell: every cell centre stays inside abox.
+  grid.origin = abox.center() - 0.5 * grid.cell * Vec2(grid.nx - 1, grid.ny - 1) +
+                grid.cell * seed_options.shift_cells.cwiseMax(0.0).cwiseMin(0.5);
   grid.t_lo = joint.continuous ? -seed_options.bins : static_cast<int>(std::ceil((joint.lower - from.psi_A) / grid.step));
   grid.t_hi = joint.continuous ? seed_options.bins : static_cast<int>(std::floor((joint.upper - from.psi_A) / grid.step));
   // Free nodes: the agent and the object it carries turned by t * step keep the clearance.
@@ -100,6 +110,10 @@ std::optional<TurnSeed> turning_seed(const Problem& problem, const Config& from,
   const Vec2 pick = from.p_WO + p_OA;
   const long long start = nearest_free(pick, 0);
   if (start < 0) return std::nullopt;
+  // Once one goal turn's A* has run out of open nodes, the nodes it closed are all the start reaches:
+  // a later goal outside them is skipped (the same seeds, without a full search per goal turn).
+  std::unordered_set<long long> component;
+  bool component_known = false;
   for (int t_goal = 1, tries = 0; std::abs(t_goal) <= seed_options.bins / 2 && tries < 2 * seed_options.bins;
        t_goal = t_goal > 0 ? -t_goal : 1 - t_goal, ++tries) {
     if (Clock::now() >= deadline) return std::nullopt;
@@ -114,7 +128,7 @@ std::optional<TurnSeed> turning_seed(const Problem& problem, const Config& from,
       if (!q) q = nlp::find_placement(problem, region, g, margin, true, rng, from.theta_O + turn);
     if (!q) continue;
     const long long goal = nearest_free(*q + g, t_goal);
-    if (goal < 0) continue;
+    if (goal < 0 || (component_known && !component.count(goal))) continue;
     auto heuristic = [&](long long v) {
       const double dx = std::abs(grid.i_of(v) - grid.i_of(goal)), dy = std::abs(grid.j_of(v) - grid.j_of(goal));
       return std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy) + turn_cost * std::abs(grid.t_of(v) - t_goal);
@@ -130,8 +144,12 @@ std::optional<TurnSeed> turning_seed(const Problem& problem, const Config& from,
       for (int dt : {-1, 1})
         if (free(ui, uj, ut + dt)) relax(grid.key(ui, uj, ut + dt), turn_cost);
     };
-    const auto keys = nlp::astar(start, goal, expand, heuristic, seed_options.max_expansions, deadline);
-    if (keys.empty()) continue;
+    const auto keys = nlp::astar(start, goal, expand, heuristic, seed_options.max_expansions, deadline,
+                                 component_known ? nullptr : &component);
+    if (keys.empty()) {
+      component_known = component_known || !component.empty();
+      continue;
+    }
     TurnSeed seed;
     seed.agent.push_back(pick);
     seed.turn.push_back(0.0);
@@ -278,21 +296,26 @@ Segment turning_use_grasp(const Problem& problem, const Config& from, std::optio
     std::stable_sort(cands.begin(), cands.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
     for (const auto& cand : cands) grasps.push_back(cand.second);
   }
-  for (const Vec2& g : grasps) {
-    if (Clock::now() >= deadline) {
-      out.cause = FailureCause::kDeadline;
-      out.failure = "time limit during the turning seeds";
-      break;
+  // The unshifted grid first for every grasp (the plans found there are as before), then the shifted ones.
+  for (const Vec2& shift : kTurnSeedShifts) {
+    TurnSeedOptions seed_options;
+    seed_options.shift_cells = shift;
+    for (const Vec2& g : grasps) {
+      if (Clock::now() >= deadline) {
+        out.cause = FailureCause::kDeadline;
+        out.failure = "time limit during the turning seeds";
+        return out;
+      }
+      const auto seed = turning_seed(problem, from, g, place.region, final_yaw, options, seed_options, deadline);
+      if (!seed) continue;
+      Segment seg = turning_segment(problem, from, g, *seed, place.region, final_yaw,
+                                    anchored ? anchor_p_OA : std::nullopt, options, deadline);
+      out.nlp_solves += seg.nlp_solves;
+      seg.nlp_solves = out.nlp_solves;
+      if (seg.success) return seg;
+      out.failure = seg.failure;
+      out.cause = seg.cause;
     }
-    const auto seed = turning_seed(problem, from, g, place.region, final_yaw, options, {}, deadline);
-    if (!seed) continue;
-    Segment seg = turning_segment(problem, from, g, *seed, place.region, final_yaw,
-                                  anchored ? anchor_p_OA : std::nullopt, options, deadline);
-    out.nlp_solves += seg.nlp_solves;
-    seg.nlp_solves = out.nlp_solves;
-    if (seg.success) return seg;
-    out.failure = seg.failure;
-    out.cause = seg.cause;
   }
   return out;
 }

@@ -23,6 +23,9 @@ struct TurnSeedOptions final {
   int bins = 72;               ///< yaw resolution: turns are multiples of 2 pi / bins (rad), >= 4
   double cell_m = 0.05;        ///< agent cell size (m)
   int max_expansions = 300000; ///< A* budget per goal turn (nodes)
+  /// Shift of the cell grid (cells, each in [0, 0.5]): the grid is centred on the agent's bounds and
+  /// moved by this; a passage whose slack is below half a cell can fall between two rows of cells.
+  Vec2 shift_cells{0.0, 0.0};
 };
 
 /// A transfer seed for grasp p_OA (world axes at the pick) from the object resting at `from` (yaw
@@ -60,7 +63,9 @@ struct TurnSeedOptions final {
 
 /// use_grasp for an agent with a yaw joint (Scene::agent.yaw) that turns the object in its transfer:
 /// grasps as use_grasp (the anchored one, or every free touching grasp of 17 directions, freest pick first), each
-/// with turning_seed() and turning_segment(). The object's final yaw meets goal_yaw_range(). Segment::end carries the yaws. Throws
+/// with turning_seed() and turning_segment(); where no grasp gives a plan, again on seed grids shifted by
+/// half a cell (kTurnSeedShifts), so that a passage narrower than the agent plus half a cell is not
+/// missed between two rows of cells. The object's final yaw meets goal_yaw_range(). Segment::end carries the yaws. Throws
 /// InputError for an agent without a yaw joint.
 [[nodiscard]] Segment turning_use_grasp(const Problem& problem, const Config& from, std::optional<Vec2> anchor_p_OA,
                                         const PlaceTarget& place, const NlpOptions& options, Deadline deadline);

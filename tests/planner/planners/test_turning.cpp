@@ -23,6 +23,19 @@ Scene test_scene(const std::string& name) {
   return load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes" / "test" / (name + ".yaml"));
 }
 
+Scene dev_scene(const std::string& name) {
+  return load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes" / "orientation" / "dev" / (name + ".yaml"));
+}
+
+/// `method` on `scene` with the physics replay as its validator, within 40 NLP solves.
+PlanResult solve(const Scene& scene, const std::string& method = "rmp") {
+  const CollisionWorld world(scene);
+  const Esdf esdf(scene, 0.02);
+  PlannerOptions options;
+  options.validate = sim::plan_validator();
+  return make_planner(method, options)->solve({&scene, &world, &esdf}, test::budget(40));
+}
+
 /// The object's yaw (relative to its start shape) and centre after the last transfer of `plan`.
 Pose2 final_object(const Plan& plan) {
   for (auto it = plan.phases.rbegin(); it != plan.phases.rend(); ++it)
@@ -73,16 +86,12 @@ TEST_CASE("turning_use_grasp turns the bar round the corner; the replay validate
 }
 
 TEST_CASE("the planners turn the bar with the yaw disc; the 2-DoF disc reports it infeasible", "[planners][yaw]") {
-  PlannerOptions options;
-  options.validate = sim::plan_validator();
   {
     // RMP where its unturned search ends; RND and RNDh at every configuration they expand.
     const std::string method = GENERATE(as<std::string>{}, "rmp", "rnd", "rndh");
     INFO(method);
     const Scene scene = test_scene("bar_corner_side");
-    const CollisionWorld world(scene);
-    const Esdf esdf(scene, 0.02);
-    const PlanResult r = make_planner(method, options)->solve({&scene, &world, &esdf}, test::budget(40));
+    const PlanResult r = solve(scene, method);
     INFO(r.message);
     REQUIRE(r.solved());
     CHECK(std::any_of(r.stats.attempts.begin(), r.stats.attempts.end(),
@@ -91,9 +100,7 @@ TEST_CASE("the planners turn the bar with the yaw disc; the 2-DoF disc reports i
   }
   {
     const Scene scene = test_scene("bar_corner_side_2dof");
-    const CollisionWorld world(scene);
-    const Esdf esdf(scene, 0.02);
-    const PlanResult r = make_planner("rmp", options)->solve({&scene, &world, &esdf}, test::budget(40));
+    const PlanResult r = solve(scene);
     CHECK(r.status == PlanStatus::kInfeasible);
     CHECK_FALSE(r.message.empty());
     CHECK(std::none_of(r.stats.attempts.begin(), r.stats.attempts.end(),
@@ -102,14 +109,10 @@ TEST_CASE("the planners turn the bar with the yaw disc; the 2-DoF disc reports i
 }
 
 TEST_CASE("a goal yaw the start misses: every method turns the bar to it with the yaw disc, none with the 2-DoF disc", "[planners][yaw]") {
-  PlannerOptions options;
-  options.validate = sim::plan_validator();
   const std::string method = GENERATE(as<std::string>{}, "rmp", "rnd", "rndh");
   INFO(method);
   const Scene scene = test_scene("turned_bar_goal_turned_yaw");
-  const CollisionWorld world(scene);
-  const Esdf esdf(scene, 0.02);
-  const PlanResult r = make_planner(method, options)->solve({&scene, &world, &esdf}, test::budget(40));
+  const PlanResult r = solve(scene, method);
   INFO(r.message);
   REQUIRE(r.solved());
   REQUIRE(scene.goal_yaw);
@@ -126,9 +129,7 @@ TEST_CASE("a goal yaw the start misses: every method turns the bar to it with th
   CHECK(*v.final_yaw_error_rad <= scene.goal_yaw->tolerance);
   // The 2-DoF disc: infeasible before any map or NLP (goal_yaw_unreachable).
   const Scene flat = test_scene("turned_bar_goal_turned");
-  const CollisionWorld flat_world(flat);
-  const Esdf flat_esdf(flat, 0.02);
-  const PlanResult f = make_planner(method, options)->solve({&flat, &flat_world, &flat_esdf}, test::budget(40));
+  const PlanResult f = solve(flat, method);
   CHECK(f.status == PlanStatus::kInfeasible);
   CHECK(f.stats.nlp_solves == 0);
 }
@@ -137,16 +138,37 @@ TEST_CASE("a box turned through a doorway is carried from an end: every free gra
   // sofa_dev_002 (orientation dev set): the box's long side lies across a doorway narrower than the box;
   // only a grasp at one of its ends carries it through turned. With the 4 freest grasps (all on its long
   // sides) RMP reported it infeasible before any NLP.
-  const Scene scene =
-      load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes" / "orientation" / "dev" / "sofa_dev_002.yaml");
-  const CollisionWorld world(scene);
-  const Esdf esdf(scene, 0.02);
-  PlannerOptions options;
-  options.validate = sim::plan_validator();
-  const PlanResult r = make_planner("rmp", options)->solve({&scene, &world, &esdf}, test::budget(40));
+  const Scene scene = dev_scene("sofa_dev_002");
+  const PlanResult r = solve(scene);
   INFO(r.message);
   REQUIRE(r.solved());
   CHECK(std::any_of(r.stats.attempts.begin(), r.stats.attempts.end(),
                     [](const RefinementAttempt& a) { return a.call == "turning" && a.cause == FailureCause::kNone; }));
   CHECK(scene.goal.contains(final_object(r.plan).position()));
+}
+
+TEST_CASE("a doorway 2 cm wider than the agent between two rows of the seed grid: the shifted grids find it",
+          "[planners][yaw]") {
+  // sofa_dev_003 (orientation dev set): the box passes the 0.44 m doorway only turned and carried from an
+  // end, the 0.40 m agent behind it, so the agent's centre must keep within 1.6 cm of the doorway's centre
+  // line (2 cm slack less the seed clearance); the unshifted 5 cm grid's nearest row is 1.9 cm away, and
+  // RMP reported "infeasible" before the shifted grids.
+  const Scene scene = dev_scene("sofa_dev_003");
+  const PlanResult r = solve(scene);
+  INFO(r.message);
+  REQUIRE(r.solved());
+  CHECK(scene.goal.contains(final_object(r.plan).position()));
+}
+
+TEST_CASE("an agent that turns: no map path is no proof, so an unsolved search ends exhausted, not infeasible",
+          "[planners][yaw]") {
+  // bar_corner_side with its goal walled in: neither the map (the bar at its start yaw) nor the turning
+  // search finds a way, which proves nothing for an agent that turns.
+  Scene scene = test_scene("bar_corner_side");
+  scene.obstacles.emplace_back(BoxShape{{0.5, 0.6, 0.3}}, Pose2{-0.05, 1.5, 0.0});
+  const PlanResult r = solve(scene);
+  INFO(r.message);
+  CHECK_FALSE(r.solved());
+  CHECK(r.status == PlanStatus::kExhausted);
+  CHECK(r.message.find("no proof") != std::string::npos);
 }
