@@ -3,6 +3,8 @@
 add_library(regrasp_bench
   ${CMAKE_CURRENT_LIST_DIR}/maze_gen.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_families.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/family_grids.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/family_slot.cpp
   ${CMAKE_CURRENT_LIST_DIR}/movable_families.cpp
   ${CMAKE_CURRENT_LIST_DIR}/movable_reference.cpp
   ${CMAKE_CURRENT_LIST_DIR}/orientation_families.cpp
