@@ -11,13 +11,6 @@
 
 namespace regrasp::viz {
 
-Pose2 carried_pose(const Phase& ph, double yaw_at_pick, const Waypoint& w) {
-  const double yaw = yaw_at_pick + (ph.path.empty() ? 0.0 : w.yaw - ph.path.front().yaw);
-  const Vec2 g = ph.grasp.value_or(Vec2::Zero());
-  const double c = std::cos(yaw), s = std::sin(yaw);
-  return {w.x - (c * g.x() - s * g.y()), w.y - (s * g.x() + c * g.y()), yaw};
-}
-
 void write_plan_picture(const Scene& scene, const Plan& plan, const std::filesystem::path& path,
                         int width_px) {
   Canvas cv(scene_view(scene), width_px, path);

@@ -4,17 +4,14 @@
 /// paths dashed.
 #include <filesystem>
 
+#include "core/carried_pose.h"
 #include "core/plan.h"
 #include "core/scene.h"
 
 namespace regrasp::viz {
 
-/// The pose of the object a transfer carries, with the agent at waypoint `w` of that transfer `ph`
-/// (Phase::grasp set): yaw (rad, relative to the object's MovableObject::shape) = `yaw_at_pick` + the
-/// agent's turn since the pick (w.yaw - ph.path.front().yaw), centre = agent - R(yaw) Phase::grasp
-/// (the grasp in the object's frame, as nlp::check_phases and the replay read it). An agent without
-/// a yaw joint never turns: centre = agent - grasp, yaw = yaw_at_pick.
-[[nodiscard]] Pose2 carried_pose(const Phase& ph, double yaw_at_pick, const Waypoint& w);
+/// core/carried_pose.h, here for the pictures' callers.
+using ::regrasp::carried_pose;
 
 /// Writes the picture (.png or .svg). Throws InputError if the file cannot be written.
 void write_plan_picture(const Scene& scene, const Plan& plan, const std::filesystem::path& path,

@@ -1,6 +1,7 @@
 add_library(regrasp_planners
   planner.cpp
   planner_util.cpp
+  final_turn.cpp
   search_tree.cpp
   rmp.cpp
   regrasp_walks.cpp

@@ -153,12 +153,14 @@ bool decided_by_turning(const Problem& problem, const NlpOptions& nlp, const Ter
   const Scene& scene = *problem.scene;
   if (!scene.agent.yaw || !goal_yaw_unreachable(scene)) return false;
   SearchTree tree({scene.agent_start, scene.object.start});
-  if (!try_turning(problem, tree, 0, nlp, termination, options, result, t0)) {
-    result.status = termination.reached(result.stats.nlp_solves) ? PlanStatus::kTimeout : PlanStatus::kInfeasible;
+  const bool solved = static_cast<bool>(try_turning(problem, tree, 0, nlp, termination, options, result, t0));
+  if (!solved && !termination.reached(result.stats.nlp_solves)) return false;  // solve_then_turn goes on
+  if (!solved) {
+    result.status = PlanStatus::kTimeout;
     char line[240];
     std::snprintf(line, sizeof line,
                   "the goal's yaw %.4f rad (tolerance %.4f) needs a turn from the start yaw %.4f rad, and the "
-                  "turning search (one grasp, a seed over agent cells and yaw bins) found no plan",
+                  "time limit came during the turning search from the start",
                   scene.goal_yaw->yaw, scene.goal_yaw->tolerance, scene.object.yaw);
     result.message = line;
   }

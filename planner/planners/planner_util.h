@@ -88,8 +88,9 @@ inline constexpr double kSameRestM = 0.01;
 
 /// For an agent with a yaw joint whose goal yaw needs a turn (goal_yaw_unreachable()): the unturned
 /// searches (the 2-D map, solve_lgp, use_grasp) hold the yaw and cannot meet it, so one turning attempt
-/// from the start (try_turning) decides. Returns true and fills `result` (solved; else infeasible, or
-/// timeout if the termination came first, with a line naming the turn); false, untouched, otherwise.
+/// from the start (try_turning) comes first. Returns true and fills `result` if it solved the problem or
+/// the termination came first (timeout, with a line naming the turn); false otherwise, `result`
+/// keeping that attempt's counts for solve_then_turn (final_turn.h), which the planners call next.
 bool decided_by_turning(const Problem& problem, const NlpOptions& nlp, const Termination& termination,
                         const PlannerOptions& options, PlanResult& result, Clock::time_point t0);
 

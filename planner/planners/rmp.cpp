@@ -12,6 +12,7 @@
 #include "core/error.h"
 #include "map/graph_search.h"
 #include "map/regrasp_plans.h"
+#include "planners/final_turn.h"
 #include "planners/planner_util.h"
 #include "planners/planners_impl.h"
 #include "planners/regrasp_walks.h"
@@ -394,6 +395,8 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
   NlpOptions nlp = options_.nlp;
   nlp.seed = options_.seed;
   if (decided_by_turning(problem, nlp, termination, options_, result, t0)) return result;
+  if (scene.agent.yaw && goal_yaw_unreachable(scene))  // no turn from the start: towards the goal, then turn
+    return solve_then_turn(*this, problem, termination, nlp, options_, std::move(result), t0);
   if (decided_before_search(problem, result)) {
     result.stats.total_s = seconds_since(t0);
     return result;

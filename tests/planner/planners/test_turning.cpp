@@ -12,6 +12,7 @@
 #include "collision/esdf.h"
 #include "core/scene.h"
 #include "nlp/turning.h"
+#include "planners/final_turn.h"
 #include "planners/planner.h"
 #include "sim/replay.h"
 
@@ -171,4 +172,31 @@ TEST_CASE("an agent that turns: no map path is no proof, so an unsolved search e
   CHECK_FALSE(r.solved());
   CHECK(r.status == PlanStatus::kExhausted);
   CHECK(r.message.find("no proof") != std::string::npos);
+}
+
+TEST_CASE("a goal yaw out of one turn's reach: RMP plans to the goal's position, then turns into its yaw",
+          "[planners][yaw]") {
+  // staircase_goal_yaw: 12 corners, 9 x 8 m; the one turning pick/place from the start finds no seed within
+  // its A* budget, so RMP reported it infeasible before planners/final_turn.h.
+  const Scene scene = test_scene("staircase_goal_yaw");
+  REQUIRE(scene.goal_yaw);
+  const PlanResult r = solve(scene);
+  INFO(r.message);
+  REQUIRE(r.solved());
+  const auto turning = std::count_if(r.stats.attempts.begin(), r.stats.attempts.end(),
+                                     [](const RefinementAttempt& a) { return a.call == "turning"; });
+  CHECK(turning >= 2);  // the one from the start failed, the last one turned into the goal's yaw
+  CHECK(r.stats.attempts.front().call == "turning");
+  CHECK(r.stats.attempts.front().cause != FailureCause::kNone);
+  // Where the plan leaves the stick (config_after) is where the replay leaves it, at the goal's yaw.
+  Plan plan = r.plan;
+  plan.with_yaw = true;
+  const Config end = detail::config_after(scene, plan, plan.phases.size(), {scene.agent_start, scene.object.start});
+  CHECK(scene.goal.contains(end.p_WO));
+  CHECK(scene.goal_yaw->met_by(scene.object.yaw + end.theta_O));
+  const sim::Verdict v = sim::replay(scene, plan);
+  INFO(sim::describe(v));
+  CHECK(v.validated);
+  CHECK((Vec2(v.final_object_pose.x, v.final_object_pose.y) - end.p_WO).norm() < 0.02);
+  CHECK(angle_between(v.final_object_pose.yaw, scene.object.yaw + end.theta_O) < 0.05);
 }
