@@ -4,6 +4,10 @@ add_library(regrasp_core
   scene_check.cpp
   rai_g.cpp
   rai_scene.cpp
+  rai_frames.cpp
+  rai_agent.cpp
+  rai_bodies.cpp
+  rai_goals.cpp
   urdf.cpp
   mesh.cpp
   plan.cpp
