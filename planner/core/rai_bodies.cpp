@@ -31,6 +31,9 @@ MovableObject RaiScene::movable(int m) const {
   MovableObject out;
   out.name = f.name();
   out.start = X_WM.position();
+  // A frame turned by its Q starts turned (the parts above are already in world axes, as turned() has them).
+  const double yaw = std::remainder(X_WM.yaw, 2.0 * M_PI);
+  out.yaw = std::abs(yaw) < 1e-12 ? 0.0 : yaw;
   const CompoundPart& only = parts.parts.front();
   const bool plain = parts.parts.size() == 1 && only.pose.position().norm() < 1e-12 &&
                      (std::abs(only.pose.yaw) < 1e-12 || std::holds_alternative<CylinderShape>(only.shape));

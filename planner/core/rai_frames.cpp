@@ -75,12 +75,11 @@ void RaiScene::read_attributes(Frame& f) {
   }
   if (f.attr("shape") && f.attr("type")) fail(f, "type", "the frame has both shape and type", "keep shape");
   if (const Item* j = f.attr("joint")) {
-    if (j->value.kind == Value::Kind::kWord && j->value.text == "transXYPhi")
-      fail(f, "joint", "joint:transXYPhi (an agent that turns) is not supported yet",
-           "use joint:transXY (the agent translates only); turning agents are planned for a later version");
-    if (j->value.kind != Value::Kind::kWord || (j->value.text != "rigid" && j->value.text != "transXY"))
+    if (j->value.kind != Value::Kind::kWord ||
+        (j->value.text != "rigid" && j->value.text != "transXY" && j->value.text != "transXYPhi"))
       fail(f, "joint", "found " + rai::describe(j->value) + ", an unsupported joint",
-           "use joint:transXY for the agent (it translates) or joint:rigid for a movable");
+           "use joint:transXY for the agent (it translates), joint:transXYPhi (it translates and turns) or "
+           "joint:rigid for a movable");
     f.joint = j->value.text;
   }
   if (const Item* c = f.attr("contact")) {
@@ -300,7 +299,12 @@ Pose2 RaiScene::planar(const Frame& f) const {
   const Eigen::Quaterniond& q = f.X.q;
   if (std::abs(q.x()) > 1e-6 || std::abs(q.y()) > 1e-6) {
     const std::string key = f.attr("Q") ? "Q" : f.attr("X") ? "X" : "";
-    fail(f, key, "the frame is tilted (its rotation is not about z)", "turn it about z only; the scene is planar");
+    const double lean = std::acos(std::clamp((q * Vec3::UnitZ()).z(), -1.0, 1.0)) * 180.0 / M_PI;
+    fail(f, key,
+         "the frame is tilted: its z axis leans " + fmt(lean) +
+             " deg from the world's (its rotation, composed through its parents, is not about z)",
+         "turn it and its parents about z only, e.g. Q:<t(x y z) d(deg 0 0 1)> or Q:[x y z qw 0 0 qz]; the scene "
+         "is planar");
   }
   return {f.X.p.x(), f.X.p.y(), 2.0 * std::atan2(q.z(), q.w())};
 }

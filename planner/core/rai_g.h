@@ -38,12 +38,24 @@
 ///   the files above write [xlo xhi ylo yhi]); `is_object`, and a `joint:rigid` frame whose parent is
 ///   an `is_place` (its fol/pnp-byTouch.fol: objects rest on places), are movables; a colliding
 ///   `is_place` is the floor as `table` is; `is_place` and `is_pose` frames without contact are goal
-///   places. `joint:transXYPhi` (an agent that turns) is refused as not supported yet.
+///   places.
+/// - `joint:transXYPhi` (sofa.g): the gripper is an agent that turns, a disc URDF with the yaw joint
+///   after x and y (as robots/disc_agent_yaw.urdf: slider_y 0.5 kg, yaw effort 50 N m, velocity 2
+///   rad/s); its `limits` are [xlo ylo philo xhi yhi phihi] in the 23-lgp-benchmarks dialect, [xlo xhi
+///   ylo yhi philo phihi] in the older one (m and rad, relative to the joint's parent). The agent's yaw
+///   in its Q is the URDF's yaw 0 (a disc looks the same at every yaw; the planners start every yaw
+///   joint at 0), so the joint's limits are [philo, phihi] less that start yaw, which they must
+///   contain; without `limits` the joint is continuous. Only a disc turns: an ssBox or box
+///   transXYPhi agent is an error (the planners' turning agent is a disc), as are shapes attached.
+/// - A movable whose frame is turned about z (by its Q or its parents') starts turned
+///   (MovableObject::yaw, as a YAML `start: [x, y, yaw]`); a tilted frame is an error.
 /// - The goal is the frame named `goal`: the rectangle around its shape's footprint. When a `.lgp`
 ///   file of the same name lies beside the `.g`, its `terminal: "(on PLACE OBJ) (poseEq POSE OBJ)
 ///   ..."` gives the goals instead (Scene::goals, the first term's object the target): `on`, OBJ's
 ///   centre in the rectangle around PLACE's footprint; `poseEq`, OBJ's centre within 1 cm (each
-///   axis) of POSE's origin. Another predicate, an unknown frame or movable, or two goals for one
+///   axis) of POSE's origin, and with a transXYPhi agent also OBJ's yaw within 0.05 rad of POSE's
+///   (Scene::goal_yaw; only the first term may then be a poseEq: the target's); with a transXY agent
+///   positions only (it cannot turn what it carries). Another predicate, an unknown frame or movable, or two goals for one
 ///   object are errors naming the `.lgp` line. Nothing else of the `.lgp` is read.
 /// - Every other colliding shape is a static obstacle named by its frame (also one with
 ///   `joint:rigid` but no `object` role, as two walls of SeGMan's wall-easy.g are).

@@ -1,6 +1,7 @@
 // The goals of a rai `.g` world (rai_scene_reader.h): the frame named goal, or the terminal of the
 // `.lgp` file beside it.
 #include <algorithm>
+#include <cmath>
 #include <fstream>
 #include <regex>
 
@@ -13,6 +14,12 @@ namespace {
 /// Half the side of the goal square of a (poseEq POSE OBJ) term (m): rai's poseEq is an equality;
 /// the planners place into a rectangle, and 1 cm is within the NLP's grasp anchor tolerance (2 cm).
 constexpr double kPoseEqTolM = 0.01;
+/// The yaw tolerance of a (poseEq POSE OBJ) goal for an agent that turns (rad): 0.05 rad (2.9 deg).
+/// rai's poseEq equates the whole pose; at 0.05 rad the farthest corner of sofa.g's 0.3 x 0.6 m box
+/// (0.34 m from its centre) is 1.7 cm from where POSE puts it, the order of kPoseEqTolM, and the
+/// turning NLP still has 0.0375 rad to place within (it keeps min(0.02, tol / 4) back). Set by
+/// judgement, not on a benchmark.
+constexpr double kPoseEqYawTolRad = 0.05;
 
 }  // namespace
 
@@ -58,8 +65,18 @@ void RaiScene::read_goals(Scene& s) {
       if (!f.shape) fail(f, "", "the place of " + term + " has no shape", "give it shape:ssBox and a size");
       g.region = detail::bounding_box(footprint(*f.shape, planar(f)));
     } else {
-      const Vec2 c = planar(f).position();
+      const Pose2 pose = planar(f);
+      const Vec2 c = pose.position();
       g.region = {c - Vec2(kPoseEqTolM, kPoseEqTolM), c + Vec2(kPoseEqTolM, kPoseEqTolM)};
+      // rai's poseEq equates the whole pose: an agent that turns must meet POSE's yaw too (a 2-DoF
+      // agent cannot turn what it carries: positions only, as before).
+      if (s.agent.yaw) {
+        if (!s.goals.empty())
+          throw InputError(at(t) + term + ": with an agent that turns (joint:transXYPhi) this term fixes '" +
+                           t.object + "''s yaw too, and only the first term (the target's goal) may ask for a yaw; "
+                           "put this term first in the terminal");
+        s.goal_yaw = GoalYaw{std::remainder(pose.yaw, 2.0 * M_PI), kPoseEqYawTolRad};
+      }
     }
     s.goals.push_back(g);
     goal_frames_.push_back(place);

@@ -30,7 +30,7 @@ struct Frame final {
   const Item* item = nullptr;
   std::map<std::string, const Item*> attrs;
   int parent = -1;
-  std::string joint;  ///< "", "rigid" or "transXY"
+  std::string joint;  ///< "", "rigid", "transXY" or "transXYPhi"
   std::set<std::string> roles;
   bool collides = false;  ///< contact non-zero
   std::optional<Shape> shape;
@@ -42,6 +42,13 @@ struct Frame final {
     const auto it = attrs.find(key);
     return it == attrs.end() ? nullptr : it->second;
   }
+};
+
+/// The yaw joint of a joint:transXYPhi agent: continuous (no `limits`), or revolute within
+/// [lower, upper] (rad, relative to the agent's start yaw, so lower <= 0 <= upper).
+struct YawRange final {
+  bool continuous = true;
+  double lower = 0.0, upper = 0.0;
 };
 
 /// Reads one world: frames, poses, roles, and the scene made of them. Methods throw InputError.
@@ -88,6 +95,15 @@ class RaiScene final {
   void check_nested_joints(int body, const std::string& what) const;
   /// The planar pose of a frame that may only turn about z.
   Pose2 planar(const Frame& f) const;
+
+  /// The agent centre's rectangle in the world (m) and, for joint:transXYPhi, its yaw joint.
+  struct AgentLimits final {
+    Rect centre;
+    std::optional<YawRange> yaw;  ///< none for joint:transXY
+  };
+  /// The gripper frame `f`'s `limits` (rai_g.h; without them `bounds`, and a continuous yaw), its
+  /// joint's parent frame at `base` (m, aligned with the world).
+  AgentLimits agent_limits(const Frame& f, const Rect& bounds, const Vec2& base) const;
 
   Rect floor_bounds();
   void read_terminal();

@@ -135,7 +135,8 @@ TEST_CASE("bad rai .lgp terminals and unsupported agents are clear errors", "[ra
   const std::string ok = "terminal: \"(on pocket a)\"\n";
   test::TempDir d1, d2, d3;
   CHECK_THAT(test::scene_error(pocket(d1, ok, {{"joint: transXY,", "joint: transXYPhi,"}})),
-             Contains("agent.joint: joint:transXYPhi (an agent that turns) is not supported yet"));
+             Contains("agent.limits: found a list of 4 numbers, expected 6 numbers; write limits:[-4 -4 -3.14 4 4 3.14] "
+                      "(xlo ylo philo xhi yhi phihi"));
   CHECK_THAT(test::scene_error(pocket(d2, ok, {{"_shelf (table_base) {", "mover (table_base) { joint: transXY, "
                                                  "shape: ssCylinder, size: [.1 .1 .01], contact: 0, logical: "
                                                  "{ is_gripper } }\n_shelf (table_base) {"}})),

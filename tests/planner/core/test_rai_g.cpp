@@ -211,9 +211,15 @@ TEST_CASE("a .g world without a role or with a bad one says what is missing", "[
       "joint:rigid, contact:1 }\n");
   two.replace(two.find("obj(floor)"), 3, "objX");
   CHECK_THAT(error_of(two), Contains("t.g: obj: no movable is named 'obj' (the target) among 2 movables"));
-  std::string rotating = world("");
+  std::string rotating = world("");  // an agent that turns, without limits: a continuous yaw joint (test_rai_yaw.cpp)
   rotating.replace(rotating.find("transXY"), 7, "transXYPhi");
-  CHECK_THAT(error_of(rotating), Contains("t.g:4: ego.joint: joint:transXYPhi (an agent that turns) is not supported yet"));
+  test::TempDir dir;
+  const Scene turning = load_scene(write_world(dir, rotating));
+  REQUIRE(turning.agent.yaw);
+  CHECK(turning.agent.yaw->continuous);
+  std::string box_agent = rotating;  // but only a disc turns
+  box_agent.replace(box_agent.find("shape:ssCylinder"), 16, "shape:box");
+  CHECK_THAT(error_of(box_agent), Contains("t.g:3: ego.shape: a turning agent (joint:transXYPhi) of shape box"));
   CHECK_THAT(error_of(world("goal (floor){ shape:ssBox, size:[0.2 0.2 .1 .005] }\n")),
              Contains("a second frame of this name (the first is at"));
 }

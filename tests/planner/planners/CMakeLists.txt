@@ -12,3 +12,4 @@ regrasp_add_test(test_shortcut SOURCES test_shortcut.cpp LIBS regrasp::planners 
 regrasp_add_test(test_escape SOURCES test_escape.cpp LIBS regrasp::planners regrasp::sim)
 regrasp_add_test(test_goals SOURCES test_goals.cpp LIBS regrasp::planners regrasp::sim)
 regrasp_add_test(test_turning SOURCES test_turning.cpp LIBS regrasp::planners regrasp::sim)
+regrasp_add_test(test_rai_turning SOURCES test_rai_turning.cpp LIBS regrasp::planners regrasp::sim)
