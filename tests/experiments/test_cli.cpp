@@ -337,12 +337,14 @@ TEST_CASE("plan --no-grid-reasoning switches the blocker search's grid reasoning
 TEST_CASE("a bad .g file exits 2 with one message naming the file, line and key", "[cli][rai]") {
   regrasp::test::TempDir dir;
   const auto g = dir.write("bad.g", "floor { shape:ssBox, size:[2 2 .1 .01], contact:1, logical:{table} }\n"
-                                    "ego (floor) { shape:ssCylinder, size:[.2 .2 .02], joint:transXYPhi }\n");
+                                    "ego (floor) { shape:ssBox, size:[.2 .2 .02 .01], joint:transXYPhi, contact:1,\n"
+                                    "  logical:{gripper} }\n");
   const Run r = run("info '" + g.string() + "'");
   CHECK(r.code == 2);
   CHECK(r.out.empty());
-  CHECK_THAT(r.err, Contains(g.string() + ":2: ego.joint: joint:transXYPhi (an agent that turns) is not supported "
-                                          "yet; use joint:transXY"));
+  CHECK_THAT(r.err, Contains(g.string() + ":2: ego.shape: a turning agent (joint:transXYPhi) of shape ssBox is not "
+                                          "supported"));
+  CHECK_THAT(r.err, Contains("; write shape:ssCylinder, size:[h r c]"));
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
 }
 
