@@ -17,11 +17,11 @@ namespace regrasp::nlp {
 /// the A* estimate of the cost from v to the goal. Ties are broken by the smaller key. Memory grows
 /// with the nodes touched. If `component` is set and the search ends without the goal because no open
 /// node is left (not by the budget or the deadline), it receives every key reached from `start`: no
-/// goal outside it can be reached.
+/// goal outside it can be reached. If `expanded` is set, it receives the nodes expanded.
 template <class Expand, class Heuristic>
 std::vector<long long> astar(long long start, long long goal, Expand&& expand, Heuristic&& heuristic,
                              int max_expansions, std::chrono::steady_clock::time_point deadline,
-                             std::unordered_set<long long>* component = nullptr) {
+                             std::unordered_set<long long>* component = nullptr, int* expanded = nullptr) {
   struct Node {
     double cost = 1e300;
     long long parent = -1;
@@ -54,6 +54,7 @@ std::vector<long long> astar(long long start, long long goal, Expand&& expand, H
       }
     });
   }
+  if (expanded != nullptr) *expanded = expansions;
   if (!found) {
     if (component != nullptr && open.empty()) {
       component->clear();

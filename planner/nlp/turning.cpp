@@ -61,7 +61,7 @@ void append_segment(const Vec2& a, double ya, const Vec2& b, double yb, int move
 std::optional<TurnSeed> turning_seed(const Problem& problem, const Config& from, const Vec2& p_OA, const Rect& region,
                                      const std::optional<std::pair<double, double>>& final_yaw,
                                      const NlpOptions& options, const TurnSeedOptions& seed_options,
-                                     Deadline deadline) {
+                                     Deadline deadline, long long* expanded) {
   const Scene& scene = *problem.scene;
   if (!scene.agent.yaw) return std::nullopt;
   const YawJoint& joint = *scene.agent.yaw;
@@ -114,13 +114,19 @@ std::optional<TurnSeed> turning_seed(const Problem& problem, const Config& from,
   // a later goal outside them is skipped (the same seeds, without a full search per goal turn).
   std::unordered_set<long long> component;
   bool component_known = false;
-  for (int t_goal = 1, tries = 0; std::abs(t_goal) <= seed_options.bins / 2 && tries < 2 * seed_options.bins;
-       t_goal = t_goal > 0 ? -t_goal : 1 - t_goal, ++tries) {
-    if (Clock::now() >= deadline) return std::nullopt;
+  long long used = 0;  // A* expansions of this call
+  // Goal turns +1, -1, +2, ... bins up to half a turn, then none at all (a way that turns and turns
+  // back, as through a doorway). With a final yaw, those within half a bin of its range: the NLP
+  // places the yaw inside it.
+  std::vector<int> goal_turns;
+  for (int t = 1; t <= seed_options.bins / 2; ++t) goal_turns.insert(goal_turns.end(), {t, -t});
+  goal_turns.push_back(0);
+  for (const int t_goal : goal_turns) {
+    if (Clock::now() >= deadline || used >= seed_options.max_total_expansions) return std::nullopt;
     if (t_goal < grid.t_lo || t_goal > grid.t_hi) continue;
     const double turn = t_goal * grid.step;
     if (final_yaw && angle_between(from.theta_O + turn, 0.5 * (final_yaw->first + final_yaw->second)) >
-                         0.5 * (final_yaw->second - final_yaw->first))
+                         0.5 * (final_yaw->second - final_yaw->first) + 0.5 * grid.step)
       continue;
     const Vec2 g = turned(turn, p_OA);
     std::optional<Vec2> q;
@@ -144,8 +150,13 @@ std::optional<TurnSeed> turning_seed(const Problem& problem, const Config& from,
       for (int dt : {-1, 1})
         if (free(ui, uj, ut + dt)) relax(grid.key(ui, uj, ut + dt), turn_cost);
     };
-    const auto keys = nlp::astar(start, goal, expand, heuristic, seed_options.max_expansions, deadline,
-                                 component_known ? nullptr : &component);
+    int n = 0;
+    const int budget = static_cast<int>(std::min<long long>(seed_options.max_expansions,
+                                                            seed_options.max_total_expansions - used));
+    const auto keys = nlp::astar(start, goal, expand, heuristic, budget, deadline,
+                                 component_known ? nullptr : &component, &n);
+    used += n;
+    if (expanded != nullptr) *expanded += n;
     if (keys.empty()) {
       component_known = component_known || !component.empty();
       continue;
@@ -219,6 +230,11 @@ Segment turning_segment(const Problem& problem, const Config& from, const Vec2& 
   moves[longest] += std::max(0, options.steps_per_phase - 1 - total);
   total = std::max(total, options.steps_per_phase - 1);
   spec.steps.push_back(total + 1);
+  if (total + 1 > kMaxTurnTransferSteps) {
+    out.failure = "turning seed of " + std::to_string(total + 1) + " transfer steps, more than one yaw-mode NLP takes (" +
+                  std::to_string(kMaxTurnTransferSteps) + ")";
+    return out;
+  }
   for (size_t i = 0; i < n_seg; ++i)
     append_segment(seed.agent[i], from.psi_A + seed.turn[i], seed.agent[i + 1], from.psi_A + seed.turn[i + 1],
                    moves[i], guess.agent, guess.yaws);
@@ -297,6 +313,7 @@ Segment turning_use_grasp(const Problem& problem, const Config& from, std::optio
     for (const auto& cand : cands) grasps.push_back(cand.second);
   }
   // The unshifted grid first for every grasp (the plans found there are as before), then the shifted ones.
+  long long expanded = 0;
   for (const Vec2& shift : kTurnSeedShifts) {
     TurnSeedOptions seed_options;
     seed_options.shift_cells = shift;
@@ -306,7 +323,18 @@ Segment turning_use_grasp(const Problem& problem, const Config& from, std::optio
         out.failure = "time limit during the turning seeds";
         return out;
       }
-      const auto seed = turning_seed(problem, from, g, place.region, final_yaw, options, seed_options, deadline);
+      if (out.nlp_solves >= kTurnUseGraspNlpSolves) {
+        out.failure = "no turning plan within " + std::to_string(kTurnUseGraspNlpSolves) + " NLP solves (last: " +
+                      out.failure + ")";
+        return out;
+      }
+      if (expanded >= kTurnUseGraspExpansions) {
+        out.failure = "no turning seed within " + std::to_string(kTurnUseGraspExpansions) + " A* expansions";
+        return out;
+      }
+      seed_options.max_total_expansions = std::min(seed_options.max_total_expansions, kTurnUseGraspExpansions - expanded);
+      const auto seed =
+          turning_seed(problem, from, g, place.region, final_yaw, options, seed_options, deadline, &expanded);
       if (!seed) continue;
       Segment seg = turning_segment(problem, from, g, *seed, place.region, final_yaw,
                                     anchored ? anchor_p_OA : std::nullopt, options, deadline);
@@ -322,10 +350,11 @@ Segment turning_use_grasp(const Problem& problem, const Config& from, std::optio
 
 std::optional<std::pair<double, double>> goal_yaw_range(const Scene& scene, const Rect& region) {
   if (!scene.goal_yaw || !scene.goal.contains(region.lo) || !scene.goal.contains(region.hi)) return std::nullopt;
-  // Kept a little inside the tolerance (0.02 rad, at most a quarter of it), as placements keep inside
-  // their region, so that settling in the replay cannot leave it.
+  // Kept a quarter of the tolerance inside it, as placements keep inside their region, so that settling
+  // in the replay cannot leave it: the NLP ends at the range's edge, and with 0.02 rad inside a 0.2 rad
+  // tolerance the replay's final yaw errors on the orientation dev set reached 0.187 rad.
   const double mid = scene.goal_yaw->yaw - scene.object.yaw;
-  const double tol = scene.goal_yaw->tolerance - std::min(0.02, 0.25 * scene.goal_yaw->tolerance);
+  const double tol = 0.75 * scene.goal_yaw->tolerance;
   return std::make_pair(mid - tol, mid + tol);
 }
 

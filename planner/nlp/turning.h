@@ -23,6 +23,10 @@ struct TurnSeedOptions final {
   int bins = 72;               ///< yaw resolution: turns are multiples of 2 pi / bins (rad), >= 4
   double cell_m = 0.05;        ///< agent cell size (m)
   int max_expansions = 300000; ///< A* budget per goal turn (nodes)
+  /// A* budget of one turning_seed() call, all its goal turns together (nodes); turning_use_grasp()
+  /// gives its calls kTurnUseGraspExpansions in all. A budget, not a clock: the same seeds on a busy
+  /// machine.
+  long long max_total_expansions = 600000;
   /// Shift of the cell grid (cells, each in [0, 0.5]): the grid is centred on the agent's bounds and
   /// moved by this; a passage whose slack is below half a cell can fall between two rows of cells.
   Vec2 shift_cells{0.0, 0.0};
@@ -35,12 +39,28 @@ struct TurnSeedOptions final {
 /// 8 neighbour cells or turning in place by one bin (cost: the farthest point's arc), within the yaw
 /// joint's limits from from.psi_A. Goal turns, smallest first (+1, -1, +2, ... bins up to half a
 /// turn): those where a placement in `region` is free and, if `final_yaw` is set (rad, relative to
-/// Scene::object.shape), the object's yaw ends inside it. Empty if none is found by `deadline`.
+/// Scene::object.shape), the object's yaw ends inside it. Empty if none is found within the budgets or
+/// by `deadline`. `expanded`, if set, grows by the nodes the A* searches expanded.
 [[nodiscard]] std::optional<TurnSeed> turning_seed(const Problem& problem, const Config& from, const Vec2& p_OA,
                                                    const Rect& region,
                                                    const std::optional<std::pair<double, double>>& final_yaw,
                                                    const NlpOptions& options, const TurnSeedOptions& seed_options,
-                                                   Deadline deadline);
+                                                   Deadline deadline, long long* expanded = nullptr);
+
+/// A* nodes that one turning_use_grasp() call expands at most over all its grasps and seed grids.
+/// Set on the orientation dev set (yawed mazes of 12 m: 4M (cell, bin) nodes, where one call without
+/// it ran for the whole 60 s); see the README's "Turning what it carries".
+inline constexpr long long kTurnUseGraspExpansions = 3000000;
+
+/// NLP solves that one turning_use_grasp() call runs at most, over all its grasps and seed grids. Set on
+/// the orientation dev set: the calls that found a plan used 1-7 (48 of 58 used 1-2); failed calls with
+/// 14-16 max_iter solves took the whole 60 s.
+inline constexpr int kTurnUseGraspNlpSolves = 10;
+
+/// The longest transfer (waypoint steps) turning_segment() hands to the yaw-mode NLP; a longer seed
+/// fails (kNoPathSeed) before any solve. Set on the orientation dev set: the solved turning transfers
+/// had 80-653 steps; one of 1332 (a 16 m serpentine) ran one Ipopt solve past the 60 s limit.
+inline constexpr int kMaxTurnTransferSteps = 800;
 
 /// The yaw-mode pick/place with grasp p_OA (world axes at the pick) along `seed` (agent centres from
 /// the pick, the first, to the place; turns relative to the pick): the transit seed of use_grasp from
@@ -49,6 +69,7 @@ struct TurnSeedOptions final {
 /// then at min_margin_m, and the densified check of the turning plan. The place ends in `region`,
 /// with the object's yaw (relative to Scene::object.shape) in `final_yaw` if set (on the branch of the
 /// seed's), the grasp within anchor_tol_m of `anchor_p_OA` if set. Segment::end carries the yaws.
+/// A transfer of more than kMaxTurnTransferSteps steps fails before any NLP.
 /// Throws InputError for an agent without a yaw joint or a seed of fewer than 2 points.
 [[nodiscard]] Segment turning_segment(const Problem& problem, const Config& from, const Vec2& p_OA,
                                       const TurnSeed& seed, const Rect& region,
@@ -56,9 +77,8 @@ struct TurnSeedOptions final {
                                       std::optional<Vec2> anchor_p_OA, const NlpOptions& options, Deadline deadline);
 
 /// The range of the object's final yaw relative to Scene::object.shape (rad, lo <= hi) that the goal
-/// asks of a place in `region`: Scene::goal_yaw +- its tolerance (less 0.02 rad, at most a quarter of
-/// it) minus the start yaw, where `region`
-/// lies inside Scene::goal and the goal has a yaw; none otherwise.
+/// asks of a place in `region`: Scene::goal_yaw +- three quarters of its tolerance, minus the start
+/// yaw, where `region` lies inside Scene::goal and the goal has a yaw; none otherwise.
 [[nodiscard]] std::optional<std::pair<double, double>> goal_yaw_range(const Scene& scene, const Rect& region);
 
 /// use_grasp for an agent with a yaw joint (Scene::agent.yaw) that turns the object in its transfer:

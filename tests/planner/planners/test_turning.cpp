@@ -200,3 +200,21 @@ TEST_CASE("a goal yaw out of one turn's reach: RMP plans to the goal's position,
   CHECK((Vec2(v.final_object_pose.x, v.final_object_pose.y) - end.p_WO).norm() < 0.02);
   CHECK(angle_between(v.final_object_pose.yaw, scene.object.yaw + end.theta_O) < 0.05);
 }
+
+TEST_CASE("turn and turn back: a goal at the start yaw behind a corridor only a turned box passes", "[planners][yaw]") {
+  // turn_and_back (the pattern of 23-lgp-benchmarks' sofa.g): the turning seed tried only goal turns of
+  // at least one bin, so a net turn of zero found no seed and RMP ended exhausted.
+  const Scene scene = test_scene("turn_and_back");
+  REQUIRE(scene.goal_yaw);
+  const PlanResult r = solve(scene);
+  INFO(r.message);
+  REQUIRE(r.solved());
+  // It turned by more than 60 degrees on the way and ends at the start yaw within the goal's tolerance.
+  double most = 0.0;
+  for (const Phase& ph : r.plan.phases)
+    for (const Waypoint& w : ph.path) most = std::max(most, std::abs(w.yaw));
+  CHECK(most > M_PI / 3);
+  const Pose2 end = final_object(r.plan);
+  CHECK(scene.goal_yaw->met_by(scene.object.yaw + end.yaw));
+  CHECK(scene.goal.contains(end.position()));
+}
