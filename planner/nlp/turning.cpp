@@ -280,7 +280,7 @@ Segment turning_segment(const Problem& problem, const Config& from, const Vec2& 
 }
 
 Segment turning_use_grasp(const Problem& problem, const Config& from, std::optional<Vec2> anchor_p_OA,
-                          const PlaceTarget& place, const NlpOptions& options, Deadline deadline) {
+                          const PlaceTarget& place, const NlpOptions& options, Deadline deadline, int max_nlp_solves) {
   if (problem.scene == nullptr || problem.world == nullptr)
     throw InputError("nlp: Problem: scene and world must be set; pass the loaded scene and its world");
   const Scene& scene = *problem.scene;
@@ -323,8 +323,8 @@ Segment turning_use_grasp(const Problem& problem, const Config& from, std::optio
         out.failure = "time limit during the turning seeds";
         return out;
       }
-      if (out.nlp_solves >= kTurnUseGraspNlpSolves) {
-        out.failure = "no turning plan within " + std::to_string(kTurnUseGraspNlpSolves) + " NLP solves (last: " +
+      if (out.nlp_solves >= max_nlp_solves) {
+        out.failure = "no turning plan within " + std::to_string(max_nlp_solves) + " NLP solves (last: " +
                       out.failure + ")";
         return out;
       }

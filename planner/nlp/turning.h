@@ -87,7 +87,9 @@ inline constexpr int kMaxTurnTransferSteps = 800;
 /// half a cell (kTurnSeedShifts), so that a passage narrower than the agent plus half a cell is not
 /// missed between two rows of cells. The object's final yaw meets goal_yaw_range(). Segment::end carries the yaws. Throws
 /// InputError for an agent without a yaw joint.
+/// At most `max_nlp_solves` NLP solves in all (a grasp's solves are not cut short).
 [[nodiscard]] Segment turning_use_grasp(const Problem& problem, const Config& from, std::optional<Vec2> anchor_p_OA,
-                                        const PlaceTarget& place, const NlpOptions& options, Deadline deadline);
+                                        const PlaceTarget& place, const NlpOptions& options, Deadline deadline,
+                                        int max_nlp_solves = kTurnUseGraspNlpSolves);
 
 }  // namespace regrasp

@@ -7,6 +7,14 @@
 #include "nlp/turning.h"
 
 namespace regrasp::detail {
+namespace {
+
+/// Configurations of the relaxed plan a turn into the goal's yaw is tried from: its end and before
+/// its last 5 transfers. Orientation dev set: from the end or before the last transfer the turn failed
+/// on yawed-serpentine_dev_006 (the goal in a corridor the L cannot turn in).
+constexpr std::size_t kFinalTurnCuts = 6;
+
+}  // namespace
 
 Config config_after(const Scene& scene, const Plan& plan, std::size_t phases, Config start) {
   Config c = start;
@@ -51,17 +59,19 @@ PlanResult solve_then_turn(Planner& planner, const Problem& problem, const Termi
     result.message = "without the goal's yaw: " + result.message;
     return finish(result);
   }
+  // Not solved until a turn into the goal's yaw is validated: the relaxed plan alone misses it.
   const Plan reached = std::move(result.plan);
   result.plan = {};
+  result.status = PlanStatus::kExhausted;
+  result.stats.regrasps = 0;
   const Config start{scene.agent_start, scene.object.start};
-  // Cut points: the plan's end, then before the transit to its last transfer of the target.
+  // Cut points: the plan's end, then before the transit to each transfer of the target, the last first.
   std::vector<std::size_t> cuts = {reached.phases.size()};
-  for (std::size_t i = reached.phases.size(); i-- > 0;)
+  for (std::size_t i = reached.phases.size(); i-- > 0 && cuts.size() < kFinalTurnCuts;)
     if (reached.phases[i].kind == PhaseKind::kTransfer &&
         (reached.phases[i].object.empty() || reached.phases[i].object == scene.object.name)) {
       const std::size_t cut = i > 0 && reached.phases[i - 1].kind == PhaseKind::kTransit ? i - 1 : i;
       if (cut > 0) cuts.push_back(cut);
-      break;
     }
   double reached_yaw = 0.0;
   for (const std::size_t cut : cuts) {
@@ -93,7 +103,7 @@ PlanResult solve_then_turn(Planner& planner, const Problem& problem, const Termi
     char line[300];
     std::snprintf(line, sizeof line,
                   "the search without the goal's yaw reached the goal at yaw %.4f rad; no turning pick/place "
-                  "from there or from before its last transfer met the goal's yaw %.4f rad (tolerance %.4f)",
+                  "from there or from before its last transfers met the goal's yaw %.4f rad (tolerance %.4f)",
                   reached_yaw, scene.goal_yaw->yaw, scene.goal_yaw->tolerance);
     result.message = line;
   }

@@ -15,8 +15,8 @@ namespace regrasp::detail {
 
 /// `planner` on the scene without its goal yaw (so it plans towards the goal's position as for any
 /// scene, turning only where its own search does), then turning_use_grasp into goal_target() meeting
-/// the goal's yaw: from the plan's end, else from before its last transfer (that transfer re-solved
-/// turning). The plan to there plus the turn is complete()d, so PlannerOptions::validate judges it
+/// the goal's yaw: from the plan's end, else from before each of its last transfers (re-solved
+/// turning), the last first. The plan to there plus the turn is complete()d, so PlannerOptions::validate judges it
 /// on the real scene. `before` holds the counts of the failed turn from the start; they are kept.
 /// Unsolved: the relaxed search's status and reason, or exhausted naming the yaw reached (never
 /// infeasible: none of this proves that no turn exists). Every turning call is counted and traced

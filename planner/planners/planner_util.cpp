@@ -137,12 +137,12 @@ Completion try_lgp(const Problem& problem, SearchTree& tree, int node, const Lgp
 
 Completion try_turning(const Problem& problem, SearchTree& tree, int node, const NlpOptions& nlp,
                        const Termination& termination, const PlannerOptions& options, PlanResult& result,
-                       Clock::time_point t0) {
+                       Clock::time_point t0, int max_nlp_solves) {
   if (!problem.scene->agent.yaw || tree[node].turning_tried || termination.reached(result.stats.nlp_solves)) return {};
   tree[node].turning_tried = true;
   const auto t_call = Clock::now();
   const Segment seg = turning_use_grasp(problem, tree[node].config, std::nullopt, {goal_target(*problem.scene)}, nlp,
-                                        termination.deadline);
+                                        termination.deadline, max_nlp_solves);
   count_goal_call("turning", problem, tree, node, seg, t_call, options, result, t0);
   if (!seg.success) return {};
   return add_and_check_goal(problem, tree, node, seg, -1, options, result, t0);
@@ -153,7 +153,8 @@ bool decided_by_turning(const Problem& problem, const NlpOptions& nlp, const Ter
   const Scene& scene = *problem.scene;
   if (!scene.agent.yaw || !goal_yaw_unreachable(scene)) return false;
   SearchTree tree({scene.agent_start, scene.object.start});
-  const bool solved = static_cast<bool>(try_turning(problem, tree, 0, nlp, termination, options, result, t0));
+  const bool solved =
+      static_cast<bool>(try_turning(problem, tree, 0, nlp, termination, options, result, t0, kStartTurnNlpSolves));
   if (!solved && !termination.reached(result.stats.nlp_solves)) return false;  // solve_then_turn goes on
   if (!solved) {
     result.status = PlanStatus::kTimeout;

@@ -7,6 +7,7 @@
 #include "core/geometry.h"
 #include "map/regrasp_map.h"
 #include "nlp/lgp.h"
+#include "nlp/turning.h"
 #include "planners/planner.h"
 #include "planners/search_tree.h"
 
@@ -65,9 +66,16 @@ Completion try_lgp(const Problem& problem, SearchTree& tree, int node, const Lgp
 /// unturned search holds the yaw at 0 (the 2-D map, solve_lgp), so RMP calls it where that search
 /// ended without a plan and RND / RNDh at every configuration they expand: a counted, traced attempt
 /// ("turning" in PlanStats::attempts; `regrasp plan` prints their count).
+/// `max_nlp_solves`: turning_use_grasp's budget.
 Completion try_turning(const Problem& problem, SearchTree& tree, int node, const NlpOptions& nlp,
                        const Termination& termination, const PlannerOptions& options, PlanResult& result,
-                       Clock::time_point t0);
+                       Clock::time_point t0, int max_nlp_solves = kTurnUseGraspNlpSolves);
+
+/// NLP solves of the one turning attempt from the start for a goal yaw that needs a turn
+/// (decided_by_turning), fewer than kTurnUseGraspNlpSolves because solve_then_turn follows: on the
+/// orientation dev set the start turns that found a plan used 1-5, and failed ones of 10 solves took
+/// 32-59 of the 60 s.
+inline constexpr int kStartTurnNlpSolves = 6;
 
 /// Adds the configuration reached by `segment` from tree node `parent`, labelled `tag`
 /// (TreeNode::tag); if its object rests in the goal, complete()s the plan to it.

@@ -218,3 +218,18 @@ TEST_CASE("turn and turn back: a goal at the start yaw behind a corridor only a 
   CHECK(scene.goal_yaw->met_by(scene.object.yaw + end.yaw));
   CHECK(scene.goal.contains(end.position()));
 }
+
+TEST_CASE("a goal yaw no turn can meet: exhausted with an empty plan, never the unturned plan's success",
+          "[planners][yaw]") {
+  // corridor_goal_yaw: the bar reaches the goal unturned, and no turn fits in the 0.4 m corridor.
+  // solve_then_turn returned the unturned search's "solved" with no phases before.
+  const Scene scene = test_scene("corridor_goal_yaw");
+  for (const std::string method : {"rmp", "rnd"}) {
+    INFO(method);
+    const PlanResult r = solve(scene, method);
+    INFO(r.message);
+    CHECK_FALSE(r.solved());
+    CHECK(r.status != PlanStatus::kInfeasible);
+    CHECK(r.plan.phases.empty());
+  }
+}
