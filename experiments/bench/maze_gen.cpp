@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "bench/manifest_lines.h"
 #include "bench/rng.h"
 #include "collision/collision_world.h"
 #include "collision/esdf.h"
@@ -320,20 +321,13 @@ std::vector<ManifestEntry> generate_maze_sets(const std::filesystem::path& out, 
 }
 
 std::vector<ManifestEntry> read_manifest(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": cannot open; run `regrasp mazes --out DIR` to create it");
   std::vector<ManifestEntry> out;
-  int line_no = 0;
-  for (std::string line; std::getline(in, line);) {
-    ++line_no;
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ls(line);
+  for_each_manifest_line(file, "run `regrasp mazes --out DIR` to create it", [&](std::istringstream& ls, const std::string& where) {
     ManifestEntry e;
     if (!(ls >> e.name >> e.set >> e.min_regrasps >> e.seed))
-      throw InputError(file.string() + ": line " + std::to_string(line_no) +
-                       ": expected `name set min_regrasps seed`; regenerate with `regrasp mazes`");
+      throw InputError(where + ": expected `name set min_regrasps seed`; regenerate with `regrasp mazes`");
     out.push_back(e);
-  }
+  });
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "bench/manifest_lines.h"
 #include "bench/movable_reference.h"
 #include "bench/rng.h"
 #include "core/error.h"
@@ -513,24 +514,18 @@ std::vector<MovableEntry> generate_movable_set(const fs::path& out, const std::v
 }
 
 std::vector<MovableEntry> read_movable_manifest(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": cannot read the movables MANIFEST; generate it with `regrasp scenes`");
   std::vector<MovableEntry> out;
-  int n = 0;
-  for (std::string line; std::getline(in, line);) {
-    ++n;
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ls(line);
+  for_each_manifest_line(file, "generate it with `regrasp scenes`", [&](std::istringstream& ls, const std::string& where) {
     MovableEntry e;
     std::string label;
     if (!(ls >> e.name >> e.family >> label >> e.movables >> e.seed >> e.label_by) ||
         (label != "feasible" && label != "infeasible"))
-      throw InputError(file.string() + ":" + std::to_string(n) + ": expected `" + std::string(kMovableManifestColumns + 2) +
+      throw InputError(where + ": expected `" + std::string(kMovableManifestColumns + 2) +
                        "` with label feasible or infeasible");
     e.feasible = label == "feasible";
     std::getline(ls >> std::ws, e.params);
     out.push_back(std::move(e));
-  }
+  });
   return out;
 }
 

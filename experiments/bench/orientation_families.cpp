@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "bench/manifest_lines.h"
 #include "bench/orientation_reference.h"
 #include "bench/rng.h"
 #include "bench/yawed_families.h"
@@ -468,26 +469,19 @@ std::vector<OrientationEntry> generate_orientation_set(const fs::path& out, cons
 }
 
 std::vector<OrientationEntry> read_orientation_manifest(const fs::path& file) {
-  std::ifstream in(file);
-  if (!in) throw InputError(file.string() + ": cannot read the orientation MANIFEST; generate it with `regrasp scenes`");
   std::vector<OrientationEntry> out;
-  int n = 0;
-  for (std::string line; std::getline(in, line);) {
-    ++n;
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream ls(line);
+  for_each_manifest_line(file, "generate it with `regrasp scenes`", [&](std::istringstream& ls, const std::string& where) {
     OrientationEntry e;
     std::string label, turn;
     if (!(ls >> e.name >> e.family >> label >> turn >> e.seed >> e.label_by) ||
         (label != "feasible" && label != "infeasible") || (turn != "yes" && turn != "no"))
-      throw InputError(file.string() + ":" + std::to_string(n) + ": expected `" +
-                       std::string(kOrientationManifestColumns + 2) +
+      throw InputError(where + ": expected `" + std::string(kOrientationManifestColumns + 2) +
                        "` with label feasible or infeasible and needs_turn yes or no");
     e.feasible = label == "feasible";
     e.needs_turn = turn == "yes";
     std::getline(ls >> std::ws, e.params);
     out.push_back(std::move(e));
-  }
+  });
   return out;
 }
 
