@@ -12,17 +12,12 @@
 
 #include "collision/parallel.h"
 #include "core/error.h"
+#include "core/clock.h"
 #include "map/graph_search.h"
 #include "map/hash.h"
 
 namespace regrasp {
 namespace {
-
-using Clock = std::chrono::steady_clock;
-
-double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
 
 /// The grid's cells, rows handed out to `threads` workers: cell(i, j, w) for each cell of each row
 /// until `deadline`, which is checked before every cell (a cell's checks take microseconds to

@@ -8,15 +8,12 @@
 #include <string>
 #include <thread>
 
+#include "core/clock.h"
 #include "core/error.h"
 #include "map/grasp_cache.h"
 
 namespace regrasp {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 MapLevel level_of(const RegraspMap& map, double voxel, int regrasps) {
   MapLevel level;

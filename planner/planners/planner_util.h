@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <string>
 
+#include "core/clock.h"
 #include "core/geometry.h"
 #include "map/regrasp_map.h"
 #include "nlp/lgp.h"
@@ -13,11 +14,8 @@
 
 namespace regrasp::detail {
 
-using Clock = std::chrono::steady_clock;
-
-[[nodiscard]] inline double seconds_since(Clock::time_point t0) {
-  return std::chrono::duration<double>(Clock::now() - t0).count();
-}
+using regrasp::Clock;
+using regrasp::seconds_since;
 
 /// The goal region handed to the optimizer: the goal shrunk by 1 cm (at most to a quarter of its
 /// size) so that the physics replay's small tracking errors still leave the object inside.

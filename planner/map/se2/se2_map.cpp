@@ -17,13 +17,12 @@
 #include "map/regrasp_plans.h"
 #include "map/se2/turn_sweep.h"
 
+#include "core/clock.h"
+
 namespace regrasp {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
 
 Vec2 rotate(const Vec2& u, double yaw) {
   const double c = std::cos(yaw), s = std::sin(yaw);
