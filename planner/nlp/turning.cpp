@@ -8,6 +8,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "core/clock.h"
 #include "core/error.h"
 #include "nlp/astar.h"
 #include "nlp/grid_path.h"
@@ -16,8 +17,6 @@
 
 namespace regrasp {
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 /// Seed grid shifts of turning_use_grasp() (cells): unshifted, then by half a cell diagonally, along x,
 /// along y. A 5 cm grid has a row of cells within 1.25 cm of any line in one of the four (within
@@ -332,7 +331,7 @@ Segment turning_use_grasp(const Problem& problem, const Config& from, std::optio
         out.failure = "no turning seed within " + std::to_string(kTurnUseGraspExpansions) + " A* expansions";
         return out;
       }
-      seed_options.max_total_expansions = std::min(seed_options.max_total_expansions, kTurnUseGraspExpansions - expanded);
+      seed_options.max_total_expansions = std::min(TurnSeedOptions{}.max_total_expansions, kTurnUseGraspExpansions - expanded);
       const auto seed =
           turning_seed(problem, from, g, place.region, final_yaw, options, seed_options, deadline, &expanded);
       if (!seed) continue;

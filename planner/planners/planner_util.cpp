@@ -191,10 +191,16 @@ bool decided_before_search(const Problem& problem, PlanResult& result) {
   return true;
 }
 
-void finish_unsolved(const Termination& termination, bool exhausted, bool no_map_path, PlanResult& result) {
+void finish_unsolved(const Termination& termination, bool exhausted, bool no_map_path, PlanResult& result,
+                     bool turning_agent) {
   if (!exhausted && termination.reached(result.stats.nlp_solves)) {
     result.status = PlanStatus::kTimeout;
     result.message = "time limit (or NLP budget) reached before a solution was found";
+  } else if (no_map_path && turning_agent) {
+    result.status = PlanStatus::kExhausted;
+    result.message = "the regrasp map (the object at its start yaw) has no start-to-goal path, and neither "
+                     "solve_lgp nor the turning search (one grasp per transfer) found a plan; for an agent "
+                     "that turns this is no proof of infeasibility";
   } else if (no_map_path) {
     result.status = PlanStatus::kInfeasible;
     result.message = "the regrasp map has no start-to-goal path at its finest voxel, and no configuration "

@@ -105,7 +105,10 @@ bool decided_by_turning(const Problem& problem, const NlpOptions& nlp, const Ter
 bool decided_before_search(const Problem& problem, PlanResult& result);
 
 /// Status and message for a search that stopped without a solution: timeout unless `exhausted`;
-/// then infeasible if `no_map_path` (the regrasp map found no start-to-goal path), else exhausted.
-void finish_unsolved(const Termination& termination, bool exhausted, bool no_map_path, PlanResult& result);
+/// then infeasible if `no_map_path` (the regrasp map found no start-to-goal path), else exhausted. For
+/// an agent that turns (`turning_agent`) no map path proves nothing (the map holds the object at its
+/// start yaw): exhausted, saying so.
+void finish_unsolved(const Termination& termination, bool exhausted, bool no_map_path, PlanResult& result,
+                     bool turning_agent = false);
 
 }  // namespace regrasp::detail

@@ -425,12 +425,7 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
   // An agent with a yaw joint: the unturned search found nothing, so turn what it carries.
   if (!result.solved() && scene.agent.yaw) (void)try_turning(problem, tree, 0, nlp, termination, options_, result, t0);
   if (!result.solved()) {
-    // The map holds the object at its start yaw: for an agent that turns it, no map path proves nothing.
-    finish_unsolved(termination, exhausted, !plans->found() && !scene.agent.yaw, result);
-    if (scene.agent.yaw && !plans->found() && result.status == PlanStatus::kExhausted)
-      result.message = "the regrasp map (the object at its start yaw) has no start-to-goal path, and neither "
-                       "solve_lgp nor the turning search (one grasp per transfer) found a plan; for an agent "
-                       "that turns this is no proof of infeasibility";
+    finish_unsolved(termination, exhausted, !plans->found(), result, scene.agent.yaw.has_value());
   } else if (additions.shortcut) {
     const auto budget = std::chrono::duration_cast<Clock::duration>(
         std::chrono::duration<double>(std::max({kMinShortcutS, seconds_since(t0),
