@@ -20,21 +20,16 @@ using namespace regrasp;
 
 namespace {
 
-Scene test_scene(const std::string& name) {
-  return load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes" / "test" / (name + ".yaml"));
-}
+Scene test_scene(const std::string& name) { return load_scene(test::scene_path("test/" + name)); }
 
-Scene dev_scene(const std::string& name) {
-  return load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes" / "orientation" / "dev" / (name + ".yaml"));
-}
+Scene dev_scene(const std::string& name) { return load_scene(test::scene_path("orientation/dev/" + name)); }
 
 /// `method` on `scene` with the physics replay as its validator, within 40 NLP solves.
 PlanResult solve(const Scene& scene, const std::string& method = "rmp") {
-  const CollisionWorld world(scene);
-  const Esdf esdf(scene, 0.02);
+  const test::Fixture f(scene);
   PlannerOptions options;
   options.validate = sim::plan_validator();
-  return make_planner(method, options)->solve({&scene, &world, &esdf}, test::budget(40));
+  return make_planner(method, options)->solve(f.problem(), test::budget(40));
 }
 
 /// The object's yaw (relative to its start shape) and centre after the last transfer of `plan`.
