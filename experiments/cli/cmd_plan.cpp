@@ -74,16 +74,23 @@ void print_report(const PlanArgs& a, const Scene& scene, const PlanFile& file, c
   if (file.failures.empty()) std::cout << " none";
   for (const auto& [cause, n] : file.failures) std::cout << " " << cause << " " << n;
   std::cout << "\n";
-  // The turning fallback of a yaw agent (planner_util.h try_turning): its calls and how they ended,
-  // apart from the unturned search's (their failures are among the counts above).
-  int turning = 0, turned = 0;
+  // The turning fallbacks of a yaw agent (planner_util.h try_turning, se2_refine.h try_se2_path):
+  // their calls and how they ended, apart from the unturned search's (their failures are among the
+  // counts above).
+  int turning = 0, turned = 0, pairs = 0, pairs_solved = 0;
   for (const RefinementAttempt& t : result.stats.attempts)
     if (t.call == "turning") {
       ++turning;
       turned += t.cause == FailureCause::kNone;
+    } else if (t.call == "se2_pair") {
+      ++pairs;
+      pairs_solved += t.cause == FailureCause::kNone;
     }
   if (turning > 0)
     std::cout << "turning attempts: " << turning << " (" << turned << " reached the goal, " << turning - turned
+              << " failed)\n";
+  if (pairs > 0)
+    std::cout << "SE(2) map pick/places: " << pairs << " (" << pairs_solved << " solved, " << pairs - pairs_solved
               << " failed)\n";
   std::cout << "time_s: " << file.time_s << "  (map " << file.map_time_s << ", refine " << file.refine_time_s << ")\n";
   if (verdict) {

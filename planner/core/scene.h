@@ -42,7 +42,9 @@ struct AgentModel final {
   /// The yaw joint, none for a 2-DoF agent. A disc with one plans as the 2-DoF disc, its yaw held at
   /// 0; where that finds no plan (or the goal's yaw needs a turn), the planners try turning
   /// pick/places (nlp/turning.h, traced "turning": RMP from the start, RND and RNDh from every
-  /// configuration they expand); the SE(2) map (map/se2_map.h) is not yet used by the planner. PLAN.json waypoints then carry the yaw ([t, x, y, yaw]).
+  /// configuration they expand); where RMP's turn from the start fails too, the SE(2) map
+  /// (map/se2/se2_map.h) drives its refinement (planners/se2_refine.h, traced "se2_map" / "se2_pair").
+  /// PLAN.json waypoints then carry the yaw ([t, x, y, yaw]).
   std::optional<YawJoint> yaw;
 };
 

@@ -148,10 +148,13 @@ void set_phi(const RegraspMap& map, MapState& state, int node, double phi, const
   find_paths(map, state);
 }
 
+double updated_phi(double phi, bool succeeded, const UpdateRule& rule) {
+  return succeeded ? phi + rule.success_gain * (1.0 - phi) : phi * rule.failure_factor;
+}
+
 void update(const RegraspMap& map, MapState& state, int node, bool succeeded, const UpdateRule& rule) {
   check_node(map, node, "update");
-  const double p = state.phi[node];
-  set_phi(map, state, node, succeeded ? p + rule.success_gain * (1.0 - p) : p * rule.failure_factor, rule);
+  set_phi(map, state, node, updated_phi(state.phi[node], succeeded, rule), rule);
 }
 
 void block_edges(const RegraspMap& map, MapState& state, const std::vector<std::pair<int, int>>& pairs) {

@@ -66,6 +66,9 @@ void build_csr(int nodes, const std::vector<Edge>& edge_list, std::vector<int>& 
 /// Ties pop by node id, so the result is deterministic. find_paths() is this on a map's graph.
 void dijkstra(const CsrGraph& graph, std::span<const double> weight, std::span<const int> sources,
               std::vector<double>& distance, std::vector<int>& next);
+/// The phi after one attempted refinement under `rule` (raised on success, lowered on failure;
+/// not yet clamped): what update() sets. The SE(2) map's refinement (map/se2/se2_state.h) uses it too.
+[[nodiscard]] double updated_phi(double phi, bool succeeded, const UpdateRule& rule = {});
 /// Adjusts the phi of `node` (raise on success, lower on failure), recomputes the weights of its
 /// edges and reruns find_paths().
 void update(const RegraspMap& map, MapState& state, int node, bool succeeded, const UpdateRule& rule = {});

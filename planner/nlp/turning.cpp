@@ -55,7 +55,23 @@ void append_segment(const Vec2& a, double ya, const Vec2& b, double yb, int move
   }
 }
 
+/// Moves per segment of the seed's transfer: at most 0.7 of the step rule `step` (m) and of the
+/// largest turn per step `yaw_step` (rad) each.
+std::vector<int> transfer_moves(const TurnSeed& seed, double step, double yaw_step) {
+  std::vector<int> moves;
+  for (size_t i = 0; i + 1 < seed.agent.size(); ++i) {
+    const double dp = (seed.agent[i + 1] - seed.agent[i]).norm(), dt = std::abs(seed.turn[i + 1] - seed.turn[i]);
+    moves.push_back(static_cast<int>(std::ceil(std::max(dp / (0.7 * step), dt / (0.7 * yaw_step)))));
+  }
+  return moves;
+}
+
 }  // namespace
+
+std::vector<int> turning_transfer_moves(const Problem& problem, const TurnSeed& seed, const NlpOptions& options) {
+  const double step = max_step(problem, options);
+  return transfer_moves(seed, step, nlp::max_yaw_step(problem, step));
+}
 
 std::optional<TurnSeed> turning_seed(const Problem& problem, const Config& from, const Vec2& p_OA, const Rect& region,
                                      const std::optional<std::pair<double, double>>& final_yaw,
@@ -214,15 +230,13 @@ Segment turning_segment(const Problem& problem, const Config& from, const Vec2& 
   // The transfer: each segment of the seed in moves of at most 0.7 max_step and 0.7 max_yaw_step (at
   // least steps_per_phase - 1 moves in all: the extra ones at the longest segment), then the hold.
   const size_t n_seg = seed.agent.size() - 1;
-  std::vector<int> moves(n_seg);
+  std::vector<int> moves = transfer_moves(seed, spec.max_step, yaw_step);
   int total = 0;
   size_t longest = 0;
   auto size_of = [&](size_t i) {
     return (seed.agent[i + 1] - seed.agent[i]).norm() + std::abs(seed.turn[i + 1] - seed.turn[i]);
   };
   for (size_t i = 0; i < n_seg; ++i) {
-    const double dp = (seed.agent[i + 1] - seed.agent[i]).norm(), dt = std::abs(seed.turn[i + 1] - seed.turn[i]);
-    moves[i] = static_cast<int>(std::ceil(std::max(dp / (0.7 * spec.max_step), dt / (0.7 * yaw_step))));
     if (size_of(i) > size_of(longest)) longest = i;
     total += moves[i];
   }

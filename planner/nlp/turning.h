@@ -1,8 +1,9 @@
 #pragma once
 /// \file Turning what it carries (issue 30, item 3): for an agent with a yaw joint, a pick/place whose
 /// transfer turns the object where no unturned seed exists, solved by the trajectory NLP's yaw mode.
-/// The seed is small on purpose: one grasp, an A* over (agent cell, yaw bin); the SE(2) regrasp map
-/// (map/se2_map.h) is to replace it as the seed source.
+/// The seed here is small on purpose: one grasp, an A* over (agent cell, yaw bin). Where it finds no
+/// plan, RMP follows the SE(2) regrasp map (map/se2/se2_map.h) instead: planners/se2_refine.h seeds
+/// turning_segment() with the map's object poses, pair by pair.
 #include <optional>
 #include <vector>
 
@@ -61,6 +62,13 @@ inline constexpr int kTurnUseGraspNlpSolves = 10;
 /// fails (kNoPathSeed) before any solve. Set on the orientation dev set: the solved turning transfers
 /// had 80-653 steps; one of 1332 (a 16 m serpentine) ran one Ipopt solve past the 60 s limit.
 inline constexpr int kMaxTurnTransferSteps = 800;
+
+/// The moves turning_segment() gives each segment of `seed` (at most 0.7 of the step rule and of the
+/// largest turn per step each): its transfer has max(their sum, NlpOptions::steps_per_phase - 1) + 1
+/// steps, which it compares with kMaxTurnTransferSteps; so a caller can split a long seed before the
+/// call. One entry per pair of consecutive seed points.
+[[nodiscard]] std::vector<int> turning_transfer_moves(const Problem& problem, const TurnSeed& seed,
+                                                      const NlpOptions& options);
 
 /// The yaw-mode pick/place with grasp p_OA (world axes at the pick) along `seed` (agent centres from
 /// the pick, the first, to the place; turns relative to the pick): the transit seed of use_grasp from

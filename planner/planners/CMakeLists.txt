@@ -13,7 +13,8 @@ add_library(regrasp_planners
   escape.cpp
   shortcut.cpp
   goals.cpp
+  se2_refine.cpp
 )
 add_library(regrasp::planners ALIAS regrasp_planners)
 target_include_directories(regrasp_planners PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/planner>)
-target_link_libraries(regrasp_planners PUBLIC regrasp::map regrasp::nlp PRIVATE $<BUILD_INTERFACE:regrasp::warnings>)
+target_link_libraries(regrasp_planners PUBLIC regrasp::map regrasp::se2map regrasp::nlp PRIVATE $<BUILD_INTERFACE:regrasp::warnings>)

@@ -47,7 +47,7 @@ struct Termination final {
 /// One refinement call of a search, as `regrasp plan -v` traces it, for viewers (`regrasp view`): a
 /// use_grasp or solve_lgp call, or a completed plan the validation rejected (call "validate").
 struct RefinementAttempt final {
-  std::string call;              ///< use_grasp | solve_lgp | validate
+  std::string call;              ///< use_grasp | solve_lgp | validate | turning | se2_pair (se2_refine.h)
   std::string object;            ///< the movable moved (Scene::object.name of the problem solved)
   int node = -1;                 ///< search tree node the call started from
   Vec2 from{0.0, 0.0};           ///< object centre where the call started (m)

@@ -199,8 +199,8 @@ void finish_unsolved(const Termination& termination, bool exhausted, bool no_map
   } else if (no_map_path && turning_agent) {
     result.status = PlanStatus::kExhausted;
     result.message = "the regrasp map (the object at its start yaw) has no start-to-goal path, and neither "
-                     "solve_lgp nor the turning search (one grasp per transfer) found a plan; for an agent "
-                     "that turns this is no proof of infeasibility";
+                     "solve_lgp, the turning search (one grasp per transfer) nor the SE(2) map's refinement "
+                     "found a plan; for an agent that turns this is no proof of infeasibility";
   } else if (no_map_path) {
     result.status = PlanStatus::kInfeasible;
     result.message = "the regrasp map has no start-to-goal path at its finest voxel, and no configuration "

@@ -16,6 +16,7 @@
 #include "planners/planner_util.h"
 #include "planners/planners_impl.h"
 #include "planners/regrasp_walks.h"
+#include "planners/se2_refine.h"
 #include "planners/shortcut.h"
 
 namespace regrasp::detail {
@@ -422,8 +423,10 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
   if (!plans) return result;
 
   const bool exhausted = Refinement(variant_, options_, problem, termination, nlp, lgp, *plans, tree, result, t0).run();
-  // An agent with a yaw joint: the unturned search found nothing, so turn what it carries.
-  if (!result.solved() && scene.agent.yaw) (void)try_turning(problem, tree, 0, nlp, termination, options_, result, t0);
+  // An agent with a yaw joint: the unturned search found nothing, so turn what it carries: the one
+  // grasp turn from the start, then Algorithm 3 over the SE(2) map (se2_refine.h).
+  if (!result.solved() && scene.agent.yaw && !try_turning(problem, tree, 0, nlp, termination, options_, result, t0))
+    (void)try_se2_path(problem, tree, 0, nlp, termination, options_, result, t0);
   if (!result.solved()) {
     finish_unsolved(termination, exhausted, !plans->found(), result, scene.agent.yaw.has_value());
   } else if (additions.shortcut) {

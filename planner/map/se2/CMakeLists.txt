@@ -3,6 +3,7 @@ add_library(regrasp_se2map
   turn_sweep.cpp
   se2_map.cpp
   se2_steps.cpp
+  se2_state.cpp
 )
 add_library(regrasp::se2map ALIAS regrasp_se2map)
 target_include_directories(regrasp_se2map PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/planner>)

@@ -173,5 +173,9 @@ struct Se2Map final {
 /// of graph_search.h), per turn link a turn step, per regrasp edge a regrasp step; the last transport
 /// ends inside Scene::goal where its area reaches it.
 [[nodiscard]] std::vector<Se2Step> se2_steps(const Se2Map& map, const Scene& scene);
+/// The same for any node path of `map` (e.g. a refinement's, from se2_state.h), the object resting
+/// at `at` (x, y in m, yaw in rad, world frame) where it starts.
+[[nodiscard]] std::vector<Se2Step> se2_steps(const Se2Map& map, const Scene& scene, const std::vector<int>& path,
+                                             Pose2 at);
 
 }  // namespace regrasp

@@ -3,3 +3,7 @@
 regrasp_add_test(test_se2map
   SOURCES test_se2_map.cpp
   LIBS regrasp::se2map regrasp::core)
+# The SE(2) map's search state: Algorithm 3's update and refuted edges.
+regrasp_add_test(test_se2state
+  SOURCES test_se2_state.cpp
+  LIBS regrasp::se2map regrasp::core)
