@@ -322,8 +322,9 @@ fs::path write_problem(const FamilyProblem& p, const std::string& name, const fs
 SeedRange seed_range(const std::string& set) {
   if (set == "dev") return {1, 999999};
   if (set == "test") return {1000001, 1999999};
-  throw InputError("--set: unknown set `" + set + "`; use dev (seeds 1-999999, to tune on) or test (seeds "
-                   "1000001-1999999, to report)");
+  if (set == "test2") return {2000001, 2999999};
+  throw InputError("--set: unknown set `" + set + "`; use dev (seeds 1-999999, to tune on), test (seeds "
+                   "1000001-1999999) or test2 (seeds 2000001-2999999, the fresh range to report once test is spent)");
 }
 
 std::vector<FamilyEntry> generate_family_set(const fs::path& out, const FamilySetOptions& options,

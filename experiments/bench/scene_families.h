@@ -110,13 +110,14 @@ inline constexpr double kAgentJointLimit = 500.0;
 std::filesystem::path write_problem(const FamilyProblem& problem, const std::string& name,
                                     const std::filesystem::path& out, const std::string& comment);
 
-/// The two seed ranges: dev draws candidates from seeds 1, 2, ..., 999999; test from 1000001, ...
-/// 1999999. A family's problem of seed s is make_problem(options, s) in both.
+/// The seed ranges: dev draws candidates from seeds 1, 2, ..., 999999; test from 1000001, ...
+/// 1999999; test2 from 2000001, ..., 2999999, the fresh range drawn once a test set has been run (and
+/// so become development data). A family's problem of seed s is make_problem(options, s) in all.
 struct SeedRange final {
   std::uint64_t first = 1;
   std::uint64_t last = 999999;
 };
-/// "dev" or "test"; InputError naming --set otherwise.
+/// "dev", "test" or "test2"; InputError naming --set otherwise.
 [[nodiscard]] SeedRange seed_range(const std::string& set);
 
 /// The column line of a generality MANIFEST (read_manifest() reads it: set = family, params ignored).

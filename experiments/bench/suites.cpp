@@ -191,19 +191,19 @@ std::vector<RunSpec> make_runs(const SuiteRequest& q) {
                          " not found; pass --benchmarks DIR, the folder holding puzzles/ and rai-puzzles/");
     add_folder(out, dir / "puzzles", "puzzles", methods, q.runs < 0 ? 10 : q.runs, q.seed);
     add_folder(out, dir / "rai-puzzles", "puzzles", methods, q.runs < 0 ? 10 : q.runs, q.seed);
-  } else if (q.suite == "generality-dev" || q.suite == "generality-test") {
+  } else if (q.suite == "generality-dev" || q.suite == "generality-test" || q.suite == "generality-test2") {
     const fs::path dir = q.root / "scenes" / "generality" / q.suite.substr(11);
     if (!fs::exists(dir / "MANIFEST"))
       throw InputError(dir.string() + "/MANIFEST: not found; pass --root PROJECT_DIR or generate the set with "
                        "`regrasp scenes --family all --set " + q.suite.substr(11) + " --out " + dir.string() + "`");
     add_folder(out, dir, q.suite, methods, q.runs < 0 ? 1 : q.runs, q.seed);
-  } else if (q.suite == "movables-dev" || q.suite == "movables-test") {
+  } else if (q.suite == "movables-dev" || q.suite == "movables-test" || q.suite == "movables-test2") {
     const fs::path dir = q.root / "scenes" / "movables" / q.suite.substr(9);
     if (!fs::exists(dir / "MANIFEST"))
       throw InputError(dir.string() + "/MANIFEST: not found; pass --root PROJECT_DIR or generate the set with "
                        "`regrasp scenes --family movables --set " + q.suite.substr(9) + " --out " + dir.string() + "`");
     add_folder(out, dir, q.suite, methods, q.runs < 0 ? 1 : q.runs, q.seed);
-  } else if (q.suite == "orientation-dev" || q.suite == "orientation-test") {
+  } else if (q.suite == "orientation-dev" || q.suite == "orientation-test" || q.suite == "orientation-test2") {
     const fs::path dir = q.root / "scenes" / "orientation" / q.suite.substr(12);
     if (!fs::exists(dir / "MANIFEST"))
       throw InputError(dir.string() + "/MANIFEST: not found; pass --root PROJECT_DIR or generate the set with "
@@ -211,8 +211,8 @@ std::vector<RunSpec> make_runs(const SuiteRequest& q) {
     add_folder(out, dir, q.suite, methods, q.runs < 0 ? 1 : q.runs, q.seed);
   } else {
     throw InputError("--suite: unknown suite `" + q.suite +
-                     "`; use paper, scenes, maze, quick, puzzles, generality-dev, generality-test, movables-dev, "
-                     "movables-test, orientation-dev or orientation-test (or --scenes DIR)");
+                     "`; use paper, scenes, maze, quick, puzzles, generality-dev|-test|-test2, movables-dev|-test|-test2 "
+                     "or orientation-dev|-test|-test2 (or --scenes DIR)");
   }
   return out;
 }

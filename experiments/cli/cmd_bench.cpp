@@ -189,10 +189,10 @@ void add_bench_command(CLI::App& app, int& exit_code) {
       "Cluster: regrasp bench --suite paper --shard $SLURM_ARRAY_TASK_ID/8 --out out/$SLURM_ARRAY_TASK_ID,\n"
       "then regrasp bench-merge out/* --out merged");
   auto a = std::make_shared<BenchArgs>();
-  cmd->add_option("--suite", a->suite, "paper | scenes | maze | quick | puzzles | generality-dev | generality-test\n"
-                  "(scenes/generality/SET, 1 run each) | movables-dev | movables-test (scenes/movables/SET, 1 run\n"
-                  "each, 60 s; groups: the family, FAMILY-infeasible for the problems labelled infeasible) |\n"
-                  "orientation-dev | orientation-test (scenes/orientation/SET, 1 run each, 60 s; groups: the family)")->capture_default_str();
+  cmd->add_option("--suite", a->suite, "paper | scenes | maze | quick | puzzles | generality-SET (scenes/generality/SET, 1 run each) |\n"
+                  "movables-SET (scenes/movables/SET, 1 run each, 60 s; groups: the family, FAMILY-infeasible for\n"
+                  "the problems labelled infeasible) | orientation-SET (scenes/orientation/SET, 1 run each, 60 s;\n"
+                  "groups: the family); SET: dev | test | test2 (see scenes --help)")->capture_default_str();
   cmd->add_option("--scenes", a->scenes, "run every *.yaml of this folder and every rai .g world in or below it (not the\n"
                   "files other .g files Include) as a suite (default 1 run each)");
   cmd->add_option("--methods", a->methods, "comma-separated: rmp,rmpfix,rmpfree,rnd,rndh (default all; quick: rmp,rnd), each with\n"

@@ -180,6 +180,9 @@ TEST_CASE("a set is deterministic, dev and test seeds are disjoint, the MANIFEST
   for (auto s : dev_seeds) CHECK(s <= seed_range("dev").last);
   for (auto s : test_seeds) CHECK(s >= seed_range("test").first);
   CHECK(seed_range("dev").last < seed_range("test").first);
+  CHECK(seed_range("test").last < seed_range("test2").first);
+  CHECK(seed_range("test2").first == 2000001);
+  CHECK_THROWS_AS(seed_range("test3"), InputError);
   CHECK(slurp(a / "staircase_dev_001.yaml") != slurp(t / "staircase_test_001.yaml"));
   for (const auto& e : ea) {
     CHECK(e.min_regrasps >= 1);
