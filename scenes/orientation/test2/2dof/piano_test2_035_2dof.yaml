@@ -1,0 +1,22 @@
+# piano_test2_035: orientation test2 problem of `regrasp scenes --family piano --set test2`. The 2-DoF twin.
+# piano seed 2000039: agent_radius=0.120 kind=room bar=0.690x0.168 aspect=4.107 corridor=0.564 room=1.160
+# INFEASIBLE by construction for this 2-DoF disc (it cannot turn what it carries): the goal's centre band lies above the corner (y >= 0.495 m past it), where a bar at its start yaw (along x, 0.690 m long) overlaps the walls of the 0.564 m leg: no placement unturned is in the goal
+name: piano_test2_035_2dof
+bounds: [-0.730, -0.730, 2.651, 2.307]
+robot: robots/disc_agent_r120.urdf
+agent_start: [2.301, 0.000]
+object: {name: bar, shape: {box: [0.690, 0.168, 0.100]}, start: [1.666, -0.178], mass: 0.3}
+goal: {center: [-0.000, 1.225], size: [0.544, 0.300]}
+obstacles:
+  - {shape: {box: [2.021, 0.100, 0.300]}, pose: [1.591, -0.332]}
+  - {shape: {box: [2.021, 0.100, 0.300]}, pose: [1.591, 0.332]}
+  - {shape: {box: [0.100, 0.564, 0.300]}, pose: [2.551, 0.000]}
+  - {shape: {box: [0.100, 0.398, 0.300]}, pose: [0.630, -0.481]}
+  - {shape: {box: [0.100, 0.398, 0.300]}, pose: [0.630, 0.481]}
+  - {shape: {box: [1.360, 0.100, 0.300]}, pose: [-0.000, -0.630]}
+  - {shape: {box: [0.100, 1.360, 0.300]}, pose: [-0.630, 0.000]}
+  - {shape: {box: [0.398, 0.100, 0.300]}, pose: [0.481, 0.630]}
+  - {shape: {box: [0.398, 0.100, 0.300]}, pose: [-0.481, 0.630]}
+  - {shape: {box: [0.100, 1.577, 0.300]}, pose: [0.332, 1.369]}
+  - {shape: {box: [0.100, 1.577, 0.300]}, pose: [-0.332, 1.369]}
+  - {shape: {box: [0.764, 0.100, 0.300]}, pose: [-0.000, 2.207]}

@@ -1,0 +1,22 @@
+# piano_test2_046: orientation test2 problem of `regrasp scenes --family piano --set test2`. The 2-DoF twin.
+# piano seed 2000051: agent_radius=0.220 kind=room bar=1.083x0.253 aspect=4.281 corridor=0.816 room=1.638
+# INFEASIBLE by construction for this 2-DoF disc (it cannot turn what it carries): the goal's centre band lies above the corner (y >= 0.692 m past it), where a bar at its start yaw (along x, 1.083 m long) overlaps the walls of the 0.816 m leg: no placement unturned is in the goal
+name: piano_test2_046_2dof
+bounds: [-0.969, -0.969, 3.435, 2.829]
+robot: robots/disc_agent_r220.urdf
+agent_start: [2.985, 0.000]
+object: {name: bar, shape: {box: [1.083, 0.253, 0.100]}, start: [2.054, 0.261], mass: 0.3}
+goal: {center: [-0.000, 1.661], size: [0.796, 0.300]}
+obstacles:
+  - {shape: {box: [2.566, 0.100, 0.300]}, pose: [2.102, -0.458]}
+  - {shape: {box: [2.566, 0.100, 0.300]}, pose: [2.102, 0.458]}
+  - {shape: {box: [0.100, 0.816, 0.300]}, pose: [3.335, 0.000]}
+  - {shape: {box: [0.100, 0.511, 0.300]}, pose: [0.869, -0.664]}
+  - {shape: {box: [0.100, 0.511, 0.300]}, pose: [0.869, 0.664]}
+  - {shape: {box: [1.838, 0.100, 0.300]}, pose: [-0.000, -0.869]}
+  - {shape: {box: [0.100, 1.838, 0.300]}, pose: [-0.869, 0.000]}
+  - {shape: {box: [0.511, 0.100, 0.300]}, pose: [0.664, 0.869]}
+  - {shape: {box: [0.511, 0.100, 0.300]}, pose: [-0.664, 0.869]}
+  - {shape: {box: [0.100, 1.860, 0.300]}, pose: [0.458, 1.749]}
+  - {shape: {box: [0.100, 1.860, 0.300]}, pose: [-0.458, 1.749]}
+  - {shape: {box: [1.016, 0.100, 0.300]}, pose: [-0.000, 2.729]}
