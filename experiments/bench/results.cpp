@@ -4,6 +4,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -17,7 +18,7 @@ namespace {
 constexpr const char* kColumns[] = {"suite",         "group",      "scene",  "scene_file", "method",
                                     "seed",          "solved",     "validated", "time_s",  "map_time_s",
                                     "refine_time_s", "nlp_solves", "regrasps", "status",   "wall_s",
-                                    "exit_code",     "min_regrasps"};
+                                    "exit_code",     "min_regrasps", "search_validated"};
 constexpr int kColumnCount = sizeof kColumns / sizeof kColumns[0];
 
 std::string quote(const std::string& s) {
@@ -81,7 +82,8 @@ std::string csv_row(const RunResult& r) {
     << quote(s.method) << ',' << s.seed << ',' << (r.solved ? "true" : "false") << ','
     << (r.validated ? "true" : "false") << ',' << num(r.time_s) << ',' << num(r.map_time_s) << ','
     << num(r.refine_time_s) << ',' << r.nlp_solves << ',' << r.regrasps << ',' << quote(r.status) << ','
-    << num(r.wall_s) << ',' << r.exit_code << ',' << s.min_regrasps;
+    << num(r.wall_s) << ',' << r.exit_code << ',' << s.min_regrasps << ','
+    << (r.search_validated ? (*r.search_validated ? "true" : "false") : "");
   return o.str();
 }
 
@@ -93,17 +95,18 @@ std::vector<RunResult> read_results(const std::filesystem::path& file) {
   std::vector<RunResult> out;
   if (lines.empty()) return out;
   std::vector<std::string> f;
-  split_csv_line(lines[0], f);
-  // Files of earlier versions lack the last column (min_regrasps).
-  const size_t columns = f.size() >= static_cast<size_t>(kColumnCount) ? kColumnCount : kColumnCount - 1;
-  if (f.size() < columns || f[0] != "suite")
+  if (!split_csv_line(lines[0], f)) f.clear();  // an open quote: not our header (refused below)
+  // Files of earlier versions lack the last column (search_validated) or the last two (min_regrasps).
+  const size_t columns = std::min(f.size(), static_cast<size_t>(kColumnCount));
+  if (columns < static_cast<size_t>(kColumnCount) - 2 || f[0] != "suite")
     throw InputError(file.string() + ": line 1: expected the header `" + csv_header() +
                      "`; is this a results.csv of `regrasp bench`?");
   for (size_t i = 1; i < lines.size(); ++i) {
     if (lines[i].empty()) continue;
     const std::string where = file.string() + ": line " + std::to_string(i + 1);
     const bool last = i + 1 == lines.size();
-    if (!split_csv_line(lines[i], f) || f.size() != columns) {
+    // A bench resumed by a newer version appends rows with more columns than the file's header.
+    if (!split_csv_line(lines[i], f) || f.size() < columns || f.size() > static_cast<size_t>(kColumnCount)) {
       if (last) break;  // truncated by an interrupted bench
       throw InputError(where + ": expected " + std::to_string(columns) + " fields, found " +
                        std::to_string(f.size()) + "; remove the line to rerun that run");
@@ -121,7 +124,8 @@ std::vector<RunResult> read_results(const std::filesystem::path& file) {
       r.status = f[13];
       r.wall_s = std::stod(f[14]);
       r.exit_code = std::stoi(f[15]);
-      if (columns > 16) r.spec.min_regrasps = std::stoi(f[16]);
+      if (f.size() > 16) r.spec.min_regrasps = std::stoi(f[16]);
+      if (f.size() > 17 && !f[17].empty()) r.search_validated = f[17] == "true";
     } catch (const std::exception&) {
       if (last) break;
       throw InputError(where + ": a number field does not parse; remove the line to rerun that run");
@@ -183,6 +187,8 @@ void read_plan_summary(const std::filesystem::path& plan_json, RunResult& r) {
   get("nlp_solves", r.nlp_solves);
   get("regrasps", r.regrasps);
   get("status", r.status);
+  if (j.contains("search_validated") && j["search_validated"].is_boolean())
+    r.search_validated = j["search_validated"].get<bool>();
 }
 
 }  // namespace regrasp::bench

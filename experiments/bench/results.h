@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <set>
+#include <optional>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -40,12 +41,18 @@ struct RunResult final {
   std::string status;
   double wall_s = 0.0;       ///< wall time measured by the parent (s)
   int exit_code = -1;        ///< worker exit code, -1 if killed by a signal
+  /// PLAN.json's search_validated: the search's own replay of the returned plan, beside `validated`
+  /// (the judge's fresh replay); empty when the search did not replay that plan.
+  std::optional<bool> search_validated;
+  /// The judge and the search's replay disagree on this run's plan (they should never).
+  [[nodiscard]] bool judge_differs() const { return search_validated && *search_validated != validated; }
   /// Counts in Table I: solved and validated in physics.
   [[nodiscard]] bool success() const { return solved && validated; }
 };
 
-/// The results.csv header line (no newline): the contract columns, then wall_s, exit_code and
-/// min_regrasps (appended last; files without it read with min_regrasps -1).
+/// The results.csv header line (no newline): the contract columns, then wall_s, exit_code,
+/// min_regrasps and search_validated (true | false | empty), appended in that order; files of earlier
+/// versions without the last one or two read with min_regrasps -1 and no search_validated.
 [[nodiscard]] std::string csv_header();
 /// One CSV line (no newline) of a result. Strings are quoted if they contain ',' or '"'.
 [[nodiscard]] std::string csv_row(const RunResult& r);

@@ -264,6 +264,8 @@ RunSummary run_all(const std::vector<RunSpec>& specs, const RunnerOptions& optio
       append_result(csv, r);
       ++summary.finished;
       summary.succeeded += r.success();
+      summary.judged += r.search_validated.has_value();
+      summary.judge_differs += r.judge_differs();
       progress.finished(r, static_cast<int>(running.size()));
       continue;
     }

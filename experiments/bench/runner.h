@@ -33,6 +33,8 @@ struct RunSummary final {
   int skipped = 0;       ///< already in results.csv
   int finished = 0;      ///< run now
   int succeeded = 0;     ///< solved and validated among `finished`
+  int judged = 0;        ///< runs among `finished` whose plan the search had replayed too
+  int judge_differs = 0; ///< among `judged`: the fresh replay's verdict differs from the search's
   bool interrupted = false;  ///< SIGINT/SIGTERM: running workers were killed, their runs not recorded
   double wall_s = 0.0;
 };

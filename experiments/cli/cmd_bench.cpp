@@ -161,7 +161,9 @@ int run_bench(const BenchArgs& a) {
   write_settings(o.out, info);
   if (!a.quiet)
     std::cerr << "bench: " << summary.finished << " runs now (" << summary.succeeded << " solved and validated), "
-            << summary.skipped << " resumed; tables in " << o.out.string() << "/{table1.md,table2.md,fig5.png,ompl.log}\n";
+            << summary.skipped << " resumed; tables in " << o.out.string() << "/{table1.md,table2.md,fig5.png,ompl.log}\n"
+            << "bench: judge (a fresh replay after the search) and the search's own replay differ on "
+            << summary.judge_differs << " of the " << summary.judged << " plans both replayed\n";
   if (summary.interrupted) {
     std::cerr << "bench: interrupted; run the same command again to continue where it stopped\n";
     return 1;

@@ -94,6 +94,9 @@ void print_report(const PlanArgs& a, const Scene& scene, const PlanFile& file, c
     if (verdict->final_yaw_error_rad) std::cout << ", final yaw error " << *verdict->final_yaw_error_rad << " rad";
     std::cout << ")\n";
     if (!verdict->validated) std::cout << "replay failure: " << verdict->failure_reason << "\n";
+    if (file.search_validated && *file.search_validated != verdict->validated)
+      std::cout << "judge: the search's own replay of this plan said " << (*file.search_validated ? "valid" : "invalid")
+                << "; the fresh replay above is the verdict (please report this)\n";
   } else {
     std::cout << "validated: null (" << (a.no_replay ? "--no-replay" : "nothing to replay") << ")\n";
   }
@@ -169,8 +172,7 @@ int run_plan(const PlanArgs& a) {
     options.map.feasibility.clearance_m = a.narrow_margin;
   }
   // The physics replay checks every plan the search completes (PlannerOptions::validate). The plan
-  // it accepts last is kept with its verdict: when that is the plan returned, in the scene replayed
-  // below, the final replay would repeat it step for step (deterministic), so its verdict is reused.
+  // it accepts last is kept with its verdict, to compare with the judge's below (a fresh replay).
   struct Accepted {
     Plan plan;
     sim::Verdict verdict;
@@ -231,13 +233,15 @@ int run_plan(const PlanArgs& a) {
     for (const auto& m : moved) std::cout << " " << m;
     std::cout << "\n";
   }
+  // The judge: a fresh replay of the returned plan in a new physics world, after the search, in the
+  // loaded scene (its movables are bodies: a push of one fails). The search's own verdict on the same
+  // plan, if it replayed it in the same scene, is kept beside it (search_validated) and never used.
   std::optional<sim::Verdict> verdict;
   if (result.solved() && !a.no_replay) {
-    if (!with_blockers && loaded.movables.empty() && *accepted && (*accepted)->plan == result.plan)
-      verdict = (*accepted)->verdict;  // replayed in this very scene during the search
-    else
-      verdict = sim::replay(loaded, result.plan);  // the movables are bodies: a push of one fails
+    verdict = sim::replay(loaded, result.plan);
     file.validated = verdict->validated;
+    if (!with_blockers && loaded.movables.empty() && *accepted && (*accepted)->plan == result.plan)
+      file.search_validated = (*accepted)->verdict.validated;
     if (!verdict->validated) ++file.failures["replay_rejected"];
   }
   watchdog.finish();

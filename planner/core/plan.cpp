@@ -90,6 +90,7 @@ json to_json(const PlanFile& f) {
   j["status"] = f.status;
   j["solved"] = f.solved;
   j["validated"] = f.validated ? json(*f.validated) : json(nullptr);
+  if (f.search_validated) j["search_validated"] = *f.search_validated;
   j["time_s"] = f.time_s;
   j["map_time_s"] = f.map_time_s;
   j["refine_time_s"] = f.refine_time_s;
@@ -278,6 +279,10 @@ PlanFile plan_from_json(const json& j, const std::string& source) {
   const json& validated = field(j, "validated", source, "");
   if (validated.is_boolean()) f.validated = validated.get<bool>();
   else if (!validated.is_null()) fail(source, "validated", "expected true, false or null");
+  if (const auto it = j.find("search_validated"); it != j.end()) {
+    if (!it->is_boolean()) fail(source, "search_validated", "expected true or false (or leave it out)");
+    f.search_validated = it->get<bool>();
+  }
   const auto seconds = [&](const char* k) { return number(field(j, k, source, ""), source, k, 0.0, limits::kMaxTime); };
   f.time_s = seconds("time_s");
   f.map_time_s = seconds("map_time_s");

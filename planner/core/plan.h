@@ -99,7 +99,14 @@ struct PlanFile final {
   std::string method;
   std::uint64_t seed = 0;
   bool solved = false;
-  std::optional<bool> validated;    ///< null when not replayed
+  /// null when not replayed. The judge's verdict: `regrasp plan` replays the returned plan afresh,
+  /// in a new physics world, after the search has finished (never the verdict the search used).
+  std::optional<bool> validated;
+  /// Optional extension: the verdict of the search's own replay of this very plan
+  /// (PlannerOptions::validate), to compare with the judge's `validated`; they should never differ.
+  /// Left out when the search did not replay the returned plan (replay off, or a plan put together
+  /// from several searches, e.g. with blockers).
+  std::optional<bool> search_validated;
   std::string status;               ///< solved | timeout | infeasible | error
   double time_s = 0.0;              ///< total wall time
   double map_time_s = 0.0;

@@ -231,6 +231,9 @@ void bind_plan_file(py::module_& m) {
       .def_readwrite("seed", &PlanFile::seed)
       .def_readwrite("solved", &PlanFile::solved)
       .def_readwrite("validated", &PlanFile::validated, "True/False after a replay, None if not replayed")
+      .def_readwrite("search_validated", &PlanFile::search_validated,
+                     "the search's own replay of this plan (True/False), None if it did not replay it; "
+                     "`validated` is the judge's (a fresh replay), never this")
       .def_readwrite("status", &PlanFile::status, "solved | timeout | infeasible | exhausted | error")
       .def_readwrite("time_s", &PlanFile::time_s)
       .def_readwrite("map_time_s", &PlanFile::map_time_s)

@@ -198,6 +198,37 @@ TEST_CASE("results.csv round trip, quoting, truncated last line", "[bench][resul
   REQUIRE_THROWS_WITH(read_results(dir / "other.csv"), Catch::Contains("header"));
 }
 
+TEST_CASE("results.csv keeps the search's own verdict beside the judge's, and older files still read", "[bench][results]") {
+  const fs::path dir = temp_dir("csv_judge");
+  RunResult r;
+  r.spec = {"s", "g", "a", "a.yaml", "rmp", 1};
+  r.solved = r.validated = true;
+  r.search_validated = true;
+  append_result(dir / "results.csv", r);
+  r.spec.seed = 2;
+  r.search_validated = false;  // the judge says valid, the search's replay said not
+  append_result(dir / "results.csv", r);
+  r.spec.seed = 3;
+  r.search_validated.reset();  // the search did not replay this plan
+  append_result(dir / "results.csv", r);
+  const auto rows = read_results(dir / "results.csv");
+  REQUIRE(rows.size() == 3);
+  CHECK(rows[0].search_validated == std::optional<bool>(true));
+  CHECK_FALSE(rows[0].judge_differs());
+  CHECK(rows[1].judge_differs());
+  CHECK_FALSE(rows[2].search_validated.has_value());
+  CHECK_FALSE(rows[2].judge_differs());
+  // A file of an earlier version (16 or 17 columns), resumed by this one (rows of 18).
+  std::string header = csv_header();
+  header = header.substr(0, header.rfind(','));
+  std::string row = csv_row(rows[0]);
+  std::ofstream(dir / "old.csv") << header << "\n" << row.substr(0, row.rfind(',')) << "\n" << row << "\n";
+  const auto old = read_results(dir / "old.csv");
+  REQUIRE(old.size() == 2);
+  CHECK_FALSE(old[0].search_validated.has_value());
+  CHECK(old[1].search_validated == std::optional<bool>(true));
+}
+
 TEST_CASE("suites list the paper grid, shards are disjoint and cover it", "[bench][suites]") {
   SuiteRequest q;
   q.root = REGRASP_SOURCE_DIR;

@@ -310,6 +310,7 @@ TEST_CASE("plan moves a blocker out of the way, names it, and the replay validat
   CHECK_THAT(p, Contains("\"object\": \"block\""));
   CHECK_THAT(p, Contains("\"object\": \"target\""));
   CHECK_THAT(p, !Contains("fixed_movables"));
+  CHECK_THAT(p, !Contains("search_validated"));  // put together from several searches: the judge alone
   r = run("replay '" + plan.string() + "'");
   CHECK(r.code == 0);
   r = run("plan scenes/test/blocked_corridor.yaml --fixed-movables --time-limit 10 --no-replay");
@@ -385,6 +386,8 @@ TEST_CASE("orientation: a turned bar plans and validates; the yaw agent writes [
   const auto plan = dir.path() / "plan.json";
   const Run bar = run("plan scenes/test/turned_bar.yaml --time-limit 60 -q -o '" + plan.string() + "'");
   CHECK(bar.code == 0);
+  // The judge: `validated` from a fresh replay after the search, the search's own verdict beside it.
+  CHECK_THAT(slurp(plan), Contains("\"validated\": true") && Contains("\"search_validated\": true"));
   const auto verdict = dir.path() / "verdict.json";
   const Run replay = run("replay '" + plan.string() + "' --json '" + verdict.string() + "'");
   CHECK(replay.code == 0);
