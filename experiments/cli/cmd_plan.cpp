@@ -85,6 +85,14 @@ void print_report(const PlanArgs& a, const Scene& scene, const PlanFile& file, c
   if (turning > 0)
     std::cout << "turning attempts: " << turning << " (" << turned << " reached the goal, " << turning - turned
               << " failed)\n";
+  // Every fallback that made a phase of the returned plan (core/plan.h PhaseFallback), shown always.
+  std::cout << "fallbacks in the plan:";
+  const auto fallbacks = result.plan.fallback_counts();
+  if (fallbacks.empty()) std::cout << " none";
+  for (auto it = fallbacks.begin(); it != fallbacks.end(); ++it)
+    std::cout << (it == fallbacks.begin() ? " " : ", ") << it->first << " " << it->second
+              << (it->second == 1 ? " phase" : " phases");
+  std::cout << "\n";
   std::cout << "time_s: " << file.time_s << "  (map " << file.map_time_s << ", refine " << file.refine_time_s << ")\n";
   if (verdict) {
     std::cout << "validated: " << (verdict->validated ? "true" : "false") << "  (penetration "

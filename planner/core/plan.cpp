@@ -1,5 +1,6 @@
 #include "core/plan.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -25,6 +26,22 @@ double Plan::duration() const {
   for (auto it = phases.rbegin(); it != phases.rend(); ++it)
     if (!it->path.empty()) return it->path.back().t;
   return 0.0;
+}
+
+std::vector<std::string> fallback_names(unsigned fallbacks) {
+  std::vector<std::string> out;
+  for (const auto& [bit, name] : {std::pair{kFallbackSeed, "seed"}, std::pair{kFallbackAcceptable, "acceptable"},
+                                  std::pair{kFallbackUnconvergedWindow, "unconverged-window"},
+                                  std::pair{kFallbackFreeGrasp, "free-grasp"}})
+    if (fallbacks & bit) out.emplace_back(name);
+  return out;
+}
+
+std::map<std::string, int> Plan::fallback_counts() const {
+  std::map<std::string, int> out;
+  for (const Phase& ph : phases)
+    for (const auto& name : fallback_names(ph.fallbacks)) ++out[name];
+  return out;
 }
 
 bool operator==(const Plan& a, const Plan& b) {
@@ -79,6 +96,7 @@ json to_json(const PlanFile& f) {
     json phase = {{"kind", ph.kind == PhaseKind::kTransit ? "transit" : "transfer"},
                   {"grasp", ph.grasp ? json::array({ph.grasp->x(), ph.grasp->y()}) : json(nullptr)}};
     if (!ph.object.empty()) phase["object"] = ph.object;
+    if (ph.fallbacks) phase["fallbacks"] = fallback_names(ph.fallbacks);
     phase["path"] = std::move(path);
     phases.push_back(std::move(phase));
   }
@@ -102,6 +120,8 @@ json to_json(const PlanFile& f) {
   if (f.regrasps_before_shortcut) j["regrasps_before_shortcut"] = *f.regrasps_before_shortcut;
   if (!f.attempts.empty()) j["attempts"] = attempts_json(f.attempts);
   j["phases"] = std::move(phases);
+  // Derived from the phases (read back from them, not from here): phases per fallback.
+  if (const auto counts = f.plan.fallback_counts(); !counts.empty()) j["fallbacks"] = counts;
   return j;
 }
 
@@ -346,6 +366,17 @@ PlanFile plan_from_json(const json& j, const std::string& source) {
              "found " + obj->dump().substr(0, 60) + ", expected the name of the carried movable (a string of 1 to " +
                  std::to_string(limits::kMaxNameLength) + " characters)");
       ph.object = obj->get<std::string>();
+    }
+    if (const auto fb = p.find("fallbacks"); fb != p.end()) {
+      const auto known = fallback_names(~0u);
+      if (!fb->is_array()) fail(source, at + ".fallbacks", "expected a list of fallback names (or leave it out)");
+      for (const json& n : *fb) {
+        const auto it = n.is_string() ? std::find(known.begin(), known.end(), n.get<std::string>()) : known.end();
+        if (it == known.end())
+          fail(source, at + ".fallbacks",
+               "found " + n.dump().substr(0, 40) + ", expected one of seed, acceptable, unconverged-window, free-grasp");
+        ph.fallbacks |= 1u << static_cast<unsigned>(it - known.begin());
+      }
     }
     const json& path = field(p, "path", source, at);
     if (!path.is_array() || path.empty())

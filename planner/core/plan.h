@@ -25,6 +25,25 @@ struct Waypoint final {
 
 enum class PhaseKind { kTransit, kTransfer };
 
+/// The fallbacks that made a phase, a bit set (Phase::fallbacks): mechanisms that change what the
+/// planner returns beyond the converged NLP of the method's own step. PLAN.json lists them per phase
+/// (`fallbacks`, left out when none) and `regrasp plan` counts them: never silent.
+enum PhaseFallback : unsigned {
+  /// NlpOptions::seed_fallback: the NLP did not converge and its feasible starting guess was returned.
+  kFallbackSeed = 1u,
+  /// Ipopt stopped at its acceptable level (acceptable_tol 1e-2 on optimality; the constraints still
+  /// hold to 1e-4).
+  kFallbackAcceptable = 2u,
+  /// A window of a long NLP (NlpOptions::long_nlp_steps) did not converge and its feasible iterate
+  /// was kept (a less smooth piece).
+  kFallbackUnconvergedWindow = 4u,
+  /// PlannerAdditions::free_fallback: RMP's free-grasp use_grasp after its anchored search ran dry.
+  kFallbackFreeGrasp = 8u,
+};
+/// The PLAN.json names of the bits set in `fallbacks`, in bit order: seed, acceptable,
+/// unconverged-window, free-grasp.
+[[nodiscard]] std::vector<std::string> fallback_names(unsigned fallbacks);
+
 /// One phase of a plan. In a transit phase the agent moves alone and the object rests. In a transfer
 /// phase the object follows the agent rigidly: object centre = agent centre - grasp.
 struct Phase final {
@@ -37,6 +56,8 @@ struct Phase final {
   /// Name of the movable carried in a transfer phase (Scene::object or one of Scene::movables); empty:
   /// the target, as in plan files written before scenes had several movables. Empty in a transit.
   std::string object;
+  /// PhaseFallback bits: the fallbacks that made this phase (0: none). Not part of Plan equality.
+  unsigned fallbacks = 0;
 };
 
 /// A plan: consecutive phases; the first starts at the agent start, each phase starts where the
@@ -47,6 +68,8 @@ struct Plan final {
   /// joint, AgentModel::yaw); else [t, x, y] and every yaw is 0.
   bool with_yaw = false;
   [[nodiscard]] int regrasps() const;  ///< number of transfer phases minus one (0 if none)
+  /// Per fallback name (fallback_names()), the phases it made; names of no phase are left out.
+  [[nodiscard]] std::map<std::string, int> fallback_counts() const;
   [[nodiscard]] double duration() const;
 };
 

@@ -72,7 +72,9 @@ TrajectoryResult solve_in_windows(const Problem& problem, SkeletonSpec& spec,
     if (res.feasible || res.max_violation <= 1e-4) {
       out.values = res.values;
       out.cost = res.cost;
+      out.fallbacks |= res.fallbacks | (res.feasible ? 0u : kFallbackUnconvergedWindow);
     } else {
+      out.fallbacks |= kFallbackSeed;  // the window's piece stays the guess's, if the join passes
       failed = "window " + std::to_string(first) + "-" + std::to_string(spec.window_last) + " of " +
                std::to_string(n) + " steps: " + res.status;
     }
@@ -126,10 +128,12 @@ bool sharp_corners(const Scene& scene) {
 }
 
 Segment success_segment(const Problem& problem, const SkeletonSpec& spec,
-                        const TrajectoryValues& v, const NlpOptions& options,
+                        const TrajectoryResult& res, const NlpOptions& options,
                         const Rect& goal, std::string& failure) {
+  const TrajectoryValues& v = res.values;
   Segment seg;
   seg.phases = to_phases(spec, v, options);
+  for (Phase& ph : seg.phases) ph.fallbacks = res.fallbacks;
   failure = check_phases(problem, seg.phases, spec.p_WO0, goal, options);
   seg.success = failure.empty();
   seg.end = {v.agent.back(), v.places.back()};

@@ -27,9 +27,9 @@ void validate(const Problem& problem, const NlpOptions& options);
 /// the trajectory NLP also constrains the object half way between steps (see max_step()).
 [[nodiscard]] bool sharp_corners(const Scene& scene);
 
-/// The Segment of a converged solution `v` of `spec`: its phases and the densified check's verdict
-/// against `goal` (`failure` empty iff it passed).
-[[nodiscard]] Segment success_segment(const Problem& problem, const SkeletonSpec& spec, const TrajectoryValues& v,
+/// The Segment of a feasible solve `res` of `spec`: its phases (each carrying res.fallbacks) and the
+/// densified check's verdict against `goal` (`failure` empty iff it passed).
+[[nodiscard]] Segment success_segment(const Problem& problem, const SkeletonSpec& spec, const TrajectoryResult& res,
                                       const NlpOptions& options, const Rect& goal, std::string& failure);
 
 /// A free placement in `region` for grasp p_OA keeping the comfortable margin, else the

@@ -249,7 +249,7 @@ class SkeletonSearch final {
         break;
       }
       std::string failure;
-      Segment seg = nlp::success_segment(problem_, spec, res.values, popt, goal_, failure);
+      Segment seg = nlp::success_segment(problem_, spec, res, popt, goal_, failure);
       seg.nlp_solves = out_.nlp_solves;
       if (seg.success) return seg;
       out_.failure = "densified check (" + label(node) + "): " + failure;

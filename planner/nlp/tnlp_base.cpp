@@ -180,6 +180,7 @@ void TnlpBase::finish(Ipopt::SolverReturn status, const Number* x, Number obj, T
   result_.feasible = converged && viol <= kFeasTol;
   result_.status = timed_out_ ? "deadline" : status_name(status);
   if (converged && !result_.feasible) result_.status += " (violation " + std::to_string(viol) + ")";
+  if (result_.feasible && status == Ipopt::STOP_AT_ACCEPTABLE_POINT) result_.fallbacks |= kFallbackAcceptable;
 }
 
 TrajectoryResult run_tnlp(const Ipopt::SmartPtr<TnlpBase>& tnlp, const SkeletonSpec& spec,
@@ -208,6 +209,7 @@ TrajectoryResult run_tnlp(const Ipopt::SmartPtr<TnlpBase>& tnlp, const SkeletonS
       result.max_violation = v;
       result.cost = tnlp->guess_cost();
       result.feasible = true;
+      result.fallbacks = kFallbackSeed;
     }
   }
   return result;

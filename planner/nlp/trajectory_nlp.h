@@ -103,6 +103,10 @@ struct TrajectoryResult final {
   double cost = 0.0;
   double max_violation = 0.0;   ///< largest constraint or bound violation at the returned point
   int iterations = 0;
+  /// PhaseFallback bits (core/plan.h) of how the returned point came about: kFallbackSeed (the
+  /// seed fallback), kFallbackAcceptable (Ipopt's acceptable level), kFallbackUnconvergedWindow
+  /// (solve_in_windows kept a window's unconverged feasible iterate); 0 for a converged solve.
+  unsigned fallbacks = 0;
 };
 
 /// Extra switches for tests.

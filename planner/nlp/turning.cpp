@@ -264,6 +264,7 @@ Segment turning_segment(const Problem& problem, const Config& from, const Vec2& 
     }
     Segment seg;
     seg.phases = nlp::to_phases(spec, res.values, used);
+    for (Phase& ph : seg.phases) ph.fallbacks = res.fallbacks;
     const std::string failure = nlp::check_phases(problem, seg.phases, from.p_WO, region, used, from.theta_O);
     if (!failure.empty()) {
       out.failure = "densified check (yaw mode): " + failure;

@@ -157,7 +157,7 @@ Segment use_grasp(const Problem& problem, const Config& from, std::optional<Vec2
       continue;
     }
     std::string failure;
-    Segment seg = nlp::success_segment(problem, spec, res.values, nopt, place.region, failure);
+    Segment seg = nlp::success_segment(problem, spec, res, nopt, place.region, failure);
     seg.nlp_solves = out.nlp_solves;
     if (seg.success) return seg;
     out.failure = "densified check: " + failure;

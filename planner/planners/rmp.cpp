@@ -299,6 +299,8 @@ class Refinement final {
     call.seed += static_cast<std::uint64_t>(calls_[{x, tn.area, anchor ? tn.grasp : -1}]++);
     const auto t_call = Clock::now();
     Segment seg = use_grasp(problem_, tree_[x].config, anchor, PlaceTarget{region}, call, termination_.deadline);
+    if (free_grasps_ && variant_ != RmpPlanner::Variant::kFree)  // PlannerAdditions::free_fallback
+      for (Phase& ph : seg.phases) ph.fallbacks |= kFallbackFreeGrasp;
     if (seg.success && additions_.tried_set && rests_in_tree(map_, tree_, seg.end)) {
       seg.success = false;
       seg.cause = FailureCause::kNoProgress;

@@ -173,6 +173,9 @@ void bind_phase(py::module_& m) {
       .def_readonly("object", &Phase::object,
                     "name of the movable a transfer carries ('' in a transit; '' in an old plan: the target)")
       .def_property_readonly(
+          "fallbacks", [](const Phase& p) { return fallback_names(p.fallbacks); },
+          "the fallbacks that made this phase (seed, acceptable, unconverged-window, free-grasp); [] for none")
+      .def_property_readonly(
           "path",
           [](py::object self) {
             const auto& p = self.cast<const Phase&>();

@@ -305,6 +305,7 @@ TEST_CASE("plan moves a blocker out of the way, names it, and the replay validat
   CHECK(r.code == 0);
   CHECK_THAT(r.out, Contains("moved out of the way where they block it"));
   CHECK_THAT(r.out, Contains("moved blockers: block"));
+  CHECK_THAT(r.out, Contains("fallbacks in the plan: "));  // printed without -v, "none" or the counts
   CHECK_THAT(r.out, Contains("validated: true"));
   const std::string p = slurp(plan);
   CHECK_THAT(p, Contains("\"object\": \"block\""));

@@ -51,6 +51,32 @@ TEST_CASE("plan file round trip", "[plan]") {
   CHECK_FALSE(g.regrasps_before_shortcut.has_value());
 }
 
+TEST_CASE("fallbacks per phase and the search's own verdict round-trip, and bad ones name the field", "[plan]") {
+  PlanFile f = sample();
+  CHECK_FALSE(to_json(f).contains("fallbacks"));  // left out when no phase came by a fallback
+  CHECK_FALSE(to_json(f)["phases"][1].contains("fallbacks"));
+  CHECK_FALSE(to_json(f).contains("search_validated"));
+  f.plan.phases[1].fallbacks = kFallbackSeed | kFallbackFreeGrasp;
+  f.plan.phases[2].fallbacks = kFallbackSeed;
+  f.plan.phases[3].fallbacks = kFallbackAcceptable | kFallbackUnconvergedWindow;
+  f.validated = true;
+  f.search_validated = false;
+  const auto j = to_json(f);
+  CHECK(j["phases"][1]["fallbacks"] == nlohmann::json({"seed", "free-grasp"}));
+  CHECK(j["fallbacks"] == nlohmann::json({{"acceptable", 1}, {"free-grasp", 1}, {"seed", 2}, {"unconverged-window", 1}}));
+  CHECK(j["search_validated"] == false);
+  const PlanFile g = plan_from_json(j, "mem");
+  for (size_t k = 0; k < 4; ++k) CHECK(g.plan.phases[k].fallbacks == f.plan.phases[k].fallbacks);
+  CHECK(g.plan.fallback_counts() == f.plan.fallback_counts());
+  CHECK(g.search_validated == std::optional<bool>(false));
+  auto bad = j;
+  bad["phases"][2]["fallbacks"] = {"seed", "magic"};
+  CHECK_THROWS_WITH(plan_from_json(bad, "p.json"), Catch::Contains("phases[2].fallbacks") && Catch::Contains("magic"));
+  bad = j;
+  bad["search_validated"] = "yes";
+  CHECK_THROWS_WITH(plan_from_json(bad, "p.json"), Catch::Contains("search_validated"));
+}
+
 TEST_CASE("malformed plan files name the field", "[plan]") {
   auto j = to_json(sample());
   j["phases"][1]["grasp"] = nullptr;

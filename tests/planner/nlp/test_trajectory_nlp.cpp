@@ -127,6 +127,8 @@ TEST_CASE("trajectory NLP: a solve cut short returns its seed if the seed is fea
   const auto seed = nlp::solve_trajectory(pb, spec, guess, opt, deadline, one);
   REQUIRE(seed.feasible);
   CHECK(seed.status == "seed (max_iter)");
+  CHECK(seed.fallbacks == kFallbackSeed);  // counted: PLAN.json and `regrasp plan` show it
+  CHECK(cut.fallbacks == 0u);
   CHECK(seed.max_violation <= 1e-4);
   REQUIRE(seed.values.agent.size() == guess.agent.size());
   for (size_t s = 0; s < guess.agent.size(); ++s) CHECK(seed.values.agent[s] == guess.agent[s]);
