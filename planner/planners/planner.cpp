@@ -75,6 +75,9 @@ const std::vector<AdditionInfo>& addition_table() {
       {"seed-fallback", &PlannerAdditions::seed_fallback, {"rmp", "rmpfix", "rmpfree", "rnd", "rndh"},
        "a trajectory NLP that ends without converging returns its seed if the seed satisfies every "
        "constraint"},
+      {"lgp-gate", &PlannerAdditions::lgp_gate, family,
+       "solve_lgp only from configurations where the map says one pick/place may reach the goal; "
+       "without, from every selected configuration (the paper)"},
   };
   return table;
 }

@@ -184,6 +184,12 @@ struct PlannerAdditions final {
   /// left a feasible seed and did not come back within max_iter: generality dev maze 14, a timeout
   /// with 24 such NLPs, solved in 1.6 s). Off (the paper): such a solve fails.
   bool seed_fallback = true;
+  /// RMP family: solve_lgp (MBTS towards the goal) runs from a selected configuration only where the
+  /// map says one pick/place may finish: some grasp of the object's area there has a path to the
+  /// goal without a regrasp (rmp.cpp lgp_promising; off the map, always). Once the search runs dry
+  /// it is run from every configuration it skipped. Off (the paper: "for the selected configuration
+  /// we first try to solve the initial LGP problem"): from every selected configuration.
+  bool lgp_gate = true;
 };
 
 /// Every addition off: the paper's mechanisms only.
@@ -210,8 +216,9 @@ struct MethodSpec final {
 /// Parses a method name. Throws InputError naming an unknown base or option, or one that does not
 /// apply to the base, with the valid ones.
 [[nodiscard]] MethodSpec parse_method(const std::string& text);
-/// The option names of PlannerAdditions in method names: premap, tried, penalty, lower-source,
-/// regrasp-cost, comfort, agent-reach.
+/// The option names of PlannerAdditions in method names, one per field: premap, tried, penalty,
+/// lower-source, regrasp-cost, comfort, agent-reach, search-replay, finer-map, shortcut,
+/// free-fallback, seed-fallback, lgp-gate (`regrasp plan --help` says what each does).
 [[nodiscard]] const std::vector<std::string>& addition_names();
 /// One line on what addition `name` does, the methods it applies to and those that have it off by
 /// default (for --help); throws InputError for an unknown name.

@@ -233,8 +233,9 @@ class Refinement final {
   bool expand(int x) {
     ++result_.stats.nodes_expanded;
     ++tree_[x].expansions;
-    // solve_lgp towards the goal, where the map says one pick/place may finish.
-    if (lgp_promising(map_, finish_, tree_[x].config)) {
+    // solve_lgp towards the goal: where the map says one pick/place may finish (lgp_gate), or from
+    // every selected configuration (the paper).
+    if (!additions_.lgp_gate || lgp_promising(map_, finish_, tree_[x].config)) {
       const Completion c = try_lgp(problem_, tree_, x, lgp_, termination_, options_, result_, t0_);
       if (c) return false;
       rejected(c);

@@ -122,7 +122,7 @@ TEST_CASE("each method's additions: RMP all, RMPfix no failure feedback, the pap
   CHECK((rmp.premap_lgp && rmp.tried_set && rmp.failure_penalty && rmp.lower_source && rmp.regrasp_edge_cost &&
          rmp.comfort_margin && rmp.agent_reach && rmp.search_replay));
   CHECK_FALSE(rmp.finer_map);  // opt-in
-  CHECK((rmp.shortcut && rmp.free_fallback && rmp.seed_fallback));
+  CHECK((rmp.shortcut && rmp.free_fallback && rmp.seed_fallback && rmp.lgp_gate));
   CHECK(default_additions("rnd").seed_fallback);  // the NLP layer is shared: baselines too
   for (const std::string base : {"rmp", "rnd"}) {  // the addition reaches both NLP option sets
     PlannerOptions o;
@@ -151,8 +151,26 @@ TEST_CASE("each method's additions: RMP all, RMPfix no failure feedback, the pap
   const PlannerAdditions paper = paper_additions();
   CHECK_FALSE((paper.premap_lgp || paper.tried_set || paper.failure_penalty || paper.lower_source ||
                paper.regrasp_edge_cost || paper.comfort_margin || paper.agent_reach || paper.search_replay ||
-               paper.finer_map || paper.shortcut || paper.free_fallback || paper.seed_fallback));
+               paper.finer_map || paper.shortcut || paper.free_fallback || paper.seed_fallback || paper.lgp_gate));
   for (const auto& name : addition_names()) CHECK_FALSE(addition_summary(name).empty());
+}
+
+TEST_CASE("lgp-gate off: solve_lgp from every selected configuration, as the paper", "[planners][options]") {
+  // Maze1 needs regrasps: the map gives the start's area no regrasp-free finish, so with the gate the
+  // first expansion goes straight to use_grasp; without it, MBTS runs from the start first.
+  Fixture f("maze1");
+  PlannerOptions o;
+  o.additions = default_additions("rmp");
+  o.additions->premap_lgp = false;
+  const Watched on = watch(f, "rmp", true, 30, o);
+  o.additions->lgp_gate = false;
+  const Watched off = watch(f, "rmp", true, 30, o);
+  REQUIRE_FALSE(on.result.stats.attempts.empty());
+  REQUIRE_FALSE(off.result.stats.attempts.empty());
+  CHECK(on.result.stats.attempts.front().call == "use_grasp");
+  CHECK(off.result.stats.attempts.front().call == "solve_lgp");
+  CHECK(off.result.stats.attempts.front().node == 0);
+  CHECK(parse_method("rmp+no-lgp-gate").sets.back() == std::make_pair(std::string("lgp-gate"), false));
 }
 
 TEST_CASE("comfort off: every planner's NLPs keep at most NlpOptions' own 10 mm", "[planners][options]") {
