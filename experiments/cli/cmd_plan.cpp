@@ -12,8 +12,6 @@
 
 #include "cli/commands.h"
 #include "cli/watchdog.h"
-#include "collision/collision_world.h"
-#include "collision/esdf.h"
 #include "core/limits.h"
 #include "core/plan.h"
 #include "core/scene.h"
@@ -210,25 +208,16 @@ int run_plan(const PlanArgs& a) {
     }
     print_report(a, scene, file, timeout, std::nullopt);
   });
-  PlanResult result;
-  std::vector<std::string> moved;
-  if (with_blockers) {
-    BlockerOptions blocker_options;
-    blocker_options.max_depth = a.blocker_depth;
-    blocker_options.grid_reasoning = !a.no_grid_reasoning;
-    GoalsPlanResult planned = plan_goals(loaded, method, options, termination, blocker_options);
-    result = std::move(planned.result);
-    moved = std::move(planned.moved);
-    if (goals > 1 && !a.quiet && result.solved()) {
-      std::cout << "goal order:";
-      for (const auto& t : planned.order) std::cout << " " << t;
-      std::cout << "\n";
-    }
-  } else {
-    const CollisionWorld world(scene);
-    const Esdf esdf(scene, options.esdf_voxel_m);
-    const Problem problem{&scene, &world, &esdf};
-    result = planner->solve(problem, termination);
+  BlockerOptions blocker_options;
+  blocker_options.max_depth = a.blocker_depth;
+  blocker_options.grid_reasoning = !a.no_grid_reasoning;
+  GoalsPlanResult planned = plan_scene(loaded, method, options, termination, blocker_options, a.fixed_movables);
+  PlanResult result = std::move(planned.result);
+  const std::vector<std::string> moved = std::move(planned.moved);
+  if (goals > 1 && !a.quiet && result.solved()) {
+    std::cout << "goal order:";
+    for (const auto& t : planned.order) std::cout << " " << t;
+    std::cout << "\n";
   }
 
   // The loaded scene names every goal (Scene::goals) when there are several.

@@ -5,6 +5,7 @@
 #include <map>
 
 #include "collision/collision_world.h"
+#include "collision/esdf.h"
 #include "planners/object_reachability.h"
 #include "planners/planner_util.h"
 
@@ -248,6 +249,17 @@ GoalsPlanResult plan_goals(const Scene& scene, const std::string& method, const 
     r.message = "no order of the " + std::to_string(targets.size()) + " goals found (" +
                 std::to_string(out.orders_tried) + " tried); last: '" + run.failed + "': " + run.last.message;
   }
+  return out;
+}
+
+GoalsPlanResult plan_scene(const Scene& scene, const std::string& method, const PlannerOptions& options,
+                           const Termination& termination, const BlockerOptions& blockers, bool fixed_movables) {
+  if (!scene.movables.empty() && !fixed_movables) return plan_goals(scene, method, options, termination, blockers);
+  const Scene alone = movables_as_obstacles(scene);
+  const CollisionWorld world(alone);
+  const Esdf esdf(alone, options.esdf_voxel_m);
+  GoalsPlanResult out;
+  out.result = make_planner(method, options)->solve(Problem{&alone, &world, &esdf}, termination);
   return out;
 }
 

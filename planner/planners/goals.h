@@ -46,6 +46,14 @@ struct GoalsPlanResult final {
                                          const Termination& termination, const BlockerOptions& blockers = {},
                                          const GoalsOptions& goals = {});
 
+/// What `regrasp plan` and Python `plan()` run on a loaded scene: with movables besides the target
+/// and `fixed_movables` false, plan_goals() (the blocker search, every goal); otherwise the method
+/// alone on movables_as_obstacles(scene), its movables fixed where they start (`order` and `moved`
+/// then empty). Throws InputError for an unknown method.
+[[nodiscard]] GoalsPlanResult plan_scene(const Scene& scene, const std::string& method, const PlannerOptions& options,
+                                         const Termination& termination, const BlockerOptions& blockers = {},
+                                         bool fixed_movables = false);
+
 /// The targets of `scene` whose movable's centre, where `at` puts it, is outside its goal.
 [[nodiscard]] std::vector<std::string> unmet_goals(const Scene& scene, const Arrangement& at);
 

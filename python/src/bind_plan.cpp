@@ -12,8 +12,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "collision/collision_world.h"
-#include "collision/esdf.h"
 #include "core/error.h"
 #include "core/plan.h"
 #include "planners/blockers.h"
@@ -76,22 +74,14 @@ PlanOutcome plan(const std::shared_ptr<Scene>& scene, const std::string& method,
         Termination termination = Termination::after(std::min(time_limit, 1e7));
         if (max_nlp_solves) termination.max_nlp_solves = *max_nlp_solves;
         termination.cancel = &cancel;
-        // With movables besides the target: the blocker search and every goal, as `regrasp plan`
-        // (planners/goals.h, planners/blockers.h).
-        PlanResult result;
-        std::vector<std::string> moved;
-        if (!scene->movables.empty()) {
-          BlockerOptions blockers;
-          blockers.max_depth = blocker_depth;
-          blockers.grid_reasoning = grid_reasoning;
-          GoalsPlanResult b = plan_goals(*scene, named, options, termination, blockers);
-          result = std::move(b.result);
-          moved = std::move(b.moved);
-        } else {
-          const CollisionWorld world(*scene);
-          const Esdf esdf(*scene, options.esdf_voxel_m);
-          result = planner->solve(Problem{scene.get(), &world, &esdf}, termination);
-        }
+        // The same as `regrasp plan` (planners/goals.h plan_scene): with movables besides the
+        // target, the blocker search and every goal.
+        BlockerOptions blockers;
+        blockers.max_depth = blocker_depth;
+        blockers.grid_reasoning = grid_reasoning;
+        GoalsPlanResult b = plan_scene(*scene, named, options, termination, blockers);
+        PlanResult result = std::move(b.result);
+        const std::vector<std::string> moved = std::move(b.moved);
         out.status = result.status;
         out.message = result.message;
         out.stats = result.stats;
