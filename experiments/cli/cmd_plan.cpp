@@ -12,8 +12,6 @@
 
 #include "cli/commands.h"
 #include "cli/watchdog.h"
-#include "collision/collision_world.h"
-#include "collision/esdf.h"
 #include "core/limits.h"
 #include "core/plan.h"
 #include "core/scene.h"
@@ -92,6 +90,14 @@ void print_report(const PlanArgs& a, const Scene& scene, const PlanFile& file, c
   if (pairs > 0)
     std::cout << "SE(2) map pick/places: " << pairs << " (" << pairs_solved << " solved, " << pairs - pairs_solved
               << " failed)\n";
+  // Every fallback that made a phase of the returned plan (core/plan.h PhaseFallback), shown always.
+  std::cout << "fallbacks in the plan:";
+  const auto fallbacks = result.plan.fallback_counts();
+  if (fallbacks.empty()) std::cout << " none";
+  for (auto it = fallbacks.begin(); it != fallbacks.end(); ++it)
+    std::cout << (it == fallbacks.begin() ? " " : ", ") << it->first << " " << it->second
+              << (it->second == 1 ? " phase" : " phases");
+  std::cout << "\n";
   std::cout << "time_s: " << file.time_s << "  (map " << file.map_time_s << ", refine " << file.refine_time_s << ")\n";
   if (verdict) {
     std::cout << "validated: " << (verdict->validated ? "true" : "false") << "  (penetration "
@@ -209,25 +215,16 @@ int run_plan(const PlanArgs& a) {
     }
     print_report(a, scene, file, timeout, std::nullopt);
   });
-  PlanResult result;
-  std::vector<std::string> moved;
-  if (with_blockers) {
-    BlockerOptions blocker_options;
-    blocker_options.max_depth = a.blocker_depth;
-    blocker_options.grid_reasoning = !a.no_grid_reasoning;
-    GoalsPlanResult planned = plan_goals(loaded, method, options, termination, blocker_options);
-    result = std::move(planned.result);
-    moved = std::move(planned.moved);
-    if (goals > 1 && !a.quiet && result.solved()) {
-      std::cout << "goal order:";
-      for (const auto& t : planned.order) std::cout << " " << t;
-      std::cout << "\n";
-    }
-  } else {
-    const CollisionWorld world(scene);
-    const Esdf esdf(scene, options.esdf_voxel_m);
-    const Problem problem{&scene, &world, &esdf};
-    result = planner->solve(problem, termination);
+  BlockerOptions blocker_options;
+  blocker_options.max_depth = a.blocker_depth;
+  blocker_options.grid_reasoning = !a.no_grid_reasoning;
+  GoalsPlanResult planned = plan_scene(loaded, method, options, termination, blocker_options, a.fixed_movables);
+  PlanResult result = std::move(planned.result);
+  const std::vector<std::string> moved = std::move(planned.moved);
+  if (goals > 1 && !a.quiet && result.solved()) {
+    std::cout << "goal order:";
+    for (const auto& t : planned.order) std::cout << " " << t;
+    std::cout << "\n";
   }
 
   // The loaded scene names every goal (Scene::goals) when there are several.
