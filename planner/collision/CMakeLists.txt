@@ -1,5 +1,6 @@
 add_library(regrasp_collision
   collision_world.cpp
+  pieces.cpp
   esdf.cpp
 )
 add_library(regrasp::collision ALIAS regrasp_collision)
