@@ -188,8 +188,8 @@ std::vector<Phase> to_phases(const SkeletonSpec& spec, const TrajectoryValues& v
     Phase phase;
     phase.kind = j % 2 == 0 ? PhaseKind::kTransit : PhaseKind::kTransfer;
     if (j % 2 == 1) phase.grasp = values.grasps[j / 2];
-    if (j % 2 == 1 && turning && j >= 3) {  // the grasp in the object's frame at the pick
-      const double th = -values.place_yaws[j / 2 - 1], c = std::cos(th), sn = std::sin(th);
+    if (j % 2 == 1 && turning) {  // the grasp in the object's frame at the pick (the first: at theta0)
+      const double th = -(j >= 3 ? values.place_yaws[j / 2 - 1] : spec.theta0), c = std::cos(th), sn = std::sin(th);
       const Vec2 g = values.grasps[j / 2];
       phase.grasp = Vec2(c * g.x() - sn * g.y(), sn * g.x() + c * g.y());
     }

@@ -18,11 +18,31 @@
 namespace regrasp {
 namespace {
 
-/// Seed grid shifts of turning_use_grasp() (cells): unshifted, then by half a cell diagonally, along x,
-/// along y. A 5 cm grid has a row of cells within 1.25 cm of any line in one of the four (within
-/// 2.5 cm in one grid). Orientation dev set: the three sofa failures had a doorway 4 cm wider than
-/// the agent (2 cm slack, 1.6 cm after the seed clearance) and no row of the unshifted grid within it.
-const std::array<Vec2, 4> kTurnSeedShifts = {Vec2(0.0, 0.0), Vec2(0.5, 0.5), Vec2(0.5, 0.0), Vec2(0.0, 0.5)};
+/// The seed grids of turning_use_grasp(), in turn: a shift (cells) and TurnSeedOptions::snap_steps.
+struct SeedGrid final {
+  Vec2 shift;
+  int snap_steps = 0;
+};
+
+/// Seed grids of turning_use_grasp(): unshifted, then shifted by half a cell diagonally, along x,
+/// along y, then, only where none of them gave a seed for any grasp, unshifted with nodes snapped to
+/// free points 1/8 cell apart (kTurnSeedSnapSteps), within what is left of the expansion budget.
+/// Orientation dev set: the three sofa failures had a doorway 4 cm wider than the agent (2 cm
+/// slack, 1.6 cm after the seed clearance) and no row of the unshifted grid within it, so shifts: a
+/// 5 cm grid has a row of cells within 1.25 cm of any line in one of the four. They do not help where
+/// one way passes several such passages at unrelated positions: yawed-slot_dev_012 of the 60-problem
+/// dev set (seeds 1-60; three detour gaps of 2r + 4 cm, 1.6 cm of play either side of their centre
+/// lines after the seed clearance) had each gap's centre line 2.0-2.3 cm from the columns of one of
+/// the two x offsets, so no grid held all three and no seed was found (seeds 1-3). The snapped grid
+/// comes last and only where no grid gave a seed: second, or wherever a seed existed, its seeds
+/// replaced the shifted grids' (yawed-staircase_dev_005: start turn of 4 NLPs solved, 25 s, before;
+/// 6 failed NLPs, 51 s, with it second) or, slightly shorter, passed kMaxTurnTransferSteps into yaw
+/// NLPs that ran to max_cpu_time (yawed-serpentine_dev_005: 10 s before, a timeout). No budget of its
+/// own: with one, every call that found no seed ran 3M expansions more, and three yawed serpentines
+/// that try up to 6 final turns timed out.
+const std::array<SeedGrid, 5> kTurnSeedGrids = {SeedGrid{Vec2(0.0, 0.0), 0}, SeedGrid{Vec2(0.5, 0.5), 0},
+                                                SeedGrid{Vec2(0.5, 0.0), 0}, SeedGrid{Vec2(0.0, 0.5), 0},
+                                                SeedGrid{Vec2(0.0, 0.0), kTurnSeedSnapSteps}};
 
 Vec2 turned(double a, const Vec2& v) {
   const double c = std::cos(a), s = std::sin(a);
@@ -55,6 +75,20 @@ void append_segment(const Vec2& a, double ya, const Vec2& b, double yb, int move
   }
 }
 
+/// The points of a cell turning_seed() tries for a node (cells, relative to its centre): the centre,
+/// then with `steps` > 0 the offsets +-k / (2 steps) along x, then along y, k = 1 .. steps.
+std::vector<Vec2> snap_offsets(int steps) {
+  std::vector<Vec2> out = {Vec2(0.0, 0.0)};
+  for (const int axis : {0, 1})
+    for (int k = 1; k <= steps; ++k)
+      for (const double sign : {1.0, -1.0}) {
+        Vec2 o(0.0, 0.0);
+        o[axis] = sign * k / (2.0 * steps);
+        out.push_back(o);
+      }
+  return out;
+}
+
 }  // namespace
 
 std::optional<TurnSeed> turning_seed(const Problem& problem, const Config& from, const Vec2& p_OA, const Rect& region,
@@ -82,14 +116,24 @@ std::optional<TurnSeed> turning_seed(const Problem& problem, const Config& from,
     const double turn = t * grid.step;
     free_t.push_back(nlp::carried_free_fn(problem, turned(turn, p_OA), clearance, from.theta_O + turn));
   }
-  std::unordered_map<long long, bool> cache;
-  auto free = [&](int i, int j, int t) {
-    if (!grid.inside(i, j, t)) return false;
-    const long long k = grid.key(i, j, t);
-    const auto [it, fresh] = cache.try_emplace(k, false);
-    if (fresh) it->second = free_t[static_cast<size_t>(t - grid.t_lo)](grid.center(k) - turned(t * grid.step, p_OA));
+  // A node's agent position: its cell centre, or with snap_steps the first free point of
+  // snap_offsets() in its cell (NaN where none is free).
+  const std::vector<Vec2> offsets = snap_offsets(seed_options.snap_steps);
+  std::unordered_map<long long, Vec2> cache;
+  auto where = [&](long long k) -> const Vec2& {
+    const auto [it, fresh] = cache.try_emplace(k, Vec2(std::nan(""), 0.0));
+    if (fresh) {
+      const int t = grid.t_of(k);
+      const nlp::FreeFn& is_free = free_t[static_cast<size_t>(t - grid.t_lo)];
+      const Vec2 g = turned(t * grid.step, p_OA);
+      for (const Vec2& o : offsets) {
+        const Vec2 p = grid.center(k) + grid.cell * o;
+        if (is_free(p - g)) { it->second = p; break; }
+      }
+    }
     return it->second;
   };
+  auto free = [&](int i, int j, int t) { return grid.inside(i, j, t) && !std::isnan(where(grid.key(i, j, t)).x()); };
   const double reach = p_OA.norm() + circumradius(scene.object.shape);
   const double turn_cost = reach * grid.step / grid.cell;  // the farthest point's arc, in cells
   auto nearest_free = [&](const Vec2& p, int t) -> long long {  // within 2 cells
@@ -100,7 +144,7 @@ std::optional<TurnSeed> turning_seed(const Problem& problem, const Config& from,
     for (int dj = -2; dj <= 2; ++dj)
       for (int di = -2; di <= 2; ++di)
         if (free(ci + di, cj + dj, t)) {
-          const double d = (grid.center(grid.key(ci + di, cj + dj, t)) - p).squaredNorm();
+          const double d = (where(grid.key(ci + di, cj + dj, t)) - p).squaredNorm();
           if (d < best_d) { best_d = d; best = grid.key(ci + di, cj + dj, t); }
         }
     return best;
@@ -164,7 +208,7 @@ std::optional<TurnSeed> turning_seed(const Problem& problem, const Config& from,
     seed.agent.push_back(pick);
     seed.turn.push_back(0.0);
     for (long long k : keys) {
-      seed.agent.push_back(grid.center(k));
+      seed.agent.push_back(where(k));
       seed.turn.push_back(grid.t_of(k) * grid.step);
     }
     seed.agent.push_back(*q + g);
@@ -311,12 +355,20 @@ Segment turning_use_grasp(const Problem& problem, const Config& from, std::optio
     std::stable_sort(cands.begin(), cands.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
     for (const auto& cand : cands) grasps.push_back(cand.second);
   }
-  // The unshifted grid first for every grasp (the plans found there are as before), then the shifted ones.
+  // The unshifted grid first for every grasp (the plans found there are as before), then the shifted
+  // and the snapped ones.
   long long expanded = 0;
-  for (const Vec2& shift : kTurnSeedShifts) {
+  // A seed already handed to the NLP for the same grasp (the snapped grid repeats the unshifted one's
+  // where its cell centres are free) is not solved again.
+  std::vector<std::vector<TurnSeed>> solved_seeds(grasps.size());
+  bool seeded = false;  // some grid gave a seed for some grasp
+  for (const SeedGrid& seed_grid : kTurnSeedGrids) {
+    if (seed_grid.snap_steps > 0 && seeded) continue;
     TurnSeedOptions seed_options;
-    seed_options.shift_cells = shift;
-    for (const Vec2& g : grasps) {
+    seed_options.shift_cells = seed_grid.shift;
+    seed_options.snap_steps = seed_grid.snap_steps;
+    for (std::size_t gi = 0; gi < grasps.size(); ++gi) {
+      const Vec2& g = grasps[gi];
       if (Clock::now() >= deadline) {
         out.cause = FailureCause::kDeadline;
         out.failure = "time limit during the turning seeds";
@@ -334,7 +386,10 @@ Segment turning_use_grasp(const Problem& problem, const Config& from, std::optio
       seed_options.max_total_expansions = std::min(TurnSeedOptions{}.max_total_expansions, kTurnUseGraspExpansions - expanded);
       const auto seed =
           turning_seed(problem, from, g, place.region, final_yaw, options, seed_options, deadline, &expanded);
-      if (!seed) continue;
+      seeded = seeded || seed.has_value();
+      if (!seed || std::find(solved_seeds[gi].begin(), solved_seeds[gi].end(), *seed) != solved_seeds[gi].end())
+        continue;
+      solved_seeds[gi].push_back(*seed);
       Segment seg = turning_segment(problem, from, g, *seed, place.region, final_yaw,
                                     anchored ? anchor_p_OA : std::nullopt, options, deadline);
       out.nlp_solves += seg.nlp_solves;

@@ -16,6 +16,7 @@ struct TurnSeed final {
   std::vector<double> turn;  ///< per entry of `agent`: the agent's turn since the pick (rad)
   Vec2 place{0.0, 0.0};      ///< the object centre at the place (m)
   double place_turn = 0.0;   ///< the turn at the place (rad): the object ends at its pick yaw + this
+  friend bool operator==(const TurnSeed&, const TurnSeed&) = default;
 };
 
 /// Options of turning_seed().
@@ -30,7 +31,17 @@ struct TurnSeedOptions final {
   /// Shift of the cell grid (cells, each in [0, 0.5]): the grid is centred on the agent's bounds and
   /// moved by this; a passage whose slack is below half a cell can fall between two rows of cells.
   Vec2 shift_cells{0.0, 0.0};
+  /// Snapped nodes (>= 0): where a cell's centre is not free, its node stands at the first free
+  /// point of the offsets +-k / (2 snap_steps) cells along x, then along y (k = 1 .. snap_steps), so
+  /// that a passage with less slack than a cell, between two rows, keeps its nodes; 0: centres only.
+  int snap_steps = 0;
 };
+
+/// TurnSeedOptions::snap_steps of turning_use_grasp()'s last seed grid: free points 1/8 cell
+/// (6.25 mm at 5 cm) apart, so that a straight passage of play >= 6.25 mm across (a detour gap of the
+/// slot families, 2r + 2c with c >= 1 cm: 2 (c - 4 mm) >= 12 mm after the seed clearance) holds a
+/// node in every cell along it. Set from the generator's range, not tuned.
+inline constexpr int kTurnSeedSnapSteps = 4;
 
 /// A transfer seed for grasp p_OA (world axes at the pick) from the object resting at `from` (yaw
 /// from.theta_O) to a placement in `region` that turns the carried object: A* (astar.h, as
@@ -83,9 +94,12 @@ inline constexpr int kMaxTurnTransferSteps = 800;
 
 /// use_grasp for an agent with a yaw joint (Scene::agent.yaw) that turns the object in its transfer:
 /// grasps as use_grasp (the anchored one, or every free touching grasp of 17 directions, freest pick first), each
-/// with turning_seed() and turning_segment(); where no grasp gives a plan, again on seed grids shifted by
-/// half a cell (kTurnSeedShifts), so that a passage narrower than the agent plus half a cell is not
-/// missed between two rows of cells. The object's final yaw meets goal_yaw_range(). Segment::end carries the yaws. Throws
+/// with turning_seed() and turning_segment(); where no grasp gives a plan, again on grids shifted by
+/// half a cell, then, where no grid gave a seed for any grasp, on the unshifted grid with snapped nodes
+/// (kTurnSeedSnapSteps, within the same kTurnUseGraspExpansions), so that a passage narrower than the
+/// agent plus half a cell is not missed between two rows of cells; a seed found
+/// again for the same grasp is not solved again. The object's final yaw meets goal_yaw_range().
+/// Segment::end carries the yaws. Throws
 /// InputError for an agent without a yaw joint.
 /// At most `max_nlp_solves` NLP solves in all (a grasp's solves are not cut short).
 [[nodiscard]] Segment turning_use_grasp(const Problem& problem, const Config& from, std::optional<Vec2> anchor_p_OA,

@@ -10,6 +10,7 @@
 #include "fixture.h"
 #include "collision/collision_world.h"
 #include "collision/esdf.h"
+#include "core/carried_pose.h"
 #include "core/scene.h"
 #include "nlp/turning.h"
 #include "planners/final_turn.h"
@@ -227,4 +228,56 @@ TEST_CASE("a goal yaw no turn can meet: exhausted with an empty plan, never the 
     CHECK(r.status != PlanStatus::kInfeasible);
     CHECK(r.plan.phases.empty());
   }
+}
+
+TEST_CASE("a pick of an object resting turned: the first transfer's grasp is in the object's frame", "[planners][yaw]") {
+  // The bar rests turned by 0.4 rad from its start shape (where a relaxed plan that turned it ended, as
+  // solve_then_turn starts from). Before the fix to_phases wrote the first transfer's grasp in world axes,
+  // which carried_pose and the densified check read in the object's frame: every pick failed ("the pick
+  // does not touch the resting object") until the NLP budget ran out.
+  const Scene scene = test_scene("turned_rest_room");
+  const test::Fixture f(scene);
+  Config from{scene.agent_start, scene.object.start};
+  from.theta_O = 0.4;
+  const Segment seg = turning_use_grasp(f.problem(), from, std::nullopt, {scene.goal}, NlpOptions{},
+                                        test::safety_deadline(), 4);
+  INFO(seg.failure);
+  REQUIRE(seg.success);
+  CHECK(seg.nlp_solves <= 4);
+  const auto transfer = std::find_if(seg.phases.begin(), seg.phases.end(),
+                                     [](const Phase& ph) { return ph.kind == PhaseKind::kTransfer; });
+  REQUIRE(transfer != seg.phases.end());
+  // At the pick the grasp puts the object where it rests, at its resting yaw.
+  const Pose2 at_pick = carried_pose(*transfer, from.theta_O, transfer->path.front());
+  CHECK((at_pick.position() - from.p_WO).norm() < 1e-3);
+  CHECK(at_pick.yaw == Approx(from.theta_O));
+  // At the place: where the segment says the object ends, inside the goal's yaw.
+  const Pose2 at_place = carried_pose(*transfer, from.theta_O, transfer->path.back());
+  CHECK((at_place.position() - seg.end.p_WO).norm() < 1e-3);
+  CHECK(at_place.yaw == Approx(seg.end.theta_O).margin(1e-9));
+  CHECK(scene.goal_yaw->met_by(scene.object.yaw + seg.end.theta_O));
+}
+
+TEST_CASE("two detour gaps off each other's seed grid: the snapped seed grid carries the turned stick through both",
+          "[planners][yaw]") {
+  // Gap A lies on the columns of the grid shifted by half a cell, gap B on the unshifted ones, each with
+  // 1.6 cm of play either side of its centre line after the seed clearance: before the snapped grid no
+  // grid of cell centres held a way through both and turning_use_grasp found no seed.
+  const Scene scene = test_scene("stick_two_gaps");
+  const test::Fixture f(scene);
+  const Config from{scene.agent_start, scene.object.start};
+  const Segment seg = turning_use_grasp(f.problem(), from, std::nullopt, {scene.goal}, NlpOptions{},
+                                        test::safety_deadline(), 4);
+  INFO(seg.failure);
+  REQUIRE(seg.success);
+  CHECK(scene.goal_yaw->met_by(scene.object.yaw + seg.end.theta_O));
+  // The whole planner: solved and validated by the physics replay.
+  const PlanResult r = solve(scene);
+  INFO(r.message);
+  REQUIRE(r.solved());
+  Plan plan = r.plan;
+  plan.with_yaw = true;
+  const sim::Verdict v = sim::replay(scene, plan);
+  INFO(sim::describe(v));
+  CHECK(v.validated);
 }
