@@ -12,8 +12,6 @@
 
 #include "cli/commands.h"
 #include "cli/watchdog.h"
-#include "collision/collision_world.h"
-#include "collision/esdf.h"
 #include "core/limits.h"
 #include "core/plan.h"
 #include "core/scene.h"
@@ -85,6 +83,14 @@ void print_report(const PlanArgs& a, const Scene& scene, const PlanFile& file, c
   if (turning > 0)
     std::cout << "turning attempts: " << turning << " (" << turned << " reached the goal, " << turning - turned
               << " failed)\n";
+  // Every fallback that made a phase of the returned plan (core/plan.h PhaseFallback), shown always.
+  std::cout << "fallbacks in the plan:";
+  const auto fallbacks = result.plan.fallback_counts();
+  if (fallbacks.empty()) std::cout << " none";
+  for (auto it = fallbacks.begin(); it != fallbacks.end(); ++it)
+    std::cout << (it == fallbacks.begin() ? " " : ", ") << it->first << " " << it->second
+              << (it->second == 1 ? " phase" : " phases");
+  std::cout << "\n";
   std::cout << "time_s: " << file.time_s << "  (map " << file.map_time_s << ", refine " << file.refine_time_s << ")\n";
   if (verdict) {
     std::cout << "validated: " << (verdict->validated ? "true" : "false") << "  (penetration "
@@ -94,6 +100,9 @@ void print_report(const PlanArgs& a, const Scene& scene, const PlanFile& file, c
     if (verdict->final_yaw_error_rad) std::cout << ", final yaw error " << *verdict->final_yaw_error_rad << " rad";
     std::cout << ")\n";
     if (!verdict->validated) std::cout << "replay failure: " << verdict->failure_reason << "\n";
+    if (file.search_validated && *file.search_validated != verdict->validated)
+      std::cout << "judge: the search's own replay of this plan said " << (*file.search_validated ? "valid" : "invalid")
+                << "; the fresh replay above is the verdict (please report this)\n";
   } else {
     std::cout << "validated: null (" << (a.no_replay ? "--no-replay" : "nothing to replay") << ")\n";
   }
@@ -169,8 +178,7 @@ int run_plan(const PlanArgs& a) {
     options.map.feasibility.clearance_m = a.narrow_margin;
   }
   // The physics replay checks every plan the search completes (PlannerOptions::validate). The plan
-  // it accepts last is kept with its verdict: when that is the plan returned, in the scene replayed
-  // below, the final replay would repeat it step for step (deterministic), so its verdict is reused.
+  // it accepts last is kept with its verdict, to compare with the judge's below (a fresh replay).
   struct Accepted {
     Plan plan;
     sim::Verdict verdict;
@@ -200,25 +208,16 @@ int run_plan(const PlanArgs& a) {
     }
     print_report(a, scene, file, timeout, std::nullopt);
   });
-  PlanResult result;
-  std::vector<std::string> moved;
-  if (with_blockers) {
-    BlockerOptions blocker_options;
-    blocker_options.max_depth = a.blocker_depth;
-    blocker_options.grid_reasoning = !a.no_grid_reasoning;
-    GoalsPlanResult planned = plan_goals(loaded, method, options, termination, blocker_options);
-    result = std::move(planned.result);
-    moved = std::move(planned.moved);
-    if (goals > 1 && !a.quiet && result.solved()) {
-      std::cout << "goal order:";
-      for (const auto& t : planned.order) std::cout << " " << t;
-      std::cout << "\n";
-    }
-  } else {
-    const CollisionWorld world(scene);
-    const Esdf esdf(scene, options.esdf_voxel_m);
-    const Problem problem{&scene, &world, &esdf};
-    result = planner->solve(problem, termination);
+  BlockerOptions blocker_options;
+  blocker_options.max_depth = a.blocker_depth;
+  blocker_options.grid_reasoning = !a.no_grid_reasoning;
+  GoalsPlanResult planned = plan_scene(loaded, method, options, termination, blocker_options, a.fixed_movables);
+  PlanResult result = std::move(planned.result);
+  const std::vector<std::string> moved = std::move(planned.moved);
+  if (goals > 1 && !a.quiet && result.solved()) {
+    std::cout << "goal order:";
+    for (const auto& t : planned.order) std::cout << " " << t;
+    std::cout << "\n";
   }
 
   // The loaded scene names every goal (Scene::goals) when there are several.
@@ -231,13 +230,15 @@ int run_plan(const PlanArgs& a) {
     for (const auto& m : moved) std::cout << " " << m;
     std::cout << "\n";
   }
+  // The judge: a fresh replay of the returned plan in a new physics world, after the search, in the
+  // loaded scene (its movables are bodies: a push of one fails). The search's own verdict on the same
+  // plan, if it replayed it in the same scene, is kept beside it (search_validated) and never used.
   std::optional<sim::Verdict> verdict;
   if (result.solved() && !a.no_replay) {
-    if (!with_blockers && loaded.movables.empty() && *accepted && (*accepted)->plan == result.plan)
-      verdict = (*accepted)->verdict;  // replayed in this very scene during the search
-    else
-      verdict = sim::replay(loaded, result.plan);  // the movables are bodies: a push of one fails
+    verdict = sim::replay(loaded, result.plan);
     file.validated = verdict->validated;
+    if (!with_blockers && loaded.movables.empty() && *accepted && (*accepted)->plan == result.plan)
+      file.search_validated = (*accepted)->verdict.validated;
     if (!verdict->validated) ++file.failures["replay_rejected"];
   }
   watchdog.finish();

@@ -1,5 +1,6 @@
 #include "core/plan.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -25,6 +26,22 @@ double Plan::duration() const {
   for (auto it = phases.rbegin(); it != phases.rend(); ++it)
     if (!it->path.empty()) return it->path.back().t;
   return 0.0;
+}
+
+std::vector<std::string> fallback_names(unsigned fallbacks) {
+  std::vector<std::string> out;
+  for (const auto& [bit, name] : {std::pair{kFallbackSeed, "seed"}, std::pair{kFallbackAcceptable, "acceptable"},
+                                  std::pair{kFallbackUnconvergedWindow, "unconverged-window"},
+                                  std::pair{kFallbackFreeGrasp, "free-grasp"}})
+    if (fallbacks & bit) out.emplace_back(name);
+  return out;
+}
+
+std::map<std::string, int> Plan::fallback_counts() const {
+  std::map<std::string, int> out;
+  for (const Phase& ph : phases)
+    for (const auto& name : fallback_names(ph.fallbacks)) ++out[name];
+  return out;
 }
 
 bool operator==(const Plan& a, const Plan& b) {
@@ -79,6 +96,7 @@ json to_json(const PlanFile& f) {
     json phase = {{"kind", ph.kind == PhaseKind::kTransit ? "transit" : "transfer"},
                   {"grasp", ph.grasp ? json::array({ph.grasp->x(), ph.grasp->y()}) : json(nullptr)}};
     if (!ph.object.empty()) phase["object"] = ph.object;
+    if (ph.fallbacks) phase["fallbacks"] = fallback_names(ph.fallbacks);
     phase["path"] = std::move(path);
     phases.push_back(std::move(phase));
   }
@@ -90,6 +108,7 @@ json to_json(const PlanFile& f) {
   j["status"] = f.status;
   j["solved"] = f.solved;
   j["validated"] = f.validated ? json(*f.validated) : json(nullptr);
+  if (f.search_validated) j["search_validated"] = *f.search_validated;
   j["time_s"] = f.time_s;
   j["map_time_s"] = f.map_time_s;
   j["refine_time_s"] = f.refine_time_s;
@@ -101,6 +120,8 @@ json to_json(const PlanFile& f) {
   if (f.regrasps_before_shortcut) j["regrasps_before_shortcut"] = *f.regrasps_before_shortcut;
   if (!f.attempts.empty()) j["attempts"] = attempts_json(f.attempts);
   j["phases"] = std::move(phases);
+  // Derived from the phases (read back from them, not from here): phases per fallback.
+  if (const auto counts = f.plan.fallback_counts(); !counts.empty()) j["fallbacks"] = counts;
   return j;
 }
 
@@ -278,6 +299,10 @@ PlanFile plan_from_json(const json& j, const std::string& source) {
   const json& validated = field(j, "validated", source, "");
   if (validated.is_boolean()) f.validated = validated.get<bool>();
   else if (!validated.is_null()) fail(source, "validated", "expected true, false or null");
+  if (const auto it = j.find("search_validated"); it != j.end()) {
+    if (!it->is_boolean()) fail(source, "search_validated", "expected true or false (or leave it out)");
+    f.search_validated = it->get<bool>();
+  }
   const auto seconds = [&](const char* k) { return number(field(j, k, source, ""), source, k, 0.0, limits::kMaxTime); };
   f.time_s = seconds("time_s");
   f.map_time_s = seconds("map_time_s");
@@ -341,6 +366,17 @@ PlanFile plan_from_json(const json& j, const std::string& source) {
              "found " + obj->dump().substr(0, 60) + ", expected the name of the carried movable (a string of 1 to " +
                  std::to_string(limits::kMaxNameLength) + " characters)");
       ph.object = obj->get<std::string>();
+    }
+    if (const auto fb = p.find("fallbacks"); fb != p.end()) {
+      const auto known = fallback_names(~0u);
+      if (!fb->is_array()) fail(source, at + ".fallbacks", "expected a list of fallback names (or leave it out)");
+      for (const json& n : *fb) {
+        const auto it = n.is_string() ? std::find(known.begin(), known.end(), n.get<std::string>()) : known.end();
+        if (it == known.end())
+          fail(source, at + ".fallbacks",
+               "found " + n.dump().substr(0, 40) + ", expected one of seed, acceptable, unconverged-window, free-grasp");
+        ph.fallbacks |= 1u << static_cast<unsigned>(it - known.begin());
+      }
     }
     const json& path = field(p, "path", source, at);
     if (!path.is_array() || path.empty())

@@ -233,8 +233,9 @@ class Refinement final {
   bool expand(int x) {
     ++result_.stats.nodes_expanded;
     ++tree_[x].expansions;
-    // solve_lgp towards the goal, where the map says one pick/place may finish.
-    if (lgp_promising(map_, finish_, tree_[x].config)) {
+    // solve_lgp towards the goal: where the map says one pick/place may finish (lgp_gate), or from
+    // every selected configuration (the paper).
+    if (!additions_.lgp_gate || lgp_promising(map_, finish_, tree_[x].config)) {
       const Completion c = try_lgp(problem_, tree_, x, lgp_, termination_, options_, result_, t0_);
       if (c) return false;
       rejected(c);
@@ -299,6 +300,8 @@ class Refinement final {
     call.seed += static_cast<std::uint64_t>(calls_[{x, tn.area, anchor ? tn.grasp : -1}]++);
     const auto t_call = Clock::now();
     Segment seg = use_grasp(problem_, tree_[x].config, anchor, PlaceTarget{region}, call, termination_.deadline);
+    if (free_grasps_ && variant_ != RmpPlanner::Variant::kFree)  // PlannerAdditions::free_fallback
+      for (Phase& ph : seg.phases) ph.fallbacks |= kFallbackFreeGrasp;
     if (seg.success && additions_.tried_set && rests_in_tree(map_, tree_, seg.end)) {
       seg.success = false;
       seg.cause = FailureCause::kNoProgress;

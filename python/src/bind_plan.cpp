@@ -12,8 +12,6 @@
 
 #include <nlohmann/json.hpp>
 
-#include "collision/collision_world.h"
-#include "collision/esdf.h"
 #include "core/error.h"
 #include "core/plan.h"
 #include "planners/blockers.h"
@@ -76,22 +74,14 @@ PlanOutcome plan(const std::shared_ptr<Scene>& scene, const std::string& method,
         Termination termination = Termination::after(std::min(time_limit, 1e7));
         if (max_nlp_solves) termination.max_nlp_solves = *max_nlp_solves;
         termination.cancel = &cancel;
-        // With movables besides the target: the blocker search and every goal, as `regrasp plan`
-        // (planners/goals.h, planners/blockers.h).
-        PlanResult result;
-        std::vector<std::string> moved;
-        if (!scene->movables.empty()) {
-          BlockerOptions blockers;
-          blockers.max_depth = blocker_depth;
-          blockers.grid_reasoning = grid_reasoning;
-          GoalsPlanResult b = plan_goals(*scene, named, options, termination, blockers);
-          result = std::move(b.result);
-          moved = std::move(b.moved);
-        } else {
-          const CollisionWorld world(*scene);
-          const Esdf esdf(*scene, options.esdf_voxel_m);
-          result = planner->solve(Problem{scene.get(), &world, &esdf}, termination);
-        }
+        // The same as `regrasp plan` (planners/goals.h plan_scene): with movables besides the
+        // target, the blocker search and every goal.
+        BlockerOptions blockers;
+        blockers.max_depth = blocker_depth;
+        blockers.grid_reasoning = grid_reasoning;
+        GoalsPlanResult b = plan_scene(*scene, named, options, termination, blockers);
+        PlanResult result = std::move(b.result);
+        const std::vector<std::string> moved = std::move(b.moved);
         out.status = result.status;
         out.message = result.message;
         out.stats = result.stats;
@@ -173,6 +163,9 @@ void bind_phase(py::module_& m) {
       .def_readonly("object", &Phase::object,
                     "name of the movable a transfer carries ('' in a transit; '' in an old plan: the target)")
       .def_property_readonly(
+          "fallbacks", [](const Phase& p) { return fallback_names(p.fallbacks); },
+          "the fallbacks that made this phase (seed, acceptable, unconverged-window, free-grasp); [] for none")
+      .def_property_readonly(
           "path",
           [](py::object self) {
             const auto& p = self.cast<const Phase&>();
@@ -231,6 +224,9 @@ void bind_plan_file(py::module_& m) {
       .def_readwrite("seed", &PlanFile::seed)
       .def_readwrite("solved", &PlanFile::solved)
       .def_readwrite("validated", &PlanFile::validated, "True/False after a replay, None if not replayed")
+      .def_readwrite("search_validated", &PlanFile::search_validated,
+                     "the search's own replay of this plan (True/False), None if it did not replay it; "
+                     "`validated` is the judge's (a fresh replay), never this")
       .def_readwrite("status", &PlanFile::status, "solved | timeout | infeasible | exhausted | error")
       .def_readwrite("time_s", &PlanFile::time_s)
       .def_readwrite("map_time_s", &PlanFile::map_time_s)

@@ -180,6 +180,9 @@ TEST_CASE("a set is deterministic, dev and test seeds are disjoint, the MANIFEST
   for (auto s : dev_seeds) CHECK(s <= seed_range("dev").last);
   for (auto s : test_seeds) CHECK(s >= seed_range("test").first);
   CHECK(seed_range("dev").last < seed_range("test").first);
+  CHECK(seed_range("test").last < seed_range("test2").first);
+  CHECK(seed_range("test2").first == 2000001);
+  CHECK_THROWS_AS(seed_range("test3"), InputError);
   CHECK(slurp(a / "staircase_dev_001.yaml") != slurp(t / "staircase_test_001.yaml"));
   for (const auto& e : ea) {
     CHECK(e.min_regrasps >= 1);
@@ -199,14 +202,14 @@ TEST_CASE("a set is deterministic, dev and test seeds are disjoint, the MANIFEST
   }
 }
 
-TEST_CASE("results.csv carries min_regrasps last and still reads files without it", "[bench][families]") {
+TEST_CASE("results.csv carries min_regrasps after exit_code and still reads files without it", "[bench][families]") {
   const fs::path d = temp_dir("csv");
   RunResult r;
   r.spec = {"generality-dev", "slot", "slot_dev_001", "x.yaml", "rmp", 1, 3};
   r.status = "solved";
   write_results(d / "new.csv", {r});
   const std::string text = slurp(d / "new.csv");
-  CHECK(text.substr(0, text.find('\n')).ends_with(",exit_code,min_regrasps"));
+  CHECK(text.substr(0, text.find('\n')).ends_with(",exit_code,min_regrasps,search_validated"));
   CHECK(read_results(d / "new.csv").at(0).spec.min_regrasps == 3);
   std::ofstream(d / "old.csv") << "suite,group,scene,scene_file,method,seed,solved,validated,time_s,map_time_s,"
                                   "refine_time_s,nlp_solves,regrasps,status,wall_s,exit_code\n"
