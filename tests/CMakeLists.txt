@@ -33,6 +33,10 @@ function(regrasp_add_test name)
                        PROPERTIES TIMEOUT ${REGRASP_TEST_TIMEOUT} ENVIRONMENT "${REGRASP_TEST_GRASP_CACHE}")
 endfunction()
 
+# A TEST_CASE name with ';' is split by catch_discover_tests and its pieces run nothing: refuse it.
+add_test(NAME "Catch2 test case names contain no semicolon"
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_test_names.cmake)
+
 # A google-benchmark executable (not a ctest, run by hand), if the library is installed.
 find_package(benchmark QUIET)
 function(regrasp_add_benchmark name)

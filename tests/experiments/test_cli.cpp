@@ -382,7 +382,7 @@ TEST_CASE("orientation: info shows yaws, an unmet goal yaw exits 1 with the turn
   CHECK_THAT(turned.out, Contains("turning attempts: 1 (1 reached the goal, 0 failed)"));
 }
 
-TEST_CASE("orientation: a turned bar plans and validates; the yaw agent writes [t, x, y, yaw]", "[cli][yaw]") {
+TEST_CASE("orientation: a turned bar plans and validates, and the yaw agent writes [t, x, y, yaw]", "[cli][yaw]") {
   regrasp::test::TempDir dir;
   const auto plan = dir.path() / "plan.json";
   const Run bar = run("plan scenes/test/turned_bar.yaml --time-limit 60 -q -o '" + plan.string() + "'");

@@ -353,7 +353,7 @@ TEST_CASE("stop_at_first_failure ends the replay with the failing phase, as the 
   CHECK(ok.state_hash == sim::replay(make_scene(), make_plan()).state_hash);
 }
 
-TEST_CASE("a transfer too fast for the motors fails on tracking; slowed down it validates", "[sim][validate]") {
+TEST_CASE("a transfer too fast for the motors fails on tracking, and slowed down it validates", "[sim][validate]") {
   const Plan fast = rushed_plan(0.25);  // 1 m in 0.25 s: peak 6 m/s, the URDF allows 2 m/s
   const sim::Verdict v = sim::replay(make_scene(), fast);
   INFO(sim::describe(v));
@@ -384,7 +384,7 @@ TEST_CASE("a transfer too fast for the motors fails on tracking; slowed down it 
   CHECK(sim::replay(make_scene(), slower).validated);
 }
 
-TEST_CASE("a replay past its deadline stops with a deadline failure; the validator says timed out", "[sim][validate]") {
+TEST_CASE("a replay past its deadline stops with a deadline failure, and the validator says timed out", "[sim][validate]") {
   sim::ReplayOptions late;
   late.deadline = std::chrono::steady_clock::now();  // already past: stops at the first check
   const sim::Verdict v = sim::replay(make_scene(), make_plan(), late);

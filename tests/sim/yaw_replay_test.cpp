@@ -105,7 +105,7 @@ TEST_CASE("a turn faster than the yaw motor can follow fails on yaw tracking", "
   CHECK(v.max_yaw_tracking_error_rad > 0.05);
 }
 
-TEST_CASE("a turned object keeps its start yaw in the verdict; an unmet goal yaw fails", "[sim][yaw]") {
+TEST_CASE("a turned object keeps its start yaw in the verdict, and an unmet goal yaw fails", "[sim][yaw]") {
   Scene s = make_scene();
   s.object.yaw = 0.4;  // a 0.2 m square box turned by 0.4 rad: its turned shape, as the loader folds it
   s.object.shape = turned(s.object.shape, 0.4);

@@ -169,7 +169,7 @@ TEST_CASE("single-object scenes: the moved movable is the object, the others res
   CHECK(movables_as_obstacles(plain).obstacles.size() == plain.obstacles.size());
 }
 
-TEST_CASE("PLAN.json: a transfer names its object; old files without it stay valid", "[plan][movables]") {
+TEST_CASE("PLAN.json: a transfer names its object, and old files without it stay valid", "[plan][movables]") {
   PlanFile f;
   f.scene = "m.yaml";
   f.scene_name = "t";

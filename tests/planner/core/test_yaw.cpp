@@ -213,7 +213,7 @@ TEST_CASE("yaw joint: every wrong chain is an error naming the joint and the fix
              Contains("joint 'yaw' has an origin offset"));
 }
 
-TEST_CASE("PLAN.json: [t, x, y, yaw] waypoints round-trip; mixed forms and yaws beyond the joint are refused",
+TEST_CASE("PLAN.json: [t, x, y, yaw] waypoints round-trip, and mixed forms and yaws beyond the joint are refused",
           "[plan][yaw]") {
   PlanFile f;
   f.scene = "scenes/test/yaw_agent.yaml";

@@ -48,7 +48,7 @@ Pose2 final_object(const Plan& plan) {
 
 }  // namespace
 
-TEST_CASE("turning_use_grasp turns the bar round the corner; the replay validates it", "[planners][yaw]") {
+TEST_CASE("turning_use_grasp turns the bar round the corner, and the replay validates it", "[planners][yaw]") {
   const Scene scene = test_scene("bar_corner_side");
   const CollisionWorld world(scene);
   const Esdf esdf(scene, 0.02);
@@ -81,7 +81,7 @@ TEST_CASE("turning_use_grasp turns the bar round the corner; the replay validate
   CHECK((Vec2(v.final_object_pose.x, v.final_object_pose.y) - end.position()).norm() < 0.02);
 }
 
-TEST_CASE("the planners turn the bar with the yaw disc; the 2-DoF disc reports it infeasible", "[planners][yaw]") {
+TEST_CASE("the planners turn the bar with the yaw disc, and the 2-DoF disc reports it infeasible", "[planners][yaw]") {
   {
     // RMP where its unturned search ends; RND and RNDh at every configuration they expand.
     const std::string method = GENERATE(as<std::string>{}, "rmp", "rnd", "rndh");

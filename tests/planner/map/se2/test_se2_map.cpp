@@ -88,7 +88,7 @@ TEST_CASE("the swept check of a turn is never free where dense exact checks coll
   CHECK(blocked_turns > 50);
 }
 
-TEST_CASE("a turn and its reverse get the same answer; turn links join both ways", "[se2][sweep]") {
+TEST_CASE("a turn and its reverse get the same answer, and turn links join both ways", "[se2][sweep]") {
   std::mt19937_64 rng(11);
   const Scene scene = scene_file("scenes/test/bar_corner.yaml");
   const CollisionWorld world(scene);
