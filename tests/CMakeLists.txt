@@ -29,7 +29,9 @@ function(regrasp_add_test name)
   else()
     set(_discovery)
   endif()
-  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} ${_discovery}
+  # -w NoTests: a ctest whose name matches no test case (a name CTest or Catch2 split) fails, exit 2,
+  # instead of passing having run nothing.
+  catch_discover_tests(${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} ${_discovery} EXTRA_ARGS -w NoTests
                        PROPERTIES TIMEOUT ${REGRASP_TEST_TIMEOUT} ENVIRONMENT "${REGRASP_TEST_GRASP_CACHE}")
 endfunction()
 
