@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/carried_pose.h"
 #include "nlp/grid_path.h"
 
 namespace regrasp::nlp {
@@ -218,10 +219,6 @@ std::string check_phases(const Problem& problem, const std::vector<Phase>& phase
   // The farthest a carried point can be from the agent centre: a turn of d rad moves it by at most
   // this times d (turning plans only).
   const double reach = 2.0 * circumradius(problem.scene->object.shape) + problem.scene->agent.radius + 0.05;
-  auto turned = [](double a, const Vec2& v) {
-    const double c = std::cos(a), s = std::sin(a);
-    return Vec2(c * v.x() - s * v.y(), s * v.x() + c * v.y());
-  };
   char buf[200];
   Vec2 rest = p_WO0;
   double rest_yaw = theta_O0;  // the resting object's yaw (turning plans)
@@ -234,7 +231,7 @@ std::string check_phases(const Problem& problem, const std::vector<Phase>& phase
     auto object_at = [&](const Vec2& p, double psi) -> Pose2 {
       if (!turning) { const Vec2 c = p - *ph.grasp; return {c.x(), c.y(), 0.0}; }
       const double th = rest_yaw + psi - pick_yaw;
-      const Vec2 c = p - turned(th, *ph.grasp);
+      const Vec2 c = p - rotated(th, *ph.grasp);
       return {c.x(), c.y(), th};
     };
     auto resting = [&](const Vec2& p) {

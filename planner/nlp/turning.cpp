@@ -8,6 +8,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "core/carried_pose.h"
 #include "core/clock.h"
 #include "core/error.h"
 #include "nlp/astar.h"
@@ -43,11 +44,6 @@ struct SeedGrid final {
 const std::array<SeedGrid, 5> kTurnSeedGrids = {SeedGrid{Vec2(0.0, 0.0), 0}, SeedGrid{Vec2(0.5, 0.5), 0},
                                                 SeedGrid{Vec2(0.5, 0.0), 0}, SeedGrid{Vec2(0.0, 0.5), 0},
                                                 SeedGrid{Vec2(0.0, 0.0), kTurnSeedSnapSteps}};
-
-Vec2 turned(double a, const Vec2& v) {
-  const double c = std::cos(a), s = std::sin(a);
-  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
-}
 
 /// The (agent cell, turn) grid of turning_seed(): cells of `cell` over the agent's bounds, turns
 /// t * step for t in [t_lo, t_hi]; node key ((t - t_lo) * ny + j) * nx + i.
@@ -130,7 +126,7 @@ std::optional<TurnSeed> turning_seed(const Problem& problem, const Config& from,
   std::vector<nlp::FreeFn> free_t;
   for (int t = grid.t_lo; t <= grid.t_hi; ++t) {
     const double turn = t * grid.step;
-    free_t.push_back(nlp::carried_free_fn(problem, turned(turn, p_OA), clearance, from.theta_O + turn));
+    free_t.push_back(nlp::carried_free_fn(problem, rotated(turn, p_OA), clearance, from.theta_O + turn));
   }
   // A node's agent position: its cell centre, or with snap_steps the first free point of
   // snap_offsets() in its cell (NaN where none is free).
@@ -141,7 +137,7 @@ std::optional<TurnSeed> turning_seed(const Problem& problem, const Config& from,
     if (fresh) {
       const int t = grid.t_of(k);
       const nlp::FreeFn& is_free = free_t[static_cast<size_t>(t - grid.t_lo)];
-      const Vec2 g = turned(t * grid.step, p_OA);
+      const Vec2 g = rotated(t * grid.step, p_OA);
       for (const Vec2& o : offsets) {
         const Vec2 p = grid.center(k) + grid.cell * o;
         if (is_free(p - g)) { it->second = p; break; }
@@ -187,7 +183,7 @@ std::optional<TurnSeed> turning_seed(const Problem& problem, const Config& from,
     if (final_yaw && angle_between(from.theta_O + turn, 0.5 * (final_yaw->first + final_yaw->second)) >
                          0.5 * (final_yaw->second - final_yaw->first) + 0.5 * grid.step)
       continue;
-    const Vec2 g = turned(turn, p_OA);
+    const Vec2 g = rotated(turn, p_OA);
     std::optional<Vec2> q;
     for (const double margin : {options.margin_m, options.min_margin_m})
       if (!q) q = nlp::find_placement(problem, region, g, margin, true, rng, from.theta_O + turn);
@@ -363,7 +359,7 @@ Segment turning_use_grasp(const Problem& problem, const Config& from, std::optio
     const Vec2 to_agent = from.p_WA - from.p_WO;
     for (int i = 0; i < 17; ++i) {
       const double angle = i == 0 ? std::atan2(to_agent.y(), to_agent.x()) : M_PI / 8.0 * (i - 1);
-      const Vec2 g = turned(from.theta_O, nlp::touch_grasp(problem, angle - from.theta_O, offset));
+      const Vec2 g = rotated(from.theta_O, nlp::touch_grasp(problem, angle - from.theta_O, offset));
       if (!nlp::agent_ok(problem, from.p_WO + g, options.min_margin_m)) continue;
       cands.emplace_back(std::min(0.05, problem.world->agent_nearest(from.p_WO + g, 0.05).distance), g);
     }

@@ -8,6 +8,7 @@
 #include <set>
 #include <tuple>
 
+#include "core/carried_pose.h"
 #include "core/error.h"
 #include "map/se2/se2_map.h"
 #include "map/se2/se2_state.h"
@@ -18,11 +19,6 @@ namespace {
 
 /// Cells of one reachable_grasps() flood (5 cm cells: 500 m^2), as RegraspWalks' floods.
 constexpr int kReachCells = 200000;
-
-Vec2 turned(double a, const Vec2& v) {
-  const double c = std::cos(a), s = std::sin(a);
-  return {c * v.x() - s * v.y(), s * v.x() + c * v.y()};
-}
 
 /// One grasp's run of a map path up to its first regrasp (or the goal): the run's nodes, the object
 /// poses along it (world frame), and the node the regrasp leads to (-1: the run ends in the goal).
@@ -93,7 +89,7 @@ class Se2Refinement final {
   /// The grasps of the map in world axes for an object turned by `theta` from its start shape.
   std::vector<Vec2> world_grasps(double theta) const {
     std::vector<Vec2> out;
-    for (const Vec2& u : map_.grasps.anchors) out.push_back(turned(theta, u));
+    for (const Vec2& u : map_.grasps.anchors) out.push_back(rotated(theta, u));
     return out;
   }
 
@@ -161,7 +157,7 @@ class Se2Refinement final {
     seed.turn.push_back(0.0);
     for (const Pose2& p : poses) {
       const double turn = (p.yaw - scene_.object.yaw) - from.theta_O;
-      seed.agent.push_back(p.position() + turned(turn, g));
+      seed.agent.push_back(p.position() + rotated(turn, g));
       seed.turn.push_back(turn);
     }
     seed.place = poses.back().position();
@@ -193,7 +189,7 @@ class Se2Refinement final {
   std::vector<size_t> pieces(const Config& from, const Pair& pair) const {
     const int limit = kSe2PieceSteps;
     if (pair.poses.size() < 2) return {pair.poses.size()};
-    const Vec2 g = turned(from.theta_O, map_.grasps.anchors[static_cast<size_t>(pair.grasp)]);
+    const Vec2 g = rotated(from.theta_O, map_.grasps.anchors[static_cast<size_t>(pair.grasp)]);
     std::vector<int> moves = turning_transfer_moves(problem_, seed_of(from, g, pair.poses), nlp_);
     moves.erase(moves.begin());  // the pick to the first pose: where the object rests, no move
     const std::vector<size_t> ends = cut(moves, limit - 1);
@@ -260,7 +256,7 @@ class Se2Refinement final {
       const bool to_goal = last && pair.regrasp_to < 0;
       const std::vector<Pose2> poses(pair.poses.begin() + static_cast<long>(begin),
                                      pair.poses.begin() + static_cast<long>(ends[piece]));
-      const Vec2 g = turned(at.theta_O, u);
+      const Vec2 g = rotated(at.theta_O, u);
       const TurnSeed seed = seed_of(at, g, poses);
       const Pose2& end = poses.back();
       const double end_yaw = end.yaw - scene_.object.yaw;
@@ -307,7 +303,7 @@ class Se2Refinement final {
     Config c;
     c.theta_O = end.yaw - scene_.object.yaw;
     c.p_WO = end.position();
-    c.p_WA = c.p_WO + turned(c.theta_O, map_.grasps.anchors[static_cast<size_t>(pair.grasp)]);
+    c.p_WA = c.p_WO + rotated(c.theta_O, map_.grasps.anchors[static_cast<size_t>(pair.grasp)]);
     const std::vector<Vec2> grasps = world_grasps(c.theta_O);
     const int t = pair.nodes.back();
     const int next = map_.nodes[static_cast<size_t>(pair.regrasp_to)].grasp;
