@@ -234,6 +234,7 @@ void place_grid(const GridProblem& g, double cell, FamilyProblem& p) {
   p.goal_center = at(g.goal);
   p.walls = grid_walls(g, cell, x0, y0);
   p.expected_regrasps = g.expected;
+  p.agent_play = 0.5 * (cell - 2.0 * p.agent_radius);
   for (int r = g.h - 1; r >= 0; --r) {
     std::string row;
     for (int c = 0; c < g.w; ++c) row += g.free.count({c, r}) ? '.' : '#';

@@ -86,6 +86,7 @@ void make_slot(const FamilyOptions& o, Rng& rng, FamilyProblem& p) {
     if (attempt > 10000) throw InputError("slot: no free agent start (internal)");
   }
   p.expected_regrasps = m == 1 ? 1 : -1;
+  p.agent_play = c;
   p.params = "agent_radius=" + fmt("%.3f", r) + " shape=stick aspect=" + fmt("%g", aspect) + " object=" + f3(length) +
              "x" + f3(width) + " walls=" + std::to_string(m) + " clearance=" + f3(c) + " gap=" + f3(gap) +
              " slot=" + f3(slot) + " wall_thickness=" + f3(thick) + (mesh ? " mesh_walls=stl_mm" : "");

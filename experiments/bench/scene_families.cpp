@@ -3,6 +3,7 @@
 #include "bench/scene_families.h"
 
 #include <algorithm>
+#include <limits>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +12,7 @@
 #include <utility>
 
 #include "bench/family_generators.h"
+#include "bench/regrasp_reference.h"
 #include "bench/rng.h"
 #include "core/error.h"
 #include "core/geometry.h"
@@ -319,6 +321,15 @@ fs::path write_problem(const FamilyProblem& p, const std::string& name, const fs
   return file;
 }
 
+RegraspReferenceOptions reference_options(const FamilyProblem& p, RegraspReferenceOptions o) {
+  // A node lands in every interval at least one step wide: the agent's centre has 2 (play - clearance).
+  const double interval = 2.0 * (p.agent_play - o.clearance);
+  if (interval > 0.0 && interval < o.step) o.step = std::max(0.001, std::floor(interval * 1000.0) / 1000.0);
+  // The slot family's regrasps need the agent's detour round a dividing wall: no bound on the walk.
+  if (p.family == "slot") o.regrasp_cells = std::numeric_limits<long>::max();
+  return o;
+}
+
 SeedRange seed_range(const std::string& set) {
   if (set == "dev") return {1, 999999};
   if (set == "test") return {1000001, 1999999};
@@ -349,6 +360,8 @@ std::vector<FamilyEntry> generate_family_set(const fs::path& out, const FamilySe
         fs::remove(e.path());
   std::vector<FamilyEntry> entries;
   GraspMemo grasps;
+  // The 2-DoF sets are labelled by the reference search too (issue 33 item 2); the yawed ones by the map.
+  const bool labelled = options.family.yaw == "none";
   for (const auto& f : options.families) {
     FamilyOptions fo = options.family;
     fo.family = f;
@@ -367,16 +380,30 @@ std::vector<FamilyEntry> generate_family_set(const fs::path& out, const FamilySe
       const auto t0 = std::chrono::steady_clock::now();
       const int k = classify_scene(file, options.classify, grasps);
       const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::optional<RegraspReferenceResult> ref;
+      std::string ref_text;
+      if (labelled) {
+        const auto t1 = std::chrono::steady_clock::now();
+        ref = regrasp_reference(p, reference_options(p, options.reference));
+        ref_text = "; reference " + (ref->found ? "found, " + std::to_string(ref->regrasps) + " regrasp(s)" : "undecided: " + ref->why) +
+                   " (" + fmt("%.1f", std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count()) + " s)";
+      }
+      const bool keep = k >= 0 || (ref && ref->found);
       if (log)
         log(f + " seed " + std::to_string(seed) + ": min_regrasps " + std::to_string(k) + " (" + fmt("%.1f", dt) +
-            " s; " + p.params + ")" + (k < 0 ? " discarded" : ""));
-      if (k < 0) {
+            " s" + ref_text + "; " + p.params + ")" + (keep ? "" : " discarded"));
+      if (!keep) {
         fs::remove(file);
         for (size_t w = 0; w < p.mesh_walls.size(); ++w)
           fs::remove(out / ("meshes/" + std::string(name) + "_wall" + std::to_string(w + 1) + ".stl"));
         continue;
       }
-      entries.push_back({name, f, k, seed, p.params, dt});
+      FamilyEntry e{name, f, k, seed, p.params, dt, "", -1};
+      if (ref) {
+        e.label = ref->found ? "reference" : "map-only";
+        e.ref_regrasps = ref->regrasps;
+      }
+      entries.push_back(e);
       ++kept;
     }
   }
@@ -393,11 +420,21 @@ std::vector<FamilyEntry> generate_family_set(const fs::path& out, const FamilySe
   }
   std::ostringstream m;
   m << "# Generality " << options.set << " set of `regrasp scenes --set " << options.set << "`: candidate seeds "
-    << range.first << ".." << range.last << " per family, in order; a candidate whose regrasp map (voxel "
-    << f3(options.classify.voxel) << " m, " << options.classify.grasps.count
-    << " grasps) has no start-to-goal path is skipped.\n" << kFamilyManifestColumns << "\n";
+    << range.first << ".." << range.last << " per family, in order; "
+    << (labelled ? "a candidate is kept if the reference search (experiments/bench/regrasp_reference.h, no planner "
+                   "map) proves a way or its regrasp map (voxel "
+                 : "a candidate whose regrasp map (voxel ")
+    << f3(options.classify.voxel) << " m, " << options.classify.grasps.count << " grasps) "
+    << (labelled ? "has a start-to-goal path (min_regrasps -1: the map has none; label reference: proven by the "
+                   "reference, with its regrasps; map-only: the reference is undecided)."
+                 : "has no start-to-goal path is skipped.")
+    << "\n" << (labelled ? kLabelledFamilyManifestColumns : kFamilyManifestColumns) << "\n";
   for (const auto& line : others) m << line << "\n";
-  for (const auto& e : entries) m << e.name << " " << e.family << " " << e.min_regrasps << " " << e.seed << " " << e.params << "\n";
+  for (const auto& e : entries) {
+    m << e.name << " " << e.family << " " << e.min_regrasps << " " << e.seed << " ";
+    if (labelled) m << e.label << " " << e.ref_regrasps << " ";
+    m << e.params << "\n";
+  }
   write_file(out / "MANIFEST", m.str());
   return entries;
 }

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "bench/maze_gen.h"
+#include "bench/regrasp_reference.h"
 
 namespace regrasp::bench {
 
@@ -85,6 +86,9 @@ struct FamilyProblem final {
   std::vector<std::string> layout; ///< grid families: rows, top first ('#' wall, '.' free); for the comment
   std::string params;              ///< "key=value ..." of the drawn parameters (MANIFEST, comment)
   int expected_regrasps = -1;      ///< what the construction forces, where it is known analytically
+  /// The smallest play per side (m) the construction leaves the agent in a passage it must use (grid
+  /// families: (cell - 2r) / 2; slot: the detour gaps' c); sets the reference search's grid.
+  double agent_play = 0.0;
 };
 
 /// The problem of `family` for `seed` (all unset options drawn from the seed). Throws InputError on
@@ -110,6 +114,11 @@ inline constexpr double kAgentJointLimit = 500.0;
 std::filesystem::path write_problem(const FamilyProblem& problem, const std::string& name,
                                     const std::filesystem::path& out, const std::string& comment);
 
+/// The reference search's options for problem `p` (regrasp_reference.h), from `base`: the grid step
+/// lowered to the agent's narrowest interval 2 (agent_play - clearance) (floored to 1 mm) where that is
+/// below base.step, and the slot family's regrasp walks unbounded (its detours lead round a wall).
+[[nodiscard]] RegraspReferenceOptions reference_options(const FamilyProblem& p, RegraspReferenceOptions base);
+
 /// The seed ranges: dev draws candidates from seeds 1, 2, ..., 999999; test from 1000001, ...
 /// 1999999; test2 from 2000001, ..., 2999999, the fresh range drawn once a test set has been run (and
 /// so become development data). A family's problem of seed s is make_problem(options, s) in all.
@@ -122,6 +131,10 @@ struct SeedRange final {
 
 /// The column line of a generality MANIFEST (read_manifest() reads it: set = family, params ignored).
 inline constexpr const char* kFamilyManifestColumns = "# name family min_regrasps seed params";
+/// The column line of a generality MANIFEST labelled by the reference search too (the 2-DoF sets from
+/// issue 33 on): label `reference` (proven by regrasp_reference.h) or `map-only` (the reference is
+/// undecided, the map has a path); ref_regrasps the reference's regrasps (-1 when undecided).
+inline constexpr const char* kLabelledFamilyManifestColumns = "# name family min_regrasps seed label ref_regrasps params";
 
 /// Options of generate_family_set().
 struct FamilySetOptions final {
@@ -130,6 +143,8 @@ struct FamilySetOptions final {
   int count = 10;                             ///< problems kept per family, >= 1
   FamilyOptions family;                       ///< family field ignored (taken from `families`)
   ClassifyOptions classify;
+  /// The reference search that labels the 2-DoF sets (family.yaw "none"); regrasp_reference.h.
+  RegraspReferenceOptions reference;
   int max_candidates = 1000;                  ///< per family; InputError after this many
 };
 
@@ -141,6 +156,8 @@ struct FamilyEntry final {
   std::uint64_t seed = 0;
   std::string params;
   double classify_s = 0.0;  ///< map classification time (s), not written to the MANIFEST
+  std::string label;        ///< "reference" | "map-only" in a labelled set, else empty
+  int ref_regrasps = -1;    ///< the reference's regrasps, -1 when undecided or not run
 };
 
 /// Generates `count` problems per family into out/ (candidates from the set's seed range in order;

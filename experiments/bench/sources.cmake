@@ -9,6 +9,7 @@ add_library(regrasp_bench
   ${CMAKE_CURRENT_LIST_DIR}/movable_reference.cpp
   ${CMAKE_CURRENT_LIST_DIR}/orientation_families.cpp
   ${CMAKE_CURRENT_LIST_DIR}/orientation_reference.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/regrasp_reference.cpp
   ${CMAKE_CURRENT_LIST_DIR}/yawed_families.cpp
   ${CMAKE_CURRENT_LIST_DIR}/results.cpp
   ${CMAKE_CURRENT_LIST_DIR}/runner.cpp

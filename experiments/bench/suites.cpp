@@ -65,7 +65,9 @@ std::map<std::string, ManifestEntry> family_manifest(const fs::path& dir) {
       out[e.name] = ManifestEntry{e.name, e.family + (e.feasible ? "" : "-infeasible"), -1, e.seed};
     return out;
   }
-  if (text.str().find(kFamilyManifestColumns) == std::string::npos) return out;
+  if (text.str().find(kFamilyManifestColumns) == std::string::npos &&
+      text.str().find(kLabelledFamilyManifestColumns) == std::string::npos)
+    return out;
   for (const auto& e : read_manifest(dir / "MANIFEST")) out[e.name] = e;
   return out;
 }
@@ -191,7 +193,11 @@ std::vector<RunSpec> make_runs(const SuiteRequest& q) {
                          " not found; pass --benchmarks DIR, the folder holding puzzles/ and rai-puzzles/");
     add_folder(out, dir / "puzzles", "puzzles", methods, q.runs < 0 ? 10 : q.runs, q.seed);
     add_folder(out, dir / "rai-puzzles", "puzzles", methods, q.runs < 0 ? 10 : q.runs, q.seed);
-  } else if (q.suite == "generality-dev" || q.suite == "generality-test" || q.suite == "generality-test2") {
+  } else if (q.suite == "generality-test") {
+    throw InputError("--suite generality-test: the first generality test set was run and read on many commits, so it "
+                     "became development data and was renamed: use generality-validation (scenes/generality/validation); "
+                     "the fresh test set is generality-test2");
+  } else if (q.suite == "generality-dev" || q.suite == "generality-validation" || q.suite == "generality-test2") {
     const fs::path dir = q.root / "scenes" / "generality" / q.suite.substr(11);
     if (!fs::exists(dir / "MANIFEST"))
       throw InputError(dir.string() + "/MANIFEST: not found; pass --root PROJECT_DIR or generate the set with "
@@ -211,7 +217,7 @@ std::vector<RunSpec> make_runs(const SuiteRequest& q) {
     add_folder(out, dir, q.suite, methods, q.runs < 0 ? 1 : q.runs, q.seed);
   } else {
     throw InputError("--suite: unknown suite `" + q.suite +
-                     "`; use paper, scenes, maze, quick, puzzles, generality-dev|-test|-test2, movables-dev|-test|-test2 "
+                     "`; use paper, scenes, maze, quick, puzzles, generality-dev|-validation|-test2, movables-dev|-test|-test2 "
                      "or orientation-dev|-test|-test2 (or --scenes DIR)");
   }
   return out;

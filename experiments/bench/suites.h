@@ -19,7 +19,8 @@ namespace regrasp::bench {
 /// tunnel, maze1 x rmp, rnd x 1 run: a few minutes, for CI). With `scenes_dir`: every *.yaml of that
 /// folder and every rai `.g` world in or below it (not those another `.g` Includes), sorted by path,
 /// as suite <folder name>, default 1 run; each file is its own group. `generality-dev`,
-/// `generality-test`: every scene of scenes/generality/{dev,test} (1 run). For a folder with a
+/// `generality-validation`, `generality-test2`: every scene of scenes/generality/{dev,validation,test2} (1 run;
+/// `generality-test` is refused: that set was spent and renamed validation). For a folder with a
 /// generality MANIFEST (`regrasp scenes`) the group is the problem's family and min_regrasps comes
 /// from the MANIFEST. `puzzles`: the public puzzles, `benchmarks`/puzzles (YAML) and
 /// `benchmarks`/rai-puzzles (`.g`), 10 runs each, one group per scene. `movables-dev`, `movables-test`:
