@@ -334,8 +334,10 @@ SeedRange seed_range(const std::string& set) {
   if (set == "dev") return {1, 999999};
   if (set == "test") return {1000001, 1999999};
   if (set == "test2") return {2000001, 2999999};
+  if (set == "test3") return {3000001, 3999999};
   throw InputError("--set: unknown set `" + set + "`; use dev (seeds 1-999999, to tune on), test (seeds "
-                   "1000001-1999999) or test2 (seeds 2000001-2999999, the fresh range to report once test is spent)");
+                   "1000001-1999999), test2 (seeds 2000001-2999999, the fresh range to report once test is spent) or test3 "
+                   "(seeds 3000001-3999999, once test2 is spent too)");
 }
 
 std::vector<FamilyEntry> generate_family_set(const fs::path& out, const FamilySetOptions& options,

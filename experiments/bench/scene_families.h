@@ -126,7 +126,8 @@ struct SeedRange final {
   std::uint64_t first = 1;
   std::uint64_t last = 999999;
 };
-/// "dev", "test" or "test2"; InputError naming --set otherwise.
+/// "dev", "test", "test2" or "test3" (seeds 3000001-3999999, once test2 is spent too); InputError
+/// naming --set otherwise.
 [[nodiscard]] SeedRange seed_range(const std::string& set);
 
 /// The column line of a generality MANIFEST (read_manifest() reads it: set = family, params ignored).

@@ -197,19 +197,22 @@ std::vector<RunSpec> make_runs(const SuiteRequest& q) {
     throw InputError("--suite generality-test: the first generality test set was run and read on many commits, so it "
                      "became development data and was renamed: use generality-validation (scenes/generality/validation); "
                      "the fresh test set is generality-test2");
-  } else if (q.suite == "generality-dev" || q.suite == "generality-validation" || q.suite == "generality-test2") {
+  } else if (q.suite == "generality-dev" || q.suite == "generality-validation" || q.suite == "generality-test2" ||
+             q.suite == "generality-test3") {
     const fs::path dir = q.root / "scenes" / "generality" / q.suite.substr(11);
     if (!fs::exists(dir / "MANIFEST"))
       throw InputError(dir.string() + "/MANIFEST: not found; pass --root PROJECT_DIR or generate the set with "
                        "`regrasp scenes --family all --set " + q.suite.substr(11) + " --out " + dir.string() + "`");
     add_folder(out, dir, q.suite, methods, q.runs < 0 ? 1 : q.runs, q.seed);
-  } else if (q.suite == "movables-dev" || q.suite == "movables-test" || q.suite == "movables-test2") {
+  } else if (q.suite == "movables-dev" || q.suite == "movables-test" || q.suite == "movables-test2" ||
+             q.suite == "movables-test3") {
     const fs::path dir = q.root / "scenes" / "movables" / q.suite.substr(9);
     if (!fs::exists(dir / "MANIFEST"))
       throw InputError(dir.string() + "/MANIFEST: not found; pass --root PROJECT_DIR or generate the set with "
                        "`regrasp scenes --family movables --set " + q.suite.substr(9) + " --out " + dir.string() + "`");
     add_folder(out, dir, q.suite, methods, q.runs < 0 ? 1 : q.runs, q.seed);
-  } else if (q.suite == "orientation-dev" || q.suite == "orientation-test" || q.suite == "orientation-test2") {
+  } else if (q.suite == "orientation-dev" || q.suite == "orientation-test" || q.suite == "orientation-test2" ||
+             q.suite == "orientation-test3") {
     const fs::path dir = q.root / "scenes" / "orientation" / q.suite.substr(12);
     if (!fs::exists(dir / "MANIFEST"))
       throw InputError(dir.string() + "/MANIFEST: not found; pass --root PROJECT_DIR or generate the set with "
@@ -217,8 +220,8 @@ std::vector<RunSpec> make_runs(const SuiteRequest& q) {
     add_folder(out, dir, q.suite, methods, q.runs < 0 ? 1 : q.runs, q.seed);
   } else {
     throw InputError("--suite: unknown suite `" + q.suite +
-                     "`; use paper, scenes, maze, quick, puzzles, generality-dev|-validation|-test2, movables-dev|-test|-test2 "
-                     "or orientation-dev|-test|-test2 (or --scenes DIR)");
+                     "`; use paper, scenes, maze, quick, puzzles, generality-dev|-validation|-test2|-test3, "
+                     "movables-dev|-test|-test2|-test3 or orientation-dev|-test|-test2|-test3 (or --scenes DIR)");
   }
   return out;
 }

@@ -194,8 +194,8 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--suite", a->suite, "paper | scenes | maze | quick | puzzles | generality-SET (scenes/generality/SET, 1 run each) |\n"
                   "movables-SET (scenes/movables/SET, 1 run each, 60 s; groups: the family, FAMILY-infeasible for\n"
                   "the problems labelled infeasible) | orientation-SET (scenes/orientation/SET, 1 run each, 60 s;\n"
-                  "groups: the family); SET: dev | test | test2 (see scenes --help); generality: dev | validation (the\n"
-                  "first test set, spent and renamed) | test2")->capture_default_str();
+                  "groups: the family); SET: dev | test | test2 | test3 (see scenes --help); generality: dev |\n"
+                  "validation (the first test set, spent and renamed) | test2 | test3")->capture_default_str();
   cmd->add_option("--scenes", a->scenes, "run every *.yaml of this folder and every rai .g world in or below it (not the\n"
                   "files other .g files Include) as a suite (default 1 run each)");
   cmd->add_option("--methods", a->methods, "comma-separated: rmp,rmpfix,rmpfree,rnd,rndh (default all; quick: rmp,rnd), each with\n"

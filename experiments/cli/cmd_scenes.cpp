@@ -56,10 +56,10 @@ void add_scenes_command(CLI::App& app, int& exit_code) {
       "  regrasp); a candidate it cannot prove is skipped (counted on stderr).\n"
       "Sets: dev draws candidate seeds 1, 2, ... (tune on it), test 1000001, 1000002, ... (only report\n"
       "it), test2 2000001, 2000002, ... (the fresh range once a test set has been run and read: a used\n"
-      "test set is development data); no two share a seed. Unset parameters are drawn per problem from\n"
+      "test set is development data), test3 3000001, ... (once test2 is spent); no two share a seed. Unset parameters are drawn per problem from\n"
       "the seed.\n"
       "Deterministic: the same options write the same files.\n"
-      "Example: regrasp scenes --family all --set test --count 50 --out scenes/generality/test");
+      "Example: regrasp scenes --family all --set test2 --count 50 --out scenes/generality/test2");
   struct Args {
     std::string family = "all";
     std::string set = "dev";
@@ -79,7 +79,7 @@ void add_scenes_command(CLI::App& app, int& exit_code) {
                   "shutin | clutter | nested | movables (the five movable families) | piano | turned-slot | sofa | yawed-maze | "
                   "yawed-staircase | yawed-serpentine | yawed-slot | yawed (those four) | orientation (all seven)")
       ->capture_default_str();
-  cmd->add_option("--set", a->set, "dev (seeds from 1) | test (seeds from 1000001) | test2 (seeds from 2000001)")->capture_default_str();
+  cmd->add_option("--set", a->set, "dev (seeds from 1) | test (seeds from 1000001) | test2 (seeds from 2000001) | test3 (seeds from 3000001)")->capture_default_str();
   cmd->add_option("--count", a->count, "problems kept per family, >= 1")->capture_default_str();
   cmd->add_option("--out", a->out, "output folder (created)")->required();
   auto* o_radius = cmd->add_option("--agent-radius", a->agent_radius,
