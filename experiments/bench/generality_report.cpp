@@ -103,7 +103,8 @@ std::string generality_markdown(const std::vector<RunResult>& results, const Pap
   };
   md << "# Generality: success per scene family\n\n"
      << "Command: `" << info.command << "` (" << info.date << ", " << fixed(info.time_limit, 0)
-     << " s per run, seed " << info.seed << "). A success is a plan solved **and** validated in the physics replay.\n"
+     << " s per run, seed " << info.seed << ")" << (info.commit.empty() ? "" : "; commit " + info.commit)
+     << (info.machine.empty() ? "" : "; " + info.machine) << ". A success is a plan solved **and** validated in the physics replay.\n"
      << "min_regrasps is the fewest regrasps of the problem's regrasp map (its MANIFEST); the map does not model "
         "the agent's walk round the resting object, so it can be below the true minimum.\n\n"
      << "**Success (%)**, successes/runs, and the median time of successful runs (s)\n\n";

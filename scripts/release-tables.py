@@ -1,0 +1,133 @@
+#!/usr/bin/env python3
+"""The tables of a release run (scripts/release.sh OUT), in Markdown on stdout: the commit, the machine and
+each part's command and wall time from OUT/RELEASE.json, then per part present in OUT:
+
+  paper        the bench's Table I and Table II (OUT/paper/table1.md, table2.md)
+  ablation     scripts/ablation-table.py over the paper suite (by family) and the generality dev set
+  generality   per family and method: solved and validated, median time; then RMP by label (proven by
+               the reference search / map-only) and on the problems whose map has no path (min_regrasps -1)
+  movables     scripts/movables-table.py (time picture OUT/movables/time.svg)
+  orientation  scripts/orientation-table.py (time picture OUT/orientation/time.svg) and the 2-DoF twins
+  puzzles      the bench's Table I under the comfort and the contact clearance
+
+Usage: scripts/release-tables.py OUT [--root PROJECT_DIR]"""
+import argparse
+import csv
+import json
+import os
+import statistics
+import subprocess
+import sys
+from collections import defaultdict
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def rows(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def ok(r):
+    return r["solved"] == "true" and r["validated"] == "true"
+
+
+def cell(rs):
+    good = [float(r["time_s"]) for r in rs if ok(r)]
+    med = f", {statistics.median(good):.2f} s" if good else ""
+    return f"{len(good)}/{len(rs)} ({100.0 * len(good) / len(rs):.1f} %{med})" if rs else "-"
+
+
+def script(name, *args):
+    res = subprocess.run([sys.executable, os.path.join(HERE, name), *args], capture_output=True, text=True)
+    if res.returncode != 0:
+        return f"({name} failed: {res.stderr.strip()})\n"
+    return res.stdout
+
+
+def include(path):
+    return open(path).read() if os.path.exists(path) else f"({path} missing: the part has not finished)\n"
+
+
+def manifest(path):
+    """name -> (min_regrasps, label) of a generality MANIFEST (label empty in an unlabelled one)."""
+    out, labelled = {}, False
+    for line in open(path):
+        if line.startswith("# name"):
+            labelled = " label " in line
+        if line.startswith("#") or not line.strip():
+            continue
+        f = line.split()
+        out[f[0]] = (int(f[2]), f[4] if labelled else "")
+    return out
+
+
+def generality(out, root):
+    rs = rows(os.path.join(out, "generality", "results.csv"))
+    man = manifest(os.path.join(root, "scenes", "generality", "test2", "MANIFEST"))
+    methods = list(dict.fromkeys(r["method"] for r in rs))
+    fams = list(dict.fromkeys(r["group"] for r in rs))
+    s = "| family | " + " | ".join(methods) + " |\n|---|" + "---|" * len(methods) + "\n"
+    for fam in fams + ["**all**"]:
+        sel = [r for r in rs if fam == "**all**" or r["group"] == fam]
+        s += f"| {fam} | " + " | ".join(cell([r for r in sel if r["method"] == m]) for m in methods) + " |\n"
+    rmp = [r for r in rs if r["method"] == methods[0]]
+    s += f"\n{methods[0]} by who labelled the problem (the reference search proves a way; map-only: the reference is\n"
+    s += "undecided and the map has a path) and on the problems the map calls infeasible (min_regrasps -1):\n\n"
+    s += "| problems | " + methods[0] + " |\n|---|---|\n"
+    for name, pick in (("proven by the reference", lambda k: man[k][1] == "reference"),
+                       ("map-only", lambda k: man[k][1] == "map-only"),
+                       ("map: no path, reference: a way", lambda k: man[k][0] < 0 and man[k][1] == "reference")):
+        s += f"| {name} | {cell([r for r in rmp if r['scene'] in man and pick(r['scene'])])} |\n"
+    return s
+
+
+def twins(out):
+    rs = rows(os.path.join(out, "orientation-2dof", "results.csv"))
+    plans = sum(r["solved"] == "true" for r in rs)
+    infeasible = sum(r["status"] == "infeasible" or r["exit_code"] == "1" and r["solved"] != "true" for r in rs)
+    return f"2-DoF twins: {infeasible}/{len(rs)} reported unsolved (exit 1), {plans} plans returned.\n"
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("out")
+    ap.add_argument("--root", default=os.path.dirname(HERE))
+    a = ap.parse_args()
+    out = a.out
+    rel = json.load(open(os.path.join(out, "RELEASE.json")))
+    print(f"# Release tables\n\nCommit {rel['commit']}; machine: {rel['machine']}; started {rel['started']}.\n")
+    print("| part | command | wall (s) | sittings |\n|---|---|---|---|")
+    for part, p in rel["parts"].items():
+        print(f"| {part} | `{p['command']}` | {p['wall_s']} | {p['sittings']} |")
+    print(f"\nTotal wall time: {sum(p['wall_s'] for p in rel['parts'].values())} s.\n")
+    have = lambda d: os.path.exists(os.path.join(out, d, "results.csv"))
+    if have("paper"):
+        print("## Paper suite: Table I\n\n" + include(os.path.join(out, "paper", "table1.md")))
+        print("## Paper suite: Table II\n\n" + include(os.path.join(out, "paper", "table2.md")))
+    if have("ablation-paper"):
+        print("## Ablation: each addition switched off alone, paper suite (RMP)\n")
+        print(script("ablation-table.py", "--by", "family", "--time", "refine_time_s",
+                     os.path.join(out, "ablation-paper", "results.csv")))
+    if have("ablation-generality"):
+        print("## Ablation: generality dev set (RMP)\n")
+        print(script("ablation-table.py", "--by", "group", os.path.join(out, "ablation-generality", "results.csv")))
+    if have("generality"):
+        print("## Generality test set 2 (scenes/generality/test2)\n\n" + generality(out, a.root))
+    if have("movables"):
+        print("## Movables test set 2 (scenes/movables/test2)\n")
+        print(script("movables-table.py", os.path.join(out, "movables"), os.path.join(a.root, "scenes", "movables", "test2"),
+                     os.path.join(out, "movables", "time.svg")))
+    if have("orientation"):
+        print("## Orientation test set 3 (scenes/orientation/test3)\n")
+        print(script("orientation-table.py", os.path.join(out, "orientation"),
+                     os.path.join(a.root, "scenes", "orientation", "test3"), os.path.join(out, "orientation", "time.svg")))
+        if have("orientation-2dof"):
+            print(twins(out))
+    for part, title in (("puzzles", "comfort clearance"), ("puzzles-contact", "contact clearance")):
+        if have(part):
+            print(f"## Public puzzles, {title}\n\n" + include(os.path.join(out, part, "table1.md")))
+
+
+if __name__ == "__main__":
+    main()
