@@ -3,6 +3,7 @@
 each part's command and wall time from OUT/RELEASE.json, then per part present in OUT:
 
   paper        the bench's Table I and Table II (OUT/paper/table1.md, table2.md)
+  strict       the bench's Table I of the paper suite under the strict replay
   ablation     scripts/ablation-table.py over the paper suite (by family) and the generality dev set
   generality   per family and method: solved and validated, median time; then RMP by label (proven by
                the reference search / map-only) and on the problems whose map has no path (min_regrasps -1)
@@ -105,6 +106,8 @@ def main():
     if have("paper"):
         print("## Paper suite: Table I\n\n" + include(os.path.join(out, "paper", "table1.md")))
         print("## Paper suite: Table II\n\n" + include(os.path.join(out, "paper", "table2.md")))
+    if have("strict"):
+        print("## Paper suite under the strict replay (RMP)\n\n" + include(os.path.join(out, "strict", "table1.md")))
     if have("ablation-paper"):
         print("## Ablation: each addition switched off alone, paper suite (RMP)\n")
         print(script("ablation-table.py", "--by", "family", "--time", "refine_time_s",

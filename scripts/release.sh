@@ -13,6 +13,7 @@
 #
 # Parts (--parts takes a comma-separated subset, in any order; default all, in this order):
 #   paper         Tables I, II, Fig. 5: the paper suite, five methods, 60 s (800 runs)
+#   strict        the paper suite with RMP under the strict replay (the held object drags on the floor)
 #   ablation      every addition that is on by default switched off alone, and rmp+paper, with rmp beside:
 #                 on the paper suite (RMP, 160 runs each) and on the generality dev set (100 each)
 #   generality    the fresh generality test set (scenes/generality/test2), rmp, rnd, rndh, 60 s
@@ -27,7 +28,7 @@ usage() { sed -n '2,30p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
 [[ $# -ge 1 ]] || usage
 case "$1" in -h|--help) usage ;; esac
 OUT=$1; shift
-JOBS=2 PARTS="paper,ablation,generality,movables,orientation,puzzles" SHARD="0/1" DRY=0 DIRTY=0
+JOBS=2 PARTS="paper,strict,ablation,generality,movables,orientation,puzzles" SHARD="0/1" DRY=0 DIRTY=0
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --jobs) JOBS=$2; shift 2 ;;
@@ -49,8 +50,8 @@ if [[ $COMMIT == *-dirty && $DIRTY == 0 ]]; then
   exit 2
 fi
 for p in ${PARTS//,/ }; do
-  case "$p" in paper|ablation|generality|movables|orientation|puzzles) ;;
-    *) echo "release.sh: --parts: unknown part '$p'; use paper, ablation, generality, movables, orientation, puzzles" >&2; exit 2 ;;
+  case "$p" in paper|strict|ablation|generality|movables|orientation|puzzles) ;;
+    *) echo "release.sh: --parts: unknown part '$p'; use paper, strict, ablation, generality, movables, orientation, puzzles" >&2; exit 2 ;;
   esac
 done
 [[ $DRY == 1 ]] || mkdir -p "$OUT"
@@ -100,6 +101,7 @@ EOF
 for p in ${PARTS//,/ }; do
   case "$p" in
     paper) bench paper --suite paper --time-limit 60 --methods rmp,rmpfix,rmpfree,rnd,rndh ;;
+    strict) bench strict --suite paper --time-limit 60 --methods rmp --strict-replay ;;
     ablation)
       methods="rmp,rmp+paper"
       for a in $(additions); do methods+=",rmp+no-$a"; done

@@ -347,7 +347,7 @@ void PhysicsWorld::attach(std::size_t k) {
   // The agent carries the object: its floor contact would fight the constraint (the solver's normal
   // impulses grow to the constraint's bound, and friction with them), and agent-object contact is internal.
   m.held = static_cast<int>(k);
-  m.set_body_mask(m.held, kHeldMask);
+  m.set_body_mask(m.held, m.params.strict_hold ? kHeldMask | kFloorGroup : kHeldMask);
   m.world->addMultiBodyConstraint(m.grasp.get());
 }
 

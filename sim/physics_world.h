@@ -30,6 +30,10 @@ struct PhysicsParams final {
   /// by the URDF effort (impulse effort * dt). position_gain in (0, 1].
   double position_gain = 0.3;
   int solver_iterations = 50;
+  /// Strict replay (issue 33): a held body keeps its floor contact and friction, so the agent drags it
+  /// and its motors' effort must overcome the friction (the default leaves the floor out while held:
+  /// its normal impulses fight the grasp constraint). `regrasp plan|replay|bench --strict-replay`.
+  bool strict_hold = false;
 };
 
 /// Contacts of the last step, from Bullet's contact manifolds (points with distance <= 1 mm). The depth
@@ -74,7 +78,8 @@ class PhysicsWorld final {
   [[nodiscard]] double object_angular_speed() const;  ///< rad/s
 
   /// Fixes body k (default: the target) to the agent link at their current relative pose (a
-  /// btMultiBodyFixedConstraint). The held body then leaves the floor and the agent out of its contacts.
+  /// btMultiBodyFixedConstraint). The held body then leaves the agent, and unless
+  /// PhysicsParams::strict_hold the floor, out of its contacts.
   void attach(std::size_t k = 0);
   void detach();
   [[nodiscard]] bool attached() const;

@@ -168,6 +168,9 @@ std::vector<RunSpec> make_runs(const SuiteRequest& q) {
   if (q.contact)  // the contact clearance model as a method option set (planner.h, parse_method)
     for (auto& m : methods)
       if (clearance_model(parse_method(m)) != clearance::Model::kContact) m += "+contact";
+  if (q.strict)  // the strict replay, likewise
+    for (auto& m : methods)
+      if (!strict_replay(parse_method(m))) m += "+strict";
   if (q.runs == 0 || q.runs < -1) throw InputError("--runs: must be >= 1");
   std::vector<RunSpec> out;
   if (!q.scenes_dir.empty()) {

@@ -39,6 +39,8 @@ struct SuiteRequest final {
   std::vector<std::string> methods;
   /// True: every method runs under the contact clearance model, as METHOD+contact (core/clearance.h).
   bool contact = false;
+  /// True: every method's plans are replayed strictly, as METHOD+strict (sim::PhysicsParams::strict_hold).
+  bool strict = false;
   int runs = -1;                      ///< runs per scene; < 0: the suite's default
   std::uint64_t seed = 1;             ///< run r of a scene uses seed + r (same seeds for every method)
 };

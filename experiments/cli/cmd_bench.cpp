@@ -96,6 +96,7 @@ struct BenchArgs {
   std::string shard = "0/1";
   std::uint64_t seed = 1;
   bool no_replay = false;
+  bool strict_replay = false;  ///< --strict-replay: every method as METHOD+strict
   bool no_grasp_cache = false;
   bool dry_run = false;
   bool quiet = false;
@@ -114,6 +115,7 @@ int run_bench(const BenchArgs& a) {
   q.benchmarks = a.benchmarks;
   q.methods = a.methods;
   q.contact = a.clearance == "contact";
+  q.strict = a.strict_replay;
   q.runs = a.runs;
   q.seed = a.seed;
   const auto shard = bench::parse_shard(a.shard);
@@ -217,6 +219,9 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--shard", a->shard, "run only slice I of N (I/N, 0 <= I < N; round robin)")->capture_default_str();
   cmd->add_option("--seed", a->seed, "run r of a scene uses seed S + r")->check(non_negative_integer())->capture_default_str();
   cmd->add_flag("--no-replay", a->no_replay, "pass --no-replay to the workers (then nothing counts as a success)");
+  cmd->add_flag("--strict-replay", a->strict_replay,
+                "replay strictly (the held object keeps its floor contact and friction): every method runs as\n"
+                "METHOD+strict (so named in results.csv and the tables)");
   cmd->add_flag("--no-grasp-cache", a->no_grasp_cache, std::string(kNoGraspCacheHelp) + " (in every worker)");
   cmd->add_flag("--dry-run", a->dry_run, "print the run list (suite group scene method seed) and exit");
   cmd->add_flag("--quiet", a->quiet, "no progress output");

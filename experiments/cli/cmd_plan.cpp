@@ -38,6 +38,7 @@ struct PlanArgs {
   std::string view;  ///< --view: the viewer page (experiments/view)
   int max_nlp_solves = Termination{}.max_nlp_solves;  ///< --max-nlp-solves
   bool no_replay = false;
+  bool strict_replay = false;  ///< --strict-replay: METHOD+strict (sim::PhysicsParams::strict_hold)
   int grasps = 24;
   int depth = PlannerOptions{}.lgp.max_depth;
   bool quiet = false;
@@ -124,6 +125,7 @@ std::string method_with_flags(const PlanArgs& a) {
   if (a.paper) method += "+paper";
   for (const auto& name : a.off) method += "+no-" + name;
   if (a.clearance == "contact" && method.find("+contact") == std::string::npos) method += "+contact";
+  if (a.strict_replay && method.find("+strict") == std::string::npos) method += "+strict";
   return method;
 }
 
@@ -193,6 +195,7 @@ int run_plan(const PlanArgs& a) {
   auto accepted = std::make_shared<std::optional<Accepted>>();
   if (!a.no_replay) {
     sim::ReplayOptions during;
+    during.physics.strict_hold = strict_replay(spec);
     during.deadline = termination.deadline;  // a replay inside the search stops at the planning budget
     options.validate =
         sim::plan_validator(during, [accepted](const Plan& p, const sim::Verdict& v) { *accepted = Accepted{p, v}; });
@@ -242,7 +245,9 @@ int run_plan(const PlanArgs& a) {
   // plan, if it replayed it in the same scene, is kept beside it (search_validated) and never used.
   std::optional<sim::Verdict> verdict;
   if (result.solved() && !a.no_replay) {
-    verdict = sim::replay(loaded, result.plan);
+    sim::ReplayOptions judge;
+    judge.physics.strict_hold = strict_replay(spec);
+    verdict = sim::replay(loaded, result.plan, judge);
     file.validated = verdict->validated;
     if (!with_blockers && loaded.movables.empty() && *accepted && (*accepted)->plan == result.plan)
       file.search_validated = (*accepted)->verdict.validated;
@@ -304,6 +309,9 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_option("-o,--out", args->out, "write PLAN.json here");
   cmd->add_option("--picture", args->picture, "write a picture of the plan (.png or .svg)");
   cmd->add_flag("--no-replay", args->no_replay, "skip the physics replay (validated: null)");
+  cmd->add_flag("--strict-replay", args->strict_replay,
+                "strict replay (METHOD+strict): the held object keeps its floor contact and friction, so the agent\n"
+                "drags it (default: the floor is left out while it is held); the search's replays and the judge's");
   cmd->add_option("--view", args->view,
                   "write the viewer page (.html, as `regrasp view`) with the map, the plan beside its replay\n"
                   "and every refinement attempt of the search (node, grasp, cause)");

@@ -24,6 +24,7 @@ struct ReplayArgs {
   std::string frames;
   std::string strobe;
   double fps = 25.0;
+  bool strict = false;  ///< --strict-replay: sim::PhysicsParams::strict_hold
 };
 
 void run_replay(const ReplayArgs& a, int& exit_code) {
@@ -38,6 +39,7 @@ void run_replay(const ReplayArgs& a, int& exit_code) {
     opt.frame_interval_s = 1.0 / a.fps;
   }
   opt.strobe_file = a.strobe;
+  opt.physics.strict_hold = a.strict;
   const sim::Verdict v = sim::replay(scene, pf.plan, opt);
 
   std::cout << "plan: " << a.plan << "  (" << pf.plan.phases.size() << " phases, " << pf.plan.duration()
@@ -81,6 +83,8 @@ void add_replay_command(CLI::App& app, int& exit_code) {
   cmd->add_option("PLAN", args->plan, "plan file written by `regrasp plan -o`")->required();
   cmd->add_option("--scene", args->scene, "scene file (default: the plan's `scene` field)");
   cmd->add_option("--json", args->json, "write the verdict as JSON to this file");
+  cmd->add_flag("--strict-replay", args->strict,
+                "strict replay: the held object keeps its floor contact and friction (the agent drags it)");
   cmd->add_option("--frames", args->frames, "write PNG frames of the replay into this folder");
   cmd->add_option("--fps", args->fps, "frames per simulated second with --frames (default 25)")
       ->check(CLI::Range(0.1, 240.0));

@@ -149,14 +149,14 @@ MethodSpec parse_method(const std::string& text) {
     at = next;
     const std::vector<std::string> valid = names_for(spec.base);
     const auto usage = [&] {
-      return "; " + spec.base + " takes paper, contact, NAME or no-NAME with NAME one of " + join(valid);
+      return "; " + spec.base + " takes paper, contact, strict, NAME or no-NAME with NAME one of " + join(valid);
     };
     if (token == "paper") {
       spec.sets.emplace_back("paper", false);
       continue;
     }
-    if (token == "contact") {  // the clearance model, not an addition (clearance_model())
-      spec.sets.emplace_back("contact", true);
+    if (token == "contact" || token == "strict") {  // the clearance model / the strict replay: not additions
+      spec.sets.emplace_back(token, true);
       continue;
     }
     const bool on = token.rfind("no-", 0) != 0;
@@ -170,6 +170,12 @@ MethodSpec parse_method(const std::string& text) {
   return spec;
 }
 
+bool strict_replay(const MethodSpec& spec) {
+  for (const auto& set : spec.sets)
+    if (set.first == "strict") return true;
+  return false;
+}
+
 clearance::Model clearance_model(const MethodSpec& spec) {
   for (const auto& set : spec.sets)
     if (set.first == "contact") return clearance::Model::kContact;
@@ -178,7 +184,7 @@ clearance::Model clearance_model(const MethodSpec& spec) {
 
 PlannerAdditions apply_sets(const MethodSpec& spec, PlannerAdditions additions) {
   for (const auto& [name, on] : spec.sets) {
-    if (name == "contact") continue;
+    if (name == "contact" || name == "strict") continue;
     if (name == "paper") {
       additions = paper_additions();
       continue;

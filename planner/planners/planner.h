@@ -211,7 +211,7 @@ struct PlannerAdditions final {
 struct MethodSpec final {
   std::string name;  ///< the text parsed, e.g. "rmp+no-premap"
   std::string base;  ///< e.g. "rmp"
-  std::vector<std::pair<std::string, bool>> sets;  ///< (addition name or "paper", on)
+  std::vector<std::pair<std::string, bool>> sets;  ///< (addition name, "paper", "contact" or "strict", on)
 };
 /// Parses a method name. Throws InputError naming an unknown base or option, or one that does not
 /// apply to the base, with the valid ones.
@@ -225,7 +225,11 @@ struct MethodSpec final {
 [[nodiscard]] std::string addition_summary(const std::string& name);
 /// kContact iff the spec has the set `contact` (make_planner() then plans under that model).
 [[nodiscard]] clearance::Model clearance_model(const MethodSpec& spec);
-/// `additions` with the spec's sets applied in order (`contact` is not an addition: skipped).
+/// True iff the spec has the set `strict`: its plans are replayed strictly (the held object keeps its
+/// floor contact and friction, sim::PhysicsParams::strict_hold), by the search and by the judge. The
+/// planner itself is unchanged; the caller that replays reads this.
+[[nodiscard]] bool strict_replay(const MethodSpec& spec);
+/// `additions` with the spec's sets applied in order (`contact` and `strict` are not additions: skipped).
 [[nodiscard]] PlannerAdditions apply_sets(const MethodSpec& spec, PlannerAdditions additions);
 
 /// One use_grasp step of the RMP family, reported to PlannerOptions::on_use_grasp after the map's

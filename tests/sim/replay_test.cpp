@@ -411,3 +411,21 @@ TEST_CASE("the validator rejects a plan the replay refuses, with the error as it
   CHECK(c.phase == -1);
   CHECK_THAT(c.reason, Catch::Contains("no movable 'no_such_movable'"));
 }
+
+TEST_CASE("strict replay drags the held object on the floor: too heavy for the motors fails tracking", "[sim][strict]") {
+  // 40 kg: floor friction 0.5 x 40 kg x 9.81 = 196 N against the motors' 100 N. By default the held
+  // object leaves the floor, so the same plan still validates; strictly the agent cannot drag it.
+  Scene s = make_scene();
+  s.object.mass = 40.0;
+  const sim::Verdict loose = sim::replay(s, make_plan());
+  INFO(sim::describe(loose));
+  CHECK(loose.validated);
+  sim::ReplayOptions o;
+  o.physics.strict_hold = true;
+  const sim::Verdict strict = sim::replay(s, make_plan(), o);
+  INFO(sim::describe(strict));
+  CHECK_FALSE(strict.validated);
+  CHECK(find_failure(strict, "tracking") != nullptr);
+  // A light object (the fixture's 0.5 kg: 2.5 N of friction) validates strictly too.
+  CHECK(sim::replay(make_scene(), make_plan(), o).validated);
+}
