@@ -19,6 +19,14 @@ void draw_movables(viz::Canvas& cv, const Scene& scene, const FrameState& s, dou
   }
 }
 
+/// The agent where the state has it: a disc of `radius`, or its body turned by the state's yaw.
+void draw_agent(viz::Canvas& cv, const Scene& scene, double radius, const FrameState& s, viz::Color fill,
+                viz::Color edge) {
+  AgentModel agent = scene.agent;
+  if (agent.round()) agent.radius = radius;
+  viz::draw_agent(cv, agent, Pose2{s.p_WA.x(), s.p_WA.y(), s.agent_yaw}, fill, edge);
+}
+
 }  // namespace
 
 void write_frame(const Scene& scene, double agent_radius, const FrameState& s, const std::filesystem::path& file,
@@ -28,8 +36,7 @@ void write_frame(const Scene& scene, double agent_radius, const FrameState& s, c
   draw_movables(cv, scene, s, 1.0);
   const viz::Color object_colour = s.grasped ? viz::Color{0.10, 0.55, 0.25} : viz::Color{0.15, 0.35, 0.85};
   cv.fill_footprint(footprint(scene.object.shape, s.object), object_colour);
-  cv.fill_disc(s.p_WA, agent_radius, {1.0, 0.82, 0.10, 0.9});
-  cv.stroke_disc(s.p_WA, agent_radius, {0.45, 0.35, 0.0}, 0.006);
+  draw_agent(cv, scene, agent_radius, s, {1.0, 0.82, 0.10, 0.9}, {0.45, 0.35, 0.0});
   // The planned centre as a small cross.
   const double a = 0.25 * agent_radius;
   cv.line(s.target - Vec2(a, 0), s.target + Vec2(a, 0), {0.8, 0.1, 0.1}, 0.006);
@@ -54,14 +61,13 @@ void write_strobe(const Scene& scene, double agent_radius, const std::vector<Fra
     draw_movables(cv, scene, s, a);
     const viz::Color object_colour = s.grasped ? viz::Color{0.10, 0.55, 0.25, a} : viz::Color{0.15, 0.35, 0.85, a};
     cv.fill_footprint(footprint(scene.object.shape, s.object), object_colour);
-    cv.stroke_disc(s.p_WA, agent_radius, {0.75, 0.55, 0.0, a}, 0.006);
+    draw_agent(cv, scene, agent_radius, s, {0, 0, 0, 0}, {0.75, 0.55, 0.0, a});
   }
   std::vector<Vec2> path;
   for (const FrameState& s : states) path.push_back(s.p_WA);
   if (path.size() > 1) cv.polyline(path, {0.45, 0.35, 0.0}, 0.008);
   if (!states.empty()) {
-    cv.fill_disc(states.back().p_WA, agent_radius, {1.0, 0.82, 0.10, 0.9});
-    cv.stroke_disc(states.back().p_WA, agent_radius, {0.45, 0.35, 0.0}, 0.006);
+    draw_agent(cv, scene, agent_radius, states.back(), {1.0, 0.82, 0.10, 0.9}, {0.45, 0.35, 0.0});
   }
   cv.save();
 }

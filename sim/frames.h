@@ -14,6 +14,7 @@ struct FrameState final {
   double plan_time_s = 0.0;
   int phase = 0;
   Vec2 p_WA{0, 0};      ///< simulated agent centre (m)
+  double agent_yaw = 0.0;  ///< simulated yaw joint angle (rad), 0 without one
   Vec2 target{0, 0};    ///< planned agent centre (m)
   Pose2 object;         ///< simulated object pose
   bool grasped = false;  ///< the target is held
@@ -21,7 +22,8 @@ struct FrameState final {
   int held_movable = -1;        ///< index into Scene::movables of the one held, -1 if none
 };
 
-/// Draws `state` over the scene into the PNG `file`, `width_px` wide. Throws InputError on write failure.
+/// Draws `state` over the scene into the PNG `file`, `width_px` wide: the agent a disc of `agent_radius`,
+/// or its body (AgentModel::body) turned by the state's yaw. Throws InputError on write failure.
 void write_frame(const Scene& scene, double agent_radius, const FrameState& state, const std::filesystem::path& file,
                  int width_px);
 

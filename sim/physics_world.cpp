@@ -194,15 +194,24 @@ struct PhysicsWorld::Impl {
     agent->setUseGyroTerm(false);
     world->addMultiBody(agent.get());
 
-    const Vec3 c0 = chain.collider_at_zero();
-    p_zero = c0.head<2>();
+    // The agent centre: the collider link's origin (the yaw axis; the disc's cylinder is centred on it).
+    p_zero = chain.link_origin_at_zero(chain.collider_link).head<2>();
     const int c = chain.collider_link;
     auto* compound = own_shape<btCompoundShape>();
-    auto* cyl = own_shape<btCylinderShapeZ>(btVector3(chain.radius, chain.radius, 0.5 * chain.length));
-    cyl->setMargin(params.collision_margin_m);
-    btTransform offset = btTransform::getIdentity();
-    offset.setOrigin(bt(chain.p_LK - chain.links[static_cast<std::size_t>(c)].p_LC));
-    compound->addChildShape(offset, cyl);
+    for (const AgentChain::Part& part : chain.parts) {  // the disc's cylinder, or a box / several shapes
+      btConvexInternalShape* child = nullptr;
+      if (const auto* b = std::get_if<BoxShape>(&part.shape)) {
+        child = own_shape<btBoxShape>(bt(0.5 * b->size));
+      } else {
+        const auto& cyl = std::get<CylinderShape>(part.shape);
+        child = own_shape<btCylinderShapeZ>(btVector3(cyl.radius, cyl.radius, 0.5 * cyl.height));
+      }
+      child->setMargin(params.collision_margin_m);
+      btTransform offset = btTransform::getIdentity();
+      if (part.yaw != 0.0) offset.setRotation(btQuaternion(btVector3(0, 0, 1), part.yaw));
+      offset.setOrigin(bt(part.p_LP - chain.links[static_cast<std::size_t>(c)].p_LC));
+      compound->addChildShape(offset, child);
+    }
     collider = std::make_unique<btMultiBodyLinkCollider>(agent.get(), c);
     collider->setCollisionShape(compound);
     collider->setFriction(params.agent_friction);

@@ -105,6 +105,19 @@ AgentTarget interpolate(const std::vector<Waypoint>& path, double t) {
           (b.yaw - a.yaw) / span};
 }
 
+/// The circumradius of the chain's collision elements about the yaw axis (m), as AgentModel::radius has it.
+double chain_circumradius(const AgentChain& chain) {
+  CompoundShape all;
+  for (const AgentChain::Part& p : chain.parts) {
+    CompoundPart part;
+    if (const auto* b = std::get_if<BoxShape>(&p.shape)) part.shape = *b;
+    else part.shape = std::get<CylinderShape>(p.shape);
+    part.pose = Pose2{p.p_LP.x(), p.p_LP.y(), p.yaw};
+    all.parts.push_back(part);
+  }
+  return circumradius(Shape{all});
+}
+
 /// How far p lies outside r (m), 0 inside.
 double outside(const Rect& r, const Vec2& p) {
   const double dx = std::max({r.lo.x() - p.x(), p.x() - r.hi.x(), 0.0});
@@ -124,9 +137,11 @@ class Replayer {
       rest_.push_back(m->start);
       body_box_.push_back(scene.movable_center_bounds(*m));
     }
-    if (std::abs(chain_.radius - scene.agent.radius) > 1e-9)
-      throw InputError(scene.agent.urdf.string() + ": cylinder radius " + std::to_string(chain_.radius) +
-                       " m differs from the scene's agent radius " + std::to_string(scene.agent.radius) +
+    const double radius = scene.agent.round() ? chain_.radius : chain_circumradius(chain_);
+    if (std::abs(radius - scene.agent.radius) > 1e-9)
+      throw InputError(scene.agent.urdf.string() + ": " + (scene.agent.round() ? "cylinder radius " : "circumradius ") +
+                       std::to_string(radius) + " m differs from the scene's agent radius " +
+                       std::to_string(scene.agent.radius) +
                        " m; load the scene from its file so both come from the same URDF");
     if (!opt.frames_dir.empty()) {
       std::error_code ec;
@@ -216,7 +231,10 @@ class Replayer {
   void grasp(const Vec2& planned_p_OA, std::size_t body, double t, int phase) {
     const Vec2 p_WA = world_.agent_position();
     const Pose2 X_WO = world_.body_pose(body);
-    const double distance = signed_distance(footprint(bodies_[body]->shape, X_WO), p_WA) - chain_.radius;
+    const Footprint object = footprint(bodies_[body]->shape, X_WO);
+    const double distance =
+        scene_.agent.round() ? signed_distance(object, p_WA) - chain_.radius
+                             : separation(object, footprint(*scene_.agent.body, Pose2{p_WA.x(), p_WA.y(), world_.agent_yaw()}));
     const Vec2 d = p_WA - X_WO.position();
     const double c = std::cos(X_WO.yaw), s = std::sin(X_WO.yaw);
     const Vec2 p_OA{c * d.x() + s * d.y(), -s * d.x() + c * d.y()};
@@ -326,6 +344,7 @@ class Replayer {
     f.plan_time_s = t;
     f.phase = phase;
     f.p_WA = p_WA;
+    f.agent_yaw = world_.agent_yaw();
     f.target = target;
     f.object = world_.object_pose();
     f.grasped = world_.held_body() == 0;

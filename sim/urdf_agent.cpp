@@ -2,6 +2,7 @@
 #include "urdf_agent.h"
 
 #include <cmath>
+#include <functional>
 
 #include "core/error.h"
 #include "core/urdf_file.h"
@@ -15,6 +16,30 @@ bool is_identity(const urdf::Rotation& r) {
   double roll = 0, pitch = 0, yaw = 0;
   r.getRPY(roll, pitch, yaw);
   return std::abs(roll) < 1e-9 && std::abs(pitch) < 1e-9 && std::abs(yaw) < 1e-9;
+}
+
+/// One collision element: a cylinder (any agent) or a box (below a yaw joint), upright.
+AgentChain::Part read_part(const urdf::Collision& c, const std::string& where, bool turns,
+                           const std::function<void(const std::string&)>& fail) {
+  AgentChain::Part part;
+  double roll = 0, pitch = 0, yaw = 0;
+  c.origin.rotation.getRPY(roll, pitch, yaw);
+  if (std::abs(roll) > 1e-9 || std::abs(pitch) > 1e-9)
+    fail(where + ": collision origin rpy must be 0 0 YAW (the geometry stands upright)");
+  part.p_LP = to_vec(c.origin.position);
+  part.yaw = yaw;
+  if (const auto cyl = std::dynamic_pointer_cast<urdf::Cylinder>(c.geometry)) {
+    if (!(cyl->radius > 0) || !(cyl->length > 0)) fail(where + ": cylinder radius and length must be > 0");
+    part.shape = CylinderShape{cyl->radius, cyl->length};
+  } else if (const auto box = std::dynamic_pointer_cast<urdf::Box>(c.geometry); box && turns) {
+    if (!(box->dim.x > 0 && box->dim.y > 0 && box->dim.z > 0)) fail(where + ": box sizes must be > 0");
+    part.shape = BoxShape{Vec3(box->dim.x, box->dim.y, box->dim.z)};
+  } else {
+    fail(where + (turns ? ": the collision geometry must be a <box> or a <cylinder>"
+                        : ": the collision geometry must be a <cylinder> (the agent is a disc)"));
+  }
+  if (!turns && std::abs(yaw) > 1e-9) fail(where + ": collision origin rpy must be 0 0 0 (the cylinder axis is z)");
+  return part;
 }
 
 }  // namespace
@@ -112,17 +137,18 @@ AgentChain chain_from_model(const urdf::ModelInterfaceSharedPtr& model, const st
 
     if (child->collision) {
       if (chain.collider_link >= 0)
-        fail(lwhere + ": a second link with a collision element; exactly one link is the agent disc");
-      if (child->collision_array.size() > 1) fail(lwhere + ": exactly one <collision> element expected");
-      const auto cyl = std::dynamic_pointer_cast<urdf::Cylinder>(child->collision->geometry);
-      if (!cyl) fail(lwhere + ": the collision geometry must be a <cylinder> (the agent is a disc)");
-      if (!(cyl->radius > 0) || !(cyl->length > 0)) fail(lwhere + ": cylinder radius and length must be > 0");
-      if (!is_identity(child->collision->origin.rotation))
-        fail(lwhere + ": collision origin rpy must be 0 0 0 (the cylinder axis is z)");
+        fail(lwhere + ": a second link with a collision element; exactly one link holds the agent's geometry");
+      if (child->collision_array.size() > 1 && chain.yaw_link < 0)
+        fail(lwhere + ": exactly one <collision> element expected (several need a yaw joint above them)");
       chain.collider_link = static_cast<int>(chain.links.size());
-      chain.p_LK = to_vec(child->collision->origin.position);
-      chain.radius = cyl->radius;
-      chain.length = cyl->length;
+      for (const auto& c : child->collision_array.empty() ? std::vector<urdf::CollisionSharedPtr>{child->collision}
+                                                          : child->collision_array)
+        chain.parts.push_back(read_part(*c, lwhere, chain.yaw_link >= 0, fail));
+      chain.p_LK = chain.parts.front().p_LP;
+      chain.length = height(chain.parts.front().shape);
+      const bool disc = chain.parts.size() == 1 && std::holds_alternative<CylinderShape>(chain.parts[0].shape) &&
+                        std::abs(chain.p_LK.x()) <= 1e-9 && std::abs(chain.p_LK.y()) <= 1e-9;
+      if (disc) chain.radius = std::get<CylinderShape>(chain.parts[0].shape).radius;
     }
     chain.links.push_back(cl);
     link = child;
@@ -132,9 +158,9 @@ AgentChain chain_from_model(const urdf::ModelInterfaceSharedPtr& model, const st
   if (chain.collider_link < chain.y_link)
     fail("no cylinder collision on or below the link moved by the y joint; the agent disc must move in x and y");
   if (chain.yaw_link >= 0 && chain.collider_link < chain.yaw_link)
-    fail("no cylinder collision on or below the link moved by the yaw joint; the agent disc must turn with it");
-  if (chain.yaw_link >= 0 && (std::abs(chain.p_LK.x()) > 1e-9 || std::abs(chain.p_LK.y()) > 1e-9))
-    fail("the cylinder's collision origin is offset in x or y; centre it on the yaw axis");
+    fail("no collision on or below the link moved by the yaw joint; the agent's geometry must turn with it");
+  if (chain.yaw_link < 0 && (std::abs(chain.p_LK.x()) > 1e-9 || std::abs(chain.p_LK.y()) > 1e-9))
+    fail("the cylinder's collision origin is offset in x or y; centre it on the joints");
   return chain;
 }
 

@@ -3,7 +3,8 @@
 /// Supported: a serial chain from the root link through prismatic and fixed joints, exactly two prismatic
 /// joints (world x, then world y), no rotated joint, inertial or collision frames (the agent only
 /// translates), optionally one revolute or continuous joint about z after them (the yaw, DESIGN.md 2b),
-/// and one link with a cylinder collision element (axis z, on the yaw axis): the agent disc.
+/// and one link with the collision elements: a cylinder (axis z, on the yaw axis), the agent disc, or
+/// below a yaw joint boxes and cylinders at x, y offsets and yaws about z (AgentModel::body).
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -38,10 +39,17 @@ struct AgentChain final {
   int x_link = -1;                ///< index of the prismatic joint along world x
   int y_link = -1;                ///< index of the prismatic joint along world y (after x_link)
   int yaw_link = -1;              ///< index of the yaw joint (after y_link), -1 for a 2-DoF agent
-  int collider_link = -1;         ///< index of the link carrying the cylinder
-  Vec3 p_LK{0, 0, 0};             ///< cylinder centre in that link frame (m)
-  double radius = 0.0;            ///< cylinder radius (m)
-  double length = 0.0;            ///< cylinder length along z (m)
+  int collider_link = -1;         ///< index of the link carrying the collision elements
+  Vec3 p_LK{0, 0, 0};             ///< centre of the first collision element in that link frame (m)
+  double radius = 0.0;            ///< the disc's cylinder radius (m); 0 for an agent that is not one disc
+  double length = 0.0;            ///< the first element's length along z (m)
+  /// One collision element: a box or a cylinder (`shape`, its centre at p_LP, turned by `yaw` about z).
+  struct Part final {
+    Shape shape;
+    Vec3 p_LP{0, 0, 0};  ///< centre in the collider link frame (m)
+    double yaw = 0.0;    ///< rad
+  };
+  std::vector<Part> parts;        ///< every collision element (the disc: one cylinder at p_LK)
 
   /// World position of link i's frame with every joint at zero (m).
   [[nodiscard]] Vec3 link_origin_at_zero(int i) const;

@@ -48,9 +48,15 @@ std::string start_yaw(const MovableObject& m) {
 std::string yaw_joint(const AgentModel& a) {
   if (!a.yaw) return "";
   const YawJoint& y = *a.yaw;
-  return "  yaw joint    '" + y.name + "' " +
-         (y.continuous ? std::string("continuous") : fmt("revolute [%.3f, %.3f] rad", y.lower, y.upper)) +
-         fmt(", v_max %.2f rad/s, effort %.0f N m", y.max_velocity, y.max_effort) +
+  const std::string joint =
+      "  yaw joint    '" + y.name + "' " +
+      (y.continuous ? std::string("continuous") : fmt("revolute [%.3f, %.3f] rad", y.lower, y.upper)) +
+      fmt(", v_max %.2f rad/s, effort %.0f N m", y.max_velocity, y.max_effort);
+  if (!a.round())
+    return joint +
+           "\n               turns its body: collision-checked, drawn and replayed at its yaw (`regrasp replay`,\n"
+           "               `view`, `render`); not planned for yet (`regrasp plan` and `map` exit 2 for it)\n";
+  return joint +
          "\n               plans as the 2-DoF disc (yaw held at its start); where that finds no plan, or the goal's\n"
          "               yaw needs a turn, the planners try turning pick/places (RMP from the start, RND and RNDh\n"
          "               from every configuration they expand; traced \"turning\");\n"
@@ -74,13 +80,17 @@ void print_summary(const Scene& s, std::ostream& out) {
   const AgentModel& a = s.agent;
   out << "scene          " << s.name << "  (" << s.file.string() << ")\n"
       << "bounds         " << rect(s.bounds) << "\n"
-      << "agent          disc r " << fmt("%.3f m, height %.3f m", a.radius, a.height)
+      << "agent          "
+      << (a.round() ? "disc r " + fmt("%.3f m, height %.3f m", a.radius, a.height)
+                    : describe(*a.body) + fmt(" (circumradius %.3f m)", a.radius))
       << fmt(", mass %.2f kg, v_max %.2f m/s", a.mass, a.max_velocity) << fmt(", effort %.0f N", a.max_effort)
       << "\n"
       << "  URDF         " << a.urdf.string() << "  (robot '" << a.name << "'"
-      << (a.urdf_text.empty() ? "" : ", a disc built in memory from the .g file") << ")\n"
-      << "  joint limits " << rect(a.joint_limits) << "\n"
-      << yaw_joint(a)
+      << (a.urdf_text.empty() ? "" : a.round() ? ", a disc built in memory from the .g file"
+                                                : ", built in memory from the .g file") << ")\n"
+      << "  joint limits " << rect(a.joint_limits) << "\n";
+  if (a.body) print_parts(*a.body, out);
+  out << yaw_joint(a)
       << "  start        " << point(s.agent_start) << "\n"
       << "  centre stays " << rect(s.agent_center_bounds()) << "\n"
       << "object         " << describe(s.object.shape) << fmt(", mass %.2f kg", s.object.mass)

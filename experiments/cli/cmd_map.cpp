@@ -265,6 +265,7 @@ int run_map(const MapArgs& in) {
       throw InputError(*picture + ": picture must end in .png or .svg (got '" + ext + "')");
   }
   const Scene loaded = load_scene(args.scene);
+  require_round_agent(loaded.agent, "regrasp map");
   const Scene scene = movables_as_obstacles(loaded);  // the target's map among the resting movables
   if (!loaded.movables.empty())
     std::printf("%s: %zu movables besides the object '%s' are fixed obstacles in this map\n", loaded.name.c_str(),

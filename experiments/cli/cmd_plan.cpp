@@ -144,6 +144,7 @@ int run_plan(const PlanArgs& a) {
     throw InputError("--margin/--narrow-margin: the contact clearance model sets the margins (to touching); "
                      "give either --clearance contact or the margins");
   const Scene loaded = load_scene(a.scene);
+  require_round_agent(loaded.agent, "regrasp plan");
   // With movables besides the target: the blocker search (planners/blockers.h) moves those in the
   // way; with --fixed-movables they are obstacles where they start (`scene`: the target among the
   // movables where they start).

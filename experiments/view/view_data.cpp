@@ -94,14 +94,17 @@ json scene_data(const Scene& scene) {
   }
   json movables = json::array({movable_data(scene.object, true)});
   for (const MovableObject& m : scene.movables) movables.push_back(movable_data(m, false));
-  return {{"name", scene.name},
-          {"file", scene.file.string()},
-          {"bounds", rect(scene.bounds)},
-          {"goal", rect(scene.goal)},
-          {"agent_radius", scene.agent.radius},
-          {"agent_start", xy(scene.agent_start)},
-          {"obstacles", std::move(obstacles)},
-          {"movables", std::move(movables)}};
+  json out = {{"name", scene.name},
+              {"file", scene.file.string()},
+              {"bounds", rect(scene.bounds)},
+              {"goal", rect(scene.goal)},
+              {"agent_radius", scene.agent.radius},
+              {"agent_start", xy(scene.agent_start)},
+              {"obstacles", std::move(obstacles)},
+              {"movables", std::move(movables)}};
+  // An agent that is not one disc (AgentModel::body): its footprint in its own frame, drawn turned.
+  if (!scene.agent.round()) out["agent_shape"] = footprint_data(footprint(*scene.agent.body, Pose2{}));
+  return out;
 }
 
 json map_data(const RegraspPlans& plans) {
@@ -172,12 +175,19 @@ json replay_data(const std::vector<sim::FrameState>& frames, const sim::Verdict&
     rows.push_back(std::move(row));
     tracking.push_back(round_to((f.p_WA - f.target).norm(), 1e-6));
   }
-  return {{"columns", turned ? "plan_t, sim_t, phase, agent x, y, planned x, y, object x, y, movables x, y ..., "
-                               "object yaw, movables yaw ..."
-                             : "plan_t, sim_t, phase, agent x, y, planned x, y, object x, y, movables x, y ..."},
-          {"frames", std::move(rows)},
-          {"tracking_error_m", std::move(tracking)},
-          {"verdict", sim::to_json(verdict)}};
+  json out = {{"columns", turned ? "plan_t, sim_t, phase, agent x, y, planned x, y, object x, y, movables x, y ..., "
+                                   "object yaw, movables yaw ..."
+                                 : "plan_t, sim_t, phase, agent x, y, planned x, y, object x, y, movables x, y ..."},
+              {"frames", std::move(rows)},
+              {"tracking_error_m", std::move(tracking)},
+              {"verdict", sim::to_json(verdict)}};
+  // The agent's simulated yaw per frame, where it turned (a box agent's turn shows in the picture).
+  if (std::any_of(frames.begin(), frames.end(), [](const sim::FrameState& f) { return std::abs(f.agent_yaw) > 1e-3; })) {
+    json yaws = json::array();
+    for (const sim::FrameState& f : frames) yaws.push_back(round_to(f.agent_yaw, 1e-5));
+    out["agent_yaw"] = std::move(yaws);
+  }
+  return out;
 }
 
 json recorded_replay(const Scene& scene, const Plan& plan, int max_frames) {

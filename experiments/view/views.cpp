@@ -21,7 +21,8 @@ nlohmann::json map_of(const Scene& loaded, const ViewOptions& options, std::uint
 
 nlohmann::json scene_view(const Scene& loaded, const ViewOptions& options) {
   nlohmann::json j = {{"kind", "scene"}, {"title", "regrasp view: " + loaded.name}, {"scene", scene_data(loaded)}};
-  if (options.map) j["map"] = map_of(loaded, options, options.grasps.seed);
+  // The regrasp map puts a disc against the object: none for a box or several-shape agent (it is drawn).
+  if (options.map && loaded.agent.round()) j["map"] = map_of(loaded, options, options.grasps.seed);
   return j;
 }
 
@@ -30,7 +31,7 @@ nlohmann::json plan_view(const Scene& loaded, const PlanFile& file, const ViewOp
                       {"title", "regrasp view: " + loaded.name + " (" + file.method + ", " + file.status + ")"},
                       {"scene", scene_data(loaded)},
                       {"plan", plan_data(file)}};
-  if (options.map) j["map"] = map_of(loaded, options, file.seed);
+  if (options.map && loaded.agent.round()) j["map"] = map_of(loaded, options, file.seed);
   if (options.replay && !file.plan.phases.empty()) j["replay"] = recorded_replay(loaded, file.plan, options.max_frames);
   if (!file.attempts.empty()) j["attempts"] = attempts_json(file.attempts);
   return j;

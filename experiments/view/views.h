@@ -17,6 +17,7 @@ namespace regrasp::view {
 /// What a page shows besides the scene.
 struct ViewOptions final {
   bool map = true;     ///< build the regrasp map of the target among the resting movables and show it
+                       ///< (not for an agent that is not one disc: AgentModel::round())
   bool replay = true;  ///< replay the plan in Bullet physics and show it beside the plan
   GraspOptions grasps;  ///< the map's anchors (as `regrasp map`: K = 24, seed 1)
   MapOptions map_options;  ///< the map (as `regrasp map`)

@@ -51,8 +51,13 @@ void write_plan_picture(const Scene& scene, const Plan& plan, const std::filesys
     for (const auto& w : ph.path) obj.push_back(carried_pose(ph, yaw, w).position());
     // Object at the pick (translucent), its path, and the agent holding it at the pick.
     object_at(shape_of(ph), carried_pose(ph, yaw, ph.path.front()), {c.r, c.g, c.b, 0.45});
-    cv.fill_disc(pts.front(), scene.agent.radius, {c.r, c.g, c.b, 0.25});
-    cv.stroke_disc(pts.front(), scene.agent.radius, c, 0.008);
+    if (scene.agent.round()) {
+      cv.fill_disc(pts.front(), scene.agent.radius, {c.r, c.g, c.b, 0.25});
+      cv.stroke_disc(pts.front(), scene.agent.radius, c, 0.008);
+    } else {  // a box or several-shape agent, at its yaw of the pick
+      draw_agent(cv, scene.agent, Pose2{pts.front().x(), pts.front().y(), ph.path.front().yaw},
+                 {c.r, c.g, c.b, 0.25}, c);
+    }
     cv.polyline(obj, c, 0.02);
     char label[32];
     std::snprintf(label, sizeof label, "%d", transfer + 1);
@@ -66,8 +71,8 @@ void write_plan_picture(const Scene& scene, const Plan& plan, const std::filesys
   for (const auto& [name, drawn] : last)
     object_at(*drawn.first, drawn.second,
               name == scene.object.name ? Color{0.15, 0.35, 0.85} : Color{0.30, 0.32, 0.36, 0.85});
-  cv.fill_disc(scene.agent_start, scene.agent.radius, {1.0, 0.82, 0.10, 0.8});
-  cv.stroke_disc(scene.agent_start, scene.agent.radius, {0.45, 0.35, 0.0}, 0.006);
+  draw_agent(cv, scene.agent, Pose2{scene.agent_start.x(), scene.agent_start.y(), 0.0}, {1.0, 0.82, 0.10, 0.8},
+             {0.45, 0.35, 0.0});
   cv.text(scene_view(scene).lo + Vec2(0.02, 0.02),
           scene.name + ": " + std::to_string(plan.regrasps()) + " regrasp(s); numbers = grasp order",
           {0.1, 0.1, 0.1}, 14);

@@ -8,7 +8,8 @@
 ///   box -> btBoxShape (margin 0, radius 0); mesh part -> btConvexHullShape of its extruded 2-D hull
 ///   (margin 0, radius 0); cylinder -> btCapsuleShapeZ whose core is its vertical axis segment and
 ///   whose radius is the cylinder radius; the agent disc -> a point core (btSphereShape, used without
-///   margin) with the agent radius; a compound -> one piece per part.
+///   margin) with the agent radius; an agent that is not a disc (AgentModel::body) and a compound -> one
+///   piece per part.
 /// - Distance = GJK distance between cores (margins disabled) minus both radii. GJK is exact (to
 ///   ~1e-12 relative) for polytope and segment cores, so disc vs box / hull / cylinder is exact outside
 ///   and inside as long as the cores are disjoint, i.e. also when the disc penetrates by less than its
@@ -54,34 +55,47 @@ struct CollisionWorld::Impl {
   /// 4,000 times): it stands for them all, so that no query sorts thousands of equal candidates.
   std::vector<std::vector<int>> also;
   Bins bins;                     ///< broad phase over the obstacles' rectangles
-  Piece agent;                   ///< point core at the origin, radius = agent radius
+  /// The agent at yaw 0, relative to its centre: for a disc (AgentModel::round()) one point core at the
+  /// origin with radius = agent radius; else the pieces of AgentModel::body.
+  std::vector<Piece> agent;
+  bool agent_round = true;
   std::vector<Piece> object;     ///< object frame (centre at the origin)
 
-  /// The object's pieces turned by `yaw` (rad) about its centre: `object` itself at yaw 0, else built
-  /// per call (a few microseconds; the NLPs ask one per step and iteration) and kept while the same
-  /// thread asks for the same yaw of the same world.
-  std::span<const Piece> turned_object(double yaw) const {
-    if (yaw == 0.0) return object;
+  /// The pieces of `shape` (`at_zero` at yaw 0) turned by `yaw` (rad) about its origin: `at_zero` itself
+  /// at yaw 0, else built per call (a few microseconds; the NLPs ask one per step and iteration) and
+  /// kept while the same thread asks for the same yaw of the same world and body (`which`: 0 the
+  /// object, 1 the agent).
+  std::span<const Piece> turned(const Shape& shape, std::span<const Piece> at_zero, double yaw, int which) const {
+    if (yaw == 0.0) return at_zero;
     struct Cache {
       const Impl* owner = nullptr;
       double yaw = 0.0;
       std::vector<Piece> pieces;
     };
-    thread_local Cache cache;
+    thread_local Cache caches[2];
+    Cache& cache = caches[which];
     if (cache.owner != this || cache.yaw != yaw) {
-      cache.pieces = make_pieces(scene.object.shape, Pose2{0.0, 0.0, yaw}, H, -1);
+      cache.pieces = make_pieces(shape, Pose2{0.0, 0.0, yaw}, H, -1);
       cache.owner = this;
       cache.yaw = yaw;
     }
     return cache.pieces;
   }
+  /// The object's pieces turned by `yaw` (rad) about its centre relative to Scene::object.shape.
+  std::span<const Piece> turned_object(double yaw) const { return turned(scene.object.shape, object, yaw, 0); }
+  /// The agent's pieces at yaw `yaw` (rad): the disc's whatever the yaw.
+  std::span<const Piece> turned_agent(double yaw) const {
+    return agent_round ? std::span<const Piece>(agent) : turned(*scene.agent.body, agent, yaw, 1);
+  }
 
-  Contact body_object(const Piece& body, const Vec2& p_WA, std::span<const Piece> pieces, const Vec2& p_WO) const {
+  Contact body_object(std::span<const Piece> body, const Vec2& p_WA, std::span<const Piece> pieces,
+                      const Vec2& p_WO) const {
     Contact best;
-    for (const Piece& o : pieces) {
-      const Contact c = pair_distance(body, p_WA, o, p_WO);
-      if (c.distance < best.distance) best = c;
-    }
+    for (const Piece& b : body)
+      for (const Piece& o : pieces) {
+        const Contact c = pair_distance(b, p_WA, o, p_WO);
+        if (c.distance < best.distance) best = c;
+      }
     best.obstacle = -1;
     return best;
   }
@@ -180,23 +194,28 @@ struct CollisionWorld::Impl {
   /// 1-Lipschitz), so only the pieces in that band are asked per point.
   void agent_free_many(std::span<const Vec2> points, double clearance, std::span<std::uint8_t> out) const {
     if (points.empty()) return;
+    if (!agent_round) {  // the band argument below is the disc's
+      for (size_t k = 0; k < points.size(); ++k) out[k] = free(agent, points[k], clearance) ? 1 : 0;
+      return;
+    }
+    const Piece& disc = agent.front();
     Rect all{points[0], points[0]};
     for (const Vec2& p : points) { all.lo = all.lo.cwiseMin(p); all.hi = all.hi.cwiseMax(p); }
     const Vec2 c = all.center();
     const double R = 0.5 * all.size().norm();
     thread_local std::vector<int> band;
     band.clear();
-    const bool none_free = !all_near({all.lo + agent.box.lo, all.hi + agent.box.hi}, clearance, [&](int i) {
-      const double d = signed_distance(obstacles[i].outline, c) - agent.radius;
+    const bool none_free = !all_near({all.lo + disc.box.lo, all.hi + disc.box.hi}, clearance, [&](int i) {
+      const double d = signed_distance(obstacles[i].outline, c) - disc.radius;
       if (d - R >= clearance + kTie) return true;  // kept from every point
       if (d + R < clearance - kTie) return false;  // violated at every point
       band.push_back(i);                           // also a NaN distance
       return true;
     });
     for (size_t k = 0; k < points.size(); ++k) {
-      const Rect bb = translated(agent.box, points[k]);
+      const Rect bb = translated(disc.box, points[k]);
       out[k] = !none_free && std::all_of(band.begin(), band.end(),
-                                         [&](int i) { return keeps(agent, points[k], bb, i, clearance); }) ? 1 : 0;
+                                         [&](int i) { return keeps(disc, points[k], bb, i, clearance); }) ? 1 : 0;
     }
   }
 };
@@ -226,10 +245,17 @@ CollisionWorld::CollisionWorld(const Scene& scene) : impl_(std::make_unique<Impl
   std::vector<Rect> boxes;
   for (const Piece& p : m.obstacles) boxes.push_back(p.box);
   m.bins.build(boxes);
-  m.agent.core = std::make_unique<btSphereShape>(scene.agent.radius);  // used without margin: a point
-  m.agent.radius = scene.agent.radius;
-  m.agent.box = {Vec2(-scene.agent.radius, -scene.agent.radius), Vec2(scene.agent.radius, scene.agent.radius)};
-  m.agent.outline.discs.emplace_back(Vec2::Zero(), scene.agent.radius);
+  m.agent_round = scene.agent.round();
+  if (m.agent_round) {
+    Piece disc;
+    disc.core = std::make_unique<btSphereShape>(scene.agent.radius);  // used without margin: a point
+    disc.radius = scene.agent.radius;
+    disc.box = {Vec2(-scene.agent.radius, -scene.agent.radius), Vec2(scene.agent.radius, scene.agent.radius)};
+    disc.outline.discs.emplace_back(Vec2::Zero(), scene.agent.radius);
+    m.agent.push_back(std::move(disc));
+  } else {
+    m.agent = make_pieces(*scene.agent.body, Pose2{}, m.H, -1);
+  }
   m.object = make_pieces(scene.object.shape, Pose2{}, m.H, -1);
 }
 
@@ -238,13 +264,13 @@ CollisionWorld::CollisionWorld(CollisionWorld&&) noexcept = default;
 CollisionWorld& CollisionWorld::operator=(CollisionWorld&&) noexcept = default;
 
 Contact CollisionWorld::agent_nearest(const Vec2& p_WA, double cutoff) const {
-  return impl_->nearest({&impl_->agent, 1}, p_WA, cutoff);
+  return impl_->nearest(impl_->agent, p_WA, cutoff);
 }
 std::vector<Contact> CollisionWorld::agent_contacts(const Vec2& p_WA, double cutoff) const {
-  return impl_->contacts({&impl_->agent, 1}, p_WA, cutoff);
+  return impl_->contacts(impl_->agent, p_WA, cutoff);
 }
 bool CollisionWorld::agent_free(const Vec2& p_WA, double clearance) const {
-  return impl_->free({&impl_->agent, 1}, p_WA, clearance);
+  return impl_->free(impl_->agent, p_WA, clearance);
 }
 void CollisionWorld::agent_free(std::span<const Vec2> p_WA, double clearance, std::span<std::uint8_t> free) const {
   if (free.size() != p_WA.size())
@@ -279,6 +305,21 @@ Contact CollisionWorld::agent_object(const Vec2& p_WA, const Pose2& X_WO) const 
   return impl_->body_object(impl_->agent, p_WA, impl_->turned_object(X_WO.yaw), X_WO.position());
 }
 
+Contact CollisionWorld::agent_nearest(const Pose2& X_WA, double cutoff) const {
+  return impl_->nearest(impl_->turned_agent(X_WA.yaw), X_WA.position(), cutoff);
+}
+std::vector<Contact> CollisionWorld::agent_contacts(const Pose2& X_WA, double cutoff) const {
+  return impl_->contacts(impl_->turned_agent(X_WA.yaw), X_WA.position(), cutoff);
+}
+bool CollisionWorld::agent_free(const Pose2& X_WA, double clearance) const {
+  return impl_->free(impl_->turned_agent(X_WA.yaw), X_WA.position(), clearance);
+}
+Contact CollisionWorld::agent_object(const Pose2& X_WA, const Pose2& X_WO) const {
+  return impl_->body_object(impl_->turned_agent(X_WA.yaw), X_WA.position(), impl_->turned_object(X_WO.yaw),
+                            X_WO.position());
+}
+bool CollisionWorld::agent_round() const { return impl_->agent_round; }
+
 double turn_rate(const Contact& contact, const Vec2& pivot) {
   const Vec2 r = contact.point - pivot;
   return contact.normal.dot(Vec2(-r.y(), r.x()));
@@ -289,7 +330,7 @@ const Scene& CollisionWorld::scene() const { return impl_->scene; }
 CollisionWorld resting_world(const Scene& scene, const std::string& moved, const Arrangement& at) {
   return CollisionWorld(single_object_scene(scene, moved, at));
 }
-double CollisionWorld::agent_radius() const { return impl_->agent.radius; }
+double CollisionWorld::agent_radius() const { return impl_->scene.agent.radius; }
 std::size_t CollisionWorld::pieces() const { return impl_->obstacles.size(); }
 
 }  // namespace regrasp

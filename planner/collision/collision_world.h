@@ -2,10 +2,11 @@
 /// \file Collision queries against the static scene in Bullet (double precision, margin 0).
 ///
 /// All bodies are vertical prisms resting on the floor, so every query is planar: distances are
-/// horizontal distances between footprints. The agent is its URDF's collision disc (round: its yaw
-/// never matters), the object its shape; the object queries taking a Pose2 also turn it (issue 30:
-/// an agent with a yaw joint turns what it carries). Bounds are not obstacles: callers check
-/// Scene::agent_center_bounds().
+/// horizontal distances between footprints. The agent is its URDF's collision geometry: a disc (round:
+/// its yaw never matters), or below a yaw joint a box or several shapes (AgentModel::body), which the
+/// agent queries taking a Pose2 turn (those taking a point hold it at yaw 0); the object is its shape,
+/// and the object queries taking a Pose2 also turn it (issue 30: an agent with a yaw joint turns what
+/// it carries). Bounds are not obstacles: callers check Scene::agent_center_bounds().
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -31,7 +32,7 @@ struct Contact final {
   int obstacle = -1;
 };
 
-/// The static scene as a Bullet collision world, with the agent disc and the object as query shapes.
+/// The static scene as a Bullet collision world, with the agent and the object as query shapes.
 /// Immutable after construction. All const member functions are safe to call concurrently from
 /// several threads (no shared mutable Bullet state).
 class CollisionWorld final {
@@ -77,8 +78,23 @@ class CollisionWorld final {
   [[nodiscard]] bool object_free(const Pose2& X_WO, double clearance = 0.0) const;
   [[nodiscard]] Contact agent_object(const Vec2& p_WA, const Pose2& X_WO) const;
 
+  /// The agent's queries at a pose: centre X_WA.position(), its body turned by X_WA.yaw (rad) about the
+  /// centre. Exact Bullet distances of the turned pieces, as the object's; for a disc agent the yaw is
+  /// ignored and the answers are those of the point queries; at yaw 0 they are those of the point
+  /// queries for any agent. `normal` is the gradient with respect to the centre (agent_object: of the
+  /// agent's centre, `point` the witness on the object).
+  [[nodiscard]] Contact agent_nearest(const Pose2& X_WA,
+                                      double cutoff = std::numeric_limits<double>::infinity()) const;
+  [[nodiscard]] std::vector<Contact> agent_contacts(const Pose2& X_WA, double cutoff) const;
+  [[nodiscard]] bool agent_free(const Pose2& X_WA, double clearance = 0.0) const;
+  [[nodiscard]] Contact agent_object(const Pose2& X_WA, const Pose2& X_WO) const;
+
   [[nodiscard]] const Scene& scene() const;
+  /// Scene::agent.radius: the disc's radius, or for an agent that is not a disc the circumradius of
+  /// its body (a disc about its centre holding it at every yaw: a conservative bound, not its shape).
   [[nodiscard]] double agent_radius() const;
+  /// True iff the agent is one disc centred on its joints (AgentModel::round()).
+  [[nodiscard]] bool agent_round() const;
   /// Convex obstacle pieces the queries visit: one per box or cylinder, one per compound part or mesh
   /// hull, identical pieces once (a piece stands for every obstacle that has it; contacts name them all).
   [[nodiscard]] std::size_t pieces() const;

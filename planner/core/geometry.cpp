@@ -318,6 +318,26 @@ bool overlaps(const Footprint& a, const Footprint& b, double tolerance) {
   return false;
 }
 
+double separation(const Footprint& a, const Footprint& b) {
+  double best = kInf;
+  auto polygons = [&](const std::vector<Vec2>& pa, const std::vector<Vec2>& pb) {
+    const double depth = polygon_overlap(pa, pb);
+    if (depth > 0.0) return best = std::min(best, -depth);
+    for (const auto& v : pa) best = std::min(best, polygon_sd(pb, v));  // apart: a vertex of one is nearest
+    for (const auto& v : pb) best = std::min(best, polygon_sd(pa, v));
+    return best;
+  };
+  for (const auto& pa : a.polygons) {
+    for (const auto& pb : b.polygons) polygons(pa, pb);
+    for (const auto& [c, r] : b.discs) best = std::min(best, polygon_sd(pa, c) - r);
+  }
+  for (const auto& [c, r] : a.discs) {
+    for (const auto& pb : b.polygons) best = std::min(best, polygon_sd(pb, c) - r);
+    for (const auto& [c2, r2] : b.discs) best = std::min(best, (c - c2).norm() - r - r2);
+  }
+  return best;
+}
+
 double signed_distance(const Footprint& f, const Vec2& p) {
   double outside = kInf;
   int inside_count = 0;

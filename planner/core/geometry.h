@@ -99,6 +99,11 @@ struct Footprint final {
 /// True iff the interiors of two footprints overlap by more than `tolerance` (m): exact 2-D test
 /// (separating axes for polygons, closest points for discs). Touching is not overlapping.
 [[nodiscard]] bool overlaps(const Footprint& a, const Footprint& b, double tolerance = 1e-9);
+/// Signed distance (m) between two footprints: the smallest over their pieces' pairs (polygon, disc) of
+/// the pair's distance when apart (exact), or minus its penetration depth when they overlap (exact for
+/// two convex polygons, by separating axes, and for discs; a disc whose centre is inside a polygon
+/// counts its depth plus its radius). 0 when they touch.
+[[nodiscard]] double separation(const Footprint& a, const Footprint& b);
 /// Signed distance (m) from point p to a footprint: negative inside.
 [[nodiscard]] double signed_distance(const Footprint& f, const Vec2& p);
 /// Short human-readable description, e.g. "box 0.90 x 0.10 x 0.10 m".

@@ -104,6 +104,8 @@ class RaiScene final {
   /// The gripper frame `f`'s `limits` (rai_g.h; without them `bounds`, and a continuous yaw), its
   /// joint's parent frame at `base` (m, aligned with the world).
   AgentLimits agent_limits(const Frame& f, const Rect& bounds, const Vec2& base) const;
+  /// The agent frame `f`'s colliding shapes about its frame, world axes (rai_agent.cpp).
+  CompoundShape agent_parts(const Frame& f) const;
 
   Rect floor_bounds();
   void read_terminal();

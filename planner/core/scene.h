@@ -25,16 +25,24 @@ struct YawJoint final {
   double max_effort = 100.0;   ///< N m
 };
 
-/// The disc agent, read from its URDF: two prismatic joints (x, y), optionally a yaw joint after them,
-/// and a cylinder collision link (the last link).
+/// The agent, read from its URDF: two prismatic joints (x, y), optionally a yaw joint after them, and
+/// its collision geometry on the last link: a cylinder centred on the joints (a disc), or, below a yaw
+/// joint only, a box or several boxes and cylinders (`body`: a rectangular pusher, a two-finger hand).
 struct AgentModel final {
   std::filesystem::path urdf;  ///< resolved path of the URDF file (for a rai scene: the `.g` file)
   /// The URDF document when the agent was built in memory (a rai `.g` scene's disc); empty when it
   /// was read from `urdf`. Readers of the URDF (the physics replay) parse this text if it is set.
   std::string urdf_text;
   std::string name;            ///< robot name in the URDF
-  double radius = 0.0;         ///< collision cylinder radius (m)
-  double height = 0.0;         ///< collision cylinder length (m)
+  /// The disc's radius (m) when `body` is none; else the circumradius of `body` about the yaw axis
+  /// (the smallest disc about the agent centre holding every pose of it): what bounds, scene checks
+  /// and the conservative pre-filters use for a non-round agent.
+  double radius = 0.0;
+  double height = 0.0;         ///< collision geometry's extent along z (m)
+  /// The collision geometry of an agent that is not one centred disc, in its own frame (origin on the
+  /// joint axes, x its forward at yaw 0; a box, or a compound of boxes and cylinders at x, y offsets and
+  /// yaws); none for a disc (every 2-DoF agent, and a yaw disc centred on its axis).
+  std::optional<Shape> body;
   double mass = 1.0;           ///< total mass of the moving links (kg)
   Rect joint_limits;           ///< joint limits of x and y (m), bound the agent centre
   double max_velocity = 1.0;   ///< the smaller of the two joint velocity limits (m/s)
@@ -46,7 +54,18 @@ struct AgentModel final {
   /// (map/se2/se2_map.h) drives its refinement (planners/se2_refine.h, traced "se2_map" / "se2_pair").
   /// PLAN.json waypoints then carry the yaw ([t, x, y, yaw]).
   std::optional<YawJoint> yaw;
+
+  /// True iff the agent is one disc centred on its joints (`body` none): its yaw never matters.
+  [[nodiscard]] bool round() const { return !body.has_value(); }
+  /// The collision geometry in the agent's frame: `body`, or the CylinderShape {radius, height}.
+  [[nodiscard]] Shape shape() const { return body ? *body : Shape{CylinderShape{radius, height}}; }
 };
+
+/// Throws InputError naming the agent's URDF, what `what` (e.g. "regrasp plan") cannot do for an agent
+/// that is not one disc, and the fix, when `agent` is not round(); nothing for a disc. The planners'
+/// grasps, maps and NLPs put a disc against the object; a box or several-shape agent is modelled,
+/// collision-checked, drawn and replayed, not yet planned for.
+void require_round_agent(const AgentModel& agent, const std::string& what);
 
 /// A static obstacle: a shape at a pose.
 struct Obstacle final {

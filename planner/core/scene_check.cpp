@@ -56,7 +56,16 @@ namespace {
 
 std::string movable_key(std::size_t i) { return "movables[" + std::to_string(i) + "]"; }
 
-Footprint agent_disc(const Vec2& p_WA, double radius) { return Footprint{{}, {{p_WA, radius}}}; }
+/// The agent's footprint at its start (yaw 0): the disc, or its body (AgentModel::body).
+Footprint agent_at_start(const Scene& s) {
+  if (s.agent.round()) return Footprint{{}, {{s.agent_start, s.agent.radius}}};
+  return footprint(*s.agent.body, Pose2{s.agent_start.x(), s.agent_start.y(), 0.0});
+}
+
+/// "the agent disc (radius R m)", or "the agent (box ...)" for one that is not a disc.
+std::string agent_words(const AgentModel& a) {
+  return a.round() ? "the agent disc (radius " + fmt(a.radius) + " m)" : "the agent (" + describe(*a.body) + ")";
+}
 
 Footprint at_start(const MovableObject& m) { return footprint(m.shape, Pose2{m.start.x(), m.start.y(), 0.0}); }
 
@@ -139,7 +148,7 @@ void check_movables(const Scene& s, const SceneSource& src) {
 
 /// No movable overlaps the agent, the target, another movable or a static obstacle.
 void check_movable_overlaps(const Scene& s, const SceneSource& src, const std::vector<Footprint>& obstacles) {
-  const Footprint agent = agent_disc(s.agent_start, s.agent.radius);
+  const Footprint agent = agent_at_start(s);
   const Footprint object = at_start(s.object);
   std::vector<Footprint> placed;
   for (std::size_t i = 0; i < s.movables.size(); ++i) {
@@ -148,7 +157,7 @@ void check_movable_overlaps(const Scene& s, const SceneSource& src, const std::v
     const std::string what = "the movable '" + m.name + "' at " + fmt(m.start);
     const Footprint fp = at_start(m);
     if (overlaps(fp, agent))
-      fail(src, key, what + " overlaps the agent disc (radius " + fmt(s.agent.radius) + " m) at " + fmt(s.agent_start),
+      fail(src, key, what + " overlaps " + agent_words(s.agent) + " at " + fmt(s.agent_start),
            "move " + src.name(key) + " or " + src.name("agent_start") + " apart");
     if (overlaps(fp, object))
       fail(src, key, what + " overlaps the object '" + s.object.name + "' at " + fmt(s.object.start),
@@ -170,10 +179,10 @@ void check_movable_overlaps(const Scene& s, const SceneSource& src, const std::v
 /// The agent and the target free of each other and of the static obstacles.
 void check_overlaps(const Scene& s, const SceneSource& src, const std::vector<Footprint>& obstacles) {
   const Footprint object_fp = at_start(s.object);
-  const Footprint agent_fp = agent_disc(s.agent_start, s.agent.radius);
+  const Footprint agent_fp = agent_at_start(s);
   if (overlaps(agent_fp, object_fp))
     fail(src, "agent_start",
-         "the agent disc (radius " + fmt(s.agent.radius) + " m) at " + fmt(s.agent_start) + " overlaps the object at " +
+         agent_words(s.agent) + " at " + fmt(s.agent_start) + " overlaps the object at " +
              fmt(s.object.start),
          "move " + src.name("agent_start") + " or " + src.name("object.start") + " apart");
   for (std::size_t i = 0; i < s.obstacles.size(); ++i) {
@@ -185,8 +194,7 @@ void check_overlaps(const Scene& s, const SceneSource& src, const std::vector<Fo
            "move " + src.name("object.start") + " or that obstacle");
     if (overlaps(agent_fp, obstacles[i]))
       fail(src, "agent_start",
-           "the agent disc (radius " + fmt(s.agent.radius) + " m) at " + fmt(s.agent_start) +
-               " starts in collision with " + what,
+           agent_words(s.agent) + " at " + fmt(s.agent_start) + " starts in collision with " + what,
            "move " + src.name("agent_start") + " or that obstacle");
   }
 }

@@ -208,6 +208,83 @@ YawJoint read_yaw_joint(const urdf::Joint& j, const Fail& fail) {
   return yaw;
 }
 
+void check_cylinder(const std::string& link, const urdf::Cylinder& cyl, const Fail& fail) {
+  if (!(cyl.radius > 0 && cyl.radius <= limits::kMaxLength) || !(cyl.length > 0 && cyl.length <= limits::kMaxLength))
+    fail("link '" + link + "' cylinder radius " + fmt(cyl.radius) + " / length " + fmt(cyl.length) +
+             " is outside (0, " + fmt(limits::kMaxLength) + "] m",
+         "set radius > 0 and length > 0 (m)");
+}
+
+/// The collision element's yaw about z (rad); fails if it is tilted (roll or pitch).
+double check_upright(const std::string& link, const urdf::Collision& c, const Fail& fail) {
+  double roll = 0, pitch = 0, yaw = 0;
+  c.origin.rotation.getRPY(roll, pitch, yaw);
+  if (std::abs(roll) > 1e-9 || std::abs(pitch) > 1e-9)
+    fail("link '" + link + "' collision " + std::string(c.geometry ? geometry_name(c.geometry->type) : "geometry") +
+             " is tilted (origin rpy " + fmt(roll + 0.0) + " " + fmt(pitch + 0.0) + " " + fmt(yaw + 0.0) + ")",
+         "keep it upright: <origin rpy=\"0 0 YAW\"/> (only a turn about z)");
+  return yaw;
+}
+
+using Collisions = std::vector<std::pair<std::string, urdf::CollisionSharedPtr>>;
+
+/// The collision geometry of an agent with the yaw joint `jyaw`: every <collision> on its child link, a
+/// box or a cylinder each, upright, at any x, y offset and yaw. One cylinder centred on the axis is the
+/// yaw disc (AgentModel::body none); anything else becomes AgentModel::body, a box (one box centred and
+/// unturned) or a compound, with `radius` its circumradius.
+void read_yaw_body(const urdf::ModelInterface& model, const Collisions& collisions, const urdf::Joint& jyaw,
+                   AgentModel& agent, const Fail& fail) {
+  const std::string child = jyaw.child_link_name;
+  CompoundShape body;
+  for (const auto& [link, c] : collisions) {
+    if (link != child)
+      fail("link '" + link + "' has a <collision>, but the agent's collision geometry must be on the yaw joint '" +
+               jyaw.name + "''s child link '" + child + "'" +
+               (moved_by(model, link, jyaw) ? "" : " (it is not moved by the yaw joint '" + jyaw.name + "')"),
+           "move every <collision> element to link '" + child + "' (origins give the parts' x, y offsets and yaw)");
+    if (!c->geometry || (c->geometry->type != urdf::Geometry::BOX && c->geometry->type != urdf::Geometry::CYLINDER))
+      fail("link '" + link + "' has a " + std::string(c->geometry ? geometry_name(c->geometry->type) : "missing") +
+               " collision geometry",
+           "use <box size=.../> or <cylinder radius=... length=.../> (an agent below a yaw joint is a box, a "
+           "cylinder, or several of them)");
+    const double yaw = check_upright(link, *c, fail);
+    const auto& o = c->origin.position;
+    if (!(std::abs(o.x) <= limits::kMaxLength && std::abs(o.y) <= limits::kMaxLength))
+      fail("link '" + link + "' collision origin (" + fmt(o) + ") is farther than " + fmt(limits::kMaxLength) +
+               " m from the yaw axis",
+           "set the collision origin's x and y within that (m)");
+    CompoundPart part;
+    part.pose = Pose2{o.x, o.y, yaw};
+    if (c->geometry->type == urdf::Geometry::BOX) {
+      const auto& b = static_cast<const urdf::Box&>(*c->geometry).dim;
+      if (!(b.x > 0 && b.y > 0 && b.z > 0 && b.x <= limits::kMaxLength && b.y <= limits::kMaxLength &&
+            b.z <= limits::kMaxLength))
+        fail("link '" + link + "' box size " + fmt(b) + " is outside (0, " + fmt(limits::kMaxLength) + "] m",
+             "set <box size=\"SX SY SZ\"/> with every size > 0 (m)");
+      part.shape = BoxShape{Vec3(b.x, b.y, b.z)};
+    } else {
+      const auto& cyl = static_cast<const urdf::Cylinder&>(*c->geometry);
+      check_cylinder(link, cyl, fail);
+      part.shape = CylinderShape{cyl.radius, cyl.length};
+    }
+    body.parts.push_back(part);
+  }
+  const CompoundPart& first = body.parts.front();
+  const bool centred = first.pose.x == 0.0 && first.pose.y == 0.0;
+  if (body.parts.size() == 1 && centred && std::holds_alternative<CylinderShape>(first.shape)) {
+    const auto& cyl = std::get<CylinderShape>(first.shape);
+    agent.radius = cyl.radius;  // the yaw disc: exactly the 2-DoF disc's model
+    agent.height = cyl.height;
+    return;
+  }
+  if (body.parts.size() == 1 && centred && first.pose.yaw == 0.0)
+    agent.body = part_shape(first);
+  else
+    agent.body = body;
+  agent.radius = circumradius(*agent.body);
+  agent.height = height(*agent.body);
+}
+
 }  // namespace
 
 urdf::ModelInterfaceSharedPtr parse_urdf_file(const std::filesystem::path& urdf_path) {
@@ -327,7 +404,8 @@ AgentModel agent_from_model(const urdf::ModelInterfaceSharedPtr& model, const st
   agent.max_effort = std::min(jx->limits->effort, jy->limits->effort);
   if (jyaw) agent.yaw = read_yaw_joint(*jyaw, fail);
 
-  // Collision geometry: exactly one, a cylinder, on a link moved by both joints, centred on them.
+  // Collision geometry: a 2-DoF agent has exactly one, a cylinder, on a link moved by both joints,
+  // centred on them; an agent with a yaw joint has a box, a cylinder or several on its child link.
   std::vector<std::pair<std::string, urdf::CollisionSharedPtr>> collisions;
   for (const auto& [name, link] : model->links_) {
     std::set<const urdf::Collision*> seen;
@@ -338,47 +416,33 @@ AgentModel agent_from_model(const urdf::ModelInterfaceSharedPtr& model, const st
   if (collisions.empty())
     fail("no link has a <collision> geometry",
          "add <collision><geometry><cylinder radius=... length=.../></geometry></collision> to the agent link");
-  if (collisions.size() > 1 && jyaw)
-    fail("found " + std::to_string(collisions.size()) + " <collision> elements on an agent with the yaw joint '" +
-             jyaw->name + "': an agent of several shapes that turns is not supported yet",
-         "keep a single cylinder <collision> on the yaw joint's child link (a disc that turns)");
-  if (collisions.size() > 1)
-    fail("found " + std::to_string(collisions.size()) + " <collision> elements",
-         "the agent is one disc: keep a single cylinder <collision> on the agent link");
-  const auto& [link_name, collision] = collisions.front();
-  if (jyaw && collision->geometry && collision->geometry->type == urdf::Geometry::BOX)
-    fail("link '" + link_name + "' has a box collision geometry below the yaw joint '" + jyaw->name +
-             "': a box agent that turns is not supported yet",
-         "use <cylinder radius=... length=.../> (a disc that turns), or wait for the SE(2) planner");
-  if (!collision->geometry || collision->geometry->type != urdf::Geometry::CYLINDER)
-    fail("link '" + link_name + "' has a " +
-             std::string(collision->geometry ? geometry_name(collision->geometry->type) : "missing") +
-             " collision geometry",
-         "use <cylinder radius=... length=.../> (the agent is a disc)");
-  const auto& cyl = static_cast<const urdf::Cylinder&>(*collision->geometry);
-  if (!(cyl.radius > 0 && cyl.radius <= limits::kMaxLength) || !(cyl.length > 0 && cyl.length <= limits::kMaxLength))
-    fail("link '" + link_name + "' cylinder radius " + fmt(cyl.radius) + " / length " + fmt(cyl.length) +
-             " is outside (0, " + fmt(limits::kMaxLength) + "] m",
-         "set radius > 0 and length > 0 (m)");
-  const auto& co = collision->origin.position;
-  if (std::abs(co.x) > 1e-9 || std::abs(co.y) > 1e-9)
-    fail("link '" + link_name + "' collision origin is offset (" + fmt(co) + ") in x or y",
-         "set the collision origin's x and y to 0 (the disc is centred on the joints)");
-  {
-    double qx, qy, qz, qw;
-    collision->origin.rotation.getQuaternion(qx, qy, qz, qw);
-    if (std::abs(qx) > 1e-9 || std::abs(qy) > 1e-9)
-      fail("link '" + link_name + "' collision cylinder is tilted", "keep the cylinder axis vertical (rpy 0 0 *)");
+  if (jyaw) {
+    read_yaw_body(*model, collisions, *jyaw, agent, fail);
+  } else {
+    if (collisions.size() > 1)
+      fail("found " + std::to_string(collisions.size()) + " <collision> elements",
+           "the agent is one disc: keep a single cylinder <collision> on the agent link (a box or several "
+           "shapes need a yaw joint after x and y, see robots/pusher_yaw.urdf)");
+    const auto& [link_name, collision] = collisions.front();
+    if (!collision->geometry || collision->geometry->type != urdf::Geometry::CYLINDER)
+      fail("link '" + link_name + "' has a " +
+               std::string(collision->geometry ? geometry_name(collision->geometry->type) : "missing") +
+               " collision geometry",
+           "use <cylinder radius=... length=.../> (the agent is a disc; a box needs a yaw joint after x and y)");
+    const auto& cyl = static_cast<const urdf::Cylinder&>(*collision->geometry);
+    check_cylinder(link_name, cyl, fail);
+    const auto& co = collision->origin.position;
+    if (std::abs(co.x) > 1e-9 || std::abs(co.y) > 1e-9)
+      fail("link '" + link_name + "' collision origin is offset (" + fmt(co) + ") in x or y",
+           "set the collision origin's x and y to 0 (the disc is centred on the joints)");
+    check_upright(link_name, *collision, fail);
+    if (!moved_by(*model, link_name, *jx) || !moved_by(*model, link_name, *jy))
+      fail("link '" + link_name + "' with the cylinder is not moved by both joints '" + jx->name + "' and '" +
+               jy->name + "'",
+           "make the cylinder link a descendant of both prismatic joints");
+    agent.radius = cyl.radius;
+    agent.height = cyl.length;
   }
-  if (!moved_by(*model, link_name, *jx) || !moved_by(*model, link_name, *jy))
-    fail("link '" + link_name + "' with the cylinder is not moved by both joints '" + jx->name + "' and '" +
-             jy->name + "'",
-         "make the cylinder link a descendant of both prismatic joints");
-  if (jyaw && !moved_by(*model, link_name, *jyaw))
-    fail("link '" + link_name + "' with the cylinder is not moved by the yaw joint '" + jyaw->name + "'",
-         "put the collision geometry on the yaw joint's child link (the last link of x -> y -> yaw)");
-  agent.radius = cyl.radius;
-  agent.height = cyl.length;
 
   // Mass of every link moved by a prismatic joint.
   double mass = 0.0;

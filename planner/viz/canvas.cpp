@@ -151,6 +151,23 @@ Rect scene_view(const Scene& scene) {
   return {scene.bounds.lo - Vec2(m, m), scene.bounds.hi + Vec2(m, m)};
 }
 
+void draw_agent(Canvas& cv, const AgentModel& agent, const Pose2& X_WA, Color fill, Color edge) {
+  if (agent.round()) {
+    if (fill.a > 0.0) cv.fill_disc(X_WA.position(), agent.radius, fill);
+    if (edge.a > 0.0) cv.stroke_disc(X_WA.position(), agent.radius, edge, 0.006);
+    return;
+  }
+  const Footprint f = footprint(*agent.body, X_WA);
+  if (fill.a > 0.0) cv.fill_footprint(f, fill);
+  if (edge.a > 0.0) {
+    for (const auto& poly : f.polygons) cv.stroke_polygon(poly, edge, 0.006);
+    for (const auto& [c, r] : f.discs) cv.stroke_disc(c, r, edge, 0.006);
+    // Its forward (+x) from the centre, so that the yaw shows.
+    const double c = std::cos(X_WA.yaw), s = std::sin(X_WA.yaw), l = 0.6 * agent.radius;
+    cv.line(X_WA.position(), X_WA.position() + l * Vec2(c, s), edge, 0.006);
+  }
+}
+
 void draw_scene(Canvas& cv, const Scene& scene, bool draw_object, bool draw_agent, bool draw_movables) {
   const Color wall{0.55, 0.35, 0.20};
   cv.fill_rect(scene_view(scene), {0.93, 0.93, 0.93});
@@ -191,8 +208,8 @@ void draw_scene(Canvas& cv, const Scene& scene, bool draw_object, bool draw_agen
     cv.fill_footprint(footprint(scene.object.shape, {scene.object.start.x(), scene.object.start.y(), 0}),
                       {0.15, 0.35, 0.85});
   if (draw_agent) {
-    cv.fill_disc(scene.agent_start, scene.agent.radius, {1.0, 0.82, 0.10});
-    cv.stroke_disc(scene.agent_start, scene.agent.radius, {0.45, 0.35, 0.0}, 0.006);
+    viz::draw_agent(cv, scene.agent, Pose2{scene.agent_start.x(), scene.agent_start.y(), 0.0}, {1.0, 0.82, 0.10},
+                    {0.45, 0.35, 0.0});
   }
 }
 

@@ -64,6 +64,9 @@ class Canvas final {
 /// (named, at their starts; also obstacles that stand for a resting movable), goal red (translucent),
 /// object blue at its start, agent yellow at its start. Drawn to scale. Without `draw_movables` the
 /// movables besides the target are left out (a replay frame draws them where the physics has them).
+/// The agent at pose X_WA: its disc, or its body (AgentModel::body) turned by X_WA.yaw, filled with
+/// `fill` and outlined in `edge` (alpha of either 0: not drawn).
+void draw_agent(Canvas& canvas, const AgentModel& agent, const Pose2& X_WA, Color fill, Color edge);
 void draw_scene(Canvas& canvas, const Scene& scene, bool draw_object = true, bool draw_agent = true,
                 bool draw_movables = true);
 /// The view rectangle used for a scene (bounds with a small margin).

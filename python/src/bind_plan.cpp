@@ -49,6 +49,7 @@ PlanOutcome plan(const std::shared_ptr<Scene>& scene, const std::string& method,
     throw InputError("plan: time_limit: must be a positive number of seconds");
   if (max_nlp_solves && *max_nlp_solves < 1) throw InputError("plan: max_nlp_solves: must be >= 1");
   if (blocker_depth < 0 || blocker_depth > 8) throw InputError("plan: blocker_depth: must be in [0, 8]");
+  require_round_agent(scene->agent, "plan()");
   clearance::Model model = clearance::Model::kComfort;
   if (!clearance::parse(clearance, model))
     throw InputError("plan: clearance: unknown model '" + clearance + "'; use 'comfort' or 'contact'");

@@ -339,14 +339,13 @@ TEST_CASE("plan --no-grid-reasoning switches the blocker search's grid reasoning
 TEST_CASE("a bad .g file exits 2 with one message naming the file, line and key", "[cli][rai]") {
   regrasp::test::TempDir dir;
   const auto g = dir.write("bad.g", "floor { shape:ssBox, size:[2 2 .1 .01], contact:1, logical:{table} }\n"
-                                    "ego (floor) { shape:ssBox, size:[.2 .2 .02 .01], joint:transXYPhi, contact:1,\n"
+                                    "ego (floor) { shape:ssBox, size:[.2 .2 .02 .01], joint:transXYPhi, contact:0,\n"
                                     "  logical:{gripper} }\n");
   const Run r = run("info '" + g.string() + "'");
   CHECK(r.code == 2);
   CHECK(r.out.empty());
-  CHECK_THAT(r.err, Contains(g.string() + ":2: ego.shape: a turning agent (joint:transXYPhi) of shape ssBox is not "
-                                          "supported"));
-  CHECK_THAT(r.err, Contains("; write shape:ssCylinder, size:[h r c]"));
+  CHECK_THAT(r.err, Contains(g.string() + ":2: ego.contact: the agent has no colliding shape"));
+  CHECK_THAT(r.err, Contains("; give it (or a frame below it) shape:ssBox or shape:ssCylinder, a size and contact:1"));
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
 }
 
@@ -501,4 +500,28 @@ TEST_CASE("SE(2) map: the yaw disc turns the bar round the corner, the 2-DoF dis
   const Run bad = run("map scenes/test/bar_corner.yaml --yaw-bins 0");
   CHECK(bad.code == 2);
   CHECK_THAT(bad.err, Contains("yaw bins = 0 must be in [1, 1024]; pass --yaw-bins 16"));
+}
+
+TEST_CASE("a box or several-shape agent: info and render take it, plan and map exit 2 naming what is missing",
+          "[cli][yaw][body]") {
+  const Run pusher = run("info scenes/test/pusher_doorway.yaml");
+  CHECK(pusher.code == 0);
+  CHECK_THAT(pusher.out, Contains("agent          box 0.15 x 0.50 x 0.20 m (circumradius 0.261 m)"));
+  CHECK_THAT(pusher.out, Contains("not planned for yet"));
+  const Run hand = run("info scenes/test/hand_corner.yaml");
+  CHECK(hand.code == 0);
+  CHECK_THAT(hand.out, Contains("compound of 3 parts (3 box, 0 cylinder)"));
+  CHECK_THAT(hand.out, Contains("part       box 0.16 x 0.04 x 0.20 m at (0.080, 0.090)"));
+  regrasp::test::TempDir dir;
+  const Run render = run("render scenes/test/hand_corner.yaml -o '" + (dir.path() / "hand.png").string() + "'");
+  CHECK(render.code == 0);
+  CHECK(std::filesystem::file_size(dir.path() / "hand.png") > 1000);
+  for (const std::string cmd : {"plan scenes/test/pusher_doorway.yaml --time-limit 5 --no-replay",
+                                "map scenes/test/hand_corner.yaml"}) {
+    const Run r = run(cmd);
+    INFO(cmd);
+    CHECK(r.code == 2);
+    CHECK_THAT(r.err, Contains("robot: the agent's collision geometry is") &&
+                          Contains("is not supported for it yet") && Contains("plan with a disc agent"));
+  }
 }

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "../planner/core/test_files.h"
+#include "box_agent_plan.h"
 #include "core/plan.h"
 #include "sim_fixtures.h"
 
@@ -151,4 +152,29 @@ TEST_CASE("replay refuses bad input with exit 2 and a precise message", "[sim][c
     CHECK(r.code == 2);
     CHECK_THAT(r.err, Contains("plan.json: phases[0].path[1][0]: t = ") && Contains("repeats the previous waypoint's time"));
   }
+}
+
+TEST_CASE("replay of a turning pusher's plan (a box agent) validates, with its strobe picture", "[sim][cli][body]") {
+  // scenes/test/pusher_doorway.yaml: the pusher turns to pass the doorway and pushes the box into the goal.
+  TempDir dir;
+  PlanFile f;
+  f.scene = (std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes/test/pusher_doorway.yaml").string();
+  f.scene_name = "pusher_doorway";
+  f.method = "hand";
+  f.solved = true;
+  f.status = "solved";
+  f.plan = pusher_doorway_plan();
+  f.regrasps = f.plan.regrasps();
+  write_plan_file(f, dir.path() / "plan.json");
+  const Run r = replay_cmd(dir, "plan.json --json verdict.json --strobe strobe.png");
+  INFO(r.out << r.err);
+  CHECK(r.code == 0);
+  CHECK_THAT(r.out, Contains("validated: true"));
+  CHECK(std::filesystem::file_size(dir.path() / "strobe.png") > 1000);
+  // Held at yaw 0 the pusher hits the doorway's wall: exit 1.
+  f.plan = pusher_doorway_plan(false);
+  write_plan_file(f, dir.path() / "flat.json");
+  const Run flat = replay_cmd(dir, "flat.json");
+  CHECK(flat.code == 1);
+  CHECK_THAT(flat.out, Contains("validated: false"));
 }

@@ -106,7 +106,7 @@
     const objects = {};
     const n = scene.movables.length, turned = f.length >= 7 + 3 * n;  // yaws after the positions, if any turned
     scene.movables.forEach((m, j) => { objects[m.name] = [f[7 + 2 * j], f[8 + 2 * j], turned ? f[7 + 2 * n + j] : 0]; });
-    return { frame: i, plan_t: f[0], sim_t: f[1], phase: f[2], agent: [f[3], f[4]], planned: [f[5], f[6]],
+    return { frame: i, plan_t: f[0], sim_t: f[1], phase: f[2], agent: [f[3], f[4], replay.agent_yaw ? replay.agent_yaw[i] : 0], planned: [f[5], f[6]],
              objects: objects, tracking_error_m: replay.tracking_error_m[i] };
   }
   view.state = function () {
@@ -269,8 +269,12 @@
         fillFootprint(v, m.shape, objects[m.name], colour, '#0006');
       });
     }
-    if (planned) disc(v, planned, scene.agent_radius, null, '#000', 1);
-    disc(v, agent, scene.agent_radius, AGENT, '#6d5800', 1.5);
+    if (scene.agent_shape) {  // a box or several-shape agent, turned by its yaw (agent[2])
+      fillFootprint(v, scene.agent_shape, agent, AGENT, '#6d5800');
+    } else {
+      if (planned) disc(v, planned, scene.agent_radius, null, '#000', 1);
+      disc(v, agent, scene.agent_radius, AGENT, '#6d5800', 1.5);
+    }
     if (label) {
       const q = v.px(agent[0], agent[1]);
       c.font = '12px sans-serif'; c.fillStyle = '#000';

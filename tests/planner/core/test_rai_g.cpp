@@ -217,9 +217,15 @@ TEST_CASE("a .g world without a role or with a bad one says what is missing", "[
   const Scene turning = load_scene(write_world(dir, rotating));
   REQUIRE(turning.agent.yaw);
   CHECK(turning.agent.yaw->continuous);
-  std::string box_agent = rotating;  // but only a disc turns
+  std::string box_agent = rotating;  // a box that turns: the agent's body (a 2-DoF agent stays a disc)
   box_agent.replace(box_agent.find("shape:ssCylinder"), 16, "shape:box");
-  CHECK_THAT(error_of(box_agent), Contains("t.g:3: ego.shape: a turning agent (joint:transXYPhi) of shape box"));
+  std::string flat_box = world("");
+  flat_box.replace(flat_box.find("shape:ssCylinder"), 16, "shape:box");
+  CHECK_THAT(error_of(flat_box), Contains("t.g:3: ego.shape: the agent must be a colliding cylinder; write "
+                                          "shape:ssCylinder, size:[h r c], contact:1 (a box or several shapes need "
+                                          "joint:transXYPhi)"));
+  test::TempDir boxed;
+  CHECK_FALSE(load_scene(write_world(boxed, box_agent)).agent.round());
   CHECK_THAT(error_of(world("goal (floor){ shape:ssBox, size:[0.2 0.2 .1 .005] }\n")),
              Contains("a second frame of this name (the first is at"));
 }

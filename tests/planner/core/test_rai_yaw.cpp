@@ -122,11 +122,9 @@ TEST_CASE("transXYPhi files that cannot be mapped name the file, frame, key and 
              Contains("agent.limits: found a list of 6 numbers, an empty range of the agent's yaw (philo 2 >= phihi 1)"));
   CHECK_THAT(door_error("limits:[-1 -1 -4 1 1 4]", "limits:[-1 -1 0.5 1 1 1]"),
              Contains("agent.limits: the agent's start yaw 0 rad (its Q) is outside its yaw limits [0.5, 1]; widen"));
-  // A box that turns: the planners' turning agent is a disc.
-  CHECK_THAT(door_error("shape:ssCylinder, size:[.1 .1 .01]", "shape:ssBox, size:[.2 .2 .1 .01]"),
-             Contains("door.g:8: agent.shape: a turning agent (joint:transXYPhi) of shape ssBox is not supported"));
-  CHECK_THAT(door_error("shape:ssCylinder, size:[.1 .1 .01]", "shape:ssBox, size:[.2 .2 .1 .01]"),
-             Contains("write shape:ssCylinder, size:[h r c]"));
+  // A turning agent without a colliding shape.
+  CHECK_THAT(door_error("size:[.1 .1 .01], contact:1,", "size:[.1 .1 .01], contact:0,"),
+             Contains("door.g:8: agent.contact: the agent has no colliding shape; give it"));
   // A transXYPhi joint on a frame that is not the agent.
   CHECK_THAT(door_error("obj (table) { joint:rigid,", "obj (table) { joint:transXYPhi,"),
              Contains("door.g:10: obj.joint: a transXYPhi joint on a frame that is not the agent"));
@@ -151,4 +149,29 @@ TEST_CASE("with a turning agent only the first .lgp term may be a poseEq (the ta
   REQUIRE(s.goal_yaw);
   CHECK(s.object.name == "obj");
   CHECK(s.goals.size() == 2);
+}
+
+TEST_CASE("a transXYPhi agent of an ssBox, or of shapes moving with it, is the agent's body", "[rai][yaw][body]") {
+  test::TempDir dir;
+  const Scene box = load_scene(door(dir, "shape:ssCylinder, size:[.1 .1 .01]", "shape:ssBox, size:[.3 .1 .1 .01]"));
+  REQUIRE(box.agent.body);
+  const auto* one = std::get_if<BoxShape>(&*box.agent.body);  // one box centred on the frame, unturned
+  REQUIRE(one);
+  CHECK(one->size.x() == Approx(0.3));
+  CHECK(box.agent.radius == Approx(0.5 * std::hypot(0.3, 0.1)));
+  REQUIRE(box.agent.yaw);
+  // A hand: the agent's own box (the palm) and two fingers below it, turned with its Q by 90 degrees.
+  test::TempDir hand_dir;
+  std::string g = test::read_text(door(hand_dir, "shape:ssCylinder, size:[.1 .1 .01], contact:1,\n  Q:[-0.5 -0.6 0],",
+                                       "shape:ssBox, size:[.04 .2 .1 .01], contact:1,\n  Q:<t(-0.5 -0.6 0) d(90 0 0 1)>,"));
+  g += "finger_l (agent) { shape:ssBox, size:[.1 .02 .1 .005], contact:1, Q:[.07 .07 0] }\n"
+       "finger_r (agent) { shape:ssBox, size:[.1 .02 .1 .005], contact:1, Q:[.07 -.07 0] }\n";
+  const Scene hand = load_scene(hand_dir.write("door.g", g));
+  const auto* three = hand.agent.body ? std::get_if<CompoundShape>(&*hand.agent.body) : nullptr;
+  REQUIRE(three);
+  REQUIRE(three->parts.size() == 3);
+  // In world axes at the URDF's yaw 0 (the agent's Q): the fingers point along +y.
+  CHECK(three->parts[1].pose.x == Approx(-0.07).margin(1e-9));
+  CHECK(three->parts[1].pose.y == Approx(0.07).margin(1e-9));
+  CHECK(three->parts[1].pose.yaw == Approx(M_PI / 2));
 }

@@ -196,12 +196,6 @@ TEST_CASE("yaw joint: every wrong chain is an error naming the joint and the fix
              Contains("do not contain 0"));
   CHECK_THAT(urdf_error(yaw_urdf("effort=\"50\" velocity=\"2.0\"", "effort=\"50\" velocity=\"0\"")),
              Contains("velocity limit 0 is outside"));
-  CHECK_THAT(urdf_error(yaw_urdf("<cylinder radius=\"0.15\" length=\"0.2\"/></geometry></collision>",
-                                 "<box size=\"0.3 0.2 0.2\"/></geometry></collision>")),
-             Contains("a box agent that turns is not supported yet"));
-  CHECK_THAT(urdf_error(yaw_urdf("</collision>", "</collision><collision><geometry><cylinder radius=\"0.05\" "
-                                                 "length=\"0.1\"/></geometry></collision>")),
-             Contains("an agent of several shapes that turns is not supported yet"));
   // The disc below y but not below the yaw: its link is the yaw joint's parent.
   const std::string above = std::regex_replace(
       yaw_urdf("<collision><geometry><cylinder radius=\"0.15\" length=\"0.2\"/></geometry></collision>", ""),
@@ -243,4 +237,74 @@ TEST_CASE("PLAN.json: [t, x, y, yaw] waypoints round-trip, and mixed forms and y
   disc.agent.yaw.reset();
   CHECK_THROWS_WITH(check_plan_for_scene(g, "p.json", disc, "basic.yaml"), Contains("has no yaw joint"));
   CHECK_NOTHROW(check_plan_for_scene(plan_from_json(to_json(flat), "p.json"), "p.json", disc, "basic.yaml"));
+}
+
+TEST_CASE("a box or several shapes below the yaw joint are the agent's body and a centred cylinder stays the disc",
+          "[urdf][yaw][body]") {
+  const AgentModel disc = load_agent_urdf(test::source("robots/disc_agent_yaw.urdf"));
+  CHECK(disc.round());
+  CHECK_FALSE(disc.body);
+  const AgentModel pusher = load_agent_urdf(test::source("robots/pusher_yaw.urdf"));
+  REQUIRE(pusher.body);
+  CHECK_FALSE(pusher.round());
+  REQUIRE(std::holds_alternative<BoxShape>(*pusher.body));
+  CHECK(std::get<BoxShape>(*pusher.body).size.isApprox(Vec3(0.15, 0.5, 0.2)));
+  CHECK(pusher.radius == Approx(0.5 * std::hypot(0.15, 0.5)));  // the circumradius
+  CHECK(pusher.height == Approx(0.2));
+  REQUIRE(pusher.yaw);
+  CHECK(pusher.yaw->continuous);
+  const AgentModel hand = load_agent_urdf(test::source("robots/hand_yaw.urdf"));
+  const auto* parts = hand.body ? std::get_if<CompoundShape>(&*hand.body) : nullptr;
+  REQUIRE(parts);
+  REQUIRE(parts->parts.size() == 3);
+  CHECK(parts->parts[1].pose.x == Approx(0.08));
+  CHECK(parts->parts[1].pose.y == Approx(0.09));
+  CHECK(hand.radius == Approx(std::hypot(0.16, 0.11)));  // a fingertip's outer corner
+  // One box turned about z, and a cylinder off the axis: compounds (their origins kept).
+  test::TempDir dir;
+  const AgentModel turned = load_agent_urdf(dir.write(
+      "t.urdf", edited("robots/pusher_yaw.urdf", "<collision><geometry>", "<collision><origin rpy=\"0 0 0.5\"/><geometry>")));
+  const auto* one = turned.body ? std::get_if<CompoundShape>(&*turned.body) : nullptr;
+  REQUIRE(one);
+  CHECK(one->parts[0].pose.yaw == Approx(0.5));
+  const AgentModel off = load_agent_urdf(dir.write(
+      "o.urdf", yaw_urdf("<collision><geometry>", "<collision><origin xyz=\"0.1 0 0\"/><geometry>")));
+  REQUIRE(off.body);
+  CHECK(off.radius == Approx(0.25));
+  // Planning refuses such an agent with the URDF, what is missing and the fix.
+  CHECK_NOTHROW(require_round_agent(disc, "regrasp plan"));
+  try {
+    require_round_agent(pusher, "regrasp plan");
+    FAIL("expected an InputError");
+  } catch (const InputError& e) {
+    CHECK_THAT(std::string(e.what()), Contains("pusher_yaw.urdf: robot: the agent's collision geometry is box 0.15 x 0.50") &&
+                                          Contains("regrasp plan is not supported for it yet") &&
+                                          Contains("plan with a disc agent"));
+  }
+}
+
+TEST_CASE("an agent body that cannot be modelled: each error names the file, the link and the fix",
+          "[urdf][yaw][body][errors]") {
+  // A box on a 2-DoF agent: it would need the yaw joint.
+  CHECK_THAT(urdf_error(edited("robots/disc_agent.urdf", "<cylinder radius=\"0.15\" length=\"0.2\"/></geometry></collision>",
+                               "<box size=\"0.3 0.2 0.2\"/></geometry></collision>")),
+             Contains("has a box collision geometry; use <cylinder radius=... length=.../> (the agent is a disc; a box "
+                      "needs a yaw joint after x and y)"));
+  CHECK_THAT(urdf_error(yaw_urdf("<cylinder radius=\"0.15\" length=\"0.2\"/></geometry></collision>",
+                                 "<sphere radius=\"0.15\"/></geometry></collision>")),
+             Contains("link 'agent' has a sphere collision geometry; use <box size=.../> or <cylinder"));
+  CHECK_THAT(urdf_error(edited("robots/pusher_yaw.urdf", "<collision><geometry>",
+                               "<collision><origin rpy=\"0.3 0 0\"/><geometry>")),
+             Contains("link 'pusher' collision box is tilted (origin rpy 0.3 0 0); keep it upright"));
+  CHECK_THAT(urdf_error(edited("robots/pusher_yaw.urdf", "<collision><geometry><box size=\"0.15 0.5 0.2\"/>",
+                               "<collision><geometry><box size=\"0.15 0 0.2\"/>")),
+             Contains("link 'pusher' box size 0.15 0 0.2 is outside (0, "));
+  // A collision on a link other than the yaw joint's child: the disc above the yaw, a part on slider_y.
+  const std::string above = std::regex_replace(
+      yaw_urdf("<collision><geometry><cylinder radius=\"0.15\" length=\"0.2\"/></geometry></collision>", ""),
+      std::regex("(<link name=\"slider_y\">)"),
+      "$1<collision><geometry><cylinder radius=\"0.15\" length=\"0.2\"/></geometry></collision>");
+  CHECK_THAT(urdf_error(above), Contains("link 'slider_y' has a <collision>, but the agent's collision geometry must "
+                                         "be on the yaw joint 'yaw''s child link 'agent' (it is not moved by the yaw "
+                                         "joint 'yaw'); move every <collision> element to link 'agent'"));
 }
