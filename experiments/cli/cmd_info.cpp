@@ -59,8 +59,8 @@ std::string yaw_joint(const AgentModel& a) {
   return joint +
          "\n               plans as the 2-DoF disc (yaw held at its start); where that finds no plan, or the goal's\n"
          "               yaw needs a turn, the planners try turning pick/places (RMP from the start, RND and RNDh\n"
-         "               from every configuration they expand; traced \"turning\");\n"
-         "               the SE(2) map (`regrasp map`) is not yet used by the planner\n";
+         "               from every configuration they expand; traced \"turning\"); where those find none, RMP\n"
+         "               runs Algorithm 3 over the SE(2) map (`regrasp map` shows it; traced \"se2_map\")\n";
 }
 
 /// The movables beside the target, one line each.

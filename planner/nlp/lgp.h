@@ -115,6 +115,10 @@ struct LgpOptions final {
   /// Keyframe bounds per depth (>= 1), shared best first by that depth's skeletons: a skeleton whose
   /// keyframe or path bound failed is retried (fresh initialisation) after the others.
   int keyframe_restarts = 4;
+  /// No new bound (keyframe or path NLP) starts once the search has made this many NLP solves (>= 0): a
+  /// budget that does not depend on wall time (RMP's solve_lgp before the map). The bound under way
+  /// finishes, so a path bound's margin re-solve may end one above it.
+  int max_nlp_solves = 1 << 30;
 };
 
 /// Every solve stops by this time point (checked in Ipopt's intermediate callback and between solves).

@@ -32,6 +32,11 @@ class SkeletonSearch final {
     sample_grasps();
     for (int s = 0; s < options_.sectors; ++s) add_node({s});
     while (nlp::Clock::now() < deadline_) {
+      if (out_.nlp_solves >= options_.max_nlp_solves) {
+        out_.failure += " (NLP budget of " + std::to_string(options_.max_nlp_solves) + " reached)";
+        out_.cause = FailureCause::kNlpBudget;
+        break;
+      }
       // The next depth's skeletons once no skeleton of the deepest one is waiting for its first bound.
       const double deepest = static_cast<double>(depth_);
       if (depth_ < options_.max_depth && (queue_.empty() || queue_.top().first >= deepest + 1.0)) {
@@ -229,7 +234,7 @@ class SkeletonSearch final {
     spec.keyframes = false;
     spec.object_midpoints = nlp::sharp_corners(*problem_.scene);
     for (const double step_scale : {1.0, 0.6}) {
-      if (nlp::Clock::now() >= deadline_) break;
+      if (nlp::Clock::now() >= deadline_ || out_.nlp_solves >= options_.max_nlp_solves) break;
       spec.max_step = step_scale * max_step(problem_, nopt_);
       nlp::TrajectoryValues guess;
       std::vector<bool> narrow;

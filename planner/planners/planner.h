@@ -121,7 +121,7 @@ struct PlanResult final {
 /// RMP's additions except where one would undo what defines the variant (default_additions()).
 struct PlannerAdditions final {
   /// RMP family: solve_lgp from the start runs before the map is built, for at most
-  /// PlannerOptions::root_lgp_budget_s: a problem that needs no regrasp (Cage-Small) is solved
+  /// PlannerOptions::root_lgp_nlp_solves NLP solves: a problem that needs no regrasp (Cage-Small) is solved
   /// without paying for the map. Off: the map first, as Algorithm 3 (the map is its input).
   bool premap_lgp = true;
   /// RMP family: use_grasp is attempted at most once per (configuration, map state); a configuration
@@ -260,9 +260,13 @@ struct PlannerOptions final {
   /// intermediate placements altogether (the LGP alone from the start).
   int rnd_samples = 1;
   int rndh_candidates = 40;      ///< RNDh: samples drawn, filtered and ranked per expansion
-  /// RMP family, with PlannerAdditions::premap_lgp: the budget of the solve_lgp from the start before
-  /// the map is built (s); 0 builds the map first.
-  double root_lgp_budget_s = 0.5;
+  /// RMP family, with PlannerAdditions::premap_lgp: the NLP-solve budget of the solve_lgp from the
+  /// start before the map is built (LgpOptions::max_nlp_solves); 0 builds the map first. 4, set on the
+  /// generality dev set and the six scenes (2026-12-25): 91 of their 106 first solve_lgp calls end by
+  /// themselves after exactly 4 NLPs, the successful short ones (Cage-Small) take 2; a budget in NLPs,
+  /// not the 0.5 s it was, so that a busy machine plans the same (at load 9, 15 of the 106 had hit 0.5 s
+  /// after 1-5 NLPs, mostly inside seed-path searches of the large mazes).
+  int root_lgp_nlp_solves = 4;
   /// Mechanisms beyond the paper; empty: default_additions() of the method.
   std::optional<PlannerAdditions> additions;
   /// RMP family: called after every use_grasp and update (null: not called). Must not throw.

@@ -412,10 +412,10 @@ PlanResult RmpPlanner::solve(const Problem& problem, const Termination& terminat
 
   // Algorithm 3 starts with solve_lgp(x0). Run it before the map, with a short budget: a problem
   // that needs no regrasp is then solved without paying for the map at all.
-  if (additions.premap_lgp && options_.root_lgp_budget_s > 0.0) {
-    Termination root = termination;
-    root.deadline = std::min(termination.deadline, Termination::after(options_.root_lgp_budget_s).deadline);
-    if (try_lgp(problem, tree, 0, lgp, root, options_, result, t0)) {
+  if (additions.premap_lgp && options_.root_lgp_nlp_solves > 0) {
+    LgpOptions root = lgp;
+    root.max_nlp_solves = options_.root_lgp_nlp_solves;
+    if (try_lgp(problem, tree, 0, root, termination, options_, result, t0)) {
       result.stats.configurations = 1;
       result.stats.nodes_expanded = 1;
       result.stats.refine_s = result.stats.total_s = seconds_since(t0);

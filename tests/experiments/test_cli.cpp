@@ -369,7 +369,7 @@ TEST_CASE("orientation: info shows yaws, an unmet goal yaw exits 1 with the turn
   CHECK_THAT(agent.out, Contains("yaw joint    'yaw' revolute"));
   CHECK_THAT(agent.out, Contains("plans as the 2-DoF disc (yaw held at its start)"));
   CHECK_THAT(agent.out, Contains("RMP from the start, RND and RNDh"));
-  CHECK_THAT(agent.out, Contains("not yet used by the planner"));
+  CHECK_THAT(agent.out, Contains("Algorithm 3 over the SE(2) map"));
   CHECK_THAT(agent.out, !Contains("not built yet"));
   const Run yaw_goal = run("info scenes/test/turned_bar_goal_turned_yaw.yaml");  // the yaw disc turns to it
   CHECK(yaw_goal.code == 0);

@@ -26,7 +26,7 @@ Scene test_scene(const std::string& name) {
 BlockerPlanResult with_blockers(const Scene& scene, std::uint64_t seed = 1, bool premap = true) {
   PlannerOptions options;
   options.seed = seed;
-  if (!premap) options.root_lgp_budget_s = 0.0;  // the map first: no 0.5 s wall budget decides the path
+  if (!premap) options.root_lgp_nlp_solves = 0;  // the map first
   // No wall budget decides: each single-object solve ends by its own search (its 20 s default budget
   // cut a parking solve short at load 15 on 2 cores, and two runs of one seed then differed).
   BlockerOptions blockers;

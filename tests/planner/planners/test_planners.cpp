@@ -211,7 +211,7 @@ TEST_CASE("RMP stops at a time limit that runs out while its map is built", "[pl
   // map stage stops after its deadline is bench_map's to measure, test_map checks each stage).
   Fixture f(load_scene(scene_path("maze3")));
   PlannerOptions options;
-  options.root_lgp_budget_s = 0.0;  // straight to the map
+  options.root_lgp_nlp_solves = 0;  // straight to the map
   Termination passed;
   passed.deadline = std::chrono::steady_clock::now();
   const PlanResult r = make_planner("rmp", options)->solve(f.problem(), passed);

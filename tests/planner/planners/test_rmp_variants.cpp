@@ -305,9 +305,7 @@ TEST_CASE("premap: solve_lgp before the map solves Cage-Small without one - off,
   Fixture f("cage_small");
   for (const bool premap : {true, false}) {
     DYNAMIC_SECTION("premap " << premap) {
-      PlannerOptions o;
-      // The root solve_lgp ends by its own search, not by its 0.5 s wall budget (a loaded machine).
-      o.root_lgp_budget_s = test::kSafetyNetS;
+      const PlannerOptions o;  // the root solve_lgp's budget is in NLP solves: a loaded machine plans the same
       const PlanResult r = make_planner(premap ? "rmp" : "rmp+no-premap", o)->solve(f.problem(), budget());
       INFO(r.message);
       REQUIRE(r.solved());
