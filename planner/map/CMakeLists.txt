@@ -1,6 +1,7 @@
 # regrasp::map: grasp anchors (Ipopt + k-means), feasibility scores, regrasp map, graph search.
 add_library(regrasp_map
   grasps.cpp
+  body_grasps.cpp
   grasp_cache.cpp
   feasibility.cpp
   regrasp_map.cpp

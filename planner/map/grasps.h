@@ -53,6 +53,26 @@ struct GraspSet final {
 /// Throws InputError on bad options or if fewer than K solutions converge.
 [[nodiscard]] GraspSet generate_grasps(const CollisionWorld& world, const GraspOptions& options = {});
 
+/// Grasp poses of an agent that is not one disc (AgentModel::body, issue 30 stage 2's first step): a
+/// grasp fixes the relative pose of agent and object, the agent's yaw included.
+struct BodyGrasps final {
+  /// X_OA per grasp: the agent's centre (m) and yaw (rad) in the object frame (the object at the
+  /// origin with Scene::object.shape), in the order of their directions; each touches the object
+  /// (0 <= agent-object distance <= 1e-7 m) with its forward (+x) axis along -normal.
+  std::vector<Pose2> poses;
+  std::vector<Vec2> normals;  ///< per grasp: the object's outward unit normal the agent faces (object frame)
+};
+
+/// `count` grasp poses of the world's agent (any shape; for a disc generate_grasps() is the planners'),
+/// deterministic, without Ipopt: for direction k (angle 2 pi k / count from the object's x axis) the
+/// object's boundary point b on that ray from its centre and its outward normal n there; the agent
+/// turned to face it (yaw atan2(-n)) and moved along n from afar until its body first touches the
+/// object (scan by 2 mm, then bisection to 1e-10 m on CollisionWorld::agent_object's exact
+/// distance): the pusher's front face flush against a box face, the hand's palm against a bar end with
+/// the fingers round it. A ray that leaves no boundary point (an object whose centre lies outside
+/// it) gives no grasp, so there may be fewer than `count`. Throws InputError unless count is in [1, 64].
+[[nodiscard]] BodyGrasps body_grasps(const CollisionWorld& world, int count);
+
 /// Seeded k-means with k-means++ initialisation on 2-D points. Returns per point its cluster in
 /// [0, k) and writes the centres. Deterministic for a seed. Requires 1 <= k <= points.size().
 std::vector<int> kmeans(const std::vector<Vec2>& points, int k, std::uint64_t seed, int iterations,
