@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "core/error.h"
@@ -154,8 +155,46 @@ int FeasibilityChecker::esdf_agent(const Vec2& p, double slack) const {
   return 0;
 }
 
+FeasibilityChecker::FeasibilityChecker(const CollisionWorld& world, const std::vector<Vec2>& anchors,
+                                       const std::vector<double>& yaws, const FeasibilityOptions& options,
+                                       const Esdf* esdf)
+    : FeasibilityChecker(world, anchors, options, esdf) {
+  if (yaws.size() != anchors.size())
+    throw std::invalid_argument("FeasibilityChecker: " + std::to_string(yaws.size()) + " yaws for " +
+                                std::to_string(anchors.size()) + " anchors");
+  if (world.agent_round()) return;
+  yaws_ = &yaws;
+  inner_radius_ = inradius(*world.scene().agent.body);
+}
+
+int FeasibilityChecker::body_free_samples(const Vec2& centre, int k, CheckStats* stats) const {
+  const int B = samples();
+  if (esdf_) {
+    const double d = esdf_->distance(centre), e = esdf_error_ + kTieMargin;
+    // The circumscribed disc free for every sample: each body is (it lies inside its disc).
+    if (d - e >= radius_ + epsilon_ && agent_bounds_.shrunk(epsilon_ + kTieMargin).contains(centre)) {
+      if (stats) ++stats->esdf_decided;
+      return B;
+    }
+    // An obstacle inside the inscribed disc of every sample (shrunk by the clearance): each collides.
+    if (d + e < inner_radius_ + clearance_ - epsilon_) {
+      if (stats) ++stats->esdf_decided;
+      return 0;
+    }
+  }
+  int free = 0;
+  for (const auto& o : offsets_) {
+    const Vec2 p = centre + o;
+    if (!agent_bounds_.contains(p)) continue;
+    if (stats) ++stats->bullet_calls;
+    free += world_.agent_free(Pose2{p.x(), p.y(), (*yaws_)[static_cast<std::size_t>(k)]}, clearance_) ? 1 : 0;
+  }
+  return free;
+}
+
 int FeasibilityChecker::free_samples(const Vec2& p_WO, int k, CheckStats* stats) const {
   const Vec2 centre = p_WO + anchors_[k];
+  if (yaws_) return body_free_samples(centre, k, stats);
   const int B = samples();
   if (esdf_) {
     // One look-up decides all B samples when the disc of radius r + epsilon is certainly free (and

@@ -50,6 +50,14 @@ class FeasibilityChecker final {
  public:
   FeasibilityChecker(const CollisionWorld& world, const std::vector<Vec2>& anchors,
                      const FeasibilityOptions& options, const Esdf* esdf);
+  /// The same for an agent that is not one disc (AgentModel::body): the agent at anchor k stands at
+  /// yaw `yaws[k]` (rad, world frame; a grasp of map/grasps.h body_grasps() with the object at its
+  /// start yaw), its body checked there in Bullet; the ESDF decides only where that is exact: every
+  /// sample certainly free when the disc of the agent's circumradius is, certainly colliding when an
+  /// obstacle enters the disc inside its body (inradius). Kept by reference as `anchors`; sizes match.
+  /// For a disc agent the yaws change nothing (the first constructor's answers).
+  FeasibilityChecker(const CollisionWorld& world, const std::vector<Vec2>& anchors, const std::vector<double>& yaws,
+                     const FeasibilityOptions& options, const Esdf* esdf);
 
   /// The object at p_WO is inside Scene::object_center_bounds() and collision-free.
   [[nodiscard]] bool object_free(const Vec2& p_WO, CheckStats* stats = nullptr) const;
@@ -70,6 +78,8 @@ class FeasibilityChecker final {
   [[nodiscard]] const std::vector<Vec2>& offsets() const { return offsets_; }
 
  private:
+  /// free_samples() of the agent's body at anchor k's yaw, its perturbed centres about `centre`.
+  [[nodiscard]] int body_free_samples(const Vec2& centre, int k, CheckStats* stats) const;
   /// -1 certainly colliding, +1 certainly free, 0 unknown: every agent disc centred within `slack` of p.
   [[nodiscard]] int esdf_agent(const Vec2& p, double slack) const;
   /// Lower bound (m) of the object's clearance at p_WO from the ESDF (-inf without an ESDF).
@@ -81,6 +91,8 @@ class FeasibilityChecker final {
 
   const CollisionWorld& world_;
   const std::vector<Vec2>& anchors_;
+  const std::vector<double>* yaws_ = nullptr;  ///< per anchor, for an agent that is not one disc; else null
+  double inner_radius_ = 0.0;                   ///< the disc inside the agent's body about its centre (m)
   const Esdf* esdf_;
   std::vector<Vec2> offsets_;
   double epsilon_ = 0.0;
