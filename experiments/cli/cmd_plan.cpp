@@ -51,6 +51,7 @@ struct PlanArgs {
   bool fixed_movables = false;   ///< --fixed-movables: the movables besides the target stay where they start
   int blocker_depth = BlockerOptions{}.max_depth;  ///< --blocker-depth
   bool no_grid_reasoning = false;  ///< --no-grid-reasoning: BlockerOptions::grid_reasoning off
+  bool no_namo = false;            ///< --no-namo: BlockerOptions::namo off
 };
 
 /// The summary of a run on stdout (unless --quiet).
@@ -218,6 +219,7 @@ int run_plan(const PlanArgs& a) {
   BlockerOptions blocker_options;
   blocker_options.max_depth = a.blocker_depth;
   blocker_options.grid_reasoning = !a.no_grid_reasoning;
+  blocker_options.namo = !a.no_namo;
   GoalsPlanResult planned = plan_scene(loaded, method, options, termination, blocker_options, a.fixed_movables);
   PlanResult result = std::move(planned.result);
   const std::vector<std::string> moved = std::move(planned.moved);
@@ -287,6 +289,9 @@ void add_plan_command(CLI::App& app, int& exit_code) {
   cmd->add_flag("--no-grid-reasoning", args->no_grid_reasoning,
                 "blocker search without its grid reasoning (README, \"Movables families\"): blockers in the\n"
                 "order the route first touches them and parking places as found, as before issue 29");
+  cmd->add_flag("--no-namo", args->no_namo,
+                "blocker search without the NAMO search (planners/namo/namo_search.h) that orders the\n"
+                "blockers and chooses their places: the rule stack alone, as before issue 29 item 2");
   cmd->add_option("--method", args->method,
                   "rmp: regrasp map + weight updates (Alg. 3); rmpfix: fixed map; rmpfree: no grasp\n"
                   "pose constraint; rnd: random placements; rndh: RND with the visibility heuristic.\n"

@@ -11,6 +11,8 @@ add_library(regrasp_planners
   blockers.cpp
   route_blockers.cpp
   escape.cpp
+  namo/namo_search.cpp
+  namo/grid_model.cpp
   shortcut.cpp
   goals.cpp
   se2_refine.cpp

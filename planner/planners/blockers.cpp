@@ -13,6 +13,8 @@
 #include "collision/esdf.h"
 #include "core/scene_check.h"
 #include "planners/escape.h"
+#include "planners/namo/grid_model.h"
+#include "planners/namo/namo_search.h"
 #include "planners/object_reachability.h"
 #include "planners/planner_util.h"
 #include "planners/route_samples.h"
@@ -81,6 +83,11 @@ class BlockerSearch final {
     out.moved = ok ? state_.moved : std::vector<std::string>{};
     out.final_arrangement = ok ? state_.at : scene_.start_arrangement();
     out.solves = solves_;
+    out.skeletons = skeletons_;
+    out.skeleton_moves_failed = skeleton_moves_failed_;
+    out.rule_fallbacks = rule_fallbacks_;
+    out.namo_skipped = namo_skipped_;
+    if (ok && rule_fallbacks_ > 0) r.message += " (rule-stack fallback " + std::to_string(rule_fallbacks_) + "x)";
     r.stats.total_s = seconds_since(t0);
     r.stats.refine_s = r.stats.total_s - r.stats.map_s;
     return out;
@@ -186,7 +193,7 @@ class BlockerSearch final {
       }
     }
     // The easier subproblem: the other movables removed.
-    const PlanResult relaxed = solve(subscene(name, goal, true, pinned), budget);
+    PlanResult relaxed = solve(subscene(name, goal, true, pinned), budget);
     if (target && pinned.empty()) {
       min_regrasps_ = relaxed.stats.min_regrasps;
       target_infeasible_ = relaxed.status == PlanStatus::kInfeasible;
@@ -209,6 +216,22 @@ class BlockerSearch final {
       return true;
     }
     trace("blockers", name + ": route blocked by " + names(blockers));
+    if (opt_.namo && target && pinned.empty()) {
+      Plan last_route = relaxed.plan;
+      const int skipped = namo_skipped_;
+      if (namo(name, goal, last_route, budget)) return true;
+      if (termination_.reached(stats_.nlp_solves)) return false;
+      rule_fallbacks_ += namo_skipped_ == skipped;
+      relaxed.plan = std::move(last_route);
+      blockers = route_blockers(name, relaxed.plan, keep);
+      if (namo_skipped_ == skipped)
+        trace("namo", "no skeleton refined: the rule stack goes on from here; route blocked by " + names(blockers));
+      if (blockers.empty()) {
+        const PlanResult r = solve(subscene(name, goal, false, pinned), remaining_s());
+        if (r.solved()) commit(name, r.plan);
+        return r.solved();
+      }
+    }
     Plan route = relaxed.plan;
     for (int round = 0; round < opt_.max_rounds && !blockers.empty(); ++round) {
       if (!clear(blockers, route, name, depth - 1, keep)) return false;
@@ -246,6 +269,122 @@ class BlockerSearch final {
       trace("blockers", name + ": still unsolved (" + r.message + "); route now blocked by " + names(blockers));
     }
     return false;
+  }
+
+  /// The NAMO search (namo_search.h) on the grid model of `route`, the target's relaxed plan: its
+  /// skeleton's moves, each one solve of the movable into its parking square among the movables as
+  /// they rest (resting_try_nlp_solves); a move that fails is avoided, its movable pinned when the
+  /// target's relaxed route can go round it, and the search runs again from where everything rests
+  /// (namo_replans times). Then the target among the movables (a short try
+  /// but in the last round), else its relaxed route from here: one that touches no movable is
+  /// committed, one that does is the next round's route (max_rounds). True iff the target is moved;
+  /// `route` is then the last relaxed route it worked on (the rule stack's, if it goes on).
+  bool namo(const std::string& name, const Rect& goal, Plan& route, double budget) {
+    namo::GridModelOptions go;
+    go.cell_m = opt_.reach_cell_m;
+    go.clearance_m = opt_.reach_clearance_m;
+    go.parking_clearance_m = opt_.parking_clearance_m;
+    go.off_route_m = opt_.parking_clearance_m + std::sqrt(2.0) * 0.5 * opt_.parking_goal_m;
+    go.place_spacing_m = opt_.parking_spacing_m;
+    go.max_places = opt_.parking_candidates;
+    go.contact_margin_m = opt_.contact_margin_m;
+    go.route_sample_m = opt_.route_sample_m;
+    namo::SearchOptions so;
+    so.max_expansions = opt_.namo_expansions;
+    so.max_generations = opt_.namo_expansions;
+    const double h = 0.5 * opt_.parking_goal_m;
+    // Movables whose skeleton move failed: pinned, the target's relaxed route goes round them (the
+    // movable itself may be what fails, e.g. an L whose NLPs end at max_iter); its place avoided too.
+    std::set<std::string> held;
+    std::vector<std::pair<int, Vec2>> avoided;
+    int replans = 0;
+    if (opt_.namo_where_order_matters) {
+      namo::GridModel model(scene_, state_.at, route, {}, go);
+      const namo::Facts f = model.facts(namo::GridModel::state_of(state_.at, state_.p_WA));
+      if (std::includes(f.movers.begin(), f.movers.end(), f.blocking.begin(), f.blocking.end())) {
+        trace("namo", "every blocker within the agent's hold on the grid: no order to prove, the rule stack");
+        ++namo_skipped_;
+        return false;
+      }
+    }
+    for (int round = 0; round < opt_.max_rounds;) {
+      std::set<int> fixed;
+      for (const std::string& n : held) fixed.insert(movable_index(scene_, n));
+      namo::GridModel model(scene_, state_.at, route, fixed, go);
+      for (const auto& [m, p] : avoided) model.avoid(m, p);
+      ++skeletons_;
+      const namo::Skeleton sk = namo::search(model, namo::GridModel::state_of(state_.at, state_.p_WA), so);
+      std::string line;
+      for (const namo::Move& mv : sk.moves) {
+        char buf[96];
+        std::snprintf(buf, sizeof buf, "%s%s to (%.2f, %.2f)", line.empty() ? "" : ", ",
+                      scene_.movables[static_cast<size_t>(mv.movable)].name.c_str(), mv.to.x(), mv.to.y());
+        line += buf;
+      }
+      trace("namo", sk.found ? std::to_string(sk.moves.size()) + " move(s): " + line + " (" +
+                                   std::to_string(sk.expansions) + " states, " + std::to_string(sk.generations) +
+                                   " carries)"
+                             : "no skeleton (" + sk.why + ", " + std::to_string(sk.expansions) + " states)");
+      if (!sk.found) return false;
+      const namo::Move* failed = nullptr;
+      for (const namo::Move& mv : sk.moves) {
+        const std::string& m = scene_.movables[static_cast<size_t>(mv.movable)].name;
+        const PlanResult r = solve(subscene(m, Rect{mv.to - Vec2(h, h), mv.to + Vec2(h, h)}, false, {}),
+                                   opt_.subproblem_budget_s, opt_.resting_try_nlp_solves);
+        if (termination_.reached(stats_.nlp_solves)) return false;
+        if (!r.solved()) {
+          trace("namo", m + " not moved (" + r.message + "): that place avoided");
+          ++skeleton_moves_failed_;
+          failed = &mv;
+          break;
+        }
+        commit(m, r.plan);
+      }
+      if (failed) {
+        if (++replans > opt_.namo_replans) return false;
+        avoided.emplace_back(failed->movable, failed->to);
+        std::set<std::string> around = held;
+        around.insert(scene_.movables[static_cast<size_t>(failed->movable)].name);
+        PlanResult r = solve(subscene(name, goal, true, around), budget);
+        if (r.solved()) {
+          held = std::move(around);
+          route = std::move(r.plan);
+          trace("namo", name + ": relaxed route round " + names_of(held) + " blocked by " +
+                            names(route_blockers(name, route, with(held, name))));
+        }
+        continue;
+      }
+      ++round;
+      const bool last = round == opt_.max_rounds;
+      const PlanResult r = solve(subscene(name, goal, false, {}), last ? remaining_s() : budget,
+                                 last ? 1 << 30 : opt_.resting_try_nlp_solves);
+      if (r.solved()) {
+        commit(name, r.plan);
+        return true;
+      }
+      if (last || termination_.reached(stats_.nlp_solves)) return false;
+      PlanResult again = solve(subscene(name, goal, true, held), budget);
+      if (!again.solved()) return false;
+      const std::vector<int> next = route_blockers(name, again.plan, with(held, name));
+      trace("namo", name + ": relaxed route from here blocked by " + names(next));
+      if (next.empty()) {
+        commit(name, again.plan);
+        return true;
+      }
+      route = std::move(again.plan);
+    }
+    return false;
+  }
+
+  static std::set<std::string> with(std::set<std::string> s, const std::string& name) {
+    s.insert(name);
+    return s;
+  }
+
+  static std::string names_of(const std::set<std::string>& s) {
+    std::string out;
+    for (const std::string& n : s) out += (out.empty() ? "" : ", ") + n;
+    return out;
   }
 
   /// If the agent is shut in away from `name` by movables (escape.h), carries them along a way out,
@@ -423,21 +562,8 @@ class BlockerSearch final {
     return false;
   }
 
-  /// A scene (of moving `name`, as single_object_scene()) whose obstacles are only the swept
-  /// footprints of `routes` (each a plan and the object it moves): the agent disc along every phase
-  /// and the object where held, sampled every 2 route_sample_m.
   Scene swept_scene(const std::string& name, const std::vector<std::pair<const Plan*, std::string>>& routes) const {
-    Scene swept = single_object_scene(scene_, name, state_.at);
-    swept.obstacles.clear();
-    const Shape disc = CylinderShape{scene_.agent.radius, std::max(scene_.agent.height, 0.05)};
-    for (const auto& [route, moved] : routes) {
-      const MovableObject* carried = scene_.find_movable(moved);
-      along_route(*route, moved, 2.0 * opt_.route_sample_m, [&](const Vec2& p_WA, bool held, const Vec2& grasp) {
-        swept.obstacles.emplace_back(disc, Pose2{p_WA.x(), p_WA.y(), 0.0});
-        if (held) swept.obstacles.emplace_back(carried->shape, Pose2{p_WA.x() - grasp.x(), p_WA.y() - grasp.y(), 0.0});
-      });
-    }
-    return swept;
+    return detail::swept_scene(scene_, name, state_.at, routes, 2.0 * opt_.route_sample_m);
   }
 
   /// Candidate centres for movable `b`: free of the walls and every other movable where it rests by
@@ -540,6 +666,10 @@ class BlockerSearch final {
   std::vector<std::pair<const Plan*, std::string>> routes_;
   PlanStats stats_;
   int solves_ = 0;
+  int skeletons_ = 0;
+  int skeleton_moves_failed_ = 0;
+  int rule_fallbacks_ = 0;
+  int namo_skipped_ = 0;
   int min_regrasps_ = -1;
   bool target_infeasible_ = false;
   std::string last_message_;

@@ -60,6 +60,23 @@ struct BlockerOptions final {
   /// Set on the development set: successful tries took 2-10; failed ones ran the whole subproblem
   /// budget (20 s, ~180 solves on clutter_dev_001).
   int resting_try_nlp_solves = 30;
+  /// The NAMO search (planners/namo/namo_search.h) orders the target's blockers and chooses their
+  /// places: a skeleton of moves on the grid abstraction (namo/grid_model.h), each refined by a
+  /// single-object solve among the movables as they rest; a failed move is avoided and the search
+  /// runs again. Where it finds no skeleton or its refinement fails, the rule stack below (the search
+  /// of issues 15 and 29 before it) goes on from there: counted in BlockerPlanResult::rule_fallbacks
+  /// and traced. false: the rule stack alone.
+  bool namo = true;
+  /// The NAMO search only where the grid shows that an order is needed: some blocker of the target's
+  /// route is out of the agent's hold at the start (boxes in a row, plugs of doorways one behind the
+  /// other); where every blocker is within it (clutter) the rule stack alone, which did better there
+  /// on the development set (README). false: the NAMO search wherever the route is blocked.
+  bool namo_where_order_matters = true;
+  /// New searches after a skeleton move failed (>= 0): its place is avoided, the movable pinned if the
+  /// target's relaxed route goes round it. Each skeleton move is a short try (resting_try_nlp_solves).
+  int namo_replans = 1;
+  /// States the search expands and moves() calls it makes, per search (>= 1; each is one grid flood).
+  int namo_expansions = 100;
 };
 
 /// A plan for a scene with movables and what it did with them.
@@ -70,6 +87,12 @@ struct BlockerPlanResult final {
   std::vector<std::string> moved;   ///< movables moved out of the way, in plan order (repeats kept)
   Arrangement final_arrangement;    ///< where every movable rests after the plan
   int solves = 0;                   ///< single-object solves run
+  int skeletons = 0;       ///< NAMO skeletons searched (BlockerOptions::namo)
+  int skeleton_moves_failed = 0;  ///< skeleton moves whose solve failed (each avoided in the next search)
+  /// Times the rule stack went on where the NAMO search found no skeleton or its refinement failed.
+  int rule_fallbacks = 0;
+  /// Times the NAMO search was not run: every blocker within the agent's hold (namo_where_order_matters).
+  int namo_skipped = 0;
 };
 
 /// Plans `scene`'s task (the target into Scene::goal) with the single-object planner `method`

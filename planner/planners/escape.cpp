@@ -322,14 +322,30 @@ bool shut_in(const Scene& scene, const Arrangement& at, const Vec2& p_WA, const 
 
 std::vector<double> agent_reach(const Scene& scene, const Arrangement& at, const Vec2& p_WA,
                                 const EscapeOptions& options) {
+  std::vector<std::uint8_t> unused;
+  return agent_reach(scene, at, p_WA, options, {}, unused);
+}
+
+std::vector<double> agent_reach(const Scene& scene, const Arrangement& at, const Vec2& p_WA,
+                                const EscapeOptions& options, const std::vector<Vec2>& points,
+                                std::vector<std::uint8_t>& in_region) {
   Escape e(scene, at, scene.object.name, {}, options, options.clearance_m);
   std::vector<double> out(e.bodies(), std::numeric_limits<double>::infinity());
+  in_region.assign(points.size(), 0);
   const auto zero = e.no_shift();
   const int start = agent_cell(e, p_WA, zero);
   if (start < 0) return out;
   std::vector<int> steps;
   const std::vector<int> region = e.flood(start, zero, false, &steps);
   const Grid& g = e.grid();
+  if (!points.empty()) {
+    std::vector<std::uint8_t> mark(static_cast<size_t>(g.nx * g.ny), 0);
+    for (int c : region) mark[static_cast<size_t>(c)] = 1;
+    for (size_t k = 0; k < points.size(); ++k) {
+      const int c = agent_cell(e, points[k], zero);
+      in_region[k] = c >= 0 && mark[static_cast<size_t>(c)];
+    }
+  }
   size_t left = out.size();
   for (size_t k = 0; k < region.size() && left > 0; ++k)
     for (size_t b = 0; b < out.size(); ++b)

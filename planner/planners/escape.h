@@ -5,6 +5,7 @@
 /// carries one movable in a straight line (one of 8 directions, whole cells) with the agent at a cell
 /// of its region next to it, both keeping a clearance from everything else all the way; the search
 /// ends when the agent's region reaches a cell next to the wanted object (the one it must pick next).
+#include <cstdint>
 #include <optional>
 #include <set>
 #include <string>
@@ -63,6 +64,11 @@ struct EscapePlan final {
 /// and whether a parking place cuts it off. Deterministic.
 [[nodiscard]] std::vector<double> agent_reach(const Scene& scene, const Arrangement& at, const Vec2& p_WA,
                                               const EscapeOptions& options);
+/// agent_reach() and, from the same flood, whether each of `points` lies in the agent's region
+/// (its nearest free cell within 3 cm does; 1 or 0 in `in_region`, resized to points.size()).
+[[nodiscard]] std::vector<double> agent_reach(const Scene& scene, const Arrangement& at, const Vec2& p_WA,
+                                              const EscapeOptions& options, const std::vector<Vec2>& points,
+                                              std::vector<std::uint8_t>& in_region);
 
 /// Whether the agent at `p_WA` is shut in away from the movable `wanted` (the target's or a
 /// movable's name) among the static obstacles and every movable where `at` puts them, and if so a

@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "core/plan.h"
 #include "core/scene.h"
@@ -30,6 +32,25 @@ void along_route(const Plan& plan, const std::string& moved, double sample_m, Vi
       for (int k = i == 0 ? n : 1; k <= n; ++k) visit(a + (b - a) * (static_cast<double>(k) / n), held, grasp);
     }
   }
+}
+
+/// A scene of moving `name` (single_object_scene() at `at`) whose obstacles are only the swept
+/// footprints of `routes` (each a plan and the object it moves): the agent disc along every phase
+/// and the carried object where held, sampled every `sample_m` (m). Object queries in its world ask
+/// how near `name` at a place comes to those routes.
+inline Scene swept_scene(const Scene& scene, const std::string& name, const Arrangement& at,
+                         const std::vector<std::pair<const Plan*, std::string>>& routes, double sample_m) {
+  Scene swept = single_object_scene(scene, name, at);
+  swept.obstacles.clear();
+  const Shape disc = CylinderShape{scene.agent.radius, std::max(scene.agent.height, 0.05)};
+  for (const auto& [route, moved] : routes) {
+    const MovableObject* carried = scene.find_movable(moved);
+    along_route(*route, moved, sample_m, [&](const Vec2& p_WA, bool held, const Vec2& grasp) {
+      swept.obstacles.emplace_back(disc, Pose2{p_WA.x(), p_WA.y(), 0.0});
+      if (held) swept.obstacles.emplace_back(carried->shape, Pose2{p_WA.x() - grasp.x(), p_WA.y() - grasp.y(), 0.0});
+    });
+  }
+  return swept;
 }
 
 /// Index of the movable `name` in Scene::movables, -1 for the target (or an unknown name).

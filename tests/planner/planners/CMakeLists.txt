@@ -14,3 +14,4 @@ regrasp_add_test(test_goals SOURCES test_goals.cpp LIBS regrasp::planners regras
 regrasp_add_test(test_turning SOURCES test_turning.cpp LIBS regrasp::planners regrasp::sim)
 regrasp_add_test(test_rai_turning SOURCES test_rai_turning.cpp LIBS regrasp::planners regrasp::sim)
 regrasp_add_test(test_se2_refine SOURCES test_se2_refine.cpp LIBS regrasp::planners regrasp::sim)
+add_subdirectory(namo)
