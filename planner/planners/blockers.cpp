@@ -286,7 +286,7 @@ class BlockerSearch final {
     go.parking_clearance_m = opt_.parking_clearance_m;
     go.off_route_m = opt_.parking_clearance_m + std::sqrt(2.0) * 0.5 * opt_.parking_goal_m;
     go.place_spacing_m = opt_.parking_spacing_m;
-    go.max_places = opt_.parking_candidates;
+    go.max_places = opt_.namo_places;
     go.contact_margin_m = opt_.contact_margin_m;
     go.route_sample_m = opt_.route_sample_m;
     namo::SearchOptions so;

@@ -69,13 +69,24 @@ struct BlockerOptions final {
   bool namo = true;
   /// The NAMO search only where the grid shows that an order is needed: some blocker of the target's
   /// route is out of the agent's hold at the start (boxes in a row, plugs of doorways one behind the
-  /// other); where every blocker is within it (clutter) the rule stack alone, which did better there
-  /// on the development set (README). false: the NAMO search wherever the route is blocked.
+  /// other); where every blocker is within it (most clutter, nested, shut-in) the rule stack alone.
+  /// Set on the development set: everywhere, clutter 7/10 (the rule stack 8/10), nested and shutin
+  /// 10/10 each in 135 and 128 NLP solves; gated, clutter 8/10, nested and shutin in 195 and 163.
+  /// false: the NAMO search wherever the route is blocked.
   bool namo_where_order_matters = true;
   /// New searches after a skeleton move failed (>= 0): its place is avoided, the movable pinned if the
   /// target's relaxed route goes round it. Each skeleton move is a short try (resting_try_nlp_solves).
+  /// Set on the development set with the search used everywhere: 6 replans of 300 states each left
+  /// clutter at 5/10 (the failed moves of L compounds and the searches ran out the time before the
+  /// rule stack took over), 1 of 100 at 7/10; the rule stack alone 8/10.
   int namo_replans = 1;
+  /// Parking places the search offers per movable and state, nearest carry first (>= 1). Set on the
+  /// development data: with 3 (parking_candidates) corridor_test_014 (six boxes) had no skeleton
+  /// within 89 states and corridor_test_016 moved box2 twice; with 6 both solve, each box once.
+  int namo_places = 6;
   /// States the search expands and moves() calls it makes, per search (>= 1; each is one grid flood).
+  /// Set on the development data: the skeletons found took 2-29 states; a search that found none
+  /// with 300 cost 6-13 s of a 60 s run on clutter_dev_001 before the rule stack took over.
   int namo_expansions = 100;
 };
 

@@ -24,23 +24,15 @@ void ObjectReachability::flood(std::queue<int>& q, Visit visit) {
   }
 }
 
-ObjectReachability::ObjectReachability(const CollisionWorld& world, double voxel)
-    : ObjectReachability(world.scene().object_center_bounds(), voxel,
-                         [&](const Vec2& p) { return world.object_free(p); }) {}
-
-ObjectReachability::ObjectReachability(const Rect& b, double voxel, const std::function<bool(const Vec2&)>& free)
-    : voxel_(voxel) {
+ObjectReachability::ObjectReachability(const CollisionWorld& world, double voxel) : voxel_(voxel) {
+  const Rect b = world.scene().object_center_bounds();
   origin_ = b.lo;
   nx_ = std::max(1, static_cast<int>(std::floor(b.size().x() / voxel)) + 1);
   ny_ = std::max(1, static_cast<int>(std::floor(b.size().y() / voxel)) + 1);
   label_.assign(static_cast<size_t>(nx_) * ny_, -2);
   for (int j = 0; j < ny_; ++j)
     for (int i = 0; i < nx_; ++i)
-      if (free(origin_ + voxel * Vec2(i, j))) label_[j * nx_ + i] = -1;
-  label_components();
-}
-
-void ObjectReachability::label_components() {
+      if (world.object_free(origin_ + voxel * Vec2(i, j))) label_[j * nx_ + i] = -1;
   int next = 0;
   for (size_t c = 0; c < label_.size(); ++c) {
     if (label_[c] != -1) continue;

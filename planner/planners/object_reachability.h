@@ -2,7 +2,6 @@
 /// \file Where the object could be moved, ignoring the agent: connected components of its free
 /// positions on a grid and the grid distance to the goal around the obstacles (RNDh's reachability
 /// filter and ranking).
-#include <functional>
 #include <queue>
 #include <vector>
 
@@ -16,13 +15,6 @@ class ObjectReachability final {
  public:
   /// Labels the free grid points (CollisionWorld::object_free) by connected component.
   ObjectReachability(const CollisionWorld& world, double voxel);
-  /// The same over any free set: grid points of `bounds` (spacing `voxel` m) for which `free` holds,
-  /// e.g. a movable carried with the agent at a grasp beside it (planners/namo/grid_model.h).
-  ObjectReachability(const Rect& bounds, double voxel, const std::function<bool(const Vec2&)>& free);
-  /// Grid points (row-major from the low corner): how many, where point `index` lies, whether it is free.
-  [[nodiscard]] int points() const { return nx_ * ny_; }
-  [[nodiscard]] Vec2 point(int index) const { return origin_ + voxel_ * Vec2(index % nx_, index / nx_); }
-  [[nodiscard]] bool free_at(int index) const { return label_[static_cast<size_t>(index)] >= 0; }
   /// Computes the grid distance to `goal` (m along 4-connected free grid points; infinite where the
   /// goal cannot be reached, or everywhere if no free grid point lies inside the goal).
   void distances_to(const Rect& goal);
@@ -38,7 +30,6 @@ class ObjectReachability final {
   template <class Visit>
   void flood(std::queue<int>& q, Visit visit);
   [[nodiscard]] int nearest(const Vec2& p) const;
-  void label_components();
 
   double voxel_;
   Vec2 origin_;

@@ -10,7 +10,6 @@
 #include "core/scene_check.h"
 #include "planners/blockers.h"
 #include "planners/escape.h"
-#include "planners/object_reachability.h"
 #include "planners/route_samples.h"
 
 namespace regrasp::namo {
@@ -94,52 +93,65 @@ std::vector<Move> GridModel::moves(const State& s, int movable) {
   const double cell = opt_.cell_m;
   const Vec2 from = s.p_WM[static_cast<size_t>(movable)];
   const std::vector<Vec2> gs = grasps(movable);
-  // Where the movable keeps clearance on the grid (one query per point), then per grasp the agent too.
-  std::map<std::pair<long long, long long>, bool> object_free, agent_free;
-  auto lattice = [&](const Vec2& p) {
-    return std::make_pair(std::llround((p.x() - bounds.lo.x()) / cell), std::llround((p.y() - bounds.lo.y()) / cell));
+  const int nx = std::max(1, static_cast<int>(std::floor(bounds.size().x() / cell)) + 1);
+  const int ny = std::max(1, static_cast<int>(std::floor(bounds.size().y() / cell)) + 1);
+  const size_t n = static_cast<size_t>(nx) * static_cast<size_t>(ny);
+  auto point = [&](size_t c) -> Vec2 { return bounds.lo + cell * Vec2(static_cast<double>(c % nx), static_cast<double>(c / nx)); };
+  // Queried once per grid point (object) and per point and grasp (agent), only where the flood gets.
+  std::vector<std::int8_t> object_free(n, -1), agent_free(4 * n, -1);
+  auto carry_free = [&](size_t c, size_t k) {
+    std::int8_t& o = object_free[c];
+    if (o < 0) o = world.object_free(point(c), opt_.clearance_m);
+    if (!o) return false;
+    std::int8_t& a = agent_free[k * n + c];
+    if (a < 0) {
+      const Vec2 p = point(c) + gs[k];
+      a = agent_box.contains(p) && world.agent_free(p, opt_.clearance_m);
+    }
+    return a != 0;
   };
-  auto memo = [](auto& table, const auto& key, auto query) {
-    const auto it = table.find(key);
-    if (it != table.end()) return it->second;
-    return table[key] = query();
-  };
-  // Best carry per grid point.
-  std::map<int, Move> best;
+  // Breadth-first over (grid point, grasp) from the point nearest `from` at each grasp in the
+  // agent's region: the carries in order of grid distance, stopped at max_places places.
+  std::vector<int> steps(4 * n, -1);
+  std::vector<size_t> queue;
+  const double fi = (from.x() - bounds.lo.x()) / cell, fj = (from.y() - bounds.lo.y()) / cell;
   for (size_t k = 0; k < gs.size(); ++k) {
     if (!region->second[4 * static_cast<size_t>(movable) + k]) continue;
-    const Vec2 g = gs[k];
-    ObjectReachability carry(bounds, cell, [&](const Vec2& p) {
-      const Vec2 a = p + g;
-      return agent_box.contains(a) &&
-             memo(object_free, lattice(p), [&] { return world.object_free(p, opt_.clearance_m); }) &&
-             memo(agent_free, lattice(a), [&] { return world.agent_free(a, opt_.clearance_m); });
-    });
-    if (carry.component(from) < 0) continue;
-    carry.distances_to(Rect{from - Vec2(1.01 * cell, 1.01 * cell), from + Vec2(1.01 * cell, 1.01 * cell)});
-    for (int idx = 0; idx < carry.points(); ++idx) {
-      if (!carry.free_at(idx)) continue;
-      const Vec2 p = carry.point(idx);
-      const double d = carry.distance_to_goal(p);
-      if (!std::isfinite(d) || d <= 0.0) continue;
-      auto [it, fresh] = best.emplace(idx, Move{movable, p, p + g, d});
-      if (!fresh && d < it->second.cost_m) it->second = Move{movable, p, p + g, d};
-    }
+    long best = -1;
+    double best_d = 1e18;
+    for (int j = static_cast<int>(std::lround(fj)) - 2; j <= static_cast<int>(std::lround(fj)) + 2; ++j)
+      for (int i = static_cast<int>(std::lround(fi)) - 2; i <= static_cast<int>(std::lround(fi)) + 2; ++i) {
+        if (i < 0 || j < 0 || i >= nx || j >= ny) continue;
+        const size_t c = static_cast<size_t>(j) * nx + static_cast<size_t>(i);
+        const double d = (i - fi) * (i - fi) + (j - fj) * (j - fj);
+        if (d < best_d && carry_free(c, k)) best = static_cast<long>(c), best_d = d;
+      }
+    if (best < 0) continue;
+    steps[k * n + static_cast<size_t>(best)] = 0;
+    queue.push_back(k * n + static_cast<size_t>(best));
   }
-  std::vector<Move> candidates;
-  for (const auto& [idx, mv] : best) candidates.push_back(mv);
-  std::stable_sort(candidates.begin(), candidates.end(), [](const Move& a, const Move& b) { return a.cost_m < b.cost_m; });
   std::vector<Move> out;
   const double spacing = opt_.place_spacing_m;
-  for (const Move& c : candidates) {
-    if (static_cast<int>(out.size()) >= opt_.max_places) break;
-    auto near = [&](const Vec2& q, double r) { return (q - c.to).norm() < r; };
+  for (size_t q = 0; q < queue.size() && static_cast<int>(out.size()) < opt_.max_places; ++q) {
+    const size_t k = queue[q] / n, c = queue[q] % n;
+    const int i = static_cast<int>(c % nx), j = static_cast<int>(c / nx);
+    const int nb[4][2] = {{i + 1, j}, {i - 1, j}, {i, j + 1}, {i, j - 1}};
+    for (const auto& v : nb) {
+      if (v[0] < 0 || v[1] < 0 || v[0] >= nx || v[1] >= ny) continue;
+      const size_t d = static_cast<size_t>(v[1]) * nx + static_cast<size_t>(v[0]);
+      if (steps[k * n + d] >= 0 || !carry_free(d, k)) continue;
+      steps[k * n + d] = steps[queue[q]] + 1;
+      queue.push_back(k * n + d);
+    }
+    if (steps[queue[q]] == 0) continue;
+    const Vec2 p = point(c);
+    auto near = [&](const Vec2& o, double r) { return (o - p).norm() < r; };
     if (std::any_of(out.begin(), out.end(), [&](const Move& o) { return near(o.to, spacing); })) continue;
     if (std::any_of(avoided_.begin(), avoided_.end(),
                     [&](const auto& a) { return a.first == movable && near(a.second, 0.5 * spacing); }))
       continue;
-    if (!world.object_free(c.to, opt_.parking_clearance_m) || !keep_out->object_free(c.to, opt_.off_route_m)) continue;
-    out.push_back(c);
+    if (!world.object_free(p, opt_.parking_clearance_m) || !keep_out->object_free(p, opt_.off_route_m)) continue;
+    out.push_back(Move{movable, p, p + gs[k], steps[queue[q]] * cell});
   }
   return out;
 }

@@ -9,11 +9,12 @@
 ///   (escape.h agent_reach, cell_m, clearance_m), every movable and the target an obstacle. The
 ///   target is reached when the region comes next to it; a movable can be taken hold of when one of
 ///   its four axis grasps (the agent beside the middle of a side of its bounding box) lies in it.
-/// - A carry: the movable with the agent at that grasp slides on the same grid (ObjectReachability
-///   over the points where both keep clearance_m from the walls, the target and the other movables).
-///   Its places: reached points that keep parking_clearance_m from them and off_route_m from the
-///   route, cheapest carry first, place_spacing_m apart, none within place_spacing_m / 2 of a place
-///   avoid()ed for that movable (an NLP move that failed); the max_places cheapest.
+/// - A carry: the movable with the agent at that grasp slides on the same grid (a breadth-first
+///   search over grid points and grasps where both keep clearance_m from the walls, the target and
+///   the other movables, each point queried only when the search gets there). Its places: reached
+///   points that keep parking_clearance_m from them and off_route_m from the route, in order of grid
+///   distance, place_spacing_m apart, none within place_spacing_m / 2 of a place avoid()ed for that
+///   movable (an NLP move that failed); the search stops at the max_places nearest.
 /// Necessary conditions only, up to the grid: a skeleton is what the NLP refinement then tries.
 #include <cstdint>
 #include <map>
@@ -38,7 +39,7 @@ struct GridModelOptions final {
   double parking_clearance_m = 0.08;  ///< a place keeps this from the walls, the target and the movables
   double off_route_m = 0.137;         ///< a place keeps this from the route's swept footprint
   double place_spacing_m = 0.3;       ///< places of one movable in one state at least this apart (> 0)
-  int max_places = 3;                 ///< places offered per movable and state, cheapest carry first (>= 1)
+  int max_places = 6;                 ///< places offered per movable and state, nearest carry first (>= 1)
   double contact_margin_m = 0.02;     ///< nearer than this to the route: on it
   double route_sample_m = 0.02;       ///< spacing of route samples (> 0)
 };

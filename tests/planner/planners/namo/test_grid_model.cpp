@@ -91,3 +91,52 @@ TEST_CASE("grid model: a plug with no place to go has no skeleton", "[namo][grid
   const namo::Skeleton sk = namo::search(model, namo::GridModel::state_of(at, scene.agent_start), budget(200));
   CHECK_FALSE(sk.found);
 }
+
+namespace {
+
+Scene dev_scene(const std::string& name) {
+  return load_scene(std::filesystem::path(REGRASP_SOURCE_DIR) / "scenes" / "movables" / "dev" / (name + ".yaml"));
+}
+
+/// The blocker planner (rmp, seed 1) with or without the NAMO search, stopped by an NLP-solve budget.
+BlockerPlanResult plan_within(const Scene& scene, int nlp_solves, bool namo) {
+  Termination t = test::budget(nlp_solves);
+  BlockerOptions b;
+  b.namo = namo;
+  b.subproblem_budget_s = test::kSafetyNetS;  // no wall budget decides
+  return plan_with_blockers(scene, "rmp", PlannerOptions{}, t, b);
+}
+
+}  // namespace
+
+TEST_CASE("NAMO skeleton: four boxes in a corridor each moved once (the rule stack moves box1 twice)",
+          "[namo][blockers]") {
+  // corridor_dev_006 (the project's generated dev set): the rule stack parks box1, finds box2's way
+  // out blocked by where it put it and moves box1 again (46 NLP solves); the skeleton clears the
+  // boxes nearest first, each once, in 29.
+  const Scene scene = dev_scene("corridor_dev_006");
+  const BlockerPlanResult b = plan_within(scene, 200, true);
+  INFO(b.result.message);
+  REQUIRE(b.result.solved());
+  CHECK(b.moved == std::vector<std::string>{"box1", "box2", "box3", "box4"});
+  CHECK(b.rule_fallbacks == 0);
+  CHECK(b.skeletons >= 1);
+  CHECK(scene.goal.contains(b.final_arrangement.p_WO));
+  const sim::Verdict v = sim::replay(scene, b.result.plan);
+  INFO(sim::describe(v));
+  CHECK(v.validated);
+}
+
+TEST_CASE("NAMO skeleton: six plugged doorways within 44 NLP solves (the rule stack needs 50)", "[namo][blockers]") {
+  const Scene scene = dev_scene("doorways_dev_010");
+  const BlockerPlanResult with = plan_within(scene, 44, true);
+  INFO(with.result.message);
+  REQUIRE(with.result.solved());
+  CHECK(with.moved.size() == 6);
+  CHECK(with.rule_fallbacks == 0);
+  const sim::Verdict v = sim::replay(scene, with.result.plan);
+  INFO(sim::describe(v));
+  CHECK(v.validated);
+  // The rule stack alone needs more (50 here: 62 with its 20 s subproblem budget).
+  CHECK_FALSE(plan_within(scene, 44, false).result.solved());
+}
