@@ -330,8 +330,9 @@ TEST_CASE("plan --no-grid-reasoning switches the blocker search's grid reasoning
   Run r = run("plan scenes/test/boxes_in_row.yaml --seed 1 --max-nlp-solves 40 --time-limit 3600");
   CHECK(r.code == 0);
   CHECK_THAT(r.out, Contains("moved blockers: box1 box2 box3"));
+  // The rule stack alone (--no-namo: the NAMO search orders the boxes by itself, grid reasoning or not).
   r = run("plan scenes/test/boxes_in_row.yaml --seed 1 --max-nlp-solves 40 --time-limit 3600 --no-grid-reasoning "
-          "--no-replay");
+          "--no-namo --no-replay");
   CHECK(r.code == 1);
   CHECK_THAT(r.out, Contains("moved blockers: none"));
 }
