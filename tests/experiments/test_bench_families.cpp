@@ -182,7 +182,9 @@ TEST_CASE("a set is deterministic, dev and test seeds are disjoint, the MANIFEST
   CHECK(seed_range("dev").last < seed_range("test").first);
   CHECK(seed_range("test").last < seed_range("test2").first);
   CHECK(seed_range("test2").first == 2000001);
-  CHECK_THROWS_AS(seed_range("test3"), InputError);
+  CHECK(seed_range("test2").last < seed_range("test3").first);
+  CHECK(seed_range("test3").first == 3000001);
+  CHECK_THROWS_AS(seed_range("test4"), InputError);
   CHECK(slurp(a / "staircase_dev_001.yaml") != slurp(t / "staircase_test_001.yaml"));
   for (const auto& e : ea) {
     CHECK(e.min_regrasps >= 1);
