@@ -44,7 +44,7 @@ struct PlanOutcome final {
 
 PlanOutcome plan(const std::shared_ptr<Scene>& scene, const std::string& method, std::uint64_t seed,
                  double time_limit, int grasps, int max_depth, std::optional<int> max_nlp_solves, bool verbose,
-                 bool validate, const std::string& clearance, int blocker_depth, bool grid_reasoning) {
+                 bool validate, const std::string& clearance, int blocker_depth, bool grid_reasoning, bool namo) {
   if (!(time_limit > 0.0) || !std::isfinite(time_limit))
     throw InputError("plan: time_limit: must be a positive number of seconds");
   if (max_nlp_solves && *max_nlp_solves < 1) throw InputError("plan: max_nlp_solves: must be >= 1");
@@ -65,6 +65,7 @@ PlanOutcome plan(const std::shared_ptr<Scene>& scene, const std::string& method,
   options.verbose = verbose;
   if (validate) {  // a replay inside the search stops at the time limit
     sim::ReplayOptions during;
+    during.physics.strict_hold = strict_replay(parse_method(named));  // METHOD+strict
     during.deadline = Termination::after(std::min(time_limit, 1e7)).deadline;
     options.validate = sim::plan_validator(during);
   }
@@ -80,6 +81,7 @@ PlanOutcome plan(const std::shared_ptr<Scene>& scene, const std::string& method,
         BlockerOptions blockers;
         blockers.max_depth = blocker_depth;
         blockers.grid_reasoning = grid_reasoning;
+        blockers.namo = namo;
         GoalsPlanResult b = plan_scene(*scene, named, options, termination, blockers);
         PlanResult result = std::move(b.result);
         const std::vector<std::string> moved = std::move(b.moved);
@@ -100,12 +102,13 @@ std::string source_of(const py::object& plan) {
 
 sim::Verdict replay(const std::shared_ptr<Scene>& scene, const py::object& plan_object,
                     const std::optional<std::filesystem::path>& frames,
-                    const std::optional<std::filesystem::path>& strobe) {
+                    const std::optional<std::filesystem::path>& strobe, bool strict) {
   const PlanFile& file = plan_object.cast<const PlanFile&>();
   check_plan_for_scene(file, source_of(plan_object), *scene, scene->file.string());
   sim::ReplayOptions options;
   if (frames) options.frames_dir = *frames;
   if (strobe) options.strobe_file = *strobe;
+  options.physics.strict_hold = strict;
   const Plan copy = file.plan;  // the replay runs without the GIL: no Python thread can touch it
   sim::Verdict verdict;
   run_released([&](const std::atomic<bool>&) { verdict = sim::replay(*scene, copy, options); },
@@ -347,6 +350,7 @@ void bind_plan(py::module_& m) {
         py::arg("max_depth") = defaults.lgp.max_depth, py::arg("max_nlp_solves") = py::none(),
         py::arg("verbose") = false, py::arg("validate") = true, py::arg("clearance") = "comfort",
         py::arg("blocker_depth") = BlockerOptions{}.max_depth, py::arg("grid_reasoning") = BlockerOptions{}.grid_reasoning,
+        py::arg("namo") = BlockerOptions{}.namo,
         "Plans the scene's task with one of regrasp.methods(), optionally with option sets such as "
         "'rmp+no-premap' or 'rmp+paper' (see `regrasp plan --help`), within time_limit (s). With validate "
         "(default), as `regrasp plan`, every plan the search completes is replayed in physics first and one the "
@@ -354,12 +358,14 @@ void bind_plan(py::module_& m) {
         "`regrasp plan --no-replay`. Runs with the GIL released, one plan at a time in the process (Ipopt); Ctrl-C stops "
         "it (KeyboardInterrupt) after the refinement step under way. On a scene with movables besides the "
         "target, the movables in its way are moved first (as `regrasp plan`; Plan.fixed_movables lists those "
-        "left where they start; blocker_depth and grid_reasoning=False as `regrasp plan --blocker-depth N --no-grid-reasoning`); with several goals (Scene.goals) each is planned in an order the search chooses. "
+        "left where they start; blocker_depth, grid_reasoning=False and namo=False as `regrasp plan --blocker-depth N --no-grid-reasoning --no-namo`); with several goals (Scene.goals) each is planned in an order the search chooses. "
         "clearance: 'comfort' (default) or 'contact' (touching allowed, as rai and SeGMan plan; as `regrasp plan "
-        "--clearance contact`, the method then named METHOD+contact). An unsolved problem is a result, not an error; bad input raises InputError.");
+        "--clearance contact`, the method then named METHOD+contact). Method 'rmp+strict': the search's replays are "
+        "strict (as `regrasp plan --strict-replay`; pass strict=True to replay() for the judge's). An unsolved problem is a result, not an error; bad input raises InputError.");
   m.def("replay", &replay, py::arg("scene"), py::arg("plan"), py::arg("frames_dir") = py::none(),
-        py::arg("strobe") = py::none(),
-        "Replays the plan in Bullet physics (as `regrasp replay`) and returns the Verdict; frames_dir: PNG "
+        py::arg("strobe") = py::none(), py::arg("strict") = false,
+        "Replays the plan in Bullet physics (as `regrasp replay`) and returns the Verdict; strict=True as "
+        "`regrasp replay --strict-replay` (the held object keeps its floor friction); frames_dir: PNG "
         "frames there, strobe: one overlaid picture (.png or .svg). Raises InputError for a plan of another "
         "scene. Runs with the GIL released.");
   m.def("methods", &planner_methods, "the base planner names plan() accepts (each may carry option sets)");

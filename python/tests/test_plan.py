@@ -31,6 +31,16 @@ def test_plan_and_replay_the_named_scenes(scenes, results, name):
     assert verdict.to_dict()["validated"] is True
 
 
+def test_strict_replay_drags_the_held_object(scenes, results):
+    """replay(strict=True): the held object keeps its floor friction; Cage's light object still validates, and
+    'rmp+strict' plans with strict replays in the search (so named in the plan)."""
+    verdict = regrasp.replay(scenes["cage"], results["cage"].plan, strict=True)
+    assert verdict.validated, str(verdict)
+    r = regrasp.plan(scenes["cage_small"], method="rmp+strict", seed=1, time_limit=SAFETY_NET_S)
+    assert r.solved and r.plan.method == "rmp+strict", r.message
+    assert regrasp.replay(scenes["cage_small"], r.plan, strict=True).validated
+
+
 def test_phases_are_numpy_views(results):
     plan = results["tunnel"].plan
     assert [p.kind for p in plan.phases].count("transfer") == plan.regrasps + 1
@@ -197,12 +207,13 @@ def test_plan_reaches_every_goal():
 
 
 def test_plan_takes_the_blocker_search_options():
-    """boxes_in_row within 40 NLP solves: the grid reasoning clears the three boxes nearest first; without it
-    (as `regrasp plan --no-grid-reasoning`) the budget runs out with nothing moved."""
+    """boxes_in_row within 40 NLP solves: the grid reasoning (and the NAMO search) clear the three boxes nearest
+    first; without both (as `regrasp plan --no-grid-reasoning --no-namo`) the budget runs out with nothing moved."""
     scene = regrasp.Scene.load(scene_path("test/boxes_in_row"))
     on = regrasp.plan(scene, seed=1, time_limit=SAFETY_NET_S, max_nlp_solves=40, validate=False)
     assert on.solved and on.plan.fixed_movables == []
-    off = regrasp.plan(scene, seed=1, time_limit=SAFETY_NET_S, max_nlp_solves=40, validate=False, grid_reasoning=False)
+    off = regrasp.plan(scene, seed=1, time_limit=SAFETY_NET_S, max_nlp_solves=40, validate=False, grid_reasoning=False,
+                       namo=False)
     assert not off.solved and off.plan.fixed_movables == ["box1", "box2", "box3"]
     with pytest.raises(regrasp.InputError, match="blocker_depth"):
         regrasp.plan(scene, blocker_depth=9)
