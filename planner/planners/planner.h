@@ -262,10 +262,10 @@ struct PlannerOptions final {
   int rndh_candidates = 40;      ///< RNDh: samples drawn, filtered and ranked per expansion
   /// RMP family, with PlannerAdditions::premap_lgp: the NLP-solve budget of the solve_lgp from the
   /// start before the map is built (LgpOptions::max_nlp_solves); 0 builds the map first. 4, set on the
-  /// generality dev set and the six scenes (2026-12-25): 91 of their 106 first solve_lgp calls end by
-  /// themselves after exactly 4 NLPs, the successful short ones (Cage-Small) take 2; a budget in NLPs,
-  /// not the 0.5 s it was, so that a busy machine plans the same (at load 9, 15 of the 106 had hit 0.5 s
-  /// after 1-5 NLPs, mostly inside seed-path searches of the large mazes).
+  /// generality dev set (2026-12-25): 87 of its 100 first solve_lgp calls end by themselves after
+  /// exactly 4 NLPs, one took 5 (now cut at 4); the six scenes were only checked (Cage-Small's succeeds
+  /// with 2). A budget in NLPs, not the 0.5 s it was, so that a busy machine plans the same (at load 9,
+  /// 15 dev calls had hit 0.5 s after 1-5 NLPs, mostly inside seed-path searches of the large mazes).
   int root_lgp_nlp_solves = 4;
   /// Mechanisms beyond the paper; empty: default_additions() of the method.
   std::optional<PlannerAdditions> additions;
