@@ -254,7 +254,10 @@ int run_map(const MapArgs& in) {
   args.grasps.seed = args.seed;
   args.map.feasibility.seed = args.seed;
   args.map.use_esdf = !args.no_esdf;
-  if (args.clearance == "contact") args.map.feasibility.clearance_m = 0.0;  // clearance.h, the contact model
+  if (args.clearance == "contact") {  // clearance.h, the contact model (as apply_clearance())
+    args.map.feasibility.clearance_m = 0.0;
+    args.map.relax_agent_by_cell = true;
+  }
   args.grasps.cache = !args.no_grasp_cache;
   if (args.repeat < 1) throw InputError("map: --repeat " + std::to_string(args.repeat) + " must be >= 1");
   if (args.map.threads < 0) throw InputError("map: --threads must be >= 0 (0: all cores)");
@@ -378,7 +381,8 @@ void add_map_command(CLI::App& app, int& exit_code) {
                                      "the ESDF grid would exceed 1.5M cells (any ESDF voxel gives the same map)")
                          ->capture_default_str();
   cmd->add_option("--clearance", a->clearance,
-                  "clearance model of the map's feasibility: comfort (4 mm, the default) or contact (0 mm)")
+                  "clearance model of the map's feasibility: comfort (4 mm, the default) or contact (0 mm for the\n"
+                  "object, the agent samples down to minus the cell's half diagonal: a necessary condition)")
       ->check(CLI::IsMember({"comfort", "contact"}))
       ->capture_default_str();
   cmd->add_flag("--no-esdf", a->no_esdf, "ask Bullet for every check (no ESDF pre-filter)");

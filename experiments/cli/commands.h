@@ -37,8 +37,10 @@ inline constexpr const char* kNoGraspCacheHelp =
 /// Help of --clearance (map, plan, bench).
 inline constexpr const char* kClearanceHelp =
     "clearance model: comfort (default: the map and narrow passages keep 4 mm, the optimizer 13 mm where it\n"
-    "can) or contact (touching allowed as in rai and SeGMan: 0 mm in the map, the optimizer's margins -0.1 mm,\n"
-    "seed paths may cut 4 mm; the replay's 5 mm tolerance as always); `contact` = METHOD+contact";
+    "can) or contact (touching allowed as in rai and SeGMan: the map's object cells 0 mm, its agent samples\n"
+    "relaxed by the cell's half diagonal with every finer level checked; the optimizer's margins -0.1 mm, one\n"
+    "obstacle row per side so that a corridor as wide as the agent holds; seed paths may cut 4 mm; the\n"
+    "replay's 5 mm tolerance as always); `contact` = METHOD+contact";
 
 /// Option checks that CLI11's own miss: CLI::Range lets NaN through (every comparison with NaN is
 /// false), and an unsigned option reads "-1" as 2^64 - 1.

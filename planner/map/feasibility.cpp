@@ -62,11 +62,15 @@ FeasibilityChecker::FeasibilityChecker(const CollisionWorld& world, const std::v
       esdf_(esdf),
       offsets_(perturbation_offsets(options.samples, options.epsilon, options.seed)),
       epsilon_(options.epsilon),
-      radius_(world.agent_radius() + options.clearance_m),
+      radius_(world.agent_radius() + options.clearance_m - options.agent_relax_m),
       clearance_(options.clearance_m),
+      agent_clearance_(options.clearance_m - options.agent_relax_m),
       esdf_error_(esdf ? esdf->error_bound() : 0.0),
       agent_bounds_(world.scene().agent_center_bounds()),
       object_bounds_(world.scene().object_center_bounds()) {
+  if (!(options.agent_relax_m >= 0.0 && options.agent_relax_m < 1.0))
+    throw InputError("feasibility: agent relaxation = " + std::to_string(options.agent_relax_m) +
+                     " m must be in [0, 1); pass 0");
   for (const auto& o : offsets_) epsilon_ = std::max(epsilon_, o.norm());
   if (!esdf_) return;
   // Cover the footprint's bounding box by a grid of near-square cells; keep the cells that can touch
@@ -177,7 +181,7 @@ int FeasibilityChecker::body_free_samples(const Vec2& centre, int k, CheckStats*
       return B;
     }
     // An obstacle inside the inscribed disc of every sample (shrunk by the clearance): each collides.
-    if (d + e < inner_radius_ + clearance_ - epsilon_) {
+    if (d + e < inner_radius_ + agent_clearance_ - epsilon_) {
       if (stats) ++stats->esdf_decided;
       return 0;
     }
@@ -187,7 +191,7 @@ int FeasibilityChecker::body_free_samples(const Vec2& centre, int k, CheckStats*
     const Vec2 p = centre + o;
     if (!agent_bounds_.contains(p)) continue;
     if (stats) ++stats->bullet_calls;
-    free += world_.agent_free(Pose2{p.x(), p.y(), (*yaws_)[static_cast<std::size_t>(k)]}, clearance_) ? 1 : 0;
+    free += world_.agent_free(Pose2{p.x(), p.y(), (*yaws_)[static_cast<std::size_t>(k)]}, agent_clearance_) ? 1 : 0;
   }
   return free;
 }
@@ -218,7 +222,7 @@ int FeasibilityChecker::free_samples(const Vec2& p_WO, int k, CheckStats* stats)
     if (agent_bounds_.contains(centre + o)) ask.push_back(centre + o);
   if (stats) stats->bullet_calls += static_cast<long long>(ask.size());
   answer.resize(ask.size());
-  world_.agent_free(ask, clearance_, answer);
+  world_.agent_free(ask, agent_clearance_, answer);
   int free = 0;
   for (std::uint8_t a : answer) free += a;
   return free;

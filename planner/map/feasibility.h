@@ -28,6 +28,11 @@ struct FeasibilityOptions final {
   /// (m, >= 0): the refiner's smallest clearance (core/clearance.h), so that the map never calls a
   /// state feasible that the NLP cannot attempt.
   double clearance_m = clearance::kNarrowM;
+  /// The agent samples are free down to clearance_m - agent_relax_m (m, >= 0; a penetration of up to
+  /// agent_relax_m - clearance_m); the object cells keep clearance_m. 0 (the default): the same
+  /// clearance for both. The contact model's map sets it per level to the cell's half diagonal
+  /// (MapOptions::relax_agent_by_cell, core/clearance.h).
+  double agent_relax_m = 0.0;
 };
 
 /// Counters of one or many queries (how often the ESDF decided and how often Bullet was asked).
@@ -96,8 +101,9 @@ class FeasibilityChecker final {
   const Esdf* esdf_;
   std::vector<Vec2> offsets_;
   double epsilon_ = 0.0;
-  double radius_ = 0.0;     ///< agent radius plus the clearance (m)
-  double clearance_ = 0.0;
+  double radius_ = 0.0;     ///< agent radius plus the agent's clearance (m)
+  double clearance_ = 0.0;  ///< the object's clearance (m)
+  double agent_clearance_ = 0.0;  ///< clearance_ - FeasibilityOptions::agent_relax_m (m)
   double esdf_error_ = 0.0;
   Rect agent_bounds_;
   Rect object_bounds_;

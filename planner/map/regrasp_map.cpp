@@ -349,7 +349,9 @@ RegraspMap build_regrasp_map(const CollisionWorld& world, const Esdf* esdf,
 
   // 1. Scores phi(q, u_k) for every cell.
   auto t0 = std::chrono::steady_clock::now();
-  const FeasibilityChecker checker(world, anchors, options.feasibility, esdf);
+  FeasibilityOptions feasibility = options.feasibility;
+  if (options.relax_agent_by_cell) feasibility.agent_relax_m += 0.5 * std::sqrt(2.0) * voxel;
+  const FeasibilityChecker checker(world, anchors, feasibility, esdf);
   const int threads = resolve_threads(options.threads, g.ny);
   std::vector<char> free;
   compute_scores(checker, g, threads, options.deadline, map.counts, free, map.stats.checks);

@@ -56,6 +56,11 @@ struct MapOptions final {
   /// (four times the level's): the scores cost per free cell, 1e5 of them about 0.5 s on 2 cores
   /// (52k in 0.28 s on serpentine_dev_005), so that a 20 x 20 m maze keeps its map within a second.
   double finer_max_free_cells = 1e5;
+  /// The contact model's necessary condition (core/clearance.h): each level scores the agent samples
+  /// with their clearance lowered by the level's half cell diagonal (voxel / sqrt 2), since an agent
+  /// that fits somewhere in the cell overlaps the walls by at most that at the cell's centre; the
+  /// object cells keep feasibility.clearance_m. Off (the default): the clearance as given.
+  bool relax_agent_by_cell = false;
   double weight_epsilon = 1e-3;  ///< the eps of Eq. 4, w = -log(min(phi, phi') - eps), in (0, alpha)
   /// Added to the Eq. 4 weight of every regrasp edge (>= 0). 0 is the paper's weighting, under which
   /// the shortest path often regrasps more than needed (a regrasp edge costs as little as one step of

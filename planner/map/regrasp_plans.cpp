@@ -67,6 +67,7 @@ RegraspPlans find_regrasp_plans(const CollisionWorld& world, const Esdf* esdf, c
   std::optional<RegraspMap> kept;  // the level the result is made of
   int kept_regrasps = -1;
   double kept_level_s = 0.0;
+  bool checking = false;  // the contact model's finer levels after the one kept (see below)
   for (double v = options.voxel;; v *= 0.5) {
     const auto t0 = std::chrono::steady_clock::now();
     if (t0 >= options.deadline) {
@@ -78,7 +79,7 @@ RegraspPlans find_regrasp_plans(const CollisionWorld& world, const Esdf* esdf, c
     try {
       built = build_regrasp_map(world, esdf, grasps.anchors, v, options);
     } catch (const TimeLimitReached&) {
-      if (kept_regrasps >= 0) break;  // the time ran out inside a finer level: keep the path
+      if (kept_regrasps >= 0) break;  // the time ran out inside a finer level: keep the path (unchecked)
       throw;
     }
     RegraspMap& map = *built;
@@ -92,14 +93,29 @@ RegraspPlans find_regrasp_plans(const CollisionWorld& world, const Esdf* esdf, c
     out.timings.graph_s += map.stats.graph_s;
     out.timings.search_s += seconds_since(t1);
     const double finer_cells = 4.0 * map.stats.free_cells;  // about: the next level's free cells
-    const bool better = !kept || (regrasps >= 0 && (kept_regrasps < 0 || regrasps < kept_regrasps));
+    const bool better = (!checking || options.finer_while_fewer) &&
+                        (!kept || (regrasps >= 0 && (kept_regrasps < 0 || regrasps < kept_regrasps)));
     if (better) {
       kept = std::move(map);
       kept_regrasps = regrasps;
       kept_level_s = seconds_since(t0);
     }
+    if (checking && regrasps < 0) {  // a finer level's necessary condition fails: no path at all
+      kept = std::move(map);
+      kept_regrasps = -1;
+      kept_level_s = seconds_since(t0);
+      break;
+    }
     if (0.5 * v < options.min_voxel * (1.0 - 1e-9)) break;  // gamma reached
     if (kept_regrasps < 0) continue;                        // no path yet: Algorithm 1 goes on
+    // The contact model's levels relax the agent by their half cell diagonal: each is a necessary
+    // condition, the finer the tighter. Every finer level down to min_voxel must have a path too
+    // (within finer_max_free_cells and the deadline); the level kept stays Algorithm 1's.
+    if (options.relax_agent_by_cell && finer_cells <= options.finer_max_free_cells &&
+        std::chrono::steady_clock::now() < options.deadline) {
+      checking = true;
+      continue;
+    }
     // A path: stop (Algorithm 1), unless finer_while_fewer asks for a finer level that may need
     // fewer regrasps: not below 0, not after a level that brought none fewer, not beyond the free cells.
     if (!options.finer_while_fewer || !better || kept_regrasps == 0 || finer_cells > options.finer_max_free_cells) break;

@@ -75,6 +75,12 @@ struct NlpOptions final {
   /// comfort model's 1 mm); < 0, a seed, an initial guess only, may cut this deep into an obstacle and
   /// the NLP pulls it out (the contact model's -clearance::kContactSeedM).
   double seed_min_clearance_m = 1e-3;
+  /// The 2-D trajectory NLP's obstacle rows, one per side instead of one per body (the contact model,
+  /// core/clearance.h): each contact's hinge counts in the rows of the sides (+x, +y, -x, -y) its
+  /// normal faces, fully within 45 degrees, fading to 0 at 90, so that two opposite walls never share
+  /// a row. One row (false, the comfort model) sums every wall: a corridor then asks for
+  /// margin + 0.29 band from each side, which a 0.400 m agent in a 0.400 m corridor cannot keep.
+  bool sided_hinges = false;
   double anchor_tol_m = 0.02;       ///< grasp pose constraint |p_OA - anchor| <= anchor_tol_m (m)
   /// Tolerated penetration between waypoints (densified check, m); the physics replay adds about
   /// 1.5 mm of tracking error and allows 5 mm.

@@ -2,6 +2,7 @@
 #include "nlp/trajectory_nlp.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <unordered_map>
 #include <utility>
@@ -26,25 +27,44 @@ struct Row {
   RowType type;
   int s = 0;     // step 1..N (0 if none)
   int k = 0;     // pair
-  int axis = 0;  // 0 = x, 1 = y for the scalar rows
+  int axis = 0;  // 0 = x, 1 = y for the scalar rows; the side (0..3) of an obstacle hinge row
   double lo = 0.0, hi = 0.0;
 };
 
+/// Obstacle rows per body and step: one, or one per side with NlpOptions::sided_hinges.
+constexpr int kMaxSides = 4;
+
+/// One obstacle hinge row's value, its gradient w.r.t. the body's position and its Gauss-Newton Hessian.
+struct Hinge {
+  double h = 0.0;
+  Vec2 dh{0.0, 0.0};
+  Eigen::Matrix2d gn = Eigen::Matrix2d::Zero();
+};
+using Hinges = std::array<Hinge, kMaxSides>;
+
 /// Distances of one step at the current point.
 struct StepEval {
-  double h_agent = 0.0;          // obstacle hinge of the agent
-  Vec2 dh_agent{0.0, 0.0};       // its gradient w.r.t. the agent position
-  double h_object = 0.0;         // obstacle hinge of the carried object (transfer steps)
-  Vec2 dh_object{0.0, 0.0};      // its gradient w.r.t. the object position
+  Hinges agent;                  // obstacle hinges of the agent (per side; [0] only without sides)
+  Hinges object;                 // ... of the carried object (transfer steps)
+  Hinges mid;                    // ... of the carried object half way from step s - 1
   double d_ao = 0.0;             // agent - resting object distance (transit steps)
   Vec2 n_ao{0.0, 0.0};           // its gradient w.r.t. the agent position
-  Eigen::Matrix2d gn_agent = Eigen::Matrix2d::Zero();   // Gauss-Newton Hessian of h_agent
-  Eigen::Matrix2d gn_object = Eigen::Matrix2d::Zero();  // ... of h_object
   Eigen::Matrix2d hess_ao = Eigen::Matrix2d::Zero();    // Hessian of d_ao (pick steps only)
-  double h_mid = 0.0;            // obstacle hinge of the carried object half way from step s - 1
-  Vec2 dh_mid{0.0, 0.0};
-  Eigen::Matrix2d gn_mid = Eigen::Matrix2d::Zero();
 };
+
+/// Weight of a contact with unit normal n in the hinge row of side j (+x, +y, -x, -y): 1 within 45
+/// degrees of the side's direction, cos^2(2 (angle - 45 degrees)) beyond, 0 from 90 degrees (C1).
+/// Every normal has weight 1 in some side and two opposite normals never share a side. A degenerate
+/// normal (deep inside, |n| < 0.5) counts fully everywhere.
+double side_weight(const Vec2& n, int j) {
+  if (n.norm() < 0.5) return 1.0;
+  static const Vec2 dirs[kMaxSides] = {{1.0, 0.0}, {0.0, 1.0}, {-1.0, 0.0}, {0.0, -1.0}};
+  const double c = n.normalized().dot(dirs[j]);
+  if (c >= std::sqrt(0.5)) return 1.0;
+  if (c <= 0.0) return 0.0;
+  const double w = std::cos(2.0 * (std::acos(c) - 0.25 * M_PI));
+  return w * w;
+}
 
 class TrajectoryTnlp final : public TnlpBase {
  public:
@@ -57,6 +77,7 @@ class TrajectoryTnlp final : public TnlpBase {
     phase_of_ = std::move(layout.phase_of);
     last_of_phase_ = std::move(layout.last_of_phase);
     cutoff_ = options.margin_m + kBand;
+    sides_ = options.sided_hinges ? kMaxSides : 1;
     build_rows();
     if (windowed()) drop_fixed_rows();
     if (options.hessian == NlpOptions::Hessian::kGaussNewton) build_hessian_structure();
@@ -181,14 +202,16 @@ class TrajectoryTnlp final : public TnlpBase {
       const double l = lambda[i];
       const StepEval& e = eval_[static_cast<size_t>(r.s)];
       switch (r.type) {
-        case RowType::kObsAgent: add_block(xi(r.s), xi(r.s), l * e.gn_agent, true); break;
-        case RowType::kObsObject:
-          add_block(xi(r.s), xi(r.s), l * e.gn_object, true);
-          add_block(gi(r.k), gi(r.k), l * e.gn_object, true);
-          add_block(gi(r.k), xi(r.s), -l * e.gn_object, false);
+        case RowType::kObsAgent: add_block(xi(r.s), xi(r.s), l * e.agent[r.axis].gn, true); break;
+        case RowType::kObsObject: {
+          const Eigen::Matrix2d& gn = e.object[r.axis].gn;
+          add_block(xi(r.s), xi(r.s), l * gn, true);
+          add_block(gi(r.k), gi(r.k), l * gn, true);
+          add_block(gi(r.k), xi(r.s), -l * gn, false);
           break;
+        }
         case RowType::kObsObjectMid: {  // object at (x_s + x_{s-1}) / 2 - g
-          const Eigen::Matrix2d M = l * e.gn_mid;
+          const Eigen::Matrix2d M = l * e.mid[r.axis].gn;
           add_block(xi(r.s), xi(r.s), 0.25 * M, true);
           add_block(xi(r.s - 1), xi(r.s - 1), 0.25 * M, true);
           add_block(xi(r.s), xi(r.s - 1), 0.25 * M, false);
@@ -282,7 +305,7 @@ class TrajectoryTnlp final : public TnlpBase {
       const double m = spec_.step_margins.empty() ? options_.margin_m
                                                   : std::min(spec_.step_margins[static_cast<size_t>(s - 1)], c);
       const double hinge_max = (c - m) * (c - m);
-      rows_.push_back({RowType::kObsAgent, s, k, 0, -kInf, hinge_max});
+      for (int side = 0; side < sides_; ++side) rows_.push_back({RowType::kObsAgent, s, k, side, -kInf, hinge_max});
       if (transit(s)) {
         if (last) {
           // Touch as an equality in the middle of [0, touch_max]: a thin band of two inequalities
@@ -294,9 +317,10 @@ class TrajectoryTnlp final : public TnlpBase {
           rows_.push_back({RowType::kAgentObject, s, k, 0, options_.object_clearance_m, kInf});
         }
       } else {
-        rows_.push_back({RowType::kObsObject, s, k, 0, -kInf, hinge_max});
+        for (int side = 0; side < sides_; ++side) rows_.push_back({RowType::kObsObject, s, k, side, -kInf, hinge_max});
         if (spec_.object_midpoints && !spec_.keyframes)
-          rows_.push_back({RowType::kObsObjectMid, s, k, 0, -kInf, hinge_max});
+          for (int side = 0; side < sides_; ++side)
+            rows_.push_back({RowType::kObsObjectMid, s, k, side, -kInf, hinge_max});
         for (int d = 0; d < 2; ++d)
           rows_.push_back({RowType::kObjBound, s, k, d, d == 0 ? o.lo.x() : o.lo.y(),
                            d == 0 ? o.hi.x() : o.hi.y()});
@@ -358,9 +382,9 @@ class TrajectoryTnlp final : public TnlpBase {
   [[nodiscard]] double row_value(const Row& r, const Number* x) const {
     const StepEval& e = eval_[static_cast<size_t>(r.s)];
     switch (r.type) {
-      case RowType::kObsAgent: return e.h_agent;
-      case RowType::kObsObject: return e.h_object;
-      case RowType::kObsObjectMid: return e.h_mid;
+      case RowType::kObsAgent: return e.agent[r.axis].h;
+      case RowType::kObsObject: return e.object[r.axis].h;
+      case RowType::kObsObjectMid: return e.mid[r.axis].h;
       case RowType::kAgentObject:
       case RowType::kTouch: return e.d_ao;
       case RowType::kPickEq: return (X(x, r.s) - G(x, r.k) - R(x, r.k))[r.axis];
@@ -377,9 +401,13 @@ class TrajectoryTnlp final : public TnlpBase {
     const StepEval& e = eval_[static_cast<size_t>(r.s)];
     auto put2 = [&](const Vec2& v) { out[z++] = v.x(); out[z++] = v.y(); };
     switch (r.type) {
-      case RowType::kObsAgent: put2(e.dh_agent); break;
-      case RowType::kObsObject: put2(e.dh_object); put2(-e.dh_object); break;
-      case RowType::kObsObjectMid: put2(0.5 * e.dh_mid); put2(0.5 * e.dh_mid); put2(-e.dh_mid); break;
+      case RowType::kObsAgent: put2(e.agent[r.axis].dh); break;
+      case RowType::kObsObject: put2(e.object[r.axis].dh); put2(-e.object[r.axis].dh); break;
+      case RowType::kObsObjectMid: {
+        const Vec2& dh = e.mid[r.axis].dh;
+        put2(0.5 * dh); put2(0.5 * dh); put2(-dh);
+        break;
+      }
       case RowType::kAgentObject:
       case RowType::kTouch:
         put2(e.n_ao);
@@ -451,11 +479,15 @@ class TrajectoryTnlp final : public TnlpBase {
   /// started infeasible at every joint. Between two different walls (a corridor, a corner) the sum
   /// still asks for m + 0.29 (c - m) from each, room that the replay's tracking error uses: a 4-norm
   /// (close to the maximum) there let the maze sets' r2_12 and r3_13 carry the object 5.1-5.4 mm into
-  /// a wall in the replay, even when used only at the narrow-passage margin.
-  void hinge(std::vector<Contact> contacts, double& h, Vec2& dh, Eigen::Matrix2d& gn) const {
-    h = 0.0;
-    dh.setZero();
-    gn.setZero();
+  /// a wall in the replay, even when used only at the narrow-passage margin. With sides_ = 4 (the
+  /// contact model) the row of side j is the largest side_weight(normal_i, j) (c - d_i)^2 (the
+  /// weight's gradient dropped: it is 0 on a flat wall). Every contact has weight 1 in some side, so
+  /// the four rows hold iff every d_i >= m: the minimum-distance constraint itself, with no room
+  /// asked beyond the margin between two walls (a corridor, a corner) nor at the corner of the next
+  /// box of a wall (summed, it asked 4 mm more of a 0.400 m agent in a 0.400 m corridor of 0.4 m
+  /// blocks); continuous, its gradient jumps where two contacts swap.
+  void hinge(std::vector<Contact> contacts, Hinges& out) const {
+    for (Hinge& hg : out) hg = Hinge{};
     std::sort(contacts.begin(), contacts.end(),
               [](const Contact& a, const Contact& b) { return a.distance < b.distance; });
     for (size_t i = 0; i < contacts.size(); ++i) {
@@ -465,9 +497,21 @@ class TrajectoryTnlp final : public TnlpBase {
       const bool seen = std::any_of(contacts.begin(), contacts.begin() + static_cast<std::ptrdiff_t>(i),
                                     [&](const Contact& o) { return o.normal.dot(ct.normal) > kSameSurface; });
       if (seen) continue;
-      h += gap * gap;
-      dh += -2.0 * gap * ct.normal;
-      gn += 2.0 * ct.normal * ct.normal.transpose();
+      if (sides_ == 1) {
+        Hinge& hg = out[0];
+        hg.h += gap * gap;
+        hg.dh += -2.0 * gap * ct.normal;
+        hg.gn += 2.0 * ct.normal * ct.normal.transpose();
+        continue;
+      }
+      for (int j = 0; j < sides_; ++j) {  // per side, the largest weighted hinge
+        const double w = side_weight(ct.normal, j);
+        Hinge& hg = out[static_cast<size_t>(j)];
+        if (w == 0.0 || w * gap * gap <= hg.h) continue;
+        hg.h = w * gap * gap;
+        hg.dh = -2.0 * w * gap * ct.normal;
+        hg.gn = 2.0 * w * ct.normal * ct.normal.transpose();
+      }
     }
   }
 
@@ -483,7 +527,7 @@ class TrajectoryTnlp final : public TnlpBase {
     for (int s = first; s <= last; ++s) {
       StepEval& e = eval_[static_cast<size_t>(s)];
       const Vec2 p = X(x, s);
-      hinge(world.agent_contacts(p, cutoff_), e.h_agent, e.dh_agent, e.gn_agent);
+      hinge(world.agent_contacts(p, cutoff_), e.agent);
       const int k = pair_of(s);
       if (transit(s)) {
         const Contact ao = world.agent_object(p, R(x, k));
@@ -497,9 +541,9 @@ class TrajectoryTnlp final : public TnlpBase {
           e.hess_ao = 0.5 * (e.hess_ao + e.hess_ao.transpose()).eval();
         }
       } else {
-        hinge(world.object_contacts(p - G(x, k), cutoff_), e.h_object, e.dh_object, e.gn_object);
+        hinge(world.object_contacts(p - G(x, k), cutoff_), e.object);
         if (spec_.object_midpoints && !spec_.keyframes)
-          hinge(world.object_contacts(0.5 * (p + X(x, s - 1)) - G(x, k), cutoff_), e.h_mid, e.dh_mid, e.gn_mid);
+          hinge(world.object_contacts(0.5 * (p + X(x, s - 1)) - G(x, k), cutoff_), e.mid);
       }
     }
   }
@@ -511,6 +555,7 @@ class TrajectoryTnlp final : public TnlpBase {
   int n_steps_ = 0;
   int pairs_ = 0;
   double cutoff_ = 0.0;
+  int sides_ = 1;  ///< obstacle rows per body and step (NlpOptions::sided_hinges: kMaxSides)
   double grasp_reach_ = 1.0;
   std::vector<int> phase_of_;
   std::vector<bool> last_of_phase_;

@@ -198,9 +198,11 @@ PlannerAdditions apply_sets(const MethodSpec& spec, PlannerAdditions additions) 
 void apply_clearance(clearance::Model model, PlannerOptions& options) {
   if (model != clearance::Model::kContact) return;
   options.map.feasibility.clearance_m = 0.0;
+  options.map.relax_agent_by_cell = true;
   for (NlpOptions* o : {&options.nlp, &options.lgp.nlp}) {
     o->margin_m = o->min_margin_m = o->object_clearance_m = -clearance::kContactTolM;
     o->seed_min_clearance_m = -clearance::kContactSeedM;
+    o->sided_hinges = true;
   }
 }
 

@@ -87,6 +87,33 @@ TEST_CASE("trajectory NLP: a wall of two abutting boxes keeps the margin as one 
   }
 }
 
+TEST_CASE("trajectory NLP, contact model: a corridor exactly as wide as the agent holds on its centre line",
+          "[nlp][trajectory][contact]") {
+  // A 0.30 m corridor of abutting 0.3 m blocks for the 0.15 m agent; the agent on the centre line 4 cm
+  // past a joint, where the corners of the blocks behind are 5.2 mm away at 15 degrees from the wall's normal.
+  Scene s = test::open_scene();
+  s.object.shape = BoxShape{{0.2, 0.2, 0.1}};
+  s.obstacles.clear();
+  for (int i = -3; i <= 3; ++i)
+    for (const double y : {-0.3, 0.3}) s.obstacles.push_back({BoxShape{{0.3, 0.3, 0.3}}, Pose2{0.3 * i, y, 0.0}});
+  s.object.start = {0.5, 0.0};
+  const auto l = test::finish(s, false);
+  const Problem pb = l.problem();
+  NlpOptions opt;  // the contact model's (planners' apply_clearance)
+  opt.margin_m = opt.min_margin_m = opt.object_clearance_m = -1e-4;
+  const Vec2 g = nlp::touch_grasp(pb, M_PI, 0.5 * opt.touch_max_m);  // agent west of the box
+  const Vec2 pick(0.19, 0.0);
+  REQUIRE(l.world->agent_contacts(pick, opt.margin_m + 0.02).size() == 4u);  // two walls, two corners
+  const Vec2 place(-0.3, 0.0);
+  opt.sided_hinges = true;
+  CHECK(pick_violation(pb, pick, g, place, opt) <= 1e-4);
+  // 3 mm into a wall it is violated (the rows' 1e-4 m^2 tolerance is ~2.4 mm at the 2 cm band).
+  CHECK(pick_violation(pb, pick + Vec2(0.0, 0.003), g, place, opt) > 1e-4);
+  // One summed row (the comfort model's) asks for room from both walls and the corner: violated.
+  opt.sided_hinges = false;
+  CHECK(pick_violation(pb, pick, g, place, opt) > 1e-4);
+}
+
 TEST_CASE("trajectory NLP window mode moves only the window's steps", "[nlp][trajectory]") {
   const auto l = test::finish(test::open_scene());
   const Problem pb = l.problem();

@@ -15,3 +15,4 @@ regrasp_add_test(test_turning SOURCES test_turning.cpp LIBS regrasp::planners re
 regrasp_add_test(test_rai_turning SOURCES test_rai_turning.cpp LIBS regrasp::planners regrasp::sim)
 regrasp_add_test(test_se2_refine SOURCES test_se2_refine.cpp LIBS regrasp::planners regrasp::sim)
 add_subdirectory(namo)
+regrasp_add_test(test_contact SOURCES test_contact.cpp LIBS regrasp::planners regrasp::sim)

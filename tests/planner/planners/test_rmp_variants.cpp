@@ -403,6 +403,9 @@ TEST_CASE("the contact clearance model: a method option set, touching margins, t
   CHECK(d.nlp.min_margin_m == clearance::kNarrowM);
   CHECK(d.map.feasibility.clearance_m == clearance::kNarrowM);
   CHECK(d.nlp.seed_min_clearance_m == 1e-3);
+  CHECK_FALSE(d.map.relax_agent_by_cell);
+  CHECK_FALSE(d.nlp.sided_hinges);
+  CHECK_FALSE(d.lgp.nlp.sided_hinges);
   PlannerOptions contact;
   contact.clearance = clearance::Model::kContact;
   const PlannerOptions c = resolve_options("rmp", contact);
@@ -411,8 +414,10 @@ TEST_CASE("the contact clearance model: a method option set, touching margins, t
     CHECK(o->min_margin_m == -clearance::kContactTolM);
     CHECK(o->object_clearance_m == -clearance::kContactTolM);
     CHECK(o->seed_min_clearance_m == -clearance::kContactSeedM);
+    CHECK(o->sided_hinges);
   }
   CHECK(c.map.feasibility.clearance_m == 0.0);
+  CHECK(c.map.relax_agent_by_cell);
   CHECK(resolve_options("rmp", c).nlp.margin_m == c.nlp.margin_m);  // idempotent
   // Under contact, a use_grasp runs with the touching margins.
   Fixture f("maze1");
