@@ -54,8 +54,8 @@ std::string yaw_joint(const AgentModel& a) {
       fmt(", v_max %.2f rad/s, effort %.0f N m", y.max_velocity, y.max_effort);
   if (!a.round())
     return joint +
-           "\n               turns its body: collision-checked, drawn and replayed at its yaw (`regrasp replay`,\n"
-           "               `view`, `render`); not planned for yet (`regrasp plan` and `map` exit 2 for it)\n";
+           "\n               turns its body: collision-checked, drawn, mapped and replayed at its yaw (`regrasp map`,\n"
+           "               `replay`, `view`, `render`); not planned for yet (`regrasp plan` exits 2 for it)\n";
   return joint +
          "\n               plans as the 2-DoF disc (yaw held at its start); where that finds no plan, or the goal's\n"
          "               yaw needs a turn, the planners try turning pick/places (RMP from the start, RND and RNDh\n"

@@ -171,6 +171,7 @@ nlohmann::json se2_json(const MapArgs& args, const Se2Map& m, const std::vector<
   nlohmann::json anchors = nlohmann::json::array();
   for (const Vec2& u : m.grasps.anchors) anchors.push_back(vec(u));
   j["anchors"] = anchors;
+  if (!m.grasps.yaws.empty()) j["grasp_yaws"] = m.grasps.yaws;  // optional extension: a box or several-shape agent
   nlohmann::json path = nlohmann::json::array();
   for (int n : m.path) path.push_back({{"bin", m.nodes[n].bin}, {"area", m.nodes[n].area}, {"grasp", m.nodes[n].grasp}});
   j["path"] = path;
@@ -265,7 +266,6 @@ int run_map(const MapArgs& in) {
       throw InputError(*picture + ": picture must end in .png or .svg (got '" + ext + "')");
   }
   const Scene loaded = load_scene(args.scene);
-  require_round_agent(loaded.agent, "regrasp map");
   const Scene scene = movables_as_obstacles(loaded);  // the target's map among the resting movables
   if (!loaded.movables.empty())
     std::printf("%s: %zu movables besides the object '%s' are fixed obstacles in this map\n", loaded.name.c_str(),
@@ -350,6 +350,9 @@ void add_map_command(CLI::App& app, int& exit_code) {
       "centre, turn links between neighbouring bins (a conservative swept check), Dijkstra over (bin, area,\n"
       "grasp); the summary and --json add yaw_bins, turn_links, path_regrasps, path_turns and the path's\n"
       "steps (object x, y, yaw). --path-picture draws that path; the other pictures show bin 0 (the start yaw).\n"
+      "A box or several-shape agent (its body below the yaw joint) grasps with a fixed relative pose instead:\n"
+      "--grasps K poses touching the object from K directions, facing it (no NLPs; --grasp-samples unused);\n"
+      "its body is checked at each grasp's yaw and turns with the object; --json adds grasp_yaws (rad).\n"
       "Example: regrasp map scenes/tunnel.yaml --json m.json -o m.png --graph-picture g.png");
   auto a = std::make_shared<MapArgs>();
   cmd->add_option("SCENE", a->scene,

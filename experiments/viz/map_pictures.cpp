@@ -85,15 +85,20 @@ void write_grasps_picture(const Scene& scene, const GraspSet& grasps, const std:
   for (size_t i = 0; i < grasps.solutions.size(); ++i)
     cv.fill_disc(grasps.solutions[i], dot, with_alpha(grasp_color(grasps.cluster[i], K), 0.8));
   for (int k = 0; k < K; ++k) {
-    cv.stroke_disc(grasps.anchors[k], scene.agent.radius, with_alpha(grasp_color(k, K), 0.35), 0.002 * reach);
+    if (grasps.yaws.empty())
+      cv.stroke_disc(grasps.anchors[k], scene.agent.radius, with_alpha(grasp_color(k, K), 0.35), 0.002 * reach);
+    else  // a box or several-shape agent: its body at the grasp's pose
+      draw_agent(cv, scene.agent, {grasps.anchors[k].x(), grasps.anchors[k].y(), grasps.yaws[k]}, {0, 0, 0, 0},
+                 with_alpha(grasp_color(k, K), 0.5));
     cv.fill_disc(grasps.anchors[k], 4 * dot, grasp_color(k, K));
     cv.stroke_disc(grasps.anchors[k], 4 * dot, kText, 0.6 * dot);
     const Vec2 label = grasps.anchors[k] * (1.0 + 0.12 * reach / std::max(1e-9, grasps.anchors[k].norm()));
     cv.text(label, std::to_string(k), kText, 11);
   }
   cv.text({-0.97 * reach, 0.92 * reach},
-          "K = " + std::to_string(K) + " anchors from " + std::to_string(grasps.solutions.size()) +
-              " grasp NLP solutions (" + std::to_string(grasps.failed_solves) + " failed)",
+          grasps.yaws.empty() ? "K = " + std::to_string(K) + " anchors from " + std::to_string(grasps.solutions.size()) +
+                                    " grasp NLP solutions (" + std::to_string(grasps.failed_solves) + " failed)"
+                              : "K = " + std::to_string(K) + " grasp poses of the agent's body (body_grasps, no NLP)",
           kText, 13);
   cv.save();
 }

@@ -63,8 +63,17 @@ void write_se2_path_picture(const Scene& scene, const Se2Map& map, const std::fi
     }
     if (s.kind == Se2EdgeKind::turn) {
       const RegraspMap& m = map.bins[map.nodes[s.from].bin];
-      cv.stroke_disc(s.object.front().position() + m.anchors[s.grasp], scene.agent.radius, {0.85, 0.65, 0.0, 0.5},
-                     0.8 * unit);
+      const Vec2 p_WA = s.object.front().position() + m.anchors[s.grasp];
+      // The agent where it turns: a disc, or its body at the grasp's yaw in this bin (turning with the object).
+      if (m.yaws.empty())
+        cv.stroke_disc(p_WA, scene.agent.radius, {0.85, 0.65, 0.0, 0.5}, 0.8 * unit);
+      else
+        draw_agent(cv, scene.agent, {p_WA.x(), p_WA.y(), m.yaws[s.grasp]}, {0, 0, 0, 0}, {0.85, 0.65, 0.0, 0.7});
+    }
+    if (s.kind == Se2EdgeKind::transport && !scene.agent.round()) {  // the body where the transport ends
+      const RegraspMap& m = map.bins[map.nodes[s.from].bin];
+      const Vec2 p_WA = s.object.back().position() + m.anchors[s.grasp];
+      draw_agent(cv, scene.agent, {p_WA.x(), p_WA.y(), m.yaws[s.grasp]}, {0, 0, 0, 0}, {0.2, 0.4, 0.85, 0.7});
     }
     for (size_t i = s.kind == Se2EdgeKind::turn ? 1 : s.object.size() - 1; i < s.object.size(); ++i)
       outline(cv, object_at(scene, s.object[i], s.object[i].yaw - yaw0), colour(s.object[i].yaw, 0.9), 0.8 * unit);

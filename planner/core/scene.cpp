@@ -507,8 +507,9 @@ void require_round_agent(const AgentModel& agent, const std::string& what) {
   if (agent.round()) return;
   throw InputError(agent.urdf.string() + ": robot: the agent's collision geometry is " + describe(*agent.body) +
                    " below the yaw joint, not one disc centred on its joints; " + what +
-                   " is not supported for it yet (grasps, regrasp maps and trajectory NLPs of a box or "
-                   "several-shape agent are not built: `regrasp info`, `render`, `view` and `replay` work for it); "
+                   " is not supported for it yet (its grasps and regrasp maps are built, `regrasp map` works, but the "
+                   "refinement's trajectory NLPs of a box or several-shape agent are not: `regrasp info`, `render`, "
+                   "`view`, `map` and `replay` work for it); "
                    "plan with a disc agent (one <cylinder> on the yaw joint's child link, robots/disc_agent_yaw.urdf)");
 }
 

@@ -63,8 +63,8 @@ struct AgentModel final {
 
 /// Throws InputError naming the agent's URDF, what `what` (e.g. "regrasp plan") cannot do for an agent
 /// that is not one disc, and the fix, when `agent` is not round(); nothing for a disc. The planners'
-/// grasps, maps and NLPs put a disc against the object; a box or several-shape agent is modelled,
-/// collision-checked, drawn and replayed, not yet planned for.
+/// NLPs put a disc against the object; a box or several-shape agent is modelled, collision-checked,
+/// mapped (map/grasps.h body_grasp_set), drawn and replayed, not yet planned for.
 void require_round_agent(const AgentModel& agent, const std::string& what);
 
 /// A static obstacle: a shape at a pose.

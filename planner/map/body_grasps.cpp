@@ -69,4 +69,19 @@ BodyGrasps body_grasps(const CollisionWorld& world, int count) {
   return out;
 }
 
+GraspSet body_grasp_set(const CollisionWorld& world, int count) {
+  const BodyGrasps poses = body_grasps(world, count);
+  if (poses.poses.empty())
+    throw InputError(world.scene().agent.urdf.string() + ": robot: the agent's body touches the object from no direction "
+                     "(body grasps: none of " + std::to_string(count) + " rays gives a grasp); check the object's shape and size");
+  GraspSet set;
+  for (const Pose2& X : poses.poses) {
+    set.cluster.push_back(set.size());
+    set.anchors.push_back(X.position());
+    set.solutions.push_back(X.position());
+    set.yaws.push_back(X.yaw);
+  }
+  return set;
+}
+
 }  // namespace regrasp

@@ -41,6 +41,10 @@ struct GraspSet final {
   std::vector<Vec2> anchors;
   std::vector<Vec2> solutions;  ///< every accepted NLP solution p_OA (m)
   std::vector<int> cluster;     ///< per solution: index of its anchor in `anchors`
+  /// Per anchor, for an agent that is not one disc (AgentModel::body): the agent's yaw (rad) in the
+  /// object frame, so that anchor k with the object at pose X_WO puts the agent at X_WO * (anchors[k],
+  /// yaws[k]) (body_grasp_set()); empty for a disc, whose yaw changes nothing.
+  std::vector<double> yaws;
   int failed_solves = 0;        ///< NLPs that did not converge or did not touch (discarded)
   long long iterations = 0;     ///< Ipopt iterations over all solves
   [[nodiscard]] int size() const { return static_cast<int>(anchors.size()); }
@@ -72,6 +76,11 @@ struct BodyGrasps final {
 /// the fingers round it. A ray that leaves no boundary point (an object whose centre lies outside
 /// it) gives no grasp, so there may be fewer than `count`. Throws InputError unless count is in [1, 64].
 [[nodiscard]] BodyGrasps body_grasps(const CollisionWorld& world, int count);
+
+/// body_grasps() as the maps' GraspSet: anchors = the poses' centres, yaws = their yaws, each grasp its
+/// own solution and cluster (no NLP, so failed_solves and iterations are 0). Throws InputError naming
+/// the URDF when no direction gives a grasp.
+[[nodiscard]] GraspSet body_grasp_set(const CollisionWorld& world, int count);
 
 /// Seeded k-means with k-means++ initialisation on 2-D points. Returns per point its cluster in
 /// [0, k) and writes the centres. Deterministic for a seed. Requires 1 <= k <= points.size().

@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 
 #include "collision/parallel.h"
@@ -333,14 +334,22 @@ void check_score_options(const MapOptions& options) {
 
 RegraspMap build_regrasp_map(const CollisionWorld& world, const Esdf* esdf,
                              const std::vector<Vec2>& anchors, double voxel, const MapOptions& options) {
+  return build_regrasp_map(world, esdf, anchors, {}, voxel, options);
+}
+
+RegraspMap build_regrasp_map(const CollisionWorld& world, const Esdf* esdf, const std::vector<Vec2>& anchors,
+                             const std::vector<double>& yaws, double voxel, const MapOptions& options) {
   const Scene& scene = world.scene();
   const int K = static_cast<int>(anchors.size());
   if (K < 1 || K > 64) throw InputError("map: " + std::to_string(K) + " grasps; need 1..64");
+  if (!yaws.empty() && yaws.size() != anchors.size())
+    throw std::invalid_argument("build_regrasp_map: one yaw per anchor");
   check_score_options(options);
 
   RegraspMap map;
   map.grid = make_grid(scene, voxel);
   map.anchors = anchors;
+  map.yaws = yaws;
   map.samples = options.feasibility.samples;
   map.alpha = options.alpha;
   map.weight_epsilon = options.weight_epsilon;
@@ -349,7 +358,8 @@ RegraspMap build_regrasp_map(const CollisionWorld& world, const Esdf* esdf,
 
   // 1. Scores phi(q, u_k) for every cell.
   auto t0 = std::chrono::steady_clock::now();
-  const FeasibilityChecker checker(world, anchors, options.feasibility, esdf);
+  const FeasibilityChecker checker = yaws.empty() ? FeasibilityChecker(world, map.anchors, options.feasibility, esdf)
+                                                  : FeasibilityChecker(world, map.anchors, map.yaws, options.feasibility, esdf);
   const int threads = resolve_threads(options.threads, g.ny);
   std::vector<char> free;
   compute_scores(checker, g, threads, options.deadline, map.counts, free, map.stats.checks);
@@ -379,6 +389,7 @@ std::uint64_t map_fingerprint(const RegraspMap& map) {
   h.value(map.grid.nx);
   h.value(map.grid.ny);
   for (const Vec2& u : map.anchors) { h.value(u.x()); h.value(u.y()); }
+  for (double yaw : map.yaws) h.value(yaw);  // none for a disc: its fingerprints stay as they were
   h.bytes(map.counts.data(), map.counts.size());
   h.bytes(map.cell_area.data(), map.cell_area.size() * sizeof(int));
   h.bytes(map.links.data(), map.links.size());

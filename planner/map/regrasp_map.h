@@ -126,6 +126,9 @@ struct MapBuildStats final {
 struct RegraspMap final {
   MapGrid grid;
   std::vector<Vec2> anchors;         ///< the K grasps p_OA (m)
+  /// Per grasp, for an agent that is not one disc: the agent's yaw (rad, world frame) at anchor k in
+  /// this map (GraspSet::yaws turned with the object); empty for a disc.
+  std::vector<double> yaws;
   int samples = 1;                   ///< B: phi = count / B
   double alpha = 0.5;
   double weight_epsilon = 1e-3;
@@ -186,6 +189,11 @@ struct RegraspMap final {
 [[nodiscard]] RegraspMap build_regrasp_map(const CollisionWorld& world, const Esdf* esdf,
                                            const std::vector<Vec2>& anchors, double voxel,
                                            const MapOptions& options);
+/// The same for an agent that is not one disc: anchor k puts the agent at yaw yaws[k] (rad, world
+/// frame), its body checked there (FeasibilityChecker's yaw constructor). Empty yaws: the call above.
+[[nodiscard]] RegraspMap build_regrasp_map(const CollisionWorld& world, const Esdf* esdf,
+                                           const std::vector<Vec2>& anchors, const std::vector<double>& yaws,
+                                           double voxel, const MapOptions& options);
 
 /// Checks alpha, the weight epsilon, the regrasp weight and the feasibility samples and epsilon
 /// (InputError naming the option), as build_regrasp_map() does first.

@@ -76,7 +76,7 @@ RegraspPlans find_regrasp_plans(const CollisionWorld& world, const Esdf* esdf, c
     }
     std::optional<RegraspMap> built;
     try {
-      built = build_regrasp_map(world, esdf, grasps.anchors, v, options);
+      built = build_regrasp_map(world, esdf, grasps.anchors, grasps.yaws, v, options);
     } catch (const TimeLimitReached&) {
       if (kept_regrasps >= 0) break;  // the time ran out inside a finer level: keep the path
       throw;
@@ -126,7 +126,9 @@ MapInputs map_inputs(const CollisionWorld& world, const GraspOptions& grasp_opti
     if (options.use_esdf) in.esdf.emplace(world.scene(), map_esdf_voxel(world.scene(), options), threads);
     in.esdf_s = seconds_since(t1);
   };
-  std::optional<GraspSet> grasps = read_cached_grasps(world, grasp_options);
+  // An agent that is not one disc: its grasp poses (body_grasps, no Ipopt, not cached: cheap).
+  std::optional<GraspSet> grasps =
+      world.agent_round() ? read_cached_grasps(world, grasp_options) : body_grasp_set(world, grasp_options.count);
   in.grasps_s = seconds_since(t0);
   if (grasps) {
     build_esdf(options.threads);

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <nlohmann/json.hpp>
 
 #include "../planner/core/test_files.h"
 #include "core/plan.h"
@@ -503,7 +504,7 @@ TEST_CASE("SE(2) map: the yaw disc turns the bar round the corner, the 2-DoF dis
   CHECK_THAT(bad.err, Contains("yaw bins = 0 must be in [1, 1024]; pass --yaw-bins 16"));
 }
 
-TEST_CASE("a box or several-shape agent: info and render take it, plan and map exit 2 naming what is missing",
+TEST_CASE("a box or several-shape agent: info, render and map take it, plan exits 2 naming what is missing",
           "[cli][yaw][body]") {
   const Run pusher = run("info scenes/test/pusher_doorway.yaml");
   CHECK(pusher.code == 0);
@@ -517,12 +518,23 @@ TEST_CASE("a box or several-shape agent: info and render take it, plan and map e
   const Run render = run("render scenes/test/hand_corner.yaml -o '" + (dir.path() / "hand.png").string() + "'");
   CHECK(render.code == 0);
   CHECK(std::filesystem::file_size(dir.path() / "hand.png") > 1000);
-  for (const std::string cmd : {"plan scenes/test/pusher_doorway.yaml --time-limit 5 --no-replay",
-                                "map scenes/test/hand_corner.yaml"}) {
-    const Run r = run(cmd);
-    INFO(cmd);
-    CHECK(r.code == 2);
-    CHECK_THAT(r.err, Contains("robot: the agent's collision geometry is") &&
-                          Contains("is not supported for it yet") && Contains("plan with a disc agent"));
+  const Run plan = run("plan scenes/test/pusher_doorway.yaml --time-limit 5 --no-replay");
+  CHECK(plan.code == 2);
+  CHECK_THAT(plan.err, Contains("robot: the agent's collision geometry is") &&
+                           Contains("is not supported for it yet") && Contains("trajectory NLPs") &&
+                           Contains("plan with a disc agent"));
+  // The SE(2) map of each, on the body's grasp poses; its path picture draws the body turning.
+  for (const std::string name : {"pusher_doorway", "hand_corner"}) {
+    const auto json = dir.path() / (name + ".json");
+    const auto picture = dir.path() / (name + ".png");
+    const Run r = run("map scenes/test/" + name + ".yaml --grasps 16 --json '" + json.string() + "' --path-picture '" +
+                      picture.string() + "'");
+    INFO(name << "\n" << r.out << r.err);
+    CHECK(r.code == 0);
+    CHECK_THAT(r.out, Contains("SE(2) map"));
+    const auto j = nlohmann::json::parse(std::ifstream(json));
+    CHECK(j["grasp_yaws"].size() == 16);
+    CHECK(j["min_regrasps"].get<int>() >= 0);
+    CHECK(std::filesystem::file_size(picture) > 1000);
   }
 }

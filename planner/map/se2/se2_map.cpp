@@ -87,8 +87,10 @@ std::vector<Se2Edge> turn_links(const TurnSweep& sweep, const std::vector<Regras
       if (linked) continue;
       const TurnCandidate& t = cand[j];
       const Vec2 p_WA = m.grid.center(t.cell_a) + m.anchors[t.grasp];
-      if (!agent_bounds.contains(p_WA) || !sweep.bin_world(0).agent_free(p_WA, sweep.clearance())) continue;
-      if (!sweep.turn_free(p_WA, grasps.anchors[t.grasp], b, +1)) continue;
+      const double grasp_yaw = grasps.yaws.empty() ? 0.0 : grasps.yaws[t.grasp];  // start frame
+      const Pose2 X_WA{p_WA.x(), p_WA.y(), m.yaws.empty() ? 0.0 : m.yaws[t.grasp]};
+      if (!agent_bounds.contains(p_WA) || !sweep.bin_world(0).agent_free(X_WA, sweep.clearance())) continue;
+      if (!sweep.turn_free(p_WA, grasps.anchors[t.grasp], grasp_yaw, b, +1)) continue;
       out.push_back({t.node_a, t.node_b, Se2EdgeKind::turn, t.weight, t.cell_a, t.cell_b});
       linked = true;
     }
@@ -105,9 +107,12 @@ Se2Map build_level(const TurnSweep& sweep, const Esdf* esdf, const GraspSet& gra
   const auto t0 = Clock::now();
   for (int b = 0; b < B; ++b) {
     std::vector<Vec2> anchors = grasps.anchors;
-    if (b > 0)
+    std::vector<double> yaws = grasps.yaws;  // an agent that is not one disc turns with the object
+    if (b > 0) {
       for (Vec2& u : anchors) u = rotate(u, sweep.bin_turn(b));
-    out.bins.push_back(build_regrasp_map(sweep.bin_world(b), esdf, anchors, voxel, options.map));
+      for (double& yaw : yaws) yaw += sweep.bin_turn(b);
+    }
+    out.bins.push_back(build_regrasp_map(sweep.bin_world(b), esdf, anchors, yaws, voxel, options.map));
   }
   level.bins_s = seconds_since(t0);
   const auto t1 = Clock::now();

@@ -38,7 +38,12 @@ Vec2 TurnSweep::object_center(const Vec2& p_WA, const Vec2& u_start, double turn
 }
 
 bool TurnSweep::turn_free(const Vec2& p_WA, const Vec2& u_start, int from, int direction) const {
+  return turn_free(p_WA, u_start, 0.0, from, direction);
+}
+
+bool TurnSweep::turn_free(const Vec2& p_WA, const Vec2& u_start, double grasp_yaw, int from, int direction) const {
   const int n = bins_ * checks_;
+  const bool body = !worlds_.front().agent_round();
   const double delta = 2.0 * M_PI / n;
   // R: the farthest point of the footprint from the pivot (a polygon's vertex or a disc's rim).
   double R = 0.0;
@@ -46,12 +51,15 @@ bool TurnSweep::turn_free(const Vec2& p_WA, const Vec2& u_start, int from, int d
     for (const Vec2& v : polygon) R = std::max(R, (v - u_start).norm());
   for (const auto& [c, r] : shape_.discs) R = std::max(R, (c - u_start).norm() + r);
   const double widen = 2.0 * R * std::sin(delta / 4.0) + 1e-9;  // the chord to the arc's middle
+  const double widen_agent = 2.0 * worlds_.front().agent_radius() * std::sin(delta / 4.0) + 1e-9;
   // The middle first: a turn that collides most often does so halfway.
   for (int j = checks_ / 2, tried = 0; tried <= checks_; ++tried, j = (j + 1) % (checks_ + 1)) {
     const int i = ((from * checks_ + direction * j) % n + n) % n;
     const Vec2 p_WO = object_center(p_WA, u_start, delta * i);
     if (!center_bounds_[i].shrunk(widen).contains(p_WO)) return false;
     if (!worlds_[i].object_free(p_WO, clearance_ + widen)) return false;
+    if (body && !worlds_[i].agent_free(Pose2{p_WA.x(), p_WA.y(), grasp_yaw + delta * i}, clearance_ + widen_agent))
+      return false;
   }
   return true;
 }

@@ -10,7 +10,8 @@
 /// rim) and angle delta, so it stays within 2 R sin(delta / 4) (the chord to the arc's middle) of its
 /// place at the nearer checked yaw: the turn is free if the object at every checked yaw keeps
 /// clearance + 2 R sin(delta / 4) from the obstacles and its centre that far inside its bounds.
-/// Symmetric by construction: a turn and its reverse check the same yaws.
+/// Symmetric by construction: a turn and its reverse check the same yaws. An agent that is not one
+/// disc turns with the object about its own centre: its body is checked the same way.
 #include <vector>
 
 #include "collision/collision_world.h"
@@ -42,6 +43,13 @@ class TurnSweep final {
   /// agent centre p_WA from bin `from` to bin from + direction (direction +1 or -1, bins wrap), under
   /// the check above. The agent itself is not checked (a disc turning in place).
   [[nodiscard]] bool turn_free(const Vec2& p_WA, const Vec2& u_start, int from, int direction) const;
+  /// The same for an agent that is not one disc (AgentModel::body), at yaw `grasp_yaw` (rad) in the
+  /// start frame when holding u_start (GraspSet::yaws): the agent's body turns in place about p_WA with
+  /// the object, a rigidly carried part checked like it, at the same yaws against the obstacles with
+  /// clearance + 2 R_A sin(delta / 4) (R_A: the body's circumradius about p_WA, AgentModel::radius).
+  /// For a disc agent the call above.
+  [[nodiscard]] bool turn_free(const Vec2& p_WA, const Vec2& u_start, double grasp_yaw, int from,
+                               int direction) const;
   /// The object's centre (m) with the agent at p_WA holding u_start, the object turned by `turn` rad.
   [[nodiscard]] static Vec2 object_center(const Vec2& p_WA, const Vec2& u_start, double turn);
 

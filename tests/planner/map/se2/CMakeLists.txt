@@ -7,3 +7,7 @@ regrasp_add_test(test_se2map
 regrasp_add_test(test_se2state
   SOURCES test_se2_state.cpp
   LIBS regrasp::se2map regrasp::core)
+# The SE(2) map of a box or several-shape agent: body grasps, scores against the footprints, turn links.
+regrasp_add_test(test_se2bodymap
+  SOURCES test_se2_body_map.cpp
+  LIBS regrasp::se2map regrasp::core)
