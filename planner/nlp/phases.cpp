@@ -219,6 +219,9 @@ std::string check_phases(const Problem& problem, const std::vector<Phase>& phase
   // The farthest a carried point can be from the agent centre: a turn of d rad moves it by at most
   // this times d (turning plans only).
   const double reach = 2.0 * circumradius(problem.scene->object.shape) + problem.scene->agent.radius + 0.05;
+  // An agent that is not one disc: its body is checked at the interpolated yaw, and a turn of d rad
+  // moves its points by at most its circumradius times d (in transit too).
+  const bool body = !problem.scene->agent.round();
   char buf[200];
   Vec2 rest = p_WO0;
   double rest_yaw = theta_O0;  // the resting object's yaw (turning plans)
@@ -234,13 +237,14 @@ std::string check_phases(const Problem& problem, const std::vector<Phase>& phase
       const Vec2 c = p - rotated(th, *ph.grasp);
       return {c.x(), c.y(), th};
     };
-    auto resting = [&](const Vec2& p) {
+    auto resting = [&](const Vec2& p, double psi) {
+      if (body) return world.agent_object(Pose2{p.x(), p.y(), psi}, Pose2{rest.x(), rest.y(), rest_yaw});
       return turning ? world.agent_object(p, Pose2{rest.x(), rest.y(), rest_yaw}) : world.agent_object(p, rest);
     };
     if (transfer) {
       const Vec2 a0(ph.path.front().x, ph.path.front().y);
       const Pose2 o0 = object_at(a0, pick_yaw);
-      const double d = resting(a0).distance;
+      const double d = resting(a0, pick_yaw).distance;
       if ((o0.position() - rest).norm() > 1e-3 || d > options.touch_max_m + 1e-3 || d < -1e-3) {
         std::snprintf(buf, sizeof buf, "phase %zu: the pick does not touch the resting object (distance %.4f m)", j, d);
         return buf;
@@ -250,18 +254,22 @@ std::string check_phases(const Problem& problem, const std::vector<Phase>& phase
       const Vec2 b(w.x, w.y);
       const Vec2 a = prev ? Vec2(prev->x, prev->y) : b;
       const double ya = prev ? prev->yaw : w.yaw;
-      const double arc = turning && transfer ? reach * std::abs(w.yaw - ya) : 0.0;
+      const double arc = turning && transfer ? reach * std::abs(w.yaw - ya)
+                         : body             ? problem.scene->agent.radius * std::abs(w.yaw - ya)
+                                            : 0.0;
       const int n = std::max(1, static_cast<int>(std::ceil(std::max((b - a).norm(), arc) / 0.002)));
       for (int i = prev ? 1 : 0; i <= n; ++i) {
         const double u = static_cast<double>(i) / n;
         const Vec2 p = a + (b - a) * u;
-        const double da = world.agent_nearest(p, 0.05).distance;
+        const double psi = ya + (w.yaw - ya) * u;
+        const double da = body ? world.agent_nearest(Pose2{p.x(), p.y(), psi}, 0.05).distance
+                               : world.agent_nearest(p, 0.05).distance;
         if (da < -tol) {
           std::snprintf(buf, sizeof buf, "phase %zu: agent penetrates an obstacle by %.4f m at (%.3f, %.3f)", j, -da, p.x(), p.y());
           return buf;
         }
         if (transfer) {
-          const Pose2 o = object_at(p, ya + (w.yaw - ya) * u);
+          const Pose2 o = object_at(p, psi);
           const double dobj = turning ? world.object_nearest(o, 0.05).distance
                                       : world.object_nearest(o.position(), 0.05).distance;
           if (dobj < -tol) {
@@ -269,7 +277,7 @@ std::string check_phases(const Problem& problem, const std::vector<Phase>& phase
             return buf;
           }
         } else {
-          const double dao = resting(p).distance;
+          const double dao = resting(p, psi).distance;
           if (dao < -5e-4) {
             std::snprintf(buf, sizeof buf, "phase %zu: transit pushes the resting object (distance %.4f m)", j, dao);
             return buf;

@@ -79,7 +79,9 @@ bool initial_guess(const Problem& problem, SkeletonSpec& spec, const std::vector
 /// (a yaw agent's turning plan): a transfer turns the object with the agent about the grasp (object
 /// yaw = its yaw at the pick + the agent's turn since), the densified steps also keep the farthest
 /// object point's arc under 2 mm, and `theta_O0` is the object's start yaw (rad, relative to
-/// Scene::object.shape).
+/// Scene::object.shape). An agent that is not one disc (AgentModel::body) is checked with its body at
+/// the yaw interpolated between waypoints (exact Bullet distances; its farthest point's arc also under
+/// 2 mm per densified step), against the obstacles and the resting object; a disc as before.
 [[nodiscard]] std::string check_phases(const Problem& problem, const std::vector<Phase>& phases,
                                        const Vec2& p_WO0, const Rect& goal, const NlpOptions& options,
                                        double theta_O0 = 0.0);

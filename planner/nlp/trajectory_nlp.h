@@ -35,7 +35,10 @@
 /// psi_s within the joint's limits, Theta_k within SkeletonSpec::place_yaws. The cost adds
 /// NlpOptions::yaw_weight_m2 times the same acceleration and step terms of psi. Jacobians analytic
 /// (yaw gradients from turn_rate()); Hessian Gauss-Newton for the hinges and quadratic rows, the
-/// curvature of the turned rows (R(psi) g) dropped.
+/// curvature of the turned rows (R(psi) g) dropped. An agent that is not one disc (AgentModel::body):
+/// its own rows (obstacle hinges, transit and touch against the resting object) take the body at psi_s
+/// (exact Bullet distances of the turned pieces, yaw gradient turn_rate(contact, x_s)); a disc's rows
+/// do not depend on psi_s, as before.
 #include <limits>
 #include <optional>
 #include <string>

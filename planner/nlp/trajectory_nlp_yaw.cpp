@@ -49,7 +49,7 @@ class YawTnlp final : public TnlpBase {
   YawTnlp(const Problem& problem, const SkeletonSpec& spec, const TrajectoryValues& guess, const NlpOptions& options,
           Deadline deadline)
       : TnlpBase(deadline), problem_(problem), spec_(spec), guess_(guess), options_(options),
-        joint_(*problem.scene->agent.yaw) {
+        joint_(*problem.scene->agent.yaw), body_(!problem.scene->agent.round()) {
     n_ = spec.total_steps();
     pairs_ = spec.pairs();
     StepLayout layout(spec);
@@ -270,16 +270,17 @@ class YawTnlp final : public TnlpBase {
       const double m = spec_.step_margins.empty() ? options_.margin_m
                                                   : std::min(spec_.step_margins[static_cast<size_t>(s - 1)], c);
       const double hinge_max = (c - m) * (c - m);
-      add_row(RowType::kObsAgent, s, k, 0, -kInf, hinge_max, {x0, x1});
+      const int yb = body_ ? ys : none;  // the agent's own yaw: only a body's distances depend on it
+      add_row(RowType::kObsAgent, s, k, 0, -kInf, hinge_max, {x0, x1, yb});
       if (transit(s)) {
         const int r0 = k > 0 ? static_cast<int>(pi(k - 1)) : none, r1 = k > 0 ? r0 + 1 : none;
         if (last_[static_cast<size_t>(s)]) {
           const double touch = 0.5 * options_.touch_max_m;
-          add_row(RowType::kTouch, s, k, 0, touch, touch, {x0, x1, r0, r1, th});
+          add_row(RowType::kTouch, s, k, 0, touch, touch, {x0, x1, r0, r1, th, yb});
           add_row(RowType::kPickEq, s, k, 0, 0.0, 0.0, {x0, g0, r0});
           add_row(RowType::kPickEq, s, k, 1, 0.0, 0.0, {x1, g1, r1});
         } else if (!last_[static_cast<size_t>(s + 1)]) {
-          add_row(RowType::kAgentObject, s, k, 0, options_.object_clearance_m, kInf, {x0, x1, r0, r1, th});
+          add_row(RowType::kAgentObject, s, k, 0, options_.object_clearance_m, kInf, {x0, x1, r0, r1, th, yb});
         }
       } else {
         add_row(RowType::kObsObject, s, k, 0, -kInf, hinge_max, {x0, x1, g0, g1, ys, ypick, th});
@@ -381,7 +382,15 @@ class YawTnlp final : public TnlpBase {
     auto finish = [&] { e.grad = g.v; };
     switch (r.type) {
       case RowType::kObsAgent:
-        hinge(world.agent_contacts(X(x, s), cutoff_), r, e, [&](const Contact& ct, Grad& gg) { gg.add2(xi(s), ct.normal); });
+        if (body_) {  // the agent's body at its yaw: the yaw's gradient as the turned object's
+          const Vec2 p = X(x, s);
+          hinge(world.agent_contacts(Pose2{p.x(), p.y(), Psi(x, s)}, cutoff_), r, e, [&](const Contact& ct, Grad& gg) {
+            gg.add2(xi(s), ct.normal);
+            gg.add(static_cast<int>(yi(s)), turn_rate(ct, p));
+          });
+        } else {
+          hinge(world.agent_contacts(X(x, s), cutoff_), r, e, [&](const Contact& ct, Grad& gg) { gg.add2(xi(s), ct.normal); });
+        }
         break;
       case RowType::kObsObject: {
         const Carried c = carried(x, k, X(x, s), Psi(x, s));
@@ -412,10 +421,12 @@ class YawTnlp final : public TnlpBase {
       }
       case RowType::kAgentObject:
       case RowType::kTouch: {
-        const Vec2 rest = Rest(x, k);
-        const Contact ct = world.agent_object(X(x, s), Pose2{rest.x(), rest.y(), RestYaw(x, k)});
+        const Vec2 rest = Rest(x, k), p = X(x, s);
+        const Pose2 X_WO{rest.x(), rest.y(), RestYaw(x, k)};
+        const Contact ct = body_ ? world.agent_object(Pose2{p.x(), p.y(), Psi(x, s)}, X_WO) : world.agent_object(p, X_WO);
         e.value = ct.distance;
         g.add2(xi(s), ct.normal);
+        if (body_) g.add(static_cast<int>(yi(s)), turn_rate(ct, p));
         if (k > 0) g.add2(pi(k - 1), -ct.normal);
         g.add(rest_yaw_var(k), -turn_rate(ct, rest));
         finish();
@@ -519,6 +530,7 @@ class YawTnlp final : public TnlpBase {
   const TrajectoryValues& guess_;
   const NlpOptions& options_;
   YawJoint joint_;
+  bool body_ = false;  ///< the agent is not one disc: its distances depend on its yaw (AgentModel::body)
   int n_ = 0, pairs_ = 0;
   double cutoff_ = 0.0, grasp_reach_ = 1.0, max_yaw_step_ = 0.1;
   std::vector<int> phase_of_, pick_;
