@@ -10,6 +10,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "core/plan.h"
 #include "nlp/phases.h"
 #include "nlp/trajectory_nlp.h"
 #include "scenes.h"
@@ -250,7 +251,18 @@ TEST_CASE("yaw NLP of the pusher: through the doorway turned, its body clear at 
   CHECK(passed);
   CHECK(pb.scene->goal.contains(r.values.places[0]));
   // The densified check of its phases: the body at the interpolated yaws, clear.
-  CHECK(nlp::check_phases(pb, nlp::to_phases(spec, r.values, options), rest, pb.scene->goal, options).empty());
+  const std::vector<Phase> phases = nlp::to_phases(spec, r.values, options);
+  CHECK(nlp::check_phases(pb, phases, rest, pb.scene->goal, options).empty());
+  // The plan for `regrasp replay` (README: the NLP's own solution, replayed in physics).
+  PlanFile plan;
+  plan.scene = std::string(REGRASP_SOURCE_DIR) + "/scenes/test/pusher_doorway.yaml";
+  plan.scene_name = pb.scene->name;
+  plan.method = "nlp-test";
+  plan.solved = true;
+  plan.status = "solved";
+  plan.plan.phases = phases;
+  plan.plan.with_yaw = true;
+  write_plan_file(plan, std::filesystem::temp_directory_path() / "regrasp_pusher_doorway_nlp.json");
 }
 
 TEST_CASE("densified check of a box agent: its body at the interpolated yaw (the hand-made doorway plan)",
