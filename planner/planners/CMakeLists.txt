@@ -9,6 +9,10 @@ add_library(regrasp_planners
   object_reachability.cpp
   plan_record.cpp
   blockers.cpp
+  blockers/subproblems.cpp
+  blockers/namo_moves.cpp
+  blockers/escape_moves.cpp
+  blockers/parking.cpp
   route_blockers.cpp
   escape.cpp
   namo/namo_search.cpp
