@@ -44,6 +44,15 @@ std::map<std::string, int> Plan::fallback_counts() const {
   return out;
 }
 
+void append_phases(Plan& plan, std::vector<Phase> phases, const std::string& object) {
+  const double offset = plan.phases.empty() ? 0.0 : plan.phases.back().path.back().t + kPlanPauseS;
+  for (Phase& phase : phases) {
+    for (auto& w : phase.path) w.t += offset;
+    if (phase.kind == PhaseKind::kTransfer && phase.object.empty()) phase.object = object;
+    plan.phases.push_back(std::move(phase));
+  }
+}
+
 bool operator==(const Plan& a, const Plan& b) {
   if (a.phases.size() != b.phases.size() || a.with_yaw != b.with_yaw) return false;
   for (std::size_t k = 0; k < a.phases.size(); ++k) {

@@ -85,6 +85,13 @@ struct PlanCheck final {
 /// throw for a well-formed plan.
 using PlanValidator = std::function<PlanCheck(const Scene&, const Plan&)>;
 
+/// The pause between two plans joined end to end (s): the agent holds still between them.
+inline constexpr double kPlanPauseS = 0.05;
+
+/// Appends `phases` (times from 0) to `plan`, shifted to start kPlanPauseS after its last waypoint
+/// (at 0 if `plan` is empty); a transfer phase without an object name gets `object`.
+void append_phases(Plan& plan, std::vector<Phase> phases, const std::string& object);
+
 /// Exact equality of with_yaw, every phase (kind, grasp, object) and waypoint.
 [[nodiscard]] bool operator==(const Plan& a, const Plan& b);
 

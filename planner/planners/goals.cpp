@@ -15,7 +15,6 @@ namespace {
 using detail::Clock;
 using detail::seconds_since;
 
-constexpr double kHoldS = 0.05;  ///< pause between two targets' plans (s), as blockers.cpp's
 constexpr double kReachCellM = 0.05;  ///< grid of goal_parts()' distances (m), the map's first voxel
 
 /// Where each movable (by name) rests.
@@ -191,12 +190,7 @@ GoalsPlanResult plan_goals(const Scene& scene, const std::string& method, const 
         break;
       }
       // Append the target's plan (times from 0) after what is planned so far.
-      const double offset = run.plan.phases.empty() ? 0.0 : run.plan.phases.back().path.back().t + kHoldS;
-      for (Phase phase : r.result.plan.phases) {
-        for (auto& w : phase.path) w.t += offset;
-        if (phase.kind == PhaseKind::kTransfer && phase.object.empty()) phase.object = t;
-        run.plan.phases.push_back(std::move(phase));
-      }
+      append_phases(run.plan, r.result.plan.phases, t);
       if (!run.plan.phases.empty()) {
         const Waypoint& w = run.plan.phases.back().path.back();
         run.p_WA = Vec2(w.x, w.y);

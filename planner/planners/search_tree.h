@@ -43,7 +43,7 @@ class SearchTree final {
   [[nodiscard]] int size() const { return static_cast<int>(nodes_.size()); }
   /// The plan from the root to `node`, followed by `last` (may be empty): segments joined in time,
   /// each shifted to start `hold_s` after the previous one ended.
-  [[nodiscard]] Plan plan_to(int node, const std::vector<Phase>& last, double hold_s = 0.05) const;
+  [[nodiscard]] Plan plan_to(int node, const std::vector<Phase>& last, double hold_s = kPlanPauseS) const;
   /// The node whose segment holds phase `phase` of plan_to(node, last): an ancestor of `node` (or
   /// `node`), or -1 if the phase is one of `last`'s (or the root's: none).
   [[nodiscard]] int node_of_phase(int node, int phase) const;

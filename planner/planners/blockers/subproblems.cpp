@@ -14,10 +14,6 @@ namespace regrasp::blockers_detail {
 using detail::seconds_since;
 using detail::movable_index;
 
-namespace {
-constexpr double kHoldS = 0.05;  ///< pause between two solves' plans (s), as SearchTree::plan_to
-}  // namespace
-
 Scene BlockerSearch::subscene(const std::string& name, const Rect& goal, bool relaxed, const std::set<std::string>& pinned) const {
   Scene s = single_object_scene(scene_, name, state_.at);
   s.agent_start = state_.p_WA;
@@ -62,16 +58,14 @@ void BlockerSearch::trace(const std::string& what, const std::string& detail) co
 
 void BlockerSearch::commit(const std::string& name, const Plan& plan) {
   if (plan.phases.empty()) return;
-  const double offset = state_.plan.phases.empty() ? 0.0 : state_.plan.phases.back().path.back().t + kHoldS;
-  for (Phase phase : plan.phases) {
-    for (auto& w : phase.path) w.t += offset;
-    if (phase.kind == PhaseKind::kTransfer) {
-      phase.object = name;
-      const Waypoint& w = phase.path.back();
-      place_of(scene_, state_.at, name) = Vec2(w.x, w.y) - *phase.grasp;
-    }
-    state_.plan.phases.push_back(std::move(phase));
+  std::vector<Phase> phases = plan.phases;
+  for (Phase& phase : phases) {
+    if (phase.kind != PhaseKind::kTransfer) continue;
+    phase.object = name;
+    const Waypoint& w = phase.path.back();
+    place_of(scene_, state_.at, name) = Vec2(w.x, w.y) - *phase.grasp;
   }
+  append_phases(state_.plan, std::move(phases), name);
   const Waypoint& last = state_.plan.phases.back().path.back();
   state_.p_WA = Vec2(last.x, last.y);
   if (name != scene_.object.name) state_.moved.push_back(name);
