@@ -1,6 +1,7 @@
 add_library(regrasp_core
   geometry.cpp
   scene.cpp
+  scene_yaml.cpp
   scene_check.cpp
   rai_g.cpp
   rai_scene.cpp
