@@ -8,6 +8,7 @@
 #include <deque>
 #include <tuple>
 
+#include "bench/reference_geometry.h"
 #include "core/error.h"
 
 namespace regrasp::bench {
@@ -35,11 +36,6 @@ bool overlaps(const Rect& r, const WallBox& w, double grow) {
   return true;
 }
 
-/// Distance from a point to an axis-aligned box (0 inside).
-double box_distance(double px, double py, double cx, double cy, double hx, double hy) {
-  return std::hypot(std::max(std::abs(px - cx) - hx, 0.0), std::max(std::abs(py - cy) - hy, 0.0));
-}
-
 /// One fixed grasp: the agent's centre in the bar's frame and the unit normal it approaches along.
 struct Grasp final {
   std::string name;
@@ -55,7 +51,7 @@ std::vector<BodyPart> body_parts(const OrientationQuery& q) {
 /// Distance from the point (px, py) of the body frame to a part (0 inside).
 double part_distance(double px, double py, const BodyPart& b) {
   if (b.disc) return std::max(std::hypot(px - b.cx, py - b.cy) - b.hx, 0.0);
-  return box_distance(px, py, b.cx, b.cy, b.hx, b.hy);
+  return reference::point_box_distance(px, py, b.cx, b.cy, b.hx, b.hy);
 }
 
 std::vector<Grasp> grasps(const OrientationQuery& q) {
@@ -138,7 +134,7 @@ class Flood final {
     };
     auto clearance = [&](double x, double y, bool with_bar) {
       double d = std::min({x - q_.bounds[0], y - q_.bounds[1], q_.bounds[2] - x, q_.bounds[3] - y});
-      for (const WallBox& w : q_.walls) d = std::min(d, box_distance(x, y, w.cx, w.cy, 0.5 * w.sx, 0.5 * w.sy));
+      for (const WallBox& w : q_.walls) d = std::min(d, reference::point_box_distance(x, y, w.cx, w.cy, 0.5 * w.sx, 0.5 * w.sy));
       if (with_bar) d = std::min(d, body_distance(x, y));
       return d - r;
     };
@@ -231,7 +227,7 @@ class Flood final {
     const double px = ax_of(i), py = ay_of(j), r = q_.agent_radius + agent_grow;
     if (px - r < q_.bounds[0] || py - r < q_.bounds[1] || px + r > q_.bounds[2] || py + r > q_.bounds[3]) return false;
     for (const WallBox& w : q_.walls)
-      if (box_distance(px, py, w.cx, w.cy, 0.5 * w.sx, 0.5 * w.sy) < r) return false;
+      if (reference::point_box_distance(px, py, w.cx, w.cy, 0.5 * w.sx, 0.5 * w.sy) < r) return false;
     const auto [bx, by, t] = body_at(i, j, k);
     const double cu = std::cos(t), su = std::sin(t), c = std::abs(cu), s = std::abs(su);
     for (const BodyPart& part : parts_) {
@@ -240,7 +236,7 @@ class Flood final {
         const double e = part.hx + grow;
         if (x - e < q_.bounds[0] || y - e < q_.bounds[1] || x + e > q_.bounds[2] || y + e > q_.bounds[3]) return false;
         for (const WallBox& w : q_.walls)
-          if (box_distance(x, y, w.cx, w.cy, 0.5 * w.sx, 0.5 * w.sy) < e) return false;
+          if (reference::point_box_distance(x, y, w.cx, w.cy, 0.5 * w.sx, 0.5 * w.sy) < e) return false;
         continue;
       }
       const Rect b{x, y, part.hx, part.hy, t};

@@ -11,6 +11,7 @@
 
 #include "core/error.h"
 #include "bench/family_generators.h"
+#include "bench/reference_geometry.h"
 #include "bench/scene_families.h"
 
 namespace regrasp::bench {
@@ -34,9 +35,7 @@ struct Body final {
   double rho = 0.0;
 };
 
-double point_box(P p, const Box& w) {
-  return std::hypot(std::max(std::abs(p.x - w.cx) - w.hx, 0.0), std::max(std::abs(p.y - w.cy) - w.hy, 0.0));
-}
+double point_box(P p, const Box& w) { return reference::point_box_distance(p.x, p.y, w.cx, w.cy, w.hx, w.hy); }
 
 double point_segment(P p, P a, P b) {
   const double dx = b.x - a.x, dy = b.y - a.y, l2 = dx * dx + dy * dy;
