@@ -1,5 +1,6 @@
 /// \file Maze layouts, problems, scene files and the r1-r4 classification (see maze_gen.h).
 #include "bench/maze_gen.h"
+#include "bench/scene_emit.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -131,12 +132,6 @@ std::vector<int> distances(const MazeLayout& layout, const Cell& from) {
   return dist;
 }
 
-std::string fmt3(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3f", v);
-  return buf;
-}
-
 void check_options(const MazeOptions& o) {
   if (o.n < 6 || o.n > 16) throw InputError("mazes: n = " + std::to_string(o.n) + " must be in [6, 16]; pass 8");
   if (!(o.cell > 0.0)) throw InputError("mazes: cell must be a positive length (m); pass 0.5");
@@ -204,45 +199,44 @@ MazeProblem random_problem(std::uint64_t seed, const MazeOptions& options) {
 
 std::string scene_yaml(const MazeProblem& problem, const std::string& name, const std::string& robot,
                        const std::string& comment) {
+  using emit::nums;
   const MazeLayout& l = problem.layout;
   const int n = l.n();
   const double half = 0.5 * n * l.cell;
-  std::ostringstream out;
-  std::istringstream lines(comment);
-  for (std::string line; std::getline(lines, line);) out << "# " << line << "\n";
-  out << "# Layout (" << n << " x " << n << " cells of " << fmt3(l.cell) << " m; '#' wall block):\n";
-  for (const auto& row : l.rows) out << "#   " << row << "\n";
+  std::string more = "Layout (" + std::to_string(n) + " x " + std::to_string(n) + " cells of " + emit::num(l.cell) +
+                     " m; '#' wall block):\n";
+  for (const auto& row : l.rows) more += "  " + row + "\n";
   const auto pos = [&](const Cell& c) {
-    // One snprintf, not "[" + fmt3(x) + ...: GCC 12 warns falsely (-Wrestrict, PR 105329) on that chain.
     const auto p = l.center(c);
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "[%.3f, %.3f]", p[0], p[1]);
-    return std::string(buf);
+    return nums({p[0], p[1]});
   };
-  out << "name: " << name << "\n"
-      << "bounds: [" << fmt3(-half) << ", " << fmt3(-half) << ", " << fmt3(half) << ", " << fmt3(half) << "]\n"
-      << "robot: " << robot << "\n"
-      << "agent_start: " << pos(problem.agent) << "\n"
-      << "object:\n  shape: {box: [0.25, 0.25, 0.2]}\n  start: " << pos(problem.object) << "\n"
-      << "goal: {center: " << pos(problem.goal) << ", size: [0.3, 0.3]}\n"
-      << "obstacles:\n";
+  const auto agent = l.center(problem.agent);
+  YAML::Emitter e;
+  emit::begin_scene(e, {comment, more, name, {-half, -half, half, half}, robot, {agent[0], agent[1]}});
+  e << YAML::Key << "object" << YAML::Value << YAML::BeginMap << YAML::Key << "shape" << YAML::Value;
+  e << YAML::Flow << YAML::BeginMap << YAML::Key << "box" << YAML::Value << emit::Seq{{"0.25", "0.25", "0.2"}}
+    << YAML::EndMap;
+  e << YAML::Key << "start" << YAML::Value << pos(problem.object) << YAML::EndMap;
+  e << YAML::Key << "goal" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "center" << YAML::Value
+    << pos(problem.goal) << YAML::Key << "size" << YAML::Value << emit::Seq{{"0.3", "0.3"}} << YAML::EndMap;
+  e << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
   for (int r = 0; r < n; ++r) {
     for (int c = 0; c < n;) {
       if (l.rows[r][c] != '#') {
         ++c;
         continue;
       }
-      int e = c;
-      while (e < n && l.rows[r][e] == '#') ++e;
-      const double x0 = -half + c * l.cell, x1 = -half + e * l.cell, y = half - (r + 0.5) * l.cell;
-      char buf[160];
-      std::snprintf(buf, sizeof buf, "  - {shape: {box: [%.2f, %.2f, 0.4]}, pose: [%.3f, %.3f]}\n", x1 - x0, l.cell,
-                    0.5 * (x0 + x1), y);
-      out << buf;
-      c = e;
+      int end = c;
+      while (end < n && l.rows[r][end] == '#') ++end;
+      const double x0 = -half + c * l.cell, x1 = -half + end * l.cell, y = half - (r + 0.5) * l.cell;
+      e << YAML::Flow << YAML::BeginMap << YAML::Key << "shape" << YAML::Value << YAML::BeginMap << YAML::Key << "box"
+        << YAML::Value << emit::Seq{{emit::num(x1 - x0, 2), emit::num(l.cell, 2), "0.4"}} << YAML::EndMap
+        << YAML::Key << "pose" << YAML::Value << nums({0.5 * (x0 + x1), y}) << YAML::EndMap;
+      c = end;
     }
   }
-  return out.str();
+  e << YAML::EndSeq;
+  return emit::end_scene(e);
 }
 
 int classify_scene(const std::filesystem::path& scene_file, const ClassifyOptions& options, GraspMemo& memo) {
@@ -308,12 +302,12 @@ std::vector<ManifestEntry> generate_maze_sets(const std::filesystem::path& out, 
         e.name + ": maze problem of `regrasp mazes --seed " + std::to_string(options.seed) + "` (candidate " +
         std::to_string(i) + ", seed " + std::to_string(seed) + ").\nCorridors one cell wide, 2 x 2 rooms at the "
         "corners and ends; min_regrasps " + std::to_string(k) + " in a regrasp map at voxel " +
-        fmt3(options.classify.voxel) + " m.";
+        emit::num(options.classify.voxel) + " m.";
     write(out / e.set / (e.name + ".yaml"), scene_yaml(problem, e.name, options.robot, comment));
     entries.push_back(e);
   }
   std::ostringstream m;
-  m << "# Maze sets r1-r4 of `regrasp mazes --seed " << options.seed << "` (voxel " << fmt3(options.classify.voxel)
+  m << "# Maze sets r1-r4 of `regrasp mazes --seed " << options.seed << "` (voxel " << emit::num(options.classify.voxel)
     << " m, " << options.classify.grasps.count << " grasps).\n# name set min_regrasps seed\n";
   for (const auto& e : entries) m << e.name << " " << e.set << " " << e.min_regrasps << " " << e.seed << "\n";
   write(out / "MANIFEST", m.str());

@@ -10,6 +10,7 @@
 #include "bench/manifest_lines.h"
 #include "bench/movable_reference.h"
 #include "bench/rng.h"
+#include "bench/scene_emit.h"
 #include "core/error.h"
 
 namespace regrasp::bench {
@@ -22,11 +23,6 @@ constexpr double kWall = 0.1;     ///< thickness of the generated walls (m)
 constexpr double kPlugGap = 0.03;
 
 double r3(double v) { return std::round(v * 1000.0) / 1000.0; }
-std::string f3(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3f", v);
-  return b;
-}
 
 WallBox wall(double x0, double y0, double x1, double y1) {
   return {0.5 * (x0 + x1), 0.5 * (y0 + y1), x1 - x0, y1 - y0};
@@ -164,7 +160,7 @@ void make_doorways(const MovableFamilyOptions& o, Rng& rng, MovableProblem& p, b
   // Clear of the first doorway by a plug's depth and an agent, where a plug is pulled out.
   place_agent_target(p, rng, room_x0[0] + 0.15, 0.0, room_x0[0] + room_w - 0.3 - 2 * r - 0.15, h, s);
   p.goal_center = point_in(rng, room_x0[k] + 0.45, 0.45, room_x0[k] + room_w - 0.45, h - 0.45);
-  p.params = "doors=" + std::to_string(k) + " doorway=" + f3(d) + " room=" + f3(room_w) + "x" + f3(h);
+  p.params = "doors=" + std::to_string(k) + " doorway=" + emit::num(d) + " room=" + emit::num(room_w) + "x" + emit::num(h);
   p.why = trapped ? "plug" + std::to_string(trap + 1) + " fills a chamber of its channel and is wider than the channel "
                     "on both sides (2 mm play): it cannot leave, and nothing passes it"
                   : "each plug can be carried 2r + 0.3 m into a room at least 4r + 1.0 m wide and D + 4r + 1.0 m "
@@ -213,7 +209,7 @@ void make_corridor(const MovableFamilyOptions& o, Rng& rng, MovableProblem& p, b
   const double s = r3(rng.uniform(0.5, 0.8) * (wc - 0.06));
   place_agent_target(p, rng, 0.0, 0.0, wa - b - 2 * r - 0.3, h, s);  // clear of where boxes come out
   p.goal_center = point_in(rng, x1 + 0.45, 0.45, x1 + wb - 0.45, h - 0.45);
-  p.params = "boxes=" + std::to_string(n) + " corridor=" + f3(wc) + "x" + f3(x1 - wa);
+  p.params = "boxes=" + std::to_string(n) + " corridor=" + emit::num(wc) + "x" + emit::num(x1 - wa);
   p.why = trapped ? "box" + std::to_string(trap + 1) + " fills a chamber of the corridor and is wider than the "
                     "corridor on both sides (2 mm play): it cannot leave, and nothing passes it"
                   : "the boxes come out nearest first, each pulled straight back into room A (at least b + 4r + 1.0 m "
@@ -239,7 +235,7 @@ void make_shutin(Rng& rng, MovableProblem& p) {
     p.movables.push_back(rect_movable("door", "bar", kWall, d - 2 * kPlugGap, a + 0.5 * kWall, y0 + 0.5 * d));
     p.agent_start = {r3(0.5 * a), r3(0.5 * a)};
     free_x0 = a + 0.6;
-    p.params = "kind=closet closet=" + f3(a) + " door=" + f3(d);
+    p.params = "kind=closet closet=" + emit::num(a) + " door=" + emit::num(d);
     p.why = "the agent pushes the door bar out of its doorway (2r + 0.08 m) into the open room (>= 2r + 0.5 m free "
             "beyond it) and walks out";
   } else if (kind == 1) {  // corner
@@ -248,7 +244,7 @@ void make_shutin(Rng& rng, MovableProblem& p) {
     p.movables.push_back(rect_movable("side", "bar", kWall, a - 0.015, a + 0.05, 0.01 + 0.5 * (a - 0.015)));
     p.agent_start = {r3(0.5 * a), r3(0.5 * a)};
     free_x0 = a + 0.6;
-    p.params = "kind=corner corner=" + f3(a);
+    p.params = "kind=corner corner=" + emit::num(a);
     p.why = "the agent pushes the side bar 2r + 0.2 m outwards into the open room and walks out below the lid";
   } else {  // lid and door, scaled from shut_in.yaml (agent 0.15 m)
     const double k = r / 0.15;
@@ -258,14 +254,14 @@ void make_shutin(Rng& rng, MovableProblem& p) {
     p.movables.push_back(rect_movable("door", "bar", 0.15 * k, 0.9 * k, 1.05 * k, 0.5 * k));
     p.agent_start = {r3(0.3 * k), r3(0.3 * k)};
     free_x0 = 1.5 * k + 0.3;
-    p.params = "kind=liddoor scale=" + f3(k);
+    p.params = "kind=liddoor scale=" + emit::num(k);
     p.label_by = "reference";
   }
   const double s = r3(rng.uniform(0.15, 0.3));
   const auto t = point_in(rng, free_x0 + 0.3, 0.3 + 0.5 * h, w - 0.3, h - 0.3);
   p.target = target_of(rng, s, t[0], t[1]);
   p.goal_center = point_in(rng, free_x0 + 0.3, 0.3, w - 0.3, 0.5 * h - 0.3);
-  p.params += " room=" + f3(w) + "x" + f3(h);
+  p.params += " room=" + emit::num(w) + "x" + emit::num(h);
 }
 
 /// A random movable of the clutter family.
@@ -314,7 +310,7 @@ void make_clutter(const MovableFamilyOptions& o, Rng& rng, MovableProblem& p) {
   place_agent_target(p, rng, 0.0, 0.0, 0.3 * w, h, s);
   p.goal_center = point_in(rng, 0.75 * w, 0.4, w - 0.4, h - 0.4);
   for (int i = 0; i < n; ++i) drop(rng, p, random_movable(rng, "m" + std::to_string(i + 1)), 0.0, 0.0, w, h);
-  p.params = "movables=" + std::to_string(p.movables.size()) + " room=" + f3(w) + "x" + f3(h);
+  p.params = "movables=" + std::to_string(p.movables.size()) + " room=" + emit::num(w) + "x" + emit::num(h);
   p.label_by = "reference";
 }
 
@@ -336,7 +332,7 @@ void make_nested(Rng& rng, MovableProblem& p) {
   const double s = r3(rng.uniform(0.5, 0.8) * (d - 0.06));
   place_agent_target(p, rng, 0.0, 0.0, wa - b - 2 * r - 0.3, h, s);
   p.goal_center = point_in(rng, wa + kWall + 0.45, 0.45, wa + kWall + wb - 0.45, h - 0.45);
-  p.params = "guards=" + std::to_string(n) + " doorway=" + f3(d) + " guard=" + f3(b);
+  p.params = "guards=" + std::to_string(n) + " doorway=" + emit::num(d) + " guard=" + emit::num(b);
   p.label_by = "reference";
 }
 
@@ -347,16 +343,25 @@ std::uint64_t mix(const std::string& family, std::uint64_t seed) {
   return g.next();
 }
 
-std::string shape_text(const MovableSpec& m) {
+/// `m`'s shape as the scene contract writes it: a box or cylinder, or a compound of them.
+void emit_shape(YAML::Emitter& y, const MovableSpec& m) {
   auto prim = [&](const Part& q) {
-    return q.disc ? "{cylinder: [" + f3(q.sx) + ", " + f3(m.height) + "]"
-                  : "{box: [" + f3(q.sx) + ", " + f3(q.sy) + ", " + f3(m.height) + "]";
+    y << YAML::Key << (q.disc ? "cylinder" : "box") << YAML::Value
+      << (q.disc ? emit::nums({q.sx, m.height}) : emit::nums({q.sx, q.sy, m.height}));
   };
-  if (m.parts.size() == 1 && m.parts[0].cx == 0.0 && m.parts[0].cy == 0.0) return prim(m.parts[0]) + "}";
-  std::string s = "{compound: [";
-  for (size_t k = 0; k < m.parts.size(); ++k)
-    s += (k ? ", " : "") + prim(m.parts[k]) + ", pose: [" + f3(m.parts[k].cx) + ", " + f3(m.parts[k].cy) + "]}";
-  return s + "]}";
+  y << YAML::Flow << YAML::BeginMap;
+  if (m.parts.size() == 1 && m.parts[0].cx == 0.0 && m.parts[0].cy == 0.0) {
+    prim(m.parts[0]);
+  } else {
+    y << YAML::Key << "compound" << YAML::Value << YAML::BeginSeq;
+    for (const Part& q : m.parts) {
+      y << YAML::BeginMap;
+      prim(q);
+      y << YAML::Key << "pose" << YAML::Value << emit::nums({q.cx, q.cy}) << YAML::EndMap;
+    }
+    y << YAML::EndSeq;
+  }
+  y << YAML::EndMap;
 }
 
 void write_text(const fs::path& file, const std::string& text) {
@@ -383,7 +388,7 @@ void check_movable_options(const MovableFamilyOptions& o) {
     throw InputError("--family: unknown movables family `" + o.family +
                      "`; use doorways, corridor, shutin, clutter, nested or movables (all five)");
   if (o.agent_radius && !(*o.agent_radius >= 0.1 && *o.agent_radius <= 0.25))
-    throw InputError("--agent-radius " + f3(*o.agent_radius) + ": must be in [0.1, 0.25] m");
+    throw InputError("--agent-radius " + emit::num(*o.agent_radius) + ": must be in [0.1, 0.25] m");
   if (o.count) {
     const bool few = o.family == "doorways" || o.family == "corridor";
     const int lo = few ? 1 : 5, hi = few ? 6 : 20;
@@ -412,7 +417,7 @@ MovableProblem make_movable_problem(const MovableFamilyOptions& o, std::uint64_t
   else if (o.family == "clutter") make_clutter(o, rng, p);
   else make_nested(rng, p);
   p.feasible = !(trapped && (o.family == "doorways" || o.family == "corridor"));
-  p.params = "agent_radius=" + f3(p.agent_radius) + " " + p.params;
+  p.params = "agent_radius=" + emit::num(p.agent_radius) + " " + p.params;
   mirror_and_centre(p, rng.coin(), rng.coin());
   if (p.label_by == "reference") {
     const ReferenceResult ref = reference_feasible(p);
@@ -426,31 +431,37 @@ fs::path write_movable_problem(const MovableProblem& p, const std::string& name,
                                const std::string& comment) {
   const std::string robot = agent_urdf_name(p.agent_radius);
   write_text(out / robot, agent_urdf(p.agent_radius, kAgentJointLimit));
-  std::ostringstream y;
-  std::istringstream lines(comment);
-  for (std::string line; std::getline(lines, line);) y << "# " << line << "\n";
-  y << "# " << p.family << " seed " << p.seed << ": " << p.params << "\n"
-    << "# " << (p.feasible ? "feasible" : "INFEASIBLE") << " by " << p.label_by << ": " << p.why << "\n";
-  auto pair = [](double a, double b) { return "[" + f3(a) + ", " + f3(b) + "]"; };
-  y << "name: " << name << "\n"
-    << "bounds: [" << f3(p.bounds[0]) << ", " << f3(p.bounds[1]) << ", " << f3(p.bounds[2]) << ", " << f3(p.bounds[3])
-    << "]\n"
-    << "robot: " << robot << "\n"
-    << "agent_start: " << pair(p.agent_start[0], p.agent_start[1]) << "\n"
-    << "object: {name: target, shape: " << shape_text(p.target) << ", start: " << pair(p.target.x, p.target.y)
-    << "}\n"
-    << "goal: {center: " << pair(p.goal_center[0], p.goal_center[1]) << ", size: [" << f3(p.goal_size) << ", "
-    << f3(p.goal_size) << "]}\n"
-    << "obstacles:\n";
+  using emit::nums;
+  const std::string more = p.family + " seed " + std::to_string(p.seed) + ": " + p.params + "\n" +
+                           (p.feasible ? "feasible" : "INFEASIBLE") + " by " + p.label_by + ": " + p.why + "\n";
+  YAML::Emitter y;
+  emit::begin_scene(y, {comment, more, name, {p.bounds[0], p.bounds[1], p.bounds[2], p.bounds[3]}, robot,
+                        {p.agent_start[0], p.agent_start[1]}});
+  y << YAML::Key << "object" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value
+    << "target" << YAML::Key << "shape" << YAML::Value;
+  emit_shape(y, p.target);
+  y << YAML::Key << "start" << YAML::Value << nums({p.target.x, p.target.y}) << YAML::EndMap;
+  y << YAML::Key << "goal" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "center" << YAML::Value
+    << nums({p.goal_center[0], p.goal_center[1]}) << YAML::Key << "size" << YAML::Value
+    << nums({p.goal_size, p.goal_size}) << YAML::EndMap;
+  // A room without walls of its own (only the bounds) writes `obstacles: []`.
+  const bool walls = std::any_of(p.walls.begin(), p.walls.end(), [](const WallBox& w) { return w.sx > 1e-6 && w.sy > 1e-6; });
+  y << YAML::Key << "obstacles" << YAML::Value;
+  if (!walls) y << YAML::Flow;
+  y << YAML::BeginSeq;
   for (const WallBox& w : p.walls)
-    if (w.sx > 1e-6 && w.sy > 1e-6)
-      y << "  - {shape: {box: [" << f3(w.sx) << ", " << f3(w.sy) << ", 0.4]}, pose: " << pair(w.cx, w.cy) << "}\n";
-  y << "movables:\n";
-  for (const MovableSpec& m : p.movables)
-    y << "  - {name: " << m.name << ", shape: " << shape_text(m) << ", start: " << pair(m.x, m.y) << "}   # "
-      << m.kind << "\n";
+    if (w.sx > 1e-6 && w.sy > 1e-6) emit::wall(y, w.sx, w.sy, "0.4", w.cx, w.cy);
+  y << YAML::EndSeq;
+  y << YAML::Key << "movables" << YAML::Value << YAML::BeginSeq;
+  for (const MovableSpec& m : p.movables) {
+    y << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value << m.name << YAML::Key << "shape"
+      << YAML::Value;
+    emit_shape(y, m);
+    y << YAML::Key << "start" << YAML::Value << nums({m.x, m.y}) << YAML::EndMap << YAML::Comment(m.kind);
+  }
+  y << YAML::EndSeq;
   const fs::path file = out / (name + ".yaml");
-  write_text(file, y.str());
+  write_text(file, emit::end_scene(y));
   return file;
 }
 

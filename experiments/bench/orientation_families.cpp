@@ -11,6 +11,7 @@
 #include "bench/manifest_lines.h"
 #include "bench/orientation_reference.h"
 #include "bench/rng.h"
+#include "bench/scene_emit.h"
 #include "bench/yawed_families.h"
 #include "core/error.h"
 
@@ -24,11 +25,6 @@ constexpr double kBarHeight = 0.1;  ///< m
 constexpr double kWallHeight = 0.3; ///< m
 
 double r3(double v) { return std::round(v * 1000.0) / 1000.0; }
-std::string f3(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3f", v);
-  return b;
-}
 
 /// The box [x0, x1] x [y0, y1]; nothing if it is empty.
 void add_wall(std::vector<WallBox>& w, double x0, double y0, double x1, double y1) {
@@ -79,17 +75,17 @@ void make_piano(const OrientationFamilyOptions& o, Rng& rng, OrientationProblem&
   const double gy = r3(h + 0.5 * len + 0.3);
   p.goal = {0.0, gy, r3(w - 0.02), 0.3};
   p.bounds = {r3(-h - lh - kWall - 0.05), r3(-h - kWall - 0.05), r3(h + kWall + 0.05), r3(h + lv + kWall + 0.05)};
-  p.params = "kind=" + p.kind + " bar=" + f3(len) + "x" + f3(t) + " aspect=" + f3(len / t) + " corridor=" + f3(w) +
-             (room ? " room=" + f3(2 * h) : std::string(" bend"));
+  p.params = "kind=" + p.kind + " bar=" + emit::num(len) + "x" + emit::num(t) + " aspect=" + emit::num(len / t) + " corridor=" + emit::num(w) +
+             (room ? " room=" + emit::num(2 * h) : std::string(" bend"));
   p.needs_turn = true;
-  p.turn_why = "the goal's centre band lies above the corner (y >= " + f3(gy - 0.15 - h) + " m past it), where a bar at "
-               "its start yaw (along x, " + f3(len) + " m long) overlaps the walls of the " + f3(w) + " m leg: no "
+  p.turn_why = "the goal's centre band lies above the corner (y >= " + emit::num(gy - 0.15 - h) + " m past it), where a bar at "
+               "its start yaw (along x, " + emit::num(len) + " m long) overlaps the walls of the " + emit::num(w) + " m leg: no "
                "placement unturned is in the goal";
   if (room) {
     p.label_by = "construction";
-    p.why = "the agent (r) walks past the bar on its free side (2r + " + f3(g - 0.02) + " m), holds it by the middle of "
-            "that side (agent and bar 2r + t across, the corridor 2r + t + " + f3(g) + " m), carries it into the room "
-            "(half side " + f3(h) + " m >= " + f3(pivot) + " m, the reach of agent and bar about the agent's centre), "
+    p.why = "the agent (r) walks past the bar on its free side (2r + " + emit::num(g - 0.02) + " m), holds it by the middle of "
+            "that side (agent and bar 2r + t across, the corridor 2r + t + " + emit::num(g) + " m), carries it into the room "
+            "(half side " + emit::num(h) + " m >= " + emit::num(pivot) + " m, the reach of agent and bar about the agent's centre), "
             "turns 90 deg there and carries it up the other leg into the goal";
   } else {
     p.label_by = "reference";
@@ -131,13 +127,13 @@ void make_turned_slot(Rng& rng, OrientationProblem& p) {
   p.goal = {xs, r3(hy + band + 0.05), ws, 0.1};
   p.bounds = {r3(-hx - kWall - 0.05), r3(-hy - kWall - 0.05), r3(hx + kWall + 0.05), r3(hy + depth + kWall + 0.05)};
   p.kind = "slot";
-  p.params = "bar=" + f3(len) + "x" + f3(t) + " aspect=" + f3(len / t) + " slot=" + f3(ws) + "x" + f3(depth) +
-             " yaw=" + f3(yaw) + " room=" + f3(2 * hx);
+  p.params = "bar=" + emit::num(len) + "x" + emit::num(t) + " aspect=" + emit::num(len / t) + " slot=" + emit::num(ws) + "x" + emit::num(depth) +
+             " yaw=" + emit::num(yaw) + " room=" + emit::num(2 * hx);
   p.needs_turn = true;
-  p.turn_why = "a stick whose centre is in the goal (" + f3(band) + " m or more inside the slot) has its upper half "
-               "inside the slot, which fits the slot's width t + " + f3(2 * play) + " m only near its axis (the half's "
+  p.turn_why = "a stick whose centre is in the goal (" + emit::num(band) + " m or more inside the slot) has its upper half "
+               "inside the slot, which fits the slot's width t + " + emit::num(2 * play) + " m only near its axis (the half's "
                "width across it, L/2 sin(phi) + t cos(phi), exceeds it for phi >= 25 deg); the stick starts " +
-               f3(std::abs(yaw) * 180.0 / kPi) + " deg from the wall, >= 25 deg off the axis";
+               emit::num(std::abs(yaw) * 180.0 / kPi) + " deg from the wall, >= 25 deg off the axis";
   p.label_by = "reference";
 }
 
@@ -173,12 +169,12 @@ void make_sofa(Rng& rng, OrientationProblem& p) {
   p.goal = {r3(thick + 0.5 * a + 0.35), yd, 0.3, 0.3};
   p.bounds = {r3(-la - kWall - 0.05), r3(-h - kWall - 0.05), r3(thick + lb + kWall + 0.05), r3(h + kWall + 0.05)};
   p.kind = "sofa";
-  p.params = "box=" + f3(a) + "x" + f3(b) + " doorway=" + f3(w) + " wall=" + f3(thick) + " yaw=" + f3(yaw) +
-             " rooms=" + f3(la) + "+" + f3(lb) + "x" + f3(2 * h);
+  p.params = "box=" + emit::num(a) + "x" + emit::num(b) + " doorway=" + emit::num(w) + " wall=" + emit::num(thick) + " yaw=" + emit::num(yaw) +
+             " rooms=" + emit::num(la) + "+" + emit::num(lb) + "x" + emit::num(2 * h);
   p.needs_turn = true;
-  p.turn_why = "at its start yaw the box spans a|sin| + b|cos| >= " + f3(0.955 * a) + " m along y, more than the " +
-               f3(w) + " m doorway, at every position: its x-range cannot cross the dividing wall, and the goal (box "
-               "centre >= " + f3(thick + 0.5 * a + 0.2) + " m) puts it wholly past the wall";
+  p.turn_why = "at its start yaw the box spans a|sin| + b|cos| >= " + emit::num(0.955 * a) + " m along y, more than the " +
+               emit::num(w) + " m doorway, at every position: its x-range cannot cross the dividing wall, and the goal (box "
+               "centre >= " + emit::num(thick + 0.5 * a + 0.2) + " m) puts it wholly past the wall";
   p.label_by = "reference";
 }
 
@@ -298,7 +294,7 @@ void check_orientation_options(const OrientationFamilyOptions& o) {
   if (!is_orientation_family(o.family))
     throw InputError("--family: unknown orientation family `" + o.family + "`; use piano, turned-slot, sofa or orientation (all)");
   if (o.agent_radius && !(*o.agent_radius >= 0.1 && *o.agent_radius <= 0.25))
-    throw InputError("--agent-radius " + f3(*o.agent_radius) + ": must be in [0.1, 0.25] m");
+    throw InputError("--agent-radius " + emit::num(*o.agent_radius) + ": must be in [0.1, 0.25] m");
   if (o.kind && o.family != "piano")
     throw InputError("--kind: applies to --family piano, not " + o.family + "; drop it");
   if (o.kind && *o.kind != "room" && *o.kind != "bend")
@@ -315,7 +311,7 @@ OrientationProblem make_orientation_problem(const OrientationFamilyOptions& o, s
   if (o.family == "piano") make_piano(o, rng, p);
   else if (o.family == "turned-slot") make_turned_slot(rng, p);
   else make_sofa(rng, p);
-  p.params = "agent_radius=" + f3(p.agent_radius) + " " + p.params;
+  p.params = "agent_radius=" + emit::num(p.agent_radius) + " " + p.params;
   mirror(p, rng.coin(), rng.coin());
   const OrientationReferenceResult ref = orientation_reference(orientation_query(p));
   p.reference_found = ref.found;
@@ -368,34 +364,33 @@ fs::path write_orientation_problem(const OrientationProblem& p, const std::strin
   const std::string robot = two_dof ? agent_urdf_name(p.agent_radius) : yaw_agent_urdf_name(p.agent_radius);
   write_text(out / robot, two_dof ? agent_urdf(p.agent_radius, kAgentJointLimit)
                                   : yaw_agent_urdf(p.agent_radius, kAgentJointLimit));
-  std::ostringstream y;
-  std::istringstream lines(comment);
-  for (std::string line; std::getline(lines, line);) y << "# " << line << "\n";
-  y << "# " << p.family << " seed " << p.seed << ": " << p.params << "\n";
+  using emit::nums;
+  std::string more = p.family + " seed " + std::to_string(p.seed) + ": " + p.params + "\n";
   if (two_dof)
-    y << "# INFEASIBLE by construction for this 2-DoF disc (it cannot turn what it carries): " << p.turn_why << "\n";
+    more += "INFEASIBLE by construction for this 2-DoF disc (it cannot turn what it carries): " + p.turn_why + "\n";
   else
-    y << "# " << (p.feasible ? "feasible" : "INFEASIBLE") << " by " << p.label_by << ": " << p.why << "\n"
-      << "# needs a turn: " << (p.needs_turn ? p.turn_why : "no") << "\n"
-      << "# reference: " << p.reference << "\n";
-  auto pair = [](double a, double b) { return "[" + f3(a) + ", " + f3(b) + "]"; };
-  y << "name: " << name << "\n"
-    << "bounds: [" << f3(p.bounds[0]) << ", " << f3(p.bounds[1]) << ", " << f3(p.bounds[2]) << ", " << f3(p.bounds[3])
-    << "]\n"
-    << "robot: " << robot << "\n"
-    << "agent_start: " << pair(p.agent_start[0], p.agent_start[1]) << "\n"
-    << "object: {name: bar, shape: {box: [" << f3(p.bar_length) << ", " << f3(p.bar_width) << ", " << f3(kBarHeight)
-    << "]}, start: "
-    << (p.bar_start[2] == 0.0 ? pair(p.bar_start[0], p.bar_start[1])
-                              : "[" + f3(p.bar_start[0]) + ", " + f3(p.bar_start[1]) + ", " + f3(p.bar_start[2]) + "]")
-    << ", mass: 0.3}\n"
-    << "goal: {center: " << pair(p.goal[0], p.goal[1]) << ", size: " << pair(p.goal[2], p.goal[3]) << "}\n"
-    << "obstacles:\n";
-  for (const WallBox& w : p.walls)
-    y << "  - {shape: {box: [" << f3(w.sx) << ", " << f3(w.sy) << ", " << f3(kWallHeight) << "]}, pose: "
-      << pair(w.cx, w.cy) << "}\n";
+    more += std::string(p.feasible ? "feasible" : "INFEASIBLE") + " by " + p.label_by + ": " + p.why + "\n" +
+            "needs a turn: " + (p.needs_turn ? p.turn_why : "no") + "\n" + "reference: " + p.reference + "\n";
+  YAML::Emitter y;
+  emit::begin_scene(y, {comment, more, name, {p.bounds[0], p.bounds[1], p.bounds[2], p.bounds[3]}, robot,
+                        {p.agent_start[0], p.agent_start[1]}});
+  y << YAML::Key << "object" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "name" << YAML::Value
+    << "bar" << YAML::Key << "shape" << YAML::Value;
+  emit::box(y, p.bar_length, p.bar_width, kBarHeight);
+  y << YAML::Key << "start" << YAML::Value
+    << (p.bar_start[2] == 0.0 ? nums({p.bar_start[0], p.bar_start[1]})
+                              : nums({p.bar_start[0], p.bar_start[1], p.bar_start[2]}))
+    << YAML::Key << "mass" << YAML::Value << "0.3" << YAML::EndMap;
+  y << YAML::Key << "goal" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "center" << YAML::Value
+    << nums({p.goal[0], p.goal[1]}) << YAML::Key << "size" << YAML::Value << nums({p.goal[2], p.goal[3]})
+    << YAML::EndMap;
+  y << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
+  for (const WallBox& w : p.walls) {
+    emit::wall(y, w.sx, w.sy, emit::num(kWallHeight), w.cx, w.cy);
+  }
+  y << YAML::EndSeq;
   const fs::path file = out / (name + ".yaml");
-  write_text(file, y.str());
+  write_text(file, emit::end_scene(y));
   return file;
 }
 

@@ -13,6 +13,7 @@
 
 #include "bench/family_generators.h"
 #include "bench/regrasp_reference.h"
+#include "bench/scene_emit.h"
 #include "bench/rng.h"
 #include "core/error.h"
 #include "core/geometry.h"
@@ -26,7 +27,7 @@ std::string fmt(const char* f, double v) {
   std::snprintf(buf, sizeof buf, f, v);
   return buf;
 }
-std::string f3(double v) { return fmt("%.3f", v); }
+std::string f3(double v) { return emit::num(v); }
 
 double draw_radius(const FamilyOptions& o, Rng& rng) {
   return o.agent_radius ? *o.agent_radius : 0.10 + 0.01 * rng.below(16);
@@ -86,12 +87,6 @@ std::string box_stl_mm(const std::string& name, double sx, double sy, double sz)
   }
   out << "endsolid " << name << "\n";
   return out.str();
-}
-
-std::string pair_text(const std::array<double, 2>& v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "[%.3f, %.3f]", v[0], v[1]);
-  return buf;
 }
 
 /// The object of `p` unturned, as the scene file's shape has it (the ell mesh as its two boxes).
@@ -272,52 +267,54 @@ fs::path write_problem(const FamilyProblem& p, const std::string& name, const fs
     throw InputError("the scene is wider than the agent's joint limits (+-" + fmt("%g", kAgentJointLimit) +
                      " m); lower --size, --corners or --run");
   write_file(out / robot, p.robot_name.empty() ? agent_urdf(p.agent_radius, kAgentJointLimit) : p.robot_text);
-  std::ostringstream y;
-  std::istringstream lines(comment);
-  for (std::string line; std::getline(lines, line);) y << "# " << line << "\n";
-  y << "# " << p.family << " seed " << p.seed << ": " << p.params << "\n";
+  using emit::nums;
+  std::string more = p.family + " seed " + std::to_string(p.seed) + ": " + p.params + "\n";
   if (!p.layout.empty()) {
-    y << "# Layout ('#' wall cell, '.' free):\n";
-    for (const auto& row : p.layout) y << "#   " << row << "\n";
+    more += "Layout ('#' wall cell, '.' free):\n";
+    for (const auto& row : p.layout) more += "  " + row + "\n";
   }
-  std::string shape;
+  YAML::Emitter y;
+  emit::begin_scene(y, {comment, more, name, {p.bounds[0], p.bounds[1], p.bounds[2], p.bounds[3]}, robot,
+                        {p.agent_start[0], p.agent_start[1]}});
+  y << YAML::Key << "object" << YAML::Value << YAML::BeginMap << YAML::Key << "shape" << YAML::Value;
   if (p.shape == "cylinder") {
-    shape = "{cylinder: [" + f3(0.5 * p.object_x) + ", " + f3(p.object_h) + "]}";
+    y << YAML::Flow << YAML::BeginMap << YAML::Key << "cylinder" << YAML::Value
+      << nums({0.5 * p.object_x, p.object_h}) << YAML::EndMap;
   } else if (p.shape == "ell") {
     write_file(out / kEllMeshName, ell_mesh_obj());
-    shape = std::string("{mesh: {file: ") + kEllMeshName + ", scale: " + fmt("%.6g", p.object_x / 0.6) + "}}";
+    y << YAML::Flow << YAML::BeginMap << YAML::Key << "mesh" << YAML::Value << YAML::BeginMap << YAML::Key << "file"
+      << YAML::Value << kEllMeshName << YAML::Key << "scale" << YAML::Value << fmt("%.6g", p.object_x / 0.6)
+      << YAML::EndMap << YAML::EndMap;
   } else {
-    shape = "{box: [" + f3(p.object_x) + ", " + f3(p.object_y) + ", " + f3(p.object_h) + "]}";
+    emit::box(y, p.object_x, p.object_y, p.object_h);
   }
-  char bounds[128];
-  std::snprintf(bounds, sizeof bounds, "[%.3f, %.3f, %.3f, %.3f]", p.bounds[0], p.bounds[1], p.bounds[2], p.bounds[3]);
-  y << "name: " << name << "\n"
-    << "bounds: " << bounds << "\n"
-    << "robot: " << robot << "\n"
-    << "agent_start: " << pair_text(p.agent_start) << "\n"
-    << "object:\n  shape: " << shape << "\n  start: "
-    << (p.object_yaw == 0.0 ? pair_text(p.object_start)
-                            : "[" + f3(p.object_start[0]) + ", " + f3(p.object_start[1]) + ", " + f3(p.object_yaw) + "]")
-    << "\n"
-    << "goal: {center: " << pair_text(p.goal_center) << ", size: [" << f3(p.goal_size) << ", " << f3(p.goal_size)
-    << "]" << (p.goal_yaw ? ", yaw: " + f3(*p.goal_yaw) + ", yaw_tolerance: " + f3(p.goal_yaw_tolerance) : "") << "}\n"
-    << "obstacles:\n";
+  y << YAML::Key << "start" << YAML::Value
+    << (p.object_yaw == 0.0 ? nums({p.object_start[0], p.object_start[1]})
+                            : nums({p.object_start[0], p.object_start[1], p.object_yaw}))
+    << YAML::EndMap;
+  y << YAML::Key << "goal" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key << "center" << YAML::Value
+    << nums({p.goal_center[0], p.goal_center[1]}) << YAML::Key << "size" << YAML::Value
+    << nums({p.goal_size, p.goal_size});
+  if (p.goal_yaw)
+    y << YAML::Key << "yaw" << YAML::Value << emit::num(*p.goal_yaw) << YAML::Key << "yaw_tolerance" << YAML::Value
+      << emit::num(p.goal_yaw_tolerance);
+  y << YAML::EndMap;
+  y << YAML::Key << "obstacles" << YAML::Value << YAML::BeginSeq;
   for (const WallBox& w : p.walls) {
-    char buf[160];
-    std::snprintf(buf, sizeof buf, "  - {shape: {box: [%.3f, %.3f, 0.4]}, pose: [%.3f, %.3f]}\n", w.sx, w.sy, w.cx, w.cy);
-    y << buf;
+    emit::wall(y, w.sx, w.sy, "0.4", w.cx, w.cy);
   }
   for (size_t k = 0; k < p.mesh_walls.size(); ++k) {
     const WallBox& w = p.mesh_walls[k];
     const std::string mesh = "meshes/" + name + "_wall" + std::to_string(k + 1) + ".stl";
     write_file(out / mesh, box_stl_mm(name + "_wall" + std::to_string(k + 1), w.sx, w.sy, 0.4));
-    char buf[200];
-    std::snprintf(buf, sizeof buf, "  - {shape: {mesh: {file: %s, scale: 0.001}}, pose: [%.3f, %.3f]}   # STL in mm\n",
-                  mesh.c_str(), w.cx, w.cy);
-    y << buf;
+    y << YAML::Flow << YAML::BeginMap << YAML::Key << "shape" << YAML::Value << YAML::BeginMap << YAML::Key << "mesh"
+      << YAML::Value << YAML::BeginMap << YAML::Key << "file" << YAML::Value << mesh << YAML::Key << "scale"
+      << YAML::Value << "0.001" << YAML::EndMap << YAML::EndMap << YAML::Key << "pose" << YAML::Value
+      << nums({w.cx, w.cy}) << YAML::EndMap << YAML::Comment("STL in mm");
   }
+  y << YAML::EndSeq;
   const fs::path file = out / (name + ".yaml");
-  write_file(file, y.str());
+  write_file(file, emit::end_scene(y));
   return file;
 }
 

@@ -1,6 +1,7 @@
 # regrasp::bench (owned by helper "bench"): maze set generator, benchmark runner, tables, Fig. 5,
 # OMPL benchmark log. Included from experiments/CMakeLists.txt.
 add_library(regrasp_bench
+  ${CMAKE_CURRENT_LIST_DIR}/scene_emit.cpp
   ${CMAKE_CURRENT_LIST_DIR}/maze_gen.cpp
   ${CMAKE_CURRENT_LIST_DIR}/scene_families.cpp
   ${CMAKE_CURRENT_LIST_DIR}/family_grids.cpp
@@ -21,7 +22,7 @@ add_library(regrasp_bench
 add_library(regrasp::bench ALIAS regrasp_bench)
 target_include_directories(regrasp_bench PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>)
 target_link_libraries(regrasp_bench PUBLIC regrasp::map regrasp::viz regrasp::core nlohmann_json::nlohmann_json
-  PRIVATE regrasp::planners regrasp::warnings)
+  PRIVATE regrasp::planners yaml-cpp regrasp::warnings)
 # Fallback location of scenes/ and experiments/paper_numbers.json when not run from the project root.
 target_compile_definitions(regrasp_bench PRIVATE REGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 

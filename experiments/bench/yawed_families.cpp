@@ -7,6 +7,7 @@
 
 #include "bench/orientation_families.h"
 #include "bench/rng.h"
+#include "bench/scene_emit.h"
 #include "core/error.h"
 
 namespace regrasp::bench {
@@ -14,11 +15,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-std::string f3(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3f", v);
-  return b;
-}
 
 }  // namespace
 
@@ -61,7 +57,7 @@ YawedProblem make_yawed_problem(const std::string& family, std::optional<double>
     throw InputError("--family: unknown yawed family `" + family +
                      "`; use yawed-maze, yawed-staircase, yawed-serpentine, yawed-slot or yawed (all four)");
   if (agent_radius && !(*agent_radius >= 0.1 && *agent_radius <= 0.25))
-    throw InputError("--agent-radius " + f3(*agent_radius) + ": must be in [0.1, 0.25] m");
+    throw InputError("--agent-radius " + emit::num(*agent_radius) + ": must be in [0.1, 0.25] m");
   const std::string base = family.substr(6);
   Rng rng(family_seed(family, seed));
   FamilyOptions o;
@@ -86,12 +82,12 @@ YawedProblem make_yawed_problem(const std::string& family, std::optional<double>
   p.goal_yaw_tolerance = kYawedGoalTolerance;
   p.robot_name = yaw_agent_urdf_name(p.agent_radius);
   p.robot_text = yaw_agent_urdf(p.agent_radius, kAgentJointLimit);
-  p.params += " goal_yaw=" + f3(*p.goal_yaw) + " yaw_tolerance=" + f3(kYawedGoalTolerance);
+  p.params += " goal_yaw=" + emit::num(*p.goal_yaw) + " yaw_tolerance=" + emit::num(kYawedGoalTolerance);
   const double off = std::abs(std::remainder(*p.goal_yaw - p.object_yaw, 2.0 * kPi));
   y.needs_turn = off > kYawedGoalTolerance;
   if (y.needs_turn)
-    y.turn_why = "the goal yaw " + f3(*p.goal_yaw) + " rad is " + f3(off) + " rad from the start yaw " +
-                 f3(p.object_yaw) + " rad, more than its tolerance " + f3(kYawedGoalTolerance) +
+    y.turn_why = "the goal yaw " + emit::num(*p.goal_yaw) + " rad is " + emit::num(off) + " rad from the start yaw " +
+                 emit::num(p.object_yaw) + " rad, more than its tolerance " + emit::num(kYawedGoalTolerance) +
                  " rad; a 2-DoF disc keeps the yaw of what it carries";
   const OrientationReferenceResult ref = orientation_reference(family_query(p));
   y.feasible = ref.found;

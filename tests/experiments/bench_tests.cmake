@@ -8,6 +8,8 @@ add_dependencies(test_bench_cli regrasp)
 regrasp_add_test(test_bench_families SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_bench_families.cpp LIBS regrasp::bench)
 target_compile_definitions(test_bench_families PRIVATE REGRASP_BIN="$<TARGET_FILE:regrasp>")
 add_dependencies(test_bench_families regrasp)
+regrasp_add_test(test_bench_scene_emit SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_bench_scene_emit.cpp LIBS regrasp::bench regrasp::core yaml-cpp)
+target_compile_definitions(test_bench_scene_emit PRIVATE REGRASP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 regrasp_add_test(test_bench_regrasp_reference SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_bench_regrasp_reference.cpp LIBS regrasp::bench)
 regrasp_add_test(test_bench_movable_families SOURCES ${CMAKE_CURRENT_LIST_DIR}/test_bench_movable_families.cpp
   LIBS regrasp::bench regrasp::core)
