@@ -83,6 +83,24 @@ def generality(out, root):
     return s
 
 
+def load_line(out):
+    """Per part: how busy the machine was when its runs ended (results.csv load_avg, the 1-minute load
+    average; the bench's own --jobs workers count in it)."""
+    s = "| part | runs | load at run end: median | max | runs above 3.0 |\n|---|---|---|---|---|\n"
+    any_part = False
+    for d in sorted(os.listdir(out)):
+        path = os.path.join(out, d, "results.csv")
+        if not os.path.exists(path):
+            continue
+        loads = [float(r["load_avg"]) for r in rows(path) if r.get("load_avg")]
+        if not loads:
+            continue
+        any_part = True
+        s += (f"| {d} | {len(loads)} | {statistics.median(loads):.2f} | {max(loads):.2f} | "
+              f"{sum(x > 3.0 for x in loads)} |\n")
+    return s if any_part else ""
+
+
 def twins(out):
     rs = rows(os.path.join(out, "orientation-2dof", "results.csv"))
     plans = sum(r["solved"] == "true" for r in rs)
@@ -102,6 +120,9 @@ def main():
     for part, p in rel["parts"].items():
         print(f"| {part} | `{p['command']}` | {p['wall_s']} | {p['sittings']} |")
     print(f"\nTotal wall time: {sum(p['wall_s'] for p in rel['parts'].values())} s.\n")
+    busy = load_line(out)
+    if busy:
+        print("How busy the machine was (2 workers of the bench itself make about 2):\n\n" + busy)
     have = lambda d: os.path.exists(os.path.join(out, d, "results.csv"))
     if have("paper"):
         print("## Paper suite: Table I\n\n" + include(os.path.join(out, "paper", "table1.md")))

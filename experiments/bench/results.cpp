@@ -18,7 +18,9 @@ namespace {
 constexpr const char* kColumns[] = {"suite",         "group",      "scene",  "scene_file", "method",
                                     "seed",          "solved",     "validated", "time_s",  "map_time_s",
                                     "refine_time_s", "nlp_solves", "regrasps", "status",   "wall_s",
-                                    "exit_code",     "min_regrasps", "search_validated"};
+                                    "exit_code",     "min_regrasps", "search_validated", "load_avg"};
+/// Columns every results.csv has had (up to exit_code).
+constexpr int kFirstColumns = 16;
 constexpr int kColumnCount = sizeof kColumns / sizeof kColumns[0];
 
 std::string quote(const std::string& s) {
@@ -75,6 +77,13 @@ std::string csv_header() {
   return h;
 }
 
+std::optional<double> machine_load() {
+  std::ifstream in("/proc/loadavg");
+  double load = 0.0;
+  if (in >> load) return load;
+  return std::nullopt;
+}
+
 std::string csv_row(const RunResult& r) {
   const RunSpec& s = r.spec;
   std::ostringstream o;
@@ -83,7 +92,8 @@ std::string csv_row(const RunResult& r) {
     << (r.validated ? "true" : "false") << ',' << num(r.time_s) << ',' << num(r.map_time_s) << ','
     << num(r.refine_time_s) << ',' << r.nlp_solves << ',' << r.regrasps << ',' << quote(r.status) << ','
     << num(r.wall_s) << ',' << r.exit_code << ',' << s.min_regrasps << ','
-    << (r.search_validated ? (*r.search_validated ? "true" : "false") : "");
+    << (r.search_validated ? (*r.search_validated ? "true" : "false") : "") << ','
+    << (r.load_avg ? num(*r.load_avg) : "");
   return o.str();
 }
 
@@ -96,9 +106,9 @@ std::vector<RunResult> read_results(const std::filesystem::path& file) {
   if (lines.empty()) return out;
   std::vector<std::string> f;
   if (!split_csv_line(lines[0], f)) f.clear();  // an open quote: not our header (refused below)
-  // Files of earlier versions lack the last column (search_validated) or the last two (min_regrasps).
+  // Files of earlier versions lack the last columns (load_avg, search_validated, min_regrasps).
   const size_t columns = std::min(f.size(), static_cast<size_t>(kColumnCount));
-  if (columns < static_cast<size_t>(kColumnCount) - 2 || f[0] != "suite")
+  if (columns < static_cast<size_t>(kFirstColumns) || f[0] != "suite")
     throw InputError(file.string() + ": line 1: expected the header `" + csv_header() +
                      "`; is this a results.csv of `regrasp bench`?");
   for (size_t i = 1; i < lines.size(); ++i) {
@@ -126,6 +136,7 @@ std::vector<RunResult> read_results(const std::filesystem::path& file) {
       r.exit_code = std::stoi(f[15]);
       if (f.size() > 16) r.spec.min_regrasps = std::stoi(f[16]);
       if (f.size() > 17 && !f[17].empty()) r.search_validated = f[17] == "true";
+      if (f.size() > 18 && !f[18].empty()) r.load_avg = std::stod(f[18]);
     } catch (const std::exception&) {
       if (last) break;
       throw InputError(where + ": a number field does not parse; remove the line to rerun that run");

@@ -44,6 +44,9 @@ struct RunResult final {
   /// PLAN.json's search_validated: the search's own replay of the returned plan, beside `validated`
   /// (the judge's fresh replay); empty when the search did not replay that plan.
   std::optional<bool> search_validated;
+  /// The machine's 1-minute load average (/proc/loadavg) when the run ended, so that a table can say
+  /// how busy the machine was (bench runs `--jobs` workers itself); empty where unknown.
+  std::optional<double> load_avg;
   /// The judge and the search's replay disagree on this run's plan (they should never).
   [[nodiscard]] bool judge_differs() const { return search_validated && *search_validated != validated; }
   /// Counts in Table I: solved and validated in physics.
@@ -51,9 +54,12 @@ struct RunResult final {
 };
 
 /// The results.csv header line (no newline): the contract columns, then wall_s, exit_code,
-/// min_regrasps and search_validated (true | false | empty), appended in that order; files of earlier
-/// versions without the last one or two read with min_regrasps -1 and no search_validated.
+/// min_regrasps, search_validated (true | false | empty) and load_avg (empty if unknown), appended in
+/// that order; files of earlier versions without the last one, two or three read with min_regrasps
+/// -1, no search_validated and no load_avg.
 [[nodiscard]] std::string csv_header();
+/// The 1-minute load average now (/proc/loadavg), empty if it cannot be read.
+[[nodiscard]] std::optional<double> machine_load();
 /// One CSV line (no newline) of a result. Strings are quoted if they contain ',' or '"'.
 [[nodiscard]] std::string csv_row(const RunResult& r);
 /// Splits one CSV line (RFC 4180 quoting) into `out`; false if a quote is left open.

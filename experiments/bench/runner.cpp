@@ -164,6 +164,7 @@ pid_t spawn(const std::filesystem::path& exe, const std::vector<std::string>& ar
 RunResult collect(const Job& job, int wait_status, double wall_s) {
   RunResult r;
   r.spec = job.spec;
+  r.load_avg = machine_load();
   r.wall_s = wall_s;
   r.time_s = wall_s;
   r.exit_code = WIFEXITED(wait_status) ? WEXITSTATUS(wait_status) : -1;

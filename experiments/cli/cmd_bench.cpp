@@ -2,6 +2,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <cstdlib>
 #include <ctime>
@@ -166,6 +167,20 @@ int run_bench(const BenchArgs& a) {
             << summary.skipped << " resumed; tables in " << o.out.string() << "/{table1.md,table2.md,fig5.png,ompl.log}\n"
             << "bench: judge (a fresh replay after the search) and the search's own replay differ on "
             << summary.judge_differs << " of the " << summary.judged << " plans both replayed\n";
+  if (!a.quiet) {
+    std::vector<double> loads;
+    for (const auto& r : results)
+      if (r.load_avg) loads.push_back(*r.load_avg);
+    if (!loads.empty()) {
+      std::sort(loads.begin(), loads.end());
+      char line[160];
+      std::snprintf(line, sizeof line,
+                    "bench: machine load (1-min average) at run end: median %.2f, max %.2f over %zu runs (results.csv "
+                    "load_avg; its own %d workers count)\n",
+                    loads[loads.size() / 2], loads.back(), loads.size(), o.jobs);
+      std::cerr << line;
+    }
+  }
   if (summary.interrupted) {
     std::cerr << "bench: interrupted; run the same command again to continue where it stopped\n";
     return 1;

@@ -211,7 +211,7 @@ TEST_CASE("results.csv carries min_regrasps after exit_code and still reads file
   r.status = "solved";
   write_results(d / "new.csv", {r});
   const std::string text = slurp(d / "new.csv");
-  CHECK(text.substr(0, text.find('\n')).ends_with(",exit_code,min_regrasps,search_validated"));
+  CHECK(text.substr(0, text.find('\n')).ends_with(",exit_code,min_regrasps,search_validated,load_avg"));
   CHECK(read_results(d / "new.csv").at(0).spec.min_regrasps == 3);
   std::ofstream(d / "old.csv") << "suite,group,scene,scene_file,method,seed,solved,validated,time_s,map_time_s,"
                                   "refine_time_s,nlp_solves,regrasps,status,wall_s,exit_code\n"

@@ -118,6 +118,9 @@ TEST_CASE("run_all records statuses, kills runs past the limit with their group,
   CHECK(ok.nlp_solves == 7);
   CHECK(ok.regrasps == 2);
   CHECK(ok.exit_code == 0);
+  // The machine's load when the run ended (Linux: /proc/loadavg), for the tables' "how busy" line.
+  REQUIRE(ok.load_avg.has_value());
+  CHECK(*ok.load_avg >= 0.0);
   CHECK(by.at("rnd1").status == "infeasible");
   CHECK_FALSE(by.at("rnd1").solved);
   CHECK(by.at("rnd1").exit_code == 1);
@@ -218,15 +221,24 @@ TEST_CASE("results.csv keeps the search's own verdict beside the judge's, and ol
   CHECK(rows[1].judge_differs());
   CHECK_FALSE(rows[2].search_validated.has_value());
   CHECK_FALSE(rows[2].judge_differs());
-  // A file of an earlier version (16 or 17 columns), resumed by this one (rows of 18).
-  std::string header = csv_header();
-  header = header.substr(0, header.rfind(','));
-  std::string row = csv_row(rows[0]);
-  std::ofstream(dir / "old.csv") << header << "\n" << row.substr(0, row.rfind(',')) << "\n" << row << "\n";
+  // A file of an earlier version (17 columns), resumed by one of 18 and then by this one (19: load_avg).
+  const auto drop_last = [](std::string line, int fields) {
+    for (int k = 0; k < fields; ++k) line = line.substr(0, line.rfind(','));
+    return line;
+  };
+  RunResult loaded = rows[0];
+  loaded.load_avg = 1.25;
+  const std::string row = csv_row(loaded);
+  std::ofstream(dir / "old.csv") << drop_last(csv_header(), 2) << "\n"
+                                 << drop_last(row, 2) << "\n"
+                                 << drop_last(row, 1) << "\n"
+                                 << row << "\n";
   const auto old = read_results(dir / "old.csv");
-  REQUIRE(old.size() == 2);
+  REQUIRE(old.size() == 3);
   CHECK_FALSE(old[0].search_validated.has_value());
-  CHECK(old[1].search_validated == std::optional<bool>(true));
+  CHECK_FALSE(old[1].load_avg.has_value());
+  CHECK(old[2].load_avg == std::optional<double>(1.25));
+  CHECK(old[2].search_validated == std::optional<bool>(true));
 }
 
 TEST_CASE("suites list the paper grid, shards are disjoint and cover it", "[bench][suites]") {
