@@ -96,6 +96,61 @@ std::vector<Vec2> snap_offsets(int steps) {
   return out;
 }
 
+/// The (agent cell, turn) grid of a seed from the joint's value psi_A: cells over the agent's bounds,
+/// centred and shifted by TurnSeedOptions::shift_cells, turns within the joint's limits.
+YawGrid yaw_grid(const Scene& scene, double psi_A, const TurnSeedOptions& o) {
+  const YawJoint& joint = *scene.agent.yaw;
+  YawGrid grid;
+  grid.cell = o.cell_m;
+  grid.step = 2.0 * M_PI / o.bins;
+  const Rect abox = scene.agent_center_bounds();
+  grid.nx = std::max(1, static_cast<int>(std::floor(abox.size().x() / grid.cell)));
+  grid.ny = std::max(1, static_cast<int>(std::floor(abox.size().y() / grid.cell)));
+  // Centred, then shifted by at most half a cell: every cell centre stays inside abox.
+  grid.origin = abox.center() - 0.5 * grid.cell * Vec2(grid.nx - 1, grid.ny - 1) +
+                grid.cell * o.shift_cells.cwiseMax(0.0).cwiseMin(0.5);
+  grid.t_lo = joint.continuous ? -o.bins : static_cast<int>(std::ceil((joint.lower - psi_A) / grid.step));
+  grid.t_hi = joint.continuous ? o.bins : static_cast<int>(std::floor((joint.upper - psi_A) / grid.step));
+  return grid;
+}
+
+/// The free node at turn t nearest p (by at(key), its agent position) within 2 cells; -1 if none.
+template <class Free, class At>
+long long nearest_node(const YawGrid& grid, Free&& free, At&& at, const Vec2& p, int t) {
+  const Vec2 q = (p - grid.origin) / grid.cell;
+  const int ci = static_cast<int>(std::lround(q.x())), cj = static_cast<int>(std::lround(q.y()));
+  long long best = -1;
+  double best_d = 1e300;
+  for (int dj = -2; dj <= 2; ++dj)
+    for (int di = -2; di <= 2; ++di)
+      if (free(ci + di, cj + dj, t)) {
+        const double d = (at(grid.key(ci + di, cj + dj, t)) - p).squaredNorm();
+        if (d < best_d) { best_d = d; best = grid.key(ci + di, cj + dj, t); }
+      }
+  return best;
+}
+
+/// A*'s moves on the grid: to the 8 neighbour cells (a diagonal only where both side cells are free,
+/// cost 1 or sqrt 2) or one bin's turn in place (cost turn_cost).
+template <class Free, class Relax>
+void grid_moves(const YawGrid& grid, Free&& free, double turn_cost, long long u, Relax&& relax) {
+  const int ui = grid.i_of(u), uj = grid.j_of(u), ut = grid.t_of(u);
+  for (int dj = -1; dj <= 1; ++dj)
+    for (int di = -1; di <= 1; ++di) {
+      if ((di == 0 && dj == 0) || !free(ui + di, uj + dj, ut)) continue;
+      if (di != 0 && dj != 0 && (!free(ui + di, uj, ut) || !free(ui, uj + dj, ut))) continue;
+      relax(grid.key(ui + di, uj + dj, ut), (di != 0 && dj != 0) ? std::sqrt(2.0) : 1.0);
+    }
+  for (int dt : {-1, 1})
+    if (free(ui, uj, ut + dt)) relax(grid.key(ui, uj, ut + dt), turn_cost);
+}
+
+/// The octile distance to the goal's cell plus turn_cost per bin to t_goal (cells).
+double grid_heuristic(const YawGrid& grid, long long goal, int t_goal, double turn_cost, long long v) {
+  const double dx = std::abs(grid.i_of(v) - grid.i_of(goal)), dy = std::abs(grid.j_of(v) - grid.j_of(goal));
+  return std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy) + turn_cost * std::abs(grid.t_of(v) - t_goal);
+}
+
 }  // namespace
 
 std::vector<int> turning_transfer_moves(const Problem& problem, const TurnSeed& seed, const NlpOptions& options) {
@@ -109,19 +164,8 @@ std::optional<TurnSeed> turning_seed(const Problem& problem, const Config& from,
                                      Deadline deadline, long long* expanded) {
   const Scene& scene = *problem.scene;
   if (!scene.agent.yaw) return std::nullopt;
-  const YawJoint& joint = *scene.agent.yaw;
   const double clearance = nlp::seed_clearances(options).min_clearance;
-  YawGrid grid;
-  grid.cell = seed_options.cell_m;
-  grid.step = 2.0 * M_PI / seed_options.bins;
-  const Rect abox = scene.agent_center_bounds();
-  grid.nx = std::max(1, static_cast<int>(std::floor(abox.size().x() / grid.cell)));
-  grid.ny = std::max(1, static_cast<int>(std::floor(abox.size().y() / grid.cell)));
-  // Centred, then shifted by at most half a cell: every cell centre stays inside abox.
-  grid.origin = abox.center() - 0.5 * grid.cell * Vec2(grid.nx - 1, grid.ny - 1) +
-                grid.cell * seed_options.shift_cells.cwiseMax(0.0).cwiseMin(0.5);
-  grid.t_lo = joint.continuous ? -seed_options.bins : static_cast<int>(std::ceil((joint.lower - from.psi_A) / grid.step));
-  grid.t_hi = joint.continuous ? seed_options.bins : static_cast<int>(std::floor((joint.upper - from.psi_A) / grid.step));
+  const YawGrid grid = yaw_grid(scene, from.psi_A, seed_options);
   // Free nodes: the agent and the object it carries turned by t * step keep the clearance.
   std::vector<nlp::FreeFn> free_t;
   for (int t = grid.t_lo; t <= grid.t_hi; ++t) {
@@ -148,19 +192,7 @@ std::optional<TurnSeed> turning_seed(const Problem& problem, const Config& from,
   auto free = [&](int i, int j, int t) { return grid.inside(i, j, t) && !std::isnan(where(grid.key(i, j, t)).x()); };
   const double reach = p_OA.norm() + circumradius(scene.object.shape);
   const double turn_cost = reach * grid.step / grid.cell;  // the farthest point's arc, in cells
-  auto nearest_free = [&](const Vec2& p, int t) -> long long {  // within 2 cells
-    const Vec2 q = (p - grid.origin) / grid.cell;
-    const int ci = static_cast<int>(std::lround(q.x())), cj = static_cast<int>(std::lround(q.y()));
-    long long best = -1;
-    double best_d = 1e300;
-    for (int dj = -2; dj <= 2; ++dj)
-      for (int di = -2; di <= 2; ++di)
-        if (free(ci + di, cj + dj, t)) {
-          const double d = (where(grid.key(ci + di, cj + dj, t)) - p).squaredNorm();
-          if (d < best_d) { best_d = d; best = grid.key(ci + di, cj + dj, t); }
-        }
-    return best;
-  };
+  auto nearest_free = [&](const Vec2& p, int t) { return nearest_node(grid, free, where, p, t); };
   std::mt19937_64 rng(options.seed);
   const Vec2 pick = from.p_WO + p_OA;
   const long long start = nearest_free(pick, 0);
@@ -190,21 +222,8 @@ std::optional<TurnSeed> turning_seed(const Problem& problem, const Config& from,
     if (!q) continue;
     const long long goal = nearest_free(*q + g, t_goal);
     if (goal < 0 || (component_known && !component.count(goal))) continue;
-    auto heuristic = [&](long long v) {
-      const double dx = std::abs(grid.i_of(v) - grid.i_of(goal)), dy = std::abs(grid.j_of(v) - grid.j_of(goal));
-      return std::max(dx, dy) + (std::sqrt(2.0) - 1.0) * std::min(dx, dy) + turn_cost * std::abs(grid.t_of(v) - t_goal);
-    };
-    auto expand = [&](long long u, auto&& relax) {
-      const int ui = grid.i_of(u), uj = grid.j_of(u), ut = grid.t_of(u);
-      for (int dj = -1; dj <= 1; ++dj)
-        for (int di = -1; di <= 1; ++di) {
-          if ((di == 0 && dj == 0) || !free(ui + di, uj + dj, ut)) continue;
-          if (di != 0 && dj != 0 && (!free(ui + di, uj, ut) || !free(ui, uj + dj, ut))) continue;
-          relax(grid.key(ui + di, uj + dj, ut), (di != 0 && dj != 0) ? std::sqrt(2.0) : 1.0);
-        }
-      for (int dt : {-1, 1})
-        if (free(ui, uj, ut + dt)) relax(grid.key(ui, uj, ut + dt), turn_cost);
-    };
+    auto heuristic = [&](long long v) { return grid_heuristic(grid, goal, t_goal, turn_cost, v); };
+    auto expand = [&](long long u, auto&& relax) { grid_moves(grid, free, turn_cost, u, relax); };
     int n = 0;
     const int budget = static_cast<int>(std::min<long long>(seed_options.max_expansions,
                                                             seed_options.max_total_expansions - used));
@@ -230,6 +249,72 @@ std::optional<TurnSeed> turning_seed(const Problem& problem, const Config& from,
     return seed;
   }
   return std::nullopt;
+}
+
+std::optional<BodyPath> body_transit_seed(const Problem& problem, const Config& from, const Vec2& to, double to_yaw,
+                                          double clearance, const TurnSeedOptions& seed_options, Deadline deadline) {
+  const Scene& scene = *problem.scene;
+  if (!scene.agent.yaw) return std::nullopt;
+  const CollisionWorld& world = *problem.world;
+  const YawGrid grid = yaw_grid(scene, from.psi_A, seed_options);
+  const Pose2 rest{from.p_WO.x(), from.p_WO.y(), from.theta_O};
+  std::unordered_map<long long, char> known;
+  auto free = [&](int i, int j, int t) {
+    if (!grid.inside(i, j, t)) return false;
+    const auto [it, fresh] = known.try_emplace(grid.key(i, j, t), 0);
+    if (fresh) {
+      const Vec2 p = grid.center(grid.key(i, j, t));
+      const Pose2 X{p.x(), p.y(), from.psi_A + t * grid.step};
+      it->second = world.agent_free(X, clearance) && world.agent_object(X, rest).distance >= clearance ? 1 : 0;
+    }
+    return it->second != 0;
+  };
+  auto centre = [&](long long k) { return grid.center(k); };
+  auto nearest_free = [&](const Vec2& p, int t) { return nearest_node(grid, free, centre, p, t); };
+  const int t_goal = static_cast<int>(std::lround((to_yaw - from.psi_A) / grid.step));
+  const long long start = nearest_free(from.p_WA, 0), goal = nearest_free(to, t_goal);
+  if (start < 0 || goal < 0) return std::nullopt;
+  const double turn_cost = scene.agent.radius * grid.step / grid.cell;  // the body's farthest point's arc, in cells
+  auto heuristic = [&](long long v) { return grid_heuristic(grid, goal, t_goal, turn_cost, v); };
+  auto expand = [&](long long u, auto&& relax) { grid_moves(grid, free, turn_cost, u, relax); };
+  const auto keys = nlp::astar(start, goal, expand, heuristic, seed_options.max_expansions, deadline);
+  if (keys.empty()) return std::nullopt;
+  // The nodes shortcut greedily: from each kept node the farthest one the body reaches on a straight
+  // piece (position and yaw linear), checked every kBodyShortcutStepM and kBodyShortcutStepRad. A
+  // trajectory NLP seeded by the raw 8-neighbour path with its turns in place ended at max_iter on
+  // scenes/test/pusher_doorway.yaml; the shortcut one solved (tests/planner/nlp, [seed]).
+  auto pose_of = [&](long long k) { return Pose2{grid.center(k).x(), grid.center(k).y(), from.psi_A + grid.t_of(k) * grid.step}; };
+  auto straight = [&](const Pose2& a, const Pose2& b) {
+    const double len = (b.position() - a.position()).norm(), turn = std::abs(b.yaw - a.yaw);
+    const int n = std::max(1, static_cast<int>(std::ceil(std::max(len / kBodyShortcutStepM, turn / kBodyShortcutStepRad))));
+    for (int i = 1; i < n; ++i) {
+      const double u = static_cast<double>(i) / n;
+      const Vec2 p = a.position() + u * (b.position() - a.position());
+      const Pose2 X{p.x(), p.y(), a.yaw + u * (b.yaw - a.yaw)};
+      if (!world.agent_free(X, clearance) || world.agent_object(X, rest).distance < clearance) return false;
+    }
+    return true;
+  };
+  BodyPath path;
+  path.agent.push_back(from.p_WA);
+  path.yaw.push_back(from.psi_A);
+  for (size_t i = 0; i < keys.size();) {
+    const Pose2 X = pose_of(keys[i]);
+    path.agent.push_back(X.position());
+    path.yaw.push_back(X.yaw);
+    size_t j = keys.size() - 1;
+    while (j > i + 1 && !straight(X, pose_of(keys[j]))) --j;
+    i = j > i ? j : keys.size();
+    if (i == keys.size() - 1) {
+      const Pose2 last = pose_of(keys[i]);
+      path.agent.push_back(last.position());
+      path.yaw.push_back(last.yaw);
+      break;
+    }
+  }
+  path.agent.push_back(to);
+  path.yaw.push_back(to_yaw);
+  return path;
 }
 
 Segment turning_segment(const Problem& problem, const Config& from, const Vec2& p_OA, const TurnSeed& seed,

@@ -95,6 +95,33 @@ inline constexpr int kMaxTurnTransferSteps = 800;
                                       const std::optional<std::pair<double, double>>& final_yaw,
                                       std::optional<Vec2> anchor_p_OA, const NlpOptions& options, Deadline deadline);
 
+/// The checks along a shortcut piece of body_transit_seed(): every 1 cm and 0.02 rad (the circumradius
+/// 0.26 m of robots/pusher_yaw.urdf moves 5 mm per 0.02 rad). Set by judgement, not tuned.
+inline constexpr double kBodyShortcutStepM = 0.01;
+inline constexpr double kBodyShortcutStepRad = 0.02;
+
+/// A transit path of the agent with its yaw (the seed of a body's transit: issue 30 stage 2).
+struct BodyPath final {
+  std::vector<Vec2> agent;  ///< agent centres (m), from the start to the end
+  std::vector<double> yaw;  ///< per entry of `agent`: the joint's value (rad)
+};
+
+/// A transit seed for an agent with a yaw joint whose body is not one disc (AgentModel::body; a disc
+/// works too): A* (astar.h) over (agent cell of seed_options.cell_m, yaw in bins of 2 pi /
+/// seed_options.bins from from.psi_A, within the joint's limits) whose body keeps `clearance` (m) from
+/// the obstacles (CollisionWorld::agent_free(Pose2): exact Bullet distances of the turned pieces) and
+/// from the object resting at (from.p_WO, from.theta_O) (agent_object), moving to the 8 neighbour
+/// cells (the diagonal only where both side cells are free) or turning in place by one bin (cost: the
+/// arc of the body's circumradius, in cells). The nodes are checked, not the moves between them:
+/// conservative only up to half a cell or bin, which the trajectory NLP and check_phases() then
+/// settle. The path runs from (from.p_WA, from.psi_A) to (to, to_yaw), both exact, through node
+/// centres (the nearest free within 2 cells of each end), shortcut greedily to straight pieces
+/// (position and yaw linear) that keep the clearance at every kBodyShortcutStepM and
+/// kBodyShortcutStepRad; empty if none within seed_options.max_expansions or by `deadline`.
+[[nodiscard]] std::optional<BodyPath> body_transit_seed(const Problem& problem, const Config& from, const Vec2& to,
+                                                        double to_yaw, double clearance,
+                                                        const TurnSeedOptions& seed_options, Deadline deadline);
+
 /// The range of the object's final yaw relative to Scene::object.shape (rad, lo <= hi) that the goal
 /// asks of a place in `region`: Scene::goal_yaw +- three quarters of its tolerance, minus the start
 /// yaw, where `region` lies inside Scene::goal and the goal has a yaw; none otherwise.

@@ -13,6 +13,7 @@
 #include "core/plan.h"
 #include "nlp/phases.h"
 #include "nlp/trajectory_nlp.h"
+#include "nlp/turning.h"
 #include "scenes.h"
 #include "../../sim/box_agent_plan.h"
 
@@ -263,6 +264,93 @@ TEST_CASE("yaw NLP of the pusher: through the doorway turned, its body clear at 
   plan.plan.phases = phases;
   plan.plan.with_yaw = true;
   write_plan_file(plan, std::filesystem::temp_directory_path() / "regrasp_pusher_doorway_nlp.json");
+}
+
+TEST_CASE("transit seed of a box agent: A* over (cell, yaw) turns the pusher through the doorway, and the NLP "
+          "takes it", "[nlp][yaw][body][seed]") {
+  const auto l = test::finish(load_scene(std::string(REGRASP_SOURCE_DIR) + "/scenes/test/pusher_doorway.yaml"));
+  const Problem pb = l.problem();
+  const CollisionWorld& w = *l.world;
+  const NlpOptions options;
+  const Vec2 rest = pb.scene->object.start;
+  const Config from{pb.scene->agent_start, rest, 0.0, 0.0};
+  // The pick: the pusher flush 1 mm below the box, facing +y.
+  const double q = M_PI / 2;
+  const Vec2 pick = rest + Vec2(0.0, -0.4) + first_below([&](double u) {
+                      const Vec2 p = rest + Vec2(0.0, -0.4 + u);
+                      return w.agent_object(Pose2{p.x(), p.y(), q}, Pose2{rest.x(), rest.y(), 0.0}).distance - 0.001;
+                    }) * Vec2(0.0, 1.0);
+  const double clearance = nlp::seed_clearances(options).min_clearance;
+  const auto seed = body_transit_seed(pb, from, pick, q, clearance, TurnSeedOptions{}, test::safety_deadline());
+  REQUIRE(seed);
+  REQUIRE(seed->agent.size() == seed->yaw.size());
+  CHECK(seed->agent.front() == from.p_WA);
+  CHECK(seed->agent.back() == pick);
+  CHECK(seed->yaw.back() == q);
+  // Between the first and the last node (the two exact ends aside) the body keeps the clearance at
+  // every 5 mm and 0.01 rad of the straight pieces, from the walls and from the resting box; in the
+  // doorway (x = 0) the pusher is turned across it. The A*'s nodes are shortcut to a few pieces.
+  CHECK(seed->agent.size() < 20);
+  bool passed = false;
+  for (size_t i = 1; i + 2 < seed->agent.size(); ++i) {
+    const Vec2 a = seed->agent[i], b = seed->agent[i + 1];
+    const double ya = seed->yaw[i], yb = seed->yaw[i + 1];
+    const int n = std::max(1, static_cast<int>(std::ceil(std::max((b - a).norm() / 0.005, std::abs(yb - ya) / 0.01))));
+    for (int k = 0; k <= n; ++k) {
+      const double u = static_cast<double>(k) / n;
+      const Vec2 p = a + u * (b - a);
+      const Pose2 X{p.x(), p.y(), ya + u * (yb - ya)};
+      CHECK(w.agent_nearest(X).distance >= clearance - 1e-3);
+      CHECK(w.agent_object(X, Pose2{rest.x(), rest.y(), 0.0}).distance >= clearance - 1e-3);
+      if (std::abs(X.x) < 0.05) {
+        passed = true;
+        CHECK(std::abs(std::remainder(X.yaw, M_PI)) > 1.0);
+      }
+    }
+  }
+  CHECK(passed);
+  // Held at yaw 0 no such path exists: the A* with a joint fixed at 0 finds none.
+  Scene fixed = *pb.scene;
+  fixed.agent.yaw->continuous = false;
+  fixed.agent.yaw->lower = -1e-3;
+  fixed.agent.yaw->upper = 1e-3;
+  const CollisionWorld fw(fixed);
+  const Problem fp{&fixed, &fw, nullptr};
+  CHECK_FALSE(body_transit_seed(fp, from, pick, 0.0, clearance, TurnSeedOptions{}, test::safety_deadline()));
+  // The seed as the yaw NLP's transit (resampled within the step rules), a straight push as its transfer.
+  const double L = max_step(pb, options), Y = nlp::max_yaw_step(pb, L);
+  nlp::TrajectoryValues v;
+  auto add = [&](const Vec2& a, double ya, const Vec2& b, double yb) {
+    const int n = std::max(1, static_cast<int>(std::ceil(std::max((b - a).norm() / (0.6 * L), std::abs(yb - ya) / (0.6 * Y)))));
+    for (int i = 1; i <= n; ++i) {
+      const double u = static_cast<double>(i) / n;
+      v.agent.push_back(a + u * (b - a));
+      v.yaws.push_back(ya + u * (yb - ya));
+    }
+  };
+  for (size_t i = 0; i + 1 < seed->agent.size(); ++i) add(seed->agent[i], seed->yaw[i], seed->agent[i + 1], seed->yaw[i + 1]);
+  v.agent.push_back(pick);
+  v.yaws.push_back(q);
+  const int transit_steps = static_cast<int>(v.agent.size());
+  const Vec2 grasp = pick - rest, place(0.9, 0.5);
+  add(pick, q, place + grasp, q);
+  v.agent.push_back(place + grasp);
+  v.yaws.push_back(q);
+  nlp::SkeletonSpec spec;
+  spec.p_WA0 = from.p_WA;
+  spec.p_WO0 = rest;
+  spec.steps = {transit_steps, static_cast<int>(v.agent.size()) - transit_steps};
+  spec.anchors = {std::nullopt};
+  spec.place_regions = {pb.scene->goal};
+  spec.place_yaws = {{}};
+  spec.max_step = L;
+  v.grasps = {grasp};
+  v.places = {place};
+  v.place_yaws = {0.0};
+  const nlp::TrajectoryResult r = nlp::solve_trajectory(pb, spec, v, options, test::safety_deadline());
+  INFO(r.status << " " << v.agent.size() << " steps");
+  REQUIRE(r.feasible);
+  CHECK(nlp::check_phases(pb, nlp::to_phases(spec, r.values, options), rest, pb.scene->goal, options).empty());
 }
 
 TEST_CASE("densified check of a box agent: its body at the interpolated yaw (the hand-made doorway plan)",
