@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(regrasp VERSION 0.1.0 LANGUAGES CXX
+project(regrasp VERSION 0.2.0 LANGUAGES CXX
         DESCRIPTION "Regrasp maps for sequential manipulation planning, with physics validation")
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

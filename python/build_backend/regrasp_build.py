@@ -15,7 +15,7 @@ import tempfile
 import zipfile
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-NAME, VERSION = "regrasp", "0.1.0"
+NAME, VERSION = "regrasp", "0.2.0"
 
 
 def _tag():
