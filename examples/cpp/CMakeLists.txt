@@ -5,7 +5,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(regrasp_example LANGUAGES CXX)
 
-find_package(regrasp 0.1 REQUIRED)
+find_package(regrasp 0.2 REQUIRED)
 
 add_executable(regrasp_example main.cpp)
 target_link_libraries(regrasp_example PRIVATE regrasp::planner regrasp::sim)

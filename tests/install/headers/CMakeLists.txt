@@ -2,7 +2,7 @@
 # against the installed tree only (find_package(regrasp) from REGRASP_PREFIX).
 cmake_minimum_required(VERSION 3.25)
 project(regrasp_install_headers LANGUAGES CXX)
-find_package(regrasp 0.1 REQUIRED)
+find_package(regrasp 0.2 REQUIRED)
 file(GLOB_RECURSE headers RELATIVE "${REGRASP_PREFIX}/include" "${REGRASP_PREFIX}/include/regrasp/*.h")
 list(LENGTH headers count)
 if(count LESS 30)
