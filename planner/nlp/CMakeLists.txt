@@ -2,6 +2,7 @@
 add_library(regrasp_nlp
   trajectory_nlp.cpp
   trajectory_nlp_yaw.cpp
+  obstacle_hinges.cpp
   tnlp_base.cpp
   grid_path.cpp
   phases.cpp

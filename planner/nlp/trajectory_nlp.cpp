@@ -2,7 +2,6 @@
 #include "nlp/trajectory_nlp.h"
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <unordered_map>
 #include <utility>
@@ -10,6 +9,7 @@
 #include <coin/IpTNLP.hpp>
 
 #include "core/error.h"
+#include "nlp/obstacle_hinges.h"
 #include "nlp/tnlp_base.h"
 
 namespace regrasp::nlp {
@@ -31,16 +31,6 @@ struct Row {
   double lo = 0.0, hi = 0.0;
 };
 
-/// Obstacle rows per body and step: one, or one per side with NlpOptions::sided_hinges.
-constexpr int kMaxSides = 4;
-
-/// One obstacle hinge row's value, its gradient w.r.t. the body's position and its Gauss-Newton Hessian.
-struct Hinge {
-  double h = 0.0;
-  Vec2 dh{0.0, 0.0};
-  Eigen::Matrix2d gn = Eigen::Matrix2d::Zero();
-};
-using Hinges = std::array<Hinge, kMaxSides>;
 
 /// Distances of one step at the current point.
 struct StepEval {
@@ -51,20 +41,6 @@ struct StepEval {
   Vec2 n_ao{0.0, 0.0};           // its gradient w.r.t. the agent position
   Eigen::Matrix2d hess_ao = Eigen::Matrix2d::Zero();    // Hessian of d_ao (pick steps only)
 };
-
-/// Weight of a contact with unit normal n in the hinge row of side j (+x, +y, -x, -y): 1 within 45
-/// degrees of the side's direction, cos^2(2 (angle - 45 degrees)) beyond, 0 from 90 degrees (C1).
-/// Every normal has weight 1 in some side and two opposite normals never share a side. A degenerate
-/// normal (deep inside, |n| < 0.5) counts fully everywhere.
-double side_weight(const Vec2& n, int j) {
-  if (n.norm() < 0.5) return 1.0;
-  static const Vec2 dirs[kMaxSides] = {{1.0, 0.0}, {0.0, 1.0}, {-1.0, 0.0}, {0.0, -1.0}};
-  const double c = n.normalized().dot(dirs[j]);
-  if (c >= std::sqrt(0.5)) return 1.0;
-  if (c <= 0.0) return 0.0;
-  const double w = std::cos(2.0 * (std::acos(c) - 0.25 * M_PI));
-  return w * w;
-}
 
 class TrajectoryTnlp final : public TnlpBase {
  public:
@@ -471,48 +447,9 @@ class TrajectoryTnlp final : public TnlpBase {
       }
   }
 
-  /// Sum of (c - d_i)^2 over the contacts within the cutoff c, its gradient and Gauss-Newton Hessian.
-  /// One surface counts once: of contacts whose normals agree within ~8 degrees (a wall built from
-  /// abutting or overlapping boxes, such as a maze wall meeting the boundary), only the nearest
-  /// enters the sum. Counted twice, such a joint demanded sqrt 2 times the band where the map and the
-  /// checks, which use the minimum distance, see the margin kept: the seeds of tight maze corridors
-  /// started infeasible at every joint. Between two different walls (a corridor, a corner) the sum
-  /// still asks for m + 0.29 (c - m) from each, room that the replay's tracking error uses: a 4-norm
-  /// (close to the maximum) there let the maze sets' r2_12 and r3_13 carry the object 5.1-5.4 mm into
-  /// a wall in the replay, even when used only at the narrow-passage margin. With sides_ = 4 (the
-  /// contact model) the row of side j is the largest side_weight(normal_i, j) (c - d_i)^2 (the
-  /// weight's gradient dropped: it is 0 on a flat wall). Every contact has weight 1 in some side, so
-  /// the four rows hold iff every d_i >= m: the minimum-distance constraint itself, with no room
-  /// asked beyond the margin between two walls (a corridor, a corner) nor at the corner of the next
-  /// box of a wall (summed, it asked 4 mm more of a 0.400 m agent in a 0.400 m corridor of 0.4 m
-  /// blocks); continuous, its gradient jumps where two contacts swap.
+  /// The obstacle hinge rows of one body at this step (obstacle_hinges.h).
   void hinge(std::vector<Contact> contacts, Hinges& out) const {
-    for (Hinge& hg : out) hg = Hinge{};
-    std::sort(contacts.begin(), contacts.end(),
-              [](const Contact& a, const Contact& b) { return a.distance < b.distance; });
-    for (size_t i = 0; i < contacts.size(); ++i) {
-      const Contact& ct = contacts[i];
-      const double gap = cutoff_ - ct.distance;
-      if (gap <= 0.0) break;
-      const bool seen = std::any_of(contacts.begin(), contacts.begin() + static_cast<std::ptrdiff_t>(i),
-                                    [&](const Contact& o) { return o.normal.dot(ct.normal) > kSameSurface; });
-      if (seen) continue;
-      if (sides_ == 1) {
-        Hinge& hg = out[0];
-        hg.h += gap * gap;
-        hg.dh += -2.0 * gap * ct.normal;
-        hg.gn += 2.0 * ct.normal * ct.normal.transpose();
-        continue;
-      }
-      for (int j = 0; j < sides_; ++j) {  // per side, the largest weighted hinge
-        const double w = side_weight(ct.normal, j);
-        Hinge& hg = out[static_cast<size_t>(j)];
-        if (w == 0.0 || w * gap * gap <= hg.h) continue;
-        hg.h = w * gap * gap;
-        hg.dh = -2.0 * w * gap * ct.normal;
-        hg.gn = 2.0 * w * ct.normal * ct.normal.transpose();
-      }
-    }
+    out = obstacle_hinges(std::move(contacts), cutoff_, sides_);
   }
 
   /// Runs the collision queries of every step at x (once per new point).

@@ -11,6 +11,7 @@
 #include <coin/IpTNLP.hpp>
 
 #include "core/error.h"
+#include "nlp/obstacle_hinges.h"
 #include "nlp/tnlp_base.h"
 #include "nlp/trajectory_nlp.h"
 
@@ -357,14 +358,8 @@ class YawTnlp final : public TnlpBase {
   /// mode), with each contact's gradient from `grad_of(contact, Grad&)`.
   template <class GradOf>
   void hinge(std::vector<Contact> contacts, const Row& r, RowEval& e, GradOf grad_of) const {
-    std::sort(contacts.begin(), contacts.end(), [](const Contact& a, const Contact& b) { return a.distance < b.distance; });
-    for (size_t i = 0; i < contacts.size(); ++i) {
-      const Contact& ct = contacts[i];
+    for (const Contact& ct : hinge_contacts(std::move(contacts), cutoff_)) {
       const double gap = cutoff_ - ct.distance;
-      if (gap <= 0.0) break;
-      const bool seen = std::any_of(contacts.begin(), contacts.begin() + static_cast<std::ptrdiff_t>(i),
-                                    [&](const Contact& o) { return o.normal.dot(ct.normal) > kSameSurface; });
-      if (seen) continue;
       Grad g(r.vars);
       grad_of(ct, g);
       e.value += gap * gap;
@@ -372,6 +367,7 @@ class YawTnlp final : public TnlpBase {
       e.gn.emplace_back(2.0, g.v);
     }
   }
+
 
   RowEval eval_row(const Row& r, const Number* x) const {
     const CollisionWorld& world = *problem_.world;
