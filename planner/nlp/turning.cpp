@@ -258,6 +258,10 @@ std::optional<BodyPath> body_transit_seed(const Problem& problem, const Config& 
   const CollisionWorld& world = *problem.world;
   const YawGrid grid = yaw_grid(scene, from.psi_A, seed_options);
   const Pose2 rest{from.p_WO.x(), from.p_WO.y(), from.theta_O};
+  // The body at X keeps the clearance from the obstacles and the resting object.
+  auto clear = [&](const Pose2& X) {
+    return world.agent_free(X, clearance) && world.agent_object(X, rest).distance >= clearance;
+  };
   std::unordered_map<long long, char> known;
   auto free = [&](int i, int j, int t) {
     if (!grid.inside(i, j, t)) return false;
@@ -265,7 +269,7 @@ std::optional<BodyPath> body_transit_seed(const Problem& problem, const Config& 
     if (fresh) {
       const Vec2 p = grid.center(grid.key(i, j, t));
       const Pose2 X{p.x(), p.y(), from.psi_A + t * grid.step};
-      it->second = world.agent_free(X, clearance) && world.agent_object(X, rest).distance >= clearance ? 1 : 0;
+      it->second = clear(X) ? 1 : 0;
     }
     return it->second != 0;
   };
@@ -291,26 +295,21 @@ std::optional<BodyPath> body_transit_seed(const Problem& problem, const Config& 
       const double u = static_cast<double>(i) / n;
       const Vec2 p = a.position() + u * (b.position() - a.position());
       const Pose2 X{p.x(), p.y(), a.yaw + u * (b.yaw - a.yaw)};
-      if (!world.agent_free(X, clearance) || world.agent_object(X, rest).distance < clearance) return false;
+      if (!clear(X)) return false;
     }
     return true;
   };
   BodyPath path;
   path.agent.push_back(from.p_WA);
   path.yaw.push_back(from.psi_A);
-  for (size_t i = 0; i < keys.size();) {
+  for (size_t i = 0;;) {
     const Pose2 X = pose_of(keys[i]);
     path.agent.push_back(X.position());
     path.yaw.push_back(X.yaw);
-    size_t j = keys.size() - 1;
+    if (i + 1 >= keys.size()) break;
+    size_t j = keys.size() - 1;  // the farthest node a straight piece reaches (the next one at least)
     while (j > i + 1 && !straight(X, pose_of(keys[j]))) --j;
-    i = j > i ? j : keys.size();
-    if (i == keys.size() - 1) {
-      const Pose2 last = pose_of(keys[i]);
-      path.agent.push_back(last.position());
-      path.yaw.push_back(last.yaw);
-      break;
-    }
+    i = j;
   }
   path.agent.push_back(to);
   path.yaw.push_back(to_yaw);

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <string>
 
+#include "blocker_checks.h"
 #include "fixture.h"
 #include "collision/collision_world.h"
 #include "collision/esdf.h"
@@ -111,10 +112,7 @@ TEST_CASE("a blocker is parked where it can go, not behind the target in a pocke
   CHECK(b.moved == std::vector<std::string>{"block"});
   const Vec2 parked = b.final_arrangement.p_WM.at(0);
   CHECK_FALSE((parked.x() > 0.0 && parked.x() < 0.4 && parked.y() < -0.1));  // not in the pocket
-  CHECK(scene.goal.contains(b.final_arrangement.p_WO));
-  const sim::Verdict v = sim::replay(scene, b.result.plan);
-  INFO(sim::describe(v));
-  CHECK(v.validated);
+  test::check_at_goal_and_validated(scene, b);
 }
 
 TEST_CASE("the blocker planner is deterministic for a seed", "[blockers][determinism]") {
@@ -176,10 +174,7 @@ TEST_CASE("boxes in a row come out nearest first, each once, within an NLP budge
   INFO(b.result.message);
   REQUIRE(b.result.solved());
   CHECK(b.moved == std::vector<std::string>{"box1", "box2", "box3"});
-  CHECK(scene.goal.contains(b.final_arrangement.p_WO));
-  const sim::Verdict v = sim::replay(scene, b.result.plan);
-  INFO(sim::describe(v));
-  CHECK(v.validated);
+  test::check_at_goal_and_validated(scene, b);
 }
 
 TEST_CASE("six boxes in a corridor: each parked once, on the side cleared first", "[blockers][grid]") {
@@ -193,10 +188,7 @@ TEST_CASE("six boxes in a corridor: each parked once, on the side cleared first"
   INFO(b.result.message);
   REQUIRE(b.result.solved());
   CHECK(b.moved == std::vector<std::string>{"box1", "box2", "box3", "box4", "box5", "box6"});
-  CHECK(scene.goal.contains(b.final_arrangement.p_WO));
-  const sim::Verdict v = sim::replay(scene, b.result.plan);
-  INFO(sim::describe(v));
-  CHECK(v.validated);
+  test::check_at_goal_and_validated(scene, b);
 }
 
 TEST_CASE("a plug trapped in its doorway: no plan, a reason", "[blockers][grid]") {

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <string>
 
+#include "blocker_checks.h"
 #include "fixture.h"
 #include "collision/collision_world.h"
 #include "collision/esdf.h"
@@ -89,10 +90,7 @@ TEST_CASE("escape: the blocker planner opens the way out, then solves, and the r
   REQUIRE(b.result.solved());
   REQUIRE_FALSE(b.moved.empty());
   CHECK(b.moved.front() == "door");
-  CHECK(scene.goal.contains(b.final_arrangement.p_WO));
-  const sim::Verdict v = sim::replay(scene, b.result.plan);
-  INFO(sim::describe(v));
-  CHECK(v.validated);
+  test::check_at_goal_and_validated(scene, b);
 }
 
 TEST_CASE("escape: a shut-in agent in an 11.5 m room (a coarser grid, 250000 cells) still gets out", "[escape]") {

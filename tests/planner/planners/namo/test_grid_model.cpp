@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "blocker_checks.h"
 #include "fixture.h"
 #include "core/scene.h"
 #include "planners/blockers.h"
@@ -121,10 +122,7 @@ TEST_CASE("NAMO skeleton: four boxes in a corridor each moved once (the rule sta
   CHECK(b.moved == std::vector<std::string>{"box1", "box2", "box3", "box4"});
   CHECK(b.rule_fallbacks == 0);
   CHECK(b.skeletons >= 1);
-  CHECK(scene.goal.contains(b.final_arrangement.p_WO));
-  const sim::Verdict v = sim::replay(scene, b.result.plan);
-  INFO(sim::describe(v));
-  CHECK(v.validated);
+  test::check_at_goal_and_validated(scene, b);
 }
 
 TEST_CASE("NAMO skeleton: six plugged doorways within 44 NLP solves (the rule stack needs 50)", "[namo][blockers]") {
