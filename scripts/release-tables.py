@@ -10,6 +10,8 @@ each part's command and wall time from OUT/RELEASE.json, then per part present i
   movables     scripts/movables-table.py (time picture OUT/movables/time.svg)
   orientation  scripts/orientation-table.py (time picture OUT/orientation/time.svg) and the 2-DoF twins
   puzzles      the bench's Table I under the comfort and the contact clearance
+  baselines    per family of the generality and the movables test set: RND and RNDh on their sample (every
+               4th problem) with RMP on the same problems beside them
 
 Usage: scripts/release-tables.py OUT [--root PROJECT_DIR]"""
 import argparse
@@ -83,6 +85,29 @@ def generality(out, root):
     return s
 
 
+def baselines(out, part):
+    """RND and RNDh on their sample of a test set (OUT/PART-baselines) beside RMP on the same problems
+    (OUT/PART); groups ending in -infeasible count plans returned (there must be none)."""
+    base = rows(os.path.join(out, part + "-baselines", "results.csv"))
+    sample = {r["scene"] for r in base}
+    rmp = [r for r in rows(os.path.join(out, part, "results.csv"))
+           if r["scene"] in sample] if os.path.exists(os.path.join(out, part, "results.csv")) else []
+    rs = rmp + base
+    methods = list(dict.fromkeys(r["method"] for r in rs))
+    groups = list(dict.fromkeys(r["group"] for r in rs))
+    s = "| family | " + " | ".join(methods) + " |\n|---|" + "---|" * len(methods) + "\n"
+    def entry(sel, group):
+        if group.endswith("-infeasible"):
+            return f"{sum(r['solved'] == 'true' for r in sel)}/{len(sel)} plans returned" if sel else "-"
+        return cell(sel)
+    for g in groups:
+        s += f"| {g} | " + " | ".join(entry([r for r in rs if r["group"] == g and r["method"] == m], g)
+                                      for m in methods) + " |\n"
+    feas = [r for r in rs if not r["group"].endswith("-infeasible")]
+    s += "| **all feasible** | " + " | ".join(cell([r for r in feas if r["method"] == m]) for m in methods) + " |\n"
+    return s
+
+
 def load_line(out):
     """Per part: how busy the machine was when its runs ended (results.csv load_avg, the 1-minute load
     average; the bench's own --jobs workers count in it)."""
@@ -151,6 +176,10 @@ def main():
     for part, title in (("puzzles", "comfort clearance"), ("puzzles-contact", "contact clearance")):
         if have(part):
             print(f"## Public puzzles, {title}\n\n" + include(os.path.join(out, part, "table1.md")))
+    for part, title in (("generality", "generality test set 2"), ("movables", "movables test set 2")):
+        if have(part + "-baselines"):
+            print(f"## Baselines on the {title}: every 4th problem of each family, RMP on the same problems\n\n"
+                  + baselines(out, part))
 
 
 if __name__ == "__main__":

@@ -16,19 +16,23 @@
 #   strict        the paper suite with RMP under the strict replay (the held object drags on the floor)
 #   ablation      every addition that is on by default switched off alone, and rmp+paper, with rmp beside:
 #                 on the paper suite (RMP, 160 runs each) and on the generality dev set (100 each)
-#   generality    the fresh generality test set (scenes/generality/test2), rmp, rnd, rndh, 60 s
-#   movables      the fresh movables test set (scenes/movables/test2), rmp, rnd, rndh, 60 s
+#   generality    the fresh generality test set (scenes/generality/test2, 200 problems), rmp, 60 s
+#   movables      the fresh movables test set (scenes/movables/test2, 200 problems), rmp, 60 s
 #   orientation   the fresh orientation test set (scenes/orientation/test3) and its 2-DoF twins, rmp, 60 s
 #   puzzles       the public puzzles (../shared/benchmarks), rmp, 10 seeds, 60 s, comfort and contact
+#   baselines     rnd and rndh on every 4th problem of each family of the generality and the movables test
+#                 sets (bench --every 4: 52 problems each, rmp's results on the same problems beside them);
+#                 they time out on most problems, so the full sets would cost about 5 h of 60 s timeouts
+# Wall time on 2 cores: about 4.5 h (paper 35 min, ablation 1.5 h, baselines 1.3 h, puzzles 45 min).
 # The additions are read from `regrasp plan --help` (its "Additions beyond the paper" list; opt-in ones,
 # off by default, are not ablated), so a new addition is ablated without editing this file.
 set -euo pipefail
 
-usage() { sed -n '2,30p' "$0" | sed 's/^# \{0,1\}//'; exit 2; }
+usage() { sed -n '2,/^set -euo/p' "$0" | sed '$d' | sed 's/^# \{0,1\}//'; exit 2; }
 [[ $# -ge 1 ]] || usage
 case "$1" in -h|--help) usage ;; esac
 OUT=$1; shift
-JOBS=2 PARTS="paper,strict,ablation,generality,movables,orientation,puzzles" SHARD="0/1" DRY=0 DIRTY=0
+JOBS=2 PARTS="paper,strict,generality,movables,orientation,puzzles,ablation,baselines" SHARD="0/1" DRY=0 DIRTY=0
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --jobs) JOBS=$2; shift 2 ;;
@@ -50,8 +54,8 @@ if [[ $COMMIT == *-dirty && $DIRTY == 0 ]]; then
   exit 2
 fi
 for p in ${PARTS//,/ }; do
-  case "$p" in paper|strict|ablation|generality|movables|orientation|puzzles) ;;
-    *) echo "release.sh: --parts: unknown part '$p'; use paper, strict, ablation, generality, movables, orientation, puzzles" >&2; exit 2 ;;
+  case "$p" in paper|strict|ablation|generality|movables|orientation|puzzles|baselines) ;;
+    *) echo "release.sh: --parts: unknown part '$p'; use paper, strict, ablation, generality, movables, orientation, puzzles, baselines" >&2; exit 2 ;;
   esac
 done
 [[ $DRY == 1 ]] || mkdir -p "$OUT"
@@ -107,8 +111,11 @@ for p in ${PARTS//,/ }; do
       for a in $(additions); do methods+=",rmp+no-$a"; done
       bench ablation-paper --suite paper --time-limit 60 --methods "$methods"
       bench ablation-generality --suite generality-dev --time-limit 60 --methods "$methods" ;;
-    generality) bench generality --suite generality-test2 --time-limit 60 --methods rmp,rnd,rndh ;;
-    movables) bench movables --suite movables-test2 --time-limit 60 --methods rmp,rnd,rndh ;;
+    generality) bench generality --suite generality-test2 --time-limit 60 --methods rmp ;;
+    movables) bench movables --suite movables-test2 --time-limit 60 --methods rmp ;;
+    baselines)
+      bench generality-baselines --suite generality-test2 --time-limit 60 --methods rnd,rndh --every 4
+      bench movables-baselines --suite movables-test2 --time-limit 60 --methods rnd,rndh --every 4 ;;
     orientation)
       bench orientation --suite orientation-test3 --time-limit 60 --methods rmp
       bench orientation-2dof --scenes "$ROOT/scenes/orientation/test3/2dof" --time-limit 60 --methods rmp ;;

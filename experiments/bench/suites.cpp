@@ -254,4 +254,17 @@ std::vector<RunSpec> shard_runs(const std::vector<RunSpec>& runs, const Shard& s
   return out;
 }
 
+std::vector<RunSpec> every_kth_scene(const std::vector<RunSpec>& runs, int every) {
+  if (every < 1) throw InputError("--every " + std::to_string(every) + ": need K >= 1 (1 runs every scene)");
+  std::map<std::string, int> seen_in_group;      // scenes met so far per group
+  std::map<std::string, bool> keep;              // scene file -> in the sample
+  std::vector<RunSpec> out;
+  for (const auto& r : runs) {
+    auto [it, fresh] = keep.try_emplace(r.scene_file, false);
+    if (fresh) it->second = seen_in_group[r.group]++ % every == 0;
+    if (it->second) out.push_back(r);
+  }
+  return out;
+}
+
 }  // namespace regrasp::bench

@@ -65,5 +65,10 @@ struct Shard final {
 [[nodiscard]] Shard parse_shard(const std::string& text);
 /// The I-th of N disjoint slices: runs i with i % N == I (round robin, so slices take similar time).
 [[nodiscard]] std::vector<RunSpec> shard_runs(const std::vector<RunSpec>& runs, const Shard& shard);
+/// A sample of the scenes, the same for every method: within each group, in run-list order, the 1st,
+/// (every+1)-th, (2 every+1)-th, ... scene, with all its methods and seeds. every 1: all runs. Used to run
+/// the slow baselines on a fixed, stated part of a test set (`bench --every K`). Throws InputError if
+/// every < 1.
+[[nodiscard]] std::vector<RunSpec> every_kth_scene(const std::vector<RunSpec>& runs, int every);
 
 }  // namespace regrasp::bench

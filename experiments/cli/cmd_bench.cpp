@@ -95,6 +95,7 @@ struct BenchArgs {
   int jobs = 1;
   std::string out;
   std::string shard = "0/1";
+  int every = 1;  ///< --every K: every K-th scene of each group (all methods and seeds of it)
   std::uint64_t seed = 1;
   bool no_replay = false;
   bool strict_replay = false;  ///< --strict-replay: every method as METHOD+strict
@@ -120,7 +121,7 @@ int run_bench(const BenchArgs& a) {
   q.runs = a.runs;
   q.seed = a.seed;
   const auto shard = bench::parse_shard(a.shard);
-  const auto all_runs = bench::make_runs(q);
+  const auto all_runs = bench::every_kth_scene(bench::make_runs(q), a.every);
   const auto runs = bench::shard_runs(all_runs, shard);  // may be empty: more shards than runs
   const std::string suite_name = a.scenes.empty() || all_runs.empty() ? a.suite : all_runs.front().suite;
   bench::RunnerOptions o;
@@ -232,6 +233,11 @@ void add_bench_command(CLI::App& app, int& exit_code) {
   cmd->add_option("--jobs,-j", a->jobs, "workers in parallel")->capture_default_str();
   cmd->add_option("--out", a->out, "output folder (default bench-out/SUITE)");
   cmd->add_option("--shard", a->shard, "run only slice I of N (I/N, 0 <= I < N; round robin)")->capture_default_str();
+  cmd->add_option("--every", a->every,
+                  "run a sample: every K-th scene of each group (the 1st, K+1-th, ...), the same scenes for every "
+                  "method (e.g. the slow baselines on a quarter of a test set: --every 4)")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
   cmd->add_option("--seed", a->seed, "run r of a scene uses seed S + r")->check(non_negative_integer())->capture_default_str();
   cmd->add_flag("--no-replay", a->no_replay, "pass --no-replay to the workers (then nothing counts as a success)");
   cmd->add_flag("--strict-replay", a->strict_replay,

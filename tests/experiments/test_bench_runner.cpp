@@ -276,6 +276,22 @@ TEST_CASE("suites list the paper grid, shards are disjoint and cover it", "[benc
   CHECK(total == paper.size());
   CHECK(all.size() == paper.size());
 
+  // --every 4: every 4th scene of each group, with every method and seed of it (r1 has 36 scenes: 9).
+  const auto sample = every_kth_scene(paper, 4);
+  std::map<std::string, std::set<std::string>> sampled;  // group -> scenes
+  std::map<std::string, int> per_scene;
+  for (const auto& r : sample) {
+    sampled[r.group].insert(r.scene);
+    ++per_scene[r.scene_file];
+  }
+  CHECK(sampled["r1"].size() == 9);
+  CHECK(sampled["r2"].size() == 10);  // 37 scenes: the 1st, 5th, ..., 37th
+  CHECK(sampled["r4"].size() == 3);
+  CHECK(sampled["cage"].size() == 1);  // a scene of its own group: always in
+  for (const auto& [file, n] : per_scene) CHECK(n == (file.find("maze_sets") != std::string::npos ? 2 : 20));
+  CHECK(every_kth_scene(paper, 1).size() == paper.size());
+  REQUIRE_THROWS_WITH(every_kth_scene(paper, 0), Catch::Contains("--every 0"));
+
   REQUIRE_THROWS_WITH(parse_shard("3/3"), Catch::Contains("0 <= I < N"));
   REQUIRE_THROWS_WITH(parse_shard("1-3"), Catch::Contains("expected I/N"));
   q.methods = {"rmp", "astar"};
