@@ -68,7 +68,7 @@ def make_pages(a):
     # A yaw agent's plan that turns the bar round a corner (PLAN.json waypoints [t, x, y, yaw]).
     run([a.regrasp, "plan", os.path.join(scenes, "test", "bar_corner_side.yaml"), "--seed", "1", "--time-limit", "120",
          "-o", os.path.join(a.pages, "turning.json"), "--view", os.path.join(a.pages, "turning.html")])
-    bench = os.path.join(a.source, "experiments", "bench", "results-puzzles-2026-12-24")
+    bench = os.path.join(a.source, "tests", "data", "bench")  # a slice of a paper-suite bench folder
     run([a.regrasp, "view", bench, "-o", os.path.join(a.pages, "bench.html")])
 
 
