@@ -2,14 +2,14 @@
 """The tables of a release run (scripts/release.sh OUT), in Markdown on stdout: the commit, the machine and
 each part's command and wall time from OUT/RELEASE.json, then per part present in OUT:
 
-  paper        the bench's Table I and Table II (OUT/paper/table1.md, table2.md)
+  paper        the bench's Table I and Table II (OUT/paper/table1.md, table2.md), and the medians
   strict       the bench's Table I of the paper suite under the strict replay
   ablation     scripts/ablation-table.py over the paper suite (by family) and the generality dev set
   generality   per family and method: solved and validated, median time; then RMP by label (proven by
                the reference search / map-only) and on the problems whose map has no path (min_regrasps -1)
   movables     scripts/movables-table.py (time picture OUT/movables/time.svg)
   orientation  scripts/orientation-table.py (time picture OUT/orientation/time.svg) and the 2-DoF twins
-  puzzles      the bench's Table I under the comfort and the contact clearance
+  puzzles      per puzzle under the comfort and the contact clearance: solved and validated, other outcomes
   baselines    per family of the generality and the movables test set: RND and RNDh on their sample (every
                4th problem) with RMP on the same problems beside them
 
@@ -108,6 +108,54 @@ def baselines(out, part):
     return s
 
 
+def paper_medians(out):
+    """Median time (s) of the successful runs per scene (the maze sets per set) and method, with the
+    successes where not every run succeeded; RMP's include its map."""
+    rs = rows(os.path.join(out, "paper", "results.csv"))
+    methods = list(dict.fromkeys(r["method"] for r in rs))
+    groups = list(dict.fromkeys(r["group"] for r in rs))
+    rset = lambda g: len(g) == 2 and g[0] == "r" and g[1].isdigit()
+    groups = [g for g in groups if not rset(g)] + sorted(g for g in groups if rset(g))  # scenes, then r1-r4
+    s = "| scene | " + " | ".join(methods) + " |\n|---|" + "---|" * len(methods) + "\n"
+    for g in groups:
+        cells = []
+        for m in methods:
+            sel = [r for r in rs if r["group"] == g and r["method"] == m]
+            good = [float(r["time_s"]) for r in sel if ok(r)]
+            med = f"{statistics.median(good):.2f}" if good else "-"
+            cells.append(med if len(good) == len(sel) else f"{med} ({len(good)}/{len(sel)})")
+        s += f"| {g} | " + " | ".join(cells) + " |\n"
+    return s
+
+
+def puzzles(out):
+    """One row per public puzzle: under each clearance that ran, the runs solved and validated (of the
+    seeds) with their median time, and the other outcomes by status."""
+    parts = [p for p in ("puzzles", "puzzles-contact") if os.path.exists(os.path.join(out, p, "results.csv"))]
+    data = {p: rows(os.path.join(out, p, "results.csv")) for p in parts}
+    scenes = list(dict.fromkeys(r["scene"] for p in parts for r in data[p]))
+    names = {"puzzles": "comfort", "puzzles-contact": "contact"}
+    s = "| puzzle | " + " | ".join(f"{names[p]}: solved and validated | {names[p]}: other outcomes" for p in parts)
+    s += " |\n|---|" + "---|---|" * len(parts) + "\n"
+    totals = {p: [0, 0] for p in parts}
+    for sc in scenes:
+        s += f"| {sc} |"
+        for p in parts:
+            sel = [r for r in data[p] if r["scene"] == sc]
+            good = [float(r["time_s"]) for r in sel if ok(r)]
+            totals[p][0] += len(good)
+            totals[p][1] += len(sel)
+            other = defaultdict(int)
+            for r in sel:
+                if not ok(r):
+                    other[r["status"]] += 1
+            med = f", {statistics.median(good):.2f} s" if good else ""
+            s += f" {len(good)}/{len(sel)}{med} | {', '.join(f'{k} {v}' for k, v in sorted(other.items()))} |"
+        s += "\n"
+    s += "| **all** |" + "".join(f" **{totals[p][0]}/{totals[p][1]}** | |" for p in parts) + "\n"
+    return s
+
+
 def load_line(out):
     """Per part: how busy the machine was when its runs ended (results.csv load_avg, the 1-minute load
     average; the bench's own --jobs workers count in it)."""
@@ -152,6 +200,7 @@ def main():
     if have("paper"):
         print("## Paper suite: Table I\n\n" + include(os.path.join(out, "paper", "table1.md")))
         print("## Paper suite: Table II\n\n" + include(os.path.join(out, "paper", "table2.md")))
+        print("Medians of the same runs (s, successful runs):\n\n" + paper_medians(out))
     if have("strict"):
         print("## Paper suite under the strict replay (RMP)\n\n" + include(os.path.join(out, "strict", "table1.md")))
     if have("ablation-paper"):
@@ -173,9 +222,8 @@ def main():
                      os.path.join(a.root, "scenes", "orientation", "test3"), os.path.join(out, "orientation", "time.svg")))
         if have("orientation-2dof"):
             print(twins(out))
-    for part, title in (("puzzles", "comfort clearance"), ("puzzles-contact", "contact clearance")):
-        if have(part):
-            print(f"## Public puzzles, {title}\n\n" + include(os.path.join(out, part, "table1.md")))
+    if have("puzzles") or have("puzzles-contact"):
+        print("## Public puzzles (10 seeds each), comfort and contact clearance\n\n" + puzzles(out))
     for part, title in (("generality", "generality test set 2"), ("movables", "movables test set 2")):
         if have(part + "-baselines"):
             print(f"## Baselines on the {title}: every 4th problem of each family, RMP on the same problems\n\n"
