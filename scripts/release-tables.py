@@ -35,8 +35,18 @@ def ok(r):
     return r["solved"] == "true" and r["validated"] == "true"
 
 
+def good_times(rs):
+    """The times (s) of the runs solved and validated."""
+    return [float(r["time_s"]) for r in rs if ok(r)]
+
+
+def header(first, columns):
+    """A Markdown table's header row and rule: `first`, then one column each."""
+    return f"| {first} | " + " | ".join(columns) + " |\n|---|" + "---|" * len(columns) + "\n"
+
+
 def cell(rs):
-    good = [float(r["time_s"]) for r in rs if ok(r)]
+    good = good_times(rs)
     med = f", {statistics.median(good):.2f} s" if good else ""
     return f"{len(good)}/{len(rs)} ({100.0 * len(good) / len(rs):.1f} %{med})" if rs else "-"
 
@@ -70,7 +80,7 @@ def generality(out, root):
     man = manifest(os.path.join(root, "scenes", "generality", "test2", "MANIFEST"))
     methods = list(dict.fromkeys(r["method"] for r in rs))
     fams = list(dict.fromkeys(r["group"] for r in rs))
-    s = "| family | " + " | ".join(methods) + " |\n|---|" + "---|" * len(methods) + "\n"
+    s = header("family", methods)
     for fam in fams + ["**all**"]:
         sel = [r for r in rs if fam == "**all**" or r["group"] == fam]
         s += f"| {fam} | " + " | ".join(cell([r for r in sel if r["method"] == m]) for m in methods) + " |\n"
@@ -95,7 +105,7 @@ def baselines(out, part):
     rs = rmp + base
     methods = list(dict.fromkeys(r["method"] for r in rs))
     groups = list(dict.fromkeys(r["group"] for r in rs))
-    s = "| family | " + " | ".join(methods) + " |\n|---|" + "---|" * len(methods) + "\n"
+    s = header("family", methods)
     def entry(sel, group):
         if group.endswith("-infeasible"):
             return f"{sum(r['solved'] == 'true' for r in sel)}/{len(sel)} plans returned" if sel else "-"
@@ -116,12 +126,12 @@ def paper_medians(out):
     groups = list(dict.fromkeys(r["group"] for r in rs))
     rset = lambda g: len(g) == 2 and g[0] == "r" and g[1].isdigit()
     groups = [g for g in groups if not rset(g)] + sorted(g for g in groups if rset(g))  # scenes, then r1-r4
-    s = "| scene | " + " | ".join(methods) + " |\n|---|" + "---|" * len(methods) + "\n"
+    s = header("scene", methods)
     for g in groups:
         cells = []
         for m in methods:
             sel = [r for r in rs if r["group"] == g and r["method"] == m]
-            good = [float(r["time_s"]) for r in sel if ok(r)]
+            good = good_times(sel)
             med = f"{statistics.median(good):.2f}" if good else "-"
             cells.append(med if len(good) == len(sel) else f"{med} ({len(good)}/{len(sel)})")
         s += f"| {g} | " + " | ".join(cells) + " |\n"
@@ -142,7 +152,7 @@ def puzzles(out):
         s += f"| {sc} |"
         for p in parts:
             sel = [r for r in data[p] if r["scene"] == sc]
-            good = [float(r["time_s"]) for r in sel if ok(r)]
+            good = good_times(sel)
             totals[p][0] += len(good)
             totals[p][1] += len(sel)
             other = defaultdict(int)

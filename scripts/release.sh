@@ -23,7 +23,8 @@
 #   baselines     rnd and rndh on every 4th problem of each family of the generality and the movables test
 #                 sets (bench --every 4: 52 problems each, rmp's results on the same problems beside them);
 #                 they time out on most problems, so the full sets would cost about 5 h of 60 s timeouts
-# Wall time on 2 cores: about 4.5 h (paper 35 min, ablation 1.5 h, baselines 1.3 h, puzzles 45 min).
+# Wall time on 2 cores, measured on 7aeb8a9: paper 34 min, strict 1 min, generality 10 min, movables 10 min,
+# orientation 13 min, puzzles 38 min, ablation about 2 h (paper suite 11 min), baselines about 1.3 h (estimated).
 # The additions are read from `regrasp plan --help` (its "Additions beyond the paper" list; opt-in ones,
 # off by default, are not ablated), so a new addition is ablated without editing this file.
 set -euo pipefail
